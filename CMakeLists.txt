@@ -1,0 +1,25 @@
+cmake_minimum_required(VERSION 3.25)
+project(ltl2cbf VERSION 0.1.0 LANGUAGES CXX)
+
+# The runtime builds on its own (firmware builds take only runtime/); the
+# compiler and its CLI are host-side and optional.
+option(LTL2CBF_BUILD_COMPILER "Build the mission compiler and the ltl2cbf CLI" ON)
+option(LTL2CBF_BUILD_TESTS "Build the GoogleTest suite and benchmarks" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+add_subdirectory(runtime)
+
+if(LTL2CBF_BUILD_COMPILER)
+  find_package(Boost 1.74 REQUIRED)
+  add_subdirectory(grammar)
+  add_subdirectory(compiler)
+endif()
+
+if(LTL2CBF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

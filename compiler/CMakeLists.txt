@@ -1,0 +1,21 @@
+add_library(ltl2cbf_compiler STATIC
+  src/support/diagnostic.cpp
+  src/ltl/formula.cpp
+  src/ltl/parse.cpp
+  src/ltl/print.cpp
+  src/ltl/simplify.cpp
+  src/automata/cube.cpp
+  src/automata/buchi.cpp
+  src/automata/translate.cpp
+  src/automata/postprocess.cpp
+  src/automata/hoa.cpp
+)
+add_library(ltl2cbf::compiler ALIAS ltl2cbf_compiler)
+target_include_directories(ltl2cbf_compiler PUBLIC include)
+target_compile_features(ltl2cbf_compiler PUBLIC cxx_std_20)
+target_link_libraries(ltl2cbf_compiler PUBLIC ltl2cbf::grammar)
+target_compile_options(ltl2cbf_compiler PRIVATE -Wall -Wextra)
+
+add_executable(ltl2cbf tools/ltl2cbf/main.cpp)
+target_link_libraries(ltl2cbf PRIVATE ltl2cbf::compiler)
+set_target_properties(ltl2cbf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,26 @@
+// Language-preserving reductions of Büchi automata.
+#pragma once
+
+#include "ltl2cbf/automata/buchi.hpp"
+
+namespace ltl2cbf::automata {
+
+/// Removes states that are unreachable or cannot reach an accepting cycle
+/// (SCC pruning), and renumbers the rest in breadth-first order from the
+/// initial state. If nothing is accepted, returns empty_automaton().
+BuchiAutomaton remove_useless_states(const BuchiAutomaton& a);
+
+/// Direct simulation (Dill, Hu & Wong-Toi 1991; Etessami & Holzmann 2000):
+/// sim[p][q] when q directly simulates p. Labels are cubes, so the step
+/// condition asks that each of p's edges be covered by the union of q's edges
+/// into simulating targets. Quadratic in states: call on small automata.
+std::vector<std::vector<bool>> direct_simulation(const BuchiAutomaton& a);
+
+/// Quotient by direct-simulation equivalence, and removal of edges into
+/// states that a sibling edge's target strictly simulates (Somenzi & Bloem
+/// 2000, §4; sound for direct simulation, Clemente & Mayr 2019), repeated with
+/// remove_useless_states until nothing changes. Automata with more than
+/// `max_states` states are only pruned.
+BuchiAutomaton reduce(const BuchiAutomaton& a, std::size_t max_states = 1500);
+
+}  // namespace ltl2cbf::automata

@@ -1,0 +1,177 @@
+#include "ltl2cbf/automata/postprocess.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace ltl2cbf::automata {
+namespace {
+
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+/// States that lie on no cycle: their acceptance mark never matters.
+std::vector<bool> transient_states(const BuchiAutomaton& a) {
+  std::uint32_t count = 0;
+  const auto scc = strongly_connected_components(a, count);
+  std::vector<bool> cyclic(count, false);
+  for (std::size_t s = 0; s < a.num_states(); ++s)
+    for (const BuchiEdge& e : a.edges[s])
+      if (scc[e.target] == scc[s]) cyclic[scc[s]] = true;
+  std::vector<bool> out(a.num_states());
+  for (std::size_t s = 0; s < a.num_states(); ++s) out[s] = !cyclic[scc[s]];
+  return out;
+}
+
+}  // namespace
+
+BuchiAutomaton remove_useless_states(const BuchiAutomaton& a) {
+  const std::size_t n = a.num_states();
+  std::uint32_t count = 0;
+  const auto scc = strongly_connected_components(a, count);
+  std::vector<bool> accepting_scc(count, false), has_inner(count, false), has_acc(count, false);
+  std::vector<std::vector<std::uint32_t>> members(count);
+  for (std::uint32_t s = 0; s < n; ++s) {
+    members[scc[s]].push_back(s);
+    if (a.accepting[s]) has_acc[scc[s]] = true;
+    for (const BuchiEdge& e : a.edges[s])
+      if (scc[e.target] == scc[s]) has_inner[scc[s]] = true;
+  }
+  // SCC ids are reverse topological: successors have smaller ids.
+  std::vector<bool> useful(count, false);
+  for (std::uint32_t c = 0; c < count; ++c) {
+    useful[c] = has_acc[c] && has_inner[c];
+    for (std::uint32_t s : members[c])
+      for (const BuchiEdge& e : a.edges[s])
+        if (scc[e.target] != c && useful[scc[e.target]]) useful[c] = true;
+  }
+  if (!useful[scc[a.initial]]) return empty_automaton(a.propositions);
+  // Breadth-first renumbering of the useful states reachable from the initial one.
+  std::vector<std::uint32_t> new_id(n, kNone);
+  std::vector<std::uint32_t> order{a.initial};
+  new_id[a.initial] = 0;
+  for (std::size_t i = 0; i < order.size(); ++i)
+    for (const BuchiEdge& e : a.edges[order[i]])
+      if (useful[scc[e.target]] && new_id[e.target] == kNone) {
+        new_id[e.target] = static_cast<std::uint32_t>(order.size());
+        order.push_back(e.target);
+      }
+  BuchiAutomaton b;
+  b.propositions = a.propositions;
+  b.initial = 0;
+  b.accepting.resize(order.size());
+  b.edges.resize(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    b.accepting[i] = a.accepting[order[i]];
+    for (const BuchiEdge& e : a.edges[order[i]])
+      if (new_id[e.target] != kNone) b.edges[i].push_back({new_id[e.target], e.label});
+  }
+  return b;
+}
+
+std::vector<std::vector<bool>> direct_simulation(const BuchiAutomaton& a) {
+  const std::size_t n = a.num_states();
+  std::vector<std::vector<bool>> sim(n, std::vector<bool>(n));
+  for (std::size_t p = 0; p < n; ++p)
+    for (std::size_t q = 0; q < n; ++q) sim[p][q] = !a.accepting[p] || a.accepting[q];
+  std::vector<Cube> cover;
+  bool changed = true;
+  while (changed) {
+    changed = false;
+    for (std::size_t p = 0; p < n; ++p)
+      for (std::size_t q = 0; q < n; ++q) {
+        if (p == q || !sim[p][q]) continue;
+        for (const BuchiEdge& e : a.edges[p]) {
+          cover.clear();
+          for (const BuchiEdge& f : a.edges[q])
+            if (sim[e.target][f.target]) cover.push_back(f.label);
+          if (!implies(e.label, cover)) {
+            sim[p][q] = false;
+            changed = true;
+            break;
+          }
+        }
+      }
+  }
+  return sim;
+}
+
+BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states) {
+  BuchiAutomaton a = remove_useless_states(input);
+  for (int round = 0; round < 16; ++round) {
+    const std::size_t n = a.num_states();
+    if (n > max_states) break;
+    // Acceptance of states on no cycle is free: marking them accepting lets
+    // them simulate more states.
+    const auto transient = transient_states(a);
+    for (std::size_t s = 0; s < n; ++s)
+      if (transient[s]) a.accepting[s] = true;
+    const auto sim = direct_simulation(a);
+    // Quotient: each state's class is its smallest simulation-equivalent state.
+    std::vector<std::uint32_t> rep(n);
+    for (std::uint32_t p = 0; p < n; ++p) {
+      rep[p] = p;
+      for (std::uint32_t q = 0; q < p; ++q)
+        if (sim[p][q] && sim[q][p]) {
+          rep[p] = rep[q];
+          break;
+        }
+    }
+    BuchiAutomaton b;
+    b.propositions = a.propositions;
+    b.initial = rep[a.initial];
+    b.accepting = a.accepting;
+    b.edges.resize(n);
+    for (std::uint32_t p = 0; p < n; ++p)
+      for (const BuchiEdge& e : a.edges[p]) b.edges[rep[p]].push_back({rep[e.target], e.label});
+    // Prune edges covered by edges into strictly simulating targets, or by
+    // edges into the same target with a weaker label.
+    std::vector<Cube> cover;
+    for (std::uint32_t s = 0; s < n; ++s) {
+      if (rep[s] != s) {
+        b.edges[s].clear();
+        continue;
+      }
+      auto& out = b.edges[s];
+      std::sort(out.begin(), out.end(), [](const BuchiEdge& x, const BuchiEdge& y) {
+        return x.target != y.target ? x.target < y.target : x.label < y.label;
+      });
+      out.erase(std::unique(out.begin(), out.end(),
+                            [](const BuchiEdge& x, const BuchiEdge& y) {
+                              return x.target == y.target && x.label == y.label;
+                            }),
+                out.end());
+      std::vector<bool> drop(out.size(), false);
+      for (std::size_t i = 0; i < out.size(); ++i) {
+        cover.clear();
+        bool same_target_cover = false;
+        for (std::size_t j = 0; j < out.size(); ++j) {
+          if (i == j || drop[j]) continue;
+          const std::uint32_t t1 = out[i].target, t2 = out[j].target;
+          if (t1 == t2) {
+            if (out[i].label.implies(out[j].label)) same_target_cover = true;
+          } else if (sim[t1][t2] && !sim[t2][t1]) {
+            cover.push_back(out[j].label);
+          }
+        }
+        if (same_target_cover || implies(out[i].label, cover)) drop[i] = true;
+      }
+      std::vector<BuchiEdge> kept;
+      for (std::size_t i = 0; i < out.size(); ++i)
+        if (!drop[i]) kept.push_back(out[i]);
+      out = std::move(kept);
+    }
+    b = remove_useless_states(b);
+    const bool same = b.num_states() == a.num_states() && b.num_edges() == a.num_edges();
+    std::size_t edges_a = 0, edges_b = 0;
+    for (const auto& o : a.edges) edges_a += o.size();
+    for (const auto& o : b.edges) edges_b += o.size();
+    a = std::move(b);
+    if (same && edges_a == edges_b) break;
+  }
+  // Cosmetics: acceptance marks only where a cycle can use them.
+  const auto transient = transient_states(a);
+  for (std::size_t s = 0; s < a.num_states(); ++s)
+    if (transient[s]) a.accepting[s] = false;
+  return a;
+}
+
+}  // namespace ltl2cbf::automata

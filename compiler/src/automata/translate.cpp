@@ -1,0 +1,391 @@
+#include "ltl2cbf/automata/translate.hpp"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <map>
+#include <unordered_map>
+
+#include "ltl2cbf/automata/postprocess.hpp"
+#include "ltl2cbf/ltl/simplify.hpp"
+
+namespace ltl2cbf::automata {
+namespace {
+
+using ltl::Formula;
+using ltl::Op;
+
+/// One disjunct of an alternating transition: read a letter of `label`, then
+/// satisfy every alternating state of `next` (a bit set).
+struct Term {
+  Cube label;
+  std::uint64_t next = 0;
+  friend bool operator==(const Term&, const Term&) = default;
+};
+using Terms = std::vector<Term>;
+
+bool subset(std::uint64_t a, std::uint64_t b) { return (a & ~b) == 0; }
+
+/// Drops every term implied by another (c ⇒ c' and next' ⊆ next): the
+/// disjunction keeps its meaning (Gastin & Oddoux §3, "simplification").
+void remove_dominated(Terms& terms) {
+  std::sort(terms.begin(), terms.end(), [](const Term& a, const Term& b) {
+    const int pa = std::popcount(a.next) + std::popcount(a.label.pos | a.label.neg);
+    const int pb = std::popcount(b.next) + std::popcount(b.label.pos | b.label.neg);
+    if (pa != pb) return pa < pb;
+    if (a.next != b.next) return a.next < b.next;
+    return a.label < b.label;
+  });
+  terms.erase(std::unique(terms.begin(), terms.end()), terms.end());
+  Terms kept;
+  kept.reserve(terms.size());
+  for (const Term& t : terms) {
+    bool dominated = false;
+    for (const Term& k : kept)
+      if (t.label.implies(k.label) && subset(k.next, t.next)) {
+        dominated = true;
+        break;
+      }
+    if (!dominated) kept.push_back(t);
+  }
+  terms = std::move(kept);
+}
+
+Terms product(const Terms& a, const Terms& b) {
+  Terms out;
+  out.reserve(a.size() * b.size());
+  for (const Term& x : a)
+    for (const Term& y : b) {
+      const Cube c = x.label & y.label;
+      if (c.satisfiable()) out.push_back({c, x.next | y.next});
+    }
+  remove_dominated(out);
+  return out;
+}
+
+Terms sum(Terms a, const Terms& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  remove_dominated(a);
+  return a;
+}
+
+struct GbaEdge {
+  Cube label;
+  std::uint32_t target;
+  std::uint64_t acc;  ///< bit k: in acceptance set k
+  friend bool operator==(const GbaEdge&, const GbaEdge&) = default;
+};
+
+class Translator {
+ public:
+  Translator(const std::vector<std::string>& propositions, const TranslateOptions& options)
+      : options_(options) {
+    for (std::size_t i = 0; i < propositions.size(); ++i) ap_index_.emplace(propositions[i], i);
+  }
+
+  std::string error;
+
+  // --- Very weak alternating automaton ---------------------------------------
+  bool collect_states(Formula f) {
+    std::vector<Formula> todo{f};
+    std::unordered_map<Formula, bool> seen;
+    while (!todo.empty()) {
+      Formula g = todo.back();
+      todo.pop_back();
+      if (!seen.emplace(g, true).second) continue;
+      switch (g->op()) {
+        case Op::U: case Op::R: case Op::W: case Op::M: case Op::F: case Op::G:
+          if (states_.size() == 64) {
+            error = "the formula has more than 64 temporal subformulas; at most 64 are supported";
+            return false;
+          }
+          state_index_.emplace(g, states_.size());
+          states_.push_back(g);
+          break;
+        case Op::Ap:
+          if (!ap_index_.count(g->name())) {
+            error = "proposition '" + g->name() + "' is not in the automaton's proposition list";
+            return false;
+          }
+          break;
+        default:
+          break;
+      }
+      for (Formula c : g->children()) todo.push_back(c);
+    }
+    // Acceptance sets: one per eventuality (U, F, M states).
+    for (std::size_t i = 0; i < states_.size(); ++i) {
+      const Op op = states_[i]->op();
+      if (op == Op::U || op == Op::F || op == Op::M) {
+        acc_state_.push_back(static_cast<int>(i));
+      }
+    }
+    state_delta_.resize(states_.size());
+    for (std::size_t i = 0; i < states_.size(); ++i) state_delta_[i] = delta(states_[i]);
+    return true;
+  }
+
+  /// δ of a formula: its one-step unfolding as terms (Gastin & Oddoux, Def. 2).
+  const Terms& delta(Formula f) {
+    if (auto it = delta_memo_.find(f); it != delta_memo_.end()) return it->second;
+    Terms r;
+    auto self = [&] { return Terms{Term{Cube{}, std::uint64_t{1} << state_index_.at(f)}}; };
+    switch (f->op()) {
+      case Op::True: r = {Term{}}; break;
+      case Op::False: break;
+      case Op::Ap: r = {Term{Cube{std::uint64_t{1} << ap_index_.at(f->name()), 0}, 0}}; break;
+      case Op::Not: r = {Term{Cube{0, std::uint64_t{1} << ap_index_.at(f->child(0)->name())}, 0}}; break;
+      case Op::And: {
+        r = {Term{}};
+        for (Formula c : f->children()) r = product(r, delta(c));
+        break;
+      }
+      case Op::Or:
+        for (Formula c : f->children()) r = sum(std::move(r), delta(c));
+        break;
+      case Op::U:
+      case Op::W: r = sum(delta(f->child(1)), product(delta(f->child(0)), self())); break;
+      case Op::F: r = sum(delta(f->child(0)), self()); break;
+      case Op::R: r = product(delta(f->child(1)), sum(delta(f->child(0)), self())); break;
+      case Op::G: r = product(delta(f->child(0)), self()); break;
+      case Op::M:
+        r = sum(product(delta(f->child(0)), delta(f->child(1))), product(delta(f->child(1)), self()));
+        break;
+      default: break;  // not in NNF: excluded by the caller
+    }
+    return delta_memo_.emplace(f, std::move(r)).first->second;
+  }
+
+  // --- Generalized Büchi automaton -------------------------------------------
+  /// Acceptance of a step that reads `label` into `next`: in set k unless the
+  /// eventuality k stays pending without having had a chance to be fulfilled
+  /// (Gastin & Oddoux, Def. 8).
+  std::uint64_t acceptance(Cube label, std::uint64_t next) const {
+    std::uint64_t acc = 0;
+    for (std::size_t k = 0; k < acc_state_.size(); ++k) {
+      const std::uint64_t bit = std::uint64_t{1} << acc_state_[k];
+      bool in = !(next & bit);
+      if (!in)
+        for (const Term& t : state_delta_[acc_state_[k]])
+          if (!(t.next & bit) && label.implies(t.label) && subset(t.next, next)) {
+            in = true;
+            break;
+          }
+      if (in) acc |= std::uint64_t{1} << k;
+    }
+    return acc;
+  }
+
+  /// Builds the GBA on the fly from δ(formula). State 0 is the initial one.
+  bool build_gba(Formula f) {
+    std::vector<Terms> out_terms;
+    std::unordered_map<std::uint64_t, std::uint32_t> id_of;
+    std::vector<std::uint64_t> mask_of;
+    auto state_for = [&](std::uint64_t mask) -> std::uint32_t {
+      auto [it, inserted] = id_of.emplace(mask, static_cast<std::uint32_t>(mask_of.size()));
+      if (inserted) mask_of.push_back(mask);
+      return it->second;
+    };
+    // The initial pseudo-state reads δ(formula); it is not an alternating state.
+    gba_edges_.clear();
+    std::vector<Terms> pending{delta(f)};
+    mask_of.push_back(~std::uint64_t{0});  // placeholder key for the initial state
+    for (std::size_t s = 0; s < mask_of.size(); ++s) {
+      if (mask_of.size() > options_.max_states) {
+        error = "the automaton exceeds " + std::to_string(options_.max_states) + " states";
+        return false;
+      }
+      Terms terms;
+      if (s == 0) {
+        terms = pending[0];
+      } else {
+        terms = {Term{}};
+        std::uint64_t m = mask_of[s];
+        while (m) {
+          const int q = std::countr_zero(m);
+          m &= m - 1;
+          terms = product(terms, state_delta_[q]);
+        }
+      }
+      std::vector<GbaEdge> edges;
+      edges.reserve(terms.size());
+      for (const Term& t : terms) edges.push_back({t.label, 0, acceptance(t.label, t.next)});
+      // Drop edges dominated by one with a weaker label, fewer obligations and
+      // at least the same acceptance (Gastin & Oddoux §4, simplification).
+      std::vector<bool> dropped(terms.size(), false);
+      for (std::size_t i = 0; i < terms.size(); ++i)
+        for (std::size_t j = 0; j < terms.size() && !dropped[i]; ++j) {
+          if (i == j || dropped[j]) continue;
+          if (terms[i].label.implies(terms[j].label) && subset(terms[j].next, terms[i].next) &&
+              subset(edges[i].acc, edges[j].acc))
+            dropped[i] = true;
+        }
+      std::vector<GbaEdge> kept;
+      for (std::size_t i = 0; i < terms.size(); ++i)
+        if (!dropped[i]) {
+          GbaEdge e = edges[i];
+          e.target = state_for(terms[i].next);
+          kept.push_back(e);
+        }
+      gba_edges_.push_back(std::move(kept));
+    }
+    acc_count_ = acc_state_.size();
+    return true;
+  }
+
+  /// Merges GBA states with the same outgoing edges (same labels, acceptance
+  /// and target classes), by partition refinement.
+  void merge_equivalent_gba_states() {
+    const std::size_t n = gba_edges_.size();
+    std::vector<std::uint32_t> cls(n, 0);
+    std::size_t classes = 1;
+    for (int round = 0; round < 64; ++round) {
+      std::map<std::vector<std::uint64_t>, std::uint32_t> sig_id;
+      std::vector<std::uint32_t> next(n);
+      for (std::size_t s = 0; s < n; ++s) {
+        std::vector<std::array<std::uint64_t, 4>> sig;
+        for (const GbaEdge& e : gba_edges_[s]) sig.push_back({e.label.pos, e.label.neg, cls[e.target], e.acc});
+        std::sort(sig.begin(), sig.end());
+        sig.erase(std::unique(sig.begin(), sig.end()), sig.end());
+        std::vector<std::uint64_t> flat{cls[s]};  // refine, never coarsen
+        for (auto& a : sig) flat.insert(flat.end(), a.begin(), a.end());
+        next[s] = sig_id.emplace(std::move(flat), static_cast<std::uint32_t>(sig_id.size())).first->second;
+      }
+      const std::size_t new_classes = sig_id.size();
+      cls = std::move(next);
+      if (new_classes == classes) break;
+      classes = new_classes;
+    }
+    // Rebuild with class representatives; the initial state keeps id 0.
+    std::vector<std::uint32_t> new_id(classes, UINT32_MAX);
+    std::vector<std::uint32_t> order;
+    new_id[cls[0]] = 0;
+    order.push_back(0);
+    for (std::size_t s = 0; s < n; ++s)
+      if (new_id[cls[s]] == UINT32_MAX) {
+        new_id[cls[s]] = static_cast<std::uint32_t>(order.size());
+        order.push_back(static_cast<std::uint32_t>(s));
+      }
+    std::vector<std::vector<GbaEdge>> merged(order.size());
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      for (GbaEdge e : gba_edges_[order[i]]) {
+        e.target = new_id[cls[e.target]];
+        if (std::find(merged[i].begin(), merged[i].end(), e) == merged[i].end()) merged[i].push_back(e);
+      }
+    }
+    gba_edges_ = std::move(merged);
+  }
+
+  // --- Degeneralization -------------------------------------------------------
+  /// State-based Büchi automaton: within each SCC only the acceptance sets that
+  /// some but not all of its inner edges carry are counted, so SCCs whose
+  /// edges all accept need one copy per state and non-accepting SCCs one
+  /// non-accepting copy (the classic counter construction otherwise).
+  BuchiAutomaton degeneralize(const std::vector<std::string>& propositions) const {
+    const std::size_t n = gba_edges_.size();
+    // SCCs of the GBA.
+    BuchiAutomaton shape;
+    shape.accepting.assign(n, false);
+    shape.edges.resize(n);
+    for (std::size_t s = 0; s < n; ++s)
+      for (const GbaEdge& e : gba_edges_[s]) shape.edges[s].push_back({e.target, e.label});
+    std::uint32_t count = 0;
+    const auto scc = strongly_connected_components(shape, count);
+    const std::uint64_t all = acc_count_ == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << acc_count_) - 1;
+    std::vector<std::uint64_t> some(count, 0), every(count, all);
+    std::vector<bool> has_inner(count, false);
+    for (std::size_t s = 0; s < n; ++s)
+      for (const GbaEdge& e : gba_edges_[s])
+        if (scc[e.target] == scc[s]) {
+          has_inner[scc[s]] = true;
+          some[scc[s]] |= e.acc;
+          every[scc[s]] &= e.acc;
+        }
+    // Per SCC: the ordered list of acceptance sets to count, or "rejecting".
+    std::vector<std::vector<int>> levels(count);
+    std::vector<bool> rejecting(count, false);
+    for (std::uint32_t c = 0; c < count; ++c) {
+      if (!has_inner[c] || (some[c] & all) != all) {
+        rejecting[c] = true;
+        continue;
+      }
+      for (std::size_t k = 0; k < acc_count_; ++k)
+        if (!(every[c] >> k & 1)) levels[c].push_back(static_cast<int>(k));
+    }
+    BuchiAutomaton ba;
+    ba.propositions = propositions;
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> id_of;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> todo;
+    auto state_for = [&](std::uint32_t q, std::uint32_t level) {
+      auto [it, inserted] = id_of.emplace(std::make_pair(q, level), static_cast<std::uint32_t>(todo.size()));
+      if (inserted) {
+        todo.emplace_back(q, level);
+        const std::uint32_t c = scc[q];
+        const bool acc = !rejecting[c] && level == levels[c].size();
+        ba.accepting.push_back(acc);
+        ba.edges.emplace_back();
+      }
+      return it->second;
+    };
+    // Entering an SCC (or staying in a rejecting one) starts its count at 0.
+    ba.initial = state_for(0, 0);
+    for (std::size_t i = 0; i < todo.size(); ++i) {
+      const auto [q, level] = todo[i];
+      const std::uint32_t c = scc[q];
+      for (const GbaEdge& e : gba_edges_[q]) {
+        std::uint32_t target_level;
+        if (scc[e.target] != c || rejecting[c]) {
+          target_level = 0;
+        } else {
+          const auto& lv = levels[c];
+          std::uint32_t l = level == lv.size() ? 0 : level;
+          while (l < lv.size() && (e.acc >> lv[l] & 1)) ++l;
+          target_level = l;
+        }
+        const std::uint32_t t = state_for(e.target, target_level);
+        ba.edges[i].push_back({t, e.label});
+      }
+    }
+    return ba;
+  }
+
+ private:
+  const TranslateOptions& options_;
+  std::unordered_map<std::string, std::size_t> ap_index_;
+  std::vector<Formula> states_;
+  std::unordered_map<Formula, std::size_t> state_index_;
+  std::vector<int> acc_state_;  ///< alternating state of each acceptance set
+  std::vector<Terms> state_delta_;
+  std::unordered_map<Formula, Terms> delta_memo_;
+  std::vector<std::vector<GbaEdge>> gba_edges_;
+  std::size_t acc_count_ = 0;
+};
+
+}  // namespace
+
+TranslationResult translate(ltl::FormulaFactory& factory, ltl::Formula formula,
+                            const std::vector<std::string>& propositions,
+                            const TranslateOptions& options) {
+  TranslationResult result;
+  if (propositions.size() > kMaxPropositions) {
+    result.error = "the formula has " + std::to_string(propositions.size()) +
+                   " atomic propositions; at most 64 are supported";
+    return result;
+  }
+  const Formula f = options.simplify_formula ? ltl::simplify(factory, formula) : ltl::to_nnf(factory, formula);
+  if (f == factory.ff()) {
+    result.automaton = empty_automaton(propositions);
+    return result;
+  }
+  Translator t(propositions, options);
+  if (!t.collect_states(f) || !t.build_gba(f)) {
+    result.error = t.error;
+    return result;
+  }
+  t.merge_equivalent_gba_states();
+  BuchiAutomaton ba = t.degeneralize(propositions);
+  result.automaton = options.postprocess ? reduce(ba) : remove_useless_states(ba);
+  return result;
+}
+
+}  // namespace ltl2cbf::automata

@@ -1,0 +1,257 @@
+// Spirit X3 grammar of next-free LTL in Spot's syntax. Include only from
+// src/ltl_grammar.cpp: it is slow to compile. Layout follows X3's rexpr
+// example: rule IDs, rules, grammar, then the semantic actions they use.
+//
+// Precedence, lowest first (Spot's parsetl.yy): -> <-> (right-associative),
+// |, xor, &, U W R M (right-associative), F G, !. Words beginning with F or G
+// are split into operators unless a digit follows (GFa = G F a; F1 is an
+// atomic proposition), as Spot's lexer does.
+#pragma once
+
+#include <algorithm>
+#include <boost/spirit/home/x3.hpp>
+#include <functional>
+#include <string>
+
+#include "ltl2cbf/grammar/ltl_ast.hpp"
+#include "ltl2cbf/grammar/ltl_grammar.hpp"
+
+namespace ltl2cbf::grammar::ltl_x3 {
+
+namespace x3 = boost::spirit::x3;
+namespace ascii = boost::spirit::x3::ascii;
+
+using Iterator = const char*;
+
+/// Per-parse state reached through the X3 context.
+struct ParseState {
+  Iterator base = nullptr;
+  std::size_t guard_depth = 0;
+};
+struct state_tag;
+
+/// Thrown by semantic actions for errors that are not a failed expectation
+/// (X, nesting too deep); caught at the parse_ltl boundary.
+struct SemanticError {
+  Iterator begin;
+  Iterator end;
+  std::string message;
+};
+
+template <class Ctx>
+ParseState& state(Ctx const& ctx) {
+  return x3::get<state_tag>(ctx).get();
+}
+
+// --- Recursion guard ---------------------------------------------------------
+// Every recursive path of the grammar passes through a guarded rule, so the
+// count of active guarded frames bounds the parser's stack depth.
+inline constexpr std::size_t kGuardLimit = 3 * kMaxLtlDepth;
+
+template <typename Subject>
+struct guard_parser : x3::unary_parser<Subject, guard_parser<Subject>> {
+  using base_type = x3::unary_parser<Subject, guard_parser<Subject>>;
+  static bool const is_pass_through_unary = true;
+  constexpr guard_parser(Subject const& subject) : base_type(subject) {}
+
+  template <typename It, typename Ctx, typename RCtx, typename Attr>
+  bool parse(It& first, It const& last, Ctx const& ctx, RCtx& rctx, Attr& attr) const {
+    ParseState& s = state(ctx);
+    if (++s.guard_depth > kGuardLimit)
+      throw SemanticError{first, first + (first != last ? 1 : 0),
+                          "formula is nested too deeply (the limit is " +
+                              std::to_string(kMaxLtlDepth) + " levels)"};
+    const bool ok = this->subject.parse(first, last, ctx, rctx, attr);
+    --s.guard_depth;
+    return ok;
+  }
+};
+
+struct guard_gen {
+  template <typename Subject>
+  constexpr guard_parser<typename x3::extension::as_parser<Subject>::value_type> operator[](
+      Subject const& subject) const {
+    return {x3::as_parser(subject)};
+  }
+};
+inline constexpr guard_gen guard{};
+
+// --- Semantic actions --------------------------------------------------------
+inline void check_depth(const LtlNode& n, Iterator base) {
+  if (n.depth > kMaxLtlDepth)
+    throw SemanticError{base + n.begin, base + n.end,
+                        "formula is nested too deeply (the limit is " +
+                            std::to_string(kMaxLtlDepth) + " levels)"};
+}
+
+inline auto const assign = [](auto& ctx) { x3::_val(ctx) = std::move(x3::_attr(ctx)); };
+
+template <LtlOp op>
+inline auto const make_binary = [](auto& ctx) {
+  LtlNode& left = x3::_val(ctx);
+  LtlNode& right = x3::_attr(ctx);
+  LtlNode n;
+  n.op = op;
+  n.begin = left.begin;
+  n.end = right.end;
+  n.depth = std::max(left.depth, right.depth) + 1;
+  check_depth(n, state(ctx).base);
+  n.children.push_back(std::move(left));
+  n.children.push_back(std::move(right));
+  x3::_val(ctx) = std::move(n);
+};
+
+// And/Or chains become one n-ary node, so `a & b & ... & z` stays shallow.
+template <LtlOp op>
+inline auto const make_nary = [](auto& ctx) {
+  LtlNode& left = x3::_val(ctx);
+  LtlNode& right = x3::_attr(ctx);
+  if (left.op == op) {
+    left.end = right.end;
+    left.depth = std::max(left.depth, right.depth + 1);
+    check_depth(left, state(ctx).base);
+    left.children.push_back(std::move(right));
+    return;
+  }
+  make_binary<op>(ctx);
+};
+
+template <LtlOp op>
+inline auto const make_unary = [](auto& ctx) {
+  ParseState& s = state(ctx);
+  LtlNode n;
+  n.op = op;
+  n.begin = static_cast<std::size_t>(x3::_where(ctx).begin() - s.base);
+  n.end = x3::_attr(ctx).end;
+  n.depth = x3::_attr(ctx).depth + 1;
+  check_depth(n, s.base);
+  n.children.push_back(std::move(x3::_attr(ctx)));
+  x3::_val(ctx) = std::move(n);
+};
+
+template <LtlOp op>
+inline auto const make_constant = [](auto& ctx) {
+  ParseState& s = state(ctx);
+  LtlNode n;
+  n.op = op;
+  n.begin = static_cast<std::size_t>(x3::_where(ctx).begin() - s.base);
+  n.end = static_cast<std::size_t>(x3::_where(ctx).end() - s.base);
+  x3::_val(ctx) = std::move(n);
+};
+
+inline bool is_reserved_word(const std::string& w) {
+  return w == "xor" || w == "U" || w == "W" || w == "R" || w == "V" || w == "M";
+}
+
+inline auto const make_ap = [](auto& ctx) {
+  ParseState& s = state(ctx);
+  auto const& range = x3::_attr(ctx);
+  std::string name(range.begin(), range.end());
+  if (is_reserved_word(name)) {
+    x3::_pass(ctx) = false;
+    return;
+  }
+  LtlNode n;
+  n.op = LtlOp::Ap;
+  n.name = std::move(name);
+  n.begin = static_cast<std::size_t>(range.begin() - s.base);
+  n.end = static_cast<std::size_t>(range.end() - s.base);
+  x3::_val(ctx) = std::move(n);
+};
+
+inline auto const make_quoted_ap = [](auto& ctx) {
+  ParseState& s = state(ctx);
+  LtlNode n;
+  n.op = LtlOp::Ap;
+  n.name = std::move(x3::_attr(ctx));
+  n.begin = static_cast<std::size_t>(x3::_where(ctx).begin() - s.base);
+  n.end = static_cast<std::size_t>(x3::_where(ctx).end() - s.base);
+  x3::_val(ctx) = std::move(n);
+};
+
+inline auto const reject_next = [](auto& ctx) {
+  throw SemanticError{x3::_where(ctx).begin(), x3::_where(ctx).begin() + 1,
+                      "the next operator 'X' is not supported: ltl2cbf takes next-free LTL, "
+                      "because the traces of continuous-time systems are stutter-invariant "
+                      "(Srinivasan et al. 2018, Section II-B)"};
+};
+
+// --- Rule IDs ----------------------------------------------------------------
+struct formula_class;
+struct equiv_class;
+struct or_class;
+struct xor_class;
+struct and_class;
+struct until_class;
+struct unary_class;
+struct primary_class;
+struct quoted_class;
+struct rparen_class;
+struct closing_quote_class;
+
+// --- Rules -------------------------------------------------------------------
+x3::rule<formula_class, LtlNode> const formula = "formula";
+x3::rule<equiv_class, LtlNode> const equiv_expr = "formula";
+x3::rule<or_class, LtlNode> const or_expr = "formula";
+x3::rule<xor_class, LtlNode> const xor_expr = "formula";
+x3::rule<and_class, LtlNode> const and_expr = "formula";
+x3::rule<until_class, LtlNode> const until_expr = "formula";
+x3::rule<unary_class, LtlNode> const unary_expr = "formula";
+x3::rule<primary_class, LtlNode> const primary = "formula";
+x3::rule<quoted_class, std::string> const quoted = "quoted proposition";
+x3::rule<rparen_class> const rparen = "')'";
+x3::rule<closing_quote_class> const closing_quote = "closing '\"'";
+
+// --- Grammar -----------------------------------------------------------------
+auto const word_char = ascii::alnum | x3::lit('_') | x3::lit('.');
+auto const keyword = [](const char* word) { return x3::lexeme[x3::lit(word) >> !word_char]; };
+
+auto const implies_op = x3::lit("-->") | x3::lit("->") | x3::lit("=>");
+auto const equiv_op = x3::lit("<-->") | x3::lit("<->") | x3::lit("<=>");
+auto const or_op = x3::lit("||") | x3::lit('|') | x3::lit("\\/");
+auto const xor_op = keyword("xor") | x3::lit('^');
+auto const and_op = x3::lit("&&") | x3::lit('&') | x3::lit("/\\");
+auto const f_op = x3::lexeme[x3::lit('F') >> !ascii::digit] | x3::lit("<>");
+auto const g_op = x3::lexeme[x3::lit('G') >> !ascii::digit] | x3::lit("[]");
+auto const x_op = x3::lexeme[x3::lit('X') >> !ascii::digit];
+auto const not_op = x3::lit('!') | x3::lit('~');
+
+auto const identifier =
+    x3::raw[x3::lexeme[(ascii::alpha | x3::lit('_')) >> *word_char]];
+
+auto const formula_def = equiv_expr[assign];
+
+auto const equiv_expr_def = guard[or_expr[assign] >>
+                                  -((implies_op > equiv_expr)[make_binary<LtlOp::Implies>] |
+                                    (equiv_op > equiv_expr)[make_binary<LtlOp::Equiv>])];
+
+auto const or_expr_def = xor_expr[assign] >> *((or_op > xor_expr)[make_nary<LtlOp::Or>]);
+
+auto const xor_expr_def = and_expr[assign] >> *((xor_op > and_expr)[make_binary<LtlOp::Xor>]);
+
+auto const and_expr_def = until_expr[assign] >> *((and_op > until_expr)[make_nary<LtlOp::And>]);
+
+auto const until_expr_def =
+    guard[unary_expr[assign] >> -((keyword("U") > until_expr)[make_binary<LtlOp::U>] |
+                                  (keyword("W") > until_expr)[make_binary<LtlOp::W>] |
+                                  ((keyword("R") | keyword("V")) > until_expr)[make_binary<LtlOp::R>] |
+                                  (keyword("M") > until_expr)[make_binary<LtlOp::M>])];
+
+auto const unary_expr_def = guard[(f_op > unary_expr)[make_unary<LtlOp::F>] |
+                                  (g_op > unary_expr)[make_unary<LtlOp::G>] |
+                                  (not_op > unary_expr)[make_unary<LtlOp::Not>] |
+                                  x_op[reject_next] | primary[assign]];
+
+auto const quoted_def = x3::lexeme['"' >> *(x3::char_ - '"') > closing_quote];
+auto const rparen_def = x3::lit(')');
+auto const closing_quote_def = x3::lit('"');
+
+auto const primary_def = (keyword("true") | x3::lexeme[x3::lit('1') >> !word_char])[make_constant<LtlOp::True>] |
+                         (keyword("false") | x3::lexeme[x3::lit('0') >> !word_char])[make_constant<LtlOp::False>] |
+                         quoted[make_quoted_ap] | identifier[make_ap] |
+                         (x3::lit('(') > formula > rparen)[assign];
+
+BOOST_SPIRIT_DEFINE(formula, equiv_expr, or_expr, xor_expr, and_expr, until_expr, unary_expr, primary,
+                    quoted, rparen, closing_quote);
+
+}  // namespace ltl2cbf::grammar::ltl_x3

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs the Debian packages ltl2cbf builds with, only those that are missing.
+# Idempotent and quick when everything is there. Must run as root (or via sudo).
+set -euo pipefail
+
+packages=(
+  g++ cmake ninja-build pkg-config
+  libboost-dev            # Boost.Spirit X3 (grammar/)
+  libeigen3-dev           # runtime and numerics
+  libgtest-dev            # tests/
+  libbenchmark-dev        # tests/bench/
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+echo "deps.sh: installing ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
