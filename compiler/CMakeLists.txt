@@ -4,6 +4,7 @@ add_library(ltl2cbf_compiler STATIC
   src/ltl/parse.cpp
   src/ltl/print.cpp
   src/ltl/simplify.cpp
+  src/ltl/evaluate.cpp
   src/automata/cube.cpp
   src/automata/buchi.cpp
   src/automata/translate.cpp

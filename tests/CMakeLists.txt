@@ -1,1 +1,26 @@
 find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per layer keeps link times down on 2 cores; each header has
+# its own *_test.cpp inside it.
+function(ltl2cbf_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE ltl2cbf::compiler GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    LTL2CBF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    LTL2CBF_TEST_DIAGNOSTICS="${CMAKE_CURRENT_SOURCE_DIR}/diagnostics"
+    LTL2CBF_BINARY="$<TARGET_FILE:ltl2cbf>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+ltl2cbf_test(support_tests support/diagnostic_test.cpp)
+ltl2cbf_test(ltl_tests
+  ltl/formula_test.cpp ltl/parse_test.cpp ltl/simplify_test.cpp ltl/evaluate_test.cpp)
+ltl2cbf_test(automata_tests
+  automata/cube_test.cpp automata/buchi_test.cpp automata/postprocess_test.cpp
+  automata/translate_test.cpp automata/hoa_test.cpp)
+ltl2cbf_test(cli_tests cli/translate_cli_test.cpp)
+add_dependencies(cli_tests ltl2cbf)
+
+add_subdirectory(bench)

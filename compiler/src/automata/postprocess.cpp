@@ -21,6 +21,36 @@ std::vector<bool> transient_states(const BuchiAutomaton& a) {
   return out;
 }
 
+/// The letters of `c` that no cube of `cover` has, as disjoint cubes.
+std::vector<Cube> subtract(Cube c, const std::vector<Cube>& cover) {
+  std::vector<Cube> pieces{c};
+  for (Cube d : cover) {
+    std::vector<Cube> next;
+    for (Cube p : pieces) {
+      if (!(p & d).satisfiable()) {
+        next.push_back(p);
+        continue;
+      }
+      // p minus d: for each literal of d that p lacks, the part of p that
+      // agrees with d's earlier literals and falsifies this one.
+      Cube prefix = p;
+      for (std::size_t i = 0; i < kMaxPropositions; ++i) {
+        const std::uint64_t bit = std::uint64_t{1} << i;
+        if ((d.pos & bit) && !(p.pos & bit)) {
+          next.push_back(Cube{prefix.pos, prefix.neg | bit});
+          prefix.pos |= bit;
+        } else if ((d.neg & bit) && !(p.neg & bit)) {
+          next.push_back(Cube{prefix.pos | bit, prefix.neg});
+          prefix.neg |= bit;
+        }
+      }
+    }
+    pieces = std::move(next);
+    if (pieces.empty()) break;
+  }
+  return simplify_dnf(std::move(pieces));
+}
+
 }  // namespace
 
 BuchiAutomaton remove_useless_states(const BuchiAutomaton& a) {
@@ -139,12 +169,15 @@ BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states) {
                               return x.target == y.target && x.label == y.label;
                             }),
                 out.end());
-      std::vector<bool> drop(out.size(), false);
+      // Letters of an edge that a sibling edge into a strictly simulating
+      // target also reads are removed from its label; an edge whose label a
+      // sibling into the same target implies goes entirely.
+      std::vector<BuchiEdge> kept;
       for (std::size_t i = 0; i < out.size(); ++i) {
-        cover.clear();
         bool same_target_cover = false;
+        cover.clear();
         for (std::size_t j = 0; j < out.size(); ++j) {
-          if (i == j || drop[j]) continue;
+          if (i == j) continue;
           const std::uint32_t t1 = out[i].target, t2 = out[j].target;
           if (t1 == t2) {
             if (out[i].label.implies(out[j].label)) same_target_cover = true;
@@ -152,11 +185,9 @@ BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states) {
             cover.push_back(out[j].label);
           }
         }
-        if (same_target_cover || implies(out[i].label, cover)) drop[i] = true;
+        if (same_target_cover) continue;
+        for (Cube piece : subtract(out[i].label, cover)) kept.push_back({out[i].target, piece});
       }
-      std::vector<BuchiEdge> kept;
-      for (std::size_t i = 0; i < out.size(); ++i)
-        if (!drop[i]) kept.push_back(out[i]);
       out = std::move(kept);
     }
     b = remove_useless_states(b);

@@ -51,9 +51,20 @@ void remove_dominated(Terms& terms) {
   terms = std::move(kept);
 }
 
+/// Thrown when a transition grows past the translation's budget; caught in
+/// translate(), which reports it as an error.
+struct TooLarge {};
+
+/// Terms built so far by product(); bounded so that no formula can make the
+/// translation run for ever (products of many eventualities grow as 2^n).
+thread_local std::size_t g_term_budget = 0;
+
 Terms product(const Terms& a, const Terms& b) {
   Terms out;
-  out.reserve(a.size() * b.size());
+  const std::size_t size = a.size() * b.size();
+  if (size > g_term_budget) throw TooLarge{};
+  g_term_budget -= size;
+  out.reserve(size);
   for (const Term& x : a)
     for (const Term& y : b) {
       const Cube c = x.label & y.label;
@@ -378,8 +389,14 @@ TranslationResult translate(ltl::FormulaFactory& factory, ltl::Formula formula,
     return result;
   }
   Translator t(propositions, options);
-  if (!t.collect_states(f) || !t.build_gba(f)) {
-    result.error = t.error;
+  g_term_budget = options.max_states * 64;
+  try {
+    if (!t.collect_states(f) || !t.build_gba(f)) {
+      result.error = t.error;
+      return result;
+    }
+  } catch (const TooLarge&) {
+    result.error = "the automaton exceeds " + std::to_string(options.max_states) + " states";
     return result;
   }
   t.merge_equivalent_gba_states();

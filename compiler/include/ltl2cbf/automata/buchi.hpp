@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ltl2cbf/automata/cube.hpp"
+#include "ltl2cbf/ltl/evaluate.hpp"
 
 namespace ltl2cbf::automata {
 
@@ -49,12 +50,8 @@ BuchiAutomaton empty_automaton(std::vector<std::string> propositions);
 std::vector<std::uint32_t> strongly_connected_components(const BuchiAutomaton& a,
                                                         std::uint32_t& component_count);
 
-/// An ultimately periodic word prefix · cycle^ω over letters (bit i of a
-/// letter is proposition i). Precondition: `cycle` is not empty.
-struct LassoWord {
-  std::vector<std::uint64_t> prefix;
-  std::vector<std::uint64_t> cycle;
-};
+/// Ultimately periodic words, shared with the LTL evaluator.
+using LassoWord = ltl::LassoWord;
 
 /// Whether the automaton accepts the word: an accepting cycle in its product
 /// with the lasso, reachable from the initial pair.

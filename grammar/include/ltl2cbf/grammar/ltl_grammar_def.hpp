@@ -116,16 +116,19 @@ inline auto const make_nary = [](auto& ctx) {
   make_binary<op>(ctx);
 };
 
+// Positions come from x3::raw[] ranges: they exclude the skipped spaces.
 template <LtlOp op>
 inline auto const make_unary = [](auto& ctx) {
   ParseState& s = state(ctx);
+  auto& attr = x3::_attr(ctx);
+  LtlNode& operand = boost::fusion::at_c<1>(attr);
   LtlNode n;
   n.op = op;
-  n.begin = static_cast<std::size_t>(x3::_where(ctx).begin() - s.base);
-  n.end = x3::_attr(ctx).end;
-  n.depth = x3::_attr(ctx).depth + 1;
+  n.begin = static_cast<std::size_t>(boost::fusion::at_c<0>(attr).begin() - s.base);
+  n.end = operand.end;
+  n.depth = operand.depth + 1;
   check_depth(n, s.base);
-  n.children.push_back(std::move(x3::_attr(ctx)));
+  n.children.push_back(std::move(operand));
   x3::_val(ctx) = std::move(n);
 };
 
@@ -134,8 +137,8 @@ inline auto const make_constant = [](auto& ctx) {
   ParseState& s = state(ctx);
   LtlNode n;
   n.op = op;
-  n.begin = static_cast<std::size_t>(x3::_where(ctx).begin() - s.base);
-  n.end = static_cast<std::size_t>(x3::_where(ctx).end() - s.base);
+  n.begin = static_cast<std::size_t>(x3::_attr(ctx).begin() - s.base);
+  n.end = static_cast<std::size_t>(x3::_attr(ctx).end() - s.base);
   x3::_val(ctx) = std::move(n);
 };
 
@@ -161,16 +164,17 @@ inline auto const make_ap = [](auto& ctx) {
 
 inline auto const make_quoted_ap = [](auto& ctx) {
   ParseState& s = state(ctx);
+  auto const& range = x3::_attr(ctx);
   LtlNode n;
   n.op = LtlOp::Ap;
-  n.name = std::move(x3::_attr(ctx));
-  n.begin = static_cast<std::size_t>(x3::_where(ctx).begin() - s.base);
-  n.end = static_cast<std::size_t>(x3::_where(ctx).end() - s.base);
+  n.name.assign(range.begin() + 1, range.end() - 1);  // without the quotes
+  n.begin = static_cast<std::size_t>(range.begin() - s.base);
+  n.end = static_cast<std::size_t>(range.end() - s.base);
   x3::_val(ctx) = std::move(n);
 };
 
 inline auto const reject_next = [](auto& ctx) {
-  throw SemanticError{x3::_where(ctx).begin(), x3::_where(ctx).begin() + 1,
+  throw SemanticError{x3::_attr(ctx).begin(), x3::_attr(ctx).begin() + 1,
                       "the next operator 'X' is not supported: ltl2cbf takes next-free LTL, "
                       "because the traces of continuous-time systems are stutter-invariant "
                       "(Srinivasan et al. 2018, Section II-B)"};
@@ -188,6 +192,11 @@ struct primary_class;
 struct quoted_class;
 struct rparen_class;
 struct closing_quote_class;
+struct true_class;
+struct f_class;
+struct g_class;
+struct not_class;
+struct false_class;
 
 // --- Rules -------------------------------------------------------------------
 x3::rule<formula_class, LtlNode> const formula = "formula";
@@ -198,9 +207,15 @@ x3::rule<and_class, LtlNode> const and_expr = "formula";
 x3::rule<until_class, LtlNode> const until_expr = "formula";
 x3::rule<unary_class, LtlNode> const unary_expr = "formula";
 x3::rule<primary_class, LtlNode> const primary = "formula";
-x3::rule<quoted_class, std::string> const quoted = "quoted proposition";
+x3::rule<quoted_class> const quoted = "quoted proposition";
 x3::rule<rparen_class> const rparen = "')'";
 x3::rule<closing_quote_class> const closing_quote = "closing '\"'";
+using Range = boost::iterator_range<Iterator>;
+x3::rule<true_class, Range> const true_token = "formula";
+x3::rule<f_class, Range> const f_token = "formula";
+x3::rule<g_class, Range> const g_token = "formula";
+x3::rule<not_class, Range> const not_token = "formula";
+x3::rule<false_class, Range> const false_token = "formula";
 
 // --- Grammar -----------------------------------------------------------------
 auto const word_char = ascii::alnum | x3::lit('_') | x3::lit('.');
@@ -237,21 +252,26 @@ auto const until_expr_def =
                                   ((keyword("R") | keyword("V")) > until_expr)[make_binary<LtlOp::R>] |
                                   (keyword("M") > until_expr)[make_binary<LtlOp::M>])];
 
-auto const unary_expr_def = guard[(f_op > unary_expr)[make_unary<LtlOp::F>] |
-                                  (g_op > unary_expr)[make_unary<LtlOp::G>] |
-                                  (not_op > unary_expr)[make_unary<LtlOp::Not>] |
-                                  x_op[reject_next] | primary[assign]];
+auto const unary_expr_def = guard[(f_token > unary_expr)[make_unary<LtlOp::F>] |
+                                  (g_token > unary_expr)[make_unary<LtlOp::G>] |
+                                  (not_token > unary_expr)[make_unary<LtlOp::Not>] |
+                                  x3::raw[x_op][reject_next] | primary[assign]];
 
 auto const quoted_def = x3::lexeme['"' >> *(x3::char_ - '"') > closing_quote];
 auto const rparen_def = x3::lit(')');
+auto const f_token_def = x3::raw[f_op];
+auto const g_token_def = x3::raw[g_op];
+auto const not_token_def = x3::raw[not_op];
+auto const true_token_def = x3::raw[keyword("true") | x3::lexeme[x3::lit('1') >> !word_char]];
+auto const false_token_def = x3::raw[keyword("false") | x3::lexeme[x3::lit('0') >> !word_char]];
 auto const closing_quote_def = x3::lit('"');
 
-auto const primary_def = (keyword("true") | x3::lexeme[x3::lit('1') >> !word_char])[make_constant<LtlOp::True>] |
-                         (keyword("false") | x3::lexeme[x3::lit('0') >> !word_char])[make_constant<LtlOp::False>] |
-                         quoted[make_quoted_ap] | identifier[make_ap] |
+auto const primary_def =
+    true_token[make_constant<LtlOp::True>] | false_token[make_constant<LtlOp::False>] |
+    x3::raw[quoted][make_quoted_ap] | identifier[make_ap] |
                          (x3::lit('(') > formula > rparen)[assign];
 
 BOOST_SPIRIT_DEFINE(formula, equiv_expr, or_expr, xor_expr, and_expr, until_expr, unary_expr, primary,
-                    quoted, rparen, closing_quote);
+                    quoted, rparen, closing_quote, true_token, false_token, f_token, g_token, not_token);
 
 }  // namespace ltl2cbf::grammar::ltl_x3

@@ -1,0 +1,192 @@
+// The translator against an oracle of its own: the formula evaluated directly
+// on ultimately periodic words (ltl::evaluate, exact fixpoints on the lasso)
+// must agree with acceptance by the automaton (product with the lasso and an
+// accepting-cycle search) on every word tried.
+#include "ltl2cbf/automata/translate.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "ltl2cbf/ltl/evaluate.hpp"
+#include "ltl2cbf/ltl/parse.hpp"
+#include "ltl2cbf/ltl/simplify.hpp"
+#include "random_formula.hpp"
+
+namespace ltl2cbf {
+namespace {
+
+using automata::TranslateOptions;
+
+struct Pattern {
+  std::string id, family, formula;
+  int spot_states = 0, ltl2ba_states = 0;
+};
+
+std::vector<Pattern> load_patterns() {
+  std::ifstream in(std::string(LTL2CBF_TEST_DATA) + "/ltl_patterns.csv");
+  std::vector<Pattern> out;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+    // The formula column has no commas.
+    out.push_back({cells[0], cells[1], cells[2], std::stoi(cells[3]), std::stoi(cells[7])});
+  }
+  return out;
+}
+
+// Compares automaton and oracle on `words` random words plus a few fixed ones;
+// returns the first disagreement, if any, as a readable message.
+std::string check_against_oracle(ltl::FormulaFactory& m, ltl::Formula f, const std::vector<std::string>& props,
+                                 std::mt19937_64& rng, int words, const TranslateOptions& options) {
+  const auto result = automata::translate(m, f, props, options);
+  if (!result.automaton) return "translation failed: " + result.error;
+  const auto& a = *result.automaton;
+  for (int k = 0; k < words; ++k) {
+    const ltl::LassoWord w = testing::random_word(rng, static_cast<int>(props.size()));
+    const bool expected = ltl::evaluate(f, w, props);
+    if (automata::accepts(a, w) != expected) {
+      std::ostringstream msg;
+      msg << "formula " << ltl::to_string(f) << ": word prefix [";
+      for (auto l : w.prefix) msg << l << ' ';
+      msg << "] cycle [";
+      for (auto l : w.cycle) msg << l << ' ';
+      msg << "] satisfies=" << expected << " accepted=" << !expected;
+      return msg.str();
+    }
+  }
+  return {};
+}
+
+TEST(TranslateOracle, EveryPatternFormula) {
+  const auto patterns = load_patterns();
+  ASSERT_EQ(patterns.size(), 146u);
+  std::mt19937_64 rng(20181217);
+  for (const Pattern& p : patterns) {
+    ltl::FormulaFactory m;
+    SourceBuffer src(p.id, p.formula);
+    Diagnostics d;
+    auto parsed = ltl::parse_formula(m, src, d);
+    ASSERT_TRUE(parsed) << p.id << ": " << format_diagnostics(d);
+    // Words over the formula's own propositions, in their order.
+    const std::string error = check_against_oracle(m, parsed.formula, parsed.ap_names, rng, 400, {});
+    EXPECT_EQ(error, "") << p.id;
+  }
+}
+
+TEST(TranslateOracle, FiveThousandRandomFormulasPerConfiguration) {
+  // Three configurations: the default pipeline, no formula rewriting, and no
+  // automaton reduction, so that each stage is checked on its own.
+  TranslateOptions plain;
+  plain.simplify_formula = false;
+  TranslateOptions unreduced;
+  unreduced.postprocess = false;
+  const TranslateOptions configs[] = {TranslateOptions{}, plain, unreduced};
+  const auto props = testing::prop_names(4);
+  int failures = 0;
+  for (int c = 0; c < 3; ++c) {
+    std::mt19937_64 rng(1000 + static_cast<unsigned>(c));
+    for (int i = 0; i < 5000 && failures < 5; ++i) {
+      ltl::FormulaFactory m;
+      const int size = 1 + static_cast<int>(rng() % 25);
+      const ltl::Formula f = testing::random_formula(m, rng, size, 4);
+      const std::string error = check_against_oracle(m, f, props, rng, 40, configs[c]);
+      if (!error.empty()) {
+        ++failures;
+        ADD_FAILURE() << "configuration " << c << ": " << error;
+      }
+    }
+  }
+  EXPECT_EQ(failures, 0);
+}
+
+TEST(TranslateOracle, SimplifiedFormulaIsEquivalent) {
+  const auto props = testing::prop_names(3);
+  std::mt19937_64 rng(77);
+  for (int i = 0; i < 3000; ++i) {
+    ltl::FormulaFactory m;
+    const ltl::Formula f = testing::random_formula(m, rng, 1 + static_cast<int>(rng() % 25), 3);
+    const ltl::Formula s = ltl::simplify(m, f);
+    for (int k = 0; k < 30; ++k) {
+      const auto w = testing::random_word(rng, 3);
+      ASSERT_EQ(ltl::evaluate(f, w, props), ltl::evaluate(s, w, props))
+          << ltl::to_string(f) << "  simplified to  " << ltl::to_string(s);
+    }
+  }
+}
+
+TEST(TranslateSize, PatternTotalsStayBelowLtl2ba) {
+  int ours = 0, ltl2ba = 0;
+  for (const Pattern& p : load_patterns()) {
+    ltl::FormulaFactory m;
+    SourceBuffer src(p.id, p.formula);
+    Diagnostics d;
+    auto parsed = ltl::parse_formula(m, src, d);
+    auto r = automata::translate(m, parsed.formula, parsed.ap_names);
+    ASSERT_TRUE(r.automaton) << p.id;
+    ours += static_cast<int>(r.automaton->num_states());
+    ltl2ba += p.ltl2ba_states;
+  }
+  EXPECT_EQ(ltl2ba, 657);
+  EXPECT_LE(ours, ltl2ba);
+}
+
+TEST(Translate, KnownSmallAutomata) {
+  struct Case { const char* formula; std::size_t states; };
+  const Case cases[] = {{"G!p0", 1}, {"Fp0", 2}, {"GFp0", 2}, {"FGp0", 2}, {"p0 U p1", 2},
+                        {"1", 1}, {"0", 1}, {"GFp0 & GFp1", 3}};
+  for (const Case& c : cases) {
+    ltl::FormulaFactory m;
+    SourceBuffer src("t", c.formula);
+    Diagnostics d;
+    auto parsed = ltl::parse_formula(m, src, d);
+    auto r = automata::translate(m, parsed.formula, parsed.ap_names);
+    ASSERT_TRUE(r.automaton);
+    EXPECT_EQ(r.automaton->num_states(), c.states) << c.formula;
+  }
+}
+
+TEST(Translate, FalseGivesTheEmptyAutomaton) {
+  ltl::FormulaFactory m;
+  auto r = automata::translate(m, m.and_(m.ap("a"), m.not_(m.ap("a"))), {"a"});
+  ASSERT_TRUE(r.automaton);
+  EXPECT_EQ(r.automaton->num_states(), 1u);
+  EXPECT_FALSE(r.automaton->accepting[0]);
+  EXPECT_TRUE(r.automaton->edges[0].empty());
+}
+
+TEST(Translate, RejectsTooManyPropositions) {
+  ltl::FormulaFactory m;
+  std::vector<ltl::Formula> ops;
+  std::vector<std::string> names;
+  for (int i = 0; i < 65; ++i) {
+    names.push_back("q" + std::to_string(i));
+    ops.push_back(m.F(m.ap(names.back())));
+  }
+  auto r = automata::translate(m, m.and_(ops), names);
+  EXPECT_FALSE(r.automaton);
+  EXPECT_NE(r.error.find("at most 64"), std::string::npos);
+}
+
+TEST(Translate, StateLimitStopsBlowUp) {
+  // F q0 & ... & F q29 needs 2^30 generalized states without merging.
+  ltl::FormulaFactory m;
+  std::vector<ltl::Formula> ops;
+  std::vector<std::string> names;
+  for (int i = 0; i < 30; ++i) {
+    names.push_back("q" + std::to_string(i));
+    ops.push_back(m.F(m.and_(m.ap(names.back()), m.F(m.not_(m.ap(names.back()))))));
+  }
+  TranslateOptions options;
+  options.max_states = 2000;
+  auto r = automata::translate(m, m.and_(ops), names, options);
+  EXPECT_FALSE(r.automaton);
+  EXPECT_NE(r.error.find("exceeds 2000 states"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ltl2cbf

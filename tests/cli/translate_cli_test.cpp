@@ -1,0 +1,112 @@
+// The CLI as users run it: the real binary, its stdout, stderr and exit status.
+// Golden diagnostics: every tests/diagnostics/<case>.formulas is translated
+// with -F and its stderr must equal <case>.expected (exit status 1).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace {
+
+struct CliRun {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+CliRun run(const std::string& args, const std::string& stdin_text = "") {
+  const auto dir = std::filesystem::temp_directory_path() / ("ltl2cbf_cli_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string in = (dir / "in").string(), out = (dir / "out").string(), err = (dir / "err").string();
+  std::ofstream(in, std::ios::binary) << stdin_text;
+  const std::string cmd = std::string("'") + LTL2CBF_BINARY + "' " + args + " <'" + in + "' >'" + out + "' 2>'" + err + "'";
+  const int raw = std::system(cmd.c_str());
+  CliRun r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+TEST(TranslateCli, PaperFormulaPrintsHoa) {
+  const CliRun r = run("translate -f 'G(F((r1.A & r2.B) & F(r1.C & r2.C))) & G(link & !r1.O & !r2.O)'");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("HOA: v1\n", 0), 0u);
+  EXPECT_NE(r.out.find("AP: 7 \"r1.A\" \"r2.B\" \"r1.C\" \"r2.C\" \"link\" \"r1.O\" \"r2.O\"\n"), std::string::npos);
+  EXPECT_NE(r.out.find("acc-name: Buchi\nAcceptance: 1 Inf(0)\n"), std::string::npos);
+  EXPECT_NE(r.out.find("--END--\n"), std::string::npos);
+  EXPECT_EQ(r.err, "");
+}
+
+TEST(TranslateCli, StatsOneLinePerFormulaFromStdin) {
+  const CliRun r = run("translate -F - --stats", "GFa\n\nFa & Gb\n");
+  EXPECT_EQ(r.status, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::string line;
+  int count = 0;
+  while (std::getline(lines, line)) {
+    ++count;
+    int states = 0, edges = 0;
+    long long micros = -1;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%d,%d,%lld", &states, &edges, &micros), 3) << line;
+    EXPECT_GT(states, 0);
+    EXPECT_GE(micros, 0);
+  }
+  EXPECT_EQ(count, 2);
+}
+
+TEST(TranslateCli, DotOutput) {
+  const CliRun r = run("translate -f 'a U b' --dot");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.out.rfind("digraph", 0), 0u);
+}
+
+TEST(TranslateCli, UsageErrors) {
+  EXPECT_EQ(run("translate").status, 1);
+  EXPECT_EQ(run("translate -f").status, 1);
+  EXPECT_EQ(run("translate --bogus -f a").status, 1);
+  EXPECT_EQ(run("frobnicate").status, 1);
+  const CliRun missing = run("translate -F /nonexistent/file.ltl");
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_NE(missing.err.find("cannot read '/nonexistent/file.ltl'"), std::string::npos);
+}
+
+TEST(TranslateCli, BadFormulaOnTheCommandLine) {
+  const CliRun r = run("translate -f 'G(a -> X b)'");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err.rfind("<formula>:1:8: error: the next operator 'X' is not supported", 0), 0u) << r.err;
+}
+
+TEST(TranslateCli, GoldenDiagnostics) {
+  int cases = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(LTL2CBF_TEST_DIAGNOSTICS)) {
+    if (entry.path().extension() != ".formulas") continue;
+    ++cases;
+    const std::string name = entry.path().filename().string();
+    // CliRun from the diagnostics folder so that file names in messages are relative.
+    const CliRun r = run("translate -F '" + entry.path().string() + "' --stats");
+    std::filesystem::path golden = entry.path();
+    golden.replace_extension(".expected");
+    const std::string expected = slurp(golden.string());
+    // The golden files name the input by its file name only.
+    std::string err = r.err;
+    const std::string prefix = entry.path().parent_path().string() + "/";
+    for (std::size_t at; (at = err.find(prefix)) != std::string::npos;) err.erase(at, prefix.size());
+    EXPECT_EQ(r.status, 1) << name;
+    EXPECT_EQ(err, expected) << name;
+  }
+  EXPECT_GE(cases, 3);
+}
+
+}  // namespace
