@@ -292,7 +292,8 @@ class Translator {
   /// some but not all of its inner edges carry are counted, so SCCs whose
   /// edges all accept need one copy per state and non-accepting SCCs one
   /// non-accepting copy (the classic counter construction otherwise).
-  BuchiAutomaton degeneralize(const std::vector<std::string>& propositions) const {
+  BuchiAutomaton degeneralize(const std::vector<std::string>& propositions,
+                              const std::vector<int>& order) const {
     const std::size_t n = gba_edges_.size();
     // SCCs of the GBA.
     BuchiAutomaton shape;
@@ -313,15 +314,37 @@ class Translator {
           every[scc[s]] &= e.acc;
         }
     // Per SCC: the ordered list of acceptance sets to count, or "rejecting".
+    // A set that holds on every inner edge carrying another counted set is
+    // implied by it there and need not be counted.
     std::vector<std::vector<int>> levels(count);
     std::vector<bool> rejecting(count, false);
+    std::vector<std::vector<std::uint64_t>> inner_acc(count);
+    for (std::size_t s = 0; s < n; ++s)
+      for (const GbaEdge& e : gba_edges_[s])
+        if (scc[e.target] == scc[s]) inner_acc[scc[s]].push_back(e.acc);
     for (std::uint32_t c = 0; c < count; ++c) {
       if (!has_inner[c] || (some[c] & all) != all) {
         rejecting[c] = true;
         continue;
       }
-      for (std::size_t k = 0; k < acc_count_; ++k)
-        if (!(every[c] >> k & 1)) levels[c].push_back(static_cast<int>(k));
+      std::vector<int> candidates;
+      for (int k : order)
+        if (!(every[c] >> k & 1)) candidates.push_back(k);
+      for (std::size_t i = 0; i < candidates.size(); ++i) {
+        const int j = candidates[i];
+        bool implied = false;
+        for (std::size_t x = 0; x < candidates.size() && !implied; ++x) {
+          const int k = candidates[x];
+          if (k == j || k < 0) continue;
+          bool subset_of_j = true;
+          for (std::uint64_t acc : inner_acc[c])
+            if ((acc >> k & 1) && !(acc >> j & 1)) subset_of_j = false;
+          implied = subset_of_j;
+        }
+        if (implied) candidates[i] = -1;  // dropped; later sets cannot rely on it
+      }
+      for (int k : candidates)
+        if (k >= 0) levels[c].push_back(k);
     }
     BuchiAutomaton ba;
     ba.propositions = propositions;
@@ -370,6 +393,9 @@ class Translator {
   std::unordered_map<Formula, Terms> delta_memo_;
   std::vector<std::vector<GbaEdge>> gba_edges_;
   std::size_t acc_count_ = 0;
+
+ public:
+  std::size_t acceptance_sets() const { return acc_count_; }
 };
 
 }  // namespace
@@ -400,8 +426,18 @@ TranslationResult translate(ltl::FormulaFactory& factory, ltl::Formula formula,
     return result;
   }
   t.merge_equivalent_gba_states();
-  BuchiAutomaton ba = t.degeneralize(propositions);
-  result.automaton = options.postprocess ? reduce(ba) : remove_useless_states(ba);
+  // The order in which the degeneralization counts acceptance sets changes
+  // the result's size; with few sets every order is tried and the smallest
+  // reduced automaton kept.
+  std::vector<int> order(t.acceptance_sets());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+  const bool try_orders = options.postprocess && order.size() >= 2 && order.size() <= 3;
+  do {
+    BuchiAutomaton ba = t.degeneralize(propositions, order);
+    BuchiAutomaton reduced = options.postprocess ? reduce(ba) : remove_useless_states(ba);
+    if (!result.automaton || reduced.num_states() < result.automaton->num_states())
+      result.automaton = std::move(reduced);
+  } while (try_orders && std::next_permutation(order.begin(), order.end()));
   return result;
 }
 

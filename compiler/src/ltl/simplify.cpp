@@ -141,6 +141,30 @@ class Simplifier {
         }
       }
     }
+    // Context: A & ((A & B) | C) = A & (B | C), and dually
+    // A | (B & (A | C)) = A | (B & C): inside a dual operand, operands already
+    // asserted at this level are redundant.
+    for (std::size_t i = 0; i < ops.size(); ++i) {
+      if (ops[i]->op() != dual) continue;
+      std::vector<Formula> parts;
+      bool part_changed = false;
+      for (Formula part : ops[i]->children()) {
+        if (part->op() == f->op()) {
+          std::vector<Formula> rest;
+          for (Formula c : part->children())
+            if (std::find(ops.begin(), ops.end(), c) == ops.end()) rest.push_back(c);
+          if (rest.size() != part->size()) {
+            part_changed = true;
+            part = conj ? m_.and_(rest) : m_.or_(rest);
+          }
+        }
+        parts.push_back(part);
+      }
+      if (part_changed) {
+        ops[i] = conj ? m_.or_(parts) : m_.and_(parts);
+        changed = true;
+      }
+    }
     // Pairwise merges.
     for (std::size_t i = 0; i < ops.size(); ++i) {
       for (std::size_t j = i + 1; j < ops.size(); ++j) {
@@ -158,6 +182,14 @@ class Simplifier {
   }
 
   Formula merge(bool conj, Formula a, Formula b) {
+    // (a U b) | G a = a W b;  (a R b) & F a = a M b  (Spot's simplifier, tl/simplify.cc).
+    for (int swap = 0; swap < 2; ++swap) {
+      if (!conj && a->op() == Op::U && b->op() == Op::G && b->child(0) == a->child(0))
+        return m_.W(a->child(0), a->child(1));
+      if (conj && a->op() == Op::R && b->op() == Op::F && b->child(0) == a->child(0))
+        return m_.M(a->child(0), a->child(1));
+      std::swap(a, b);
+    }
     const Op x = a->op();
     if (x != b->op()) return nullptr;
     if (conj) {

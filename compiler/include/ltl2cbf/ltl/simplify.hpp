@@ -23,7 +23,9 @@ Formula to_nnf(FormulaFactory& factory, Formula f);
 ///    F G a & F G b = F G (a & b), G F a | G F b = G F (a | b).
 ///  - The distributive identities F a | F b = F(a | b) and G a & G b = G(a & b),
 ///    oriented towards one alternating-automaton state instead of two.
-///  - Boolean absorption: a & (a | b) = a, a | (a & b) = a.
+///  - (a U b) | G a = a W b and (a R b) & F a = a M b.
+///  - Boolean absorption: a & (a | b) = a, a | (a & b) = a, and in context
+///    a & ((a & b) | c) = a & (b | c), a | (b & (a | c)) = a | (b & c).
 Formula simplify(FormulaFactory& factory, Formula f);
 
 }  // namespace ltl2cbf::ltl
