@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "ltl2cbf/grammar/ltl_grammar.hpp"
 
 namespace ltl2cbf::ltl {
@@ -214,6 +216,49 @@ TEST(Parse, OffsetsOfASubrangeAreReportedInTheBuffer) {
   auto r = parse_formula(m, src, {11, 19}, d);
   EXPECT_FALSE(r);
   EXPECT_EQ(format_diagnostics(d), "specs/m.ltl:2:10: error: expected formula, found ')'\n  G(a -> )\n         ^\n");
+}
+
+}  // namespace
+}  // namespace ltl2cbf::ltl
+
+namespace ltl2cbf::ltl {
+namespace {
+
+// Robustness: random token soup and random bytes never crash the parser; each
+// input either parses (and then prints back to the same formula) or gives
+// exactly one diagnostic with a position inside the input.
+TEST(ParseFuzz, RandomInputsParseOrFailCleanly) {
+  static const char* tokens[] = {"a", "b", "r1.A", "F", "G", "X", "U", "W", "R", "M", "V", "!", "~", "&", "|",
+                                 "->", "<->", "xor", "(", ")", "\"q r\"", "1", "0", "true", " ", "[]", "<>",
+                                 "&&", "^", "GF", "F1", "\"", "\x01", "\xc3\xa9", "\xff", "<", "-", "/\\"};
+  std::mt19937_64 rng(4242);
+  int parsed = 0;
+  for (int i = 0; i < 20000; ++i) {
+    std::string text;
+    const int n = static_cast<int>(rng() % 12);
+    for (int k = 0; k < n; ++k) {
+      if (rng() % 10 == 0) text += static_cast<char>(rng() % 256);
+      else text += tokens[rng() % (sizeof tokens / sizeof *tokens)];
+    }
+    FormulaFactory m;
+    SourceBuffer src("<fuzz>", text);
+    Diagnostics d;
+    auto r = parse_formula(m, src, d);
+    if (r) {
+      ++parsed;
+      ASSERT_TRUE(d.empty());
+      SourceBuffer again("<again>", to_string(r.formula));
+      Diagnostics d2;
+      auto r2 = parse_formula(m, again, d2);
+      ASSERT_TRUE(r2) << text << " printed as " << to_string(r.formula);
+      EXPECT_EQ(r2.formula, r.formula) << text;
+    } else {
+      ASSERT_EQ(d.all().size(), 1u) << text;
+      EXPECT_LE(d.all()[0].range.begin, text.size()) << text;
+      EXPECT_FALSE(format_diagnostics(d).empty());
+    }
+  }
+  EXPECT_GT(parsed, 500);  // the soup is not all garbage
 }
 
 }  // namespace
