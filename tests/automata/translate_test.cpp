@@ -12,6 +12,7 @@
 #include "ltl2cbf/ltl/evaluate.hpp"
 #include "ltl2cbf/ltl/parse.hpp"
 #include "ltl2cbf/ltl/simplify.hpp"
+#include "ltl_patterns.hpp"
 #include "random_formula.hpp"
 
 namespace ltl2cbf {
@@ -19,25 +20,9 @@ namespace {
 
 using automata::TranslateOptions;
 
-struct Pattern {
-  std::string id, family, formula;
-  int spot_states = 0, ltl2ba_states = 0;
-};
+using testing::Pattern;
 
-std::vector<Pattern> load_patterns() {
-  std::ifstream in(std::string(LTL2CBF_TEST_DATA) + "/ltl_patterns.csv");
-  std::vector<Pattern> out;
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream s(line);
-    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
-    // The formula column has no commas.
-    out.push_back({cells[0], cells[1], cells[2], std::stoi(cells[3]), std::stoi(cells[7])});
-  }
-  return out;
-}
+std::vector<Pattern> load_patterns() { return testing::load_patterns(LTL2CBF_TEST_DATA); }
 
 // Compares automaton and oracle on `words` random words plus a few fixed ones;
 // returns the first disagreement, if any, as a readable message.

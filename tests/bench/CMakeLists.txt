@@ -1,4 +1,5 @@
 find_package(benchmark REQUIRED)
 add_executable(translate_bench translate_bench.cpp)
 target_link_libraries(translate_bench PRIVATE ltl2cbf::compiler benchmark::benchmark)
+target_include_directories(translate_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(translate_bench PRIVATE LTL2CBF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")

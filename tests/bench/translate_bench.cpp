@@ -16,29 +16,15 @@
 
 #include "ltl2cbf/automata/translate.hpp"
 #include "ltl2cbf/ltl/parse.hpp"
+#include "ltl_patterns.hpp"
 
 namespace {
 
 using namespace ltl2cbf;
 
-struct Pattern {
-  std::string id, formula;
-  double spot_us = 0, ltl2ba_us = 0;
-};
+using testing::Pattern;
 
-std::vector<Pattern> load() {
-  std::ifstream in(std::string(LTL2CBF_TEST_DATA) + "/ltl_patterns.csv");
-  std::vector<Pattern> out;
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    std::vector<std::string> c;
-    std::stringstream s(line);
-    for (std::string cell; std::getline(s, cell, ',');) c.push_back(cell);
-    out.push_back({c[0], c[2], std::stod(c[9]), std::stod(c[10])});
-  }
-  return out;
-}
+std::vector<Pattern> load() { return testing::load_patterns(LTL2CBF_TEST_DATA); }
 
 // Parse once per iteration into a fresh factory (the CLI does the same per
 // formula); the timed part is translate().
