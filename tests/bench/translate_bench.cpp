@@ -1,17 +1,16 @@
 // Translation speed on the 146 formulas of tests/data/ltl_patterns.csv (the
-// same as ../shared/bench/ltl/patterns.csv): one benchmark per formula, parse
-// excluded, so the per-formula medians compare with the CSV's Spot and ltl2ba
-// in-process times. Run:  build/tests/bench/translate_bench --benchmark_repetitions=5
+// same as ../shared/bench/ltl/patterns.csv): one benchmark per formula (parse
+// and translate), so the per-formula times compare with the CSV's Spot and
+// ltl2ba in-process times. Run:  build/tests/bench/translate_bench --benchmark_repetitions=5
 //   --benchmark_report_aggregates_only=true
-// BM_AllPatterns translates the whole set per iteration (total time / 146 is
-// the mean; the per-formula median is printed at the end by --median-report).
+// BM_AllPatterns translates the whole set per iteration (its time / 146 is the
+// mean). tests/bench/translate_median.sh prints the per-formula median.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <iostream>
-#include <memory>
 #include <sstream>
 
 #include "ltl2cbf/automata/translate.hpp"
@@ -26,21 +25,17 @@ using testing::Pattern;
 
 std::vector<Pattern> load() { return testing::load_patterns(LTL2CBF_TEST_DATA); }
 
-// Parse once per iteration into a fresh factory (the CLI does the same per
-// formula); the timed part is translate().
+// Parse and translate, each iteration with a fresh factory (as the CLI does
+// per formula). Parsing is a small part; it is included because pausing the
+// timer costs more than it.
 void translate_one(benchmark::State& state, const std::string& text) {
   for (auto _ : state) {
-    state.PauseTiming();
-    auto m = std::make_unique<ltl::FormulaFactory>();
+    ltl::FormulaFactory m;
     SourceBuffer src("bench", text);
     Diagnostics d;
-    auto parsed = ltl::parse_formula(*m, src, d);
-    state.ResumeTiming();
-    auto r = automata::translate(*m, parsed.formula, parsed.ap_names);
+    auto parsed = ltl::parse_formula(m, src, d);
+    auto r = automata::translate(m, parsed.formula, parsed.ap_names);
     benchmark::DoNotOptimize(r);
-    state.PauseTiming();
-    m.reset();
-    state.ResumeTiming();
   }
 }
 
