@@ -1,6 +1,6 @@
 # Boost.Spirit X3 grammars. The grammar definitions are instantiated in a single
 # translation unit each, so no other file pays for them.
-add_library(ltl2cbf_grammar STATIC src/ltl_grammar.cpp)
+add_library(ltl2cbf_grammar STATIC src/ltl_grammar.cpp src/mission_grammar.cpp)
 add_library(ltl2cbf::grammar ALIAS ltl2cbf_grammar)
 target_include_directories(ltl2cbf_grammar PUBLIC include)
 target_compile_features(ltl2cbf_grammar PUBLIC cxx_std_20)

@@ -10,11 +10,12 @@ function(ltl2cbf_test name)
   target_compile_definitions(${name} PRIVATE
     LTL2CBF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     LTL2CBF_TEST_DIAGNOSTICS="${CMAKE_CURRENT_SOURCE_DIR}/diagnostics"
+    LTL2CBF_SPECS="${PROJECT_SOURCE_DIR}/specs"
     LTL2CBF_BINARY="$<TARGET_FILE:ltl2cbf>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-ltl2cbf_test(support_tests support/diagnostic_test.cpp)
+ltl2cbf_test(support_tests support/diagnostic_test.cpp grammar/mission_grammar_test.cpp)
 ltl2cbf_test(ltl_tests
   ltl/formula_test.cpp ltl/parse_test.cpp ltl/simplify_test.cpp ltl/evaluate_test.cpp)
 ltl2cbf_test(automata_tests

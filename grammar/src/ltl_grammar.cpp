@@ -8,50 +8,6 @@ namespace {
 
 using ltl_x3::Iterator;
 
-bool is_word_char(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
-         c == '.';
-}
-
-Iterator skip_spaces(Iterator p, Iterator end) {
-  while (p != end && (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r' || *p == '\f' || *p == '\v'))
-    ++p;
-  return p;
-}
-
-// The token at `p`, quoted for a message, and its extent.
-std::string describe_token(Iterator p, Iterator end, Iterator& token_end) {
-  if (p == end) {
-    token_end = p;
-    return "end of formula";
-  }
-  const auto c = static_cast<unsigned char>(*p);
-  if (is_word_char(*p)) {
-    Iterator q = p;
-    while (q != end && is_word_char(*q) && q - p < 40) ++q;
-    token_end = q;
-    return "'" + std::string(p, q) + "'";
-  }
-  if (c >= 0x20 && c < 0x7F) {
-    token_end = p + 1;
-    return "'" + std::string(1, *p) + "'";
-  }
-  std::size_t length = 0;
-  if (c >= 0xC2 && c <= 0xF4) {
-    length = c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : 2;
-    if (static_cast<std::size_t>(end - p) < length) length = 0;
-    for (std::size_t k = 1; length != 0 && k < length; ++k)
-      if ((static_cast<unsigned char>(p[k]) & 0xC0) != 0x80) length = 0;
-  }
-  if (length != 0) {
-    token_end = p + length;
-    return "'" + std::string(p, p + length) + "'";
-  }
-  token_end = p + 1;
-  static const char* hex = "0123456789abcdef";
-  return std::string("byte 0x") + hex[c >> 4] + hex[c & 15];
-}
-
 }  // namespace
 
 bool parse_ltl(std::string_view text, LtlNode& out, LtlSyntaxError& error) {
@@ -70,18 +26,18 @@ bool parse_ltl(std::string_view text, LtlNode& out, LtlSyntaxError& error) {
   try {
     out = LtlNode{};
     const bool ok = x3::phrase_parse(first, end, parser, x3::ascii::space, out);
-    first = skip_spaces(first, end);
+    first = ltl_x3::skip_spaces(first, end);
     Iterator token_end = first;
-    const std::string token = describe_token(first, end, token_end);
+    const std::string token = ltl_x3::describe_token(first, end, token_end);
     if (!ok) return fail(first, token_end, "expected formula, found " + token);
     if (first != end)
       return fail(first, token_end,
                   "unexpected " + token + " after a complete formula; expected an operator");
     return true;
   } catch (x3::expectation_failure<Iterator> const& e) {
-    Iterator at = skip_spaces(e.where(), end);
+    Iterator at = ltl_x3::skip_spaces(e.where(), end);
     Iterator token_end = at;
-    const std::string token = describe_token(at, end, token_end);
+    const std::string token = ltl_x3::describe_token(at, end, token_end);
     return fail(at, token_end, "expected " + e.which() + ", found " + token);
   } catch (ltl_x3::SemanticError const& e) {
     return fail(e.begin, e.end, e.message);

@@ -43,6 +43,52 @@ ParseState& state(Ctx const& ctx) {
   return x3::get<state_tag>(ctx).get();
 }
 
+// --- Error messages ---------------------------------------------------------
+inline bool is_word_char(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+         c == '.';
+}
+
+inline Iterator skip_spaces(Iterator p, Iterator end) {
+  while (p != end && (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r' || *p == '\f' || *p == '\v'))
+    ++p;
+  return p;
+}
+
+// The token at `p`, quoted for a message, and its extent.
+inline std::string describe_token(Iterator p, Iterator end, Iterator& token_end) {
+  if (p == end) {
+    token_end = p;
+    return "end of formula";
+  }
+  const auto c = static_cast<unsigned char>(*p);
+  if (is_word_char(*p)) {
+    Iterator q = p;
+    while (q != end && is_word_char(*q) && q - p < 40) ++q;
+    token_end = q;
+    return "'" + std::string(p, q) + "'";
+  }
+  if (c >= 0x20 && c < 0x7F) {
+    token_end = p + 1;
+    return "'" + std::string(1, *p) + "'";
+  }
+  std::size_t length = 0;
+  if (c >= 0xC2 && c <= 0xF4) {
+    length = c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : 2;
+    if (static_cast<std::size_t>(end - p) < length) length = 0;
+    for (std::size_t k = 1; length != 0 && k < length; ++k)
+      if ((static_cast<unsigned char>(p[k]) & 0xC0) != 0x80) length = 0;
+  }
+  if (length != 0) {
+    token_end = p + length;
+    return "'" + std::string(p, p + length) + "'";
+  }
+  token_end = p + 1;
+  static const char* hex = "0123456789abcdef";
+  return std::string("byte 0x") + hex[c >> 4] + hex[c & 15];
+}
+
+
 // --- Recursion guard ---------------------------------------------------------
 // Every recursive path of the grammar passes through a guarded rule, so the
 // count of active guarded frames bounds the parser's stack depth.
@@ -75,6 +121,35 @@ struct guard_gen {
   }
 };
 inline constexpr guard_gen guard{};
+
+}  // namespace ltl2cbf::grammar::ltl_x3
+
+// Readable names in "expected ..." messages: an action, a guard, raw[] or a
+// lexeme is named by what it wraps; a number is "number".
+namespace boost::spirit::x3 {
+template <typename Subject, typename Action>
+struct get_info<action<Subject, Action>> {
+  typedef std::string result_type;
+  std::string operator()(action<Subject, Action> const& p) const { return what(p.subject); }
+};
+template <typename Subject>
+struct get_info<ltl2cbf::grammar::ltl_x3::guard_parser<Subject>> {
+  typedef std::string result_type;
+  std::string operator()(ltl2cbf::grammar::ltl_x3::guard_parser<Subject> const& p) const { return what(p.subject); }
+};
+template <typename Subject>
+struct get_info<raw_directive<Subject>> {
+  typedef std::string result_type;
+  std::string operator()(raw_directive<Subject> const& p) const { return what(p.subject); }
+};
+template <typename T, typename Policies>
+struct get_info<real_parser<T, Policies>> {
+  typedef std::string result_type;
+  std::string operator()(real_parser<T, Policies> const&) const { return "number"; }
+};
+}  // namespace boost::spirit::x3
+
+namespace ltl2cbf::grammar::ltl_x3 {
 
 // --- Semantic actions --------------------------------------------------------
 inline void check_depth(const LtlNode& n, Iterator base) {
