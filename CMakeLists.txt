@@ -15,6 +15,7 @@ add_subdirectory(runtime)
 
 if(LTL2CBF_BUILD_COMPILER)
   find_package(Boost 1.74 REQUIRED)
+  find_package(CGAL REQUIRED)
   add_subdirectory(grammar)
   add_subdirectory(compiler)
 endif()

@@ -7,6 +7,7 @@ packages=(
   g++ cmake ninja-build pkg-config
   libboost-dev            # Boost.Spirit X3 (grammar/)
   libeigen3-dev           # runtime and numerics
+  libcgal-dev libgmp-dev libmpfr-dev   # realizability (compiler/src/geometry)
   libgtest-dev            # tests/
   libbenchmark-dev        # tests/bench/
 )

@@ -58,6 +58,36 @@ std::vector<Cube> simplify_dnf(std::vector<Cube> dnf) {
   return dnf;
 }
 
+std::vector<Cube> subtract(Cube c, const std::vector<Cube>& cover) {
+  std::vector<Cube> pieces{c};
+  for (Cube d : cover) {
+    std::vector<Cube> next;
+    for (Cube p : pieces) {
+      if (!(p & d).satisfiable()) {
+        next.push_back(p);
+        continue;
+      }
+      // p minus d: for each literal of d that p lacks, the part of p that
+      // agrees with d's earlier literals and falsifies this one.
+      Cube prefix = p;
+      for (std::size_t i = 0; i < kMaxPropositions; ++i) {
+        const std::uint64_t bit = std::uint64_t{1} << i;
+        if ((d.pos & bit) && !(p.pos & bit)) {
+          next.push_back(Cube{prefix.pos, prefix.neg | bit});
+          prefix.pos |= bit;
+        } else if ((d.neg & bit) && !(p.neg & bit)) {
+          next.push_back(Cube{prefix.pos | bit, prefix.neg});
+          prefix.neg |= bit;
+        }
+      }
+    }
+    pieces = std::move(next);
+    if (pieces.empty()) break;
+  }
+  return simplify_dnf(std::move(pieces));
+}
+
+
 namespace {
 
 template <class Lit>

@@ -21,36 +21,6 @@ std::vector<bool> transient_states(const BuchiAutomaton& a) {
   return out;
 }
 
-/// The letters of `c` that no cube of `cover` has, as disjoint cubes.
-std::vector<Cube> subtract(Cube c, const std::vector<Cube>& cover) {
-  std::vector<Cube> pieces{c};
-  for (Cube d : cover) {
-    std::vector<Cube> next;
-    for (Cube p : pieces) {
-      if (!(p & d).satisfiable()) {
-        next.push_back(p);
-        continue;
-      }
-      // p minus d: for each literal of d that p lacks, the part of p that
-      // agrees with d's earlier literals and falsifies this one.
-      Cube prefix = p;
-      for (std::size_t i = 0; i < kMaxPropositions; ++i) {
-        const std::uint64_t bit = std::uint64_t{1} << i;
-        if ((d.pos & bit) && !(p.pos & bit)) {
-          next.push_back(Cube{prefix.pos, prefix.neg | bit});
-          prefix.pos |= bit;
-        } else if ((d.neg & bit) && !(p.neg & bit)) {
-          next.push_back(Cube{prefix.pos | bit, prefix.neg});
-          prefix.neg |= bit;
-        }
-      }
-    }
-    pieces = std::move(next);
-    if (pieces.empty()) break;
-  }
-  return simplify_dnf(std::move(pieces));
-}
-
 }  // namespace
 
 BuchiAutomaton remove_useless_states(const BuchiAutomaton& a) {

@@ -3,6 +3,9 @@
 //   ltl2cbf translate -f FORMULA | -F FILE [--dot | --stats]
 //       LTL → state-based Büchi automaton, printed as HOA v1 (default), DOT, or
 //       one line `states,edges,time_us` per formula.
+//   ltl2cbf check MISSION.ltl            diagnostics only
+//   ltl2cbf compile MISSION.ltl [-o plan.json] [--dot automaton.dot]
+//   ltl2cbf inspect plan.json            a readable summary of a plan
 //
 // A thin driver: parsing, translation and printing are library calls; this
 // file only reads arguments and files and decides where output goes.
@@ -30,13 +33,22 @@ constexpr const char* kUsage =
     "\n"
     "commands:\n"
     "  translate   translate next-free LTL formulas into Büchi automata\n"
+    "  check       check a mission file (.ltl): diagnostics only\n"
+    "  compile     compile a mission file into a checked plan (JSON)\n"
+    "  inspect     summarize a plan (JSON)\n"
     "\n"
     "ltl2cbf translate (-f FORMULA | -F FILE)... [--hoa | --dot | --stats]\n"
     "  -f FORMULA  translate FORMULA (Spot's LTL syntax, without X)\n"
     "  -F FILE     translate each non-empty line of FILE ('-' reads stdin)\n"
     "  --hoa       print HOA v1 (default), as Spot's ltl2tgba -B does\n"
     "  --dot       print Graphviz DOT\n"
-    "  --stats     print 'states,edges,time_us' per formula\n";
+    "  --stats     print 'states,edges,time_us' per formula\n"
+    "\n"
+    "ltl2cbf check MISSION.ltl\n"
+    "ltl2cbf compile MISSION.ltl [-o plan.json] [--dot automaton.dot]\n"
+    "  -o FILE     write the plan as JSON to FILE (default: standard output)\n"
+    "  --dot FILE  write the Büchi automaton as Graphviz, the chosen lasso in bold\n"
+    "ltl2cbf inspect plan.json\n";
 
 enum class Format { Hoa, Dot, Stats };
 
@@ -44,6 +56,18 @@ struct Input {
   std::unique_ptr<SourceBuffer> source;
   std::vector<SourceRange> lines;  // one formula each
 };
+
+}  // namespace
+
+namespace ltl2cbf::cli {
+int check_command(const std::vector<std::string>& args);
+int compile_command(const std::vector<std::string>& args);
+int inspect_command(const std::vector<std::string>& args);
+}  // namespace ltl2cbf::cli
+
+namespace {
+
+using namespace ltl2cbf;
 
 int usage_error(const std::string& message) {
   std::cerr << "ltl2cbf: error: " << message << "\n\n" << kUsage;
@@ -143,6 +167,9 @@ int main(int argc, char** argv) {
   const std::string command = args.front();
   args.erase(args.begin());
   if (command == "translate") return translate_command(args);
+  if (command == "check") return ltl2cbf::cli::check_command(args);
+  if (command == "compile") return ltl2cbf::cli::compile_command(args);
+  if (command == "inspect") return ltl2cbf::cli::inspect_command(args);
   if (command == "-h" || command == "--help" || command == "help") {
     std::cout << kUsage;
     return 0;

@@ -42,6 +42,9 @@ bool pairwise_disjoint(std::span<const Cube> cubes);
 /// differ in one literal's sign merged (a&b | a&!b = a), to a fixpoint.
 std::vector<Cube> simplify_dnf(std::vector<Cube> dnf);
 
+/// The letters of `c` that no cube of `cover` has, as disjoint cubes.
+std::vector<Cube> subtract(Cube c, const std::vector<Cube>& cover);
+
 /// HOA label text over proposition indices: "0&!1 | 2", "t" for true.
 std::string hoa_label(std::span<const Cube> dnf);
 /// Readable label over names: "a & !b | c", "1" for true.

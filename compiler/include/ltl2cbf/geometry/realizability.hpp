@@ -1,0 +1,49 @@
+// Which combinations of region propositions can hold at once: for one agent,
+// is {p in the workspace : h_r(p) ≥ 0 for r in `inside`, h_r(p) < 0 for r in
+// `outside`} non-empty? Answered with CGAL's exact Boolean operations on
+// polygons (Polygon_set_2 over an exact kernel); CGAL stays in one TU.
+//
+// Curved regions are approximated soundly: by inscribed polygons where they
+// must hold and circumscribed ones where they must not, so "realizable" is
+// never claimed for an empty set. (The converse can err only for sets thinner
+// than the approximation, 1 − cos(π/segments) of a radius.)
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+
+#include "ltl2cbf/automata/cube.hpp"
+#include "ltl2cbf/mission/mission.hpp"
+
+namespace ltl2cbf::geometry {
+
+class Realizability {
+ public:
+  /// Precondition: `mission` outlives this object; at most 64 regions.
+  explicit Realizability(const mission::Mission& mission, int segments = 48);
+  ~Realizability();
+  Realizability(const Realizability&) = delete;
+  Realizability& operator=(const Realizability&) = delete;
+
+  /// Region index bit sets (bit r = mission.regions[r]).
+  bool realizable(std::uint64_t inside, std::uint64_t outside);
+  /// A point deep inside that set (for travel estimates), if realizable.
+  std::optional<mission::Vec2> witness(std::uint64_t inside, std::uint64_t outside);
+
+  /// Whether cube `c` over the mission's propositions (bit i is
+  /// mission.propositions[i]) admits a realizable full valuation: each agent's
+  /// region literals realizable; constraint propositions are left free.
+  bool realizable(automata::Cube c);
+  /// The region bit sets of agent `agent`'s literals in `c`.
+  std::pair<std::uint64_t, std::uint64_t> agent_literals(automata::Cube c, int agent) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  const mission::Mission& mission_;
+  std::map<std::pair<std::uint64_t, std::uint64_t>, bool> memo_;
+};
+
+}  // namespace ltl2cbf::geometry

@@ -1,0 +1,100 @@
+// The typed mission: what a .ltl file declares, resolved and checked.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ltl2cbf/ltl/formula.hpp"
+#include "ltl2cbf/mission/expression.hpp"
+#include "ltl2cbf/support/diagnostic.hpp"
+
+namespace ltl2cbf::mission {
+
+struct Vec2 {
+  double x = 0, y = 0;
+};
+
+struct Workspace {
+  double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
+  bool contains(Vec2 p) const { return p.x >= xmin && p.x <= xmax && p.y >= ymin && p.y <= ymax; }
+};
+
+enum class Dynamics { SingleIntegrator, Unicycle };
+
+struct Agent {
+  std::string name;
+  Dynamics dynamics = Dynamics::SingleIntegrator;
+  Vec2 start;
+  double heading = 0;                 ///< unicycle only (rad)
+  std::optional<double> max_speed;    ///< m/s
+  double projection_distance = 0.05;  ///< unicycle: the point p + l·[cos θ, sin θ] is controlled
+  SourceRange range;                  ///< the declaration
+};
+
+/// A region r = {p : h_r(p) ≥ 0}.
+struct Region {
+  enum class Shape { Circle, Ellipse, Box, Polygon, HalfPlane };
+  std::string name;
+  Shape shape = Shape::Ellipse;
+  Vec2 center;                          ///< circle, ellipse
+  std::array<double, 4> P{1, 0, 0, 1};  ///< ellipse and circle: h = 1 − (p−c)ᵀP(p−c), P row-major, SPD
+  double radius = 0;                    ///< circle
+  std::array<double, 2> axes{0, 0};     ///< ellipse semi-axes, when given that way
+  double rotation = 0;                  ///< ellipse rotation (rad)
+  std::vector<Vec2> vertices;           ///< box (4, counter-clockwise) and polygon (convex, counter-clockwise)
+  Vec2 normal;                          ///< half-plane: h = offset − normal·p
+  double offset = 0;
+  SourceRange range;
+
+  /// h_r(p): ellipses and circles as above; boxes and polygons the smallest
+  /// edge margin (positive inside); half-planes offset − n·p.
+  double value(Vec2 p) const;
+};
+
+struct Constraint {
+  std::string name;
+  Expression h;  ///< over the stacked agent positions
+  std::vector<std::string> variable_names;
+  SourceRange range;
+};
+
+struct Parameters {
+  double gamma = 1.0;     ///< finite-time convergence rate γ
+  double rho = 0.5;       ///< exponent ρ ∈ [0, 1) of the invariance conditions
+  double epsilon = 0.01;  ///< margin ε for propositions that must stay false (Remark 2)
+  double alpha = 1.0;     ///< weight α of every goal function in Theorem 1
+  double dt = 0.01;       ///< control period (s)
+};
+
+/// What an atomic proposition of the formula means.
+struct Proposition {
+  std::string name;       ///< as written: "r1.A" or "link"
+  int agent = -1;         ///< agent-in-region: the agent's index
+  int region = -1;        ///< and the region's; -1 for a global constraint
+  int constraint = -1;    ///< global constraint index, or -1
+  bool is_region() const { return region >= 0; }
+};
+
+struct Mission {
+  std::string name;  ///< the file's stem ("paper")
+  Workspace workspace;
+  Parameters params;
+  std::vector<Agent> agents;
+  std::vector<Region> regions;
+  std::vector<Constraint> constraints;
+  ltl::Formula formula = nullptr;
+  std::string formula_text;
+  SourceRange formula_range;
+  std::vector<Proposition> propositions;  ///< the formula's, in order of first occurrence
+
+  /// Stacked start positions [x0, y0, x1, y1, ...].
+  std::vector<double> start_state() const;
+  /// Whether proposition `i` holds in the stacked state `x`.
+  bool holds(std::size_t i, const std::vector<double>& x) const;
+  /// The barrier value behind proposition `i` at `x`.
+  double value(std::size_t i, const std::vector<double>& x) const;
+};
+
+}  // namespace ltl2cbf::mission

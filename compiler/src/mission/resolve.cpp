@@ -1,0 +1,509 @@
+#include "ltl2cbf/mission/resolve.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "ltl2cbf/grammar/mission_grammar.hpp"
+#include "ltl2cbf/ltl/parse.hpp"
+
+namespace ltl2cbf::mission {
+namespace {
+
+using grammar::Clause;
+using grammar::Expr;
+using grammar::Statement;
+using grammar::Value;
+
+constexpr double kPi = 3.14159265358979323846;
+
+SourceRange to_range(grammar::Span s) { return {s.begin, s.end}; }
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + items[i];
+  return out;
+}
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+class Resolver {
+ public:
+  Resolver(ltl::FormulaFactory& f, const SourceBuffer& s, Diagnostics& d) : factory_(f), src_(s), diag_(d) {}
+
+  std::optional<Mission> run() {
+    grammar::MissionAst ast;
+    grammar::LtlSyntaxError syntax;
+    if (!grammar::parse_mission(src_.text(), ast, syntax)) {
+      diag_.error(&src_, {syntax.begin, syntax.end}, syntax.message);
+      return std::nullopt;
+    }
+    m_.name = stem(src_.name());
+    // Parameters first: expressions elsewhere may use them.
+    for (const Statement& st : ast.statements)
+      if (st.kind == Statement::Kind::Param) param(st);
+    const Statement* workspace = nullptr;
+    const Statement* spec = nullptr;
+    for (const Statement& st : ast.statements) {
+      switch (st.kind) {
+        case Statement::Kind::Workspace:
+          if (workspace) {
+            error(st.keyword_span, "more than one 'workspace' statement");
+            note(workspace->keyword_span, "the first one is here");
+          } else {
+            workspace = &st;
+            workspace_statement(st);
+          }
+          break;
+        case Statement::Kind::Spec:
+          if (spec) {
+            error(st.keyword_span, "more than one 'spec' statement");
+            note(spec->keyword_span, "the first one is here");
+          } else {
+            spec = &st;
+          }
+          break;
+        default: break;
+      }
+    }
+    if (!workspace) diag_.error(&src_, {0, 0}, "the mission has no 'workspace' statement");
+    for (const Statement& st : ast.statements) {
+      if (st.kind == Statement::Kind::Agent) agent(st, workspace != nullptr);
+      if (st.kind == Statement::Kind::Region) region(st, workspace != nullptr);
+    }
+    for (const Statement& st : ast.statements)
+      if (st.kind == Statement::Kind::Constraint) constraint(st);
+    if (m_.agents.empty() && !diag_.has_errors())
+      diag_.error(&src_, {0, 0}, "the mission declares no agent");
+    if (!spec) diag_.error(&src_, {0, 0}, "the mission has no 'spec' statement");
+    else if (!diag_.has_errors()) formula(*spec);
+    if (diag_.has_errors()) return std::nullopt;
+    return std::move(m_);
+  }
+
+ private:
+  static std::string stem(const std::string& path) {
+    std::string s = path.substr(path.find_last_of('/') + 1);
+    return s.substr(0, s.find('.'));
+  }
+
+  void error(grammar::Span s, std::string message) { diag_.error(&src_, to_range(s), std::move(message)); }
+  void note(grammar::Span s, std::string message) { diag_.note(&src_, to_range(s), std::move(message)); }
+
+  bool check_unique(std::map<std::string, grammar::Span>& seen, const Statement& st, const char* what) {
+    auto [it, inserted] = seen.emplace(st.name, st.name_span);
+    if (!inserted) {
+      error(st.name_span, std::string(what) + " '" + st.name + "' is declared twice");
+      note(it->second, "previously declared here");
+    }
+    return inserted;
+  }
+
+  // --- Expressions --------------------------------------------------------------
+  std::optional<Expression> expression(const Expr& e) {
+    using K = Expr::Kind;
+    auto kid = [&](std::size_t i) { return expression(e.children[i]); };
+    switch (e.kind) {
+      case K::Number: return Expression::constant(e.value);
+      case K::Name: {
+        auto it = params_.find(e.name);
+        if (it == params_.end()) {
+          error(e.span, "unknown parameter '" + e.name + "'");
+          std::vector<std::string> names;
+          for (auto& [n, v] : params_) names.push_back(n);
+          if (!names.empty()) note(e.span, "parameters declared so far: " + join(names));
+          return std::nullopt;
+        }
+        return Expression::constant(it->second);
+      }
+      case K::Coordinate: {
+        auto it = agent_index_.find(e.name);
+        if (it == agent_index_.end()) {
+          error(e.span, "unknown agent '" + e.name + "'");
+          return std::nullopt;
+        }
+        return Expression::variable_of(2 * it->second + (e.coordinate == 'y' ? 1 : 0));
+      }
+      case K::Negate:
+      case K::Sqrt: {
+        auto a = kid(0);
+        if (!a) return std::nullopt;
+        return Expression::unary(e.kind == K::Negate ? Expression::Op::Negate : Expression::Op::Sqrt, std::move(*a));
+      }
+      default: {
+        auto a = kid(0), b = kid(1);
+        if (!a || !b) return std::nullopt;
+        if (e.kind == K::Power && !b->is_constant()) {
+          error(e.children[1].span, "the exponent must be a constant");
+          return std::nullopt;
+        }
+        const auto op = e.kind == K::Add        ? Expression::Op::Add
+                        : e.kind == K::Subtract ? Expression::Op::Subtract
+                        : e.kind == K::Multiply ? Expression::Op::Multiply
+                        : e.kind == K::Divide   ? Expression::Op::Divide
+                                                : Expression::Op::Power;
+        return Expression::binary(op, std::move(*a), std::move(*b));
+      }
+    }
+  }
+
+  // --- Statements -----------------------------------------------------------------
+  void param(const Statement& st) {
+    auto [it, inserted] = param_spans_.emplace(st.name, st.name_span);
+    if (!inserted) {
+      error(st.name_span, "parameter '" + st.name + "' is declared twice");
+      note(it->second, "previously declared here");
+      return;
+    }
+    auto e = expression(st.expression);
+    if (!e) return;
+    if (!e->is_constant()) {
+      error(st.expression.span, "a parameter must be a constant (it may use earlier parameters)");
+      return;
+    }
+    const double v = e->value;
+    params_[st.name] = v;
+    auto positive = [&](const char* what) {
+      if (!(v > 0)) error(st.expression.span, std::string(what) + " must be positive, not " + fmt(v));
+    };
+    if (st.name == "gamma") { positive("gamma"); m_.params.gamma = v; }
+    else if (st.name == "epsilon") { positive("epsilon"); m_.params.epsilon = v; }
+    else if (st.name == "alpha") { positive("alpha"); m_.params.alpha = v; }
+    else if (st.name == "dt") { positive("dt"); m_.params.dt = v; }
+    else if (st.name == "rho") {
+      if (!(v >= 0 && v < 1)) error(st.expression.span, "rho must be in [0, 1), not " + fmt(v));
+      m_.params.rho = v;
+    }
+  }
+
+  void workspace_statement(const Statement& st) {
+    const auto& v = st.clauses[0].values;
+    m_.workspace = {v[0].numbers[0], v[0].numbers[1], v[1].numbers[0], v[1].numbers[1]};
+    if (!(m_.workspace.xmin < m_.workspace.xmax) || !(m_.workspace.ymin < m_.workspace.ymax))
+      error(st.clauses[0].span, "the workspace is empty: each interval needs min < max");
+  }
+
+  /// The clauses of a statement by key, checking that only `allowed` appear,
+  /// each once, with `kinds[key]` values.
+  struct ClauseSpec {
+    const char* key;
+    Value::Kind kind;
+    int min_values = 1, max_values = 1;
+  };
+  std::map<std::string, const Clause*> clauses(const Statement& st, std::initializer_list<ClauseSpec> specs) {
+    std::map<std::string, const Clause*> out;
+    std::vector<std::string> names;
+    for (const ClauseSpec& s : specs) names.push_back(s.key);
+    for (const Clause& c : st.clauses) {
+      const ClauseSpec* spec = nullptr;
+      for (const ClauseSpec& s : specs)
+        if (c.key == s.key) spec = &s;
+      if (!spec) {
+        error(c.key_span, "unknown clause '" + c.key + "' for " + st.type + "; expected one of: " + join(names));
+        continue;
+      }
+      if (out.count(c.key)) {
+        error(c.key_span, "clause '" + c.key + "' is given twice");
+        note(out[c.key]->key_span, "first given here");
+        continue;
+      }
+      const int n = static_cast<int>(c.values.size());
+      bool ok = n >= spec->min_values && n <= spec->max_values;
+      for (const Value& v : c.values) ok = ok && v.kind == spec->kind;
+      if (!ok) {
+        static const char* kind_names[] = {"a number", "a point (x, y)", "an interval [min, max]",
+                                           "a matrix [[a, b], [c, d]]", "a name"};
+        const std::string count = spec->max_values > 1 ? std::to_string(spec->min_values) + " or more " : "";
+        error(c.span, "clause '" + c.key + "' takes " + count + kind_names[static_cast<int>(spec->kind)] +
+                          (spec->max_values > 1 ? " values" : ""));
+        continue;
+      }
+      out[c.key] = &c;
+    }
+    return out;
+  }
+
+  bool require(const Statement& st, const std::map<std::string, const Clause*>& got, const char* key) {
+    if (got.count(key)) return true;
+    error(st.span, st.type + " '" + st.name + "' needs a '" + key + "' clause");
+    return false;
+  }
+
+  static double number(const Clause* c) { return c->values[0].numbers[0]; }
+  static Vec2 point(const Value& v) { return {v.numbers[0], v.numbers[1]}; }
+
+  void agent(const Statement& st, bool have_workspace) {
+    if (!check_unique(agent_spans_, st, "agent")) return;
+    Agent a;
+    a.name = st.name;
+    a.range = to_range(st.span);
+    if (st.type == "single_integrator") a.dynamics = Dynamics::SingleIntegrator;
+    else if (st.type == "unicycle") a.dynamics = Dynamics::Unicycle;
+    else {
+      error(st.type_span, "unknown dynamics '" + st.type + "'; expected single_integrator or unicycle");
+      return;
+    }
+    auto got = a.dynamics == Dynamics::Unicycle
+                   ? clauses(st, {{"at", Value::Kind::Point}, {"heading", Value::Kind::Number},
+                                  {"speed", Value::Kind::Number}, {"projection", Value::Kind::Number}})
+                   : clauses(st, {{"at", Value::Kind::Point}, {"speed", Value::Kind::Number}});
+    if (!require(st, got, "at")) return;
+    a.start = point(got["at"]->values[0]);
+    if (got.count("heading")) a.heading = number(got["heading"]);
+    if (got.count("speed")) {
+      a.max_speed = number(got["speed"]);
+      if (!(*a.max_speed > 0)) error(got["speed"]->values[0].span, "the speed bound must be positive");
+    }
+    if (got.count("projection")) {
+      a.projection_distance = number(got["projection"]);
+      if (!(a.projection_distance > 0))
+        error(got["projection"]->values[0].span, "the projection distance must be positive");
+    }
+    if (have_workspace && !m_.workspace.contains(a.start))
+      error(got["at"]->values[0].span, "agent '" + a.name + "' starts at (" + fmt(a.start.x) + ", " +
+                                           fmt(a.start.y) + "), outside the workspace " + workspace_text());
+    agent_index_[a.name] = static_cast<int>(m_.agents.size());
+    m_.agents.push_back(std::move(a));
+  }
+
+  std::string workspace_text() const {
+    return "[" + fmt(m_.workspace.xmin) + ", " + fmt(m_.workspace.xmax) + "] x [" + fmt(m_.workspace.ymin) + ", " +
+           fmt(m_.workspace.ymax) + "]";
+  }
+
+  void region(const Statement& st, bool have_workspace) {
+    if (!check_unique(region_spans_, st, "region")) return;
+    Region r;
+    r.name = st.name;
+    r.range = to_range(st.span);
+    double bx0 = 0, bx1 = 0, by0 = 0, by1 = 0;  // bounding box
+    if (st.type == "circle") {
+      auto got = clauses(st, {{"center", Value::Kind::Point}, {"radius", Value::Kind::Number}});
+      if (!require(st, got, "center") || !require(st, got, "radius")) return;
+      r.shape = Region::Shape::Circle;
+      r.center = point(got["center"]->values[0]);
+      r.radius = number(got["radius"]);
+      if (!(r.radius > 0)) return error(got["radius"]->values[0].span, "the radius must be positive");
+      r.P = {1 / (r.radius * r.radius), 0, 0, 1 / (r.radius * r.radius)};
+      bx0 = r.center.x - r.radius, bx1 = r.center.x + r.radius, by0 = r.center.y - r.radius, by1 = r.center.y + r.radius;
+    } else if (st.type == "ellipse") {
+      auto got = clauses(st, {{"center", Value::Kind::Point}, {"axes", Value::Kind::Point},
+                              {"rotation", Value::Kind::Number}, {"matrix", Value::Kind::Matrix}});
+      if (!require(st, got, "center")) return;
+      r.shape = Region::Shape::Ellipse;
+      r.center = point(got["center"]->values[0]);
+      if (got.count("axes") == got.count("matrix")) {
+        return error(st.span, "ellipse '" + r.name + "' needs either 'axes (a, b)' or 'matrix [[p11, p12], [p21, p22]]'");
+      }
+      if (got.count("axes")) {
+        const Value& ax = got["axes"]->values[0];
+        r.axes = {ax.numbers[0], ax.numbers[1]};
+        if (!(r.axes[0] > 0 && r.axes[1] > 0)) return error(ax.span, "the semi-axes must be positive");
+        r.rotation = got.count("rotation") ? number(got["rotation"]) : 0;
+        // P = R diag(1/a², 1/b²) Rᵀ.
+        const double c = std::cos(r.rotation), s = std::sin(r.rotation);
+        const double ia = 1 / (r.axes[0] * r.axes[0]), ib = 1 / (r.axes[1] * r.axes[1]);
+        r.P = {c * c * ia + s * s * ib, c * s * (ia - ib), c * s * (ia - ib), s * s * ia + c * c * ib};
+      } else {
+        if (got.count("rotation")) error(got["rotation"]->key_span, "'rotation' goes with 'axes', not 'matrix'");
+        const Value& mv = got["matrix"]->values[0];
+        r.P = {mv.numbers[0], mv.numbers[1], mv.numbers[2], mv.numbers[3]};
+        if (std::abs(r.P[1] - r.P[2]) > 1e-12 * (std::abs(r.P[1]) + std::abs(r.P[2]) + 1))
+          return error(mv.span, "the matrix P must be symmetric");
+        const double det = r.P[0] * r.P[3] - r.P[1] * r.P[2];
+        if (!(r.P[0] > 0 && det > 0))
+          return error(mv.span, "the matrix P is not positive definite (det = " + fmt(det) + ", p11 = " +
+                                    fmt(r.P[0]) + "): h = 1 - (x-c)'P(x-c) would not describe a bounded region");
+      }
+      // Half-widths of the bounding box: sqrt of the diagonal of P⁻¹.
+      const double det = r.P[0] * r.P[3] - r.P[1] * r.P[2];
+      const double hx = std::sqrt(r.P[3] / det), hy = std::sqrt(r.P[0] / det);
+      bx0 = r.center.x - hx, bx1 = r.center.x + hx, by0 = r.center.y - hy, by1 = r.center.y + hy;
+    } else if (st.type == "box") {
+      auto got = clauses(st, {{"x", Value::Kind::Interval}, {"y", Value::Kind::Interval}});
+      if (!require(st, got, "x") || !require(st, got, "y")) return;
+      r.shape = Region::Shape::Box;
+      const auto& xs = got["x"]->values[0].numbers;
+      const auto& ys = got["y"]->values[0].numbers;
+      if (!(xs[0] < xs[1]) || !(ys[0] < ys[1])) return error(st.span, "box '" + r.name + "' is empty: each interval needs min < max");
+      r.vertices = {{xs[0], ys[0]}, {xs[1], ys[0]}, {xs[1], ys[1]}, {xs[0], ys[1]}};
+      bx0 = xs[0], bx1 = xs[1], by0 = ys[0], by1 = ys[1];
+    } else if (st.type == "polygon") {
+      auto got = clauses(st, {{"vertices", Value::Kind::Point, 3, 1000}});
+      if (!require(st, got, "vertices")) return;
+      r.shape = Region::Shape::Polygon;
+      for (const Value& v : got["vertices"]->values) r.vertices.push_back(point(v));
+      if (!convex_counter_clockwise(r.vertices))
+        return error(got["vertices"]->span, "polygon '" + r.name + "' is not convex (or has repeated or collinear vertices)");
+      bx0 = bx1 = r.vertices[0].x, by0 = by1 = r.vertices[0].y;
+      for (Vec2 p : r.vertices) {
+        bx0 = std::min(bx0, p.x), bx1 = std::max(bx1, p.x), by0 = std::min(by0, p.y), by1 = std::max(by1, p.y);
+      }
+    } else if (st.type == "halfplane") {
+      auto got = clauses(st, {{"normal", Value::Kind::Point}, {"offset", Value::Kind::Number}});
+      if (!require(st, got, "normal") || !require(st, got, "offset")) return;
+      r.shape = Region::Shape::HalfPlane;
+      r.normal = point(got["normal"]->values[0]);
+      r.offset = number(got["offset"]);
+      const double len = std::hypot(r.normal.x, r.normal.y);
+      if (!(len > 0)) return error(got["normal"]->values[0].span, "the normal must not be zero");
+      r.normal = {r.normal.x / len, r.normal.y / len};
+      r.offset /= len;
+      if (have_workspace) {
+        const Workspace& w = m_.workspace;
+        double lo = 1e300, hi = -1e300;
+        for (Vec2 c : {Vec2{w.xmin, w.ymin}, Vec2{w.xmax, w.ymin}, Vec2{w.xmin, w.ymax}, Vec2{w.xmax, w.ymax}}) {
+          lo = std::min(lo, r.value(c));
+          hi = std::max(hi, r.value(c));
+        }
+        if (hi <= 0) error(st.span, "half-plane '" + r.name + "' does not meet the workspace " + workspace_text());
+      }
+      region_index_[r.name] = static_cast<int>(m_.regions.size());
+      m_.regions.push_back(std::move(r));
+      return;
+    } else {
+      return error(st.type_span, "unknown shape '" + st.type + "'; expected circle, ellipse, box, polygon or halfplane");
+    }
+    const Workspace& w = m_.workspace;
+    if (have_workspace && (bx0 < w.xmin || bx1 > w.xmax || by0 < w.ymin || by1 > w.ymax))
+      error(st.span, "region '" + r.name + "' extends outside the workspace " + workspace_text() +
+                         " (its bounding box is [" + fmt(bx0) + ", " + fmt(bx1) + "] x [" + fmt(by0) + ", " + fmt(by1) + "])");
+    region_index_[r.name] = static_cast<int>(m_.regions.size());
+    m_.regions.push_back(std::move(r));
+  }
+
+  /// Checks convexity; reorders to counter-clockwise.
+  static bool convex_counter_clockwise(std::vector<Vec2>& v) {
+    const std::size_t n = v.size();
+    double area = 0;
+    for (std::size_t i = 0; i < n; ++i) area += v[i].x * v[(i + 1) % n].y - v[(i + 1) % n].x * v[i].y;
+    if (area == 0) return false;
+    if (area < 0) std::reverse(v.begin(), v.end());
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 a = v[i], b = v[(i + 1) % n], c = v[(i + 2) % n];
+      const double cross = (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x);
+      if (!(cross > 0)) return false;
+    }
+    return true;
+  }
+
+  void constraint(const Statement& st) {
+    if (!check_unique(constraint_spans_, st, "constraint")) return;
+    auto e = expression(st.expression);
+    if (!e) return;
+    Constraint c;
+    c.name = st.name;
+    c.h = std::move(*e);
+    c.range = to_range(st.span);
+    constraint_index_[c.name] = static_cast<int>(m_.constraints.size());
+    m_.constraints.push_back(std::move(c));
+  }
+
+  void formula(const Statement& st) {
+    const SourceRange range = to_range(st.formula);
+    auto parsed = ltl::parse_formula(factory_, src_, range, diag_);
+    if (!parsed) return;
+    m_.formula = parsed.formula;
+    m_.formula_text = src_.text().substr(range.begin, range.end - range.begin);
+    while (!m_.formula_text.empty() && std::isspace(static_cast<unsigned char>(m_.formula_text.back())))
+      m_.formula_text.pop_back();
+    m_.formula_range = range;
+    std::set<std::string> reported;
+    for (const ltl::ApOccurrence& occ : parsed.occurrences) {
+      if (resolved_.count(occ.name)) continue;
+      Proposition p;
+      p.name = occ.name;
+      const std::size_t dot = occ.name.find('.');
+      if (dot != std::string::npos) {
+        auto a = agent_index_.find(occ.name.substr(0, dot));
+        auto r = region_index_.find(occ.name.substr(dot + 1));
+        if (a != agent_index_.end() && r != region_index_.end()) {
+          p.agent = a->second;
+          p.region = r->second;
+        }
+      } else if (auto c = constraint_index_.find(occ.name); c != constraint_index_.end()) {
+        p.constraint = c->second;
+      }
+      if (p.region < 0 && p.constraint < 0) {
+        if (!reported.insert(occ.name).second) continue;
+        diag_.error(&src_, occ.range, "unknown atomic proposition '" + occ.name + "'");
+        std::vector<std::string> declared;
+        for (const Agent& a : m_.agents)
+          for (const Region& r : m_.regions) declared.push_back(a.name + "." + r.name);
+        for (const Constraint& c : m_.constraints) declared.push_back(c.name);
+        diag_.note(&src_, occ.range,
+                   declared.empty() ? "the mission declares no region and no constraint"
+                                    : "propositions are 'agent.region' or a constraint's name: " + join(declared));
+        continue;
+      }
+      resolved_.insert(occ.name);
+      m_.propositions.push_back(std::move(p));
+    }
+  }
+
+  ltl::FormulaFactory& factory_;
+  const SourceBuffer& src_;
+  Diagnostics& diag_;
+  Mission m_;
+  std::map<std::string, double> params_;
+  std::map<std::string, grammar::Span> param_spans_, agent_spans_, region_spans_, constraint_spans_;
+  std::map<std::string, int> agent_index_, region_index_, constraint_index_;
+  std::set<std::string> resolved_;
+};
+
+}  // namespace
+
+double Region::value(Vec2 p) const {
+  switch (shape) {
+    case Shape::Circle:
+    case Shape::Ellipse: {
+      const double dx = p.x - center.x, dy = p.y - center.y;
+      return 1 - (dx * (P[0] * dx + P[1] * dy) + dy * (P[2] * dx + P[3] * dy));
+    }
+    case Shape::Box:
+    case Shape::Polygon: {
+      double h = 1e300;
+      for (std::size_t i = 0; i < vertices.size(); ++i) {
+        const Vec2 a = vertices[i], b = vertices[(i + 1) % vertices.size()];
+        const double ex = b.x - a.x, ey = b.y - a.y, len = std::hypot(ex, ey);
+        // Signed distance to the edge's line, positive on the inner (left) side.
+        h = std::min(h, (ex * (p.y - a.y) - ey * (p.x - a.x)) / len);
+      }
+      return h;
+    }
+    case Shape::HalfPlane: return offset - (normal.x * p.x + normal.y * p.y);
+  }
+  return 0;
+}
+
+std::vector<double> Mission::start_state() const {
+  std::vector<double> x;
+  for (const Agent& a : agents) {
+    x.push_back(a.start.x);
+    x.push_back(a.start.y);
+  }
+  return x;
+}
+
+double Mission::value(std::size_t i, const std::vector<double>& x) const {
+  const Proposition& p = propositions[i];
+  if (p.is_region()) {
+    const auto k = static_cast<std::size_t>(p.agent);
+    return regions[static_cast<std::size_t>(p.region)].value({x[2 * k], x[2 * k + 1]});
+  }
+  return constraints[static_cast<std::size_t>(p.constraint)].h.evaluate(x);
+}
+
+bool Mission::holds(std::size_t i, const std::vector<double>& x) const { return value(i, x) >= 0; }
+
+std::optional<Mission> parse_mission(ltl::FormulaFactory& factory, const SourceBuffer& source,
+                                     Diagnostics& diagnostics) {
+  return Resolver(factory, source, diagnostics).run();
+}
+
+}  // namespace ltl2cbf::mission

@@ -1,0 +1,473 @@
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <queue>
+#include <set>
+
+#include "ltl2cbf/automata/postprocess.hpp"
+#include "ltl2cbf/automata/translate.hpp"
+#include "ltl2cbf/plan/plan.hpp"
+
+namespace ltl2cbf::plan {
+namespace {
+
+using automata::BuchiAutomaton;
+}  // namespace
+ReachProblem make_problem(Cube from, Cube to);
+namespace {
+using automata::BuchiAutomaton;
+using automata::BuchiEdge;
+using geometry::Realizability;
+using mission::Mission;
+using mission::Vec2;
+
+std::string literal_text(const Mission& m, std::size_t i, bool positive) {
+  return (positive ? "" : "!") + m.propositions[i].name;
+}
+
+std::vector<std::string> literal_names(const Mission& m, Cube c) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < m.propositions.size(); ++i) {
+    if (c.pos >> i & 1) out.push_back(literal_text(m, i, true));
+    if (c.neg >> i & 1) out.push_back(literal_text(m, i, false));
+  }
+  return out;
+}
+
+std::string join(const std::vector<std::string>& v, const char* sep) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
+  return s;
+}
+
+std::string fmt(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+
+/// Why an agent cannot satisfy its literals: the smallest unrealizable subset.
+std::string explain_unrealizable(const Mission& m, Realizability& real, Cube label) {
+  for (std::size_t a = 0; a < m.agents.size(); ++a) {
+    const auto [inside, outside] = real.agent_literals(label, static_cast<int>(a));
+    if (!(inside | outside) || real.realizable(inside, outside)) continue;
+    // Smallest subset, by number of literals.
+    const std::uint64_t all = inside | outside;
+    std::uint64_t best_in = inside, best_out = outside;
+    int best = std::popcount(all);
+    for (std::uint64_t sub = all; sub; sub = (sub - 1) & all) {
+      const int k = std::popcount(sub);
+      if (k < best && !real.realizable(inside & sub, outside & sub)) {
+        best = k;
+        best_in = inside & sub;
+        best_out = outside & sub;
+      }
+    }
+    std::vector<std::string> in, out;
+    for (std::size_t r = 0; r < m.regions.size(); ++r) {
+      if (best_in >> r & 1) in.push_back(m.regions[r].name);
+      if (best_out >> r & 1) out.push_back(m.regions[r].name);
+    }
+    const std::string& agent = m.agents[a].name;
+    if (out.empty())
+      return agent + " would have to be in " + join(in, " and ") + " at once, but they do not intersect";
+    if (in.empty()) return agent + " would have to be outside " + join(out, " and ") + ", which cover the workspace";
+    return agent + " would have to be in " + join(in, " and ") + " but outside " + join(out, " and ") +
+           ", and no point of the workspace is";
+  }
+  return "no agent can satisfy " + join(literal_names(m, label), " & ");
+}
+
+struct Node {
+  std::uint32_t state;
+  std::uint32_t letter;
+  friend bool operator<(const Node& a, const Node& b) {
+    return a.state != b.state ? a.state < b.state : a.letter < b.letter;
+  }
+};
+
+class LassoSearch {
+ public:
+  LassoSearch(const BuchiAutomaton& a, const Mission& m, Realizability& real, Cube initial)
+      : a_(a), m_(m), real_(real) {
+    letters_.push_back(initial);
+    // Positions of the initial letter are the agents' real start positions.
+    std::vector<std::optional<Vec2>> start;
+    for (const auto& ag : m.agents) start.push_back(ag.start);
+    positions_.push_back(start);
+    for (const BuchiEdge& e : a.edges[a.initial])
+      if (e.label.contains(initial.pos)) init_.push_back(node_id({e.target, 0}));
+    for (std::size_t i = 0; i < nodes_.size(); ++i) expand(i);
+  }
+
+  struct Candidate {
+    std::vector<std::uint32_t> prefix;  // node ids from an initial node to the entry
+    std::vector<std::uint32_t> cycle;   // node ids after the entry, ending at the entry
+    double cost;
+  };
+
+  /// Candidate lassos, cheapest first: for each accepting node its shortest
+  /// cycle, entered where the prefix is cheapest.
+  std::vector<Candidate> candidates() {
+    const auto [from_init, pred_init] = dijkstra(init_);
+    std::vector<Candidate> out;
+    std::set<std::vector<std::uint32_t>> seen;
+    for (std::uint32_t n = 0; n < nodes_.size(); ++n) {
+      if (!a_.accepting[nodes_[n].state] || from_init[n] == kInf) continue;
+      // Shortest cycle n → n.
+      std::vector<std::uint32_t> starts;
+      const auto [d, pred] = dijkstra_from_successors(n);
+      if (d[n] == kInf) continue;
+      std::vector<std::uint32_t> cyc{n};
+      for (std::uint32_t v = pred[n]; v != n; v = pred[v]) cyc.push_back(v);
+      std::reverse(cyc.begin(), cyc.end());  // n, ..., (back to n)
+      // Entry: the cycle node with the cheapest prefix.
+      std::size_t entry = 0;
+      for (std::size_t k = 0; k < cyc.size(); ++k)
+        if (from_init[cyc[k]] < from_init[cyc[entry]]) entry = k;
+      std::rotate(cyc.begin(), cyc.begin() + static_cast<std::ptrdiff_t>(entry), cyc.end());
+      std::vector<std::uint32_t> key = cyc;
+      std::sort(key.begin(), key.end());
+      if (!seen.insert(key).second) continue;
+      Candidate c;
+      for (std::uint32_t v = cyc[0]; v != kNone; v = pred_init[v]) c.prefix.push_back(v);
+      std::reverse(c.prefix.begin(), c.prefix.end());
+      c.cycle.assign(cyc.begin() + 1, cyc.end());
+      c.cycle.push_back(cyc[0]);
+      c.cost = from_init[cyc[0]] + d[n];
+      out.push_back(std::move(c));
+    }
+    std::stable_sort(out.begin(), out.end(), [](const Candidate& x, const Candidate& y) { return x.cost < y.cost; });
+    return out;
+  }
+
+  Cube letter(std::uint32_t node) const { return letters_[nodes_[node].letter]; }
+
+ private:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  /// A small cost per step, so that equal travel prefers fewer problems.
+  static constexpr double kStepCost = 1e-3;
+
+  std::uint32_t letter_id(Cube c) {
+    for (std::uint32_t i = 0; i < letters_.size(); ++i)
+      if (letters_[i] == c) return i;
+    letters_.push_back(c);
+    std::vector<std::optional<Vec2>> pos;
+    for (std::size_t a = 0; a < m_.agents.size(); ++a) {
+      const auto [inside, outside] = real_.agent_literals(c, static_cast<int>(a));
+      pos.push_back((inside | outside) ? real_.witness(inside, outside) : std::nullopt);
+    }
+    positions_.push_back(pos);
+    return static_cast<std::uint32_t>(letters_.size() - 1);
+  }
+
+  std::uint32_t node_id(Node n) {
+    auto [it, inserted] = index_.emplace(n, static_cast<std::uint32_t>(nodes_.size()));
+    if (inserted) {
+      nodes_.push_back(n);
+      succ_.emplace_back();
+    }
+    return it->second;
+  }
+
+  /// Estimated travel from letter `from` to letter `to`: agents whose
+  /// literals `to` changes move between the letters' witness points.
+  double travel(std::uint32_t from, std::uint32_t to) const {
+    double cost = 0;
+    for (std::size_t a = 0; a < m_.agents.size(); ++a) {
+      const auto& p = positions_[from][a];
+      const auto& q = positions_[to][a];
+      if (!p || !q) continue;
+      const Cube f = letters_[from], t = letters_[to];
+      if (t.pos == (t.pos & f.pos) && t.neg == (t.neg & f.neg)) continue;  // already satisfied
+      cost += std::hypot(p->x - q->x, p->y - q->y);
+    }
+    return cost;
+  }
+
+  void expand(std::size_t i) {
+    const Node n = nodes_[i];
+    for (const BuchiEdge& e : a_.edges[n.state]) {
+      const std::uint32_t l = letter_id(e.label);
+      const std::uint32_t target = node_id({e.target, l});
+      succ_[i].push_back({target, travel(n.letter, l) + kStepCost});
+    }
+  }
+
+  std::pair<std::vector<double>, std::vector<std::uint32_t>> dijkstra(const std::vector<std::uint32_t>& sources) {
+    std::vector<double> d(nodes_.size(), kInf);
+    std::vector<std::uint32_t> pred(nodes_.size(), kNone);
+    using Item = std::pair<double, std::uint32_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
+    for (std::uint32_t s : sources) {
+      d[s] = 0;
+      q.push({0, s});
+    }
+    run(d, pred, q);
+    return {d, pred};
+  }
+
+  /// Distances from `n`'s successors (so that d[n] is the shortest cycle).
+  std::pair<std::vector<double>, std::vector<std::uint32_t>> dijkstra_from_successors(std::uint32_t n) {
+    std::vector<double> d(nodes_.size(), kInf);
+    std::vector<std::uint32_t> pred(nodes_.size(), kNone);
+    using Item = std::pair<double, std::uint32_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
+    std::vector<double> first(nodes_.size(), kInf);
+    for (auto [t, w] : succ_[n])
+      if (w < d[t]) {
+        d[t] = w;
+        pred[t] = n;
+        q.push({w, t});
+      }
+    // d[n] stays infinite until reached again through the loop below.
+    const bool self = d[n] != kInf;
+    const double self_cost = d[n];
+    if (self) d[n] = self_cost;
+    run(d, pred, q, n);
+    return {d, pred};
+  }
+
+  template <class Queue>
+  void run(std::vector<double>& d, std::vector<std::uint32_t>& pred, Queue& q,
+           std::uint32_t stop = std::numeric_limits<std::uint32_t>::max()) {
+    std::vector<bool> done(nodes_.size(), false);
+    while (!q.empty()) {
+      auto [dist, v] = q.top();
+      q.pop();
+      if (done[v] || dist > d[v]) continue;
+      done[v] = true;
+      if (v == stop) continue;  // the cycle is closed; do not go around again
+      for (auto [t, w] : succ_[v])
+        if (d[v] + w < d[t]) {
+          d[t] = d[v] + w;
+          pred[t] = v;
+          q.push({d[t], t});
+        }
+    }
+  }
+
+  const BuchiAutomaton& a_;
+  const Mission& m_;
+  Realizability& real_;
+  std::vector<Cube> letters_;
+  std::vector<std::vector<std::optional<Vec2>>> positions_;
+  std::vector<Node> nodes_;
+  std::map<Node, std::uint32_t> index_;
+  std::vector<std::vector<std::pair<std::uint32_t, double>>> succ_;
+  std::vector<std::uint32_t> init_;
+};
+
+/// Rebuilds the problems from the lasso's letters.
+void make_problems(Plan& plan) {
+  plan.prefix_problems.clear();
+  plan.cycle_problems.clear();
+  for (std::size_t j = 0; j + 1 < plan.prefix.size(); ++j)
+    plan.prefix_problems.push_back(make_problem(plan.prefix[j], plan.prefix[j + 1]));
+  Cube at = plan.prefix.back();
+  for (Cube next : plan.cycle) {
+    plan.cycle_problems.push_back(make_problem(at, next));
+    at = next;
+  }
+}
+
+bool implied_by(Cube x, Cube y) { return (x.pos & ~y.pos) == 0 && (x.neg & ~y.neg) == 0; }
+
+/// Drops letters that add nothing to the letter before them (steps with an
+/// empty goal, which only move the automaton): the neighbours then form one
+/// step, with the union of their safety literals. The cycle's entry and the
+/// initial letter stay.
+Plan without_empty_steps(Plan plan) {
+  for (std::size_t k = plan.prefix.size() - 1; k-- > 1;)
+    if (implied_by(plan.prefix[k], plan.prefix[k - 1])) plan.prefix.erase(plan.prefix.begin() + static_cast<std::ptrdiff_t>(k));
+  for (std::size_t k = plan.cycle.size() - 1; k-- > 0 && plan.cycle.size() > 1;) {
+    const Cube before = k == 0 ? plan.prefix.back() : plan.cycle[k - 1];
+    if (implied_by(plan.cycle[k], before)) plan.cycle.erase(plan.cycle.begin() + static_cast<std::ptrdiff_t>(k));
+  }
+  make_problems(plan);
+  return plan;
+}
+
+}  // namespace
+
+ReachProblem make_problem(Cube from, Cube to) {
+  ReachProblem p;
+  p.from = from;
+  p.to = to;
+  p.goal = Cube{to.pos & ~from.pos, to.neg & ~from.neg};
+  p.safe = Cube{to.pos & from.pos, to.neg & from.neg};
+  return p;
+}
+
+bool check_plan(const Plan& plan, const BuchiAutomaton& negated, Realizability& real) {
+  // Plan automaton: state j runs problem j (prefix problems, then the cycle's).
+  std::vector<ReachProblem> problems = plan.prefix_problems;
+  const std::size_t first_cycle = problems.size();
+  problems.insert(problems.end(), plan.cycle_problems.begin(), plan.cycle_problems.end());
+  const std::size_t k = problems.size();
+  // State `pre` reads the initial letter as problem 0 would; state `done`
+  // is entered each time the cycle's first problem completes (it then acts
+  // as the next problem), and is the accepting one: a run that stays in a
+  // problem for ever is not accepted.
+  const std::size_t pre = k, done = k + 1;
+  auto next = [&](std::size_t j) { return j + 1 < k ? j + 1 : first_cycle; };
+  // Edges of plan state j: on `to` move on; on `safe` and not `to` stay.
+  std::vector<std::vector<std::pair<Cube, std::size_t>>> plan_edges(k + 2);
+  for (std::size_t j = 0; j < k; ++j) {
+    plan_edges[j].push_back({problems[j].to, j == first_cycle ? done : next(j)});
+    for (Cube stay : automata::subtract(problems[j].safe, {problems[j].to})) plan_edges[j].push_back({stay, j});
+  }
+  plan_edges[done] = plan_edges[next(first_cycle)];
+  for (const auto& [cube, target] : plan_edges[0])
+    if ((cube & plan.initial_letter).satisfiable()) plan_edges[pre].push_back({cube & plan.initial_letter, target});
+  // Product with the automaton of ¬φ; accepting pairs need both marks on one cycle.
+  const std::size_t nn = negated.num_states();
+  BuchiAutomaton product;
+  product.accepting.assign((k + 2) * nn, false);
+  product.edges.resize((k + 2) * nn);
+  std::vector<bool> reached((k + 2) * nn, false);
+  std::vector<std::size_t> todo{pre * nn + negated.initial};
+  reached[todo[0]] = true;
+  while (!todo.empty()) {
+    const std::size_t id = todo.back();
+    todo.pop_back();
+    const std::size_t s = id / nn, q = id % nn;
+    for (const auto& [cube, s2] : plan_edges[s])
+      for (const BuchiEdge& e : negated.edges[q]) {
+        const Cube c = cube & e.label;
+        if (!c.satisfiable() || !real.realizable(c)) continue;
+        const std::size_t t = s2 * nn + e.target;
+        product.edges[id].push_back({static_cast<std::uint32_t>(t), c});
+        if (!reached[t]) {
+          reached[t] = true;
+          todo.push_back(t);
+        }
+      }
+  }
+  std::uint32_t count = 0;
+  const auto scc = automata::strongly_connected_components(product, count);
+  std::vector<bool> plan_acc(count, false), neg_acc(count, false), cyclic(count, false);
+  for (std::size_t id = 0; id < product.num_states(); ++id) {
+    if (!reached[id]) continue;
+    for (const BuchiEdge& e : product.edges[id])
+      if (scc[e.target] == scc[id]) cyclic[scc[id]] = true;
+    if (id / nn == done) plan_acc[scc[id]] = true;
+    if (negated.accepting[id % nn]) neg_acc[scc[id]] = true;
+  }
+  for (std::uint32_t c = 0; c < count; ++c)
+    if (cyclic[c] && plan_acc[c] && neg_acc[c]) return false;  // a plan trace violates φ
+  return true;
+}
+
+std::optional<Plan> build_plan(ltl::FormulaFactory& factory, const Mission& m, const SourceBuffer& source,
+                               Diagnostics& diag, const PlanOptions& options) {
+  std::vector<std::string> names;
+  for (const auto& p : m.propositions) names.push_back(p.name);
+  auto at_formula = [&](std::string message) -> Diagnostic& { return diag.error(&source, m.formula_range, std::move(message)); };
+  auto translated = automata::translate(factory, m.formula, names);
+  if (!translated.automaton) {
+    at_formula(translated.error);
+    return std::nullopt;
+  }
+  const BuchiAutomaton& full = *translated.automaton;
+  if (full.edges[full.initial].empty()) {
+    at_formula("unsatisfiable: the formula has no model, so no robot behaviour can satisfy it");
+    return std::nullopt;
+  }
+  Realizability real(m);
+  // Prune the edges no realizable valuation satisfies.
+  BuchiAutomaton pruned = full;
+  std::size_t pruned_count = 0;
+  std::vector<Cube> dropped;
+  for (auto& out : pruned.edges) {
+    std::vector<BuchiEdge> kept;
+    for (const BuchiEdge& e : out) {
+      if (real.realizable(e.label)) kept.push_back(e);
+      else {
+        ++pruned_count;
+        dropped.push_back(e.label);
+      }
+    }
+    out = std::move(kept);
+  }
+  pruned = automata::remove_useless_states(pruned);
+  if (pruned.edges[pruned.initial].empty()) {
+    Diagnostic& d = at_formula("unrealizable: the formula has runs, but none that the geometry allows");
+    if (!dropped.empty()) {
+      // The smallest dropped label explains best.
+      std::sort(dropped.begin(), dropped.end(), [](Cube x, Cube y) {
+        return std::popcount(x.pos | x.neg) < std::popcount(y.pos | y.neg);
+      });
+      d.notes.push_back(Diagnostic{Severity::Note, &source, m.formula_range, explain_unrealizable(m, real, dropped[0]), {}});
+    }
+    return std::nullopt;
+  }
+  // The initial letter: every proposition's value at the start.
+  const std::vector<double> x0 = m.start_state();
+  Cube initial;
+  for (std::size_t i = 0; i < m.propositions.size(); ++i)
+    (m.holds(i, x0) ? initial.pos : initial.neg) |= std::uint64_t{1} << i;
+  bool can_start = false;
+  std::uint64_t conflict_everywhere = ~std::uint64_t{0};
+  for (const BuchiEdge& e : pruned.edges[pruned.initial]) {
+    if (e.label.contains(initial.pos)) can_start = true;
+    conflict_everywhere &= (e.label.pos & initial.neg) | (e.label.neg & initial.pos);
+  }
+  if (!can_start) {
+    if (conflict_everywhere) {
+      const auto i = static_cast<std::size_t>(std::countr_zero(conflict_everywhere));
+      const bool needs_true = (initial.neg >> i & 1) != 0;
+      const auto& p = m.propositions[i];
+      const double h = m.value(i, x0);
+      std::string what = p.is_region() ? m.agents[static_cast<std::size_t>(p.agent)].name + " starts " +
+                                             (needs_true ? "outside " : "inside ") +
+                                             m.regions[static_cast<std::size_t>(p.region)].name
+                                       : p.name + " is " + (needs_true ? "false" : "true");
+      at_formula("the formula requires " + literal_text(m, i, needs_true) + " at the start, but " + what +
+                 " (h = " + fmt(h) + ")");
+    } else {
+      at_formula("the start positions satisfy no first step of the formula");
+    }
+    return std::nullopt;
+  }
+  // Negated formula, for the plan check.
+  auto negated = automata::translate(factory, factory.not_(m.formula), names);
+  if (!negated.automaton) {
+    at_formula(negated.error);
+    return std::nullopt;
+  }
+  LassoSearch search(pruned, m, real, initial);
+  Plan plan;
+  plan.automaton_states = full.num_states();
+  plan.automaton_edges = full.num_edges();
+  plan.pruned_edges = pruned_count;
+  plan.initial_letter = initial;
+  int tried = 0;
+  for (const auto& c : search.candidates()) {
+    if (tried++ >= options.max_candidates) break;
+    plan.prefix = {initial};
+    for (std::uint32_t n : c.prefix) plan.prefix.push_back(search.letter(n));
+    // The first node read the initial letter itself: drop the duplicate.
+    plan.prefix.erase(plan.prefix.begin() + 1);
+    plan.cycle.clear();
+    for (std::uint32_t n : c.cycle) plan.cycle.push_back(search.letter(n));
+    make_problems(plan);
+    plan.cost = c.cost;
+    // The lasso without its empty steps first; as found, if that fails.
+    Plan merged = without_empty_steps(plan);
+    if (check_plan(merged, *negated.automaton, real)) return merged;
+    if (merged.cycle.size() != plan.cycle.size() || merged.prefix.size() != plan.prefix.size()) {
+      ++plan.lassos_rejected;
+      if (check_plan(plan, *negated.automaton, real)) return plan;
+    }
+    ++plan.lassos_rejected;
+  }
+  at_formula("no plan found: " + std::to_string(plan.lassos_rejected) +
+             " accepting lassos were tried and each allows traces that violate the formula");
+  return std::nullopt;
+}
+
+}  // namespace ltl2cbf::plan
