@@ -21,7 +21,10 @@ ltl2cbf_test(ltl_tests
 ltl2cbf_test(automata_tests
   automata/cube_test.cpp automata/buchi_test.cpp automata/postprocess_test.cpp
   automata/translate_test.cpp automata/hoa_test.cpp)
-ltl2cbf_test(cli_tests cli/translate_cli_test.cpp)
+ltl2cbf_test(mission_tests
+  mission/expression_test.cpp mission/resolve_test.cpp geometry/realizability_test.cpp
+  plan/build_plan_test.cpp emit/plan_json_test.cpp)
+ltl2cbf_test(cli_tests cli/translate_cli_test.cpp cli/mission_cli_test.cpp)
 add_dependencies(cli_tests ltl2cbf)
 
 add_subdirectory(bench)

@@ -204,7 +204,14 @@ class Resolver {
       for (const ClauseSpec& s : specs)
         if (c.key == s.key) spec = &s;
       if (!spec) {
-        error(c.key_span, "unknown clause '" + c.key + "' for " + st.type + "; expected one of: " + join(names));
+        std::string hint;
+        for (const std::string& n : names)
+          if (edit_distance(n, c.key) <= 2) {
+            hint = "; did you mean '" + n + "'?";
+            suggested_.insert(n);
+          }
+        error(c.key_span, "unknown clause '" + c.key + "' for " + st.type +
+                              (hint.empty() ? "; expected one of: " + join(names) : hint));
         continue;
       }
       if (out.count(c.key)) {
@@ -228,8 +235,24 @@ class Resolver {
     return out;
   }
 
+  static std::size_t edit_distance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+      std::size_t diag = row[0];
+      row[0] = i;
+      for (std::size_t j = 1; j <= b.size(); ++j) {
+        const std::size_t up = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        diag = up;
+      }
+    }
+    return row[b.size()];
+  }
+
   bool require(const Statement& st, const std::map<std::string, const Clause*>& got, const char* key) {
     if (got.count(key)) return true;
+    if (suggested_.erase(key)) return false;  // the misspelt clause was reported already
     error(st.span, st.type + " '" + st.name + "' needs a '" + key + "' clause");
     return false;
   }
@@ -454,6 +477,7 @@ class Resolver {
   std::map<std::string, grammar::Span> param_spans_, agent_spans_, region_spans_, constraint_spans_;
   std::map<std::string, int> agent_index_, region_index_, constraint_index_;
   std::set<std::string> resolved_;
+  std::set<std::string> suggested_;  ///< clause keys offered as "did you mean"
 };
 
 }  // namespace

@@ -1,0 +1,84 @@
+#include "ltl2cbf/mission/resolve.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mission_fixtures.hpp"
+
+namespace ltl2cbf::mission {
+namespace {
+
+TEST(Resolve, PaperMission) {
+  auto m = testing::load_spec("paper.ltl");
+  ASSERT_TRUE(m.mission) << m.errors;
+  const Mission& paper = *m.mission;
+  EXPECT_EQ(paper.name, "paper");
+  ASSERT_EQ(paper.agents.size(), 2u);
+  EXPECT_DOUBLE_EQ(paper.agents[0].start.x, -1.3);
+  ASSERT_EQ(paper.regions.size(), 4u);
+  // Ellipse A: semi-axes 0.3 × 0.15 give P = diag(1/0.09, 1/0.0225).
+  EXPECT_NEAR(paper.regions[0].P[0], 1 / 0.09, 1e-12);
+  EXPECT_NEAR(paper.regions[0].P[3], 1 / 0.0225, 1e-12);
+  EXPECT_NEAR(paper.regions[0].value({0.9, 0.7}), 1.0, 1e-12);
+  EXPECT_NEAR(paper.regions[0].value({1.2, 0.7}), 0.0, 1e-12);
+  ASSERT_EQ(paper.propositions.size(), 7u);
+  EXPECT_EQ(paper.propositions[0].name, "r1.A");
+  EXPECT_EQ(paper.propositions[4].name, "link");
+  EXPECT_EQ(paper.propositions[4].constraint, 0);
+  // Connectivity at the start: (−1.0 + 0.8)² + 0.2 − (0.3² + 0.1²) = 0.14.
+  const auto x0 = paper.start_state();
+  EXPECT_NEAR(paper.value(4, x0), 0.14, 1e-12);
+  EXPECT_TRUE(paper.holds(4, x0));
+  EXPECT_FALSE(paper.holds(0, x0));
+  EXPECT_DOUBLE_EQ(paper.params.gamma, 1.0);
+  EXPECT_DOUBLE_EQ(paper.params.rho, 0.5);
+}
+
+TEST(Resolve, ShapesAndTheirValues) {
+  auto m = testing::load_mission_text("t.ltl",
+                                      "workspace [-2, 2] x [-2, 2]\n"
+                                      "agent a unicycle at (0, 0) heading 1.57 speed 0.2 projection 0.05\n"
+                                      "region C circle center (1, 1) radius 0.5\n"
+                                      "region E ellipse center (0, 0) axes (1, 0.5) rotation 1.5707963267948966\n"
+                                      "region B box x [0, 1] y [-1, 0]\n"
+                                      "region T polygon vertices (0, 0) (0, 1) (1, 0)\n"
+                                      "region H halfplane normal (2, 0) offset 1\n"
+                                      "param gamma = 2 * 1.5\n"
+                                      "spec: F a.C & G !a.B & F(a.T | a.H | a.E)\n");
+  ASSERT_TRUE(m.mission) << m.errors;
+  const Mission& mm = *m.mission;
+  EXPECT_EQ(mm.agents[0].dynamics, Dynamics::Unicycle);
+  EXPECT_DOUBLE_EQ(*mm.agents[0].max_speed, 0.2);
+  EXPECT_DOUBLE_EQ(mm.params.gamma, 3.0);
+  EXPECT_NEAR(mm.regions[0].value({1.5, 1}), 0, 1e-12);
+  // Rotated by 90°: the long axis is vertical.
+  EXPECT_NEAR(mm.regions[1].value({0, 1}), 0, 1e-9);
+  EXPECT_NEAR(mm.regions[1].value({0.5, 0}), 0, 1e-9);
+  EXPECT_NEAR(mm.regions[2].value({0.5, -0.5}), 0.5, 1e-12);
+  EXPECT_LT(mm.regions[2].value({1.5, -0.5}), 0);
+  // Clockwise input is reordered; the triangle's inside is positive.
+  EXPECT_GT(mm.regions[3].value({0.2, 0.2}), 0);
+  EXPECT_LT(mm.regions[3].value({1, 1}), 0);
+  EXPECT_NEAR(mm.regions[4].value({0.5, 3}), 0, 1e-12);  // x ≤ 0.5 after normalizing
+}
+
+TEST(Resolve, NonConvexPolygonIsAnError) {
+  auto m = testing::load_mission_text("t.ltl",
+                                      "workspace [-2, 2] x [-2, 2]\nagent a single_integrator at (0, 0)\n"
+                                      "region P polygon vertices (0, 0) (1, 0) (0.2, 0.2) (0, 1)\nspec: F a.P\n");
+  EXPECT_FALSE(m.mission);
+  EXPECT_NE(m.errors.find("polygon 'P' is not convex"), std::string::npos) << m.errors;
+}
+
+TEST(Resolve, ParameterChecks) {
+  auto m = testing::load_mission_text("t.ltl",
+                                      "workspace [-2, 2] x [-2, 2]\nagent a single_integrator at (0, 0)\n"
+                                      "param rho = 1\nparam gamma = -1\nregion C circle center (0,0) radius 1\nspec: F a.C\n");
+  EXPECT_FALSE(m.mission);
+  EXPECT_NE(m.errors.find("rho must be in [0, 1), not 1"), std::string::npos) << m.errors;
+  EXPECT_NE(m.errors.find("gamma must be positive, not -1"), std::string::npos) << m.errors;
+}
+
+}  // namespace
+}  // namespace ltl2cbf::mission

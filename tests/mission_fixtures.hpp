@@ -1,0 +1,41 @@
+// Test helper: parse a mission from text, failing the test on diagnostics.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "ltl2cbf/mission/resolve.hpp"
+
+namespace ltl2cbf::testing {
+
+struct LoadedMission {
+  std::unique_ptr<ltl::FormulaFactory> factory = std::make_unique<ltl::FormulaFactory>();
+  std::unique_ptr<SourceBuffer> source;
+  std::optional<mission::Mission> mission;
+  std::string errors;
+};
+
+inline LoadedMission load_mission_text(const std::string& name, const std::string& text) {
+  LoadedMission m;
+  m.source = std::make_unique<SourceBuffer>(name, text);
+  Diagnostics d;
+  m.mission = mission::parse_mission(*m.factory, *m.source, d);
+  m.errors = format_diagnostics(d);
+  return m;
+}
+
+inline std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline LoadedMission load_spec(const std::string& file) {
+  return load_mission_text(file, read_file(std::string(LTL2CBF_SPECS) + "/" + file));
+}
+
+}  // namespace ltl2cbf::testing
