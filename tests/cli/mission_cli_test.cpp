@@ -71,3 +71,32 @@ TEST(MissionCli, InspectRejectsOtherFiles) {
 }
 
 }  // namespace
+
+namespace {
+
+// Every mission in specs/ compiles to a checked plan, except the two that
+// demonstrate errors, whose diagnostics are golden.
+TEST(MissionCli, EverySpec) {
+  const std::string specs = LTL2CBF_SPECS;
+  const std::string expected_dir = std::string(LTL2CBF_TEST_DIAGNOSTICS) + "/specs/";
+  int compiled = 0, failing = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(specs)) {
+    if (entry.path().extension() != ".ltl") continue;
+    const std::string name = entry.path().filename().string();
+    const std::string golden = expected_dir + entry.path().stem().string() + ".expected";
+    const Result r = run_in(specs, "check " + name);
+    if (std::filesystem::exists(golden)) {
+      ++failing;
+      EXPECT_EQ(r.status, 1) << name;
+      EXPECT_EQ(r.err, slurp(golden)) << name;
+    } else {
+      ++compiled;
+      EXPECT_EQ(r.status, 0) << name << "\n" << r.err;
+      EXPECT_NE(r.out.find(": ok: "), std::string::npos) << name;
+    }
+  }
+  EXPECT_GE(compiled, 9);
+  EXPECT_EQ(failing, 2);
+}
+
+}  // namespace

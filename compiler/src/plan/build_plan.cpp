@@ -144,6 +144,7 @@ class LassoSearch {
   }
 
   Cube letter(std::uint32_t node) const { return letters_[nodes_[node].letter]; }
+  std::uint32_t state(std::uint32_t node) const { return nodes_[node].state; }
 
  private:
   static constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -261,34 +262,92 @@ class LassoSearch {
   std::vector<std::uint32_t> init_;
 };
 
-/// Rebuilds the problems from the lasso's letters.
-void make_problems(Plan& plan) {
-  plan.prefix_problems.clear();
-  plan.cycle_problems.clear();
-  for (std::size_t j = 0; j + 1 < plan.prefix.size(); ++j)
-    plan.prefix_problems.push_back(make_problem(plan.prefix[j], plan.prefix[j + 1]));
-  Cube at = plan.prefix.back();
-  for (Cube next : plan.cycle) {
-    plan.cycle_problems.push_back(make_problem(at, next));
-    at = next;
+/// One step of a candidate lasso: from letter `from` to letter `to`, while
+/// the automaton waits in state `wait`.
+struct Step {
+  Cube from, to;
+  std::uint32_t wait;
+};
+
+/// Σ_j and Γ_j of a step. Σ keeps what both letters share (Definition 4) and
+/// also the literals of `from` that the waiting state's self-loop needs, so
+/// that the automaton can stay there while the robots move (Definition 4
+/// alone loses them when letters are partial); literals that `to` negates are
+/// left out. Γ is what `to` asks beyond Σ.
+ReachProblem problem_for(const Step& step, const BuchiAutomaton& a) {
+  Cube keep;
+  int best = -1;
+  for (const BuchiEdge& e : a.edges[step.wait]) {
+    if (e.target != step.wait || !(e.label & step.from).satisfiable()) continue;
+    const Cube k{e.label.pos & step.from.pos, e.label.neg & step.from.neg};
+    const int score = std::popcount(k.pos | k.neg);
+    if (score > best) {
+      best = score;
+      keep = k;
+    }
   }
+  ReachProblem p = make_problem(step.from, step.to);
+  keep.pos &= ~step.to.neg;
+  keep.neg &= ~step.to.pos;
+  p.safe = Cube{p.safe.pos | keep.pos, p.safe.neg | keep.neg};
+  p.goal = Cube{step.to.pos & ~p.safe.pos, step.to.neg & ~p.safe.neg};
+  return p;
 }
 
 bool implied_by(Cube x, Cube y) { return (x.pos & ~y.pos) == 0 && (x.neg & ~y.neg) == 0; }
 
-/// Drops letters that add nothing to the letter before them (steps with an
-/// empty goal, which only move the automaton): the neighbours then form one
-/// step, with the union of their safety literals. The cycle's entry and the
-/// initial letter stay.
-Plan without_empty_steps(Plan plan) {
-  for (std::size_t k = plan.prefix.size() - 1; k-- > 1;)
-    if (implied_by(plan.prefix[k], plan.prefix[k - 1])) plan.prefix.erase(plan.prefix.begin() + static_cast<std::ptrdiff_t>(k));
-  for (std::size_t k = plan.cycle.size() - 1; k-- > 0 && plan.cycle.size() > 1;) {
-    const Cube before = k == 0 ? plan.prefix.back() : plan.cycle[k - 1];
-    if (implied_by(plan.cycle[k], before)) plan.cycle.erase(plan.cycle.begin() + static_cast<std::ptrdiff_t>(k));
+/// Drops steps whose target letter the source letter already satisfies (they
+/// only move the automaton): the next step then starts from the earlier
+/// letter. The cycle keeps its last step, which closes it. Precondition: the
+/// cycle is not empty.
+void drop_empty_steps(std::vector<Step>& prefix, std::vector<Step>& cycle) {
+  for (std::size_t k = prefix.size() < 2 ? 0 : prefix.size() - 1; k-- > 0;)
+    if (implied_by(prefix[k].to, prefix[k].from)) {
+      prefix[k + 1].from = prefix[k].from;
+      prefix.erase(prefix.begin() + static_cast<std::ptrdiff_t>(k));
+    }
+  // A last prefix step that asks nothing goes too: its start letter already
+  // implies the cycle's entry, so the cycle can start from there.
+  if (!prefix.empty() && implied_by(prefix.back().to, prefix.back().from)) prefix.pop_back();
+  for (std::size_t k = cycle.size() - 1; k-- > 0;)
+    if (implied_by(cycle[k].to, cycle[k].from)) {
+      cycle[k + 1].from = cycle[k].from;
+      cycle.erase(cycle.begin() + static_cast<std::ptrdiff_t>(k));
+    }
+}
+
+/// Leave before entering: a step whose goal makes some propositions false and
+/// others true becomes two, the first making them false (mutual exclusion
+/// needs one robot out before the other comes in).
+std::vector<Step> split_leave_enter(const std::vector<Step>& steps, const BuchiAutomaton& a) {
+  std::vector<Step> out;
+  for (const Step& s : steps) {
+    const ReachProblem p = problem_for(s, a);
+    if (p.goal.neg && p.goal.pos) {
+      // Meanwhile, what is to become true and is false now stays false.
+      const Cube mid{p.safe.pos, p.safe.neg | p.goal.neg | (s.from.neg & p.goal.pos)};
+      out.push_back({s.from, mid, s.wait});
+      out.push_back({mid, s.to, s.wait});
+    } else {
+      out.push_back(s);
+    }
   }
-  make_problems(plan);
-  return plan;
+  return out;
+}
+
+void fill_plan(Plan& plan, const std::vector<Step>& prefix, const std::vector<Step>& cycle, const BuchiAutomaton& a) {
+  plan.prefix = {plan.initial_letter};
+  plan.prefix_problems.clear();
+  plan.cycle.clear();
+  plan.cycle_problems.clear();
+  for (const Step& s : prefix) {
+    plan.prefix.push_back(s.to);
+    plan.prefix_problems.push_back(problem_for(s, a));
+  }
+  for (const Step& s : cycle) {
+    plan.cycle.push_back(s.to);
+    plan.cycle_problems.push_back(problem_for(s, a));
+  }
 }
 
 }  // namespace
@@ -448,25 +507,33 @@ std::optional<Plan> build_plan(ltl::FormulaFactory& factory, const Mission& m, c
   int tried = 0;
   for (const auto& c : search.candidates()) {
     if (tried++ >= options.max_candidates) break;
-    plan.prefix = {initial};
-    for (std::uint32_t n : c.prefix) plan.prefix.push_back(search.letter(n));
-    // The first node read the initial letter itself: drop the duplicate.
-    plan.prefix.erase(plan.prefix.begin() + 1);
-    plan.cycle.clear();
-    for (std::uint32_t n : c.cycle) plan.cycle.push_back(search.letter(n));
-    make_problems(plan);
-    plan.cost = c.cost;
-    // The lasso without its empty steps first; as found, if that fails.
-    Plan merged = without_empty_steps(plan);
-    if (check_plan(merged, *negated.automaton, real)) return merged;
-    if (merged.cycle.size() != plan.cycle.size() || merged.prefix.size() != plan.prefix.size()) {
-      ++plan.lassos_rejected;
-      if (check_plan(plan, *negated.automaton, real)) return plan;
+    // Steps between consecutive nodes; the first node read the initial letter.
+    std::vector<Step> prefix, cycle;
+    for (std::size_t i = 0; i + 1 < c.prefix.size(); ++i)
+      prefix.push_back({search.letter(c.prefix[i]), search.letter(c.prefix[i + 1]), search.state(c.prefix[i])});
+    std::uint32_t at = c.prefix.back();
+    for (std::uint32_t n : c.cycle) {
+      cycle.push_back({search.letter(at), search.letter(n), search.state(at)});
+      at = n;
     }
-    ++plan.lassos_rejected;
+    plan.cost = c.cost;
+    // Variants, simplest first: without empty steps, then with leave-before-
+    // enter splits, then as found.
+    std::vector<Step> short_prefix = prefix, short_cycle = cycle;
+    drop_empty_steps(short_prefix, short_cycle);
+    const std::pair<std::vector<Step>, std::vector<Step>> variants[] = {
+        {short_prefix, short_cycle},
+        {split_leave_enter(short_prefix, pruned), split_leave_enter(short_cycle, pruned)},
+        {prefix, cycle},
+        {split_leave_enter(prefix, pruned), split_leave_enter(cycle, pruned)}};
+    for (const auto& [p, cy] : variants) {
+      fill_plan(plan, p, cy, pruned);
+      if (check_plan(plan, *negated.automaton, real)) return plan;
+      ++plan.lassos_rejected;
+    }
   }
   at_formula("no plan found: " + std::to_string(plan.lassos_rejected) +
-             " accepting lassos were tried and each allows traces that violate the formula");
+             " candidate lassos were tried and each allows traces that violate the formula");
   return std::nullopt;
 }
 
