@@ -15,6 +15,7 @@ add_library(ltl2cbf_compiler STATIC
   src/geometry/realizability.cpp
   src/plan/build_plan.cpp
   src/emit/plan_json.cpp
+  src/emit/plan_cpp.cpp
 )
 add_library(ltl2cbf::compiler ALIAS ltl2cbf_compiler)
 target_include_directories(ltl2cbf_compiler PUBLIC include)

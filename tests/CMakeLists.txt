@@ -21,9 +21,16 @@ ltl2cbf_test(ltl_tests
 ltl2cbf_test(automata_tests
   automata/cube_test.cpp automata/buchi_test.cpp automata/postprocess_test.cpp
   automata/translate_test.cpp automata/hoa_test.cpp)
+# The generated paper headers, built with the firmware's flags.
+add_library(generated_paper_firmware STATIC emit/generated_paper_firmware.cpp)
+target_include_directories(generated_paper_firmware PRIVATE ${PROJECT_SOURCE_DIR}/generated/paper)
+set_target_properties(generated_paper_firmware PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(generated_paper_firmware PRIVATE -fno-exceptions -fno-rtti -Wall -Wextra -Werror)
+
 ltl2cbf_test(mission_tests
   mission/expression_test.cpp mission/resolve_test.cpp geometry/realizability_test.cpp
-  plan/build_plan_test.cpp emit/plan_json_test.cpp)
+  plan/build_plan_test.cpp emit/plan_json_test.cpp emit/plan_cpp_test.cpp)
+target_link_libraries(mission_tests PRIVATE generated_paper_firmware)
 ltl2cbf_test(cli_tests cli/translate_cli_test.cpp cli/mission_cli_test.cpp)
 add_dependencies(cli_tests ltl2cbf)
 

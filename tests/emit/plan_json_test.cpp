@@ -25,7 +25,7 @@ TEST(PlanJson, DeterministicAndVersioned) {
   const std::string b = compile_to_json("paper.ltl");
   EXPECT_EQ(a, b);
   EXPECT_NE(a.find("\"schema\": \"ltl2cbf-plan\",\n  \"version\": 1,"), std::string::npos);
-  EXPECT_NE(a.find("\"formula\": \"G(F((r1.A & r2.B) & F(r1.C & r2.C)))\\n      & G(link & !r1.O & !r2.O)\""),
+  EXPECT_NE(a.find("\"formula\": \"G(F((r1.A & r2.B) & F(r1.C & r2.C))) & G(link & !r1.O & !r2.O)\""),
             std::string::npos);
   EXPECT_NE(a.find("\"lasso\": {"), std::string::npos);
   EXPECT_NE(a.find("\"gradient\": {\"r1.x\": "), std::string::npos);

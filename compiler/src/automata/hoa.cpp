@@ -1,5 +1,6 @@
 #include "ltl2cbf/automata/hoa.hpp"
 
+#include <algorithm>
 #include <ostream>
 
 namespace ltl2cbf::automata {
@@ -54,9 +55,13 @@ void print_dot(std::ostream& out, const BuchiAutomaton& a, const PrintOptions& o
     out << "  " << s << " [label=\"" << s << '"';
     if (a.accepting[s]) out << ", peripheries=2";
     out << "]\n";
-    for (const auto& [target, label] : a.merged_edges(s))
-      out << "  " << s << " -> " << target << " [label=" << quoted(named_label(label, a.propositions))
-          << "]\n";
+    for (const auto& [target, label] : a.merged_edges(s)) {
+      out << "  " << s << " -> " << target << " [label=" << quoted(named_label(label, a.propositions));
+      const std::pair<std::uint32_t, std::uint32_t> edge{s, target};
+      if (std::find(options.highlight.begin(), options.highlight.end(), edge) != options.highlight.end())
+        out << ", penwidth=3, color=\"#d62728\", fontcolor=\"#d62728\"";
+      out << "]\n";
+    }
   }
   out << "}\n";
 }

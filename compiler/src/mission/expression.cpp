@@ -143,6 +143,13 @@ std::string number_text(double v) {
   return std::string(buf, r.ptr);
 }
 
+// A C++ double literal: shortest round-trip text, with a point or exponent.
+std::string cpp_number(double v) {
+  std::string s = number_text(v);
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+
 }  // namespace
 
 std::string Expression::to_string(std::span<const std::string> names) const {
@@ -162,6 +169,24 @@ std::string Expression::to_string(std::span<const std::string> names) const {
     case Op::Sqrt: return "sqrt(" + args[0].to_string(names) + ")";
   }
   return "?";
+}
+
+std::string Expression::to_cpp() const {
+  auto paren = [](const Expression& e) { return "(" + e.to_cpp() + ")"; };
+  switch (op) {
+    case Op::Constant: return value < 0 ? "(" + cpp_number(value) + ")" : cpp_number(value);
+    case Op::Variable: return "x[" + std::to_string(variable) + "]";
+    case Op::Negate: return "-" + paren(args[0]);
+    case Op::Add: return paren(args[0]) + " + " + paren(args[1]);
+    case Op::Subtract: return paren(args[0]) + " - " + paren(args[1]);
+    case Op::Multiply: return paren(args[0]) + " * " + paren(args[1]);
+    case Op::Divide: return paren(args[0]) + " / " + paren(args[1]);
+    case Op::Power:
+      if (args[1].is_constant() && args[1].value == 2) return paren(args[0]) + " * " + paren(args[0]);
+      return "std::pow(" + args[0].to_cpp() + ", " + args[1].to_cpp() + ")";
+    case Op::Sqrt: return "std::sqrt(" + args[0].to_cpp() + ")";
+  }
+  return "0";
 }
 
 }  // namespace ltl2cbf::mission

@@ -343,6 +343,7 @@ class Resolver {
           return error(mv.span, "the matrix P is not positive definite (det = " + fmt(det) + ", p11 = " +
                                     fmt(r.P[0]) + "): h = 1 - (x-c)'P(x-c) would not describe a bounded region");
       }
+      for (double& v : r.P) v = v == 0 ? 0.0 : v;  // no -0 in the output
       // Half-widths of the bounding box: sqrt of the diagonal of P⁻¹.
       const double det = r.P[0] * r.P[3] - r.P[1] * r.P[2];
       const double hx = std::sqrt(r.P[3] / det), hy = std::sqrt(r.P[0] / det);
@@ -432,9 +433,13 @@ class Resolver {
     auto parsed = ltl::parse_formula(factory_, src_, range, diag_);
     if (!parsed) return;
     m_.formula = parsed.formula;
-    m_.formula_text = src_.text().substr(range.begin, range.end - range.begin);
-    while (!m_.formula_text.empty() && std::isspace(static_cast<unsigned char>(m_.formula_text.back())))
-      m_.formula_text.pop_back();
+    // The formula as written, on one line (continuation lines joined).
+    for (char ch : src_.text().substr(range.begin, range.end - range.begin)) {
+      const bool space = std::isspace(static_cast<unsigned char>(ch)) != 0;
+      if (space && (m_.formula_text.empty() || m_.formula_text.back() == ' ')) continue;
+      m_.formula_text += space ? ' ' : ch;
+    }
+    while (!m_.formula_text.empty() && m_.formula_text.back() == ' ') m_.formula_text.pop_back();
     m_.formula_range = range;
     std::set<std::string> reported;
     for (const ltl::ApOccurrence& occ : parsed.occurrences) {

@@ -517,6 +517,14 @@ std::optional<Plan> build_plan(ltl::FormulaFactory& factory, const Mission& m, c
       at = n;
     }
     plan.cost = c.cost;
+    plan.lasso_edges = {{pruned.initial, search.state(c.prefix.front())}};
+    {
+      std::vector<std::uint32_t> path = c.prefix;
+      path.insert(path.end(), c.cycle.begin(), c.cycle.end());
+      plan.lasso_edges.resize(1);
+      for (std::size_t i = 0; i + 1 < path.size(); ++i)
+        plan.lasso_edges.push_back({search.state(path[i]), search.state(path[i + 1])});
+    }
     // Variants, simplest first: without empty steps, then with leave-before-
     // enter splits, then as found.
     std::vector<Step> short_prefix = prefix, short_cycle = cycle;
@@ -528,7 +536,10 @@ std::optional<Plan> build_plan(ltl::FormulaFactory& factory, const Mission& m, c
         {split_leave_enter(prefix, pruned), split_leave_enter(cycle, pruned)}};
     for (const auto& [p, cy] : variants) {
       fill_plan(plan, p, cy, pruned);
-      if (check_plan(plan, *negated.automaton, real)) return plan;
+      if (check_plan(plan, *negated.automaton, real)) {
+        plan.automaton = pruned;
+        return plan;
+      }
       ++plan.lassos_rejected;
     }
   }

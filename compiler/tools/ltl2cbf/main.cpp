@@ -4,7 +4,7 @@
 //       LTL → state-based Büchi automaton, printed as HOA v1 (default), DOT, or
 //       one line `states,edges,time_us` per formula.
 //   ltl2cbf check MISSION.ltl            diagnostics only
-//   ltl2cbf compile MISSION.ltl [-o plan.json] [--dot automaton.dot]
+//   ltl2cbf compile MISSION.ltl [-o plan.json] [--emit-cpp DIR] [--dot automaton.dot]
 //   ltl2cbf inspect plan.json            a readable summary of a plan
 //
 // A thin driver: parsing, translation and printing are library calls; this
@@ -45,8 +45,9 @@ constexpr const char* kUsage =
     "  --stats     print 'states,edges,time_us' per formula\n"
     "\n"
     "ltl2cbf check MISSION.ltl\n"
-    "ltl2cbf compile MISSION.ltl [-o plan.json] [--dot automaton.dot]\n"
+    "ltl2cbf compile MISSION.ltl [-o plan.json] [--emit-cpp DIR] [--dot automaton.dot]\n"
     "  -o FILE     write the plan as JSON to FILE (default: standard output)\n"
+    "  --emit-cpp DIR  write plan_config.hpp and plan_data.hpp (C++17, for the runtime) into DIR\n"
     "  --dot FILE  write the Büchi automaton as Graphviz, the chosen lasso in bold\n"
     "ltl2cbf inspect plan.json\n";
 

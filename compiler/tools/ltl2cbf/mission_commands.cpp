@@ -2,6 +2,7 @@
 // plan::build_plan and emit::write_plan_json.
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -10,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "ltl2cbf/automata/hoa.hpp"
+#include "ltl2cbf/emit/plan_cpp.hpp"
 #include "ltl2cbf/emit/plan_json.hpp"
 #include "ltl2cbf/mission/resolve.hpp"
 #include "ltl2cbf/plan/plan.hpp"
@@ -62,17 +65,18 @@ int check_command(const std::vector<std::string>& args) {
 }
 
 int compile_command(const std::vector<std::string>& args) {
-  std::string input, output, dot;
+  std::string input, output, dot, cpp_dir;
   for (std::size_t i = 0; i < args.size(); ++i) {
-    if ((args[i] == "-o" || args[i] == "--dot") && i + 1 < args.size()) {
-      std::string& target = args[i] == "-o" ? output : dot;
+    if ((args[i] == "-o" || args[i] == "--dot" || args[i] == "--emit-cpp") && i + 1 < args.size()) {
+      std::string& target = args[i] == "-o" ? output : args[i] == "--dot" ? dot : cpp_dir;
       target = args[++i];
     }
     else if (!args[i].empty() && args[i][0] == '-') return fail("unknown option '" + args[i] + "'");
     else if (input.empty()) input = args[i];
     else return fail("more than one mission file");
   }
-  if (input.empty()) return fail("usage: ltl2cbf compile MISSION.ltl [-o plan.json] [--dot automaton.dot]");
+  if (input.empty())
+    return fail("usage: ltl2cbf compile MISSION.ltl [-o plan.json] [--emit-cpp DIR] [--dot automaton.dot]");
   ltl::FormulaFactory factory;
   Compiled c;
   if (!compile_file(input, factory, c)) return 1;
@@ -84,7 +88,22 @@ int compile_command(const std::vector<std::string>& args) {
     std::ofstream f(output, std::ios::binary);
     if (!(f << json.str())) return fail("cannot write '" + output + "'");
   }
-  if (!dot.empty()) return fail("--dot is not available yet");
+  if (!cpp_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(cpp_dir, ec);
+    for (const auto& file : emit::emit_cpp(*c.mission, *c.plan, input)) {
+      std::ofstream f(std::filesystem::path(cpp_dir) / file.name, std::ios::binary);
+      if (!(f << file.text)) return fail("cannot write '" + cpp_dir + "/" + file.name + "'");
+    }
+  }
+  if (!dot.empty()) {
+    std::ofstream f(dot, std::ios::binary);
+    automata::PrintOptions options;
+    options.name = c.mission->formula_text;
+    options.highlight = c.plan->lasso_edges;
+    automata::print_dot(f, c.plan->automaton, options);
+    if (!f) return fail("cannot write '" + dot + "'");
+  }
   return 0;
 }
 

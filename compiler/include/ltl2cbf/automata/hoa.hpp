@@ -4,6 +4,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include "ltl2cbf/automata/buchi.hpp"
 
@@ -12,6 +13,8 @@ namespace ltl2cbf::automata {
 struct PrintOptions {
   std::string name;  ///< `name:` header (HOA) / graph label (DOT); usually the formula
   bool stutter_invariant = true;  ///< true for automata of next-free formulas
+  /// DOT: (source, target) pairs drawn bold and colored (a lasso, say).
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> highlight;
 };
 
 /// HOA v1 with `acc-name: Buchi`, `Acceptance: 1 Inf(0)`, state-based

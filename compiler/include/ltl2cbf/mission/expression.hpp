@@ -34,6 +34,8 @@ struct Expression {
   bool is_constant() const { return op == Op::Constant; }
   /// Infix text with `names[v]` for variable v ("r1.x").
   std::string to_string(std::span<const std::string> names) const;
+  /// C++ expression text over `x[v]`, numbers printed to round-trip exactly.
+  std::string to_cpp() const;
 };
 
 }  // namespace ltl2cbf::mission

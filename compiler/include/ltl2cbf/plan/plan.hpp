@@ -36,6 +36,10 @@ struct Plan {
   /// initial letter; the cycle ends with the prefix's last letter (its entry).
   std::vector<Cube> prefix, cycle;
   std::vector<ReachProblem> prefix_problems, cycle_problems;
+  /// The automaton the lasso runs in (pruned of unrealizable edges), and the
+  /// (source, target) pairs of its edges that the lasso takes.
+  automata::BuchiAutomaton automaton;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> lasso_edges;
   double cost = 0;            ///< estimated travel (m) of the prefix and one cycle
   int lassos_rejected = 0;    ///< candidate lassos that failed the plan check
 };

@@ -1,0 +1,84 @@
+#include "ltl2cbf/emit/plan_cpp.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <sstream>
+
+#include "ltl2cbf/emit/plan_json.hpp"
+#include "mission_fixtures.hpp"
+
+extern "C" double ltl2cbf_paper_value(unsigned i, const double* x);
+extern "C" void ltl2cbf_paper_gradient(unsigned i, const double* x, double* g);
+extern "C" unsigned ltl2cbf_paper_num_problems();
+extern "C" unsigned ltl2cbf_paper_goal(unsigned j, unsigned k);
+extern "C" unsigned ltl2cbf_paper_goal_count(unsigned j);
+
+namespace ltl2cbf::emit {
+namespace {
+
+struct Compiled {
+  testing::LoadedMission m;
+  std::optional<plan::Plan> plan;
+};
+
+Compiled compile(const std::string& spec) {
+  Compiled c{testing::load_spec(spec), std::nullopt};
+  EXPECT_TRUE(c.m.mission) << c.m.errors;
+  Diagnostics d;
+  c.plan = plan::build_plan(*c.m.factory, *c.m.mission, *c.m.source, d);
+  EXPECT_TRUE(c.plan) << format_diagnostics(d);
+  return c;
+}
+
+// generated/paper/ is what `ltl2cbf compile specs/paper.ltl -o generated/paper/plan.json
+// --emit-cpp generated/paper` writes today, byte for byte.
+TEST(Generated, PaperIsUpToDate) {
+  Compiled c = compile("paper.ltl");
+  const std::string dir = std::string(LTL2CBF_SPECS) + "/../generated/paper/";
+  for (const auto& file : emit_cpp(*c.m.mission, *c.plan, "specs/paper.ltl"))
+    EXPECT_EQ(testing::read_file(dir + file.name), file.text)
+        << file.name << " is out of date: run build/ltl2cbf compile specs/paper.ltl -o generated/paper/plan.json "
+                        "--emit-cpp generated/paper";
+  std::ostringstream json;
+  write_plan_json(json, *c.m.mission, *c.plan);
+  EXPECT_EQ(testing::read_file(dir + "plan.json"), json.str()) << "plan.json is out of date";
+}
+
+TEST(Generated, PaperFunctionsMatchTheMission) {
+  Compiled c = compile("paper.ltl");
+  const auto& m = *c.m.mission;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> ux(-1.6, 1.6), uy(-1.0, 1.0);
+  for (int trial = 0; trial < 100; ++trial) {
+    std::vector<double> x{ux(rng), uy(rng), ux(rng), uy(rng)};
+    for (unsigned i = 0; i < m.propositions.size(); ++i) {
+      EXPECT_NEAR(ltl2cbf_paper_value(i, x.data()), m.value(i, x), 1e-12);
+      double g[4];
+      ltl2cbf_paper_gradient(i, x.data(), g);
+      for (int k = 0; k < 4; ++k) {
+        std::vector<double> xp = x, xm = x;
+        xp[static_cast<std::size_t>(k)] += 1e-6;
+        xm[static_cast<std::size_t>(k)] -= 1e-6;
+        EXPECT_NEAR(g[k], (m.value(i, xp) - m.value(i, xm)) / 2e-6, 1e-5) << "proposition " << i << " d/dx" << k;
+      }
+    }
+  }
+  // The tables agree with the plan.
+  ASSERT_EQ(ltl2cbf_paper_num_problems(), c.plan->prefix_problems.size() + c.plan->cycle_problems.size());
+  ASSERT_EQ(ltl2cbf_paper_goal_count(0), 2u);
+  EXPECT_EQ(m.propositions[ltl2cbf_paper_goal(0, 0)].name, "r1.A");
+  EXPECT_EQ(m.propositions[ltl2cbf_paper_goal(0, 1)].name, "r2.B");
+}
+
+TEST(Generated, EveryShapeEmits) {
+  Compiled c = compile("shapes.ltl");
+  const auto files = emit_cpp(*c.m.mission, *c.plan, "specs/shapes.ltl");
+  ASSERT_EQ(files.size(), 2u);
+  EXPECT_NE(files[1].text.find("inline double h_Tri_edge("), std::string::npos);
+  EXPECT_NE(files[1].text.find("inline double h_East(const double* p)"), std::string::npos);
+  EXPECT_EQ(files[1].text.find("- -"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ltl2cbf::emit
