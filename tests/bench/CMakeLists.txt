@@ -3,3 +3,7 @@ add_executable(translate_bench translate_bench.cpp)
 target_link_libraries(translate_bench PRIVATE ltl2cbf::compiler benchmark::benchmark)
 target_include_directories(translate_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(translate_bench PRIVATE LTL2CBF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+
+add_executable(compile_bench compile_bench.cpp)
+target_link_libraries(compile_bench PRIVATE ltl2cbf::compiler benchmark::benchmark)
+target_compile_definitions(compile_bench PRIVATE LTL2CBF_SPECS="${PROJECT_SOURCE_DIR}/specs")

@@ -67,7 +67,15 @@ void function(std::ostream& out, const Mission& m, std::size_t i, bool positive,
     out << ", \"agent\": " << str(m.agents[static_cast<std::size_t>(p.agent)].name) << ", \"region\": " << str(r.name);
     // h as used in the QP: h_r for "true", −h_r − ε for "false" (Remark 2).
     out << ", \"h\": " << (positive ? "\"h_" + r.name + "\"" : "\"-h_" + r.name + " - epsilon\"");
-    if (goal && positive) out << ", \"bound\": " << num(max_value(m, r));
+    if (goal) {
+      // M (the bound Theorem 1 needs) and Proposition 1's time for this
+      // function alone, from its worst value in the workspace.
+      const double worst = positive ? min_value(m, r) : -max_value(m, r) - m.params.epsilon;
+      const double rho = m.params.rho;
+      out << ", \"bound\": " << num(positive ? max_value(m, r) : -min_value(m, r) - m.params.epsilon)
+          << ", \"time_bound_alone\": "
+          << num(worst >= 0 ? 0.0 : std::pow(-worst, 1 - rho) / (m.params.gamma * (1 - rho)));
+    }
   } else {
     out << ", \"constraint\": " << str(p.name);
     out << ", \"h\": " << (positive ? "\"h_" + p.name + "\"" : "\"-h_" + p.name + " - epsilon\"");

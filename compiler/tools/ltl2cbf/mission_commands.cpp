@@ -4,6 +4,7 @@
 #include <boost/property_tree/ptree.hpp>
 #include <filesystem>
 #include <fstream>
+#include <cstdio>
 #include <iostream>
 #include <iterator>
 #include <optional>
@@ -132,7 +133,9 @@ void problems_text(std::ostream& out, const boost::property_tree::ptree& list, c
     out << "    safe  Σ: " << functions_text(p.get_child("safe")) << "\n";
     out << "    QP rows: 1 composite reach row over " << p.get_child("goal").size()
         << " goal function(s) (Theorem 1), " << p.get_child("safe").size() << " invariance row(s) (19)\n";
-    out << "    time bound (worst start in the workspace): " << p.get<std::string>("time_bound.composite") << " s\n";
+    char bound[32];
+    std::snprintf(bound, sizeof bound, "%.4g", p.get<double>("time_bound.composite"));
+    out << "    time bound (Theorem 1, worst start in the workspace): " << bound << " s\n";
   }
 }
 
