@@ -1,0 +1,102 @@
+// check / compile / inspect through the real binary; golden diagnostics for
+// every tests/diagnostics/missions/<case>.ltl (stderr == <case>.expected).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs the binary in `dir` so that file names in messages are relative.
+Result run_in(const std::string& dir, const std::string& args) {
+  const auto tmp = std::filesystem::temp_directory_path() / ("ltl2cbf_mcli_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(tmp);
+  const std::string out = (tmp / "out").string(), err = (tmp / "err").string();
+  const std::string cmd = "cd '" + dir + "' && '" + LTL2CBF_BINARY + "' " + args + " </dev/null >'" + out + "' 2>'" + err + "'";
+  const int raw = std::system(cmd.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+}
+
+TEST(MissionCli, GoldenDiagnostics) {
+  const std::string dir = std::string(LTL2CBF_TEST_DIAGNOSTICS) + "/missions";
+  int cases = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".ltl") continue;
+    ++cases;
+    const std::string name = entry.path().filename().string();
+    const Result r = run_in(dir, "check " + name);
+    std::filesystem::path golden = entry.path();
+    golden.replace_extension(".expected");
+    EXPECT_EQ(r.status, 1) << name;
+    EXPECT_EQ(r.err, slurp(golden.string())) << name;
+  }
+  EXPECT_GE(cases, 15);
+}
+
+TEST(MissionCli, CompileAndInspectThePaper) {
+  const std::string root = std::string(LTL2CBF_SPECS) + "/..";
+  const auto tmp = std::filesystem::temp_directory_path() / ("ltl2cbf_plan_" + std::to_string(::getpid()) + ".json");
+  const Result c = run_in(root, "compile specs/paper.ltl -o '" + tmp.string() + "'");
+  ASSERT_EQ(c.status, 0) << c.err;
+  const Result i = run_in(root, "inspect '" + tmp.string() + "'");
+  ASSERT_EQ(i.status, 0) << i.err;
+  EXPECT_NE(i.out.find("goal  Γ: r1.A, r2.B\n    safe  Σ: link, !r1.O, !r2.O"), std::string::npos) << i.out;
+  EXPECT_NE(i.out.find("goal  Γ: r1.C, r2.C\n    safe  Σ: link, !r1.O, !r2.O"), std::string::npos) << i.out;
+  const Result k = run_in(root, "check specs/paper.ltl");
+  EXPECT_EQ(k.status, 0);
+  EXPECT_EQ(k.out, "specs/paper.ltl: ok: 3-state automaton, a plan of 1 + 2 problems (cycle)\n");
+}
+
+TEST(MissionCli, InspectRejectsOtherFiles) {
+  const std::string root = std::string(LTL2CBF_SPECS);
+  const Result r = run_in(root, "inspect paper.ltl");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("cannot read plan 'paper.ltl'"), std::string::npos) << r.err;
+}
+
+}  // namespace
+
+namespace {
+
+// Every mission in specs/ compiles to a checked plan, except the two that
+// demonstrate errors, whose diagnostics are golden.
+TEST(MissionCli, EverySpec) {
+  const std::string specs = LTL2CBF_SPECS;
+  const std::string expected_dir = std::string(LTL2CBF_TEST_DIAGNOSTICS) + "/specs/";
+  int compiled = 0, failing = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(specs)) {
+    if (entry.path().extension() != ".ltl") continue;
+    const std::string name = entry.path().filename().string();
+    const std::string golden = expected_dir + entry.path().stem().string() + ".expected";
+    const Result r = run_in(specs, "check " + name);
+    if (std::filesystem::exists(golden)) {
+      ++failing;
+      EXPECT_EQ(r.status, 1) << name;
+      EXPECT_EQ(r.err, slurp(golden)) << name;
+    } else {
+      ++compiled;
+      EXPECT_EQ(r.status, 0) << name << "\n" << r.err;
+      EXPECT_NE(r.out.find(": ok: "), std::string::npos) << name;
+    }
+  }
+  EXPECT_GE(compiled, 9);
+  EXPECT_EQ(failing, 2);
+}
+
+}  // namespace
