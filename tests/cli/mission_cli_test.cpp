@@ -2,6 +2,8 @@
 // every tests/diagnostics/missions/<case>.ltl (stderr == <case>.expected).
 #include <gtest/gtest.h>
 
+#include "cli/run_cli.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -11,27 +13,10 @@
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
+using ltl2cbf::testing::slurp;
+using Result = ltl2cbf::testing::CliResult;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// Runs the binary in `dir` so that file names in messages are relative.
-Result run_in(const std::string& dir, const std::string& args) {
-  const auto tmp = std::filesystem::temp_directory_path() / ("ltl2cbf_mcli_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(tmp);
-  const std::string out = (tmp / "out").string(), err = (tmp / "err").string();
-  const std::string cmd = "cd '" + dir + "' && '" + LTL2CBF_BINARY + "' " + args + " </dev/null >'" + out + "' 2>'" + err + "'";
-  const int raw = std::system(cmd.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-}
+Result run_in(const std::string& dir, const std::string& args) { return ltl2cbf::testing::run_cli(dir, args); }
 
 TEST(MissionCli, GoldenDiagnostics) {
   const std::string dir = std::string(LTL2CBF_TEST_DIAGNOSTICS) + "/missions";
@@ -97,6 +82,36 @@ TEST(MissionCli, EverySpec) {
   }
   EXPECT_GE(compiled, 9);
   EXPECT_EQ(failing, 2);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(MissionCli, EmitCppAndDot) {
+  const std::string root = std::string(LTL2CBF_SPECS) + "/..";
+  const auto dir = std::filesystem::temp_directory_path() / ("ltl2cbf_emit_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const std::string dot = (dir / "paper.dot").string();
+  const Result r = run_in(root, "compile specs/paper.ltl -o /dev/null --emit-cpp '" + (dir / "gen").string() +
+                                    "' --dot '" + dot + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(slurp((dir / "gen" / "plan_data.hpp").string()), slurp(root + "/generated/paper/plan_data.hpp"));
+  EXPECT_EQ(slurp((dir / "gen" / "plan_config.hpp").string()), slurp(root + "/generated/paper/plan_config.hpp"));
+  const std::string graph = slurp(dot);
+  EXPECT_EQ(graph.rfind("digraph", 0), 0u);
+  // The lasso's edges are drawn in red: at least the cycle's two.
+  std::size_t red = 0;
+  for (std::size_t at = 0; (at = graph.find("color=\"#d62728\"", at)) != std::string::npos; ++at) ++red;
+  EXPECT_GE(red, 2u);
+}
+
+TEST(MissionCli, CompileErrorsExitWithOne) {
+  const std::string root = std::string(LTL2CBF_SPECS);
+  EXPECT_EQ(run_in(root, "compile").status, 1);
+  EXPECT_EQ(run_in(root, "compile nonexistent.ltl").status, 1);
+  EXPECT_EQ(run_in(root, "compile unsatisfiable.ltl -o /dev/null").status, 1);
+  EXPECT_EQ(run_in(root, "compile paper.ltl --bogus").status, 1);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 // with -F and its stderr must equal <case>.expected (exit status 1).
 #include <gtest/gtest.h>
 
+#include "cli/run_cli.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -12,30 +14,11 @@
 
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ltl2cbf::testing::slurp;
+using CliRun = ltl2cbf::testing::CliResult;
 
 CliRun run(const std::string& args, const std::string& stdin_text = "") {
-  const auto dir = std::filesystem::temp_directory_path() / ("ltl2cbf_cli_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string in = (dir / "in").string(), out = (dir / "out").string(), err = (dir / "err").string();
-  std::ofstream(in, std::ios::binary) << stdin_text;
-  const std::string cmd = std::string("'") + LTL2CBF_BINARY + "' " + args + " <'" + in + "' >'" + out + "' 2>'" + err + "'";
-  const int raw = std::system(cmd.c_str());
-  CliRun r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+  return ltl2cbf::testing::run_cli(".", args, stdin_text);
 }
 
 TEST(TranslateCli, PaperFormulaPrintsHoa) {

@@ -89,6 +89,48 @@ inline std::string describe_token(Iterator p, Iterator end, Iterator& token_end)
 }
 
 
+/// Runs `rule` over the whole of `text` with `skipper`, turning every way of
+/// failing into `error`: a failed expectation ("expected X, found Y"), a
+/// semantic error, no match (`no_match(token)`) or trailing input
+/// (`trailing(token)`). Shared by the LTL and mission parsers.
+template <class Rule, class Skipper, class Attribute, class NoMatch, class Trailing>
+bool run_parser(std::string_view text, Rule const& rule, Skipper const& skipper, Attribute& out,
+                LtlSyntaxError& error, NoMatch&& no_match, Trailing&& trailing) {
+  namespace x3 = boost::spirit::x3;
+  const Iterator begin = text.data();
+  const Iterator end = begin + text.size();
+  Iterator first = begin;
+  ParseState state{begin, 0};
+  auto const parser = x3::with<state_tag>(std::ref(state))[rule];
+  auto skip = [&](Iterator p) {
+    x3::parse(p, end, *skipper);
+    return p;
+  };
+  auto fail = [&](Iterator at, Iterator at_end, std::string message) {
+    error.begin = static_cast<std::size_t>(at - begin);
+    error.end = static_cast<std::size_t>(std::max(at_end, at) - begin);
+    error.message = std::move(message);
+    return false;
+  };
+  try {
+    out = Attribute{};
+    const bool ok = x3::phrase_parse(first, end, parser, skipper, out);
+    first = skip(first);
+    Iterator token_end = first;
+    const std::string token = describe_token(first, end, token_end);
+    if (!ok) return fail(first, token_end, no_match(token));
+    if (first != end) return fail(first, token_end, trailing(token));
+    return true;
+  } catch (x3::expectation_failure<Iterator> const& e) {
+    Iterator at = skip(e.where());
+    Iterator token_end = at;
+    const std::string token = describe_token(at, end, token_end);
+    return fail(at, token_end, "expected " + e.which() + ", found " + token);
+  } catch (SemanticError const& e) {
+    return fail(e.begin, e.end, e.message);
+  }
+}
+
 // --- Recursion guard ---------------------------------------------------------
 // Every recursive path of the grammar passes through a guarded rule, so the
 // count of active guarded frames bounds the parser's stack depth.
