@@ -1,0 +1,82 @@
+// The QP solver against the exact optima of real CBF-QP sequences (2, 10 and
+// 100 robots), cold and warm started.
+#include "ltl2cbf_rt/identity_qp.hpp"
+
+#include <gtest/gtest.h>
+
+#include "ltl2cbf_rt/host/to_string.hpp"
+#include "runtime/qp_data.hpp"
+
+namespace ltl2cbf::rt {
+namespace {
+
+void check_sequence(const char* file) {
+  const auto seq = testing::load_qp_sequence(std::string(LTL2CBF_TEST_DATA) + "/qp/" + file);
+  ASSERT_EQ(seq.steps.size(), 100u) << file;
+  for (bool warm : {false, true}) {
+    IdentityQp<> qp;
+    ASSERT_EQ(qp.setup(seq.n), QpStatus::kSolved);
+    double worst = 0;
+    for (std::size_t k = 0; k < seq.steps.size(); ++k) {
+      const auto& st = seq.steps[k];
+      const QpStatus status = qp.solve(st.A, st.b, st.f, seq.box ? seq.umax : 0.0, warm);
+      ASSERT_EQ(status, QpStatus::kSolved) << file << " step " << k << ": " << to_string(status);
+      worst = std::max(worst, (qp.solution() - st.xref).cwiseAbs().maxCoeff());
+    }
+    EXPECT_LT(worst, 1e-9) << file << (warm ? " warm" : " cold");
+  }
+}
+
+TEST(IdentityQp, SmallSequence) { check_sequence("S.bin"); }
+TEST(IdentityQp, SmallWithBoxSequence) { check_sequence("Sb.bin"); }
+TEST(IdentityQp, TenRobots) { check_sequence("M.bin"); }
+TEST(IdentityQp, HundredRobots) { check_sequence("L.bin"); }
+
+TEST(IdentityQp, UnconstrainedOptimumIsMinusF) {
+  IdentityQp<4> qp;
+  ASSERT_EQ(qp.setup(2), QpStatus::kSolved);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> A(1, 2);
+  A << 1, 0;
+  Eigen::VectorXd b(1), f(2);
+  b << -10;
+  f << 1, -2;
+  ASSERT_EQ(qp.solve(A, b, f, 0, false), QpStatus::kSolved);
+  EXPECT_NEAR(qp.solution()(0), -1, 1e-15);
+  EXPECT_NEAR(qp.solution()(1), 2, 1e-15);
+  EXPECT_EQ(qp.active_count(), 0);
+}
+
+TEST(IdentityQp, ProjectionOntoAHalfPlaneAndABox) {
+  IdentityQp<3> qp;
+  ASSERT_EQ(qp.setup(2), QpStatus::kSolved);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> A(1, 2);
+  A << 1, 1;  // u0 + u1 >= 2
+  Eigen::VectorXd b(1), f = Eigen::VectorXd::Zero(2);
+  b << 2;
+  ASSERT_EQ(qp.solve(A, b, f, 0, false), QpStatus::kSolved);
+  EXPECT_NEAR(qp.solution()(0), 1, 1e-14);
+  EXPECT_NEAR(qp.solution()(1), 1, 1e-14);
+  // With |u_k| <= 0.8 the half-plane cannot be reached.
+  EXPECT_EQ(qp.solve(A, b, f, 0.8, false), QpStatus::kInfeasible);
+  // Contradictory rows: u0 >= 1 and -u0 >= 0.
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> C(2, 2);
+  C << 1, 0, -1, 0;
+  Eigen::VectorXd c(2);
+  c << 1, 0;
+  EXPECT_EQ(qp.solve(C, c, f, 0, false), QpStatus::kInfeasible);
+}
+
+TEST(IdentityQp, CapacityIsChecked) {
+  IdentityQp<2> qp;
+  EXPECT_EQ(qp.setup(3), QpStatus::kInvalidInput);
+  ASSERT_EQ(qp.setup(2), QpStatus::kSolved);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> A(1, 3);
+  A.setOnes();
+  Eigen::VectorXd b(1), f(3);
+  b.setZero();
+  f.setZero();
+  EXPECT_EQ(qp.solve(A, b, f, 0, false), QpStatus::kInvalidInput);
+}
+
+}  // namespace
+}  // namespace ltl2cbf::rt

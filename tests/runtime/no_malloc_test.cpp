@@ -1,0 +1,74 @@
+// The runtime allocates nothing after setup: every control-step solve runs
+// with Eigen's allocation check armed (EIGEN_RUNTIME_NO_MALLOC) and with
+// malloc itself wrapped (-Wl,--wrap=malloc) and operator new replaced, to
+// count any allocation at all.
+#define EIGEN_RUNTIME_NO_MALLOC
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+
+#include "ltl2cbf_rt/identity_qp.hpp"
+#include "runtime/qp_data.hpp"
+
+extern "C" void* __real_malloc(std::size_t size);
+static std::atomic<long> g_mallocs{0};
+extern "C" void* __wrap_malloc(std::size_t size) {
+  g_mallocs.fetch_add(1, std::memory_order_relaxed);
+  return __real_malloc(size);
+}
+
+// operator new lives in libstdc++, whose own malloc calls the wrap does not
+// see: replace it too.
+void* operator new(std::size_t size) {
+  g_mallocs.fetch_add(1, std::memory_order_relaxed);
+  void* p = __real_malloc(size == 0 ? 1 : size);
+  if (!p) std::abort();
+  return p;
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace ltl2cbf::rt {
+namespace {
+
+TEST(NoMalloc, SolveAllocatesNothingAfterSetup) {
+  for (const char* file : {"S.bin", "Sb.bin", "M.bin", "L.bin"}) {
+    const auto seq = testing::load_qp_sequence(std::string(LTL2CBF_TEST_DATA) + "/qp/" + file);
+    ASSERT_FALSE(seq.steps.empty()) << file;
+    IdentityQp<> qp;
+    ASSERT_EQ(qp.setup(seq.n), QpStatus::kSolved);
+    long solved = 0;
+    const long before = g_mallocs.load();
+    Eigen::internal::set_is_malloc_allowed(false);
+    for (const auto& st : seq.steps)
+      for (bool warm : {false, true}) solved += qp.solve(st.A, st.b, st.f, seq.box ? seq.umax : 0.0, warm) == QpStatus::kSolved;
+    Eigen::internal::set_is_malloc_allowed(true);
+    EXPECT_EQ(g_mallocs.load() - before, 0) << file;
+    EXPECT_EQ(solved, 200) << file;
+  }
+}
+
+TEST(NoMalloc, TheWrapCountsAllocations) {
+  // The check itself works: a heap allocation is seen.
+  void* (*volatile allocate)(std::size_t) = std::malloc;
+  const long before = g_mallocs.load();
+  void* p = allocate(64);
+  std::free(p);
+  void* q = ::operator new(16);  // a call, not a new-expression: not elided
+  ::operator delete(q);
+  EXPECT_EQ(g_mallocs.load() - before, 2);
+}
+
+TEST(NoMalloc, FixedCapacitySetupDoesNotAllocate) {
+  const long before = g_mallocs.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  IdentityQp<8> qp;
+  const QpStatus s = qp.setup(4);
+  Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_EQ(s, QpStatus::kSolved);
+  EXPECT_EQ(g_mallocs.load() - before, 0);
+}
+
+}  // namespace
+}  // namespace ltl2cbf::rt
