@@ -149,4 +149,20 @@ inline void proposition_gradient(std::size_t i, const double* x, double* g) {
   }
 }
 
+/// Everything above as one type, the template argument of the runtime's Executor.
+struct Plan {
+  static constexpr std::size_t kNumAgents = ltl2cbf::generated::paper::kNumAgents;
+  static constexpr std::size_t kStateDim = ltl2cbf::generated::paper::kStateDim;
+  static constexpr std::size_t kNumPropositions = ltl2cbf::generated::paper::kNumPropositions;
+  static constexpr std::size_t kNumProblems = ltl2cbf::generated::paper::kNumProblems;
+  static constexpr std::size_t kFirstCycleProblem = ltl2cbf::generated::paper::kFirstCycleProblem;
+  static constexpr std::size_t kMaxGoals = ltl2cbf::generated::paper::kMaxGoals;
+  static constexpr std::size_t kMaxSafe = ltl2cbf::generated::paper::kMaxSafe;
+  static const Parameters& parameters() { return kParameters; }
+  static const Agent& agent(std::size_t i) { return kAgents[i]; }
+  static const Problem& problem(std::size_t j) { return kProblems[j]; }
+  static double value(std::size_t i, const double* x) { return proposition_value(i, x); }
+  static void gradient(std::size_t i, const double* x, double* g) { proposition_gradient(i, x, g); }
+};
+
 }  // namespace ltl2cbf::generated::paper

@@ -7,3 +7,8 @@ target_compile_definitions(translate_bench PRIVATE LTL2CBF_TEST_DATA="${CMAKE_CU
 add_executable(compile_bench compile_bench.cpp)
 target_link_libraries(compile_bench PRIVATE ltl2cbf::compiler benchmark::benchmark)
 target_compile_definitions(compile_bench PRIVATE LTL2CBF_SPECS="${PROJECT_SOURCE_DIR}/specs")
+
+add_executable(qp_bench qp_bench.cpp)
+target_link_libraries(qp_bench PRIVATE ltl2cbf::runtime benchmark::benchmark)
+target_include_directories(qp_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(qp_bench PRIVATE LTL2CBF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")

@@ -8,7 +8,9 @@
 #include <atomic>
 #include <cstdlib>
 
+#include "ltl2cbf_rt/executor.hpp"
 #include "ltl2cbf_rt/identity_qp.hpp"
+#include "plan_data.hpp"
 #include "runtime/qp_data.hpp"
 
 extern "C" void* __real_malloc(std::size_t size);
@@ -47,6 +49,25 @@ TEST(NoMalloc, SolveAllocatesNothingAfterSetup) {
     EXPECT_EQ(g_mallocs.load() - before, 0) << file;
     EXPECT_EQ(solved, 200) << file;
   }
+}
+
+TEST(NoMalloc, ExecutorStepsAllocateNothing) {
+  using Paper = ltl2cbf::generated::paper::Plan;
+  const long before = g_mallocs.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  Executor<Paper> exec;  // fixed capacities: even construction is heap-free
+  double x[Paper::kStateDim], u[Paper::kStateDim];
+  for (std::size_t i = 0; i < Paper::kNumAgents; ++i) {
+    x[2 * i] = Paper::agent(i).x0;
+    x[2 * i + 1] = Paper::agent(i).y0;
+  }
+  for (int k = 0; k < 20000; ++k) {
+    exec.step(x, u);
+    for (std::size_t c = 0; c < Paper::kStateDim; ++c) x[c] += Paper::parameters().dt * u[c];
+  }
+  Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_EQ(g_mallocs.load() - before, 0);
+  EXPECT_GT(exec.problem(), 0u);  // it got somewhere
 }
 
 TEST(NoMalloc, TheWrapCountsAllocations) {

@@ -215,6 +215,21 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
            << "(x, g); return;\n";
   }
   data << "    default: return;\n  }\n}\n\n";
+  data << "/// Everything above as one type, the template argument of the runtime's Executor.\n";
+  data << "struct Plan {\n"
+       << "  static constexpr std::size_t kNumAgents = " << ns << "::kNumAgents;\n"
+       << "  static constexpr std::size_t kStateDim = " << ns << "::kStateDim;\n"
+       << "  static constexpr std::size_t kNumPropositions = " << ns << "::kNumPropositions;\n"
+       << "  static constexpr std::size_t kNumProblems = " << ns << "::kNumProblems;\n"
+       << "  static constexpr std::size_t kFirstCycleProblem = " << ns << "::kFirstCycleProblem;\n"
+       << "  static constexpr std::size_t kMaxGoals = " << ns << "::kMaxGoals;\n"
+       << "  static constexpr std::size_t kMaxSafe = " << ns << "::kMaxSafe;\n"
+       << "  static const Parameters& parameters() { return kParameters; }\n"
+       << "  static const Agent& agent(std::size_t i) { return kAgents[i]; }\n"
+       << "  static const Problem& problem(std::size_t j) { return kProblems[j]; }\n"
+       << "  static double value(std::size_t i, const double* x) { return proposition_value(i, x); }\n"
+       << "  static void gradient(std::size_t i, const double* x, double* g) { proposition_gradient(i, x, g); }\n"
+       << "};\n\n";
   data << "}  // namespace " << ns << "\n";
   return {{"plan_config.hpp", config.str()}, {"plan_data.hpp", data.str()}};
 }

@@ -1,0 +1,201 @@
+// Executes a compiled plan: holds the active reachability problem R_j =
+// (Σ_j, Γ_j), switches when Γ_j holds, loops the cycle forever, and each
+// control step solves the minimum-energy CBF-QP of the paper:
+//
+//   minimise ‖u‖²  subject to
+//     Σ_i α ∇ℓ_i(x)ᵀ u ≥ −γ · sign(min_i ℓ_i(x) − δ)      composite reach row, Theorem 1 (goals of Γ_j)
+//     ∇ℓ_k(x)ᵀ u ≥ −γ · sign(ℓ_k(x)) · |ℓ_k(x)|^ρ          finite-time invariance (19), for Σ_j
+//                                                         (ℓ_k − δ/2 for literals that must stay true)
+//     |u_c| ≤ v_max                                       speed bounds, when every agent has one
+//
+// for single integrators ẋ_i = u_i, where ℓ = h for a literal that must be
+// true and ℓ = −h − ε for one that must be false (Remark 2). δ is the
+// switching margin: the goal counts as reached at min ℓ_i ≥ δ, so that noise
+// at the boundary cannot bounce the executor between problems.
+//
+// When the QP is infeasible the safety rows stay hard and the reach row gets
+// a slack of least violation (status kReachRelaxed); when even the safety
+// rows conflict the input is zero (kSafetyInfeasible). Progress Σ α ℓ_i that
+// does not rise for `stall_time` seconds is reported as kStalled.
+//
+// `Plan` is the generated `ltl2cbf::generated::<mission>::Plan`. No heap, no
+// exceptions: sizes come from the plan.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <cstddef>
+
+#include "ltl2cbf_rt/identity_qp.hpp"
+#include "ltl2cbf_rt/status.hpp"
+
+namespace ltl2cbf::rt {
+
+enum class StepStatus : unsigned char {
+  kTracking = 0,           ///< the QP was solved as stated
+  kSwitched = 1,           ///< the previous problem's goal was reached; the next one is active
+  kReachRelaxed = 2,       ///< the reach row was relaxed (safety kept)
+  kSafetyInfeasible = 3,   ///< the safety rows have no common solution; u = 0
+  kStalled = 4,            ///< no composite progress for stall_time
+};
+
+struct ExecutorOptions {
+  double switch_margin = 1e-3;  ///< δ
+  double stall_time = 10.0;     ///< s without progress before kStalled
+};
+
+template <class Plan>
+class Executor {
+ public:
+  static constexpr int kN = static_cast<int>(Plan::kStateDim);
+  static constexpr int kVariables = kN + 1;  // u and the reach row's slack
+  static constexpr int kRows = 1 + static_cast<int>(Plan::kMaxSafe) + 2 * kN;
+  using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, kRows, kVariables>;
+  using RowVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kRows, 1>;
+  using VarVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kVariables, 1>;
+
+  explicit Executor(ExecutorOptions options = {}) : options_(options) {
+    qp_.setup(kVariables);
+    A_.resize(kRows, kVariables);
+    b_.resize(kRows);
+    f_ = VarVector::Zero(kVariables);
+    speed_ = -1;
+    for (std::size_t i = 0; i < Plan::kNumAgents; ++i) {
+      const double v = Plan::agent(i).max_speed;
+      if (v <= 0) {
+        speed_ = -1;
+        break;
+      }
+      speed_ = speed_ < 0 ? v : (v < speed_ ? v : speed_);
+    }
+  }
+
+  /// One control period at the stacked state `x` (kStateDim values): switches
+  /// problems whose goal holds, then writes the input into `u` (kStateDim).
+  StepStatus step(const double* x, double* u) {
+    StepStatus status = StepStatus::kTracking;
+    for (std::size_t k = 0; k < Plan::kNumProblems && goal_reached(x); ++k) {
+      advance();
+      status = StepStatus::kSwitched;
+    }
+    time_in_problem_ += Plan::parameters().dt;
+    const auto& p = Plan::problem(problem_);
+    const double gamma = Plan::parameters().gamma, rho = Plan::parameters().rho;
+    int rows = 0;
+    A_.setZero();
+    // Composite reach row (Theorem 1).
+    int reach_row = -1;
+    if (p.goal_count > 0) {
+      double lowest = 1e300;
+      for (std::size_t i = 0; i < p.goal_count; ++i) {
+        add_gradient(p.goal[i], x, rows, Plan::parameters().alpha);
+        const double l = literal(p.goal[i], x);
+        lowest = l < lowest ? l : lowest;
+      }
+      b_(rows) = -gamma * sign(lowest - options_.switch_margin);
+      reach_row = rows++;
+    }
+    // Finite-time invariance rows (19). Literals that must stay true are kept
+    // with half the switching margin, so that sampling (x changes between
+    // control steps) cannot take h below 0; those that must stay false have
+    // Remark 2's ε already.
+    for (std::size_t i = 0; i < p.safe_count; ++i) {
+      add_gradient(p.safe[i], x, rows, 1.0);
+      const double l = literal(p.safe[i], x) - (p.safe[i].sense > 0 ? 0.5 * options_.switch_margin : 0.0);
+      b_(rows) = -gamma * sign(l) * std::pow(std::abs(l), rho);
+      ++rows;
+    }
+    // Speed bounds as rows, so that they never bind the slack.
+    if (speed_ > 0)
+      for (int c = 0; c < kN; ++c) {
+        A_(rows, c) = 1;
+        b_(rows++) = -speed_;
+        A_(rows, c) = -1;
+        b_(rows++) = -speed_;
+      }
+    const auto A = A_.topRows(rows);
+    const auto b = b_.head(rows);
+    qp_status_ = qp_.solve(A, b, f_, 0.0, true);
+    if (qp_status_ != QpStatus::kSolved && reach_row >= 0) {
+      // Relax the reach row: its slack σ = s/√W costs ½Wσ² (W = 1e6).
+      A_(reach_row, kN) = 1e-3;
+      qp_status_ = qp_.solve(A_.topRows(rows), b_.head(rows), f_, 0.0, false);
+      A_(reach_row, kN) = 0;
+      if (qp_status_ == QpStatus::kSolved && status == StepStatus::kTracking) status = StepStatus::kReachRelaxed;
+    }
+    if (qp_status_ != QpStatus::kSolved) {
+      for (int c = 0; c < kN; ++c) u[c] = 0;
+      return StepStatus::kSafetyInfeasible;
+    }
+    for (int c = 0; c < kN; ++c) u[c] = qp_.solution()(c);
+    // Progress of the composite barrier.
+    double progress = 0;
+    for (std::size_t i = 0; i < p.goal_count; ++i) progress += Plan::parameters().alpha * literal(p.goal[i], x);
+    if (progress > best_progress_ + 1e-9) {
+      best_progress_ = progress;
+      last_progress_time_ = time_in_problem_;
+    } else if (p.goal_count > 0 && time_in_problem_ - last_progress_time_ > options_.stall_time &&
+               status == StepStatus::kTracking) {
+      status = StepStatus::kStalled;
+    }
+    return status;
+  }
+
+  /// The active problem's index into Plan::problem().
+  std::size_t problem() const { return problem_; }
+  /// How many times the cycle was completed.
+  std::size_t cycles_completed() const { return cycles_; }
+  /// Seconds spent in the active problem (control periods × dt).
+  double time_in_problem() const { return time_in_problem_; }
+  QpStatus qp_status() const { return qp_status_; }
+  /// ℓ of a literal: h for "true", −h − ε for "false".
+  template <class Literal>
+  static double literal(const Literal& l, const double* x) {
+    const double h = Plan::value(l.proposition, x);
+    return l.sense > 0 ? h : -h - Plan::parameters().epsilon;
+  }
+
+ private:
+  static double sign(double v) { return v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0); }
+
+  bool goal_reached(const double* x) const {
+    const auto& p = Plan::problem(problem_);
+    for (std::size_t i = 0; i < p.goal_count; ++i)
+      if (literal(p.goal[i], x) < options_.switch_margin) return false;
+    return true;
+  }
+
+  void advance() {
+    ++problem_;
+    if (problem_ == Plan::kNumProblems) {
+      problem_ = Plan::kFirstCycleProblem;
+      ++cycles_;
+    }
+    time_in_problem_ = 0;
+    best_progress_ = -1e300;
+    last_progress_time_ = 0;
+  }
+
+  template <class Literal>
+  void add_gradient(const Literal& l, const double* x, int row, double weight) {
+    double g[kN];
+    Plan::gradient(l.proposition, x, g);
+    const double s = l.sense > 0 ? weight : -weight;
+    for (int c = 0; c < kN; ++c) A_(row, c) += s * g[c];
+  }
+
+  ExecutorOptions options_;
+  IdentityQp<kVariables> qp_;
+  RowMatrix A_;
+  RowVector b_;
+  VarVector f_;
+  double speed_ = -1;
+  std::size_t problem_ = 0;
+  std::size_t cycles_ = 0;
+  double time_in_problem_ = 0;
+  double best_progress_ = -1e300;
+  double last_progress_time_ = 0;
+  QpStatus qp_status_ = QpStatus::kSolved;
+};
+
+}  // namespace ltl2cbf::rt

@@ -1,0 +1,70 @@
+// The paper's plan, from the generated header, executed in closed loop with
+// single integrators (x ← x + dt·u, exact for piecewise-constant inputs).
+#include "ltl2cbf_rt/executor.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "plan_data.hpp"
+
+namespace ltl2cbf::rt {
+namespace {
+
+using Paper = ltl2cbf::generated::paper::Plan;
+
+struct ClosedLoop {
+  std::size_t cycles = 0;
+  double min_link = 1e300, max_in_obstacle = -1e300;
+  std::vector<double> problem_times;  // seconds spent in each finished problem
+  int relaxed = 0, infeasible = 0, stalled = 0;
+  double t = 0;
+};
+
+ClosedLoop simulate_paper(std::size_t cycles, double t_max) {
+  Executor<Paper> exec;
+  double x[Paper::kStateDim];
+  for (std::size_t i = 0; i < Paper::kNumAgents; ++i) {
+    x[2 * i] = Paper::agent(i).x0;
+    x[2 * i + 1] = Paper::agent(i).y0;
+  }
+  const double dt = Paper::parameters().dt;
+  ClosedLoop run;
+  double u[Paper::kStateDim];
+  while (exec.cycles_completed() < cycles && run.t < t_max) {
+    const double before = exec.time_in_problem();
+    const StepStatus s = exec.step(x, u);
+    if (s == StepStatus::kSwitched) run.problem_times.push_back(before);
+    run.relaxed += s == StepStatus::kReachRelaxed;
+    run.infeasible += s == StepStatus::kSafetyInfeasible;
+    run.stalled += s == StepStatus::kStalled;
+    for (std::size_t k = 0; k < Paper::kStateDim; ++k) x[k] += dt * u[k];
+    run.t += dt;
+    run.min_link = std::min(run.min_link, Paper::value(4, x));                                   // link
+    run.max_in_obstacle = std::max({run.max_in_obstacle, Paper::value(5, x), Paper::value(6, x)});  // h_O(r1), h_O(r2)
+  }
+  run.cycles = exec.cycles_completed();
+  return run;
+}
+
+TEST(Executor, PaperCompletesThreeCyclesSafely) {
+  const ClosedLoop run = simulate_paper(3, 3000.0);
+  EXPECT_EQ(run.cycles, 3u) << "after " << run.t << " s";
+  EXPECT_GE(run.min_link, 0.0) << "connectivity lost";
+  EXPECT_LT(run.max_in_obstacle, 0.0) << "a robot entered O";
+  EXPECT_EQ(run.infeasible, 0);
+  EXPECT_EQ(run.stalled, 0);
+  // Every finished problem within Theorem 1's bound (from the worst start).
+  for (std::size_t j = 0; j < run.problem_times.size(); ++j) {
+    const std::size_t problem = j < Paper::kFirstCycleProblem
+                                    ? j
+                                    : Paper::kFirstCycleProblem + (j - Paper::kFirstCycleProblem) %
+                                                                      (Paper::kNumProblems - Paper::kFirstCycleProblem);
+    EXPECT_LE(run.problem_times[j], Paper::problem(problem).time_bound) << "problem " << problem;
+  }
+  std::printf("paper: 3 cycles in %.1f s simulated; min h_link %.3g; max h_O %.4f; relaxed steps %d\n", run.t,
+              run.min_link, run.max_in_obstacle, run.relaxed);
+}
+
+}  // namespace
+}  // namespace ltl2cbf::rt
