@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Our QP solver and cvxopt (the Robotarium's solver, Debian's python3-cvxopt)
+# on the same steps, in one run, as a table of medians (µs per solve) and ratios.
+# Installs python3-cvxopt when it is missing (as root).
+# Usage: bash tests/bench/qp_compare.sh [build]
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+build=${1:-build}
+py=/usr/bin/python3   # Debian's interpreter, where python3-cvxopt installs
+if ! $py -c 'import cvxopt, numpy' 2>/dev/null; then
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO=sudo
+  $SUDO apt-get install -y -q python3-cvxopt python3-numpy >/dev/null
+fi
+ours=$("$build/tests/bench/qp_bench" --benchmark_format=csv --benchmark_min_time=0.2 2>/dev/null |
+       awk -F, '/^"solve_sequence/ { gsub(/"/, "", $1); sub(/solve_sequence\//, "", $1); print $1, $3 }')
+theirs=$($py tests/bench/qp_cvxopt.py)
+echo "| file | ltl2cbf cold (us) | ltl2cbf warm (us) | cvxopt, Robotarium options (us) | cvxopt default (us) | cvxopt Robotarium / ltl2cbf warm |"
+echo "|---|---|---|---|---|---|"
+for f in S Sb M L; do
+  cold=$(echo "$ours" | awk -v k="${f}_cold" '$1 == k { printf "%.3g", $2 }')
+  warm=$(echo "$ours" | awk -v k="${f}_warm" '$1 == k { printf "%.3g", $2 }')
+  rob=$(echo "$theirs" | awk -v k="cvxopt_robotarium/$f" '$1 == k { print $2 }')
+  def=$(echo "$theirs" | awk -v k="cvxopt_default/$f" '$1 == k { print $2 }')
+  ratio=$(awk -v a="$rob" -v b="$warm" 'BEGIN { printf "%.0f", a / b }')
+  echo "| $f | $cold | $warm | $rob | $def | ${ratio}x |"
+done
+echo "cvxopt's largest error against xref per file and mode:"
+echo "$theirs" | awk '{ print "  " $1 ": " $3 }'
