@@ -158,6 +158,11 @@ struct Plan {
   static constexpr std::size_t kFirstCycleProblem = ltl2cbf::generated::paper::kFirstCycleProblem;
   static constexpr std::size_t kMaxGoals = ltl2cbf::generated::paper::kMaxGoals;
   static constexpr std::size_t kMaxSafe = ltl2cbf::generated::paper::kMaxSafe;
+  static constexpr std::size_t kMaxStateDim = ltl2cbf::generated::paper::kStateDim;
+  static constexpr std::size_t state_dim() { return kStateDim; }
+  static constexpr std::size_t num_agents() { return kNumAgents; }
+  static constexpr std::size_t num_problems() { return kNumProblems; }
+  static constexpr std::size_t first_cycle_problem() { return kFirstCycleProblem; }
   static const Parameters& parameters() { return kParameters; }
   static const Agent& agent(std::size_t i) { return kAgents[i]; }
   static const Problem& problem(std::size_t j) { return kProblems[j]; }

@@ -22,7 +22,8 @@ struct ClosedLoop {
 };
 
 ClosedLoop simulate_paper(std::size_t cycles, double t_max) {
-  Executor<Paper> exec;
+  const Paper plan{};
+  Executor<Paper> exec(plan);
   double x[Paper::kStateDim];
   for (std::size_t i = 0; i < Paper::kNumAgents; ++i) {
     x[2 * i] = Paper::agent(i).x0;

@@ -55,7 +55,8 @@ TEST(NoMalloc, ExecutorStepsAllocateNothing) {
   using Paper = ltl2cbf::generated::paper::Plan;
   const long before = g_mallocs.load();
   Eigen::internal::set_is_malloc_allowed(false);
-  Executor<Paper> exec;  // fixed capacities: even construction is heap-free
+  const Paper plan{};
+  Executor<Paper> exec(plan);  // fixed capacities: even construction is heap-free
   double x[Paper::kStateDim], u[Paper::kStateDim];
   for (std::size_t i = 0; i < Paper::kNumAgents; ++i) {
     x[2 * i] = Paper::agent(i).x0;

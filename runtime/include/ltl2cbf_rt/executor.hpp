@@ -18,8 +18,11 @@
 // rows conflict the input is zero (kSafetyInfeasible). Progress Σ α ℓ_i that
 // does not rise for `stall_time` seconds is reported as kStalled.
 //
-// `Plan` is the generated `ltl2cbf::generated::<mission>::Plan`. No heap, no
-// exceptions: sizes come from the plan.
+// `Plan` provides the capacities kMaxStateDim, kMaxGoals, kMaxSafe and, at run
+// time, state_dim(), num_agents(), num_problems(), first_cycle_problem(),
+// parameters(), agent(i), problem(j), value(i, x), gradient(i, x, g): the
+// generated `ltl2cbf::generated::<mission>::Plan` (all static, fixed sizes) or
+// a host-side plan built from a mission. No heap, no exceptions.
 #pragma once
 
 #include <Eigen/Core>
@@ -47,21 +50,23 @@ struct ExecutorOptions {
 template <class Plan>
 class Executor {
  public:
-  static constexpr int kN = static_cast<int>(Plan::kStateDim);
-  static constexpr int kVariables = kN + 1;  // u and the reach row's slack
-  static constexpr int kRows = 1 + static_cast<int>(Plan::kMaxSafe) + 2 * kN;
+  static constexpr int kMaxN = static_cast<int>(Plan::kMaxStateDim);
+  static constexpr int kVariables = kMaxN + 1;  // u and the reach row's slack
+  static constexpr int kRows = 1 + static_cast<int>(Plan::kMaxSafe) + 2 * kMaxN;
   using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, kRows, kVariables>;
   using RowVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kRows, 1>;
   using VarVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kVariables, 1>;
 
-  explicit Executor(ExecutorOptions options = {}) : options_(options) {
-    qp_.setup(kVariables);
-    A_.resize(kRows, kVariables);
+  /// Precondition: `plan` outlives the executor; plan.state_dim() ≤ kMaxStateDim.
+  explicit Executor(const Plan& plan, ExecutorOptions options = {}) : plan_(plan), options_(options) {
+    n_ = static_cast<int>(plan.state_dim());
+    qp_.setup(n_ + 1);
+    A_.resize(kRows, n_ + 1);
     b_.resize(kRows);
-    f_ = VarVector::Zero(kVariables);
+    f_ = VarVector::Zero(n_ + 1);
     speed_ = -1;
-    for (std::size_t i = 0; i < Plan::kNumAgents; ++i) {
-      const double v = Plan::agent(i).max_speed;
+    for (std::size_t i = 0; i < plan.num_agents(); ++i) {
+      const double v = plan.agent(i).max_speed;
       if (v <= 0) {
         speed_ = -1;
         break;
@@ -74,13 +79,13 @@ class Executor {
   /// problems whose goal holds, then writes the input into `u` (kStateDim).
   StepStatus step(const double* x, double* u) {
     StepStatus status = StepStatus::kTracking;
-    for (std::size_t k = 0; k < Plan::kNumProblems && goal_reached(x); ++k) {
+    for (std::size_t k = 0; k < plan_.num_problems() && goal_reached(x); ++k) {
       advance();
       status = StepStatus::kSwitched;
     }
-    time_in_problem_ += Plan::parameters().dt;
-    const auto& p = Plan::problem(problem_);
-    const double gamma = Plan::parameters().gamma, rho = Plan::parameters().rho;
+    time_in_problem_ += plan_.parameters().dt;
+    const auto& p = plan_.problem(problem_);
+    const double gamma = plan_.parameters().gamma, rho = plan_.parameters().rho;
     int rows = 0;
     A_.setZero();
     // Composite reach row (Theorem 1).
@@ -88,7 +93,7 @@ class Executor {
     if (p.goal_count > 0) {
       double lowest = 1e300;
       for (std::size_t i = 0; i < p.goal_count; ++i) {
-        add_gradient(p.goal[i], x, rows, Plan::parameters().alpha);
+        add_gradient(p.goal[i], x, rows, plan_.parameters().alpha);
         const double l = literal(p.goal[i], x);
         lowest = l < lowest ? l : lowest;
       }
@@ -107,7 +112,7 @@ class Executor {
     }
     // Speed bounds as rows, so that they never bind the slack.
     if (speed_ > 0)
-      for (int c = 0; c < kN; ++c) {
+      for (int c = 0; c < n_; ++c) {
         A_(rows, c) = 1;
         b_(rows++) = -speed_;
         A_(rows, c) = -1;
@@ -118,19 +123,19 @@ class Executor {
     qp_status_ = qp_.solve(A, b, f_, 0.0, true);
     if (qp_status_ != QpStatus::kSolved && reach_row >= 0) {
       // Relax the reach row: its slack σ = s/√W costs ½Wσ² (W = 1e6).
-      A_(reach_row, kN) = 1e-3;
+      A_(reach_row, n_) = 1e-3;
       qp_status_ = qp_.solve(A_.topRows(rows), b_.head(rows), f_, 0.0, false);
-      A_(reach_row, kN) = 0;
+      A_(reach_row, n_) = 0;
       if (qp_status_ == QpStatus::kSolved && status == StepStatus::kTracking) status = StepStatus::kReachRelaxed;
     }
     if (qp_status_ != QpStatus::kSolved) {
-      for (int c = 0; c < kN; ++c) u[c] = 0;
+      for (int c = 0; c < n_; ++c) u[c] = 0;
       return StepStatus::kSafetyInfeasible;
     }
-    for (int c = 0; c < kN; ++c) u[c] = qp_.solution()(c);
+    for (int c = 0; c < n_; ++c) u[c] = qp_.solution()(c);
     // Progress of the composite barrier.
     double progress = 0;
-    for (std::size_t i = 0; i < p.goal_count; ++i) progress += Plan::parameters().alpha * literal(p.goal[i], x);
+    for (std::size_t i = 0; i < p.goal_count; ++i) progress += plan_.parameters().alpha * literal(p.goal[i], x);
     if (progress > best_progress_ + 1e-9) {
       best_progress_ = progress;
       last_progress_time_ = time_in_problem_;
@@ -141,25 +146,32 @@ class Executor {
     return status;
   }
 
-  /// The active problem's index into Plan::problem().
+  /// The active problem's index into plan_.problem().
   std::size_t problem() const { return problem_; }
   /// How many times the cycle was completed.
   std::size_t cycles_completed() const { return cycles_; }
   /// Seconds spent in the active problem (control periods × dt).
   double time_in_problem() const { return time_in_problem_; }
   QpStatus qp_status() const { return qp_status_; }
+  /// The composite progress Σ α ℓ_i of the active problem's goals at x.
+  double progress(const double* x) const {
+    const auto& p = plan_.problem(problem_);
+    double sum = 0;
+    for (std::size_t i = 0; i < p.goal_count; ++i) sum += plan_.parameters().alpha * literal(p.goal[i], x);
+    return sum;
+  }
   /// ℓ of a literal: h for "true", −h − ε for "false".
   template <class Literal>
-  static double literal(const Literal& l, const double* x) {
-    const double h = Plan::value(l.proposition, x);
-    return l.sense > 0 ? h : -h - Plan::parameters().epsilon;
+  double literal(const Literal& l, const double* x) const {
+    const double h = plan_.value(l.proposition, x);
+    return l.sense > 0 ? h : -h - plan_.parameters().epsilon;
   }
 
  private:
   static double sign(double v) { return v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0); }
 
   bool goal_reached(const double* x) const {
-    const auto& p = Plan::problem(problem_);
+    const auto& p = plan_.problem(problem_);
     for (std::size_t i = 0; i < p.goal_count; ++i)
       if (literal(p.goal[i], x) < options_.switch_margin) return false;
     return true;
@@ -167,8 +179,8 @@ class Executor {
 
   void advance() {
     ++problem_;
-    if (problem_ == Plan::kNumProblems) {
-      problem_ = Plan::kFirstCycleProblem;
+    if (problem_ == plan_.num_problems()) {
+      problem_ = plan_.first_cycle_problem();
       ++cycles_;
     }
     time_in_problem_ = 0;
@@ -178,13 +190,15 @@ class Executor {
 
   template <class Literal>
   void add_gradient(const Literal& l, const double* x, int row, double weight) {
-    double g[kN];
-    Plan::gradient(l.proposition, x, g);
+    double g[kMaxN];
+    plan_.gradient(l.proposition, x, g);
     const double s = l.sense > 0 ? weight : -weight;
-    for (int c = 0; c < kN; ++c) A_(row, c) += s * g[c];
+    for (int c = 0; c < n_; ++c) A_(row, c) += s * g[c];
   }
 
+  const Plan& plan_;
   ExecutorOptions options_;
+  int n_ = 0;
   IdentityQp<kVariables> qp_;
   RowMatrix A_;
   RowVector b_;
