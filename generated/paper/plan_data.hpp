@@ -17,6 +17,11 @@ struct Parameters {
 };
 inline constexpr Parameters kParameters = {/*gamma=*/1.0, /*rho=*/0.5, /*epsilon=*/0.01, /*alpha=*/1.0, /*dt=*/0.01};
 
+struct Workspace {
+  double xmin, xmax, ymin, ymax;
+};
+inline constexpr Workspace kWorkspace = {-1.6, 1.6, -1.0, 1.0};
+
 enum class Dynamics { kSingleIntegrator, kUnicycle };
 struct Agent {
   Dynamics dynamics;
@@ -164,7 +169,9 @@ struct Plan {
   static constexpr std::size_t num_problems() { return kNumProblems; }
   static constexpr std::size_t first_cycle_problem() { return kFirstCycleProblem; }
   static const Parameters& parameters() { return kParameters; }
+  static const Workspace& workspace() { return kWorkspace; }
   static const Agent& agent(std::size_t i) { return kAgents[i]; }
+  static bool is_region(std::size_t i) { return kPropositions[i].region >= 0; }
   static const Problem& problem(std::size_t j) { return kProblems[j]; }
   static double value(std::size_t i, const double* x) { return proposition_value(i, x); }
   static void gradient(std::size_t i, const double* x, double* g) { proposition_gradient(i, x, g); }

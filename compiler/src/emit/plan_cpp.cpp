@@ -148,6 +148,9 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
   data << "inline constexpr Parameters kParameters = {/*gamma=*/" << num(m.params.gamma) << ", /*rho=*/"
        << num(m.params.rho) << ", /*epsilon=*/" << num(m.params.epsilon) << ", /*alpha=*/" << num(m.params.alpha)
        << ", /*dt=*/" << num(m.params.dt) << "};\n\n";
+  data << "struct Workspace {\n  double xmin, xmax, ymin, ymax;\n};\n";
+  data << "inline constexpr Workspace kWorkspace = {" << num(m.workspace.xmin) << ", " << num(m.workspace.xmax) << ", "
+       << num(m.workspace.ymin) << ", " << num(m.workspace.ymax) << "};\n\n";
   data << "enum class Dynamics { kSingleIntegrator, kUnicycle };\n";
   data << "struct Agent {\n  Dynamics dynamics;\n  double x0, y0, heading;\n  double max_speed;  // < 0: none\n"
        << "  double projection_distance;\n};\n";
@@ -230,7 +233,9 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
        << "  static constexpr std::size_t num_problems() { return kNumProblems; }\n"
        << "  static constexpr std::size_t first_cycle_problem() { return kFirstCycleProblem; }\n"
        << "  static const Parameters& parameters() { return kParameters; }\n"
+       << "  static const Workspace& workspace() { return kWorkspace; }\n"
        << "  static const Agent& agent(std::size_t i) { return kAgents[i]; }\n"
+       << "  static bool is_region(std::size_t i) { return kPropositions[i].region >= 0; }\n"
        << "  static const Problem& problem(std::size_t j) { return kProblems[j]; }\n"
        << "  static double value(std::size_t i, const double* x) { return proposition_value(i, x); }\n"
        << "  static void gradient(std::size_t i, const double* x, double* g) { proposition_gradient(i, x, g); }\n"

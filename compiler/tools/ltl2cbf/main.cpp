@@ -6,6 +6,7 @@
 //   ltl2cbf check MISSION.ltl            diagnostics only
 //   ltl2cbf compile MISSION.ltl [-o plan.json] [--emit-cpp DIR] [--dot automaton.dot]
 //   ltl2cbf inspect plan.json            a readable summary of a plan
+//   ltl2cbf simulate MISSION.ltl         closed-loop simulation with a trace monitor
 //
 // A thin driver: parsing, translation and printing are library calls; this
 // file only reads arguments and files and decides where output goes.
@@ -36,6 +37,7 @@ constexpr const char* kUsage =
     "  check       check a mission file (.ltl): diagnostics only\n"
     "  compile     compile a mission file into a checked plan (JSON)\n"
     "  inspect     summarize a plan (JSON)\n"
+    "  simulate    run a mission's plan in closed loop and check the trace\n"
     "\n"
     "ltl2cbf translate (-f FORMULA | -F FILE)... [--hoa | --dot | --stats]\n"
     "  -f FORMULA  translate FORMULA (Spot's LTL syntax, without X)\n"
@@ -49,7 +51,8 @@ constexpr const char* kUsage =
     "  -o FILE     write the plan as JSON to FILE (default: standard output)\n"
     "  --emit-cpp DIR  write plan_config.hpp and plan_data.hpp (C++17, for the runtime) into DIR\n"
     "  --dot FILE  write the Büchi automaton as Graphviz, the chosen lasso in bold\n"
-    "ltl2cbf inspect plan.json\n";
+    "ltl2cbf inspect plan.json\n"
+    "ltl2cbf simulate MISSION.ltl [--cycles K] [--time T] [--dt DT] [--csv FILE]\n";
 
 enum class Format { Hoa, Dot, Stats };
 
@@ -64,6 +67,7 @@ namespace ltl2cbf::cli {
 int check_command(const std::vector<std::string>& args);
 int compile_command(const std::vector<std::string>& args);
 int inspect_command(const std::vector<std::string>& args);
+int simulate_command(const std::vector<std::string>& args);
 }  // namespace ltl2cbf::cli
 
 namespace {
@@ -171,6 +175,7 @@ int main(int argc, char** argv) {
   if (command == "check") return ltl2cbf::cli::check_command(args);
   if (command == "compile") return ltl2cbf::cli::compile_command(args);
   if (command == "inspect") return ltl2cbf::cli::inspect_command(args);
+  if (command == "simulate") return ltl2cbf::cli::simulate_command(args);
   if (command == "-h" || command == "--help" || command == "help") {
     std::cout << kUsage;
     return 0;

@@ -5,7 +5,10 @@
 //   minimise ‖u‖²  subject to
 //     Σ_i α ∇ℓ_i(x)ᵀ u ≥ −γ · sign(min_i ℓ_i(x) − δ)      composite reach row, Theorem 1 (goals of Γ_j)
 //     ∇ℓ_k(x)ᵀ u ≥ −γ · sign(ℓ_k(x)) · |ℓ_k(x)|^ρ          finite-time invariance (19), for Σ_j
-//                                                         (ℓ_k − δ/2 for literals that must stay true)
+//                                                         (ℓ_k − δ/2 for literals that must stay true),
+//                                                         for the workspace, and (with ℓ − δ) for goals
+//                                                         whose h is unbounded (must become false, or
+//                                                         global constraints)
 //     |u_c| ≤ v_max                                       speed bounds, when every agent has one
 //
 // for single integrators ẋ_i = u_i, where ℓ = h for a literal that must be
@@ -20,7 +23,8 @@
 //
 // `Plan` provides the capacities kMaxStateDim, kMaxGoals, kMaxSafe and, at run
 // time, state_dim(), num_agents(), num_problems(), first_cycle_problem(),
-// parameters(), agent(i), problem(j), value(i, x), gradient(i, x, g): the
+// parameters(), workspace(), agent(i), problem(j), is_region(i), value(i, x),
+// gradient(i, x, g): the
 // generated `ltl2cbf::generated::<mission>::Plan` (all static, fixed sizes) or
 // a host-side plan built from a mission. No heap, no exceptions.
 #pragma once
@@ -52,7 +56,8 @@ class Executor {
  public:
   static constexpr int kMaxN = static_cast<int>(Plan::kMaxStateDim);
   static constexpr int kVariables = kMaxN + 1;  // u and the reach row's slack
-  static constexpr int kRows = 1 + static_cast<int>(Plan::kMaxSafe) + 2 * kMaxN;
+  static constexpr int kRows =
+      1 + static_cast<int>(Plan::kMaxGoals) + static_cast<int>(Plan::kMaxSafe) + 4 * kMaxN;
   using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, kRows, kVariables>;
   using RowVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kRows, 1>;
   using VarVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kVariables, 1>;
@@ -88,17 +93,25 @@ class Executor {
     const double gamma = plan_.parameters().gamma, rho = plan_.parameters().rho;
     int rows = 0;
     A_.setZero();
-    // Composite reach row (Theorem 1).
+    // Composite reach row (Theorem 1) over the goals that must become true
+    // in a region: their h is bounded on the workspace. Goals that must
+    // become false (−h − ε grows without bound away from the region) and
+    // global constraints get their own finite-time rows (19) instead.
     int reach_row = -1;
-    if (p.goal_count > 0) {
-      double lowest = 1e300;
-      for (std::size_t i = 0; i < p.goal_count; ++i) {
-        add_gradient(p.goal[i], x, rows, plan_.parameters().alpha);
-        const double l = literal(p.goal[i], x);
-        lowest = l < lowest ? l : lowest;
-      }
-      b_(rows) = -gamma * sign(lowest - options_.switch_margin);
-      reach_row = rows++;
+    double lowest = 1e300;
+    for (std::size_t i = 0; i < p.goal_count; ++i) {
+      if (!in_composite(p.goal[i])) continue;
+      if (reach_row < 0) reach_row = rows++;
+      add_gradient(p.goal[i], x, reach_row, plan_.parameters().alpha);
+      const double l = literal(p.goal[i], x);
+      lowest = l < lowest ? l : lowest;
+    }
+    if (reach_row >= 0) b_(reach_row) = -gamma * sign(lowest - options_.switch_margin);
+    for (std::size_t i = 0; i < p.goal_count; ++i) {
+      if (in_composite(p.goal[i])) continue;
+      add_gradient(p.goal[i], x, rows, 1.0);
+      const double l = literal(p.goal[i], x) - options_.switch_margin;
+      b_(rows++) = -gamma * sign(l) * std::pow(std::abs(l), rho);
     }
     // Finite-time invariance rows (19). Literals that must stay true are kept
     // with half the switching margin, so that sampling (x changes between
@@ -110,6 +123,17 @@ class Executor {
       b_(rows) = -gamma * sign(l) * std::pow(std::abs(l), rho);
       ++rows;
     }
+    // The workspace (the paper's domain D) is kept invariant for every agent.
+    const auto& w = plan_.workspace();
+    for (int a = 0; a < n_ / 2; ++a)
+      for (int side = 0; side < 4; ++side) {
+        const int c = 2 * a + side / 2;
+        const double sgn = side % 2 == 0 ? 1.0 : -1.0;  // x − min ≥ 0, max − x ≥ 0
+        const double bound = side == 0 ? w.xmin : side == 1 ? w.xmax : side == 2 ? w.ymin : w.ymax;
+        const double l = sgn * (x[c] - bound);
+        A_(rows, c) = sgn;
+        b_(rows++) = -gamma * sign(l) * std::pow(std::abs(l), rho);
+      }
     // Speed bounds as rows, so that they never bind the slack.
     if (speed_ > 0)
       for (int c = 0; c < n_; ++c) {
@@ -140,7 +164,7 @@ class Executor {
       best_progress_ = progress;
       last_progress_time_ = time_in_problem_;
     } else if (p.goal_count > 0 && time_in_problem_ - last_progress_time_ > options_.stall_time &&
-               status == StepStatus::kTracking) {
+               status != StepStatus::kSwitched) {
       status = StepStatus::kStalled;
     }
     return status;
@@ -169,6 +193,11 @@ class Executor {
 
  private:
   static double sign(double v) { return v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0); }
+
+  template <class Literal>
+  bool in_composite(const Literal& l) const {
+    return l.sense > 0 && plan_.is_region(l.proposition);
+  }
 
   bool goal_reached(const double* x) const {
     const auto& p = plan_.problem(problem_);

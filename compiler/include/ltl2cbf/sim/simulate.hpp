@@ -1,0 +1,72 @@
+// Closed-loop simulation of a compiled plan: the runtime's Executor drives
+// the agents (single integrators integrated exactly; unicycles through the
+// Robotarium's near-identity projection, integrated with RK4), and a monitor
+// follows the trace of proposition sets (Definition 2) through the formula's
+// automaton and checks every safety literal of the active problem.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ltl2cbf/automata/buchi.hpp"
+#include "ltl2cbf/ltl/formula.hpp"
+#include "ltl2cbf/mission/mission.hpp"
+#include "ltl2cbf/plan/plan.hpp"
+#include "ltl2cbf_rt/executor.hpp"
+
+namespace ltl2cbf::sim {
+
+struct SimulationOptions {
+  std::size_t cycles = 3;  ///< stop after this many completed cycles
+  double max_time = 0;     ///< s; 0: 1.5 × the plan's time bounds for those cycles
+  double dt = 0;           ///< s; 0: the mission's control period
+  /// Robotarium unicycle limits (GRITSbot): linear speed, wheel speed, geometry.
+  double unicycle_max_linear = 0.2, unicycle_max_wheel = 12.5, wheel_radius = 0.016, base_length = 0.105;
+};
+
+struct Sample {
+  double t = 0;
+  std::vector<double> pose;  ///< x, y per agent (and θ for unicycles)
+  std::size_t problem = 0;
+  std::vector<double> h;     ///< every proposition's h at the controlled points
+  rt::StepStatus status = rt::StepStatus::kTracking;
+};
+
+struct ProblemRun {
+  std::size_t problem = 0;  ///< index into prefix then cycle problems
+  double start = 0, end = -1;  ///< end < 0: still running
+  double bound = 0;            ///< Theorem 1's bound (worst start)
+  bool relaxed = false;        ///< the reach row was relaxed at some step (input bounds): the bound does not apply
+};
+
+struct Violation {
+  double t = 0;
+  std::string what;
+};
+
+struct SimulationResult {
+  std::vector<Sample> samples;
+  std::vector<ProblemRun> problems;
+  std::size_t cycles = 0;
+  double time = 0;
+  std::size_t steps = 0;
+  /// Per proposition: min and max of h over the run.
+  std::vector<double> min_h, max_h;
+  /// The trace: letters (bit i = proposition i) where they change, with times.
+  std::vector<std::uint64_t> trace;
+  std::vector<double> trace_times;
+  bool trace_in_automaton = true;  ///< every trace prefix can still be extended to a model
+  bool lasso_satisfies = false;    ///< prefix · (last completed cycle)^ω satisfies the formula
+  std::vector<Violation> violations;
+  int relaxed_steps = 0, stalled_steps = 0, infeasible_steps = 0;
+  bool ok() const { return violations.empty() && trace_in_automaton && lasso_satisfies; }
+};
+
+/// Runs the plan from the mission's start until `options.cycles` cycles are
+/// completed or the time limit passes. `automaton` is the formula's Büchi
+/// automaton over mission.propositions.
+SimulationResult simulate(const mission::Mission& mission, const plan::Plan& plan,
+                          const automata::BuchiAutomaton& automaton, const SimulationOptions& options = {});
+
+}  // namespace ltl2cbf::sim
