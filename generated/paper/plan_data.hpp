@@ -172,6 +172,7 @@ struct Plan {
   static const Workspace& workspace() { return kWorkspace; }
   static const Agent& agent(std::size_t i) { return kAgents[i]; }
   static bool is_region(std::size_t i) { return kPropositions[i].region >= 0; }
+  static std::size_t agent_of(std::size_t i) { return static_cast<std::size_t>(kPropositions[i].agent); }
   static const Problem& problem(std::size_t j) { return kProblems[j]; }
   static double value(std::size_t i, const double* x) { return proposition_value(i, x); }
   static void gradient(std::size_t i, const double* x, double* g) { proposition_gradient(i, x, g); }

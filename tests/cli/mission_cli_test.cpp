@@ -4,6 +4,7 @@
 
 #include "cli/run_cli.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -112,6 +113,41 @@ TEST(MissionCli, CompileErrorsExitWithOne) {
   EXPECT_EQ(run_in(root, "compile nonexistent.ltl").status, 1);
   EXPECT_EQ(run_in(root, "compile unsatisfiable.ltl -o /dev/null").status, 1);
   EXPECT_EQ(run_in(root, "compile paper.ltl --bogus").status, 1);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(SimulateCli, PaperOneCycleWithCsv) {
+  const std::string root = std::string(LTL2CBF_SPECS) + "/..";
+  const auto csv = std::filesystem::temp_directory_path() / ("ltl2cbf_sim_" + std::to_string(::getpid()) + ".csv");
+  const Result r = run_in(root, "simulate specs/paper.ltl --cycles 1 --csv '" + csv.string() + "'");
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find(": 1 of 1 cycles completed\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("with its last cycle repeated it satisfies the formula"), std::string::npos) << r.out;
+  const std::string text = slurp(csv.string());
+  EXPECT_EQ(text.substr(0, text.find('\n')),
+            "t,r1.x,r1.y,r2.x,r2.y,problem,h_r1.A,h_r2.B,h_r1.C,h_r2.C,h_link,h_r1.O,h_r2.O,status");
+  EXPECT_GT(std::count(text.begin(), text.end(), '\n'), 1000);
+}
+
+TEST(SimulateCli, StallIsAFailureWithAReason) {
+  const Result r = run_in(std::string(LTL2CBF_SPECS), "simulate patrol.ltl --cycles 1");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("violation at"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("stalled in problem R"), std::string::npos) << r.out;
+}
+
+TEST(SimulateCli, BadOptions) {
+  const std::string root = std::string(LTL2CBF_SPECS);
+  EXPECT_EQ(run_in(root, "simulate").status, 1);
+  EXPECT_EQ(run_in(root, "simulate paper.ltl --dt -1").status, 1);
+  EXPECT_EQ(run_in(root, "simulate paper.ltl --cycles x").status, 1);
+  EXPECT_EQ(run_in(root, "simulate unsatisfiable.ltl").status, 1);
+  const Result json = run_in(root, "simulate plan.json");
+  EXPECT_EQ(json.status, 1);
+  EXPECT_NE(json.err.find("not supported yet"), std::string::npos);
 }
 
 }  // namespace

@@ -236,6 +236,7 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
        << "  static const Workspace& workspace() { return kWorkspace; }\n"
        << "  static const Agent& agent(std::size_t i) { return kAgents[i]; }\n"
        << "  static bool is_region(std::size_t i) { return kPropositions[i].region >= 0; }\n"
+       << "  static std::size_t agent_of(std::size_t i) { return static_cast<std::size_t>(kPropositions[i].agent); }\n"
        << "  static const Problem& problem(std::size_t j) { return kProblems[j]; }\n"
        << "  static double value(std::size_t i, const double* x) { return proposition_value(i, x); }\n"
        << "  static void gradient(std::size_t i, const double* x, double* g) { proposition_gradient(i, x, g); }\n"

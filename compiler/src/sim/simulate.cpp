@@ -81,7 +81,8 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
   std::size_t last_problem = exec.problem();
   r.problems.push_back({last_problem, 0, -1, host.problem(last_problem).time_bound});
   std::vector<bool> reported(np * 2, false);
-  if (exec.problem() == host.first_cycle_problem()) cycle_start_trace.push_back(0);
+  bool in_cycle = exec.problem() >= host.first_cycle_problem();
+  if (in_cycle) cycle_start_trace.push_back(0);
   constexpr double kGiveUpAfterStall = 20.0;  // s of kStalled (after the executor's own 10 s)
   double stalled_for = 0;
   double t = 0;
@@ -107,12 +108,12 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
     if (status == rt::StepStatus::kReachRelaxed) r.problems.back().relaxed = true;
     if (exec.problem() != last_problem || exec.cycles_completed() != cycles_before) {
       r.problems.back().end = t;
-      // A cycle starts where the first cycle problem becomes active (also
-      // when a one-problem cycle wraps onto itself).
-      if (exec.problem() == host.first_cycle_problem() &&
-          (cycle_start_trace.empty() || cycle_start_trace.back() != r.trace.size() - 1 ||
-           exec.cycles_completed() != cycles_before))
+      // A cycle starts when execution first enters the cycle's problems and
+      // each time it wraps (a step may pass several problems whose goals
+      // already hold).
+      if ((!in_cycle && exec.problem() >= host.first_cycle_problem()) || exec.cycles_completed() != cycles_before)
         cycle_start_trace.push_back(r.trace.size() - 1);
+      in_cycle = in_cycle || exec.problem() >= host.first_cycle_problem();
       last_problem = exec.problem();
       r.problems.push_back({last_problem, t, -1, host.problem(last_problem).time_bound});
     }

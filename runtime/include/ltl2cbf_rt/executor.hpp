@@ -23,7 +23,7 @@
 //
 // `Plan` provides the capacities kMaxStateDim, kMaxGoals, kMaxSafe and, at run
 // time, state_dim(), num_agents(), num_problems(), first_cycle_problem(),
-// parameters(), workspace(), agent(i), problem(j), is_region(i), value(i, x),
+// parameters(), workspace(), agent(i), problem(j), is_region(i), agent_of(i), value(i, x),
 // gradient(i, x, g): the
 // generated `ltl2cbf::generated::<mission>::Plan` (all static, fixed sizes) or
 // a host-side plan built from a mission. No heap, no exceptions.
@@ -109,10 +109,11 @@ class Executor {
     if (reach_row >= 0) b_(reach_row) = -gamma * sign(lowest - options_.switch_margin);
     for (std::size_t i = 0; i < p.goal_count; ++i) {
       if (in_composite(p.goal[i])) continue;
-      add_gradient(p.goal[i], x, rows, 1.0);
+      add_gradient(p.goal[i], x, rows, 1.0, /*break_symmetry=*/true);
       const double l = literal(p.goal[i], x) - options_.switch_margin;
       b_(rows++) = -gamma * sign(l) * std::pow(std::abs(l), rho);
     }
+    const int goal_rows = rows;  // rows [0, goal_rows) are reach rows: relaxable
     // Finite-time invariance rows (19). Literals that must stay true are kept
     // with half the switching margin, so that sampling (x changes between
     // control steps) cannot take h below 0; those that must stay false have
@@ -145,11 +146,11 @@ class Executor {
     const auto A = A_.topRows(rows);
     const auto b = b_.head(rows);
     qp_status_ = qp_.solve(A, b, f_, 0.0, true);
-    if (qp_status_ != QpStatus::kSolved && reach_row >= 0) {
-      // Relax the reach row: its slack σ = s/√W costs ½Wσ² (W = 1e6).
-      A_(reach_row, n_) = 1e-3;
+    if (qp_status_ != QpStatus::kSolved && goal_rows > 0) {
+      // Relax the reach rows with one slack σ = s/√W costing ½Wσ² (W = 1e6).
+      for (int r = 0; r < goal_rows; ++r) A_(r, n_) = 1e-3;
       qp_status_ = qp_.solve(A_.topRows(rows), b_.head(rows), f_, 0.0, false);
-      A_(reach_row, n_) = 0;
+      for (int r = 0; r < goal_rows; ++r) A_(r, n_) = 0;
       if (qp_status_ == QpStatus::kSolved && status == StepStatus::kTracking) status = StepStatus::kReachRelaxed;
     }
     if (qp_status_ != QpStatus::kSolved) {
@@ -217,11 +218,22 @@ class Executor {
     last_progress_time_ = 0;
   }
 
+  /// Adds weight·∇ℓ to a row. With `break_symmetry`, a gradient that
+  /// vanishes (an agent at the centre of a region it must leave) is replaced
+  /// by a unit direction: any direction then increases ℓ, and a zero row
+  /// could never be satisfied.
   template <class Literal>
-  void add_gradient(const Literal& l, const double* x, int row, double weight) {
+  void add_gradient(const Literal& l, const double* x, int row, double weight, bool break_symmetry = false) {
     double g[kMaxN];
     plan_.gradient(l.proposition, x, g);
     const double s = l.sense > 0 ? weight : -weight;
+    double norm = 0;
+    for (int c = 0; c < n_; ++c) norm += g[c] * g[c];
+    if (break_symmetry && norm < 1e-18 && plan_.is_region(l.proposition)) {
+      for (int c = 0; c < n_; ++c) g[c] = 0;
+      // Along the agent's x axis, with the sign that makes the coefficient +weight.
+      g[2 * plan_.agent_of(l.proposition)] = l.sense > 0 ? 1.0 : -1.0;
+    }
     for (int c = 0; c < n_; ++c) A_(row, c) += s * g[c];
   }
 

@@ -53,6 +53,7 @@ class HostPlan {
   const Parameters& parameters() const { return params_; }
   const Workspace& workspace() const { return workspace_; }
   bool is_region(std::size_t i) const { return mission_.propositions[i].is_region(); }
+  std::size_t agent_of(std::size_t i) const { return static_cast<std::size_t>(mission_.propositions[i].agent); }
   const Agent& agent(std::size_t i) const { return agents_[i]; }
   const Problem& problem(std::size_t j) const { return problems_[j]; }
   /// h of proposition i at the stacked (controlled-point) state x.

@@ -1,0 +1,78 @@
+#include "ltl2cbf/sim/simulate.hpp"
+
+#include <gtest/gtest.h>
+
+#include "ltl2cbf/automata/translate.hpp"
+#include "ltl2cbf/sim/host_plan.hpp"
+#include "mission_fixtures.hpp"
+
+namespace ltl2cbf::sim {
+namespace {
+
+struct Compiled {
+  testing::LoadedMission m;
+  std::optional<plan::Plan> plan;
+  std::optional<automata::BuchiAutomaton> automaton;
+};
+
+Compiled compile(const std::string& spec) {
+  Compiled c{testing::load_spec(spec), std::nullopt, std::nullopt};
+  EXPECT_TRUE(c.m.mission) << c.m.errors;
+  Diagnostics d;
+  c.plan = plan::build_plan(*c.m.factory, *c.m.mission, *c.m.source, d);
+  EXPECT_TRUE(c.plan) << format_diagnostics(d);
+  std::vector<std::string> names;
+  for (const auto& p : c.m.mission->propositions) names.push_back(p.name);
+  c.automaton = automata::translate(*c.m.factory, c.m.mission->formula, names).automaton;
+  return c;
+}
+
+TEST(Simulate, PaperThreeCycles) {
+  Compiled c = compile("paper.ltl");
+  const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton);
+  EXPECT_EQ(r.cycles, 3u);
+  EXPECT_TRUE(r.ok()) << (r.violations.empty() ? "" : r.violations[0].what);
+  EXPECT_GE(r.min_h[4], 0.0);  // link at every step
+  EXPECT_LT(r.max_h[5], 0.0);  // r1 never in O
+  EXPECT_LT(r.max_h[6], 0.0);  // r2 never in O
+  EXPECT_TRUE(r.trace_in_automaton);
+  EXPECT_TRUE(r.lasso_satisfies);
+  for (const auto& p : r.problems)
+    if (p.end >= 0) EXPECT_LE(p.end - p.start, p.bound + 0.01) << "problem R" << p.problem + 1;
+  EXPECT_EQ(r.samples.size(), r.steps);
+}
+
+TEST(Simulate, PaperOnRobotariumUnicycles) {
+  Compiled c = compile("paper_unicycles.ltl");
+  const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton);
+  EXPECT_EQ(r.cycles, 3u);
+  EXPECT_TRUE(r.ok()) << (r.violations.empty() ? "" : r.violations[0].what);
+  EXPECT_GE(r.min_h[4], 0.0);
+  ASSERT_FALSE(r.samples.empty());
+  EXPECT_EQ(r.samples[0].pose.size(), 6u);  // x, y, θ per robot
+}
+
+TEST(Simulate, MonitorCatchesAViolatingPlan) {
+  // A plan whose cycle forgets the obstacle: the robots may cut through O,
+  // and the monitor must say so (or the run must still avoid it by luck).
+  Compiled c = compile("paper.ltl");
+  plan::Plan bad = *c.plan;
+  for (auto* list : {&bad.prefix_problems, &bad.cycle_problems})
+    for (auto& p : *list) p.safe = plan::Cube{p.safe.pos, 0};  // drop !r1.O, !r2.O
+  const SimulationResult r = simulate(*c.m.mission, bad, *c.automaton);
+  const bool entered_obstacle = r.max_h[5] >= 0 || r.max_h[6] >= 0;
+  EXPECT_TRUE(entered_obstacle) << "the straight paths from the start to A and B cross O";
+  EXPECT_FALSE(r.trace_in_automaton);
+  EXPECT_FALSE(r.ok());
+}
+
+TEST(Simulate, BlockedRobotsAreReportedAsAStall) {
+  Compiled c = compile("patrol.ltl");
+  const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton);
+  ASSERT_FALSE(r.ok());
+  ASSERT_FALSE(r.violations.empty());
+  EXPECT_EQ(r.violations.back().what.rfind("stalled in problem R", 0), 0u) << r.violations.back().what;
+}
+
+}  // namespace
+}  // namespace ltl2cbf::sim
