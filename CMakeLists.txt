@@ -16,6 +16,8 @@ add_subdirectory(runtime)
 if(LTL2CBF_BUILD_COMPILER)
   find_package(Boost 1.74 REQUIRED)
   find_package(CGAL REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # simulation figures
   add_subdirectory(grammar)
   add_subdirectory(compiler)
 endif()

@@ -8,6 +8,7 @@ packages=(
   libboost-dev            # Boost.Spirit X3 (grammar/)
   libeigen3-dev           # runtime and numerics
   libcgal-dev libgmp-dev libmpfr-dev   # realizability (compiler/src/geometry)
+  libcairo2-dev           # simulation figures (compiler/src/sim/figures.cpp)
   libgtest-dev            # tests/
   libbenchmark-dev        # tests/bench/
 )

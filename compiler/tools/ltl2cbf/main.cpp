@@ -52,7 +52,12 @@ constexpr const char* kUsage =
     "  --emit-cpp DIR  write plan_config.hpp and plan_data.hpp (C++17, for the runtime) into DIR\n"
     "  --dot FILE  write the Büchi automaton as Graphviz, the chosen lasso in bold\n"
     "ltl2cbf inspect plan.json\n"
-    "ltl2cbf simulate MISSION.ltl [--cycles K] [--time T] [--dt DT] [--csv FILE]\n";
+    "ltl2cbf simulate MISSION.ltl [--cycles K] [--time T] [--dt DT] [--csv FILE] [--figures PREFIX]\n"
+    "  --cycles K     stop after K completed cycles (default 3)\n"
+    "  --time T       stop after T seconds (default: from the plan's time bounds)\n"
+    "  --dt DT        control period (default: the mission's dt)\n"
+    "  --csv FILE     every step: time, poses, active problem, every h, QP status\n"
+    "  --figures P    P_trajectories.{svg,png} (Fig. 1) and P_barriers.{svg,png} (Fig. 2)\n";
 
 enum class Format { Hoa, Dot, Stats };
 

@@ -10,6 +10,7 @@
 #include "ltl2cbf/automata/translate.hpp"
 #include "ltl2cbf/mission/resolve.hpp"
 #include "ltl2cbf/plan/plan.hpp"
+#include "ltl2cbf/sim/figures.hpp"
 #include "ltl2cbf/sim/host_plan.hpp"
 #include "ltl2cbf/sim/simulate.hpp"
 #include "ltl2cbf_rt/host/to_string.hpp"
@@ -62,19 +63,20 @@ void write_csv(std::ostream& out, const mission::Mission& m, const sim::Simulati
 }  // namespace
 
 int simulate_command(const std::vector<std::string>& args) {
-  std::string input, csv;
+  std::string input, csv, figures;
   sim::SimulationOptions options;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> const std::string* { return i + 1 < args.size() ? &args[++i] : nullptr; };
-    if (a == "--cycles" || a == "--time" || a == "--dt" || a == "--csv") {
+    if (a == "--cycles" || a == "--time" || a == "--dt" || a == "--csv" || a == "--figures") {
       const std::string* v = value();
       if (!v) return fail("option '" + a + "' needs a value");
       try {
         if (a == "--cycles") options.cycles = static_cast<std::size_t>(std::stoul(*v));
         else if (a == "--time") options.max_time = std::stod(*v);
         else if (a == "--dt") options.dt = std::stod(*v);
-        else csv = *v;
+        else if (a == "--csv") csv = *v;
+        else figures = *v;
       } catch (const std::exception&) {
         return fail("option '" + a + "' needs a number, not '" + *v + "'");
       }
@@ -88,7 +90,8 @@ int simulate_command(const std::vector<std::string>& args) {
       return fail("more than one mission file");
     }
   }
-  if (input.empty()) return fail("usage: ltl2cbf simulate MISSION.ltl [--cycles K] [--time T] [--dt DT] [--csv FILE]");
+  if (input.empty())
+    return fail("usage: ltl2cbf simulate MISSION.ltl [--cycles K] [--time T] [--dt DT] [--csv FILE] [--figures PREFIX]");
   if (input.size() > 5 && input.substr(input.size() - 5) == ".json")
     return fail("simulating a plan.json is not supported yet: simulate its mission file (.ltl)");
   std::ifstream in(input, std::ios::binary);
@@ -130,6 +133,14 @@ int simulate_command(const std::vector<std::string>& args) {
     std::ofstream f(csv, std::ios::binary);
     write_csv(f, *mission, r);
     if (!f) return fail("cannot write '" + csv + "'");
+  }
+  if (!figures.empty()) {
+    std::string error;
+    const auto files = sim::write_figures(*mission, *plan, r, figures, error);
+    if (files.empty()) return fail(error);
+    std::printf("figures:");
+    for (const auto& f : files) std::printf(" %s", f.c_str());
+    std::printf("\n");
   }
   return r.ok() ? 0 : 1;
 }

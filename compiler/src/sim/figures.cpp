@@ -1,0 +1,300 @@
+#include "ltl2cbf/sim/figures.hpp"
+
+#include <cairo-svg.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+namespace ltl2cbf::sim {
+namespace {
+
+using mission::Region;
+using mission::Vec2;
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Rgb {
+  double r, g, b;
+};
+// Matplotlib's tab10, for agents and goal functions.
+const Rgb kPalette[] = {{0.122, 0.467, 0.706}, {1.0, 0.498, 0.055}, {0.173, 0.627, 0.173}, {0.839, 0.153, 0.157},
+                        {0.580, 0.404, 0.741}, {0.549, 0.337, 0.294}, {0.890, 0.467, 0.761}, {0.498, 0.498, 0.498},
+                        {0.737, 0.741, 0.133}, {0.090, 0.745, 0.812}};
+Rgb color(std::size_t i) { return kPalette[i % 10]; }
+
+/// The outline of a region, clipped to the workspace for half-planes.
+std::vector<Vec2> outline(const Region& r, const mission::Workspace& w) {
+  std::vector<Vec2> pts;
+  switch (r.shape) {
+    case Region::Shape::Circle:
+    case Region::Shape::Ellipse: {
+      const double det = r.P[0] * r.P[3] - r.P[1] * r.P[2];
+      const double a = r.P[3] / det, b = -r.P[1] / det, d = r.P[0] / det;  // P⁻¹ = L Lᵀ
+      const double l11 = std::sqrt(a), l21 = b / l11, l22 = std::sqrt(d - l21 * l21);
+      for (int k = 0; k < 128; ++k) {
+        const double t = 2 * kPi * k / 128;
+        pts.push_back({r.center.x + l11 * std::cos(t), r.center.y + l21 * std::cos(t) + l22 * std::sin(t)});
+      }
+      break;
+    }
+    case Region::Shape::Box:
+    case Region::Shape::Polygon:
+      pts = r.vertices;
+      break;
+    case Region::Shape::HalfPlane: {
+      const std::vector<Vec2> box{{w.xmin, w.ymin}, {w.xmax, w.ymin}, {w.xmax, w.ymax}, {w.xmin, w.ymax}};
+      for (std::size_t i = 0; i < 4; ++i) {
+        const Vec2 p = box[i], q = box[(i + 1) % 4];
+        const double hp = r.value(p), hq = r.value(q);
+        if (hp >= 0) pts.push_back(p);
+        if ((hp >= 0) != (hq >= 0)) {
+          const double t = hp / (hp - hq);
+          pts.push_back({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)});
+        }
+      }
+      break;
+    }
+  }
+  return pts;
+}
+
+void text(cairo_t* cr, double x, double y, const std::string& s, double size, bool center = false) {
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  cairo_move_to(cr, center ? x - e.width / 2 - e.x_bearing : x, y);
+  cairo_show_text(cr, s.c_str());
+}
+
+std::string fmt(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+
+// A signed logarithm: barrier values run from about −200 to 1, and both the
+// approach and the crossing of 0 should be visible.
+double symlog(double v) { return v >= 0 ? std::log10(1 + v) : -std::log10(1 - v); }
+
+/// Draws with `draw` into both an SVG and a PNG of the same size.
+bool render(const std::string& base, int width, int height, const std::function<void(cairo_t*)>& draw,
+            std::vector<std::string>& files, std::string& error) {
+  cairo_surface_t* svg = cairo_svg_surface_create((base + ".svg").c_str(), width, height);
+  cairo_t* cr = cairo_create(svg);
+  draw(cr);
+  cairo_destroy(cr);
+  cairo_surface_finish(svg);
+  const bool svg_ok = cairo_surface_status(svg) == CAIRO_STATUS_SUCCESS;
+  cairo_surface_destroy(svg);
+  cairo_surface_t* png = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 2 * width, 2 * height);
+  cr = cairo_create(png);
+  cairo_scale(cr, 2, 2);
+  draw(cr);
+  cairo_destroy(cr);
+  const bool png_ok = cairo_surface_write_to_png(png, (base + ".png").c_str()) == CAIRO_STATUS_SUCCESS;
+  cairo_surface_destroy(png);
+  if (!svg_ok || !png_ok) {
+    error = "cannot write '" + base + (svg_ok ? ".png" : ".svg") + "'";
+    return false;
+  }
+  files.push_back(base + ".svg");
+  files.push_back(base + ".png");
+  return true;
+}
+
+// Fig. 1.
+void draw_trajectories(cairo_t* cr, const mission::Mission& m, const SimulationResult& r, int width, int height) {
+  const auto& w = m.workspace;
+  const double margin = 40, legend = 120;
+  const double sx = (width - 2 * margin - legend) / (w.xmax - w.xmin), sy = (height - 2 * margin) / (w.ymax - w.ymin);
+  const double s = std::min(sx, sy);
+  auto X = [&](double x) { return margin + (x - w.xmin) * s; };
+  auto Y = [&](double y) { return margin + (w.ymax - y) * s; };
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  // Regions: filled, labelled at their centroid.
+  for (std::size_t i = 0; i < m.regions.size(); ++i) {
+    const auto pts = outline(m.regions[i], w);
+    if (pts.size() < 3) continue;
+    const Rgb c = color(i + 2);
+    cairo_move_to(cr, X(pts[0].x), Y(pts[0].y));
+    Vec2 centroid{0, 0};
+    for (const Vec2& p : pts) {
+      cairo_line_to(cr, X(p.x), Y(p.y));
+      centroid.x += p.x / static_cast<double>(pts.size());
+      centroid.y += p.y / static_cast<double>(pts.size());
+    }
+    cairo_close_path(cr);
+    cairo_set_source_rgba(cr, c.r, c.g, c.b, 0.18);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgba(cr, c.r, c.g, c.b, 0.9);
+    cairo_set_line_width(cr, 1.2);
+    cairo_stroke(cr);
+    cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
+    text(cr, X(centroid.x), Y(centroid.y) + 5, m.regions[i].name, 14, true);
+  }
+  // Workspace frame and ticks.
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_line_width(cr, 1.5);
+  cairo_rectangle(cr, X(w.xmin), Y(w.ymax), (w.xmax - w.xmin) * s, (w.ymax - w.ymin) * s);
+  cairo_stroke(cr);
+  for (double x : {w.xmin, 0.5 * (w.xmin + w.xmax), w.xmax}) text(cr, X(x), Y(w.ymin) + 18, fmt(x), 11, true);
+  for (double y : {w.ymin, 0.5 * (w.ymin + w.ymax), w.ymax}) text(cr, X(w.xmin) - 34, Y(y) + 4, fmt(y), 11);
+  // Trajectories, start (circle) and end (square) marks.
+  std::size_t offset = 0;
+  for (std::size_t a = 0; a < m.agents.size(); ++a) {
+    const std::size_t stride = m.agents[a].dynamics == mission::Dynamics::Unicycle ? 3 : 2;
+    const Rgb c = color(a);
+    cairo_set_source_rgb(cr, c.r, c.g, c.b);
+    cairo_set_line_width(cr, 1.6);
+    bool first = true;
+    for (std::size_t k = 0; k < r.samples.size(); k += std::max<std::size_t>(1, r.samples.size() / 4000)) {
+      const auto& p = r.samples[k].pose;
+      if (first) cairo_move_to(cr, X(p[offset]), Y(p[offset + 1]));
+      else cairo_line_to(cr, X(p[offset]), Y(p[offset + 1]));
+      first = false;
+    }
+    if (!r.samples.empty()) {
+      const auto& last = r.samples.back().pose;
+      cairo_line_to(cr, X(last[offset]), Y(last[offset + 1]));
+    }
+    cairo_stroke(cr);
+    if (!r.samples.empty()) {
+      const auto& p0 = r.samples.front().pose;
+      cairo_arc(cr, X(p0[offset]), Y(p0[offset + 1]), 5, 0, 2 * kPi);
+      cairo_fill(cr);
+      const auto& p1 = r.samples.back().pose;
+      cairo_rectangle(cr, X(p1[offset]) - 5, Y(p1[offset + 1]) - 5, 10, 10);
+      cairo_fill(cr);
+    }
+    // Legend.
+    const double lx = width - legend + 10, ly = margin + 20 + 22 * static_cast<double>(a);
+    cairo_move_to(cr, lx, ly - 4);
+    cairo_line_to(cr, lx + 24, ly - 4);
+    cairo_stroke(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    text(cr, lx + 30, ly, m.agents[a].name, 13);
+    offset += stride;
+  }
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  text(cr, width - legend + 10, margin + 30 + 22 * static_cast<double>(m.agents.size()), "o start, [] end", 11);
+}
+
+// Fig. 2.
+void draw_barriers(cairo_t* cr, const mission::Mission& m, const plan::Plan& plan, const SimulationResult& r, int width,
+                   int height) {
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  if (r.samples.empty()) return;
+  std::vector<plan::ReachProblem> problems = plan.prefix_problems;
+  problems.insert(problems.end(), plan.cycle_problems.begin(), plan.cycle_problems.end());
+  // The propositions that are some problem's goal, and the composite progress.
+  std::vector<std::size_t> goals;
+  for (std::size_t i = 0; i < m.propositions.size(); ++i)
+    for (const auto& p : problems)
+      if ((p.goal.pos >> i & 1) && std::find(goals.begin(), goals.end(), i) == goals.end()) goals.push_back(i);
+  const double t0 = 0, t1 = std::max(r.samples.back().t, 1e-9);
+  const double left = 70, right = 160, top = 30, gap = 50;
+  const double panel = (height - top - gap - 40) / 2;
+  auto T = [&](double t) { return left + (t - t0) / (t1 - t0) * (width - left - right); };
+  auto draw_panel = [&](double y0, double lo, double hi, const std::string& title,
+                        const std::function<void(std::function<double(double)>)>& curves) {
+    const double slo = symlog(lo), shi = symlog(hi);
+    auto Y = [&](double v) { return y0 + (shi - symlog(std::clamp(v, lo, hi))) / (shi - slo) * panel; };
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 1);
+    cairo_rectangle(cr, left, y0, width - left - right, panel);
+    cairo_stroke(cr);
+    text(cr, left, y0 - 8, title, 13);
+    text(cr, left - 50, Y(lo) + 4, fmt(lo), 11);
+    text(cr, left - 50, Y(hi) + 4, fmt(hi), 11);
+    for (double v : {-100.0, -10.0, -1.0, 0.0, 1.0})  // decades, unless they crowd the ends
+      if (v > lo && v < hi && std::abs(Y(v) - Y(lo)) > 14 && std::abs(Y(v) - Y(hi)) > 14)
+        text(cr, left - 50, Y(v) + 4, fmt(v), 11);
+    for (double t : {t0, 0.25 * t1, 0.5 * t1, 0.75 * t1, t1}) text(cr, T(t), y0 + panel + 14, fmt(t), 10, true);
+    cairo_set_dash(cr, (const double[]){2, 3}, 2, 0);
+    cairo_move_to(cr, left, Y(0));
+    cairo_line_to(cr, width - right, Y(0));
+    cairo_stroke(cr);
+    // Problem switches.
+    cairo_set_source_rgba(cr, 0.4, 0.4, 0.4, 0.8);
+    for (const auto& pr : r.problems)
+      if (pr.start > 0) {
+        cairo_move_to(cr, T(pr.start), y0);
+        cairo_line_to(cr, T(pr.start), y0 + panel);
+        cairo_stroke(cr);
+      }
+    cairo_set_dash(cr, nullptr, 0, 0);
+    curves(Y);
+  };
+  const std::size_t step = std::max<std::size_t>(1, r.samples.size() / 3000);
+  // Top: h of each goal function, on a signed log scale.
+  double hlo = -1;
+  for (const auto& smp : r.samples)
+    for (std::size_t g : goals) hlo = std::min(hlo, smp.h[g]);
+  draw_panel(top, hlo, 1.2, "goal functions h(x(t)) (signed log scale)", [&](auto Y) {
+    for (std::size_t g = 0; g < goals.size(); ++g) {
+      const Rgb c = color(g);
+      cairo_set_source_rgb(cr, c.r, c.g, c.b);
+      cairo_set_line_width(cr, 1.4);
+      for (std::size_t k = 0; k < r.samples.size(); k += step) {
+        const double x = T(r.samples[k].t), y = Y(r.samples[k].h[goals[g]]);
+        if (k == 0) cairo_move_to(cr, x, y);
+        else cairo_line_to(cr, x, y);
+      }
+      cairo_stroke(cr);
+      const double ly = top + 14 + 18 * static_cast<double>(g);
+      cairo_move_to(cr, width - right + 10, ly - 4);
+      cairo_line_to(cr, width - right + 30, ly - 4);
+      cairo_stroke(cr);
+      cairo_set_source_rgb(cr, 0, 0, 0);
+      text(cr, width - right + 36, ly, "h " + m.propositions[goals[g]].name, 11);
+    }
+  });
+  // Bottom: composite progress Σα·h over the active problem's goals.
+  double lo = 0, hi = 0;
+  std::vector<double> progress(r.samples.size(), 0);
+  for (std::size_t k = 0; k < r.samples.size(); ++k) {
+    const auto& p = problems[r.samples[k].problem];
+    double sum = 0;
+    for (std::size_t i = 0; i < m.propositions.size(); ++i) {
+      if (p.goal.pos >> i & 1) sum += m.params.alpha * r.samples[k].h[i];
+      if (p.goal.neg >> i & 1) sum += m.params.alpha * (-r.samples[k].h[i] - m.params.epsilon);
+    }
+    progress[k] = sum;
+    lo = std::min(lo, sum);
+    hi = std::max(hi, sum);
+  }
+  draw_panel(top + panel + gap, std::min(lo, -1.0), std::max(hi, 0.5),
+             "composite progress: sum of alpha * h over the active goals (signed log scale)",
+             [&](auto Y) {
+               cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+               cairo_set_line_width(cr, 1.4);
+               for (std::size_t k = 0; k < r.samples.size(); k += step) {
+                 const double x = T(r.samples[k].t), y = Y(progress[k]);
+                 if (k == 0 || r.samples[k].problem != r.samples[k - step].problem) cairo_move_to(cr, x, y);
+                 else cairo_line_to(cr, x, y);
+               }
+               cairo_stroke(cr);
+             });
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  text(cr, (left + width - right) / 2, height - 12, "time (s); dashed verticals: problem switches", 12, true);
+}
+
+}  // namespace
+
+std::vector<std::string> write_figures(const mission::Mission& m, const plan::Plan& plan, const SimulationResult& r,
+                                       const std::string& prefix, std::string& error) {
+  std::vector<std::string> files;
+  const int w1 = 760, h1 = 500, w2 = 900, h2 = 620;
+  if (!render(prefix + "_trajectories", w1, h1, [&](cairo_t* cr) { draw_trajectories(cr, m, r, w1, h1); }, files, error))
+    return {};
+  if (!render(prefix + "_barriers", w2, h2, [&](cairo_t* cr) { draw_barriers(cr, m, plan, r, w2, h2); }, files, error))
+    return {};
+  return files;
+}
+
+}  // namespace ltl2cbf::sim
