@@ -111,3 +111,31 @@ TEST(Figures, WritesSvgAndPngForBothFigures) {
 
 }  // namespace
 }  // namespace ltl2cbf::sim
+
+namespace ltl2cbf::sim {
+namespace {
+
+// Every mission of specs/ that compiles either completes three cycles with no
+// violation, or stops with a stall report (robots blocking each other or an
+// obstacle: a deadlock of the CBF-QP, not a wrong answer).
+TEST(Simulate, EverySpecCompletesOrReportsAStall) {
+  const std::vector<std::string> complete = {"paper.ltl", "paper_unicycles.ltl", "prefix.ltl", "reach_avoid.ltl",
+                                             "shapes.ltl", "mutual_exclusion.ltl", "sequencing.ltl"};
+  const std::vector<std::string> stall = {"patrol.ltl", "five_robots.ltl"};
+  for (const auto& spec : complete) {
+    Compiled c = compile(spec);
+    const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton);
+    EXPECT_TRUE(r.ok()) << spec << ": " << (r.violations.empty() ? "" : r.violations[0].what);
+    EXPECT_GE(r.cycles, 3u) << spec;
+  }
+  for (const auto& spec : stall) {
+    Compiled c = compile(spec);
+    const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton);
+    ASSERT_FALSE(r.violations.empty()) << spec;
+    EXPECT_EQ(r.violations.back().what.rfind("stalled in problem R", 0), 0u) << spec << ": " << r.violations.back().what;
+    EXPECT_TRUE(r.trace_in_automaton) << spec;  // nothing unsafe happened before the stall
+  }
+}
+
+}  // namespace
+}  // namespace ltl2cbf::sim

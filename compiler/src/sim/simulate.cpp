@@ -111,9 +111,10 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
       // A cycle starts when execution first enters the cycle's problems and
       // each time it wraps (a step may pass several problems whose goals
       // already hold).
-      if ((!in_cycle && exec.problem() >= host.first_cycle_problem()) || exec.cycles_completed() != cycles_before)
-        cycle_start_trace.push_back(r.trace.size() - 1);
-      in_cycle = in_cycle || exec.problem() >= host.first_cycle_problem();
+      std::size_t starts = exec.cycles_completed() - cycles_before;
+      if (!in_cycle && (exec.problem() >= host.first_cycle_problem() || starts > 0)) ++starts;
+      for (std::size_t k = 0; k < std::min<std::size_t>(starts, 2); ++k) cycle_start_trace.push_back(r.trace.size() - 1);
+      in_cycle = in_cycle || starts > 0 || exec.problem() >= host.first_cycle_problem();
       last_problem = exec.problem();
       r.problems.push_back({last_problem, t, -1, host.problem(last_problem).time_bound});
     }

@@ -158,11 +158,11 @@ class Executor {
       return StepStatus::kSafetyInfeasible;
     }
     for (int c = 0; c < n_; ++c) u[c] = qp_.solution()(c);
-    // Progress of the composite barrier.
-    double progress = 0;
-    for (std::size_t i = 0; i < p.goal_count; ++i) progress += plan_.parameters().alpha * literal(p.goal[i], x);
-    if (progress > best_progress_ + 1e-9) {
-      best_progress_ = progress;
+    // Progress: the composite barrier, which Theorem 1 makes rise, plus the
+    // shortfall of the goals that have their own rows (each rises while short).
+    const double now = progress(x);
+    if (now > best_progress_ + 1e-9) {
+      best_progress_ = now;
       last_progress_time_ = time_in_problem_;
     } else if (p.goal_count > 0 && time_in_problem_ - last_progress_time_ > options_.stall_time &&
                status != StepStatus::kSwitched) {
@@ -178,11 +178,16 @@ class Executor {
   /// Seconds spent in the active problem (control periods × dt).
   double time_in_problem() const { return time_in_problem_; }
   QpStatus qp_status() const { return qp_status_; }
-  /// The composite progress Σ α ℓ_i of the active problem's goals at x.
+  /// Progress of the active problem at x: Σ α ℓ_i over the composite row's
+  /// goals plus Σ min(ℓ_k − δ, 0) over the goals with their own rows.
   double progress(const double* x) const {
     const auto& p = plan_.problem(problem_);
     double sum = 0;
-    for (std::size_t i = 0; i < p.goal_count; ++i) sum += plan_.parameters().alpha * literal(p.goal[i], x);
+    for (std::size_t i = 0; i < p.goal_count; ++i) {
+      const double l = literal(p.goal[i], x);
+      if (in_composite(p.goal[i])) sum += plan_.parameters().alpha * l;
+      else sum += l - options_.switch_margin < 0 ? l - options_.switch_margin : 0.0;
+    }
     return sum;
   }
   /// ℓ of a literal: h for "true", −h − ε for "false".
