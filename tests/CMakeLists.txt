@@ -29,7 +29,7 @@ target_compile_options(generated_paper_firmware PRIVATE -fno-exceptions -fno-rtt
 
 ltl2cbf_test(mission_tests
   mission/expression_test.cpp mission/resolve_test.cpp geometry/realizability_test.cpp
-  plan/build_plan_test.cpp emit/plan_json_test.cpp emit/plan_cpp_test.cpp sim/simulate_test.cpp)
+  plan/build_plan_test.cpp emit/plan_json_test.cpp emit/plan_cpp_test.cpp sim/simulate_test.cpp sim/host_plan_test.cpp)
 target_link_libraries(mission_tests PRIVATE generated_paper_firmware)
 ltl2cbf_test(cli_tests cli/translate_cli_test.cpp cli/mission_cli_test.cpp)
 add_dependencies(cli_tests ltl2cbf)
