@@ -37,7 +37,7 @@ add_dependencies(cli_tests ltl2cbf)
 add_subdirectory(bench)
 
 # Runtime tests: C++17 with the firmware's flags, Eigen only.
-add_executable(runtime_tests runtime/identity_qp_test.cpp runtime/executor_test.cpp)
+add_executable(runtime_tests runtime/identity_qp_test.cpp runtime/executor_test.cpp runtime/expression_program_test.cpp)
 add_executable(runtime_no_malloc_tests runtime/no_malloc_test.cpp)
 target_link_options(runtime_no_malloc_tests PRIVATE -Wl,--wrap=malloc)
 target_link_libraries(runtime_tests PRIVATE ltl2cbf::runtime GTest::gtest GTest::gtest_main)

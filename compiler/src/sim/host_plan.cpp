@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "ltl2cbf/emit/plan_json.hpp"
+#include "ltl2cbf/sim/program.hpp"
 
 namespace ltl2cbf::sim {
 namespace {
@@ -21,6 +22,14 @@ std::size_t fill(const mission::Mission& m, plan::Cube c, HostLiteral* out) {
 
 bool HostPlan::fits(const mission::Mission& m, const plan::Plan& plan) {
   if (2 * m.agents.size() > kMaxStateDim || m.propositions.size() > 255) return false;
+  for (const auto& c : m.constraints) {
+    Program program;
+    if (!compile_expression(c.h, program) || !program.valid()) return false;
+    for (std::size_t v = 0; v < 2 * m.agents.size(); ++v) {
+      Program g;
+      if (!compile_expression(c.h.derivative(static_cast<int>(v)), g) || !g.valid()) return false;
+    }
+  }
   for (const auto* list : {&plan.prefix_problems, &plan.cycle_problems})
     for (const auto& p : *list)
       if (static_cast<std::size_t>(std::popcount(p.goal.pos | p.goal.neg)) > kMaxGoals ||
@@ -43,8 +52,11 @@ HostPlan::HostPlan(const mission::Mission& m, const plan::Plan& plan, double dt)
     }
   first_cycle_ = plan.prefix_problems.size();
   for (const auto& c : m.constraints) {
-    std::vector<mission::Expression> g;
-    for (std::size_t v = 0; v < 2 * m.agents.size(); ++v) g.push_back(c.h.derivative(static_cast<int>(v)));
+    Program value;
+    compile_expression(c.h, value);
+    constraint_values_.push_back(value);
+    std::vector<Program> g(2 * m.agents.size());
+    for (std::size_t v = 0; v < g.size(); ++v) compile_expression(c.h.derivative(static_cast<int>(v)), g[v]);
     constraint_gradients_.push_back(std::move(g));
   }
 }
@@ -55,7 +67,7 @@ double HostPlan::value(std::size_t i, const double* x) const {
     const auto a = static_cast<std::size_t>(p.agent);
     return mission_.regions[static_cast<std::size_t>(p.region)].value({x[2 * a], x[2 * a + 1]});
   }
-  return mission_.constraints[static_cast<std::size_t>(p.constraint)].h.evaluate({x, state_dim()});
+  return constraint_values_[static_cast<std::size_t>(p.constraint)].evaluate(x);
 }
 
 void HostPlan::gradient(std::size_t i, const double* x, double* g) const {
@@ -63,7 +75,7 @@ void HostPlan::gradient(std::size_t i, const double* x, double* g) const {
   const auto& p = mission_.propositions[i];
   if (!p.is_region()) {
     const auto& grads = constraint_gradients_[static_cast<std::size_t>(p.constraint)];
-    for (std::size_t k = 0; k < state_dim(); ++k) g[k] = grads[k].evaluate({x, state_dim()});
+    for (std::size_t k = 0; k < state_dim(); ++k) g[k] = grads[k].evaluate(x);
     return;
   }
   const auto a = static_cast<std::size_t>(p.agent);

@@ -8,6 +8,7 @@
 
 #include "ltl2cbf/mission/mission.hpp"
 #include "ltl2cbf/plan/plan.hpp"
+#include "ltl2cbf_rt/expression_program.hpp"
 
 namespace ltl2cbf::sim {
 
@@ -43,7 +44,8 @@ class HostPlan {
   /// Preconditions: at most 16 agents, 16 goal and 48 safe literals per
   /// problem, 255 propositions (checked by fits()). `mission` outlives this.
   HostPlan(const mission::Mission& mission, const plan::Plan& plan, double dt);
-  /// Whether the mission fits the capacities above.
+  /// Whether the mission fits the capacities above (including each
+  /// constraint's program and its derivatives' fitting 256 instructions).
   static bool fits(const mission::Mission& mission, const plan::Plan& plan);
 
   std::size_t state_dim() const { return 2 * agents_.size(); }
@@ -68,7 +70,11 @@ class HostPlan {
   std::size_t first_cycle_ = 0;
   Parameters params_{};
   Workspace workspace_{};
-  std::vector<std::vector<mission::Expression>> constraint_gradients_;  // [constraint][variable]
+  // Constraints run as the runtime's postfix programs, as plans loaded at run
+  // time do: h and each partial derivative.
+  using Program = rt::ExpressionProgram<256, 64>;
+  std::vector<Program> constraint_values_;
+  std::vector<std::vector<Program>> constraint_gradients_;  // [constraint][variable]
 };
 
 }  // namespace ltl2cbf::sim
