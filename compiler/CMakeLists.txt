@@ -19,11 +19,12 @@ add_library(ltl2cbf_compiler STATIC
   src/sim/host_plan.cpp
   src/sim/simulate.cpp
   src/sim/figures.cpp
+  src/sim/load_plan.cpp
 )
 add_library(ltl2cbf::compiler ALIAS ltl2cbf_compiler)
 target_include_directories(ltl2cbf_compiler PUBLIC include)
 target_compile_features(ltl2cbf_compiler PUBLIC cxx_std_20)
-target_link_libraries(ltl2cbf_compiler PUBLIC ltl2cbf::grammar ltl2cbf::runtime PRIVATE CGAL::CGAL PkgConfig::CAIRO)
+target_link_libraries(ltl2cbf_compiler PUBLIC ltl2cbf::grammar ltl2cbf::runtime PRIVATE CGAL::CGAL PkgConfig::CAIRO Boost::headers)
 target_compile_options(ltl2cbf_compiler PRIVATE -Wall -Wextra)
 
 add_executable(ltl2cbf tools/ltl2cbf/main.cpp tools/ltl2cbf/mission_commands.cpp tools/ltl2cbf/simulate_command.cpp)

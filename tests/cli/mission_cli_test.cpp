@@ -132,6 +132,24 @@ TEST(SimulateCli, PaperOneCycleWithCsv) {
   EXPECT_GT(std::count(text.begin(), text.end(), '\n'), 1000);
 }
 
+TEST(SimulateCli, ThePaperPlanJsonRunsLikeTheMission) {
+  const std::string root = std::string(LTL2CBF_SPECS) + "/..";
+  const Result from_json = run_in(root, "simulate generated/paper/plan.json --cycles 2");
+  const Result from_ltl = run_in(root, "simulate specs/paper.ltl --cycles 2");
+  EXPECT_EQ(from_json.status, 0) << from_json.out << from_json.err;
+  EXPECT_EQ(from_json.out, from_ltl.out);
+}
+
+TEST(SimulateCli, EveryShapeSurvivesTheJsonRoundTrip) {
+  const std::string root = std::string(LTL2CBF_SPECS) + "/..";
+  const auto json = std::filesystem::temp_directory_path() / ("ltl2cbf_shapes_" + std::to_string(::getpid()) + ".json");
+  ASSERT_EQ(run_in(root, "compile specs/shapes.ltl -o '" + json.string() + "'").status, 0);
+  const Result from_json = run_in(root, "simulate '" + json.string() + "' --cycles 1");
+  const Result from_ltl = run_in(root, "simulate specs/shapes.ltl --cycles 1");
+  EXPECT_EQ(from_json.status, 0) << from_json.out << from_json.err;
+  EXPECT_EQ(from_json.out, from_ltl.out);
+}
+
 TEST(SimulateCli, StallIsAFailureWithAReason) {
   const Result r = run_in(std::string(LTL2CBF_SPECS), "simulate patrol.ltl --cycles 1");
   EXPECT_EQ(r.status, 1);
@@ -145,9 +163,11 @@ TEST(SimulateCli, BadOptions) {
   EXPECT_EQ(run_in(root, "simulate paper.ltl --dt -1").status, 1);
   EXPECT_EQ(run_in(root, "simulate paper.ltl --cycles x").status, 1);
   EXPECT_EQ(run_in(root, "simulate unsatisfiable.ltl").status, 1);
-  const Result json = run_in(root, "simulate plan.json");
+  const Result json = run_in(root, "simulate paper.ltl.json");
   EXPECT_EQ(json.status, 1);
-  EXPECT_NE(json.err.find("not supported yet"), std::string::npos);
+  EXPECT_NE(json.err.find("cannot read 'paper.ltl.json'"), std::string::npos) << json.err;
+  const Result not_plan = run_in(std::string(LTL2CBF_SPECS) + "/..", "simulate tests/data/qp/README.md.json");
+  EXPECT_EQ(not_plan.status, 1);
 }
 
 }  // namespace

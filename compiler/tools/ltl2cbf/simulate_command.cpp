@@ -12,6 +12,7 @@
 #include "ltl2cbf/plan/plan.hpp"
 #include "ltl2cbf/sim/figures.hpp"
 #include "ltl2cbf/sim/host_plan.hpp"
+#include "ltl2cbf/sim/load_plan.hpp"
 #include "ltl2cbf/sim/simulate.hpp"
 #include "ltl2cbf_rt/host/to_string.hpp"
 
@@ -92,16 +93,25 @@ int simulate_command(const std::vector<std::string>& args) {
   }
   if (input.empty())
     return fail("usage: ltl2cbf simulate MISSION.ltl [--cycles K] [--time T] [--dt DT] [--csv FILE] [--figures PREFIX]");
-  if (input.size() > 5 && input.substr(input.size() - 5) == ".json")
-    return fail("simulating a plan.json is not supported yet: simulate its mission file (.ltl)");
   std::ifstream in(input, std::ios::binary);
   if (!in) return fail("cannot read '" + input + "'");
-  SourceBuffer source(input, std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+  std::string text(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>{});
+  SourceBuffer source(input, text);
   ltl::FormulaFactory factory;
   Diagnostics diagnostics;
-  auto mission = mission::parse_mission(factory, source, diagnostics);
+  std::optional<mission::Mission> mission;
   std::optional<plan::Plan> plan;
-  if (mission) plan = plan::build_plan(factory, *mission, source, diagnostics);
+  std::optional<sim::LoadedPlan> loaded;
+  if (input.size() > 5 && input.substr(input.size() - 5) == ".json") {
+    loaded = sim::load_plan_json(factory, input, text, diagnostics);  // a compiled plan, run as compiled
+    if (loaded) {
+      mission = std::move(loaded->mission);
+      plan = std::move(loaded->plan);
+    }
+  } else {
+    mission = mission::parse_mission(factory, source, diagnostics);
+    if (mission) plan = plan::build_plan(factory, *mission, source, diagnostics);
+  }
   format_diagnostics(std::cerr, diagnostics);
   if (!plan) return 1;
   if (!sim::HostPlan::fits(*mission, *plan)) return fail("the mission exceeds the simulator's capacities (16 agents, 16 goal and 48 safety literals per problem)");
