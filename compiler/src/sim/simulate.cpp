@@ -177,6 +177,7 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
     project();
     t += dt;
     ++r.steps;
+    if (options.progress && r.steps % 2000 == 0) options.progress(t, exec.cycles_completed());
   }
   r.time = t;
   r.cycles = exec.cycles_completed();

@@ -118,10 +118,18 @@ int simulate_command(const std::vector<std::string>& args) {
   std::vector<std::string> names;
   for (const auto& p : mission->propositions) names.push_back(p.name);
   const auto automaton = automata::translate(factory, mission->formula, names);
-  const bool tty = ::isatty(STDOUT_FILENO) != 0;
-  if (tty) std::cout << "simulating " << input << " ..." << std::flush;
+  if (::isatty(STDOUT_FILENO)) {
+    // A progress bar over the cycles asked for, redrawn in place.
+    const std::size_t goal = options.cycles;
+    options.progress = [goal](double t, std::size_t cycles) {
+      const int width = 30, done = static_cast<int>(width * static_cast<double>(std::min(cycles, goal)) / static_cast<double>(goal));
+      std::printf("\r[%.*s%*s] %zu/%zu cycles, t = %.0f s", done, "##############################", width - done, "",
+                  cycles, goal, t);
+      std::fflush(stdout);
+    };
+  }
   const sim::SimulationResult r = sim::simulate(*mission, *plan, *automaton.automaton, options);
-  if (tty) std::cout << "\r";
+  if (options.progress) std::printf("\r%70s\r", "");
   std::printf("simulated %.2f s (%zu steps of %g s): %zu of %zu cycles completed\n", r.time, r.steps,
               options.dt > 0 ? options.dt : mission->params.dt, r.cycles, options.cycles);
   for (const auto& pr : r.problems) {

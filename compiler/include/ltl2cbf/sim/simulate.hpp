@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ struct SimulationOptions {
   double dt = 0;           ///< s; 0: the mission's control period
   /// Robotarium unicycle limits (GRITSbot): linear speed, wheel speed, geometry.
   double unicycle_max_linear = 0.2, unicycle_max_wheel = 12.5, wheel_radius = 0.016, base_length = 0.105;
+  /// Called now and then with (simulated time, cycles completed), for a
+  /// progress display; may be empty.
+  std::function<void(double, std::size_t)> progress;
 };
 
 struct Sample {
