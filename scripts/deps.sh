@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev           # runtime and numerics
   libcgal-dev libgmp-dev libmpfr-dev   # realizability (compiler/src/geometry)
   libcairo2-dev           # simulation figures (compiler/src/sim/figures.cpp)
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm  # examples/firmware
   libgtest-dev            # tests/
   libbenchmark-dev        # tests/bench/
 )

@@ -52,3 +52,17 @@ target_compile_definitions(runtime_no_malloc_tests PRIVATE LTL2CBF_TEST_DATA="${
 set_target_properties(runtime_no_malloc_tests PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
 target_compile_options(runtime_no_malloc_tests PRIVATE -fno-exceptions -fno-rtti)
 gtest_discover_tests(runtime_no_malloc_tests DISCOVERY_TIMEOUT 60)
+
+# The firmware (examples/firmware) on an emulated Cortex-M4F, compared with
+# the same loop on the host.
+add_executable(firmware_host_reference firmware/host_reference.cpp)
+target_link_libraries(firmware_host_reference PRIVATE ltl2cbf::runtime)
+target_include_directories(firmware_host_reference PRIVATE ${PROJECT_SOURCE_DIR}/examples/firmware
+  ${PROJECT_SOURCE_DIR}/generated/paper)
+set_target_properties(firmware_host_reference PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(firmware_host_reference PRIVATE -fno-exceptions -fno-rtti -ffp-contract=off)
+target_compile_definitions(firmware_host_reference PRIVATE EIGEN_NO_MALLOC)
+add_test(NAME Firmware.QemuMatchesHost
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/firmware/run_firmware.sh ${PROJECT_SOURCE_DIR}
+          ${PROJECT_BINARY_DIR}/firmware $<TARGET_FILE:firmware_host_reference>)
+set_tests_properties(Firmware.QemuMatchesHost PROPERTIES TIMEOUT 900)
