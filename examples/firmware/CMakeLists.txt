@@ -21,3 +21,4 @@ target_compile_options(ltl2cbf_firmware.elf PRIVATE -Os -fno-exceptions -fno-rtt
   -ffunction-sections -fdata-sections -fno-threadsafe-statics)
 target_link_options(ltl2cbf_firmware.elf PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld -nostartfiles
   --specs=nano.specs -Wl,--gc-sections -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/ltl2cbf_firmware.map)
+set_target_properties(ltl2cbf_firmware.elf PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld)

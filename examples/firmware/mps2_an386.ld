@@ -1,5 +1,5 @@
 /* QEMU mps2-an386 (Cortex-M4F): 4 MiB SSRAM at 0x00000000 holds the code
-   ("flash"), 4 MiB at 0x20000000 the data and a 16 KiB stack. */
+   ("flash"), 4 MiB at 0x20000000 the data and a 6 KiB stack (the high-water mark is ~3.3 KiB). */
 MEMORY
 {
   FLASH (rx)  : ORIGIN = 0x00000000, LENGTH = 4M
@@ -32,7 +32,7 @@ SECTIONS
   .stack (NOLOAD) : {
     . = ALIGN(8);
     _stack_bottom = .;
-    . = . + 16K;
+    . = . + 6K;
     _stack_top = .;
   } > RAM
 }
