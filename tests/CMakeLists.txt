@@ -37,21 +37,19 @@ add_dependencies(cli_tests ltl2cbf)
 add_subdirectory(bench)
 
 # Runtime tests: C++17 with the firmware's flags, Eigen only.
-add_executable(runtime_tests runtime/identity_qp_test.cpp runtime/executor_test.cpp runtime/expression_program_test.cpp)
-add_executable(runtime_no_malloc_tests runtime/no_malloc_test.cpp)
+function(ltl2cbf_runtime_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE ltl2cbf::runtime GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated/paper)
+  target_compile_definitions(${name} PRIVATE LTL2CBF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  set_target_properties(${name} PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+  target_compile_options(${name} PRIVATE -fno-exceptions -fno-rtti)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+ltl2cbf_runtime_test(runtime_tests
+  runtime/identity_qp_test.cpp runtime/executor_test.cpp runtime/expression_program_test.cpp)
+ltl2cbf_runtime_test(runtime_no_malloc_tests runtime/no_malloc_test.cpp)
 target_link_options(runtime_no_malloc_tests PRIVATE -Wl,--wrap=malloc)
-target_link_libraries(runtime_tests PRIVATE ltl2cbf::runtime GTest::gtest GTest::gtest_main)
-target_include_directories(runtime_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated/paper)
-target_compile_definitions(runtime_tests PRIVATE LTL2CBF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-set_target_properties(runtime_tests PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-target_compile_options(runtime_tests PRIVATE -fno-exceptions -fno-rtti)
-gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60)
-target_link_libraries(runtime_no_malloc_tests PRIVATE ltl2cbf::runtime GTest::gtest GTest::gtest_main)
-target_include_directories(runtime_no_malloc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated/paper)
-target_compile_definitions(runtime_no_malloc_tests PRIVATE LTL2CBF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-set_target_properties(runtime_no_malloc_tests PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-target_compile_options(runtime_no_malloc_tests PRIVATE -fno-exceptions -fno-rtti)
-gtest_discover_tests(runtime_no_malloc_tests DISCOVERY_TIMEOUT 60)
 
 # The firmware (examples/firmware) on an emulated Cortex-M4F, compared with
 # the same loop on the host.

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "ltl2cbf/mission/resolve.hpp"
+#include "ltl2cbf/plan/plan.hpp"
 
 namespace ltl2cbf::testing {
 
@@ -36,6 +37,22 @@ inline std::string read_file(const std::string& path) {
 
 inline LoadedMission load_spec(const std::string& file) {
   return load_mission_text(file, read_file(std::string(LTL2CBF_SPECS) + "/" + file));
+}
+
+/// A spec of specs/, parsed and planned; the test fails when either fails.
+struct CompiledSpec {
+  LoadedMission m;
+  std::optional<plan::Plan> plan;
+};
+
+inline CompiledSpec compile_spec(const std::string& file) {
+  CompiledSpec c{load_spec(file), std::nullopt};
+  EXPECT_TRUE(c.m.mission) << c.m.errors;
+  if (!c.m.mission) return c;
+  Diagnostics d;
+  c.plan = plan::build_plan(*c.m.factory, *c.m.mission, *c.m.source, d);
+  EXPECT_TRUE(c.plan) << format_diagnostics(d);
+  return c;
 }
 
 }  // namespace ltl2cbf::testing

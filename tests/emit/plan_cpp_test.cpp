@@ -17,19 +17,8 @@ extern "C" unsigned ltl2cbf_paper_goal_count(unsigned j);
 namespace ltl2cbf::emit {
 namespace {
 
-struct Compiled {
-  testing::LoadedMission m;
-  std::optional<plan::Plan> plan;
-};
-
-Compiled compile(const std::string& spec) {
-  Compiled c{testing::load_spec(spec), std::nullopt};
-  EXPECT_TRUE(c.m.mission) << c.m.errors;
-  Diagnostics d;
-  c.plan = plan::build_plan(*c.m.factory, *c.m.mission, *c.m.source, d);
-  EXPECT_TRUE(c.plan) << format_diagnostics(d);
-  return c;
-}
+using Compiled = testing::CompiledSpec;
+Compiled compile(const std::string& spec) { return testing::compile_spec(spec); }
 
 // generated/paper/ is what `ltl2cbf compile specs/paper.ltl -o generated/paper/plan.json
 // --emit-cpp generated/paper` writes today, byte for byte.

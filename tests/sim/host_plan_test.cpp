@@ -10,19 +10,8 @@
 namespace ltl2cbf::sim {
 namespace {
 
-struct Compiled {
-  testing::LoadedMission m;
-  std::optional<plan::Plan> plan;
-};
-
-Compiled compile(const std::string& spec) {
-  Compiled c{testing::load_spec(spec), std::nullopt};
-  EXPECT_TRUE(c.m.mission) << c.m.errors;
-  Diagnostics d;
-  c.plan = plan::build_plan(*c.m.factory, *c.m.mission, *c.m.source, d);
-  EXPECT_TRUE(c.plan) << format_diagnostics(d);
-  return c;
-}
+using Compiled = testing::CompiledSpec;
+Compiled compile(const std::string& spec) { return testing::compile_spec(spec); }
 
 // Every shape's and every constraint's gradient against central differences,
 // away from the kinks of boxes and polygons (where h is a minimum of edges).

@@ -16,11 +16,8 @@ struct Compiled {
 };
 
 Compiled compile(const std::string& spec) {
-  Compiled c{testing::load_spec(spec), std::nullopt, std::nullopt};
-  EXPECT_TRUE(c.m.mission) << c.m.errors;
-  Diagnostics d;
-  c.plan = plan::build_plan(*c.m.factory, *c.m.mission, *c.m.source, d);
-  EXPECT_TRUE(c.plan) << format_diagnostics(d);
+  testing::CompiledSpec s = testing::compile_spec(spec);
+  Compiled c{std::move(s.m), std::move(s.plan), std::nullopt};
   std::vector<std::string> names;
   for (const auto& p : c.m.mission->propositions) names.push_back(p.name);
   c.automaton = automata::translate(*c.m.factory, c.m.mission->formula, names).automaton;
