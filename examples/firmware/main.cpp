@@ -30,9 +30,6 @@ int semihost(int op, const void* arg) {
 void write(const char* s) { semihost(0x04, s); }
 [[noreturn]] void exit_with(bool ok) {
   // ADP_Stopped_ApplicationExit (0x20026) ends QEMU with status 0; RunTimeErrorUnknown (0x20023) with 1.
-  static std::uint32_t block[2];
-  block[0] = ok ? 0x20026u : 0x20023u;
-  block[1] = 0;
   semihost(0x18, reinterpret_cast<const void*>(ok ? 0x20026u : 0x20023u));
   for (;;) {
   }
@@ -47,18 +44,8 @@ void systick_start() {
 std::uint32_t systick_now() { return kSysTick[2]; }  // counts down, 24 bits
 
 void print_number(const char* label, std::uint64_t v) {
-  char buf[48];
-  int k = 0;
-  for (const char* p = label; *p; ++p) buf[k++] = *p;
-  char digits[24];
-  int n = 0;
-  do {
-    digits[n++] = static_cast<char>('0' + v % 10);
-    v /= 10;
-  } while (v);
-  while (n) buf[k++] = digits[--n];
-  buf[k++] = '\n';
-  buf[k] = 0;
+  char buf[64];
+  firmware::format_line(buf, label, v);
   write(buf);
 }
 

@@ -67,6 +67,23 @@ Summary run_paper(std::uint32_t cycles, std::uint32_t max_steps, OnStep&& on_ste
 
 inline constexpr std::uint32_t kControlSamplePeriod = 500;
 
+/// Writes `label` then `v` in decimal and a newline into `out` (no printf on
+/// the firmware side); returns the length.
+inline int format_line(char* out, const char* label, std::uint64_t v) {
+  int k = 0;
+  for (const char* p = label; *p; ++p) out[k++] = *p;
+  char digits[24];
+  int n = 0;
+  do {
+    digits[n++] = static_cast<char>('0' + v % 10);
+    v /= 10;
+  } while (v);
+  while (n) out[k++] = digits[--n];
+  out[k++] = '\n';
+  out[k] = 0;
+  return k;
+}
+
 /// "u STEP HEX HEX HEX HEX": a step's controls as the bits of each double.
 template <class Write>
 void print_controls(std::uint32_t step, const double* u, Write&& write) {
@@ -99,35 +116,17 @@ template <class Write>
 void print_summary(const Summary& s, Write&& write) {
   char line[64];
   auto dec = [&](const char* label, std::uint64_t v) {
-    char digits[24];
-    int n = 0;
-    do {
-      digits[n++] = static_cast<char>('0' + v % 10);
-      v /= 10;
-    } while (v);
-    int k = 0;
-    for (const char* p = label; *p; ++p) line[k++] = *p;
-    while (n) line[k++] = digits[--n];
-    line[k++] = '\n';
-    line[k] = 0;
+    format_line(line, label, v);
     write(line);
   };
   dec("steps ", s.steps);
   dec("cycles ", s.cycles);
   for (std::uint32_t i = 0; i < s.switches && i < 32; ++i) {
-    char label[32] = "switch ";
-    int k = 7;
-    std::uint32_t v = i + 1;
-    char tmp[12];
-    int n = 0;
-    do {
-      tmp[n++] = static_cast<char>('0' + v % 10);
-      v /= 10;
-    } while (v);
-    while (n) label[k++] = tmp[--n];
+    char label[40];
+    const int k = format_line(label, "switch ", i + 1) - 1;  // drop the newline
     const char* tail = " at step ";
-    while (*tail) label[k++] = *tail++;
-    label[k] = 0;
+    for (int j = 0; tail[j]; ++j) label[k + j] = tail[j];
+    label[k + 9] = 0;
     dec(label, s.switch_steps[i]);
   }
   static const char* hex = "0123456789abcdef";
