@@ -67,3 +67,117 @@ TEST(Dot, MarksAcceptingStatesAndTheInitialArrow) {
 
 }  // namespace
 }  // namespace ltl2cbf::automata
+
+#include <random>
+#include <regex>
+
+#include "random_formula.hpp"
+
+namespace ltl2cbf::automata {
+namespace {
+
+// A reader for the HOA subset ltl2cbf prints, written from the format's
+// definition (not from our printer): it checks the header a consumer such as
+// autfilt needs and rebuilds the automaton from the body, so that the printed
+// text can be compared with the automaton it came from on random words.
+struct HoaReadResult {
+  BuchiAutomaton automaton;
+  std::string error;
+};
+
+HoaReadResult read_hoa(const std::string& text) {
+  HoaReadResult r;
+  std::istringstream in(text);
+  std::string line;
+  std::size_t states = 0, aps = 0;
+  bool body = false, acc = false, start = false;
+  int current = -1;
+  auto fail = [&](std::string why) {
+    r.error = std::move(why) + " in: " + line;
+    return r;
+  };
+  if (!std::getline(in, line) || line != "HOA: v1") return fail("missing HOA: v1");
+  while (std::getline(in, line)) {
+    if (!body) {
+      if (line == "--BODY--") {
+        if (!acc || !start) return fail("Acceptance or Start missing before --BODY--");
+        body = true;
+        r.automaton.accepting.assign(states, false);
+        r.automaton.edges.assign(states, {});
+        continue;
+      }
+      std::smatch m;
+      if (std::regex_match(line, m, std::regex(R"(States: (\d+))"))) states = std::stoul(m[1]);
+      else if (std::regex_match(line, m, std::regex(R"(Start: (\d+))"))) {
+        r.automaton.initial = static_cast<std::uint32_t>(std::stoul(m[1]));
+        start = true;
+      } else if (std::regex_match(line, m, std::regex(R"re(AP: (\d+)((?: "(?:[^"\\]|\\.)*")*))re"))) {
+        aps = std::stoul(m[1]);
+        const std::string names = m[2];
+        std::regex name(R"re("((?:[^"\\]|\\.)*)")re");
+        for (auto it = std::sregex_iterator(names.begin(), names.end(), name); it != std::sregex_iterator(); ++it)
+          r.automaton.propositions.push_back((*it)[1]);
+        if (r.automaton.propositions.size() != aps) return fail("AP count differs from the names given");
+      } else if (line == "Acceptance: 1 Inf(0)") {
+        acc = true;
+      } else if (!std::regex_match(line, std::regex(R"((name|acc-name|properties|tool): .*)"))) {
+        return fail("unexpected header line");
+      }
+      continue;
+    }
+    std::smatch m;
+    if (line == "--END--") return r;
+    if (std::regex_match(line, m, std::regex(R"(State: (\d+)( \{0\})?)"))) {
+      current = std::stoi(m[1]);
+      if (static_cast<std::size_t>(current) >= states) return fail("state out of range");
+      r.automaton.accepting[static_cast<std::size_t>(current)] = m[2].matched;
+    } else if (std::regex_match(line, m, std::regex(R"(\[([^\]]*)\] (\d+))"))) {
+      if (current < 0) return fail("edge before any State:");
+      const auto target = static_cast<std::uint32_t>(std::stoul(m[2]));
+      if (target >= states) return fail("edge target out of range");
+      // label: disjunction of conjunctions of [!]index, or t
+      std::string label = m[1];
+      std::istringstream disjuncts(std::regex_replace(label, std::regex(" \\| "), "|"));
+      for (std::string cube_text; std::getline(disjuncts, cube_text, '|');) {
+        Cube cube;
+        if (cube_text != "t") {
+          std::istringstream lits(cube_text);
+          for (std::string lit; std::getline(lits, lit, '&');) {
+            const bool neg = !lit.empty() && lit[0] == '!';
+            const std::size_t index = std::stoul(neg ? lit.substr(1) : lit);
+            if (index >= aps) return fail("proposition index out of range");
+            (neg ? cube.neg : cube.pos) |= std::uint64_t{1} << index;
+          }
+        }
+        r.automaton.edges[static_cast<std::size_t>(current)].push_back({target, cube});
+      }
+    } else {
+      return fail("unexpected body line");
+    }
+  }
+  return fail("missing --END--");
+}
+
+TEST(Hoa, PrintedAutomataReadBackToTheSameLanguage) {
+  std::mt19937_64 rng(2024);
+  const auto props = testing::prop_names(3);
+  for (int i = 0; i < 500; ++i) {
+    ltl::FormulaFactory m;
+    const ltl::Formula f = testing::random_formula(m, rng, 1 + static_cast<int>(rng() % 20), 3);
+    auto t = translate(m, f, props);
+    ASSERT_TRUE(t.automaton);
+    std::ostringstream out;
+    print_hoa(out, *t.automaton, {ltl::to_string(f), true});
+    const HoaReadResult back = read_hoa(out.str());
+    ASSERT_EQ(back.error, "") << out.str();
+    EXPECT_EQ(back.automaton.propositions, props);
+    EXPECT_EQ(back.automaton.num_states(), t.automaton->num_states());
+    for (int k = 0; k < 20; ++k) {
+      const auto w = testing::random_word(rng, 3);
+      ASSERT_EQ(accepts(back.automaton, w), accepts(*t.automaton, w)) << out.str();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ltl2cbf::automata
