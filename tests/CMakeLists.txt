@@ -64,3 +64,9 @@ add_test(NAME Firmware.QemuMatchesHost
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/firmware/run_firmware.sh ${PROJECT_SOURCE_DIR}
           ${PROJECT_BINARY_DIR}/firmware $<TARGET_FILE:firmware_host_reference>)
 set_tests_properties(Firmware.QemuMatchesHost PROPERTIES TIMEOUT 900)
+
+# The generated headers of every spec build with the firmware's flags and run.
+add_test(NAME Generated.EverySpecBuildsWithFirmwareFlags
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/emit/generated_builds.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:ltl2cbf>
+          ${PROJECT_BINARY_DIR}/generated_check ${CMAKE_CXX_COMPILER})
+set_tests_properties(Generated.EverySpecBuildsWithFirmwareFlags PROPERTIES TIMEOUT 600)

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Every compilable mission of specs/: emit its C++ headers and build them,
+# with the runtime's Executor instantiated on the generated Plan, as C++17
+# with the firmware's flags (-fno-exceptions -fno-rtti -Werror).
+# Usage: generated_builds.sh SOURCE_DIR LTL2CBF_BINARY WORK_DIR CXX
+set -euo pipefail
+src=$1 bin=$2 work=$3 cxx=${4:-c++}
+mkdir -p "$work"
+count=0
+for spec in "$src"/specs/*.ltl; do
+  name=$(basename "$spec" .ltl)
+  "$bin" check "$spec" >/dev/null 2>&1 || continue   # the two failing specs
+  "$bin" compile "$spec" -o /dev/null --emit-cpp "$work/$name"
+  cat > "$work/$name/check.cpp" <<CPP
+#include "plan_data.hpp"
+#include "ltl2cbf_rt/executor.hpp"
+namespace gen = ltl2cbf::generated::$name;
+int main() {
+  const gen::Plan plan{};
+  ltl2cbf::rt::Executor<gen::Plan> exec(plan);
+  double x[gen::Plan::kStateDim] = {}, u[gen::Plan::kStateDim];
+  for (std::size_t i = 0; i < gen::Plan::kNumAgents; ++i) { x[2 * i] = gen::Plan::agent(i).x0; x[2 * i + 1] = gen::Plan::agent(i).y0; }
+  for (int k = 0; k < 100; ++k) { exec.step(x, u); for (std::size_t c = 0; c < gen::Plan::kStateDim; ++c) x[c] += 0.01 * u[c]; }
+  return exec.qp_status() == ltl2cbf::rt::QpStatus::kSolved ? 0 : 1;
+}
+CPP
+  "$cxx" -std=c++17 -O1 -fno-exceptions -fno-rtti -Wall -Wextra -Werror -I"$work/$name" -I"$src/runtime/include" \
+    -isystem /usr/include/eigen3 "$work/$name/check.cpp" -o "$work/$name/check"
+  "$work/$name/check"
+  count=$((count + 1))
+done
+echo "$count generated plans built and ran 100 steps"
+[ "$count" -ge 9 ]
