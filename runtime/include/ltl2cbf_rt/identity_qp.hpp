@@ -6,8 +6,10 @@
 // Solved exactly by the dual active-set method of Goldfarb & Idnani ("A
 // numerically stable dual method for solving strictly convex quadratic
 // programs", Math. Programming 27, 1983), specialised to H = I: the
-// unconstrained optimum is −f, J starts as the identity, and the active
-// normals are kept as N = J·[R; 0] with J orthogonal (Givens updates). A dual
+// unconstrained optimum is −f, and the active normals are kept as N = Q₁R
+// with Q₁ (n × q, orthonormal columns) grown by Gram–Schmidt when a
+// constraint is added and updated by Givens rotations when one is dropped, so
+// that each step costs O(n·q) instead of O(n²). A dual
 // method suits the CBF-QP: it starts from the nominal input and only ever adds
 // the few constraints that bind, and it proves infeasibility exactly.
 //
@@ -70,7 +72,6 @@ class IdentityQp {
     int warm_next = 0;
     // Unconstrained optimum, empty active set.
     u_ = -f;
-    J_.setIdentity();
     q_ = 0;
     iterations_ = 0;
     for (;;) {
@@ -95,10 +96,8 @@ class IdentityQp {
       // Step 2: move towards satisfying p, dropping constraints as needed.
       for (;;) {
         if (++iterations_ > max_iterations_) return QpStatus::kIterationLimit;
-        times_jt(A, p, d_);
-        // Primal direction z = J₂ d₂, dual direction r = R⁻¹ d₁.
-        z_.setZero();
-        for (int j = q_; j < n_; ++j) z_.noalias() += J_.col(j) * d_(j);
+        // Primal direction z = (I − Q₁Q₁ᵀ) n_p, dual direction r = R⁻¹ d₁, d₁ = Q₁ᵀ n_p.
+        project(A, p);
         for (int i = q_ - 1; i >= 0; --i) {
           double sum = d_(i);
           for (int j = i + 1; j < q_; ++j) sum -= R_(i, j) * r_(j);
@@ -159,15 +158,26 @@ class IdentityQp {
   double tolerance(const Eigen::Ref<const Eigen::VectorXd>& b, double umax, int c) const {
     return 1e-12 * (1 + std::abs(c < b.size() ? b(c) : umax));
   }
-  void times_jt(const Eigen::Ref<const RowMatrix>& A, int c, Vector& out) const {
+  // The normal of constraint c into `out`.
+  void normal(const Eigen::Ref<const RowMatrix>& A, int c, Vector& out) const {
     const int m = static_cast<int>(A.rows());
     if (c < m) {
-      out.noalias() = J_.transpose() * A.row(c).transpose();
+      out = A.row(c).transpose();
     } else {
-      const int k = (c - m) / 2;
-      out = J_.row(k).transpose();
-      if ((c - m) % 2 == 1) out = -out;
+      out.setZero();
+      out((c - m) / 2) = (c - m) % 2 == 0 ? 1.0 : -1.0;
     }
+  }
+  // d₁ = Q₁ᵀ n_p and z = n_p − Q₁ d₁, with one re-orthogonalisation (CGS2,
+  // Giraud et al. 2005) so that z stays orthogonal to Q₁ to rounding.
+  void project(const Eigen::Ref<const RowMatrix>& A, int p) {
+    normal(A, p, z_);
+    for (int pass = 0; pass < 2; ++pass)
+      for (int j = 0; j < q_; ++j) {
+        const double c = J_.col(j).dot(z_);
+        d_(j) = pass == 0 ? c : d_(j) + c;
+        z_.noalias() -= c * J_.col(j);
+      }
   }
   double normal_dot(const Eigen::Ref<const RowMatrix>& A, int c, const Vector& v) const {
     const int m = static_cast<int>(A.rows());
@@ -176,7 +186,7 @@ class IdentityQp {
     return (c - m) % 2 == 0 ? v(k) : -v(k);
   }
 
-  // Rotate columns (i, j) of J by (c, s): J' = J·G, G = [[c, −s], [s, c]].
+  // Rotate columns (i, j) of Q₁ by (c, s): Q' = Q·G, G = [[c, −s], [s, c]].
   void rotate_j(int i, int j, double c, double s) {
     for (int row = 0; row < n_; ++row) {
       const double a = J_(row, i), bb = J_(row, j);
@@ -185,19 +195,14 @@ class IdentityQp {
     }
   }
 
-  // Adds constraint p (d = Jᵀ n_p): zero d[q+1..] by rotations, then R's new
-  // column is d[0..q]. Fails on a normal dependent on the active ones.
+  // Adds constraint p: Q₁ gains z/‖z‖ (z from project()), R the column
+  // [d₁; ‖z‖]. Fails on a normal dependent on the active ones.
   bool add(int p, double lambda_p) {
-    for (int j = n_ - 1; j > q_; --j) {
-      if (d_(j) == 0) continue;
-      const double h = std::hypot(d_(j - 1), d_(j));
-      const double c = d_(j - 1) / h, s = d_(j) / h;
-      d_(j - 1) = h;
-      d_(j) = 0;
-      rotate_j(j - 1, j, c, s);
-    }
-    if (std::abs(d_(q_)) <= kEpsilon) return false;
-    for (int i = 0; i <= q_; ++i) R_(i, q_) = d_(i);
+    const double norm = z_.norm();
+    if (norm <= kEpsilon) return false;
+    J_.col(q_) = z_ / norm;
+    for (int i = 0; i < q_; ++i) R_(i, q_) = d_(i);
+    R_(q_, q_) = norm;
     active_(q_) = p;
     lambda_(q_) = lambda_p;
     ++q_;
