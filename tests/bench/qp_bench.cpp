@@ -18,7 +18,9 @@ void solve_sequence(benchmark::State& state, const std::string& file, bool warm)
     return;
   }
   IdentityQp<> qp;
-  qp.setup(seq.n);
+  // The sparse row index pays off for the larger teams.
+  if (seq.n >= 50) qp.setup(seq.n, seq.m, static_cast<int>(seq.colidx.size()));
+  else qp.setup(seq.n);
   const double umax = seq.box ? seq.umax : 0.0;
   std::size_t k = 0;
   for (auto _ : state) {

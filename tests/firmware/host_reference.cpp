@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
   // Compare with the firmware's output.
   std::ifstream in(argv[1]);
   std::string line, fw_summary;
-  double worst = 0;
+  double worst = 0, fw_control_sum = -1;
   std::size_t compared = 0;
   while (std::getline(in, line)) {
     if (line.rfind("u ", 0) == 0) {
@@ -47,16 +47,24 @@ int main(int argc, char** argv) {
         worst = std::fmax(worst, std::fabs(v - it->second[c]));
       }
       ++compared;
+    } else if (line.rfind("control_sum_e6 ", 0) == 0) {
+      fw_control_sum = std::stod(line.substr(15));
     } else if (line.rfind("checksum ", 0) != 0 && line.rfind("stack_", 0) != 0 && line.rfind("instructions_", 0) != 0) {
       fw_summary += line + "\n";
     }
   }
   std::string expected;
   for (std::istringstream lines(summary); std::getline(lines, line);)
-    if (line.rfind("checksum ", 0) != 0) expected += line + "\n";
+    if (line.rfind("checksum ", 0) != 0 && line.rfind("control_sum_e6 ", 0) != 0) expected += line + "\n";
+  // Σ|u| over ~2e5 values, in units of 1e-6: equal to within rounding of the last unit.
+  const double host_control_sum = s.control_sum * 1e6;
+  if (!(std::fabs(fw_control_sum - host_control_sum) <= 2)) {
+    std::printf("control sums differ: firmware %.0f, host %.1f (units of 1e-6)\n", fw_control_sum, host_control_sum);
+    return 1;
+  }
   std::printf("compared %zu sampled steps; largest control difference %.3g\n", compared, worst);
   if (fw_summary != expected) {
-    std::printf("the steps, cycles, switching steps or control sums differ:\n--- firmware\n%s--- host\n%s",
+    std::printf("the steps, cycles or switching steps differ:\n--- firmware\n%s--- host\n%s",
                 fw_summary.c_str(), expected.c_str());
     return 1;
   }

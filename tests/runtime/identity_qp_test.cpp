@@ -13,9 +13,10 @@ namespace {
 void check_sequence(const char* file) {
   const auto seq = testing::load_qp_sequence(std::string(LTL2CBF_TEST_DATA) + "/qp/" + file);
   ASSERT_EQ(seq.steps.size(), 100u) << file;
-  for (bool warm : {false, true}) {
+  for (int mode = 0; mode < 4; ++mode) {
+    const bool warm = mode % 2 == 1, sparse = mode >= 2;
     IdentityQp<> qp;
-    ASSERT_EQ(qp.setup(seq.n), QpStatus::kSolved);
+    ASSERT_EQ(sparse ? qp.setup(seq.n, seq.m, static_cast<int>(seq.colidx.size())) : qp.setup(seq.n), QpStatus::kSolved);
     double worst = 0;
     for (std::size_t k = 0; k < seq.steps.size(); ++k) {
       const auto& st = seq.steps[k];
@@ -23,7 +24,7 @@ void check_sequence(const char* file) {
       ASSERT_EQ(status, QpStatus::kSolved) << file << " step " << k << ": " << to_string(status);
       worst = std::max(worst, (qp.solution() - st.xref).cwiseAbs().maxCoeff());
     }
-    EXPECT_LT(worst, 1e-9) << file << (warm ? " warm" : " cold");
+    EXPECT_LT(worst, 1e-9) << file << (warm ? " warm" : " cold") << (sparse ? " sparse" : " dense");
   }
 }
 

@@ -39,7 +39,7 @@ TEST(NoMalloc, SolveAllocatesNothingAfterSetup) {
     const auto seq = testing::load_qp_sequence(std::string(LTL2CBF_TEST_DATA) + "/qp/" + file);
     ASSERT_FALSE(seq.steps.empty()) << file;
     IdentityQp<> qp;
-    ASSERT_EQ(qp.setup(seq.n), QpStatus::kSolved);
+    ASSERT_EQ(qp.setup(seq.n, seq.m, static_cast<int>(seq.colidx.size())), QpStatus::kSolved);  // sparse path too
     long solved = 0;
     const long before = g_mallocs.load();
     Eigen::internal::set_is_malloc_allowed(false);

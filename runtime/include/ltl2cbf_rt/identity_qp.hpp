@@ -36,9 +36,15 @@ class IdentityQp {
 
   /// Sizes the workspace for `n` variables. The only call that may allocate
   /// (and only when MaxN is Dynamic). Returns kInvalidInput when n exceeds MaxN.
-  QpStatus setup(int n) {
+  /// With `max_rows` and `max_nonzeros` (> 0), solve() also finds A's
+  /// non-zeros once per call and evaluates constraints sparsely: large teams'
+  /// CBF rows touch 2–4 of the n inputs.
+  QpStatus setup(int n, int max_rows = 0, int max_nonzeros = 0) {
     if (n <= 0 || (MaxN != Eigen::Dynamic && n > MaxN)) return QpStatus::kInvalidInput;
     n_ = n;
+    row_start_.resize(max_rows > 0 && max_nonzeros > 0 ? max_rows + 1 : 0);
+    columns_.resize(max_rows > 0 && max_nonzeros > 0 ? max_nonzeros : 0);
+    values_.resize(columns_.size());
     J_.resize(n, n);
     R_.resize(n, n);
     u_.resize(n);
@@ -64,6 +70,7 @@ class IdentityQp {
     const int m = static_cast<int>(A.rows());
     const bool box = umax > 0 && std::isfinite(umax);
     const int total = m + (box ? 2 * n_ : 0);
+    index_rows(A);
     // Keep the previous active set for the warm start.
     warm_count_ = 0;
     if (warm_start)
@@ -140,6 +147,26 @@ class IdentityQp {
   static constexpr double kInfinity = std::numeric_limits<double>::infinity();
   static constexpr double kEpsilon = 1e-14;
 
+  // A's non-zeros by row, when the capacity from setup() allows.
+  void index_rows(const Eigen::Ref<const RowMatrix>& A) {
+    const int m = static_cast<int>(A.rows());
+    sparse_ = m + 1 <= row_start_.size();
+    int k = 0;
+    for (int i = 0; i < m && sparse_; ++i) {
+      row_start_(i) = k;
+      for (int j = 0; j < n_; ++j)
+        if (A(i, j) != 0) {
+          if (k == columns_.size()) {
+            sparse_ = false;
+            break;
+          }
+          columns_(k) = j;
+          values_(k++) = A(i, j);
+        }
+    }
+    if (sparse_) row_start_(m) = k;
+  }
+
   bool is_active(int c) const {
     for (int j = 0; j < q_; ++j)
       if (active_(j) == c) return true;
@@ -151,7 +178,12 @@ class IdentityQp {
   double slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const Eigen::VectorXd>& b, double umax,
                int c) const {
     const int m = static_cast<int>(A.rows());
-    if (c < m) return A.row(c).dot(u_) - b(c);
+    if (c < m) {
+      if (!sparse_) return A.row(c).dot(u_) - b(c);
+      double sum = 0;
+      for (int k = row_start_(c); k < row_start_(c + 1); ++k) sum += values_(k) * u_(columns_(k));
+      return sum - b(c);
+    }
     const int k = (c - m) / 2;
     return (c - m) % 2 == 0 ? u_(k) + umax : umax - u_(k);
   }
@@ -239,6 +271,10 @@ class IdentityQp {
   Square J_, R_;
   Vector u_, d_, z_, r_, lambda_;
   IndexVector active_, warm_;
+  // Sparse row index (empty unless setup() was given capacities).
+  Eigen::Matrix<int, Eigen::Dynamic, 1> row_start_, columns_;
+  Eigen::VectorXd values_;
+  bool sparse_ = false;
 };
 
 }  // namespace ltl2cbf::rt
