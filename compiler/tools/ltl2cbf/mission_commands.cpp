@@ -147,7 +147,7 @@ int inspect_command(const std::vector<std::string>& args) {
   try {
     boost::property_tree::read_json(args[0], plan);
     if (plan.get<std::string>("schema") != "ltl2cbf-plan") return fail("'" + args[0] + "' is not an ltl2cbf plan");
-    std::ostream& out = std::cout;
+    std::ostringstream out;  // printed only once the whole plan has been read
     out << "mission " << plan.get<std::string>("mission.name") << ": " << plan.get_child("mission.agents").size()
         << " agents, " << plan.get_child("mission.regions").size() << " regions, "
         << plan.get_child("mission.constraints").size() << " constraints\n";
@@ -163,6 +163,7 @@ int inspect_command(const std::vector<std::string>& args) {
     int n = 0;
     problems_text(out, plan.get_child("problems.prefix"), "prefix", n);
     problems_text(out, plan.get_child("problems.cycle"), "cycle", n);
+    std::cout << out.str();
   } catch (const std::exception& e) {
     return fail("cannot read plan '" + args[0] + "': " + e.what());
   }
