@@ -45,14 +45,19 @@ struct CompiledSpec {
   std::optional<plan::Plan> plan;
 };
 
-inline CompiledSpec compile_spec(const std::string& file) {
-  CompiledSpec c{load_spec(file), std::nullopt};
+/// A mission given as text, parsed and planned; the test fails when either fails.
+inline CompiledSpec compile_mission_text(const std::string& name, const std::string& text) {
+  CompiledSpec c{load_mission_text(name, text), std::nullopt};
   EXPECT_TRUE(c.m.mission) << c.m.errors;
   if (!c.m.mission) return c;
   Diagnostics d;
   c.plan = plan::build_plan(*c.m.factory, *c.m.mission, *c.m.source, d);
   EXPECT_TRUE(c.plan) << format_diagnostics(d);
   return c;
+}
+
+inline CompiledSpec compile_spec(const std::string& file) {
+  return compile_mission_text(file, read_file(std::string(LTL2CBF_SPECS) + "/" + file));
 }
 
 }  // namespace ltl2cbf::testing

@@ -65,15 +65,12 @@ TEST(Executor, SpeedLimitsRelaxTheReachRowNotSafety) {
   // One robot far from its goal with a tight speed bound: Theorem 1's row
   // asks for dh/dt ≥ γ = 1, but |∇h| = 600 and |u| ≤ 1e-4 give at most 0.06,
   // so the row is relaxed; the bound and the safety rows hold.
-  auto m = testing::load_mission_text("t.ltl",
+  auto c = testing::compile_mission_text("t.ltl",
                                       "workspace [-2, 2] x [-2, 2]\nagent a single_integrator at (-1.5, 0) speed 0.0001\n"
                                       "region G circle center (1.5, 0) radius 0.1\nregion O circle center (0, 1) radius 0.3\n"
                                       "spec: F a.G & G !a.O\n");
-  ASSERT_TRUE(m.mission) << m.errors;
-  Diagnostics d;
-  auto p = plan::build_plan(*m.factory, *m.mission, *m.source, d);
-  ASSERT_TRUE(p) << format_diagnostics(d);
-  const HostPlan plan(*m.mission, *p, 0.01);
+  ASSERT_TRUE(c.plan);
+  const HostPlan plan(*c.m.mission, *c.plan, 0.01);
   rt::Executor<HostPlan> exec(plan);
   double x[2] = {-1.5, 0}, u[2];
   const rt::StepStatus s = exec.step(x, u);
@@ -85,16 +82,13 @@ TEST(Executor, SpeedLimitsRelaxTheReachRowNotSafety) {
 TEST(Executor, ConflictingSafetyIsReportedAndStops) {
   // "out" (a.x ≤ −1) and the workspace (a.x ≥ −1) leave only a line; with
   // the sampling margin, their invariance rows conflict at the boundary.
-  auto m = testing::load_mission_text("t.ltl",
+  auto c = testing::compile_mission_text("t.ltl",
                                       "workspace [-1, 1] x [-1, 1]\nagent a single_integrator at (-1, -1)\n"
                                       "region G circle center (0.5, 0.5) radius 0.1\n"
                                       "constraint out: -1 - a.x >= 0\n"  // a.x ≤ −1: only the boundary
                                       "spec: F a.G & G out\n");
-  ASSERT_TRUE(m.mission) << m.errors;
-  Diagnostics d;
-  auto p = plan::build_plan(*m.factory, *m.mission, *m.source, d);
-  ASSERT_TRUE(p) << format_diagnostics(d);
-  const HostPlan plan(*m.mission, *p, 0.01);
+  ASSERT_TRUE(c.plan);
+  const HostPlan plan(*c.m.mission, *c.plan, 0.01);
   rt::Executor<HostPlan> exec(plan);
   double x[2] = {-1.0 + 1e-9, -1.0}, u[2];
   const rt::StepStatus s = exec.step(x, u);
