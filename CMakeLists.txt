@@ -16,6 +16,8 @@ add_subdirectory(runtime)
 if(LTL2CBF_BUILD_COMPILER)
   find_package(Boost 1.74 REQUIRED)
   find_package(CGAL REQUIRED)
+  find_package(nlohmann_json 3.10 REQUIRED)   # plan files
+  find_package(CLI11 2.1 REQUIRED)            # the command line
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # simulation figures
   add_subdirectory(grammar)

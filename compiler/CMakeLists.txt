@@ -1,5 +1,8 @@
+# The compiler library (no Cairo, no simulator): parse → resolve → translate →
+# realize → plan → emit, with the driver API (ltl2cbf/driver.hpp) on top.
 add_library(ltl2cbf_compiler STATIC
   src/support/diagnostic.cpp
+  src/support/number_text.cpp
   src/ltl/formula.cpp
   src/ltl/parse.cpp
   src/ltl/print.cpp
@@ -12,23 +15,48 @@ add_library(ltl2cbf_compiler STATIC
   src/automata/hoa.cpp
   src/mission/expression.cpp
   src/mission/resolve.cpp
+  src/barrier/state_layout.cpp
+  src/barrier/region_barrier.cpp
+  src/barrier/proposition_barrier.cpp
   src/geometry/realizability.cpp
   src/plan/build_plan.cpp
-  src/emit/plan_json.cpp
+  src/plan/time_bounds.cpp
+  src/plan/plan_file.cpp
   src/emit/plan_cpp.cpp
-  src/sim/host_plan.cpp
-  src/sim/simulate.cpp
-  src/sim/figures.cpp
-  src/sim/load_plan.cpp
+  src/emit/plan_summary.cpp
+  src/driver/driver.cpp
 )
 add_library(ltl2cbf::compiler ALIAS ltl2cbf_compiler)
 target_include_directories(ltl2cbf_compiler PUBLIC include)
 target_compile_features(ltl2cbf_compiler PUBLIC cxx_std_20)
-target_link_libraries(ltl2cbf_compiler PUBLIC ltl2cbf::grammar ltl2cbf::runtime PRIVATE CGAL::CGAL PkgConfig::CAIRO Boost::headers)
+target_link_libraries(ltl2cbf_compiler PUBLIC ltl2cbf::grammar ltl2cbf::runtime
+  PRIVATE CGAL::CGAL Boost::headers nlohmann_json::nlohmann_json)
 target_compile_options(ltl2cbf_compiler PRIVATE -Wall -Wextra)
 
-add_executable(ltl2cbf tools/ltl2cbf/main.cpp tools/ltl2cbf/mission_commands.cpp tools/ltl2cbf/simulate_command.cpp)
-target_link_libraries(ltl2cbf PRIVATE ltl2cbf::compiler Boost::headers)
+# The simulator: plant, trace monitor, closed loop over the runtime's Executor.
+add_library(ltl2cbf_sim STATIC src/sim/plant.cpp src/sim/monitor.cpp src/sim/host_plan.cpp src/sim/simulate.cpp)
+add_library(ltl2cbf::sim ALIAS ltl2cbf_sim)
+target_link_libraries(ltl2cbf_sim PUBLIC ltl2cbf::compiler ltl2cbf::runtime)
+target_compile_options(ltl2cbf_sim PRIVATE -Wall -Wextra)
+
+# Figures of a simulation: the only library that links Cairo.
+add_library(ltl2cbf_figures STATIC src/figures/figures.cpp)
+add_library(ltl2cbf::figures ALIAS ltl2cbf_figures)
+target_link_libraries(ltl2cbf_figures PUBLIC ltl2cbf::sim PRIVATE PkgConfig::CAIRO)
+target_compile_options(ltl2cbf_figures PRIVATE -Wall -Wextra)
+
+# The CLI: one source file per command, over the driver API.
+add_executable(ltl2cbf
+  tools/ltl2cbf/main.cpp
+  tools/ltl2cbf/output.cpp
+  tools/ltl2cbf/translate_command.cpp
+  tools/ltl2cbf/check_command.cpp
+  tools/ltl2cbf/compile_command.cpp
+  tools/ltl2cbf/inspect_command.cpp
+  tools/ltl2cbf/simulate_command.cpp)
+target_link_libraries(ltl2cbf PRIVATE ltl2cbf::compiler ltl2cbf::sim ltl2cbf::figures CLI11::CLI11)
+target_compile_definitions(ltl2cbf PRIVATE LTL2CBF_VERSION="${PROJECT_VERSION}")
+target_compile_options(ltl2cbf PRIVATE -Wall -Wextra)
 set_target_properties(ltl2cbf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 # Linking the C++ runtime statically saves about 2 ms of dynamic loading per
 # process: `ltl2cbf translate` is often called once per formula from scripts.

@@ -8,7 +8,9 @@ packages=(
   libboost-dev            # Boost.Spirit X3 (grammar/)
   libeigen3-dev           # runtime and numerics
   libcgal-dev libgmp-dev libmpfr-dev   # realizability (compiler/src/geometry)
-  libcairo2-dev           # simulation figures (compiler/src/sim/figures.cpp)
+  libcairo2-dev           # simulation figures (compiler/src/figures/)
+  nlohmann-json3-dev      # plan files (compiler/src/plan/plan_file.cpp)
+  libcli11-dev            # the command line (compiler/tools/ltl2cbf/)
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm  # examples/firmware
   libgtest-dev            # tests/
   libbenchmark-dev        # tests/bench/

@@ -5,7 +5,7 @@ include(GoogleTest)
 # its own *_test.cpp inside it.
 function(ltl2cbf_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE ltl2cbf::compiler GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ltl2cbf::compiler ltl2cbf::sim GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     LTL2CBF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -28,9 +28,14 @@ set_target_properties(generated_paper_firmware PROPERTIES CXX_STANDARD 17 CXX_ST
 target_compile_options(generated_paper_firmware PRIVATE -fno-exceptions -fno-rtti -Wall -Wextra -Werror)
 
 ltl2cbf_test(mission_tests
-  mission/expression_test.cpp mission/resolve_test.cpp geometry/realizability_test.cpp
-  plan/build_plan_test.cpp emit/plan_json_test.cpp emit/plan_cpp_test.cpp sim/simulate_test.cpp sim/host_plan_test.cpp)
+  mission/expression_test.cpp mission/resolve_test.cpp barrier/region_barrier_test.cpp
+  barrier/proposition_barrier_test.cpp geometry/realizability_test.cpp
+  plan/build_plan_test.cpp plan/plan_file_test.cpp emit/plan_cpp_test.cpp emit/plan_summary_test.cpp
+  driver/driver_test.cpp)
 target_link_libraries(mission_tests PRIVATE generated_paper_firmware)
+ltl2cbf_test(sim_tests sim/plant_test.cpp sim/monitor_test.cpp sim/simulate_test.cpp sim/host_plan_test.cpp)
+ltl2cbf_test(figures_tests figures/figures_test.cpp)
+target_link_libraries(figures_tests PRIVATE ltl2cbf::figures)
 ltl2cbf_test(cli_tests cli/translate_cli_test.cpp cli/mission_cli_test.cpp)
 add_dependencies(cli_tests ltl2cbf)
 

@@ -7,6 +7,7 @@
 #include <memory>
 #include <sstream>
 
+#include "ltl2cbf/driver.hpp"
 #include "ltl2cbf/mission/resolve.hpp"
 #include "ltl2cbf/plan/plan.hpp"
 
@@ -39,25 +40,42 @@ inline LoadedMission load_spec(const std::string& file) {
   return load_mission_text(file, read_file(std::string(LTL2CBF_SPECS) + "/" + file));
 }
 
-/// A spec of specs/, parsed and planned; the test fails when either fails.
+/// A spec of specs/, compiled through the driver API; the test fails when compilation fails.
 struct CompiledSpec {
   LoadedMission m;
   std::optional<plan::Plan> plan;
+  std::optional<automata::BuchiAutomaton> automaton;  ///< the formula's
+  std::optional<plan::PlanSearch> search;
 };
 
-/// A mission given as text, parsed and planned; the test fails when either fails.
+/// A mission given as text, compiled through the driver; the test fails when that fails.
 inline CompiledSpec compile_mission_text(const std::string& name, const std::string& text) {
-  CompiledSpec c{load_mission_text(name, text), std::nullopt};
-  EXPECT_TRUE(c.m.mission) << c.m.errors;
-  if (!c.m.mission) return c;
-  Diagnostics d;
-  c.plan = plan::build_plan(*c.m.factory, *c.m.mission, *c.m.source, d);
-  EXPECT_TRUE(c.plan) << format_diagnostics(d);
-  return c;
+  driver::Compilation c = driver::compile_mission_text(name, text);
+  EXPECT_TRUE(c.ok()) << format_diagnostics(c.diagnostics);
+  CompiledSpec out;
+  out.m.errors = format_diagnostics(c.diagnostics);
+  out.m.factory = std::move(c.factory);
+  out.m.source = std::move(c.source);
+  out.m.mission = std::move(c.mission);
+  out.plan = std::move(c.plan);
+  out.automaton = std::move(c.automaton);
+  out.search = std::move(c.search);
+  return out;
 }
 
 inline CompiledSpec compile_spec(const std::string& file) {
   return compile_mission_text(file, read_file(std::string(LTL2CBF_SPECS) + "/" + file));
+}
+
+/// The formula of a parsed mission and its negation, translated.
+inline std::optional<automata::BuchiAutomaton> translate_mission(LoadedMission& m, bool negate = false) {
+  std::vector<std::string> names;
+  for (const auto& p : m.mission->propositions) names.push_back(p.name);
+  Diagnostics d;
+  auto f = negate ? m.factory->not_(m.mission->formula) : m.mission->formula;
+  auto a = automata::translate(*m.factory, f, names, d);
+  EXPECT_TRUE(a) << format_diagnostics(d);
+  return a;
 }
 
 }  // namespace ltl2cbf::testing

@@ -15,11 +15,11 @@ std::string hoa_of(const std::string& text, bool dot = false) {
   SourceBuffer src("t", text);
   Diagnostics d;
   auto p = ltl::parse_formula(m, src, d);
-  auto r = translate(m, p.formula, p.ap_names);
+  auto r = translate(m, p.formula, p.ap_names, d);
   std::ostringstream out;
   const PrintOptions options{ltl::to_string(p.formula), true};
-  if (dot) print_dot(out, *r.automaton, options);
-  else print_hoa(out, *r.automaton, options);
+  if (dot) print_dot(out, *r, options);
+  else print_hoa(out, *r, options);
   return out.str();
 }
 
@@ -164,17 +164,18 @@ TEST(Hoa, PrintedAutomataReadBackToTheSameLanguage) {
   for (int i = 0; i < 500; ++i) {
     ltl::FormulaFactory m;
     const ltl::Formula f = testing::random_formula(m, rng, 1 + static_cast<int>(rng() % 20), 3);
-    auto t = translate(m, f, props);
-    ASSERT_TRUE(t.automaton);
+    Diagnostics d;
+    auto t = translate(m, f, props, d);
+    ASSERT_TRUE(t);
     std::ostringstream out;
-    print_hoa(out, *t.automaton, {ltl::to_string(f), true});
+    print_hoa(out, *t, {ltl::to_string(f), true});
     const HoaReadResult back = read_hoa(out.str());
     ASSERT_EQ(back.error, "") << out.str();
     EXPECT_EQ(back.automaton.propositions, props);
-    EXPECT_EQ(back.automaton.num_states(), t.automaton->num_states());
+    EXPECT_EQ(back.automaton.num_states(), t->num_states());
     for (int k = 0; k < 20; ++k) {
       const auto w = testing::random_word(rng, 3);
-      ASSERT_EQ(accepts(back.automaton, w), accepts(*t.automaton, w)) << out.str();
+      ASSERT_EQ(accepts(back.automaton, w), accepts(*t, w)) << out.str();
     }
   }
 }

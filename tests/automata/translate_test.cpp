@@ -28,9 +28,10 @@ std::vector<Pattern> load_patterns() { return testing::load_patterns(LTL2CBF_TES
 // returns the first disagreement, if any, as a readable message.
 std::string check_against_oracle(ltl::FormulaFactory& m, ltl::Formula f, const std::vector<std::string>& props,
                                  std::mt19937_64& rng, int words, const TranslateOptions& options) {
-  const auto result = automata::translate(m, f, props, options);
-  if (!result.automaton) return "translation failed: " + result.error;
-  const auto& a = *result.automaton;
+  Diagnostics diagnostics;
+  const auto result = automata::translate(m, f, props, diagnostics, options);
+  if (!result) return "translation failed: " + format_diagnostics(diagnostics);
+  const auto& a = *result;
   for (int k = 0; k < words; ++k) {
     const ltl::LassoWord w = testing::random_word(rng, static_cast<int>(props.size()));
     const bool expected = ltl::evaluate(f, w, props);
@@ -111,9 +112,9 @@ TEST(TranslateSize, PatternTotalsStayBelowLtl2ba) {
     SourceBuffer src(p.id, p.formula);
     Diagnostics d;
     auto parsed = ltl::parse_formula(m, src, d);
-    auto r = automata::translate(m, parsed.formula, parsed.ap_names);
-    ASSERT_TRUE(r.automaton) << p.id;
-    ours += static_cast<int>(r.automaton->num_states());
+    auto r = automata::translate(m, parsed.formula, parsed.ap_names, d);
+    ASSERT_TRUE(r) << p.id;
+    ours += static_cast<int>(r->num_states());
     ltl2ba += p.ltl2ba_states;
   }
   EXPECT_EQ(ltl2ba, 657);
@@ -129,19 +130,20 @@ TEST(Translate, KnownSmallAutomata) {
     SourceBuffer src("t", c.formula);
     Diagnostics d;
     auto parsed = ltl::parse_formula(m, src, d);
-    auto r = automata::translate(m, parsed.formula, parsed.ap_names);
-    ASSERT_TRUE(r.automaton);
-    EXPECT_EQ(r.automaton->num_states(), c.states) << c.formula;
+    auto r = automata::translate(m, parsed.formula, parsed.ap_names, d);
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->num_states(), c.states) << c.formula;
   }
 }
 
 TEST(Translate, FalseGivesTheEmptyAutomaton) {
   ltl::FormulaFactory m;
-  auto r = automata::translate(m, m.and_(m.ap("a"), m.not_(m.ap("a"))), {"a"});
-  ASSERT_TRUE(r.automaton);
-  EXPECT_EQ(r.automaton->num_states(), 1u);
-  EXPECT_FALSE(r.automaton->accepting[0]);
-  EXPECT_TRUE(r.automaton->edges[0].empty());
+  Diagnostics d;
+  auto r = automata::translate(m, m.and_(m.ap("a"), m.not_(m.ap("a"))), {"a"}, d);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->num_states(), 1u);
+  EXPECT_FALSE(r->accepting[0]);
+  EXPECT_TRUE(r->edges[0].empty());
 }
 
 TEST(Translate, RejectsTooManyPropositions) {
@@ -152,9 +154,10 @@ TEST(Translate, RejectsTooManyPropositions) {
     names.push_back("q" + std::to_string(i));
     ops.push_back(m.F(m.ap(names.back())));
   }
-  auto r = automata::translate(m, m.and_(ops), names);
-  EXPECT_FALSE(r.automaton);
-  EXPECT_NE(r.error.find("at most 64"), std::string::npos);
+  Diagnostics d;
+  auto r = automata::translate(m, m.and_(ops), names, d);
+  EXPECT_FALSE(r);
+  EXPECT_NE(format_diagnostics(d).find("at most 64"), std::string::npos);
 }
 
 TEST(Translate, StateLimitStopsBlowUp) {
@@ -168,9 +171,10 @@ TEST(Translate, StateLimitStopsBlowUp) {
   }
   TranslateOptions options;
   options.max_states = 2000;
-  auto r = automata::translate(m, m.and_(ops), names, options);
-  EXPECT_FALSE(r.automaton);
-  EXPECT_NE(r.error.find("exceeds 2000 states"), std::string::npos);
+  Diagnostics d;
+  auto r = automata::translate(m, m.and_(ops), names, d, options);
+  EXPECT_FALSE(r);
+  EXPECT_NE(format_diagnostics(d).find("exceeds 2000 states"), std::string::npos);
 }
 
 }  // namespace

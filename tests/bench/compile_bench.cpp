@@ -1,14 +1,13 @@
 // Compiling specs/paper.ltl in process: parse and resolve, translate, CGAL
-// realizability, lasso search and plan check (build_plan), and the JSON.
+// realizability, lasso search and plan check (driver::compile_mission_text), and the JSON.
 // Run: build/tests/bench/compile_bench
 #include <benchmark/benchmark.h>
 
 #include <fstream>
 #include <sstream>
 
-#include "ltl2cbf/emit/plan_json.hpp"
-#include "ltl2cbf/mission/resolve.hpp"
-#include "ltl2cbf/plan/plan.hpp"
+#include "ltl2cbf/driver.hpp"
+#include "ltl2cbf/plan/plan_file.hpp"
 
 namespace {
 
@@ -22,14 +21,10 @@ std::string read(const std::string& path) {
 }
 
 void compile(benchmark::State& state, const std::string& spec) {
-  const SourceBuffer source(spec, read(std::string(LTL2CBF_SPECS) + "/" + spec));
+  const std::string text = read(std::string(LTL2CBF_SPECS) + "/" + spec);
   for (auto _ : state) {
-    ltl::FormulaFactory factory;
-    Diagnostics d;
-    auto mission = mission::parse_mission(factory, source, d);
-    auto plan = plan::build_plan(factory, *mission, source, d);
-    std::ostringstream json;
-    emit::write_plan_json(json, *mission, *plan);
+    const driver::Compilation c = driver::compile_mission_text(spec, text);
+    std::string json = plan::write_plan_json(*c.mission, *c.plan);
     benchmark::DoNotOptimize(json);
   }
 }

@@ -34,7 +34,7 @@ void translate_one(benchmark::State& state, const std::string& text) {
     SourceBuffer src("bench", text);
     Diagnostics d;
     auto parsed = ltl::parse_formula(m, src, d);
-    auto r = automata::translate(m, parsed.formula, parsed.ap_names);
+    auto r = automata::translate(m, parsed.formula, parsed.ap_names, d);
     benchmark::DoNotOptimize(r);
   }
 }
@@ -47,7 +47,7 @@ void BM_AllPatterns(benchmark::State& state) {
       SourceBuffer src("bench", p.formula);
       Diagnostics d;
       auto parsed = ltl::parse_formula(m, src, d);
-      auto r = automata::translate(m, parsed.formula, parsed.ap_names);
+      auto r = automata::translate(m, parsed.formula, parsed.ap_names, d);
       benchmark::DoNotOptimize(r);
     }
   }

@@ -49,6 +49,25 @@ TEST(MissionCli, CompileAndInspectThePaper) {
   EXPECT_EQ(k.out, "specs/paper.ltl: ok: 3-state automaton, a plan of 1 + 2 problems (cycle)\n");
 }
 
+// Bad and tampered plan files: inspect and simulate refuse them with the same message.
+TEST(MissionCli, BadPlanFilesGolden) {
+  const std::string dir = std::string(LTL2CBF_TEST_DIAGNOSTICS) + "/plans";
+  int cases = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".json") continue;
+    const std::string name = entry.path().filename().string();
+    const std::string expected = slurp((entry.path().parent_path() / (entry.path().stem().string() + ".expected")).string());
+    for (const char* command : {"inspect ", "simulate "}) {
+      const Result r = run_in(dir, command + name);
+      EXPECT_EQ(r.status, 1) << command << name;
+      EXPECT_EQ(r.err, expected) << command << name;
+      EXPECT_EQ(r.out, "") << command << name;
+    }
+    ++cases;
+  }
+  EXPECT_GE(cases, 8);
+}
+
 TEST(MissionCli, InspectRejectsOtherFiles) {
   const std::string root = std::string(LTL2CBF_SPECS);
   const Result r = run_in(root, "inspect paper.ltl");
@@ -168,6 +187,47 @@ TEST(SimulateCli, BadOptions) {
   EXPECT_NE(json.err.find("cannot read 'paper.ltl.json'"), std::string::npos) << json.err;
   const Result not_plan = run_in(std::string(LTL2CBF_SPECS) + "/..", "simulate tests/data/qp/README.md.json");
   EXPECT_EQ(not_plan.status, 1);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Cli, HelpAndVersionForEveryCommand) {
+  const std::string root = std::string(LTL2CBF_SPECS);
+  for (const char* command : {"translate", "check", "compile", "inspect", "simulate"}) {
+    const Result r = run_in(root, std::string(command) + " --help");
+    EXPECT_EQ(r.status, 0) << command << r.err;
+    EXPECT_NE(r.out.find(std::string("Usage: ltl2cbf ") + command), std::string::npos) << command << r.out;
+  }
+  const Result v = run_in(root, "--version");
+  EXPECT_EQ(v.status, 0);
+  EXPECT_EQ(v.out.rfind("ltl2cbf ", 0), 0u);
+  EXPECT_EQ(run_in(root, "").status, 1);
+}
+
+TEST(Cli, BadValuesAreUsageErrors) {
+  const std::string root = std::string(LTL2CBF_SPECS);
+  for (const char* args : {"simulate paper.ltl --cycles -1", "simulate paper.ltl --cycles 2.5",
+                           "simulate paper.ltl --cycles 1e12", "simulate paper.ltl --dt 0",
+                           "simulate paper.ltl --dt 1e-9", "simulate paper.ltl --dt 0.01x",
+                           "simulate paper.ltl --time -5", "compile paper.ltl --bogus", "check",
+                           "check paper.ltl other.ltl", "translate -f a --dot --stats"}) {
+    const Result r = run_in(root, args);
+    EXPECT_EQ(r.status, 1) << args;
+    EXPECT_EQ(r.err.rfind("ltl2cbf: error: ", 0), 0u) << args << ": " << r.err;
+    EXPECT_EQ(r.out, "") << args;
+  }
+}
+
+TEST(Cli, OutputThatCannotBeWrittenIsAnError) {
+  const std::string root = std::string(LTL2CBF_SPECS);
+  for (const char* args : {"translate -f 'G F a' > /dev/full", "compile paper.ltl > /dev/full",
+                           "compile paper.ltl -o /dev/full", "check paper.ltl > /dev/full",
+                           "compile paper.ltl -o /nonexistent/dir/plan.json"}) {
+    const int status = std::system(("cd '" + root + "' && '" + LTL2CBF_BINARY + "' " + args + " 2>/dev/null").c_str());
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << args;
+  }
 }
 
 }  // namespace

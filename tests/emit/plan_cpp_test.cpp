@@ -5,7 +5,8 @@
 #include <random>
 #include <sstream>
 
-#include "ltl2cbf/emit/plan_json.hpp"
+#include "ltl2cbf/barrier/proposition_barrier.hpp"
+#include "ltl2cbf/plan/plan_file.hpp"
 #include "mission_fixtures.hpp"
 
 extern "C" double ltl2cbf_paper_value(unsigned i, const double* x);
@@ -29,9 +30,8 @@ TEST(Generated, PaperIsUpToDate) {
     EXPECT_EQ(testing::read_file(dir + file.name), file.text)
         << file.name << " is out of date: run build/ltl2cbf compile specs/paper.ltl -o generated/paper/plan.json "
                         "--emit-cpp generated/paper";
-  std::ostringstream json;
-  write_plan_json(json, *c.m.mission, *c.plan);
-  EXPECT_EQ(testing::read_file(dir + "plan.json"), json.str()) << "plan.json is out of date";
+  EXPECT_EQ(testing::read_file(dir + "plan.json"), plan::write_plan_json(*c.m.mission, *c.plan))
+      << "plan.json is out of date";
 }
 
 TEST(Generated, PaperFunctionsMatchTheMission) {
@@ -42,14 +42,14 @@ TEST(Generated, PaperFunctionsMatchTheMission) {
   for (int trial = 0; trial < 100; ++trial) {
     std::vector<double> x{ux(rng), uy(rng), ux(rng), uy(rng)};
     for (unsigned i = 0; i < m.propositions.size(); ++i) {
-      EXPECT_NEAR(ltl2cbf_paper_value(i, x.data()), m.value(i, x), 1e-12);
+      EXPECT_NEAR(ltl2cbf_paper_value(i, x.data()), barrier::proposition_value(m, i, x), 1e-12);
       double g[4];
       ltl2cbf_paper_gradient(i, x.data(), g);
       for (int k = 0; k < 4; ++k) {
         std::vector<double> xp = x, xm = x;
         xp[static_cast<std::size_t>(k)] += 1e-6;
         xm[static_cast<std::size_t>(k)] -= 1e-6;
-        EXPECT_NEAR(g[k], (m.value(i, xp) - m.value(i, xm)) / 2e-6, 1e-5) << "proposition " << i << " d/dx" << k;
+        EXPECT_NEAR(g[k], (barrier::proposition_value(m, i, xp) - barrier::proposition_value(m, i, xm)) / 2e-6, 1e-5) << "proposition " << i << " d/dx" << k;
       }
     }
   }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "ltl2cbf/barrier/proposition_barrier.hpp"
+
 #include "mission_fixtures.hpp"
 
 namespace ltl2cbf::geometry {
@@ -19,7 +21,7 @@ TEST(Realizability, PaperRegions) {
   EXPECT_TRUE(real.realizable(A, O));
   auto w = real.witness(C, O);
   ASSERT_TRUE(w);
-  EXPECT_GT(m.mission->regions[2].value(*w), 0);
+  EXPECT_GT(barrier::value(m.mission->regions[2], *w), 0);
 }
 
 TEST(Realizability, CurvedRegionsAreApproximatedSoundly) {

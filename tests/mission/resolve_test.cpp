@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "ltl2cbf/barrier/proposition_barrier.hpp"
+#include "ltl2cbf/driver.hpp"
+
 #include <cmath>
 
 #include "ltl2cbf/plan/plan.hpp"
@@ -21,17 +24,17 @@ TEST(Resolve, PaperMission) {
   // Ellipse A: semi-axes 0.3 × 0.15 give P = diag(1/0.09, 1/0.0225).
   EXPECT_NEAR(paper.regions[0].P[0], 1 / 0.09, 1e-12);
   EXPECT_NEAR(paper.regions[0].P[3], 1 / 0.0225, 1e-12);
-  EXPECT_NEAR(paper.regions[0].value({0.9, 0.7}), 1.0, 1e-12);
-  EXPECT_NEAR(paper.regions[0].value({1.2, 0.7}), 0.0, 1e-12);
+  EXPECT_NEAR(barrier::value(paper.regions[0], {0.9, 0.7}), 1.0, 1e-12);
+  EXPECT_NEAR(barrier::value(paper.regions[0], {1.2, 0.7}), 0.0, 1e-12);
   ASSERT_EQ(paper.propositions.size(), 7u);
   EXPECT_EQ(paper.propositions[0].name, "r1.A");
   EXPECT_EQ(paper.propositions[4].name, "link");
   EXPECT_EQ(paper.propositions[4].constraint, 0);
   // Connectivity at the start: (−1.0 + 0.8)² + 0.2 − (0.3² + 0.1²) = 0.14.
-  const auto x0 = paper.start_state();
-  EXPECT_NEAR(paper.value(4, x0), 0.14, 1e-12);
-  EXPECT_TRUE(paper.holds(4, x0));
-  EXPECT_FALSE(paper.holds(0, x0));
+  const auto x0 = barrier::start_state(paper);
+  EXPECT_NEAR(barrier::proposition_value(paper, 4, x0), 0.14, 1e-12);
+  EXPECT_TRUE(barrier::proposition_holds(paper, 4, x0));
+  EXPECT_FALSE(barrier::proposition_holds(paper, 0, x0));
   EXPECT_DOUBLE_EQ(paper.params.gamma, 1.0);
   EXPECT_DOUBLE_EQ(paper.params.rho, 0.5);
 }
@@ -52,16 +55,16 @@ TEST(Resolve, ShapesAndTheirValues) {
   EXPECT_EQ(mm.agents[0].dynamics, Dynamics::Unicycle);
   EXPECT_DOUBLE_EQ(*mm.agents[0].max_speed, 0.2);
   EXPECT_DOUBLE_EQ(mm.params.gamma, 3.0);
-  EXPECT_NEAR(mm.regions[0].value({1.5, 1}), 0, 1e-12);
+  EXPECT_NEAR(barrier::value(mm.regions[0], {1.5, 1}), 0, 1e-12);
   // Rotated by 90°: the long axis is vertical.
-  EXPECT_NEAR(mm.regions[1].value({0, 1}), 0, 1e-9);
-  EXPECT_NEAR(mm.regions[1].value({0.5, 0}), 0, 1e-9);
-  EXPECT_NEAR(mm.regions[2].value({0.5, -0.5}), 0.5, 1e-12);
-  EXPECT_LT(mm.regions[2].value({1.5, -0.5}), 0);
+  EXPECT_NEAR(barrier::value(mm.regions[1], {0, 1}), 0, 1e-9);
+  EXPECT_NEAR(barrier::value(mm.regions[1], {0.5, 0}), 0, 1e-9);
+  EXPECT_NEAR(barrier::value(mm.regions[2], {0.5, -0.5}), 0.5, 1e-12);
+  EXPECT_LT(barrier::value(mm.regions[2], {1.5, -0.5}), 0);
   // Clockwise input is reordered; the triangle's inside is positive.
-  EXPECT_GT(mm.regions[3].value({0.2, 0.2}), 0);
-  EXPECT_LT(mm.regions[3].value({1, 1}), 0);
-  EXPECT_NEAR(mm.regions[4].value({0.5, 3}), 0, 1e-12);  // x ≤ 0.5 after normalizing
+  EXPECT_GT(barrier::value(mm.regions[3], {0.2, 0.2}), 0);
+  EXPECT_LT(barrier::value(mm.regions[3], {1, 1}), 0);
+  EXPECT_NEAR(barrier::value(mm.regions[4], {0.5, 3}), 0, 1e-12);  // x ≤ 0.5 after normalizing
 }
 
 TEST(Resolve, NonConvexPolygonIsAnError) {
@@ -136,18 +139,14 @@ TEST(ResolveFuzz, StructuredMissionsWithRandomNumbers) {
                   "region P polygon vertices (%g, %g) (%g, %g) (%g, %g)\nspec: G F a.A & G F a.B & G !a.P\n",
                   pos(rng), pos(rng), centre(rng), centre(rng), size(rng), centre(rng), centre(rng), size(rng),
                   size(rng), pos(rng), pos(rng), pos(rng), pos(rng), pos(rng), pos(rng), pos(rng));
-    ltl::FormulaFactory f;
-    SourceBuffer src("random.ltl", text);
-    Diagnostics d;
-    auto m = parse_mission(f, src, d);
-    if (!m) {
-      ASSERT_TRUE(d.has_errors());
+    const driver::Compilation c = driver::compile_mission_text("random.ltl", text);
+    if (!c.mission) {
+      ASSERT_TRUE(c.diagnostics.has_errors());
       ++rejected;
       continue;
     }
-    auto p = plan::build_plan(f, *m, src, d);
-    if (p) ++planned;
-    else ASSERT_TRUE(d.has_errors()) << text;
+    if (c.plan) ++planned;
+    else ASSERT_TRUE(c.diagnostics.has_errors()) << text;
   }
   EXPECT_GT(planned, 10);  // both outcomes occur
   EXPECT_GT(rejected, 10);

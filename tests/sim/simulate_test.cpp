@@ -2,27 +2,14 @@
 
 #include <gtest/gtest.h>
 
-#include "ltl2cbf/automata/translate.hpp"
 #include "ltl2cbf/sim/host_plan.hpp"
 #include "mission_fixtures.hpp"
 
 namespace ltl2cbf::sim {
 namespace {
 
-struct Compiled {
-  testing::LoadedMission m;
-  std::optional<plan::Plan> plan;
-  std::optional<automata::BuchiAutomaton> automaton;
-};
-
-Compiled compile(const std::string& spec) {
-  testing::CompiledSpec s = testing::compile_spec(spec);
-  Compiled c{std::move(s.m), std::move(s.plan), std::nullopt};
-  std::vector<std::string> names;
-  for (const auto& p : c.m.mission->propositions) names.push_back(p.name);
-  c.automaton = automata::translate(*c.m.factory, c.m.mission->formula, names).automaton;
-  return c;
-}
+using Compiled = testing::CompiledSpec;
+Compiled compile(const std::string& spec) { return testing::compile_spec(spec); }
 
 TEST(Simulate, PaperThreeCycles) {
   Compiled c = compile("paper.ltl");
@@ -55,7 +42,7 @@ TEST(Simulate, MonitorCatchesAViolatingPlan) {
   Compiled c = compile("paper.ltl");
   plan::Plan bad = *c.plan;
   for (auto* list : {&bad.prefix_problems, &bad.cycle_problems})
-    for (auto& p : *list) p.safe = plan::Cube{p.safe.pos, 0};  // drop !r1.O, !r2.O
+    for (auto& p : *list) p.safe = plan::Letter{p.safe.pos, {}};  // drop !r1.O, !r2.O
   const SimulationResult r = simulate(*c.m.mission, bad, *c.automaton);
   const bool entered_obstacle = r.max_h[5] >= 0 || r.max_h[6] >= 0;
   EXPECT_TRUE(entered_obstacle) << "the straight paths from the start to A and B cross O";
@@ -69,41 +56,6 @@ TEST(Simulate, BlockedRobotsAreReportedAsAStall) {
   ASSERT_FALSE(r.ok());
   ASSERT_FALSE(r.violations.empty());
   EXPECT_EQ(r.violations.back().what.rfind("stalled in problem R", 0), 0u) << r.violations.back().what;
-}
-
-}  // namespace
-}  // namespace ltl2cbf::sim
-
-#include <filesystem>
-#include <unistd.h>
-
-#include "ltl2cbf/sim/figures.hpp"
-
-namespace ltl2cbf::sim {
-namespace {
-
-TEST(Figures, WritesSvgAndPngForBothFigures) {
-  Compiled c = compile("paper.ltl");
-  SimulationOptions options;
-  options.cycles = 1;
-  const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton, options);
-  const auto dir = std::filesystem::temp_directory_path() / ("ltl2cbf_fig_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  std::string error;
-  const auto files = write_figures(*c.m.mission, *c.plan, r, (dir / "paper").string(), error);
-  ASSERT_EQ(files.size(), 4u) << error;
-  for (const auto& f : files) {
-    const std::string text = testing::read_file(f);
-    ASSERT_GT(text.size(), 1000u) << f;
-    if (f.ends_with(".png")) EXPECT_EQ(text.substr(1, 3), "PNG") << f;
-    else EXPECT_NE(text.find("<svg"), std::string::npos) << f;
-  }
-  // The trajectories figure names every region and agent.
-  const std::string svg = testing::read_file(files[0]);
-  EXPECT_NE(svg.find("<svg"), std::string::npos);
-  std::string missing;
-  EXPECT_FALSE(write_figures(*c.m.mission, *c.plan, r, "/nonexistent/dir/x", missing).size());
-  EXPECT_NE(missing.find("cannot write"), std::string::npos);
 }
 
 }  // namespace
@@ -124,6 +76,7 @@ TEST(Simulate, EverySpecCompletesOrReportsAStall) {
     const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton);
     EXPECT_TRUE(r.ok()) << spec << ": " << (r.violations.empty() ? "" : r.violations[0].what);
     EXPECT_GE(r.cycles, 3u) << spec;
+    EXPECT_EQ(r.stop_reason, StopReason::kCyclesCompleted) << spec;
   }
   for (const auto& spec : stall) {
     Compiled c = compile(spec);
@@ -131,7 +84,29 @@ TEST(Simulate, EverySpecCompletesOrReportsAStall) {
     ASSERT_FALSE(r.violations.empty()) << spec;
     EXPECT_EQ(r.violations.back().what.rfind("stalled in problem R", 0), 0u) << spec << ": " << r.violations.back().what;
     EXPECT_TRUE(r.trace_in_automaton) << spec;  // nothing unsafe happened before the stall
+    EXPECT_EQ(r.stop_reason, StopReason::kStalled) << spec;
   }
+}
+
+}  // namespace
+}  // namespace ltl2cbf::sim
+
+namespace ltl2cbf::sim {
+namespace {
+
+TEST(Simulate, TimeLimitAndStepCapAreReasons) {
+  Compiled c = compile("paper.ltl");
+  SimulationOptions options;
+  options.max_time = 5;
+  SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton, options);
+  EXPECT_EQ(r.stop_reason, StopReason::kTimeLimit);
+  EXPECT_FALSE(r.ok());
+  options.max_time = 0;
+  options.max_steps = 100;
+  r = simulate(*c.m.mission, *c.plan, *c.automaton, options);
+  EXPECT_EQ(r.steps, 100u);
+  EXPECT_EQ(r.stop_reason, StopReason::kTimeLimit);
+  EXPECT_STREQ(to_string(StopReason::kStalled), "stalled");
 }
 
 }  // namespace

@@ -55,15 +55,14 @@ void remove_dominated(Terms& terms) {
 /// translate(), which reports it as an error.
 struct TooLarge {};
 
-/// Terms built so far by product(); bounded so that no formula can make the
-/// translation run for ever (products of many eventualities grow as 2^n).
-thread_local std::size_t g_term_budget = 0;
-
-Terms product(const Terms& a, const Terms& b) {
+/// Terms that product() may still build in one translation; bounded so that
+/// no formula can make the translation run for ever (products of many
+/// eventualities grow as 2^n). Owned by one Translator.
+Terms product(const Terms& a, const Terms& b, std::size_t& budget) {
   Terms out;
   const std::size_t size = a.size() * b.size();
-  if (size > g_term_budget) throw TooLarge{};
-  g_term_budget -= size;
+  if (size > budget) throw TooLarge{};
+  budget -= size;
   out.reserve(size);
   for (const Term& x : a)
     for (const Term& y : b) {
@@ -95,6 +94,7 @@ class Translator {
   }
 
   std::string error;
+  std::size_t budget_ = 0;  ///< see product()
 
   // --- Very weak alternating automaton ---------------------------------------
   bool collect_states(Formula f) {
@@ -148,19 +148,19 @@ class Translator {
       case Op::Not: r = {Term{Cube{0, std::uint64_t{1} << ap_index_.at(f->child(0)->name())}, 0}}; break;
       case Op::And: {
         r = {Term{}};
-        for (Formula c : f->children()) r = product(r, delta(c));
+        for (Formula c : f->children()) r = product(r, delta(c), budget_);
         break;
       }
       case Op::Or:
         for (Formula c : f->children()) r = sum(std::move(r), delta(c));
         break;
       case Op::U:
-      case Op::W: r = sum(delta(f->child(1)), product(delta(f->child(0)), self())); break;
+      case Op::W: r = sum(delta(f->child(1)), product(delta(f->child(0)), self(), budget_)); break;
       case Op::F: r = sum(delta(f->child(0)), self()); break;
-      case Op::R: r = product(delta(f->child(1)), sum(delta(f->child(0)), self())); break;
-      case Op::G: r = product(delta(f->child(0)), self()); break;
+      case Op::R: r = product(delta(f->child(1)), sum(delta(f->child(0)), self()), budget_); break;
+      case Op::G: r = product(delta(f->child(0)), self(), budget_); break;
       case Op::M:
-        r = sum(product(delta(f->child(0)), delta(f->child(1))), product(delta(f->child(1)), self()));
+        r = sum(product(delta(f->child(0)), delta(f->child(1)), budget_), product(delta(f->child(1)), self(), budget_));
         break;
       default: break;  // not in NNF: excluded by the caller
     }
@@ -215,7 +215,7 @@ class Translator {
         while (m) {
           const int q = std::countr_zero(m);
           m &= m - 1;
-          terms = product(terms, state_delta_[q]);
+          terms = product(terms, state_delta_[q], budget_);
         }
       }
       std::vector<GbaEdge> edges;
@@ -400,29 +400,26 @@ class Translator {
 
 }  // namespace
 
-TranslationResult translate(ltl::FormulaFactory& factory, ltl::Formula formula,
-                            const std::vector<std::string>& propositions,
-                            const TranslateOptions& options) {
-  TranslationResult result;
+std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formula formula,
+                                        const std::vector<std::string>& propositions, Diagnostics& diagnostics,
+                                        const TranslateOptions& options, SourceSite at) {
+  std::optional<BuchiAutomaton> result;
   if (propositions.size() > kMaxPropositions) {
-    result.error = "the formula has " + std::to_string(propositions.size()) +
-                   " atomic propositions; at most 64 are supported";
+    diagnostics.error(at, "the formula has " + std::to_string(propositions.size()) +
+                              " atomic propositions; at most 64 are supported");
     return result;
   }
   const Formula f = options.simplify_formula ? ltl::simplify(factory, formula) : ltl::to_nnf(factory, formula);
-  if (f == factory.ff()) {
-    result.automaton = empty_automaton(propositions);
-    return result;
-  }
+  if (f == factory.ff()) return empty_automaton(propositions);
   Translator t(propositions, options);
-  g_term_budget = options.max_states * 64;
+  t.budget_ = options.max_states * 64;
   try {
     if (!t.collect_states(f) || !t.build_gba(f)) {
-      result.error = t.error;
+      diagnostics.error(at, t.error);
       return result;
     }
   } catch (const TooLarge&) {
-    result.error = "the automaton exceeds " + std::to_string(options.max_states) + " states";
+    diagnostics.error(at, "the automaton exceeds " + std::to_string(options.max_states) + " states");
     return result;
   }
   t.merge_equivalent_gba_states();
@@ -435,8 +432,7 @@ TranslationResult translate(ltl::FormulaFactory& factory, ltl::Formula formula,
   do {
     BuchiAutomaton ba = t.degeneralize(propositions, order);
     BuchiAutomaton reduced = options.postprocess ? reduce(ba) : remove_useless_states(ba);
-    if (!result.automaton || reduced.num_states() < result.automaton->num_states())
-      result.automaton = std::move(reduced);
+    if (!result || reduced.num_states() < result->num_states()) result = std::move(reduced);
   } while (try_orders && std::next_permutation(order.begin(), order.end()));
   return result;
 }

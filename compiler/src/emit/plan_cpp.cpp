@@ -5,7 +5,11 @@
 #include <cmath>
 #include <sstream>
 
-#include "ltl2cbf/emit/plan_json.hpp"
+#include "ltl2cbf/barrier/proposition_barrier.hpp"
+#include "ltl2cbf/barrier/region_barrier.hpp"
+#include "ltl2cbf/barrier/state_layout.hpp"
+#include "ltl2cbf/plan/time_bounds.hpp"
+#include "ltl2cbf/support/number_text.hpp"
 
 namespace ltl2cbf::emit {
 namespace {
@@ -13,13 +17,7 @@ namespace {
 using mission::Mission;
 using mission::Region;
 
-std::string num(double v) {
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  std::string s(buf, r.ptr);
-  if (s.find_first_of(".e") == std::string::npos) s += ".0";
-  return s;
-}
+std::string num(double v) { return cpp_literal(v); }
 
 std::string identifier(const std::string& name) {
   std::string id;
@@ -38,76 +36,11 @@ std::string banner(const std::string& source) {
   return buf;
 }
 
-std::size_t count_bits(std::uint64_t b) { return static_cast<std::size_t>(__builtin_popcountll(b)); }
-
-// " - v" as " + |v|" when v is negative.
-std::string minus(double v) { return v < 0 ? " + " + num(-v) : " - " + num(v); }
-
-// h and ∇h of a region, for one agent's position p = (p[0], p[1]).
-void region_functions(std::ostream& out, const Region& r) {
-  const std::string n = identifier(r.name);
-  switch (r.shape) {
-    case Region::Shape::Circle:
-    case Region::Shape::Ellipse: {
-      const double a = r.P[0], b = 0.5 * (r.P[1] + r.P[2]), d = r.P[3];
-      out << "/// Region " << r.name << ": h = 1 - (p - c)' P (p - c).\n";
-      const std::string delta = "  const double dx = p[0]" + minus(r.center.x) + ", dy = p[1]" + minus(r.center.y) + ";\n";
-      const bool cross = b != 0;
-      out << "inline double h_" << n << "(const double* p) {\n" << delta << "  return 1.0 - (" << num(a) << " * dx * dx + "
-          << (cross ? num(2 * b) + " * dx * dy + " : "") << num(d) << " * dy * dy);\n}\n";
-      out << "inline void grad_h_" << n << "(const double* p, double* g) {\n" << delta << "  g[0] = -(" << num(2 * a)
-          << " * dx" << (cross ? " + " + num(2 * b) + " * dy" : "") << ");\n"
-          << "  g[1] = -(" << (cross ? num(2 * b) + " * dx + " : "") << num(2 * d) << " * dy);\n}\n\n";
-      break;
-    }
-    case Region::Shape::Box:
-    case Region::Shape::Polygon: {
-      out << "/// Region " << r.name << ": h = the smallest signed distance to an edge (positive inside);\n"
-          << "/// the gradient is the active edge's inward normal.\n";
-      out << "inline double h_" << n << "_edge(std::size_t e, const double* p) {\n  switch (e) {\n";
-      for (std::size_t i = 0; i < r.vertices.size(); ++i) {
-        const auto a = r.vertices[i], b = r.vertices[(i + 1) % r.vertices.size()];
-        const double len = std::hypot(b.x - a.x, b.y - a.y);
-        const double nx = -(b.y - a.y) / len, ny = (b.x - a.x) / len;  // inward normal (counter-clockwise)
-        out << "    case " << i << ": return " << num(nx) << " * (p[0]" << minus(a.x) << ") + " << num(ny)
-            << " * (p[1]" << minus(a.y) << ");\n";
-      }
-      out << "    default: return 0.0;\n  }\n}\n";
-      out << "inline void grad_h_" << n << "_edge(std::size_t e, double* g) {\n  switch (e) {\n";
-      for (std::size_t i = 0; i < r.vertices.size(); ++i) {
-        const auto a = r.vertices[i], b = r.vertices[(i + 1) % r.vertices.size()];
-        const double len = std::hypot(b.x - a.x, b.y - a.y);
-        out << "    case " << i << ": g[0] = " << num(-(b.y - a.y) / len) << "; g[1] = " << num((b.x - a.x) / len)
-            << "; return;\n";
-      }
-      out << "    default: g[0] = g[1] = 0.0; return;\n  }\n}\n";
-      out << "inline constexpr std::size_t k" << n << "Edges = " << r.vertices.size() << ";\n";
-      out << "inline std::size_t active_edge_" << n << "(const double* p) {\n"
-          << "  std::size_t best = 0;\n  for (std::size_t e = 1; e < k" << n << "Edges; ++e)\n"
-          << "    if (h_" << n << "_edge(e, p) < h_" << n << "_edge(best, p)) best = e;\n  return best;\n}\n";
-      out << "inline double h_" << n << "(const double* p) { return h_" << n << "_edge(active_edge_" << n
-          << "(p), p); }\n";
-      out << "inline void grad_h_" << n << "(const double* p, double* g) { grad_h_" << n << "_edge(active_edge_"
-          << n << "(p), g); }\n\n";
-      break;
-    }
-    case Region::Shape::HalfPlane:
-      out << "/// Region " << r.name << ": h = offset - n . p.\n";
-      out << "inline double h_" << n << "(const double* p) { return " << num(r.offset) << " - (" << num(r.normal.x)
-          << " * p[0] + " << num(r.normal.y) << " * p[1]); }\n";
-      out << "inline void grad_h_" << n << "(const double*, double* g) { g[0] = " << num(-r.normal.x)
-          << "; g[1] = " << num(-r.normal.y) << "; }\n\n";
-      break;
-  }
-}
-
-void literals(std::ostream& out, const Mission& m, plan::Cube c, std::size_t capacity) {
+void literals(std::ostream& out, const plan::Letter& c, std::size_t capacity) {
   out << "{";
   std::size_t written = 0;
-  for (std::size_t i = 0; i < m.propositions.size(); ++i) {
-    if (c.pos >> i & 1) out << (written++ ? ", " : "") << "{" << i << ", 1}";
-    if (c.neg >> i & 1) out << (written++ ? ", " : "") << "{" << i << ", -1}";
-  }
+  for (const plan::Literal& l : c.literals())
+    out << (written++ ? ", " : "") << "{" << l.proposition << ", " << (l.positive ? "1" : "-1") << "}";
   for (; written < std::max<std::size_t>(capacity, 1); ++written) out << (written ? ", " : "") << "{0, 0}";
   out << "}";
 }
@@ -120,15 +53,15 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
   problems.insert(problems.end(), plan.cycle_problems.begin(), plan.cycle_problems.end());
   std::size_t max_goals = 0, max_safe = 0;
   for (const auto& p : problems) {
-    max_goals = std::max(max_goals, count_bits(p.goal.pos | p.goal.neg));
-    max_safe = std::max(max_safe, count_bits(p.safe.pos | p.safe.neg));
+    max_goals = std::max(max_goals, p.goal.size());
+    max_safe = std::max(max_safe, p.safe.size());
   }
 
   std::ostringstream config;
   config << banner(source) << "// Sizes of the plan, for fixed-capacity runtime types.\n#pragma once\n\n#include <cstddef>\n\n";
   config << "namespace " << ns << " {\n\n";
   config << "inline constexpr std::size_t kNumAgents = " << m.agents.size() << ";\n";
-  config << "inline constexpr std::size_t kStateDim = " << 2 * m.agents.size() << ";  // stacked (x, y) per agent\n";
+  config << "inline constexpr std::size_t kStateDim = " << barrier::state_dim(m.agents.size()) << ";  // stacked (x, y) per agent\n";
   config << "inline constexpr std::size_t kNumRegions = " << m.regions.size() << ";\n";
   config << "inline constexpr std::size_t kNumConstraints = " << m.constraints.size() << ";\n";
   config << "inline constexpr std::size_t kNumPropositions = " << m.propositions.size() << ";\n";
@@ -175,31 +108,24 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
        << "  Literal safe[kMaxSafe];\n  double time_bound;\n};\n";
   data << "inline constexpr Problem kProblems[kNumProblems] = {\n";
   for (const auto& p : problems) {
-    data << "    {" << count_bits(p.goal.pos | p.goal.neg) << ", ";
-    literals(data, m, p.goal, std::max<std::size_t>(max_goals, 1));
-    data << ", " << count_bits(p.safe.pos | p.safe.neg) << ", ";
-    literals(data, m, p.safe, std::max<std::size_t>(max_safe, 1));
-    data << ", " << num(worst_case_bounds(m, p).composite) << "},\n";
+    data << "    {" << p.goal.size() << ", ";
+    literals(data, p.goal, std::max<std::size_t>(max_goals, 1));
+    data << ", " << p.safe.size() << ", ";
+    literals(data, p.safe, std::max<std::size_t>(max_safe, 1));
+    data << ", " << num(plan::worst_case_bounds(m, p).composite) << "},\n";
   }
   data << "};\n\n";
   data << "// --- Barrier functions --------------------------------------------------------\n\n";
-  for (const auto& r : m.regions) region_functions(data, r);
-  for (const auto& c : m.constraints) {
-    const std::string n = identifier(c.name);
-    data << "/// Constraint " << c.name << ", over the stacked state x.\n";
-    data << "inline double h_" << n << "(const double* x) { return " << c.h.to_cpp() << "; }\n";
-    data << "inline void grad_h_" << n << "(const double* x, double* g) {\n  (void)x;\n";
-    for (std::size_t v = 0; v < 2 * m.agents.size(); ++v)
-      data << "  g[" << v << "] = " << c.h.derivative(static_cast<int>(v)).to_cpp() << ";\n";
-    data << "}\n\n";
-  }
+  for (const auto& r : m.regions) barrier::emit_cpp(data, r, identifier(r.name));
+  for (const auto& c : m.constraints)
+    barrier::emit_constraint_cpp(data, c, barrier::state_dim(m.agents.size()), identifier(c.name));
   data << "/// h of proposition i at the stacked state x.\n";
   data << "inline double proposition_value(std::size_t i, const double* x) {\n  switch (i) {\n";
   for (std::size_t i = 0; i < m.propositions.size(); ++i) {
     const auto& p = m.propositions[i];
     if (p.is_region())
       data << "    case " << i << ": return h_" << identifier(m.regions[static_cast<std::size_t>(p.region)].name)
-           << "(x + " << 2 * p.agent << ");\n";
+           << "(x + " << barrier::agent_offset(static_cast<std::size_t>(p.agent)) << ");\n";
     else
       data << "    case " << i << ": return h_" << identifier(m.constraints[static_cast<std::size_t>(p.constraint)].name)
            << "(x);\n";
@@ -212,7 +138,8 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
     const auto& p = m.propositions[i];
     if (p.is_region())
       data << "    case " << i << ": grad_h_" << identifier(m.regions[static_cast<std::size_t>(p.region)].name)
-           << "(x + " << 2 * p.agent << ", g + " << 2 * p.agent << "); return;\n";
+           << "(x + " << barrier::agent_offset(static_cast<std::size_t>(p.agent)) << ", g + "
+           << barrier::agent_offset(static_cast<std::size_t>(p.agent)) << "); return;\n";
     else
       data << "    case " << i << ": grad_h_" << identifier(m.constraints[static_cast<std::size_t>(p.constraint)].name)
            << "(x, g); return;\n";

@@ -7,6 +7,8 @@
 #include <CGAL/Polygon_set_2.h>
 
 #include <cmath>
+
+#include "ltl2cbf/barrier/region_barrier.hpp"
 #include <vector>
 
 namespace ltl2cbf::geometry {
@@ -25,44 +27,11 @@ struct Realizability::Impl {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 Polygon from_points(const std::vector<Vec2>& pts) {
   Polygon p;
   for (Vec2 v : pts) p.push_back(Point(v.x, v.y));
-  if (p.is_clockwise_oriented()) p.reverse_orientation();
+  if (p.size() >= 3 && p.is_clockwise_oriented()) p.reverse_orientation();
   return p;
-}
-
-// Points c + L u_k with LLᵀ = P⁻¹, u_k on the circle of radius `scale`.
-std::vector<Vec2> ellipse_points(const Region& r, int n, double scale, double phase) {
-  // P⁻¹ for the 2x2 SPD P, then its Cholesky factor L.
-  const double det = r.P[0] * r.P[3] - r.P[1] * r.P[2];
-  const double a = r.P[3] / det, b = -r.P[1] / det, d = r.P[0] / det;
-  const double l11 = std::sqrt(a), l21 = b / l11, l22 = std::sqrt(d - l21 * l21);
-  std::vector<Vec2> pts;
-  for (int k = 0; k < n; ++k) {
-    const double t = 2 * kPi * (k + phase) / n;
-    const double ux = scale * std::cos(t), uy = scale * std::sin(t);
-    pts.push_back({r.center.x + l11 * ux, r.center.y + l21 * ux + l22 * uy});
-  }
-  return pts;
-}
-
-// Clip the workspace box to the half-plane n·p ≤ b (Sutherland–Hodgman on one edge).
-std::vector<Vec2> clip_box(const mission::Workspace& w, const Region& r) {
-  const std::vector<Vec2> box{{w.xmin, w.ymin}, {w.xmax, w.ymin}, {w.xmax, w.ymax}, {w.xmin, w.ymax}};
-  std::vector<Vec2> out;
-  for (std::size_t i = 0; i < box.size(); ++i) {
-    const Vec2 p = box[i], q = box[(i + 1) % box.size()];
-    const double hp = r.value(p), hq = r.value(q);
-    if (hp >= 0) out.push_back(p);
-    if ((hp >= 0) != (hq >= 0)) {
-      const double t = hp / (hp - hq);
-      out.push_back({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)});
-    }
-  }
-  return out;
 }
 
 }  // namespace
@@ -71,27 +40,9 @@ Realizability::Realizability(const mission::Mission& m, int segments) : impl_(st
   const auto& w = m.workspace;
   impl_->workspace = from_points({{w.xmin, w.ymin}, {w.xmax, w.ymin}, {w.xmax, w.ymax}, {w.xmin, w.ymax}});
   for (const Region& r : m.regions) {
-    switch (r.shape) {
-      case Region::Shape::Circle:
-      case Region::Shape::Ellipse:
-        // Inscribed: vertices on the ellipse. Circumscribed: the same polygon
-        // scaled by 1/cos(π/n) in the ellipse's own coordinates, whose edges
-        // are then tangent to it.
-        impl_->inner.push_back(from_points(ellipse_points(r, segments, 1.0, 0.0)));
-        impl_->outer.push_back(from_points(ellipse_points(r, segments, 1.0 / std::cos(kPi / segments), 0.0)));
-        break;
-      case Region::Shape::Box:
-      case Region::Shape::Polygon:
-        impl_->inner.push_back(from_points(r.vertices));
-        impl_->outer.push_back(impl_->inner.back());
-        break;
-      case Region::Shape::HalfPlane: {
-        const auto pts = clip_box(w, r);
-        impl_->inner.push_back(pts.size() >= 3 ? from_points(pts) : Polygon());
-        impl_->outer.push_back(impl_->inner.back());
-        break;
-      }
-    }
+    // Sound approximations of curved regions (barrier::inner_polygon / outer_polygon).
+    impl_->inner.push_back(from_points(barrier::inner_polygon(r, w, segments)));
+    impl_->outer.push_back(from_points(barrier::outer_polygon(r, w, segments)));
   }
 }
 
@@ -131,8 +82,8 @@ std::optional<Vec2> Realizability::witness(std::uint64_t inside, std::uint64_t o
       const Vec2 p{w.xmin + (w.xmax - w.xmin) * i / kGrid, w.ymin + (w.ymax - w.ymin) * j / kGrid};
       double margin = 1e300;
       for (std::size_t r = 0; r < mission_.regions.size(); ++r) {
-        if (inside >> r & 1) margin = std::min(margin, mission_.regions[r].value(p));
-        if (outside >> r & 1) margin = std::min(margin, -mission_.regions[r].value(p));
+        if (inside >> r & 1) margin = std::min(margin, barrier::value(mission_.regions[r], p));
+        if (outside >> r & 1) margin = std::min(margin, -barrier::value(mission_.regions[r], p));
       }
       if (margin > best_margin) {
         best_margin = margin;

@@ -5,6 +5,8 @@
 #include <map>
 #include <set>
 
+#include "ltl2cbf/barrier/region_barrier.hpp"
+#include "ltl2cbf/barrier/state_layout.hpp"
 #include "ltl2cbf/grammar/mission_grammar.hpp"
 #include "ltl2cbf/ltl/parse.hpp"
 
@@ -127,7 +129,8 @@ class Resolver {
           error(e.span, "unknown agent '" + e.name + "'");
           return std::nullopt;
         }
-        return Expression::variable_of(2 * it->second + (e.coordinate == 'y' ? 1 : 0));
+        return Expression::variable_of(static_cast<int>(
+            barrier::coordinate_index(static_cast<std::size_t>(it->second), e.coordinate == 'y' ? 1 : 0)));
       }
       case K::Negate:
       case K::Sqrt: {
@@ -382,8 +385,8 @@ class Resolver {
         const Workspace& w = m_.workspace;
         double lo = 1e300, hi = -1e300;
         for (Vec2 c : {Vec2{w.xmin, w.ymin}, Vec2{w.xmax, w.ymin}, Vec2{w.xmin, w.ymax}, Vec2{w.xmax, w.ymax}}) {
-          lo = std::min(lo, r.value(c));
-          hi = std::max(hi, r.value(c));
+          lo = std::min(lo, barrier::value(r, c));
+          hi = std::max(hi, barrier::value(r, c));
         }
         if (hi <= 0) error(st.span, "half-plane '" + r.name + "' does not meet the workspace " + workspace_text());
       }
@@ -486,49 +489,6 @@ class Resolver {
 };
 
 }  // namespace
-
-double Region::value(Vec2 p) const {
-  switch (shape) {
-    case Shape::Circle:
-    case Shape::Ellipse: {
-      const double dx = p.x - center.x, dy = p.y - center.y;
-      return 1 - (dx * (P[0] * dx + P[1] * dy) + dy * (P[2] * dx + P[3] * dy));
-    }
-    case Shape::Box:
-    case Shape::Polygon: {
-      double h = 1e300;
-      for (std::size_t i = 0; i < vertices.size(); ++i) {
-        const Vec2 a = vertices[i], b = vertices[(i + 1) % vertices.size()];
-        const double ex = b.x - a.x, ey = b.y - a.y, len = std::hypot(ex, ey);
-        // Signed distance to the edge's line, positive on the inner (left) side.
-        h = std::min(h, (ex * (p.y - a.y) - ey * (p.x - a.x)) / len);
-      }
-      return h;
-    }
-    case Shape::HalfPlane: return offset - (normal.x * p.x + normal.y * p.y);
-  }
-  return 0;
-}
-
-std::vector<double> Mission::start_state() const {
-  std::vector<double> x;
-  for (const Agent& a : agents) {
-    x.push_back(a.start.x);
-    x.push_back(a.start.y);
-  }
-  return x;
-}
-
-double Mission::value(std::size_t i, const std::vector<double>& x) const {
-  const Proposition& p = propositions[i];
-  if (p.is_region()) {
-    const auto k = static_cast<std::size_t>(p.agent);
-    return regions[static_cast<std::size_t>(p.region)].value({x[2 * k], x[2 * k + 1]});
-  }
-  return constraints[static_cast<std::size_t>(p.constraint)].h.evaluate(x);
-}
-
-bool Mission::holds(std::size_t i, const std::vector<double>& x) const { return value(i, x) >= 0; }
 
 std::optional<Mission> parse_mission(ltl::FormulaFactory& factory, const SourceBuffer& source,
                                      Diagnostics& diagnostics) {

@@ -1,23 +1,23 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <iterator>
+#include <optional>
 #include <limits>
 #include <map>
 #include <queue>
 #include <set>
 
 #include "ltl2cbf/automata/postprocess.hpp"
-#include "ltl2cbf/automata/translate.hpp"
+#include "ltl2cbf/barrier/proposition_barrier.hpp"
 #include "ltl2cbf/plan/plan.hpp"
+#include "ltl2cbf/support/number_text.hpp"
 
 namespace ltl2cbf::plan {
 namespace {
 
 using automata::BuchiAutomaton;
-}  // namespace
-ReachProblem make_problem(Cube from, Cube to);
-namespace {
-using automata::BuchiAutomaton;
+using automata::Cube;
 using automata::BuchiEdge;
 using geometry::Realizability;
 using mission::Mission;
@@ -42,10 +42,40 @@ std::string join(const std::vector<std::string>& v, const char* sep) {
   return s;
 }
 
-std::string fmt(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
+std::string fmt(double v) { return short_text(v, 3); }
+
+Letter to_letter(Cube c) {
+  Letter l;
+  for (std::uint32_t i = 0; i < automata::kMaxPropositions; ++i) {
+    if (c.pos >> i & 1) l.pos.push_back(i);
+    if (c.neg >> i & 1) l.neg.push_back(i);
+  }
+  return l;
+}
+
+/// The cube of a letter; nothing when it names a proposition beyond the cube's 64.
+std::optional<Cube> to_cube(const Letter& l) {
+  Cube c;
+  for (std::uint32_t i : l.pos) {
+    if (i >= automata::kMaxPropositions) return std::nullopt;
+    c.pos |= std::uint64_t{1} << i;
+  }
+  for (std::uint32_t i : l.neg) {
+    if (i >= automata::kMaxPropositions) return std::nullopt;
+    c.neg |= std::uint64_t{1} << i;
+  }
+  return c;
+}
+
+/// Definition 4 on cubes.
+struct CubeProblem {
+  Cube from, to, goal, safe;
+};
+CubeProblem cube_problem(Cube from, Cube to) {
+  return {from, to, Cube{to.pos & ~from.pos, to.neg & ~from.neg}, Cube{to.pos & from.pos, to.neg & from.neg}};
+}
+ReachProblem to_problem(const CubeProblem& p) {
+  return {to_letter(p.from), to_letter(p.to), to_letter(p.goal), to_letter(p.safe)};
 }
 
 /// Why an agent cannot satisfy its literals: the smallest unrealizable subset.
@@ -274,7 +304,7 @@ struct Step {
 /// that the automaton can stay there while the robots move (Definition 4
 /// alone loses them when letters are partial); literals that `to` negates are
 /// left out. Γ is what `to` asks beyond Σ.
-ReachProblem problem_for(const Step& step, const BuchiAutomaton& a) {
+CubeProblem problem_for(const Step& step, const BuchiAutomaton& a) {
   Cube keep;
   int best = -1;
   for (const BuchiEdge& e : a.edges[step.wait]) {
@@ -286,7 +316,7 @@ ReachProblem problem_for(const Step& step, const BuchiAutomaton& a) {
       keep = k;
     }
   }
-  ReachProblem p = make_problem(step.from, step.to);
+  CubeProblem p = cube_problem(step.from, step.to);
   keep.pos &= ~step.to.neg;
   keep.neg &= ~step.to.pos;
   p.safe = Cube{p.safe.pos | keep.pos, p.safe.neg | keep.neg};
@@ -322,7 +352,7 @@ void drop_empty_steps(std::vector<Step>& prefix, std::vector<Step>& cycle) {
 std::vector<Step> split_leave_enter(const std::vector<Step>& steps, const BuchiAutomaton& a) {
   std::vector<Step> out;
   for (const Step& s : steps) {
-    const ReachProblem p = problem_for(s, a);
+    const CubeProblem p = problem_for(s, a);
     if (p.goal.neg && p.goal.pos) {
       // Meanwhile, what is to become true and is false now stays false.
       const Cube mid{p.safe.pos, p.safe.neg | p.goal.neg | (s.from.neg & p.goal.pos)};
@@ -341,31 +371,71 @@ void fill_plan(Plan& plan, const std::vector<Step>& prefix, const std::vector<St
   plan.cycle.clear();
   plan.cycle_problems.clear();
   for (const Step& s : prefix) {
-    plan.prefix.push_back(s.to);
-    plan.prefix_problems.push_back(problem_for(s, a));
+    plan.prefix.push_back(to_letter(s.to));
+    plan.prefix_problems.push_back(to_problem(problem_for(s, a)));
   }
   for (const Step& s : cycle) {
-    plan.cycle.push_back(s.to);
-    plan.cycle_problems.push_back(problem_for(s, a));
+    plan.cycle.push_back(to_letter(s.to));
+    plan.cycle_problems.push_back(to_problem(problem_for(s, a)));
   }
 }
 
 }  // namespace
 
-ReachProblem make_problem(Cube from, Cube to) {
+bool Letter::requires_true(std::uint32_t i) const { return std::binary_search(pos.begin(), pos.end(), i); }
+bool Letter::requires_false(std::uint32_t i) const { return std::binary_search(neg.begin(), neg.end(), i); }
+
+std::vector<Literal> Letter::literals() const {
+  std::vector<Literal> out;
+  std::size_t a = 0, b = 0;
+  while (a < pos.size() || b < neg.size()) {
+    if (b == neg.size() || (a < pos.size() && pos[a] <= neg[b])) out.push_back({pos[a++], true});
+    else out.push_back({neg[b++], false});
+  }
+  return out;
+}
+
+Letter Letter::of(const std::vector<Literal>& literals) {
+  Letter l;
+  for (const Literal& x : literals) (x.positive ? l.pos : l.neg).push_back(x.proposition);
+  for (auto* v : {&l.pos, &l.neg}) {
+    std::sort(v->begin(), v->end());
+    v->erase(std::unique(v->begin(), v->end()), v->end());
+  }
+  return l;
+}
+
+ReachProblem make_problem(const Letter& from, const Letter& to) {
+  auto difference = [](const std::vector<std::uint32_t>& x, const std::vector<std::uint32_t>& y) {
+    std::vector<std::uint32_t> out;
+    std::set_difference(x.begin(), x.end(), y.begin(), y.end(), std::back_inserter(out));
+    return out;
+  };
+  auto intersection = [](const std::vector<std::uint32_t>& x, const std::vector<std::uint32_t>& y) {
+    std::vector<std::uint32_t> out;
+    std::set_intersection(x.begin(), x.end(), y.begin(), y.end(), std::back_inserter(out));
+    return out;
+  };
   ReachProblem p;
   p.from = from;
   p.to = to;
-  p.goal = Cube{to.pos & ~from.pos, to.neg & ~from.neg};
-  p.safe = Cube{to.pos & from.pos, to.neg & from.neg};
+  p.goal = {difference(to.pos, from.pos), difference(to.neg, from.neg)};
+  p.safe = {intersection(to.pos, from.pos), intersection(to.neg, from.neg)};
   return p;
 }
 
 bool check_plan(const Plan& plan, const BuchiAutomaton& negated, Realizability& real) {
   // Plan automaton: state j runs problem j (prefix problems, then the cycle's).
-  std::vector<ReachProblem> problems = plan.prefix_problems;
-  const std::size_t first_cycle = problems.size();
-  problems.insert(problems.end(), plan.cycle_problems.begin(), plan.cycle_problems.end());
+  std::vector<CubeProblem> problems;
+  for (std::size_t j = 0; j < plan.num_problems(); ++j) {
+    const ReachProblem& r = plan.problem(j);
+    const auto from = to_cube(r.from), to = to_cube(r.to), goal = to_cube(r.goal), safe = to_cube(r.safe);
+    if (!from || !to || !goal || !safe) return false;
+    problems.push_back({*from, *to, *goal, *safe});
+  }
+  const auto initial_letter = to_cube(plan.initial_letter);
+  if (!initial_letter || plan.cycle_problems.empty()) return false;
+  const std::size_t first_cycle = plan.prefix_problems.size();
   const std::size_t k = problems.size();
   // State `pre` reads the initial letter as problem 0 would; state `done`
   // is entered each time the cycle's first problem completes (it then acts
@@ -376,12 +446,16 @@ bool check_plan(const Plan& plan, const BuchiAutomaton& negated, Realizability& 
   // Edges of plan state j: on `to` move on; on `safe` and not `to` stay.
   std::vector<std::vector<std::pair<Cube, std::size_t>>> plan_edges(k + 2);
   for (std::size_t j = 0; j < k; ++j) {
-    plan_edges[j].push_back({problems[j].to, j == first_cycle ? done : next(j)});
-    for (Cube stay : automata::subtract(problems[j].safe, {problems[j].to})) plan_edges[j].push_back({stay, j});
+    // What the executor runs: keep Σ_j, move on at the first instant Γ_j ∧ Σ_j
+    // holds (for the problems build_plan makes, Γ_j ∧ Σ_j ⇔ a_{j+1} ∧ Σ_j).
+    const Cube ends = problems[j].goal & problems[j].safe;
+    if (!ends.satisfiable() || !real.realizable(ends)) return false;  // a problem that can never end
+    plan_edges[j].push_back({ends, j == first_cycle ? done : next(j)});
+    for (Cube stay : automata::subtract(problems[j].safe, {ends})) plan_edges[j].push_back({stay, j});
   }
   plan_edges[done] = plan_edges[next(first_cycle)];
   for (const auto& [cube, target] : plan_edges[0])
-    if ((cube & plan.initial_letter).satisfiable()) plan_edges[pre].push_back({cube & plan.initial_letter, target});
+    if ((cube & *initial_letter).satisfiable()) plan_edges[pre].push_back({cube & *initial_letter, target});
   // Product with the automaton of ¬φ; accepting pairs need both marks on one cycle.
   const std::size_t nn = negated.num_states();
   BuchiAutomaton product;
@@ -421,17 +495,9 @@ bool check_plan(const Plan& plan, const BuchiAutomaton& negated, Realizability& 
   return true;
 }
 
-std::optional<Plan> build_plan(ltl::FormulaFactory& factory, const Mission& m, const SourceBuffer& source,
-                               Diagnostics& diag, const PlanOptions& options) {
-  std::vector<std::string> names;
-  for (const auto& p : m.propositions) names.push_back(p.name);
+std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& full, const BuchiAutomaton& negated,
+                                     const SourceBuffer& source, Diagnostics& diag, const PlanOptions& options) {
   auto at_formula = [&](std::string message) -> Diagnostic& { return diag.error(&source, m.formula_range, std::move(message)); };
-  auto translated = automata::translate(factory, m.formula, names);
-  if (!translated.automaton) {
-    at_formula(translated.error);
-    return std::nullopt;
-  }
-  const BuchiAutomaton& full = *translated.automaton;
   if (full.edges[full.initial].empty()) {
     at_formula("unsatisfiable: the formula has no model, so no robot behaviour can satisfy it");
     return std::nullopt;
@@ -465,10 +531,10 @@ std::optional<Plan> build_plan(ltl::FormulaFactory& factory, const Mission& m, c
     return std::nullopt;
   }
   // The initial letter: every proposition's value at the start.
-  const std::vector<double> x0 = m.start_state();
+  const std::vector<double> x0 = barrier::start_state(m);
   Cube initial;
   for (std::size_t i = 0; i < m.propositions.size(); ++i)
-    (m.holds(i, x0) ? initial.pos : initial.neg) |= std::uint64_t{1} << i;
+    (barrier::proposition_holds(m, i, x0) ? initial.pos : initial.neg) |= std::uint64_t{1} << i;
   bool can_start = false;
   std::uint64_t conflict_everywhere = ~std::uint64_t{0};
   for (const BuchiEdge& e : pruned.edges[pruned.initial]) {
@@ -480,7 +546,7 @@ std::optional<Plan> build_plan(ltl::FormulaFactory& factory, const Mission& m, c
       const auto i = static_cast<std::size_t>(std::countr_zero(conflict_everywhere));
       const bool needs_true = (initial.neg >> i & 1) != 0;
       const auto& p = m.propositions[i];
-      const double h = m.value(i, x0);
+      const double h = barrier::proposition_value(m, i, x0);
       std::string what = p.is_region() ? m.agents[static_cast<std::size_t>(p.agent)].name + " starts " +
                                              (needs_true ? "outside " : "inside ") +
                                              m.regions[static_cast<std::size_t>(p.region)].name
@@ -492,18 +558,13 @@ std::optional<Plan> build_plan(ltl::FormulaFactory& factory, const Mission& m, c
     }
     return std::nullopt;
   }
-  // Negated formula, for the plan check.
-  auto negated = automata::translate(factory, factory.not_(m.formula), names);
-  if (!negated.automaton) {
-    at_formula(negated.error);
-    return std::nullopt;
-  }
   LassoSearch search(pruned, m, real, initial);
   Plan plan;
+  PlanSearch found;
   plan.automaton_states = full.num_states();
   plan.automaton_edges = full.num_edges();
   plan.pruned_edges = pruned_count;
-  plan.initial_letter = initial;
+  plan.initial_letter = to_letter(initial);
   int tried = 0;
   for (const auto& c : search.candidates()) {
     if (tried++ >= options.max_candidates) break;
@@ -517,13 +578,12 @@ std::optional<Plan> build_plan(ltl::FormulaFactory& factory, const Mission& m, c
       at = n;
     }
     plan.cost = c.cost;
-    plan.lasso_edges = {{pruned.initial, search.state(c.prefix.front())}};
+    found.lasso_edges = {{pruned.initial, search.state(c.prefix.front())}};
     {
       std::vector<std::uint32_t> path = c.prefix;
       path.insert(path.end(), c.cycle.begin(), c.cycle.end());
-      plan.lasso_edges.resize(1);
       for (std::size_t i = 0; i + 1 < path.size(); ++i)
-        plan.lasso_edges.push_back({search.state(path[i]), search.state(path[i + 1])});
+        found.lasso_edges.push_back({search.state(path[i]), search.state(path[i + 1])});
     }
     // Variants, simplest first: without empty steps, then with leave-before-
     // enter splits, then as found.
@@ -536,9 +596,9 @@ std::optional<Plan> build_plan(ltl::FormulaFactory& factory, const Mission& m, c
         {split_leave_enter(prefix, pruned), split_leave_enter(cycle, pruned)}};
     for (const auto& [p, cy] : variants) {
       fill_plan(plan, p, cy, pruned);
-      if (check_plan(plan, *negated.automaton, real)) {
-        plan.automaton = pruned;
-        return plan;
+      if (check_plan(plan, negated, real)) {
+        found.automaton = pruned;
+        return PlanResult{std::move(plan), std::move(found)};
       }
       ++plan.lassos_rejected;
     }

@@ -3,54 +3,32 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ltl2cbf/emit/plan_json.hpp"
+#include "ltl2cbf/support/number_text.hpp"
+
+#include "ltl2cbf/sim/monitor.hpp"
 #include "ltl2cbf/ltl/evaluate.hpp"
 #include "ltl2cbf/sim/host_plan.hpp"
 
 namespace ltl2cbf::sim {
-namespace {
 
-using mission::Dynamics;
-
-// Unicycle (x, y, θ) under constant (v, ω) for dt, by RK4.
-void unicycle_step(double* pose, double v, double w, double dt) {
-  auto f = [&](double th, double* d) {
-    d[0] = v * std::cos(th);
-    d[1] = v * std::sin(th);
-    d[2] = w;
-  };
-  double k1[3], k2[3], k3[3], k4[3];
-  f(pose[2], k1);
-  f(pose[2] + 0.5 * dt * k1[2], k2);
-  f(pose[2] + 0.5 * dt * k2[2], k3);
-  f(pose[2] + dt * k3[2], k4);
-  for (int i = 0; i < 3; ++i) pose[i] += dt / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+const char* to_string(StopReason reason) {
+  switch (reason) {
+    case StopReason::kCyclesCompleted: return "cycles_completed";
+    case StopReason::kTimeLimit: return "time_limit";
+    case StopReason::kStalled: return "stalled";
+  }
+  return "?";
 }
-
-}  // namespace
 
 SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, const automata::BuchiAutomaton& automaton,
                           const SimulationOptions& options) {
   SimulationResult r;
   const double dt = options.dt > 0 ? options.dt : m.params.dt;
   HostPlan host(m, plan, dt);
-  rt::Executor<HostPlan> exec(host);
-  const std::size_t na = m.agents.size(), np = m.propositions.size();
-  // Poses: x, y, θ per agent; the controlled points p (projected for unicycles).
-  std::vector<double> pose(3 * na), p(2 * na), u(2 * na);
-  for (std::size_t i = 0; i < na; ++i) {
-    pose[3 * i] = m.agents[i].start.x;
-    pose[3 * i + 1] = m.agents[i].start.y;
-    pose[3 * i + 2] = m.agents[i].heading;
-  }
-  auto project = [&] {
-    for (std::size_t i = 0; i < na; ++i) {
-      const bool uni = m.agents[i].dynamics == Dynamics::Unicycle;
-      const double l = uni ? m.agents[i].projection_distance : 0;
-      p[2 * i] = pose[3 * i] + l * std::cos(pose[3 * i + 2]);
-      p[2 * i + 1] = pose[3 * i + 1] + l * std::sin(pose[3 * i + 2]);
-    }
-  };
+  rt::Executor<HostPlan> exec(host, options.executor);
+  const std::size_t np = m.propositions.size();
+  Plant plant(m, options.unicycle);
+  std::vector<double> u(host.state_dim());
   double max_time = options.max_time;
   if (max_time <= 0) {
     double prefix = 0, cycle = 0;
@@ -63,19 +41,7 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
   }
   r.min_h.assign(np, 1e300);
   r.max_h.assign(np, -1e300);
-  // Monitor: the automaton states that the trace so far can be in.
-  std::vector<bool> states(automaton.num_states(), false);
-  states[automaton.initial] = true;
-  auto read_letter = [&](std::uint64_t letter) {
-    std::vector<bool> next(automaton.num_states(), false);
-    bool any = false;
-    for (std::size_t q = 0; q < states.size(); ++q)
-      if (states[q])
-        for (const auto& e : automaton.edges[q])
-          if (e.label.contains(letter)) next[e.target] = any = true;
-    states = std::move(next);
-    return any;
-  };
+  TraceMonitor monitor(automaton);
   std::vector<double> h(np);
   std::vector<std::size_t> cycle_start_trace;  // trace index when each cycle begins
   std::size_t last_problem = exec.problem();
@@ -83,14 +49,13 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
   std::vector<bool> reported(np * 2, false);
   bool in_cycle = exec.problem() >= host.first_cycle_problem();
   if (in_cycle) cycle_start_trace.push_back(0);
-  constexpr double kGiveUpAfterStall = 20.0;  // s of kStalled (after the executor's own 10 s)
   double stalled_for = 0;
   double t = 0;
-  project();
-  while (exec.cycles_completed() < options.cycles && t < max_time) {
+  r.stop_reason = StopReason::kTimeLimit;
+  while (exec.cycles_completed() < options.cycles && t < max_time && r.steps < options.max_steps) {
     std::uint64_t letter = 0;
     for (std::size_t i = 0; i < np; ++i) {
-      h[i] = host.value(i, p.data());
+      h[i] = host.value(i, plant.points().data());
       r.min_h[i] = std::min(r.min_h[i], h[i]);
       r.max_h[i] = std::max(r.max_h[i], h[i]);
       if (h[i] >= 0) letter |= std::uint64_t{1} << i;
@@ -98,13 +63,13 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
     if (r.trace.empty() || r.trace.back() != letter) {
       r.trace.push_back(letter);
       r.trace_times.push_back(t);
-      if (r.trace_in_automaton && !read_letter(letter)) {
+      if (r.trace_in_automaton && !monitor.read(letter)) {
         r.trace_in_automaton = false;
         r.violations.push_back({t, "the trace left the formula's automaton: no model of the formula starts so"});
       }
     }
     const std::size_t cycles_before = exec.cycles_completed();
-    const rt::StepStatus status = exec.step(p.data(), u.data());
+    const rt::StepStatus status = exec.step(plant.points().data(), u.data());
     if (status == rt::StepStatus::kReachRelaxed) r.problems.back().relaxed = true;
     if (exec.problem() != last_problem || exec.cycles_completed() != cycles_before) {
       r.problems.back().end = t;
@@ -134,55 +99,32 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
     r.relaxed_steps += status == rt::StepStatus::kReachRelaxed;
     r.stalled_steps += status == rt::StepStatus::kStalled;
     stalled_for = status == rt::StepStatus::kStalled ? stalled_for + dt : 0;
-    if (stalled_for > kGiveUpAfterStall) {
+    if (stalled_for > options.give_up_after_stall) {
       r.problems.back().end = -1;
+      r.stop_reason = StopReason::kStalled;
       r.violations.push_back({t, "stalled in problem R" + std::to_string(exec.problem() + 1) +
                                      ": the composite progress has not risen for " +
-                                     std::to_string(static_cast<int>(kGiveUpAfterStall + 10)) +
+                                     short_text(options.give_up_after_stall + options.executor.stall_time) +
                                      " s (the robots are blocked; see the CSV)"});
       break;
     }
     r.infeasible_steps += status == rt::StepStatus::kSafetyInfeasible;
     Sample s;
     s.t = t;
-    for (std::size_t i = 0; i < na; ++i) {
-      s.pose.push_back(pose[3 * i]);
-      s.pose.push_back(pose[3 * i + 1]);
-      if (m.agents[i].dynamics == Dynamics::Unicycle) s.pose.push_back(pose[3 * i + 2]);
-    }
+    s.pose = plant.pose_sample();
     s.problem = exec.problem();
     s.h = h;
     s.status = status;
     r.samples.push_back(std::move(s));
-    // Dynamics.
-    for (std::size_t i = 0; i < na; ++i) {
-      if (m.agents[i].dynamics == Dynamics::SingleIntegrator) {
-        pose[3 * i] += dt * u[2 * i];
-        pose[3 * i + 1] += dt * u[2 * i + 1];
-        continue;
-      }
-      // Near-identity projection: the point p = x + l[cos θ, sin θ] moves with u.
-      const double th = pose[3 * i + 2], l = m.agents[i].projection_distance;
-      double v = std::cos(th) * u[2 * i] + std::sin(th) * u[2 * i + 1];
-      double w = (-std::sin(th) * u[2 * i] + std::cos(th) * u[2 * i + 1]) / l;
-      // Robotarium limits: linear speed, then each wheel's speed.
-      double scale = 1;
-      if (std::abs(v) > options.unicycle_max_linear) scale = options.unicycle_max_linear / std::abs(v);
-      const double wheel = (std::abs(v) + std::abs(w) * options.base_length / 2) / options.wheel_radius * scale;
-      if (wheel > options.unicycle_max_wheel) scale *= options.unicycle_max_wheel / wheel;
-      v *= scale;
-      w *= scale;
-      unicycle_step(&pose[3 * i], v, w, dt);
-    }
-    project();
+    plant.step(u.data(), dt);
     t += dt;
     ++r.steps;
     if (options.progress && r.steps % 2000 == 0) options.progress(t, exec.cycles_completed());
   }
   r.time = t;
   r.cycles = exec.cycles_completed();
-  const bool stopped_by_stall = !r.violations.empty() && r.violations.back().what.rfind("stalled", 0) == 0;
-  if (r.cycles < options.cycles && !stopped_by_stall)
+  if (r.cycles >= options.cycles) r.stop_reason = StopReason::kCyclesCompleted;
+  if (r.stop_reason == StopReason::kTimeLimit)
     r.violations.push_back({t, "only " + std::to_string(r.cycles) + " of " + std::to_string(options.cycles) +
                                    " cycles were completed by the time limit"});
   // Theorem 1's bound holds when the QP was solved as stated throughout.

@@ -110,6 +110,12 @@ Diagnostic& Diagnostics::error(const SourceBuffer* source, SourceRange range, st
   return list_.back();
 }
 
+Diagnostic& Diagnostics::file_error(const SourceBuffer* source, std::string message) {
+  Diagnostic& d = error(source, {0, 0}, std::move(message));
+  d.whole_file = true;
+  return d;
+}
+
 Diagnostic& Diagnostics::warning(const SourceBuffer* source, SourceRange range, std::string message) {
   list_.push_back(Diagnostic{Severity::Warning, source, range, std::move(message), {}});
   return list_.back();
@@ -123,6 +129,9 @@ void Diagnostics::note(const SourceBuffer* source, SourceRange range, std::strin
 void format_diagnostic(std::ostream& out, const Diagnostic& d) {
   if (d.source == nullptr) {
     out << "ltl2cbf: " << severity_name(d.severity) << ": " << d.message << '\n';
+  } else if (d.whole_file) {
+    out << (d.source->name() == "-" ? std::string("<stdin>") : d.source->name()) << ": "
+        << severity_name(d.severity) << ": " << d.message << '\n';
   } else {
     const SourceBuffer& src = *d.source;
     const std::size_t begin = std::min(d.range.begin, src.text().size());

@@ -13,6 +13,7 @@
 
 #include "ltl2cbf/automata/buchi.hpp"
 #include "ltl2cbf/ltl/formula.hpp"
+#include "ltl2cbf/support/diagnostic.hpp"
 
 namespace ltl2cbf::automata {
 
@@ -24,19 +25,15 @@ struct TranslateOptions {
   std::size_t max_states = 200000;
 };
 
-struct TranslationResult {
-  std::optional<BuchiAutomaton> automaton;  ///< empty on error
-  std::string error;                        ///< why, when there is no automaton
-};
-
 /// Translates `formula` (any next-free formula of `factory`) into a Büchi
 /// automaton over `propositions`, which must list every atomic proposition of
 /// the formula (extra ones are kept and unused). The automaton accepts exactly
 /// the words that satisfy the formula.
-/// Fails (with `error` set) when there are more than 64 propositions or more
-/// than 64 temporal subformulas, or when `max_states` is exceeded.
-TranslationResult translate(ltl::FormulaFactory& factory, ltl::Formula formula,
-                            const std::vector<std::string>& propositions,
-                            const TranslateOptions& options = {});
+/// Fails with an error at `at` in `diagnostics` (and returns nothing) when
+/// there are more than 64 propositions or more than 64 temporal subformulas,
+/// or when `options.max_states` is exceeded.
+std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formula formula,
+                                        const std::vector<std::string>& propositions, Diagnostics& diagnostics,
+                                        const TranslateOptions& options = {}, SourceSite at = {});
 
 }  // namespace ltl2cbf::automata

@@ -47,10 +47,8 @@ struct Region {
   Vec2 normal;                          ///< half-plane: h = offset − normal·p
   double offset = 0;
   SourceRange range;
-
-  /// h_r(p): ellipses and circles as above; boxes and polygons the smallest
-  /// edge margin (positive inside); half-planes offset − n·p.
-  double value(Vec2 p) const;
+  // Its barrier function h_r — value, gradient, bounds, polygons, outline and
+  // generated code — is in ltl2cbf/barrier/region_barrier.hpp.
 };
 
 struct Constraint {
@@ -88,13 +86,8 @@ struct Mission {
   std::string formula_text;
   SourceRange formula_range;
   std::vector<Proposition> propositions;  ///< the formula's, in order of first occurrence
-
-  /// Stacked start positions [x0, y0, x1, y1, ...].
-  std::vector<double> start_state() const;
-  /// Whether proposition `i` holds in the stacked state `x`.
-  bool holds(std::size_t i, const std::vector<double>& x) const;
-  /// The barrier value behind proposition `i` at `x`.
-  double value(std::size_t i, const std::vector<double>& x) const;
+  // The barrier function behind each proposition, over the stacked state, is in
+  // ltl2cbf/barrier/proposition_barrier.hpp.
 };
 
 }  // namespace ltl2cbf::mission

@@ -4,7 +4,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "ltl2cbf/automata/buchi.hpp"
@@ -15,53 +17,98 @@
 
 namespace ltl2cbf::plan {
 
-using automata::Cube;
-
-/// One step R_j from letter a_j to a_{j+1} (Definition 4): Γ_j = what a_{j+1}
-/// adds (`goal`), Σ_j = what both keep (`safe`). Bits index the mission's
-/// propositions; `pos` must be or become true, `neg` false.
-struct ReachProblem {
-  Cube from, to;
-  Cube goal;
-  Cube safe;
+/// Proposition `proposition` (an index into the mission's propositions) must
+/// be (or become) true when `positive`, false otherwise.
+struct Literal {
+  std::uint32_t proposition = 0;
+  bool positive = true;
+  friend bool operator==(Literal, Literal) = default;
 };
 
-ReachProblem make_problem(Cube from, Cube to);
+/// A partial valuation (the paper's letters): the propositions in `pos` are
+/// true, those in `neg` false, the others free. Both lists are sorted and
+/// disjoint. Independent of the translator's label type, so that plans are
+/// not limited by it.
+struct Letter {
+  std::vector<std::uint32_t> pos, neg;
+
+  friend bool operator==(const Letter&, const Letter&) = default;
+  std::size_t size() const { return pos.size() + neg.size(); }
+  bool empty() const { return pos.empty() && neg.empty(); }
+  bool requires_true(std::uint32_t i) const;
+  bool requires_false(std::uint32_t i) const;
+  /// Every literal, by proposition.
+  std::vector<Literal> literals() const;
+  /// A letter from literals (any order; duplicates merged). Precondition: no
+  /// proposition is both true and false.
+  static Letter of(const std::vector<Literal>& literals);
+};
+
+/// One step R_j from letter a_j to a_{j+1} (Definition 4): Γ_j = what a_{j+1}
+/// adds (`goal`), Σ_j = what both keep (`safe`).
+struct ReachProblem {
+  Letter from, to;
+  Letter goal;
+  Letter safe;
+};
+
+/// Definition 4 alone: goal = to \ from, safe = to ∩ from (literal-wise).
+ReachProblem make_problem(const Letter& from, const Letter& to);
 
 struct Plan {
   std::size_t automaton_states = 0, automaton_edges = 0;
   std::size_t pruned_edges = 0;  ///< edges whose labels no realizable valuation satisfies
-  Cube initial_letter;           ///< the full valuation at the start positions
+  Letter initial_letter;         ///< the full valuation at the start positions
   /// The lasso's letters: the word is prefix · cycle^ω. prefix[0] is the
   /// initial letter; the cycle ends with the prefix's last letter (its entry).
-  std::vector<Cube> prefix, cycle;
+  std::vector<Letter> prefix, cycle;
   std::vector<ReachProblem> prefix_problems, cycle_problems;
-  /// The automaton the lasso runs in (pruned of unrealizable edges), and the
-  /// (source, target) pairs of its edges that the lasso takes.
-  automata::BuchiAutomaton automaton;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> lasso_edges;
   double cost = 0;            ///< estimated travel (m) of the prefix and one cycle
   int lassos_rejected = 0;    ///< candidate lassos that failed the plan check
+
+  std::size_t num_problems() const { return prefix_problems.size() + cycle_problems.size(); }
+  /// Problem j of prefix then cycle. Precondition: j < num_problems().
+  const ReachProblem& problem(std::size_t j) const {
+    return j < prefix_problems.size() ? prefix_problems[j] : cycle_problems[j - prefix_problems.size()];
+  }
+};
+
+/// What planning found besides the plan: the automaton the lasso runs in
+/// (the formula's, pruned of unrealizable edges) and the (source, target)
+/// pairs of its edges that the lasso takes. Not stored in plan files.
+struct PlanSearch {
+  automata::BuchiAutomaton automaton;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> lasso_edges;
 };
 
 struct PlanOptions {
   int max_candidates = 64;  ///< lassos tried before giving up
 };
 
-/// Translates the mission's formula, prunes the edges that the geometry
-/// cannot realize, searches accepting lassos by estimated travel from the
-/// initial letter, and returns the first whose every trace satisfies the
-/// formula (check_plan). On failure adds a diagnostic at the formula:
+struct PlanResult {
+  Plan plan;
+  PlanSearch search;
+};
+
+/// Prunes the edges of `automaton` (the formula's, over the mission's
+/// propositions) that the geometry cannot realize, searches accepting lassos by
+/// estimated travel from the initial letter, and returns the first whose
+/// every trace satisfies the formula (check_plan against `negated`, an
+/// automaton of ¬φ). On failure adds a diagnostic at the formula:
 /// unsatisfiable, unrealizable (naming the propositions), violated at the
 /// start (quoting the value), or no plan passed the check.
-std::optional<Plan> build_plan(ltl::FormulaFactory& factory, const mission::Mission& mission,
-                               const SourceBuffer& source, Diagnostics& diagnostics,
-                               const PlanOptions& options = {});
+std::optional<PlanResult> build_plan(const mission::Mission& mission, const automata::BuchiAutomaton& automaton,
+                                     const automata::BuchiAutomaton& negated, const SourceBuffer& source,
+                                     Diagnostics& diagnostics, const PlanOptions& options = {});
 
-/// The plan automaton's language — every trace the plan can produce, cycle
-/// repeated forever, stutters allowed — intersected with `negated` (an
-/// automaton of ¬φ over the same propositions); letters no realizable
-/// valuation has are left out. True when the intersection is empty.
+/// The plan automaton's language — every trace the plan can produce as the
+/// executor runs it (during problem j every instant satisfies Σ_j; it ends at
+/// the first instant Γ_j ∧ Σ_j holds), cycle repeated forever, stutters
+/// allowed — intersected with `negated` (an automaton of ¬φ over the same
+/// propositions); letters no realizable valuation has are left out. True when
+/// the intersection is empty and every problem can end (Γ_j ∧ Σ_j is
+/// realizable). False also when a letter names a proposition the automaton
+/// cannot represent, or when the cycle is empty.
 bool check_plan(const Plan& plan, const automata::BuchiAutomaton& negated, geometry::Realizability& realizability);
 
 }  // namespace ltl2cbf::plan

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "ltl2cbf/barrier/state_layout.hpp"
 #include "ltl2cbf/mission/mission.hpp"
 #include "ltl2cbf/plan/plan.hpp"
 #include "ltl2cbf_rt/expression_program.hpp"
@@ -48,7 +49,7 @@ class HostPlan {
   /// constraint's program and its derivatives' fitting 256 instructions).
   static bool fits(const mission::Mission& mission, const plan::Plan& plan);
 
-  std::size_t state_dim() const { return 2 * agents_.size(); }
+  std::size_t state_dim() const { return barrier::state_dim(agents_.size()); }
   std::size_t num_agents() const { return agents_.size(); }
   std::size_t num_problems() const { return problems_.size(); }
   std::size_t first_cycle_problem() const { return first_cycle_; }

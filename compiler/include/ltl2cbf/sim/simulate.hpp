@@ -14,6 +14,7 @@
 #include "ltl2cbf/ltl/formula.hpp"
 #include "ltl2cbf/mission/mission.hpp"
 #include "ltl2cbf/plan/plan.hpp"
+#include "ltl2cbf/sim/plant.hpp"
 #include "ltl2cbf_rt/executor.hpp"
 
 namespace ltl2cbf::sim {
@@ -22,8 +23,13 @@ struct SimulationOptions {
   std::size_t cycles = 3;  ///< stop after this many completed cycles
   double max_time = 0;     ///< s; 0: 1.5 × the plan's time bounds for those cycles
   double dt = 0;           ///< s; 0: the mission's control period
-  /// Robotarium unicycle limits (GRITSbot): linear speed, wheel speed, geometry.
-  double unicycle_max_linear = 0.2, unicycle_max_wheel = 12.5, wheel_radius = 0.016, base_length = 0.105;
+  UnicycleLimits unicycle;  ///< Robotarium GRITSbot limits
+  rt::ExecutorOptions executor;  ///< switching margin, and the time without progress before kStalled
+  /// The run stops when the executor has reported kStalled for this long
+  /// (after its own executor.stall_time without progress).
+  double give_up_after_stall = 20.0;
+  /// A cap on control steps whatever the time limit (each step keeps a sample).
+  std::size_t max_steps = 5'000'000;
   /// Called now and then with (simulated time, cycles completed), for a
   /// progress display; may be empty.
   std::function<void(double, std::size_t)> progress;
@@ -49,7 +55,16 @@ struct Violation {
   std::string what;
 };
 
+/// Why a simulation ended.
+enum class StopReason {
+  kCyclesCompleted,  ///< options.cycles cycles were completed
+  kTimeLimit,        ///< the time limit (or options.max_steps) passed first
+  kStalled,          ///< the robots made no progress for executor.stall_time + give_up_after_stall
+};
+const char* to_string(StopReason reason);
+
 struct SimulationResult {
+  StopReason stop_reason = StopReason::kTimeLimit;
   std::vector<Sample> samples;
   std::vector<ProblemRun> problems;
   std::size_t cycles = 0;

@@ -47,6 +47,12 @@ class SourceBuffer {
   std::vector<std::size_t> line_starts_;
 };
 
+/// Where a diagnostic points: a range of a source, or nowhere (source null).
+struct SourceSite {
+  const SourceBuffer* source = nullptr;
+  SourceRange range;
+};
+
 enum class Severity { Error, Warning, Note };
 
 struct Diagnostic {
@@ -55,12 +61,16 @@ struct Diagnostic {
   SourceRange range;
   std::string message;
   std::vector<Diagnostic> notes;  // attached to this diagnostic, printed after it
+  bool whole_file = false;        // about the source as a whole: "file: error: ...", no line shown
 };
 
 /// A list of diagnostics, collected by library passes.
 class Diagnostics {
  public:
   Diagnostic& error(const SourceBuffer* source, SourceRange range, std::string message);
+  Diagnostic& error(SourceSite at, std::string message) { return error(at.source, at.range, std::move(message)); }
+  /// An error about `source` as a whole (a plan file's structure, say).
+  Diagnostic& file_error(const SourceBuffer* source, std::string message);
   Diagnostic& warning(const SourceBuffer* source, SourceRange range, std::string message);
   /// Attaches a note to the most recent diagnostic.
   void note(const SourceBuffer* source, SourceRange range, std::string message);

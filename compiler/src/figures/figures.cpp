@@ -1,4 +1,4 @@
-#include "ltl2cbf/sim/figures.hpp"
+#include "ltl2cbf/figures/figures.hpp"
 
 #include <cairo-svg.h>
 #include <cairo.h>
@@ -7,7 +7,12 @@
 #include <cmath>
 #include <functional>
 
-namespace ltl2cbf::sim {
+#include "ltl2cbf/barrier/region_barrier.hpp"
+#include "ltl2cbf/support/number_text.hpp"
+
+namespace ltl2cbf::figures {
+
+using sim::SimulationResult;
 namespace {
 
 using mission::Region;
@@ -24,42 +29,6 @@ const Rgb kPalette[] = {{0.122, 0.467, 0.706}, {1.0, 0.498, 0.055}, {0.173, 0.62
                         {0.737, 0.741, 0.133}, {0.090, 0.745, 0.812}};
 Rgb color(std::size_t i) { return kPalette[i % 10]; }
 
-/// The outline of a region, clipped to the workspace for half-planes.
-std::vector<Vec2> outline(const Region& r, const mission::Workspace& w) {
-  std::vector<Vec2> pts;
-  switch (r.shape) {
-    case Region::Shape::Circle:
-    case Region::Shape::Ellipse: {
-      const double det = r.P[0] * r.P[3] - r.P[1] * r.P[2];
-      const double a = r.P[3] / det, b = -r.P[1] / det, d = r.P[0] / det;  // P⁻¹ = L Lᵀ
-      const double l11 = std::sqrt(a), l21 = b / l11, l22 = std::sqrt(d - l21 * l21);
-      for (int k = 0; k < 128; ++k) {
-        const double t = 2 * kPi * k / 128;
-        pts.push_back({r.center.x + l11 * std::cos(t), r.center.y + l21 * std::cos(t) + l22 * std::sin(t)});
-      }
-      break;
-    }
-    case Region::Shape::Box:
-    case Region::Shape::Polygon:
-      pts = r.vertices;
-      break;
-    case Region::Shape::HalfPlane: {
-      const std::vector<Vec2> box{{w.xmin, w.ymin}, {w.xmax, w.ymin}, {w.xmax, w.ymax}, {w.xmin, w.ymax}};
-      for (std::size_t i = 0; i < 4; ++i) {
-        const Vec2 p = box[i], q = box[(i + 1) % 4];
-        const double hp = r.value(p), hq = r.value(q);
-        if (hp >= 0) pts.push_back(p);
-        if ((hp >= 0) != (hq >= 0)) {
-          const double t = hp / (hp - hq);
-          pts.push_back({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)});
-        }
-      }
-      break;
-    }
-  }
-  return pts;
-}
-
 void text(cairo_t* cr, double x, double y, const std::string& s, double size, bool center = false) {
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, size);
@@ -69,11 +38,7 @@ void text(cairo_t* cr, double x, double y, const std::string& s, double size, bo
   cairo_show_text(cr, s.c_str());
 }
 
-std::string fmt(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
-}
+std::string fmt(double v) { return short_text(v, 3); }
 
 // A signed logarithm: barrier values run from about −200 to 1, and both the
 // approach and the crossing of 0 should be visible.
@@ -81,7 +46,7 @@ double symlog(double v) { return v >= 0 ? std::log10(1 + v) : -std::log10(1 - v)
 
 /// Draws with `draw` into both an SVG and a PNG of the same size.
 bool render(const std::string& base, int width, int height, const std::function<void(cairo_t*)>& draw,
-            std::vector<std::string>& files, std::string& error) {
+            std::vector<std::string>& files, Diagnostics& diagnostics) {
   cairo_surface_t* svg = cairo_svg_surface_create((base + ".svg").c_str(), width, height);
   cairo_t* cr = cairo_create(svg);
   draw(cr);
@@ -97,7 +62,7 @@ bool render(const std::string& base, int width, int height, const std::function<
   const bool png_ok = cairo_surface_write_to_png(png, (base + ".png").c_str()) == CAIRO_STATUS_SUCCESS;
   cairo_surface_destroy(png);
   if (!svg_ok || !png_ok) {
-    error = "cannot write '" + base + (svg_ok ? ".png" : ".svg") + "'";
+    diagnostics.error(nullptr, {}, "cannot write '" + base + (svg_ok ? ".png" : ".svg") + "'");
     return false;
   }
   files.push_back(base + ".svg");
@@ -117,7 +82,7 @@ void draw_trajectories(cairo_t* cr, const mission::Mission& m, const SimulationR
   cairo_paint(cr);
   // Regions: filled, labelled at their centroid.
   for (std::size_t i = 0; i < m.regions.size(); ++i) {
-    const auto pts = outline(m.regions[i], w);
+    const auto pts = barrier::outline(m.regions[i], w);
     if (pts.size() < 3) continue;
     const Rgb c = color(i + 2);
     cairo_move_to(cr, X(pts[0].x), Y(pts[0].y));
@@ -189,13 +154,13 @@ void draw_barriers(cairo_t* cr, const mission::Mission& m, const plan::Plan& pla
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
   if (r.samples.empty()) return;
-  std::vector<plan::ReachProblem> problems = plan.prefix_problems;
-  problems.insert(problems.end(), plan.cycle_problems.begin(), plan.cycle_problems.end());
   // The propositions that are some problem's goal, and the composite progress.
   std::vector<std::size_t> goals;
   for (std::size_t i = 0; i < m.propositions.size(); ++i)
-    for (const auto& p : problems)
-      if ((p.goal.pos >> i & 1) && std::find(goals.begin(), goals.end(), i) == goals.end()) goals.push_back(i);
+    for (std::size_t j = 0; j < plan.num_problems(); ++j)
+      if (plan.problem(j).goal.requires_true(static_cast<std::uint32_t>(i)) &&
+          std::find(goals.begin(), goals.end(), i) == goals.end())
+        goals.push_back(i);
   const double t0 = 0, t1 = std::max(r.samples.back().t, 1e-9);
   const double left = 70, right = 160, top = 30, gap = 50;
   const double panel = (height - top - gap - 40) / 2;
@@ -258,12 +223,10 @@ void draw_barriers(cairo_t* cr, const mission::Mission& m, const plan::Plan& pla
   double lo = 0, hi = 0;
   std::vector<double> progress(r.samples.size(), 0);
   for (std::size_t k = 0; k < r.samples.size(); ++k) {
-    const auto& p = problems[r.samples[k].problem];
+    const auto& p = plan.problem(r.samples[k].problem);
     double sum = 0;
-    for (std::size_t i = 0; i < m.propositions.size(); ++i) {
-      if (p.goal.pos >> i & 1) sum += m.params.alpha * r.samples[k].h[i];
-      if (p.goal.neg >> i & 1) sum += m.params.alpha * (-r.samples[k].h[i] - m.params.epsilon);
-    }
+    for (const plan::Literal& l : p.goal.literals())
+      sum += m.params.alpha * (l.positive ? r.samples[k].h[l.proposition] : -r.samples[k].h[l.proposition] - m.params.epsilon);
     progress[k] = sum;
     lo = std::min(lo, sum);
     hi = std::max(hi, sum);
@@ -287,14 +250,14 @@ void draw_barriers(cairo_t* cr, const mission::Mission& m, const plan::Plan& pla
 }  // namespace
 
 std::vector<std::string> write_figures(const mission::Mission& m, const plan::Plan& plan, const SimulationResult& r,
-                                       const std::string& prefix, std::string& error) {
+                                       const std::string& prefix, Diagnostics& diagnostics) {
   std::vector<std::string> files;
   const int w1 = 760, h1 = 500, w2 = 900, h2 = 620;
-  if (!render(prefix + "_trajectories", w1, h1, [&](cairo_t* cr) { draw_trajectories(cr, m, r, w1, h1); }, files, error))
+  if (!render(prefix + "_trajectories", w1, h1, [&](cairo_t* cr) { draw_trajectories(cr, m, r, w1, h1); }, files, diagnostics))
     return {};
-  if (!render(prefix + "_barriers", w2, h2, [&](cairo_t* cr) { draw_barriers(cr, m, plan, r, w2, h2); }, files, error))
+  if (!render(prefix + "_barriers", w2, h2, [&](cairo_t* cr) { draw_barriers(cr, m, plan, r, w2, h2); }, files, diagnostics))
     return {};
   return files;
 }
 
-}  // namespace ltl2cbf::sim
+}  // namespace ltl2cbf::figures

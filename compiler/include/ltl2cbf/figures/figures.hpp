@@ -10,11 +10,13 @@
 #include "ltl2cbf/mission/mission.hpp"
 #include "ltl2cbf/plan/plan.hpp"
 #include "ltl2cbf/sim/simulate.hpp"
+#include "ltl2cbf/support/diagnostic.hpp"
 
-namespace ltl2cbf::sim {
+namespace ltl2cbf::figures {
 
-/// Writes the four files; returns their paths, or an empty list and `error`.
+/// Writes the four files; returns their paths, or an empty list and an error in `diagnostics`.
 std::vector<std::string> write_figures(const mission::Mission& mission, const plan::Plan& plan,
-                                       const SimulationResult& result, const std::string& prefix, std::string& error);
+                                       const sim::SimulationResult& result, const std::string& prefix,
+                                       Diagnostics& diagnostics);
 
-}  // namespace ltl2cbf::sim
+}  // namespace ltl2cbf::figures

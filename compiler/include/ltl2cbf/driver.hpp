@@ -1,0 +1,87 @@
+// The compiler as a library: one call compiles a mission (from a file or a
+// string) or loads a plan file, into one object that owns everything the
+// pipeline made — the source, the formula factory, the mission, the formula's
+// automaton and the plan — with every problem reported as diagnostics. The
+// CLI and the Python module are thin drivers over these functions and the
+// emitters; none of them prints, exits or throws.
+//
+//   .ltl text ─parse/resolve─► Mission ─translate φ, ¬φ─► automata ─build_plan─► Plan (proven)
+//   plan.json ─read_plan_json─► Mission + Plan ─translate φ, ¬φ─► check_plan (proven again)
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ltl2cbf/automata/buchi.hpp"
+#include "ltl2cbf/automata/translate.hpp"
+#include "ltl2cbf/ltl/formula.hpp"
+#include "ltl2cbf/mission/mission.hpp"
+#include "ltl2cbf/plan/plan.hpp"
+#include "ltl2cbf/support/diagnostic.hpp"
+
+namespace ltl2cbf::driver {
+
+/// Input files larger than this are refused (a mission or plan is kilobytes).
+inline constexpr std::size_t kMaxInputBytes = std::size_t{16} << 20;
+
+struct CompileOptions {
+  plan::PlanOptions planning;
+};
+
+/// What one compilation made. Movable, not copyable; diagnostics point into
+/// `source`, which it owns.
+struct Compilation {
+  enum class Input { Mission, PlanFile };
+  Input input = Input::Mission;
+  std::unique_ptr<SourceBuffer> source;  ///< the text read (mission or plan file); null if unreadable
+  std::unique_ptr<ltl::FormulaFactory> factory = std::make_unique<ltl::FormulaFactory>();
+  Diagnostics diagnostics;
+  std::optional<mission::Mission> mission;
+  /// The formula's Büchi automaton over mission->propositions (the run-time monitor's).
+  std::optional<automata::BuchiAutomaton> automaton;
+  std::optional<plan::Plan> plan;
+  /// The pruned automaton and the lasso's edges: for compiled missions only (not in plan files).
+  std::optional<plan::PlanSearch> search;
+
+  /// A proven plan and no error.
+  bool ok() const { return plan.has_value() && !diagnostics.has_errors(); }
+  std::vector<std::string> proposition_names() const;
+};
+
+/// Compiles mission text named `name` (shown in diagnostics; its stem names the mission).
+Compilation compile_mission_text(std::string name, std::string text, const CompileOptions& options = {});
+/// Reads and compiles a mission file ("-" reads standard input).
+Compilation compile_mission_file(const std::string& path, const CompileOptions& options = {});
+
+/// Reads a plan file and proves its plan again against its own formula and
+/// geometry: a plan that was edited so that some trace could violate the
+/// formula is refused with the reason.
+Compilation load_plan_text(std::string name, std::string text);
+Compilation load_plan_file(const std::string& path);
+
+/// A mission file or a plan file, told apart by content (a plan file is a JSON
+/// object: its first non-blank character is '{').
+Compilation open_file(const std::string& path, const CompileOptions& options = {});
+
+/// Reads a regular file (or standard input for "-") of at most kMaxInputBytes;
+/// reports a missing or unreadable file, a directory, a device or FIFO, and a
+/// file too large.
+std::optional<std::string> read_input_file(const std::string& path, Diagnostics& diagnostics);
+
+/// One formula translated (ltl2cbf translate).
+struct Translation {
+  std::unique_ptr<ltl::FormulaFactory> factory = std::make_unique<ltl::FormulaFactory>();
+  ltl::Formula formula = nullptr;
+  std::vector<std::string> propositions;
+  std::optional<automata::BuchiAutomaton> automaton;  ///< empty on error (diagnostics say why)
+  double microseconds = 0;                             ///< translation time, parse excluded
+};
+/// Parses `range` of `source` as a formula and translates it; errors go to
+/// `diagnostics`, located in `source`.
+Translation translate_formula(const SourceBuffer& source, SourceRange range, Diagnostics& diagnostics,
+                              const automata::TranslateOptions& options = {});
+
+}  // namespace ltl2cbf::driver

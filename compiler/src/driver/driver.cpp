@@ -1,0 +1,175 @@
+#include "ltl2cbf/driver.hpp"
+
+#include <sys/stat.h>
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+
+#include "ltl2cbf/barrier/proposition_barrier.hpp"
+#include "ltl2cbf/geometry/realizability.hpp"
+#include "ltl2cbf/ltl/parse.hpp"
+#include "ltl2cbf/mission/resolve.hpp"
+#include "ltl2cbf/plan/plan_file.hpp"
+
+namespace ltl2cbf::driver {
+namespace {
+
+/// φ and ¬φ over the mission's propositions, into `c`; false on error.
+bool translate_both(Compilation& c, std::optional<automata::BuchiAutomaton>& negated) {
+  const SourceSite at{c.input == Compilation::Input::Mission ? c.source.get() : nullptr, c.mission->formula_range};
+  const auto names = c.proposition_names();
+  c.automaton = automata::translate(*c.factory, c.mission->formula, names, c.diagnostics, {}, at);
+  if (!c.automaton) return false;
+  negated = automata::translate(*c.factory, c.factory->not_(c.mission->formula), names, c.diagnostics, {}, at);
+  return negated.has_value();
+}
+
+/// A compilation that stops at reading its input.
+Compilation unread(Compilation::Input input, Diagnostics diagnostics) {
+  Compilation c;
+  c.input = input;
+  c.diagnostics = std::move(diagnostics);
+  return c;
+}
+
+bool is_plan_text(const std::string& text) {
+  const auto k = text.find_first_not_of(" \t\r\n");
+  return k != std::string::npos && text[k] == '{';
+}
+
+}  // namespace
+
+std::vector<std::string> Compilation::proposition_names() const {
+  std::vector<std::string> out;
+  if (mission)
+    for (const auto& p : mission->propositions) out.push_back(p.name);
+  return out;
+}
+
+std::optional<std::string> read_input_file(const std::string& path, Diagnostics& d) {
+  if (path == "-") {
+    std::string text;
+    char buf[65536];
+    while (std::cin.read(buf, sizeof buf) || std::cin.gcount() > 0) {
+      text.append(buf, static_cast<std::size_t>(std::cin.gcount()));
+      if (text.size() > kMaxInputBytes) {
+        d.error(nullptr, {}, "standard input is larger than " + std::to_string(kMaxInputBytes >> 20) + " MiB");
+        return std::nullopt;
+      }
+    }
+    std::cin.clear();
+    return text;
+  }
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    d.error(nullptr, {}, "cannot read '" + path + "': no such file");
+    return std::nullopt;
+  }
+  if (S_ISDIR(st.st_mode)) {
+    d.error(nullptr, {}, "'" + path + "' is a directory, not a file");
+    return std::nullopt;
+  }
+  if (!S_ISREG(st.st_mode)) {
+    d.error(nullptr, {}, "'" + path + "' is not a regular file (a device, FIFO or socket)");
+    return std::nullopt;
+  }
+  if (static_cast<std::size_t>(st.st_size) > kMaxInputBytes) {
+    d.error(nullptr, {}, "'" + path + "' is larger than " + std::to_string(kMaxInputBytes >> 20) + " MiB");
+    return std::nullopt;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    d.error(nullptr, {}, "cannot read '" + path + "': permission denied or unreadable");
+    return std::nullopt;
+  }
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) {
+    d.error(nullptr, {}, "cannot read '" + path + "'");
+    return std::nullopt;
+  }
+  return text;
+}
+
+Compilation compile_mission_text(std::string name, std::string text, const CompileOptions& options) {
+  Compilation c;
+  c.input = Compilation::Input::Mission;
+  c.source = std::make_unique<SourceBuffer>(std::move(name), std::move(text));
+  c.mission = mission::parse_mission(*c.factory, *c.source, c.diagnostics);
+  if (!c.mission) return c;
+  std::optional<automata::BuchiAutomaton> negated;
+  if (!translate_both(c, negated)) return c;
+  auto result = plan::build_plan(*c.mission, *c.automaton, *negated, *c.source, c.diagnostics, options.planning);
+  if (!result) return c;
+  c.plan = std::move(result->plan);
+  c.search = std::move(result->search);
+  return c;
+}
+
+Compilation compile_mission_file(const std::string& path, const CompileOptions& options) {
+  Diagnostics d;
+  auto text = read_input_file(path, d);
+  if (!text) return unread(Compilation::Input::Mission, std::move(d));
+  return compile_mission_text(path, std::move(*text), options);
+}
+
+Compilation load_plan_text(std::string name, std::string text) {
+  Compilation c;
+  c.input = Compilation::Input::PlanFile;
+  c.source = std::make_unique<SourceBuffer>(std::move(name), std::move(text));
+  auto file = plan::read_plan_json(*c.source, *c.factory, c.diagnostics);
+  if (!file) return c;
+  c.mission = std::move(file->mission);
+  std::optional<automata::BuchiAutomaton> negated;
+  if (!translate_both(c, negated)) return c;
+  // The plan check of the compiler, applied to what was read: a plan file is
+  // untrusted input that is about to drive robots.
+  geometry::Realizability realizability(*c.mission);
+  plan::Letter start;
+  const std::vector<double> x0 = barrier::start_state(*c.mission);
+  for (std::uint32_t i = 0; i < c.mission->propositions.size(); ++i)
+    (barrier::proposition_holds(*c.mission, i, x0) ? start.pos : start.neg).push_back(i);
+  if (!(start == file->plan.initial_letter)) {
+    c.diagnostics.file_error(c.source.get(), "the plan's initial letter is not what holds at the agents' start positions");
+    return c;
+  }
+  if (!plan::check_plan(file->plan, *negated, realizability)) {
+    c.diagnostics.file_error(c.source.get(), "the plan does not prove its formula: some trace it allows violates '" +
+                                                 c.mission->formula_text +
+                                                 "' (was it edited?); compile the mission again");
+    return c;
+  }
+  c.plan = std::move(file->plan);
+  return c;
+}
+
+Compilation load_plan_file(const std::string& path) {
+  Diagnostics d;
+  auto text = read_input_file(path, d);
+  if (!text) return unread(Compilation::Input::PlanFile, std::move(d));
+  return load_plan_text(path, std::move(*text));
+}
+
+Compilation open_file(const std::string& path, const CompileOptions& options) {
+  Diagnostics d;
+  auto text = read_input_file(path, d);
+  if (!text) return unread(Compilation::Input::Mission, std::move(d));
+  if (is_plan_text(*text)) return load_plan_text(path, std::move(*text));
+  return compile_mission_text(path, std::move(*text), options);
+}
+
+Translation translate_formula(const SourceBuffer& source, SourceRange range, Diagnostics& diagnostics,
+                              const automata::TranslateOptions& options) {
+  Translation t;
+  const ltl::ParsedFormula parsed = ltl::parse_formula(*t.factory, source, range, diagnostics);
+  if (!parsed) return t;
+  t.formula = parsed.formula;
+  t.propositions = parsed.ap_names;
+  const auto start = std::chrono::steady_clock::now();
+  t.automaton = automata::translate(*t.factory, t.formula, t.propositions, diagnostics, options, {&source, range});
+  t.microseconds = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+  return t;
+}
+
+}  // namespace ltl2cbf::driver

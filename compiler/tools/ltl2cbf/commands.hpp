@@ -1,0 +1,29 @@
+// The CLI's commands: each registers its options on a CLI11 subcommand and
+// returns the function that runs it (exit status 0 or 1).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+
+#include "ltl2cbf/driver.hpp"
+
+namespace ltl2cbf::cli {
+
+using Command = std::function<int()>;
+
+Command add_translate(CLI::App& app);
+Command add_check(CLI::App& app);
+Command add_compile(CLI::App& app);
+Command add_inspect(CLI::App& app);
+Command add_simulate(CLI::App& app);
+
+/// Prints the diagnostics to standard error; returns 1 if any is an error, else 0.
+int report(const Diagnostics& diagnostics);
+/// Writes `text` to `path` ("-" or empty: standard output); a failed write or
+/// close is reported. Returns false on failure.
+bool write_output(const std::string& path, const std::string& text);
+/// An error without a location, as "ltl2cbf: error: ..."; returns 1.
+int fail(const std::string& message);
+
+}  // namespace ltl2cbf::cli

@@ -1,0 +1,51 @@
+// ltl2cbf compile: a mission → a proven plan (JSON), optionally C++ headers and the automaton as DOT.
+#include <filesystem>
+#include <sstream>
+
+#include "commands.hpp"
+#include "ltl2cbf/automata/hoa.hpp"
+#include "ltl2cbf/emit/plan_cpp.hpp"
+#include "ltl2cbf/plan/plan_file.hpp"
+
+namespace ltl2cbf::cli {
+namespace {
+
+struct Options {
+  std::string input, output, cpp_dir, dot;
+};
+
+}  // namespace
+
+Command add_compile(CLI::App& app) {
+  auto* cmd = app.add_subcommand("compile", "compile a mission file into a proven plan (JSON)");
+  auto o = std::make_shared<Options>();
+  cmd->add_option("MISSION", o->input, "the mission file ('-' reads stdin)")->required();
+  cmd->add_option("-o,--output", o->output, "write the plan as JSON to FILE (default: standard output)")
+      ->type_name("FILE");
+  cmd->add_option("--emit-cpp", o->cpp_dir, "write plan_config.hpp and plan_data.hpp (C++17, for the runtime) into DIR")
+      ->type_name("DIR");
+  cmd->add_option("--dot", o->dot, "write the Büchi automaton as Graphviz, the chosen lasso in bold")->type_name("FILE");
+  return [o]() {
+    const driver::Compilation c = driver::compile_mission_file(o->input);
+    if (report(c.diagnostics) || !c.ok()) return 1;
+    if (!write_output(o->output, plan::write_plan_json(*c.mission, *c.plan))) return 1;
+    if (!o->cpp_dir.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(o->cpp_dir, ec);
+      if (ec) return fail("cannot create directory '" + o->cpp_dir + "': " + ec.message());
+      for (const auto& file : emit::emit_cpp(*c.mission, *c.plan, o->input))
+        if (!write_output((std::filesystem::path(o->cpp_dir) / file.name).string(), file.text)) return 1;
+    }
+    if (!o->dot.empty()) {
+      std::ostringstream dot;
+      automata::PrintOptions options;
+      options.name = c.mission->formula_text;
+      options.highlight = c.search->lasso_edges;
+      automata::print_dot(dot, c.search->automaton, options);
+      if (!write_output(o->dot, dot.str())) return 1;
+    }
+    return 0;
+  };
+}
+
+}  // namespace ltl2cbf::cli
