@@ -161,11 +161,11 @@ TEST(Translate, RejectsTooManyPropositions) {
 }
 
 TEST(Translate, StateLimitStopsBlowUp) {
-  // F q0 & ... & F q29 needs 2^30 generalized states without merging.
+  // F(q0 & F !q0) & ... & F(q11 & F !q11) needs thousands of generalized states.
   ltl::FormulaFactory m;
   std::vector<ltl::Formula> ops;
   std::vector<std::string> names;
-  for (int i = 0; i < 30; ++i) {
+  for (int i = 0; i < 12; ++i) {
     names.push_back("q" + std::to_string(i));
     ops.push_back(m.F(m.and_(m.ap(names.back()), m.F(m.not_(m.ap(names.back()))))));
   }
@@ -175,6 +175,30 @@ TEST(Translate, StateLimitStopsBlowUp) {
   auto r = automata::translate(m, m.and_(ops), names, d, options);
   EXPECT_FALSE(r);
   EXPECT_NE(format_diagnostics(d).find("exceeds 2000 states"), std::string::npos);
+}
+
+// Formulas whose automata grow exponentially end with an error, not a hang
+// (the work limit is deterministic: the same formula fails on every machine).
+TEST(Translate, WorkLimitStopsExponentialFormulas) {
+  auto chain = [](const char* op, int n, bool nested) {
+    std::string s = "p0";
+    for (int i = 1; i < n; ++i)
+      s = nested ? "(p" + std::to_string(i) + " " + op + " " + s + ")" : s + " " + op + " p" + std::to_string(i);
+    return s;
+  };
+  std::string fs, gfs;
+  for (int i = 0; i < 20; ++i) fs += (i ? " & F p" : "F p") + std::to_string(i);
+  for (int i = 0; i < 30; ++i) gfs += (i ? " & G F p" : "G F p") + std::to_string(i);
+  for (const std::string& text : {fs, gfs, chain("xor", 30, false), chain("<->", 26, true)}) {
+    ltl::FormulaFactory m;
+    SourceBuffer src("t", text);
+    Diagnostics d;
+    auto parsed = ltl::parse_formula(m, src, d);
+    ASSERT_TRUE(parsed) << text;
+    auto r = automata::translate(m, parsed.formula, parsed.ap_names, d);
+    EXPECT_FALSE(r) << text;
+    EXPECT_NE(format_diagnostics(d).find("exceeds the work limit"), std::string::npos) << text;
+  }
 }
 
 }  // namespace

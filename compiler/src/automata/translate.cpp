@@ -26,9 +26,24 @@ using Terms = std::vector<Term>;
 
 bool subset(std::uint64_t a, std::uint64_t b) { return (a & ~b) == 0; }
 
+/// Thrown when a transition grows past the translation's budget; caught in
+/// translate(), which reports it as an error.
+struct TooLarge {};
+
+/// Elementary steps (terms built, pairs compared) one translation may still
+/// take: bounds its time whatever the formula, deterministically (products of
+/// many eventualities grow as 2^n). Owned by one Translator.
+struct WorkBudget {
+  std::uint64_t left = 0;
+  void spend(std::uint64_t n) {
+    if (n > left) throw TooLarge{};
+    left -= n;
+  }
+};
+
 /// Drops every term implied by another (c ⇒ c' and next' ⊆ next): the
 /// disjunction keeps its meaning (Gastin & Oddoux §3, "simplification").
-void remove_dominated(Terms& terms) {
+void remove_dominated(Terms& terms, WorkBudget& budget) {
   std::sort(terms.begin(), terms.end(), [](const Term& a, const Term& b) {
     const int pa = std::popcount(a.next) + std::popcount(a.label.pos | a.label.neg);
     const int pb = std::popcount(b.next) + std::popcount(b.label.pos | b.label.neg);
@@ -41,6 +56,7 @@ void remove_dominated(Terms& terms) {
   kept.reserve(terms.size());
   for (const Term& t : terms) {
     bool dominated = false;
+    budget.spend(kept.size() + 1);
     for (const Term& k : kept)
       if (t.label.implies(k.label) && subset(k.next, t.next)) {
         dominated = true;
@@ -51,31 +67,23 @@ void remove_dominated(Terms& terms) {
   terms = std::move(kept);
 }
 
-/// Thrown when a transition grows past the translation's budget; caught in
-/// translate(), which reports it as an error.
-struct TooLarge {};
-
-/// Terms that product() may still build in one translation; bounded so that
-/// no formula can make the translation run for ever (products of many
-/// eventualities grow as 2^n). Owned by one Translator.
-Terms product(const Terms& a, const Terms& b, std::size_t& budget) {
+Terms product(const Terms& a, const Terms& b, WorkBudget& budget) {
   Terms out;
   const std::size_t size = a.size() * b.size();
-  if (size > budget) throw TooLarge{};
-  budget -= size;
+  budget.spend(size);
   out.reserve(size);
   for (const Term& x : a)
     for (const Term& y : b) {
       const Cube c = x.label & y.label;
       if (c.satisfiable()) out.push_back({c, x.next | y.next});
     }
-  remove_dominated(out);
+  remove_dominated(out, budget);
   return out;
 }
 
-Terms sum(Terms a, const Terms& b) {
+Terms sum(Terms a, const Terms& b, WorkBudget& budget) {
   a.insert(a.end(), b.begin(), b.end());
-  remove_dominated(a);
+  remove_dominated(a, budget);
   return a;
 }
 
@@ -94,7 +102,7 @@ class Translator {
   }
 
   std::string error;
-  std::size_t budget_ = 0;  ///< see product()
+  WorkBudget budget_;
 
   // --- Very weak alternating automaton ---------------------------------------
   bool collect_states(Formula f) {
@@ -152,15 +160,15 @@ class Translator {
         break;
       }
       case Op::Or:
-        for (Formula c : f->children()) r = sum(std::move(r), delta(c));
+        for (Formula c : f->children()) r = sum(std::move(r), delta(c), budget_);
         break;
       case Op::U:
-      case Op::W: r = sum(delta(f->child(1)), product(delta(f->child(0)), self(), budget_)); break;
-      case Op::F: r = sum(delta(f->child(0)), self()); break;
-      case Op::R: r = product(delta(f->child(1)), sum(delta(f->child(0)), self()), budget_); break;
+      case Op::W: r = sum(delta(f->child(1)), product(delta(f->child(0)), self(), budget_), budget_); break;
+      case Op::F: r = sum(delta(f->child(0)), self(), budget_); break;
+      case Op::R: r = product(delta(f->child(1)), sum(delta(f->child(0)), self(), budget_), budget_); break;
       case Op::G: r = product(delta(f->child(0)), self(), budget_); break;
       case Op::M:
-        r = sum(product(delta(f->child(0)), delta(f->child(1)), budget_), product(delta(f->child(1)), self(), budget_));
+        r = sum(product(delta(f->child(0)), delta(f->child(1)), budget_), product(delta(f->child(1)), self(), budget_), budget_);
         break;
       default: break;  // not in NNF: excluded by the caller
     }
@@ -224,6 +232,7 @@ class Translator {
       // Drop edges dominated by one with a weaker label, fewer obligations and
       // at least the same acceptance (Gastin & Oddoux §4, simplification).
       std::vector<bool> dropped(terms.size(), false);
+      budget_.spend(terms.size() * terms.size());
       for (std::size_t i = 0; i < terms.size(); ++i)
         for (std::size_t j = 0; j < terms.size() && !dropped[i]; ++j) {
           if (i == j || dropped[j]) continue;
@@ -412,14 +421,15 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
   const Formula f = options.simplify_formula ? ltl::simplify(factory, formula) : ltl::to_nnf(factory, formula);
   if (f == factory.ff()) return empty_automaton(propositions);
   Translator t(propositions, options);
-  t.budget_ = options.max_states * 64;
+  t.budget_.left = options.max_work;
   try {
     if (!t.collect_states(f) || !t.build_gba(f)) {
       diagnostics.error(at, t.error);
       return result;
     }
   } catch (const TooLarge&) {
-    diagnostics.error(at, "the automaton exceeds " + std::to_string(options.max_states) + " states");
+    diagnostics.error(at, "the formula is too large to translate: its automaton's construction exceeds the work limit (" +
+                              std::to_string(options.max_work) + " steps; TranslateOptions::max_work)");
     return result;
   }
   t.merge_equivalent_gba_states();

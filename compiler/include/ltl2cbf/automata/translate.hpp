@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +24,10 @@ struct TranslateOptions {
   /// Limit on generalized-automaton states; beyond it translation fails with
   /// an error instead of exhausting time or memory.
   std::size_t max_states = 200000;
+  /// Limit on elementary steps (terms built and compared) of the construction,
+  /// so that translation time is bounded whatever the formula (about a second
+  /// at most); beyond it translation fails with an error. Deterministic.
+  std::uint64_t max_work = 300'000'000;
 };
 
 /// Translates `formula` (any next-free formula of `factory`) into a Büchi
@@ -31,7 +36,7 @@ struct TranslateOptions {
 /// the words that satisfy the formula.
 /// Fails with an error at `at` in `diagnostics` (and returns nothing) when
 /// there are more than 64 propositions or more than 64 temporal subformulas,
-/// or when `options.max_states` is exceeded.
+/// or when `options.max_states` or `options.max_work` is exceeded.
 std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formula formula,
                                         const std::vector<std::string>& propositions, Diagnostics& diagnostics,
                                         const TranslateOptions& options = {}, SourceSite at = {});
