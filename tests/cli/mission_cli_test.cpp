@@ -231,3 +231,48 @@ TEST(Cli, OutputThatCannotBeWrittenIsAnError) {
 }
 
 }  // namespace
+
+namespace {
+
+// Hostile and odd inputs: each gives exactly its located error, exit status 1,
+// and never a crash or a hang (tests/diagnostics/hostile/<case>.ltl + .expected).
+TEST(MissionCli, HostileMissionsGolden) {
+  const std::string dir = std::string(LTL2CBF_TEST_DIAGNOSTICS) + "/hostile";
+  int cases = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".ltl") continue;
+    const std::string name = entry.path().filename().string();
+    const Result r = run_in(dir, "check " + name);
+    EXPECT_EQ(r.status, 1) << name;
+    EXPECT_EQ(r.err, slurp((entry.path().parent_path() / (entry.path().stem().string() + ".expected")).string()))
+        << name;
+    ++cases;
+  }
+  EXPECT_GE(cases, 30);
+}
+
+// Valid missions at the edges of the language are accepted.
+TEST(MissionCli, OddButValidMissionsCompile) {
+  const std::string dir = std::string(LTL2CBF_TEST_DATA) + "/valid_missions";
+  int cases = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    const Result r = run_in(dir, "check " + name);
+    EXPECT_EQ(r.status, 0) << name << "\n" << r.err;
+    EXPECT_EQ(r.out.rfind(name + ": ok: ", 0), 0u) << name << ": " << r.out;
+    ++cases;
+  }
+  EXPECT_GE(cases, 4);
+}
+
+TEST(MissionCli, DevicesDirectoriesAndFifosAreRefused) {
+  const std::string root = std::string(LTL2CBF_SPECS);
+  for (const char* args : {"check /dev/zero", "check /dev/urandom", "check .", "compile /dev/null/x",
+                           "inspect /dev/zero", "simulate ."}) {
+    const Result r = run_in(root, args);
+    EXPECT_EQ(r.status, 1) << args;
+    EXPECT_NE(r.err.find("error: "), std::string::npos) << args;
+  }
+}
+
+}  // namespace

@@ -39,10 +39,18 @@ Polygon from_points(const std::vector<Vec2>& pts) {
 Realizability::Realizability(const mission::Mission& m, int segments) : impl_(std::make_unique<Impl>()), mission_(m) {
   const auto& w = m.workspace;
   impl_->workspace = from_points({{w.xmin, w.ymin}, {w.xmax, w.ymin}, {w.xmax, w.ymax}, {w.xmin, w.ymax}});
-  for (const Region& r : m.regions) {
+  slot_.assign(m.regions.size(), -1);
+  for (const auto& p : m.propositions)
+    if (p.is_region()) slot_[static_cast<std::size_t>(p.region)] = 0;
+  for (std::size_t r = 0; r < m.regions.size(); ++r)
+    if (slot_[r] == 0) {
+      slot_[r] = static_cast<int>(used_regions_.size());
+      used_regions_.push_back(r);
+    }
+  for (std::size_t r : used_regions_) {
     // Sound approximations of curved regions (barrier::inner_polygon / outer_polygon).
-    impl_->inner.push_back(from_points(barrier::inner_polygon(r, w, segments)));
-    impl_->outer.push_back(from_points(barrier::outer_polygon(r, w, segments)));
+    impl_->inner.push_back(from_points(barrier::inner_polygon(m.regions[r], w, segments)));
+    impl_->outer.push_back(from_points(barrier::outer_polygon(m.regions[r], w, segments)));
   }
 }
 
@@ -81,9 +89,10 @@ std::optional<Vec2> Realizability::witness(std::uint64_t inside, std::uint64_t o
     for (int j = 0; j <= kGrid; ++j) {
       const Vec2 p{w.xmin + (w.xmax - w.xmin) * i / kGrid, w.ymin + (w.ymax - w.ymin) * j / kGrid};
       double margin = 1e300;
-      for (std::size_t r = 0; r < mission_.regions.size(); ++r) {
-        if (inside >> r & 1) margin = std::min(margin, barrier::value(mission_.regions[r], p));
-        if (outside >> r & 1) margin = std::min(margin, -barrier::value(mission_.regions[r], p));
+      for (std::size_t k = 0; k < used_regions_.size(); ++k) {
+        const Region& r = mission_.regions[used_regions_[k]];
+        if (inside >> k & 1) margin = std::min(margin, barrier::value(r, p));
+        if (outside >> k & 1) margin = std::min(margin, -barrier::value(r, p));
       }
       if (margin > best_margin) {
         best_margin = margin;
@@ -98,8 +107,9 @@ std::pair<std::uint64_t, std::uint64_t> Realizability::agent_literals(automata::
   for (std::size_t i = 0; i < mission_.propositions.size(); ++i) {
     const auto& p = mission_.propositions[i];
     if (!p.is_region() || p.agent != agent) continue;
-    if (c.pos >> i & 1) inside |= std::uint64_t{1} << p.region;
-    if (c.neg >> i & 1) outside |= std::uint64_t{1} << p.region;
+    const auto bit = std::uint64_t{1} << slot_[static_cast<std::size_t>(p.region)];
+    if (c.pos >> i & 1) inside |= bit;
+    if (c.neg >> i & 1) outside |= bit;
   }
   return {inside, outside};
 }

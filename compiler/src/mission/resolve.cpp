@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 
+#include "ltl2cbf/barrier/proposition_barrier.hpp"
 #include "ltl2cbf/barrier/region_barrier.hpp"
 #include "ltl2cbf/barrier/state_layout.hpp"
 #include "ltl2cbf/grammar/mission_grammar.hpp"
@@ -19,6 +21,14 @@ using grammar::Statement;
 using grammar::Value;
 
 constexpr double kPi = 3.14159265358979323846;
+
+// Numeric ranges the language accepts (checked where each number is read, so
+// that geometry and CGAL only ever see checked values).
+constexpr double kMaxCoordinate = 1e6;      ///< |x|, |y| of anything, in metres
+constexpr double kMinFeatureRatio = 1e-6;   ///< radii, semi-axes, box sides, edges ≥ this × the workspace's size
+constexpr double kMinDt = 1e-5, kMaxDt = 10;
+constexpr double kMaxRate = 1e6;            ///< gamma, alpha
+constexpr double kMaxSpeed = 1e3;           ///< m/s
 
 SourceRange to_range(grammar::Span s) { return {s.begin, s.end}; }
 
@@ -75,8 +85,8 @@ class Resolver {
     }
     if (!workspace) diag_.error(&src_, {0, 0}, "the mission has no 'workspace' statement");
     for (const Statement& st : ast.statements) {
-      if (st.kind == Statement::Kind::Agent) agent(st, workspace != nullptr);
-      if (st.kind == Statement::Kind::Region) region(st, workspace != nullptr);
+      if (st.kind == Statement::Kind::Agent) agent(st, workspace_ok_);
+      if (st.kind == Statement::Kind::Region) region(st, workspace_ok_);
     }
     for (const Statement& st : ast.statements)
       if (st.kind == Statement::Kind::Constraint) constraint(st);
@@ -111,7 +121,12 @@ class Resolver {
     using K = Expr::Kind;
     auto kid = [&](std::size_t i) { return expression(e.children[i]); };
     switch (e.kind) {
-      case K::Number: return Expression::constant(e.value);
+      case K::Number:
+        if (!std::isfinite(e.value)) {
+          error(e.span, "expected a finite number, found " + fmt(e.value));
+          return std::nullopt;
+        }
+        return Expression::constant(e.value);
       case K::Name: {
         auto it = params_.find(e.name);
         if (it == params_.end()) {
@@ -126,6 +141,7 @@ class Resolver {
       case K::Coordinate: {
         auto it = agent_index_.find(e.name);
         if (it == agent_index_.end()) {
+          if (broken_.count(e.name)) return std::nullopt;  // its declaration's error says why
           error(e.span, "unknown agent '" + e.name + "'");
           return std::nullopt;
         }
@@ -136,6 +152,10 @@ class Resolver {
       case K::Sqrt: {
         auto a = kid(0);
         if (!a) return std::nullopt;
+        if (e.kind == K::Sqrt && a->is_constant() && a->value < 0) {
+          error(e.span, "the square root of a negative number (" + fmt(a->value) + ")");
+          return std::nullopt;
+        }
         return Expression::unary(e.kind == K::Negate ? Expression::Op::Negate : Expression::Op::Sqrt, std::move(*a));
       }
       default: {
@@ -145,12 +165,21 @@ class Resolver {
           error(e.children[1].span, "the exponent must be a constant");
           return std::nullopt;
         }
+        if (e.kind == K::Divide && b->is_constant() && b->value == 0) {
+          error(e.children[1].span, "division by zero");
+          return std::nullopt;
+        }
         const auto op = e.kind == K::Add        ? Expression::Op::Add
                         : e.kind == K::Subtract ? Expression::Op::Subtract
                         : e.kind == K::Multiply ? Expression::Op::Multiply
                         : e.kind == K::Divide   ? Expression::Op::Divide
                                                 : Expression::Op::Power;
-        return Expression::binary(op, std::move(*a), std::move(*b));
+        Expression out = Expression::binary(op, std::move(*a), std::move(*b));
+        if (out.is_constant() && !std::isfinite(out.value)) {
+          error(e.span, "this expression is not finite (" + fmt(out.value) + ")");
+          return std::nullopt;
+        }
+        return out;
       }
     }
   }
@@ -171,13 +200,15 @@ class Resolver {
     }
     const double v = e->value;
     params_[st.name] = v;
-    auto positive = [&](const char* what) {
+    auto in_range = [&](const char* what, double lo, double hi) {
       if (!(v > 0)) error(st.expression.span, std::string(what) + " must be positive, not " + fmt(v));
+      else if (!(v >= lo && v <= hi))
+        error(st.expression.span, std::string(what) + " must be in [" + fmt(lo) + ", " + fmt(hi) + "], not " + fmt(v));
     };
-    if (st.name == "gamma") { positive("gamma"); m_.params.gamma = v; }
-    else if (st.name == "epsilon") { positive("epsilon"); m_.params.epsilon = v; }
-    else if (st.name == "alpha") { positive("alpha"); m_.params.alpha = v; }
-    else if (st.name == "dt") { positive("dt"); m_.params.dt = v; }
+    if (st.name == "gamma") { in_range("gamma", 0, kMaxRate); m_.params.gamma = v; }
+    else if (st.name == "epsilon") { in_range("epsilon", 0, 1e3); m_.params.epsilon = v; }
+    else if (st.name == "alpha") { in_range("alpha", 0, kMaxRate); m_.params.alpha = v; }
+    else if (st.name == "dt") { in_range("dt", kMinDt, kMaxDt); m_.params.dt = v; }
     else if (st.name == "rho") {
       if (!(v >= 0 && v < 1)) error(st.expression.span, "rho must be in [0, 1), not " + fmt(v));
       m_.params.rho = v;
@@ -187,8 +218,14 @@ class Resolver {
   void workspace_statement(const Statement& st) {
     const auto& v = st.clauses[0].values;
     m_.workspace = {v[0].numbers[0], v[0].numbers[1], v[1].numbers[0], v[1].numbers[1]};
+    for (const auto& value : v)
+      for (double x : value.numbers)
+        if (!(std::abs(x) <= kMaxCoordinate))
+          return error(value.span, "workspace bounds must be finite numbers within ±" + fmt(kMaxCoordinate) +
+                                       " m, not " + fmt(x));
     if (!(m_.workspace.xmin < m_.workspace.xmax) || !(m_.workspace.ymin < m_.workspace.ymax))
-      error(st.clauses[0].span, "the workspace is empty: each interval needs min < max");
+      return error(st.clauses[0].span, "the workspace is empty: each interval needs min < max");
+    workspace_ok_ = true;
   }
 
   /// The clauses of a statement by key, checking that only `allowed` appear,
@@ -233,9 +270,28 @@ class Resolver {
                           (spec->max_values > 1 ? " values" : ""));
         continue;
       }
-      out[c.key] = &c;
+      bool finite = true;
+      for (const Value& v : c.values)
+        for (double x : v.numbers) {
+          // Matrix entries scale as 1/size²: only finite; everything else is a length or an angle.
+          const double limit = v.kind == Value::Kind::Matrix ? std::numeric_limits<double>::max() : kMaxCoordinate;
+          if (finite && !(std::abs(x) <= limit)) {
+            suggested_.insert(c.key);  // reported: no "needs a clause" error after this one
+            error(v.span, v.kind == Value::Kind::Matrix
+                              ? "expected a finite number, found " + fmt(x)
+                              : "expected a finite number within ±" + fmt(kMaxCoordinate) + ", found " + fmt(x));
+            finite = false;
+          }
+        }
+      if (finite) out[c.key] = &c;
     }
     return out;
+  }
+
+  /// The smallest radius, semi-axis, box side or polygon edge accepted.
+  double min_feature() const {
+    const Workspace& w = m_.workspace;
+    return kMinFeatureRatio * (workspace_ok_ ? std::max(w.xmax - w.xmin, w.ymax - w.ymin) : 1.0);
   }
 
   static std::size_t edit_distance(const std::string& a, const std::string& b) {
@@ -263,7 +319,23 @@ class Resolver {
   static double number(const Clause* c) { return c->values[0].numbers[0]; }
   static Vec2 point(const Value& v) { return {v.numbers[0], v.numbers[1]}; }
 
+  /// Runs a declaration; a name whose declaration failed is remembered, so
+  /// that its uses do not repeat the error as "unknown".
+  template <class F>
+  void declare(const Statement& st, F f) {
+    const std::size_t before = diag_.error_count();
+    f();
+    if (diag_.error_count() > before) broken_.insert(st.name);
+  }
+
   void agent(const Statement& st, bool have_workspace) {
+    declare(st, [&] { agent_declaration(st, have_workspace); });
+  }
+  void region(const Statement& st, bool have_workspace) {
+    declare(st, [&] { region_declaration(st, have_workspace); });
+  }
+
+  void agent_declaration(const Statement& st, bool have_workspace) {
     if (!check_unique(agent_spans_, st, "agent")) return;
     Agent a;
     a.name = st.name;
@@ -283,12 +355,14 @@ class Resolver {
     if (got.count("heading")) a.heading = number(got["heading"]);
     if (got.count("speed")) {
       a.max_speed = number(got["speed"]);
-      if (!(*a.max_speed > 0)) error(got["speed"]->values[0].span, "the speed bound must be positive");
+      if (!(*a.max_speed > 0 && *a.max_speed <= kMaxSpeed))
+        error(got["speed"]->values[0].span, "the speed bound must be in (0, " + fmt(kMaxSpeed) + "] m/s");
     }
     if (got.count("projection")) {
       a.projection_distance = number(got["projection"]);
-      if (!(a.projection_distance > 0))
-        error(got["projection"]->values[0].span, "the projection distance must be positive");
+      if (!(a.projection_distance >= min_feature() && a.projection_distance <= 1.0))
+        error(got["projection"]->values[0].span,
+              "the projection distance must be in [" + fmt(min_feature()) + ", 1] m, not " + fmt(a.projection_distance));
     }
     if (have_workspace && !m_.workspace.contains(a.start))
       error(got["at"]->values[0].span, "agent '" + a.name + "' starts at (" + fmt(a.start.x) + ", " +
@@ -302,7 +376,7 @@ class Resolver {
            fmt(m_.workspace.ymax) + "]";
   }
 
-  void region(const Statement& st, bool have_workspace) {
+  void region_declaration(const Statement& st, bool have_workspace) {
     if (!check_unique(region_spans_, st, "region")) return;
     Region r;
     r.name = st.name;
@@ -315,6 +389,9 @@ class Resolver {
       r.center = point(got["center"]->values[0]);
       r.radius = number(got["radius"]);
       if (!(r.radius > 0)) return error(got["radius"]->values[0].span, "the radius must be positive");
+      if (!(r.radius >= min_feature()))
+        return error(got["radius"]->values[0].span, "the radius " + fmt(r.radius) + " is below the smallest size, " +
+                                                        fmt(min_feature()) + " (1e-6 of the workspace)");
       r.P = {1 / (r.radius * r.radius), 0, 0, 1 / (r.radius * r.radius)};
       bx0 = r.center.x - r.radius, bx1 = r.center.x + r.radius, by0 = r.center.y - r.radius, by1 = r.center.y + r.radius;
     } else if (st.type == "ellipse") {
@@ -330,6 +407,9 @@ class Resolver {
         const Value& ax = got["axes"]->values[0];
         r.axes = {ax.numbers[0], ax.numbers[1]};
         if (!(r.axes[0] > 0 && r.axes[1] > 0)) return error(ax.span, "the semi-axes must be positive");
+        if (!(std::min(r.axes[0], r.axes[1]) >= min_feature()))
+          return error(ax.span, "the semi-axis " + fmt(std::min(r.axes[0], r.axes[1])) +
+                                    " is below the smallest size, " + fmt(min_feature()) + " (1e-6 of the workspace)");
         r.rotation = got.count("rotation") ? number(got["rotation"]) : 0;
         // P = R diag(1/a², 1/b²) Rᵀ.
         const double c = std::cos(r.rotation), s = std::sin(r.rotation);
@@ -341,10 +421,18 @@ class Resolver {
         r.P = {mv.numbers[0], mv.numbers[1], mv.numbers[2], mv.numbers[3]};
         if (std::abs(r.P[1] - r.P[2]) > 1e-12 * (std::abs(r.P[1]) + std::abs(r.P[2]) + 1))
           return error(mv.span, "the matrix P must be symmetric");
+        // P's eigenvalues, without forming the determinant (which overflows for large entries).
+        const double mean = 0.5 * r.P[0] + 0.5 * r.P[3], half = std::hypot(0.5 * r.P[0] - 0.5 * r.P[3], r.P[1]);
+        const double smallest = mean - half, largest = mean + half;
         const double det = r.P[0] * r.P[3] - r.P[1] * r.P[2];
-        if (!(r.P[0] > 0 && det > 0))
-          return error(mv.span, "the matrix P is not positive definite (det = " + fmt(det) + ", p11 = " +
-                                    fmt(r.P[0]) + "): h = 1 - (x-c)'P(x-c) would not describe a bounded region");
+        if (!(smallest > 0))
+          return error(mv.span, "the matrix P is not positive definite (" +
+                                    (std::isfinite(det) ? "det = " + fmt(det) + ", p11 = " + fmt(r.P[0])
+                                                        : "eigenvalues " + fmt(smallest) + " and " + fmt(largest)) +
+                                    "): h = 1 - (x-c)'P(x-c) would not describe a bounded region");
+        if (!(1 / std::sqrt(largest) >= min_feature()))
+          return error(mv.span, "the ellipse's smallest semi-axis, " + fmt(1 / std::sqrt(largest)) +
+                                    ", is below the smallest size, " + fmt(min_feature()) + " (1e-6 of the workspace)");
       }
       for (double& v : r.P) v = v == 0 ? 0.0 : v;  // no -0 in the output
       // Half-widths of the bounding box: sqrt of the diagonal of P⁻¹.
@@ -358,6 +446,8 @@ class Resolver {
       const auto& xs = got["x"]->values[0].numbers;
       const auto& ys = got["y"]->values[0].numbers;
       if (!(xs[0] < xs[1]) || !(ys[0] < ys[1])) return error(st.span, "box '" + r.name + "' is empty: each interval needs min < max");
+      if (!(std::min(xs[1] - xs[0], ys[1] - ys[0]) >= min_feature()))
+        return error(st.span, "box '" + r.name + "' is thinner than the smallest size, " + fmt(min_feature()));
       r.vertices = {{xs[0], ys[0]}, {xs[1], ys[0]}, {xs[1], ys[1]}, {xs[0], ys[1]}};
       bx0 = xs[0], bx1 = xs[1], by0 = ys[0], by1 = ys[1];
     } else if (st.type == "polygon") {
@@ -365,8 +455,12 @@ class Resolver {
       if (!require(st, got, "vertices")) return;
       r.shape = Region::Shape::Polygon;
       for (const Value& v : got["vertices"]->values) r.vertices.push_back(point(v));
-      if (!convex_counter_clockwise(r.vertices))
-        return error(got["vertices"]->span, "polygon '" + r.name + "' is not convex (or has repeated or collinear vertices)");
+      const auto& values = got["vertices"]->values;
+      const PolygonCheck check = check_polygon(r.vertices, min_feature());
+      if (!check.ok) {
+        error(values[check.vertex].span, "polygon '" + r.name + "' " + check.problem);
+        return;
+      }
       bx0 = bx1 = r.vertices[0].x, by0 = by1 = r.vertices[0].y;
       for (Vec2 p : r.vertices) {
         bx0 = std::min(bx0, p.x), bx1 = std::max(bx1, p.x), by0 = std::min(by0, p.y), by1 = std::max(by1, p.y);
@@ -378,7 +472,7 @@ class Resolver {
       r.normal = point(got["normal"]->values[0]);
       r.offset = number(got["offset"]);
       const double len = std::hypot(r.normal.x, r.normal.y);
-      if (!(len > 0)) return error(got["normal"]->values[0].span, "the normal must not be zero");
+      if (!(len >= 1e-9)) return error(got["normal"]->values[0].span, "the normal must not be zero");
       r.normal = {r.normal.x / len, r.normal.y / len};
       r.offset /= len;
       if (have_workspace) {
@@ -404,19 +498,37 @@ class Resolver {
     m_.regions.push_back(std::move(r));
   }
 
-  /// Checks convexity; reorders to counter-clockwise.
-  static bool convex_counter_clockwise(std::vector<Vec2>& v) {
+  struct PolygonCheck {
+    bool ok = true;
+    std::size_t vertex = 0;  ///< as written
+    std::string problem;
+  };
+  /// A strictly convex polygon winding once, in either direction; reorders it
+  /// counter-clockwise. Reports the first offending vertex as written.
+  static PolygonCheck check_polygon(std::vector<Vec2>& v, double min_edge) {
     const std::size_t n = v.size();
+    for (std::size_t i = 0; i < n; ++i)
+      if (!(std::hypot(v[(i + 1) % n].x - v[i].x, v[(i + 1) % n].y - v[i].y) >= min_edge))
+        return {false, (i + 1) % n, "repeats a vertex (an edge shorter than " + fmt(min_edge) + ")"};
     double area = 0;
     for (std::size_t i = 0; i < n; ++i) area += v[i].x * v[(i + 1) % n].y - v[(i + 1) % n].x * v[i].y;
-    if (area == 0) return false;
-    if (area < 0) std::reverse(v.begin(), v.end());
+    const double sign = area < 0 ? -1 : 1;
+    // Every turn the same way, and the turns add up to one full turn.
+    double turning = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const Vec2 a = v[i], b = v[(i + 1) % n], c = v[(i + 2) % n];
       const double cross = (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x);
-      if (!(cross > 0)) return false;
+      const double dot = (b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y);
+      if (!(sign * cross > 0))
+        return {false, (i + 1) % n, cross == 0 ? "has collinear vertices here; a convex polygon turns at every vertex"
+                                               : "is not convex: it turns the other way at this vertex"};
+      turning += std::atan2(sign * cross, dot);
     }
-    return true;
+    if (std::abs(turning - 2 * kPi) > 1e-6)
+      return {false, 0, "winds around " + fmt(std::round(turning / (2 * kPi))) +
+                            " times (a star or a doubly wound outline); a convex polygon winds once"};
+    if (area < 0) std::reverse(v.begin(), v.end());
+    return {};
   }
 
   void constraint(const Statement& st) {
@@ -427,6 +539,15 @@ class Resolver {
     c.name = st.name;
     c.h = std::move(*e);
     c.range = to_range(st.span);
+    // A constraint that is not finite where the robots start (a division by
+    // zero, a root of a negative number) has no barrier function there.
+    const std::vector<double> x0 = barrier::start_state(m_);
+    double worst = c.h.evaluate(x0);
+    for (std::size_t v = 0; v < x0.size() && std::isfinite(worst); ++v)
+      if (c.h.depends_on(static_cast<int>(v))) worst = c.h.derivative(static_cast<int>(v)).evaluate(x0);
+    if (!std::isfinite(worst))
+      return error(st.expression.span, "constraint '" + c.name + "' or its gradient is not finite at the agents' start "
+                                       "positions (" + fmt(worst) + "): a barrier function must be smooth there");
     constraint_index_[c.name] = static_cast<int>(m_.constraints.size());
     m_.constraints.push_back(std::move(c));
   }
@@ -462,6 +583,9 @@ class Resolver {
       }
       if (p.region < 0 && p.constraint < 0) {
         if (!reported.insert(occ.name).second) continue;
+        if (dot != std::string::npos && (broken_.count(occ.name.substr(0, dot)) || broken_.count(occ.name.substr(dot + 1))))
+          continue;  // an agent or region whose declaration failed: reported there
+        if (dot == std::string::npos && broken_.count(occ.name)) continue;
         diag_.error(&src_, occ.range, "unknown atomic proposition '" + occ.name + "'");
         std::vector<std::string> declared;
         for (const Agent& a : m_.agents)
@@ -486,6 +610,8 @@ class Resolver {
   std::map<std::string, int> agent_index_, region_index_, constraint_index_;
   std::set<std::string> resolved_;
   std::set<std::string> suggested_;  ///< clause keys offered as "did you mean"
+  bool workspace_ok_ = false;
+  std::set<std::string> broken_;  ///< names whose declarations had errors
 };
 
 }  // namespace

@@ -96,9 +96,9 @@ std::string explain_unrealizable(const Mission& m, Realizability& real, Cube lab
       }
     }
     std::vector<std::string> in, out;
-    for (std::size_t r = 0; r < m.regions.size(); ++r) {
-      if (best_in >> r & 1) in.push_back(m.regions[r].name);
-      if (best_out >> r & 1) out.push_back(m.regions[r].name);
+    for (std::size_t k = 0; k < real.num_slots(); ++k) {
+      if (best_in >> k & 1) in.push_back(m.regions[real.region_of_slot(k)].name);
+      if (best_out >> k & 1) out.push_back(m.regions[real.region_of_slot(k)].name);
     }
     const std::string& agent = m.agents[a].name;
     if (out.empty())

@@ -13,6 +13,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "ltl2cbf/automata/cube.hpp"
 #include "ltl2cbf/mission/mission.hpp"
@@ -21,14 +22,19 @@ namespace ltl2cbf::geometry {
 
 class Realizability {
  public:
-  /// Precondition: `mission` outlives this object; at most 64 regions.
+  /// Precondition: `mission` outlives this object; its propositions use at
+  /// most 64 distinct regions (regions no proposition names are ignored, so a
+  /// mission may declare any number).
   explicit Realizability(const mission::Mission& mission, int segments = 48);
   ~Realizability();
   Realizability(const Realizability&) = delete;
   Realizability& operator=(const Realizability&) = delete;
 
-  /// Region index bit sets (bit r = mission.regions[r]).
+  /// Region bit sets over the used regions: bit k is mission.regions[region_of_slot(k)]
+  /// (slots follow the regions' order; when every region is used, bit r is region r).
   bool realizable(std::uint64_t inside, std::uint64_t outside);
+  std::size_t region_of_slot(std::size_t slot) const { return used_regions_[slot]; }
+  std::size_t num_slots() const { return used_regions_.size(); }
   /// A point deep inside that set (for travel estimates), if realizable.
   std::optional<mission::Vec2> witness(std::uint64_t inside, std::uint64_t outside);
 
@@ -36,13 +42,15 @@ class Realizability {
   /// mission.propositions[i]) admits a realizable full valuation: each agent's
   /// region literals realizable; constraint propositions are left free.
   bool realizable(automata::Cube c);
-  /// The region bit sets of agent `agent`'s literals in `c`.
+  /// The region slot bit sets of agent `agent`'s literals in `c`.
   std::pair<std::uint64_t, std::uint64_t> agent_literals(automata::Cube c, int agent) const;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
   const mission::Mission& mission_;
+  std::vector<std::size_t> used_regions_;  ///< slot → region index
+  std::vector<int> slot_;                  ///< region index → slot, or -1
   std::map<std::pair<std::uint64_t, std::uint64_t>, bool> memo_;
 };
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <boost/spirit/home/x3.hpp>
+#include <cstdlib>
 #include <string>
 
 #include "ltl2cbf/grammar/ltl_grammar_def.hpp"
@@ -65,12 +66,26 @@ inline auto const make_unary = [](auto& ctx) {
   x3::_val(ctx) = std::move(e);
 };
 
+// The syntax of a number, whatever its magnitude: x3::double_ refuses
+// literals that overflow (1e999), which would be reported as a syntax error
+// far from the cause; read with strtod, they become ±inf and the resolver
+// says "expected a finite number". inf and nan are read too, to be refused there.
+inline auto const real_sign = -(x3::lit('+') | x3::lit('-'));
+inline auto const real_syntax = x3::lexeme[
+    real_sign >> ((+ascii::digit >> -('.' >> *ascii::digit) | '.' >> +ascii::digit) >>
+                      -((x3::lit('e') | x3::lit('E')) >> real_sign >> +ascii::digit) |
+                  x3::no_case[x3::lit("infinity") | x3::lit("inf") | x3::lit("nan")])];
+
+inline double read_real(Iterator first, Iterator last) {
+  const std::string text(first, last);
+  return std::strtod(text.c_str(), nullptr);
+}
+
 inline auto const make_number = [](auto& ctx) {
   const Range& r = x3::_attr(ctx);
   Expr e;
   e.kind = Expr::Kind::Number;
-  Iterator p = r.begin();
-  x3::parse(p, r.end(), x3::double_, e.value);
+  e.value = read_real(r.begin(), r.end());
   e.span = span_of(ctx, r);
   x3::_val(ctx) = std::move(e);
 };
@@ -104,10 +119,9 @@ inline auto const make_value = [](auto& ctx) {
   v.span = span_of(ctx, r);
   Iterator p = r.begin();
   while (p != r.end()) {
-    double d = 0;
     Iterator q = p;
-    if (x3::parse(q, r.end(), x3::double_, d) && q != p) {
-      v.numbers.push_back(d);
+    if (x3::parse(q, r.end(), real_syntax) && q != p) {
+      v.numbers.push_back(read_real(p, q));
       p = q;
     } else {
       ++p;
@@ -248,11 +262,11 @@ auto const primary_def = number_text[make_number] |
                          (sqrt_kw >> ('(' > expr > ')'))[make_unary<Expr::Kind::Sqrt>] |
                          coordinate[make_coordinate] | ident[make_name] | ('(' > expr > ')')[assign];
 
-auto const point = '(' > x3::double_ > ',' > x3::double_ > ')';
-auto const interval = '[' > x3::double_ > ',' > x3::double_ > ']';
-auto const matrix = x3::lit('[') >> '[' > x3::double_ > ',' > x3::double_ > ']' > ',' > '[' > x3::double_ > ',' >
-                    x3::double_ > ']' > ']';
-auto const number_text_def = x3::raw[x3::lexeme[x3::double_ >> !word_char]];
+auto const real = x3::rule<struct real_class>{"number"} = x3::lexeme[real_syntax >> !word_char];
+auto const point = '(' > real > ',' > real > ')';
+auto const interval = '[' > real > ',' > real > ']';
+auto const matrix = x3::lit('[') >> '[' > real > ',' > real > ']' > ',' > '[' > real > ',' > real > ']' > ']';
+auto const number_text_def = x3::raw[real];
 auto const value_def = x3::raw[matrix][make_value<Value::Kind::Matrix>] |
                        x3::raw[interval][make_value<Value::Kind::Interval>] |
                        x3::raw[point][make_value<Value::Kind::Point>] |
