@@ -3,6 +3,7 @@
 add_library(ltl2cbf_compiler STATIC
   src/support/diagnostic.cpp
   src/support/number_text.cpp
+  src/support/large_stack.cpp
   src/ltl/formula.cpp
   src/ltl/parse.cpp
   src/ltl/print.cpp
@@ -29,9 +30,15 @@ add_library(ltl2cbf_compiler STATIC
 add_library(ltl2cbf::compiler ALIAS ltl2cbf_compiler)
 target_include_directories(ltl2cbf_compiler PUBLIC include)
 target_compile_features(ltl2cbf_compiler PUBLIC cxx_std_20)
-target_link_libraries(ltl2cbf_compiler PUBLIC ltl2cbf::grammar ltl2cbf::runtime
+find_package(Threads REQUIRED)
+target_link_libraries(ltl2cbf_compiler PUBLIC ltl2cbf::grammar ltl2cbf::runtime Threads::Threads
   PRIVATE CGAL::CGAL Boost::headers nlohmann_json::nlohmann_json)
 target_compile_options(ltl2cbf_compiler PRIVATE -Wall -Wextra)
+if(LTL2CBF_SANITIZE OR LTL2CBF_FUZZ)
+  # CGAL's arrangement iterators downcast a base-class iterator on purpose
+  # (Arrangement_2_iterators.h), which UBSan's vptr check flags: not ours.
+  set_source_files_properties(src/geometry/realizability.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()
 
 # The simulator: plant, trace monitor, closed loop over the runtime's Executor.
 add_library(ltl2cbf_sim STATIC src/sim/plant.cpp src/sim/monitor.cpp src/sim/host_plan.cpp src/sim/simulate.cpp)

@@ -14,6 +14,7 @@ packages=(
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm  # examples/firmware
   libgtest-dev            # tests/
   libbenchmark-dev        # tests/bench/
+  clang libclang-rt-14-dev   # tests/fuzz/ (libFuzzer), the sanitizer runtimes
 )
 
 missing=()

@@ -12,6 +12,7 @@
 #include "ltl2cbf/ltl/parse.hpp"
 #include "ltl2cbf/mission/resolve.hpp"
 #include "ltl2cbf/plan/plan_file.hpp"
+#include "ltl2cbf/support/large_stack.hpp"
 
 namespace ltl2cbf::driver {
 namespace {
@@ -92,7 +93,9 @@ std::optional<std::string> read_input_file(const std::string& path, Diagnostics&
   return text;
 }
 
-Compilation compile_mission_text(std::string name, std::string text, const CompileOptions& options) {
+namespace {
+
+Compilation compile_here(std::string name, std::string text, const CompileOptions& options) {
   Compilation c;
   c.input = Compilation::Input::Mission;
   c.source = std::make_unique<SourceBuffer>(std::move(name), std::move(text));
@@ -107,6 +110,25 @@ Compilation compile_mission_text(std::string name, std::string text, const Compi
   return c;
 }
 
+Compilation load_plan_here(std::string name, std::string text);
+
+}  // namespace
+
+// Long inputs run on a stack of known size (support/large_stack.hpp).
+Compilation compile_mission_text(std::string name, std::string text, const CompileOptions& options) {
+  Compilation c;
+  const std::size_t size = text.size();
+  run_for_input(size, [&] { c = compile_here(std::move(name), std::move(text), options); });
+  return c;
+}
+
+Compilation load_plan_text(std::string name, std::string text) {
+  Compilation c;
+  const std::size_t size = text.size();
+  run_for_input(size, [&] { c = load_plan_here(std::move(name), std::move(text)); });
+  return c;
+}
+
 Compilation compile_mission_file(const std::string& path, const CompileOptions& options) {
   Diagnostics d;
   auto text = read_input_file(path, d);
@@ -114,7 +136,9 @@ Compilation compile_mission_file(const std::string& path, const CompileOptions& 
   return compile_mission_text(path, std::move(*text), options);
 }
 
-Compilation load_plan_text(std::string name, std::string text) {
+namespace {
+
+Compilation load_plan_here(std::string name, std::string text) {
   Compilation c;
   c.input = Compilation::Input::PlanFile;
   c.source = std::make_unique<SourceBuffer>(std::move(name), std::move(text));
@@ -144,6 +168,8 @@ Compilation load_plan_text(std::string name, std::string text) {
   return c;
 }
 
+}  // namespace
+
 Compilation load_plan_file(const std::string& path) {
   Diagnostics d;
   auto text = read_input_file(path, d);
@@ -159,16 +185,27 @@ Compilation open_file(const std::string& path, const CompileOptions& options) {
   return compile_mission_text(path, std::move(*text), options);
 }
 
-Translation translate_formula(const SourceBuffer& source, SourceRange range, Diagnostics& diagnostics,
-                              const automata::TranslateOptions& options) {
-  Translation t;
+namespace {
+
+void translate_here(Translation& t, const SourceBuffer& source, SourceRange range, Diagnostics& diagnostics,
+                    const automata::TranslateOptions& options) {
   const ltl::ParsedFormula parsed = ltl::parse_formula(*t.factory, source, range, diagnostics);
-  if (!parsed) return t;
+  if (!parsed) return;
   t.formula = parsed.formula;
   t.propositions = parsed.ap_names;
   const auto start = std::chrono::steady_clock::now();
   t.automaton = automata::translate(*t.factory, t.formula, t.propositions, diagnostics, options, {&source, range});
   t.microseconds = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+Translation translate_formula(const SourceBuffer& source, SourceRange range, Diagnostics& diagnostics,
+                              const automata::TranslateOptions& options) {
+  Translation t;
+  run_for_input(range.end > range.begin ? range.end - range.begin : 0, [&] {
+    translate_here(t, source, range, diagnostics, options);
+  });
   return t;
 }
 

@@ -1,5 +1,7 @@
 #include "ltl2cbf/ltl/parse.hpp"
 
+#include "ltl2cbf/support/large_stack.hpp"
+
 #include <unordered_set>
 
 #include "ltl2cbf/grammar/ltl_grammar.hpp"
@@ -49,8 +51,10 @@ struct Builder {
 
 }  // namespace
 
-ParsedFormula parse_formula(FormulaFactory& factory, const SourceBuffer& source, SourceRange range,
-                            Diagnostics& diagnostics) {
+namespace {
+
+ParsedFormula parse_formula_here(FormulaFactory& factory, const SourceBuffer& source, SourceRange range,
+                                 Diagnostics& diagnostics) {
   ParsedFormula result;
   const std::string& text = source.text();
   range.end = std::min(range.end, text.size());
@@ -64,6 +68,16 @@ ParsedFormula parse_formula(FormulaFactory& factory, const SourceBuffer& source,
   }
   Builder builder{factory, range.begin, result, {}};
   result.formula = builder.build(ast);
+  return result;
+}
+
+}  // namespace
+
+ParsedFormula parse_formula(FormulaFactory& factory, const SourceBuffer& source, SourceRange range,
+                            Diagnostics& diagnostics) {
+  ParsedFormula result;
+  const std::size_t size = std::min(range.end, source.text().size()) - std::min(range.begin, range.end);
+  run_for_input(size, [&] { result = parse_formula_here(factory, source, range, diagnostics); });
   return result;
 }
 

@@ -11,6 +11,7 @@
 #include "ltl2cbf/barrier/state_layout.hpp"
 #include "ltl2cbf/grammar/mission_grammar.hpp"
 #include "ltl2cbf/ltl/parse.hpp"
+#include "ltl2cbf/support/large_stack.hpp"
 
 namespace ltl2cbf::mission {
 namespace {
@@ -618,7 +619,9 @@ class Resolver {
 
 std::optional<Mission> parse_mission(ltl::FormulaFactory& factory, const SourceBuffer& source,
                                      Diagnostics& diagnostics) {
-  return Resolver(factory, source, diagnostics).run();
+  std::optional<Mission> result;
+  run_for_input(source.text().size(), [&] { result = Resolver(factory, source, diagnostics).run(); });
+  return result;
 }
 
 }  // namespace ltl2cbf::mission
