@@ -16,6 +16,7 @@ add_library(ltl2cbf_compiler STATIC
   src/automata/hoa.cpp
   src/mission/expression.cpp
   src/mission/resolve.cpp
+  src/mission/limits.cpp
   src/barrier/state_layout.cpp
   src/barrier/region_barrier.cpp
   src/barrier/proposition_barrier.cpp

@@ -105,7 +105,9 @@ TEST(Simulate, TimeLimitAndStepCapAreReasons) {
   options.max_steps = 100;
   r = simulate(*c.m.mission, *c.plan, *c.automaton, options);
   EXPECT_EQ(r.steps, 100u);
-  EXPECT_EQ(r.stop_reason, StopReason::kTimeLimit);
+  EXPECT_EQ(r.stop_reason, StopReason::kStepLimit);
+  ASSERT_FALSE(r.violations.empty());
+  EXPECT_NE(r.violations.back().what.find("within the step limit (100 steps)"), std::string::npos);
   EXPECT_STREQ(to_string(StopReason::kStalled), "stalled");
 }
 

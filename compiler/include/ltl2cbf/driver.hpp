@@ -62,8 +62,8 @@ Compilation compile_mission_file(const std::string& path, const CompileOptions& 
 Compilation load_plan_text(std::string name, std::string text);
 Compilation load_plan_file(const std::string& path);
 
-/// A mission file or a plan file, told apart by content (a plan file is a JSON
-/// object: its first non-blank character is '{').
+/// A mission file or a plan file, told apart by content (JSON: its first
+/// non-blank character is '{' or '['; no mission text starts so).
 Compilation open_file(const std::string& path, const CompileOptions& options = {});
 
 /// Reads a regular file (or standard input for "-") of at most kMaxInputBytes;

@@ -37,7 +37,7 @@ Compilation unread(Compilation::Input input, Diagnostics diagnostics) {
 
 bool is_plan_text(const std::string& text) {
   const auto k = text.find_first_not_of(" \t\r\n");
-  return k != std::string::npos && text[k] == '{';
+  return k != std::string::npos && (text[k] == '{' || text[k] == '[');  // JSON; no mission starts so
 }
 
 }  // namespace

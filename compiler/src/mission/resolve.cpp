@@ -10,6 +10,7 @@
 #include "ltl2cbf/barrier/region_barrier.hpp"
 #include "ltl2cbf/barrier/state_layout.hpp"
 #include "ltl2cbf/grammar/mission_grammar.hpp"
+#include "ltl2cbf/mission/limits.hpp"
 #include "ltl2cbf/ltl/parse.hpp"
 #include "ltl2cbf/support/large_stack.hpp"
 
@@ -23,13 +24,8 @@ using grammar::Value;
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Numeric ranges the language accepts (checked where each number is read, so
-// that geometry and CGAL only ever see checked values).
-constexpr double kMaxCoordinate = 1e6;      ///< |x|, |y| of anything, in metres
-constexpr double kMinFeatureRatio = 1e-6;   ///< radii, semi-axes, box sides, edges ≥ this × the workspace's size
-constexpr double kMinDt = 1e-5, kMaxDt = 10;
-constexpr double kMaxRate = 1e6;            ///< gamma, alpha
-constexpr double kMaxSpeed = 1e3;           ///< m/s
+// The numeric ranges (limits.hpp) are checked where each number is read, so
+// that each error points at its number; check_mission is the net behind.
 
 SourceRange to_range(grammar::Span s) { return {s.begin, s.end}; }
 
@@ -96,6 +92,11 @@ class Resolver {
     if (!spec) diag_.error(&src_, {0, 0}, "the mission has no 'spec' statement");
     else if (!diag_.has_errors()) formula(*spec);
     if (diag_.has_errors()) return std::nullopt;
+    // The net behind the located checks above: nothing unchecked reaches geometry.
+    if (auto problem = check_mission(m_)) {
+      diag_.error(&src_, {0, 0}, "the mission is invalid at " + problem->where + ": " + problem->what);
+      return std::nullopt;
+    }
     return std::move(m_);
   }
 
@@ -207,7 +208,7 @@ class Resolver {
         error(st.expression.span, std::string(what) + " must be in [" + fmt(lo) + ", " + fmt(hi) + "], not " + fmt(v));
     };
     if (st.name == "gamma") { in_range("gamma", 0, kMaxRate); m_.params.gamma = v; }
-    else if (st.name == "epsilon") { in_range("epsilon", 0, 1e3); m_.params.epsilon = v; }
+    else if (st.name == "epsilon") { in_range("epsilon", 0, kMaxEpsilon); m_.params.epsilon = v; }
     else if (st.name == "alpha") { in_range("alpha", 0, kMaxRate); m_.params.alpha = v; }
     else if (st.name == "dt") { in_range("dt", kMinDt, kMaxDt); m_.params.dt = v; }
     else if (st.name == "rho") {
@@ -226,6 +227,8 @@ class Resolver {
                                        " m, not " + fmt(x));
     if (!(m_.workspace.xmin < m_.workspace.xmax) || !(m_.workspace.ymin < m_.workspace.ymax))
       return error(st.clauses[0].span, "the workspace is empty: each interval needs min < max");
+    if (!(m_.workspace.xmax - m_.workspace.xmin >= kMinWorkspace && m_.workspace.ymax - m_.workspace.ymin >= kMinWorkspace))
+      return error(st.clauses[0].span, "each side of the workspace must be at least " + fmt(kMinWorkspace) + " m");
     workspace_ok_ = true;
   }
 
@@ -290,10 +293,7 @@ class Resolver {
   }
 
   /// The smallest radius, semi-axis, box side or polygon edge accepted.
-  double min_feature() const {
-    const Workspace& w = m_.workspace;
-    return kMinFeatureRatio * (workspace_ok_ ? std::max(w.xmax - w.xmin, w.ymax - w.ymin) : 1.0);
-  }
+  double min_feature() const { return workspace_ok_ ? mission::min_feature(m_.workspace) : kMinFeatureRatio; }
 
   static std::size_t edit_distance(const std::string& a, const std::string& b) {
     std::vector<std::size_t> row(b.size() + 1);
@@ -361,9 +361,9 @@ class Resolver {
     }
     if (got.count("projection")) {
       a.projection_distance = number(got["projection"]);
-      if (!(a.projection_distance >= min_feature() && a.projection_distance <= 1.0))
-        error(got["projection"]->values[0].span,
-              "the projection distance must be in [" + fmt(min_feature()) + ", 1] m, not " + fmt(a.projection_distance));
+      if (!(a.projection_distance >= kMinProjection && a.projection_distance <= kMaxProjection))
+        error(got["projection"]->values[0].span, "the projection distance must be in [" + fmt(kMinProjection) + ", " +
+                                                     fmt(kMaxProjection) + "] m, not " + fmt(a.projection_distance));
     }
     if (have_workspace && !m_.workspace.contains(a.start))
       error(got["at"]->values[0].span, "agent '" + a.name + "' starts at (" + fmt(a.start.x) + ", " +

@@ -6,6 +6,7 @@
 
 #include "ltl2cbf/barrier/state_layout.hpp"
 #include "ltl2cbf/ltl/parse.hpp"
+#include "ltl2cbf/mission/limits.hpp"
 #include "ltl2cbf/plan/time_bounds.hpp"
 
 namespace ltl2cbf::plan {
@@ -144,9 +145,10 @@ struct Node {
   std::size_t size(std::size_t min = 0, std::size_t max = SIZE_MAX) const {
     if (!j.is_array()) fail("expected an array, found " + kind(j));
     if (j.size() < min || j.size() > max)
-      fail(min == max ? "expected " + std::to_string(min) + " elements, found " + std::to_string(j.size())
-                      : "expected " + std::to_string(min) + " to " + std::to_string(max) + " elements, found " +
-                            std::to_string(j.size()));
+      fail(min == max     ? "expected " + std::to_string(min) + " elements, found " + std::to_string(j.size())
+           : max == SIZE_MAX ? "expected at least " + std::to_string(min) + " element(s), found " + std::to_string(j.size())
+                           : "expected " + std::to_string(min) + " to " + std::to_string(max) + " elements, found " +
+                                 std::to_string(j.size()));
     return j.size();
   }
   double number() const {
@@ -188,6 +190,11 @@ class Reader {
                    std::to_string(kPlanVersion) + "); compile the mission again");
     PlanFile out;
     read_mission(r["mission"], out.mission);
+    if (auto problem = mission::check_mission(out.mission)) {
+      Node at = r["mission"];
+      at.path += "/" + problem->where;
+      at.fail(problem->what);
+    }
     read_formula(r, out.mission);
     read_plan(r, out.mission, out.plan);
     return std::move(out);
@@ -510,6 +517,10 @@ std::optional<PlanFile> read_plan_json(const SourceBuffer& source, ltl::FormulaF
   Json root;
   try {
     root = Json::parse(source.text());
+  } catch (const Json::out_of_range& e) {  // a number beyond double's range
+    d.file_error(&source, "cannot read plan '" + source.name() + "': a number is out of range: " +
+                                 std::string(e.what()).substr(std::string(e.what()).find(']') + 2));
+    return std::nullopt;
   } catch (const Json::parse_error& e) {
     const std::size_t at = e.byte > 0 ? std::min(e.byte - 1, source.text().size()) : 0;
     std::string message = e.what();
@@ -524,6 +535,9 @@ std::optional<PlanFile> read_plan_json(const SourceBuffer& source, ltl::FormulaF
     return Reader(factory).read(root);
   } catch (const BadPlan& e) {
     d.file_error(&source, "at " + e.path + ": " + e.message);
+    return std::nullopt;
+  } catch (const Json::exception& e) {  // a case the checks above missed: still an error, not a crash
+    d.file_error(&source, std::string("not a valid plan: ") + e.what());
     return std::nullopt;
   }
 }

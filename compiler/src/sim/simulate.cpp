@@ -15,6 +15,7 @@ const char* to_string(StopReason reason) {
   switch (reason) {
     case StopReason::kCyclesCompleted: return "cycles_completed";
     case StopReason::kTimeLimit: return "time_limit";
+    case StopReason::kStepLimit: return "step_limit";
     case StopReason::kStalled: return "stalled";
   }
   return "?";
@@ -124,6 +125,12 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
   r.time = t;
   r.cycles = exec.cycles_completed();
   if (r.cycles >= options.cycles) r.stop_reason = StopReason::kCyclesCompleted;
+  else if (r.stop_reason == StopReason::kTimeLimit && r.steps >= options.max_steps) {
+    r.stop_reason = StopReason::kStepLimit;
+    r.violations.push_back({t, "only " + std::to_string(r.cycles) + " of " + std::to_string(options.cycles) +
+                                   " cycles were completed within the step limit (" +
+                                   std::to_string(options.max_steps) + " steps)"});
+  }
   if (r.stop_reason == StopReason::kTimeLimit)
     r.violations.push_back({t, "only " + std::to_string(r.cycles) + " of " + std::to_string(options.cycles) +
                                    " cycles were completed by the time limit"});

@@ -28,8 +28,9 @@ struct SimulationOptions {
   /// The run stops when the executor has reported kStalled for this long
   /// (after its own executor.stall_time without progress).
   double give_up_after_stall = 20.0;
-  /// A cap on control steps whatever the time limit (each step keeps a sample).
-  std::size_t max_steps = 5'000'000;
+  /// A cap on control steps whatever the time limit: each step keeps a sample
+  /// (about 200 bytes for two robots), so this bounds memory and the CSV.
+  std::size_t max_steps = 2'000'000;
   /// Called now and then with (simulated time, cycles completed), for a
   /// progress display; may be empty.
   std::function<void(double, std::size_t)> progress;
@@ -58,7 +59,8 @@ struct Violation {
 /// Why a simulation ended.
 enum class StopReason {
   kCyclesCompleted,  ///< options.cycles cycles were completed
-  kTimeLimit,        ///< the time limit (or options.max_steps) passed first
+  kTimeLimit,        ///< the time limit passed first
+  kStepLimit,        ///< options.max_steps control steps were taken first
   kStalled,          ///< the robots made no progress for executor.stall_time + give_up_after_stall
 };
 const char* to_string(StopReason reason);
