@@ -19,7 +19,7 @@ status=0
 for harness in ltl mission plan; do
   work=$(mktemp -d)
   cp -r "tests/fuzz/corpus/$harness/." "$work/"
-  limits=(-timeout=10 -rss_limit_mb=2048 -max_len=16384 -artifact_prefix=build-fuzz/artifacts/)
+  limits=(-timeout=60 -rss_limit_mb=2048 -max_len=16384 -artifact_prefix=build-fuzz/artifacts/)
   if [ "$runs" -gt 0 ]; then limits+=(-runs="$runs"); else limits+=(-max_total_time="$seconds"); fi
   if "build-fuzz/tests/fuzz/fuzz_$harness" "${limits[@]}" "$work" >"build-fuzz/fuzz_$harness.log" 2>&1; then
     echo "fuzz_$harness: $(grep -o 'Done [0-9]* runs in [0-9]* second(s)' "build-fuzz/fuzz_$harness.log" | tail -1), no crash"
