@@ -1,0 +1,84 @@
+#include "ltl2cbf/sim/report.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+namespace ltl2cbf::sim {
+
+namespace {
+
+const char* status_name(rt::StepStatus s) {
+  switch (s) {
+    case rt::StepStatus::kTracking: return "tracking";
+    case rt::StepStatus::kSwitched: return "switched";
+    case rt::StepStatus::kReachRelaxed: return "reach_relaxed";
+    case rt::StepStatus::kSafetyInfeasible: return "safety_infeasible";
+    case rt::StepStatus::kStalled: return "stalled";
+  }
+  return "?";
+}
+
+}  // namespace
+
+std::string csv_text(const mission::Mission& m, const SimulationResult& r) {
+  std::ostringstream out;
+  out << "t";
+  for (const auto& a : m.agents) {
+    out << ',' << a.name << ".x," << a.name << ".y";
+    if (a.dynamics == mission::Dynamics::Unicycle) out << ',' << a.name << ".theta";
+  }
+  out << ",problem";
+  for (const auto& p : m.propositions) out << ",h_" << p.name;
+  out << ",status\n";
+  char buf[64];
+  for (const auto& s : r.samples) {
+    std::snprintf(buf, sizeof buf, "%.4f", s.t);
+    out << buf;
+    for (double v : s.pose) {
+      std::snprintf(buf, sizeof buf, ",%.6g", v);
+      out << buf;
+    }
+    out << ',' << s.problem + 1;
+    for (double v : s.h) {
+      std::snprintf(buf, sizeof buf, ",%.6g", v);
+      out << buf;
+    }
+    out << ',' << status_name(s.status) << '\n';
+  }
+  return out.str();
+}
+
+std::string report_text(const mission::Mission& m, const SimulationResult& r, const SimulationOptions& o) {
+  std::string out;
+  char line[512];
+  auto add = [&](int n) { out.append(line, static_cast<std::size_t>(std::min<int>(n, sizeof line - 1))); };
+  add(std::snprintf(line, sizeof line, "simulated %.2f s (%zu steps of %g s): %zu of %zu cycles completed\n", r.time,
+                    r.steps, o.dt > 0 ? o.dt : m.params.dt, r.cycles, o.cycles));
+  for (const auto& pr : r.problems) {
+    if (pr.end < 0)
+      add(std::snprintf(line, sizeof line, "  R%-3zu started at %8.2f s, still running (bound %.1f s)\n",
+                        pr.problem + 1, pr.start, pr.bound));
+    else
+      add(std::snprintf(line, sizeof line, "  R%-3zu %8.2f s to %8.2f s: %7.2f s (bound %.1f s%s)\n", pr.problem + 1,
+                        pr.start, pr.end, pr.end - pr.start, pr.bound,
+                        pr.relaxed ? "; reach row relaxed, so it does not apply" : ""));
+  }
+  out += "barrier values over the run (min / max of h):\n";
+  for (std::size_t i = 0; i < m.propositions.size(); ++i)
+    add(std::snprintf(line, sizeof line, "  h_%-12s %10.4g / %-10.4g\n", m.propositions[i].name.c_str(), r.min_h[i],
+                      r.max_h[i]));
+  add(std::snprintf(line, sizeof line, "QP: %d steps with the reach row relaxed, %d infeasible, %d stalled\n",
+                    r.relaxed_steps, r.infeasible_steps, r.stalled_steps));
+  add(std::snprintf(line, sizeof line, "trace: %zu letters; %s; %s\n", r.trace.size(),
+                    r.trace_in_automaton ? "every prefix agrees with the formula's automaton" : "LEFT the automaton",
+                    r.lasso_satisfies ? "with its last cycle repeated it satisfies the formula"
+                                      : "no completed cycle satisfies the formula when repeated"));
+  for (const auto& v : r.violations) {
+    add(std::snprintf(line, sizeof line, "violation at %.2f s: ", v.t));
+    out += v.what + "\n";
+  }
+  return out;
+}
+
+}  // namespace ltl2cbf::sim
