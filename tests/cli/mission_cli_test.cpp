@@ -218,6 +218,12 @@ TEST(Cli, BadValuesAreUsageErrors) {
     EXPECT_EQ(r.err.rfind("ltl2cbf: error: ", 0), 0u) << args << ": " << r.err;
     EXPECT_EQ(r.out, "") << args;
   }
+  EXPECT_EQ(run_in(root, "simulate paper.ltl --cycles 1e3").err.rfind(
+                "ltl2cbf: error: --cycles: expected a whole number, not '1e3'", 0),
+            0u);
+  EXPECT_EQ(run_in(root, "simulate paper.ltl --cycles 0x10").status, 1);
+  EXPECT_EQ(run_in(root, "simulate paper.ltl --dt 0.01x").err.rfind("ltl2cbf: error: --dt: expected a number, not '0.01x'", 0),
+            0u);
 }
 
 TEST(Cli, OutputThatCannotBeWrittenIsAnError) {

@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 
 #include "commands.hpp"
 #include "ltl2cbf/figures/figures.hpp"
@@ -20,6 +21,21 @@ struct Options {
 
 }  // namespace
 
+// "3", not "3.5", "1e3" or "0x3": what a user means by a count.
+const CLI::Validator kWholeNumber(
+    [](std::string& s) {
+      const bool digits = !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+      return digits ? std::string() : "expected a whole number, not '" + s + "'";
+    },
+    "");
+const CLI::Validator kNumber(
+    [](std::string& s) {
+      char* end = nullptr;
+      (void)std::strtod(s.c_str(), &end);
+      return !s.empty() && end == s.c_str() + s.size() ? std::string() : "expected a number, not '" + s + "'";
+    },
+    "");
+
 Command add_simulate(CLI::App& app) {
   auto* cmd = app.add_subcommand("simulate", "run a mission's plan in closed loop and check the trace");
   auto o = std::make_shared<Options>();
@@ -27,12 +43,15 @@ Command add_simulate(CLI::App& app) {
       ->required();
   cmd->add_option("--cycles", o->cycles, "stop after K completed cycles (default 3)")
       ->type_name("K")
+      ->check(kWholeNumber)
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--time", o->time, "stop after T seconds (default: from the plan's time bounds)")
       ->type_name("T")
+      ->check(kNumber)
       ->check(CLI::Range(1e-3, 1e7));
   cmd->add_option("--dt", o->dt, "control period in seconds (default: the mission's dt)")
       ->type_name("DT")
+      ->check(kNumber)
       ->check(CLI::Range(1e-5, 10.0));
   cmd->add_option("--csv", o->csv, "every step: time, poses, active problem, every h, QP status")->type_name("FILE");
   cmd->add_option("--figures", o->figures, "P_trajectories.{svg,png} (Fig. 1) and P_barriers.{svg,png} (Fig. 2)")
