@@ -197,7 +197,7 @@ class Reader {
     }
     read_formula(r, out.mission);
     read_plan(r, out.mission, out.plan);
-    return std::move(out);
+    return out;
   }
 
  private:
