@@ -16,6 +16,18 @@ std::string text(double v) { return short_text(v); }
 
 }  // namespace
 
+Eigenvalues eigenvalues(const std::array<double, 4>& P) {
+  const double mean = 0.5 * P[0] + 0.5 * P[3], half = std::hypot(0.5 * P[0] - 0.5 * P[3], P[1]);
+  return {mean - half, mean + half};
+}
+
+bool finite_with_gradient(const Expression& h, const std::vector<double>& x) {
+  if (!std::isfinite(h.evaluate(x))) return false;
+  for (std::size_t v = 0; v < x.size(); ++v)
+    if (h.depends_on(static_cast<int>(v)) && !std::isfinite(h.derivative(static_cast<int>(v)).evaluate(x))) return false;
+  return true;
+}
+
 double min_feature(const Workspace& w) { return kMinFeatureRatio * std::max(w.xmax - w.xmin, w.ymax - w.ymin); }
 
 std::optional<MissionProblem> check_mission(const Mission& m) {
@@ -53,9 +65,9 @@ std::optional<MissionProblem> check_mission(const Mission& m) {
         for (double v : r.P)
           if (!std::isfinite(v)) return MissionProblem{at + "/P", "must be finite"};
         if (r.P[1] != r.P[2]) return MissionProblem{at + "/P", "must be symmetric"};
-        const double mean = 0.5 * r.P[0] + 0.5 * r.P[3], half = std::hypot(0.5 * r.P[0] - 0.5 * r.P[3], r.P[1]);
-        if (!(mean - half > 0)) return MissionProblem{at + "/P", "must be positive definite"};
-        if (!(1 / std::sqrt(mean + half) >= small))
+        const Eigenvalues e = eigenvalues(r.P);
+        if (!(e.smallest > 0)) return MissionProblem{at + "/P", "must be positive definite"};
+        if (!(1 / std::sqrt(e.largest) >= small))
           return MissionProblem{at + "/P", "its smallest semi-axis is below " + text(small) + " (1e-6 of the workspace)"};
         break;
       }
@@ -95,11 +107,7 @@ std::optional<MissionProblem> check_mission(const Mission& m) {
   }
   const std::vector<double> x0 = barrier::start_state(m);
   for (std::size_t i = 0; i < m.constraints.size(); ++i) {
-    const Expression& h = m.constraints[i].h;
-    bool finite = std::isfinite(h.evaluate(x0));
-    for (std::size_t v = 0; v < x0.size() && finite; ++v)
-      if (h.depends_on(static_cast<int>(v))) finite = std::isfinite(h.derivative(static_cast<int>(v)).evaluate(x0));
-    if (!finite)
+    if (!finite_with_gradient(m.constraints[i].h, x0))
       return MissionProblem{"constraints/" + std::to_string(i),
                             "the constraint or its gradient is not finite at the agents' start positions"};
   }

@@ -423,8 +423,7 @@ class Resolver {
         if (std::abs(r.P[1] - r.P[2]) > 1e-12 * (std::abs(r.P[1]) + std::abs(r.P[2]) + 1))
           return error(mv.span, "the matrix P must be symmetric");
         // P's eigenvalues, without forming the determinant (which overflows for large entries).
-        const double mean = 0.5 * r.P[0] + 0.5 * r.P[3], half = std::hypot(0.5 * r.P[0] - 0.5 * r.P[3], r.P[1]);
-        const double smallest = mean - half, largest = mean + half;
+        const auto [smallest, largest] = eigenvalues(r.P);
         const double det = r.P[0] * r.P[3] - r.P[1] * r.P[2];
         if (!(smallest > 0))
           return error(mv.span, "the matrix P is not positive definite (" +
@@ -543,12 +542,9 @@ class Resolver {
     // A constraint that is not finite where the robots start (a division by
     // zero, a root of a negative number) has no barrier function there.
     const std::vector<double> x0 = barrier::start_state(m_);
-    double worst = c.h.evaluate(x0);
-    for (std::size_t v = 0; v < x0.size() && std::isfinite(worst); ++v)
-      if (c.h.depends_on(static_cast<int>(v))) worst = c.h.derivative(static_cast<int>(v)).evaluate(x0);
-    if (!std::isfinite(worst))
+    if (!finite_with_gradient(c.h, x0))
       return error(st.expression.span, "constraint '" + c.name + "' or its gradient is not finite at the agents' start "
-                                       "positions (" + fmt(worst) + "): a barrier function must be smooth there");
+                                       "positions (" + fmt(c.h.evaluate(x0)) + "): a barrier function must be smooth there");
     constraint_index_[c.name] = static_cast<int>(m_.constraints.size());
     m_.constraints.push_back(std::move(c));
   }

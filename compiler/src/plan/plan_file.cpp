@@ -190,6 +190,7 @@ class Reader {
                    std::to_string(kPlanVersion) + "); compile the mission again");
     PlanFile out;
     read_mission(r["mission"], out.mission);
+    // Values: every range, size, convexity and placement, as for mission files.
     if (auto problem = mission::check_mission(out.mission)) {
       Node at = r["mission"];
       at.path += "/" + problem->where;
@@ -208,8 +209,6 @@ class Reader {
     wx.size(2, 2);
     wy.size(2, 2);
     m.workspace = {wx.at(0).number(), wx.at(1).number(), wy.at(0).number(), wy.at(1).number()};
-    if (!(m.workspace.xmin < m.workspace.xmax)) wx.fail("expected min < max");
-    if (!(m.workspace.ymin < m.workspace.ymax)) wy.fail("expected min < max");
     const Node p = n["parameters"];
     m.params.gamma = p["gamma"].positive();
     m.params.rho = p["rho"].number();
@@ -227,7 +226,6 @@ class Reader {
       else if (dyn == "unicycle") ag.dynamics = mission::Dynamics::Unicycle;
       else a["dynamics"].fail("expected \"single_integrator\" or \"unicycle\", found \"" + dyn + "\"");
       ag.start = a["start"].point();
-      if (!m.workspace.contains(ag.start)) a["start"].fail("the start is outside the workspace");
       if (ag.dynamics == mission::Dynamics::Unicycle) {
         ag.heading = a["heading"].number();
         ag.projection_distance = a["projection_distance"].positive();
@@ -275,8 +273,6 @@ class Reader {
         P.size(2, 2);
         const auto row0 = P.at(0).point(), row1 = P.at(1).point();
         r.P = {row0.x, row0.y, row1.x, row1.y};
-        if (r.P[1] != r.P[2]) P.fail("expected a symmetric matrix");
-        if (!(r.P[0] > 0 && r.P[0] * r.P[3] - r.P[1] * r.P[2] > 0)) P.fail("expected a positive definite matrix");
         break;
       }
       case Region::Shape::Box:
@@ -284,18 +280,11 @@ class Reader {
         const Node v = n["vertices"];
         const std::size_t k = v.size(r.shape == Region::Shape::Box ? 4 : 3, r.shape == Region::Shape::Box ? 4 : 1000);
         for (std::size_t i = 0; i < k; ++i) r.vertices.push_back(v.at(i).point());
-        // Strictly convex and counter-clockwise, as the resolver leaves them.
-        for (std::size_t i = 0; i < k; ++i) {
-          const auto a = r.vertices[i], b = r.vertices[(i + 1) % k], c = r.vertices[(i + 2) % k];
-          if (!((b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x) > 0))
-            v.at((i + 1) % k).fail("the polygon is not strictly convex and counter-clockwise at this vertex");
-        }
         break;
       }
       case Region::Shape::HalfPlane: {
         r.normal = n["normal"].point();
         r.offset = n["offset"].number();
-        if (std::abs(std::hypot(r.normal.x, r.normal.y) - 1) > 1e-9) n["normal"].fail("expected a unit vector");
         break;
       }
     }

@@ -5,7 +5,9 @@
 // missions that pass it.
 #pragma once
 
+#include <array>
 #include <optional>
+#include <vector>
 #include <string>
 
 #include "ltl2cbf/mission/mission.hpp"
@@ -23,6 +25,15 @@ inline constexpr double kMinProjection = 1e-4, kMaxProjection = 1;  ///< m, a un
 
 /// The smallest radius, semi-axis, box side or polygon edge in `workspace`.
 double min_feature(const Workspace& workspace);
+
+/// The eigenvalues of a symmetric 2×2 P (row-major), computed without forming
+/// the determinant, which overflows for large entries.
+struct Eigenvalues {
+  double smallest = 0, largest = 0;
+};
+Eigenvalues eigenvalues(const std::array<double, 4>& P);
+/// Whether `h` and its gradient are finite at `x`.
+bool finite_with_gradient(const Expression& h, const std::vector<double>& x);
 
 /// What is wrong with a mission, if anything: `where` is "parameters/gamma",
 /// "agents/0/start", "regions/2", "constraints/0" (a JSON path below /mission).
