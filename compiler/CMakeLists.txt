@@ -17,6 +17,7 @@ add_library(ltl2cbf_compiler STATIC
   src/mission/expression.cpp
   src/mission/resolve.cpp
   src/mission/limits.cpp
+  src/mission/robotarium.cpp
   src/barrier/state_layout.cpp
   src/barrier/region_barrier.cpp
   src/barrier/proposition_barrier.cpp

@@ -23,7 +23,7 @@ ltl2cbf_test(automata_tests
   automata/translate_test.cpp automata/hoa_test.cpp)
 # The generated paper headers, built with the firmware's flags.
 add_library(generated_paper_firmware STATIC emit/generated_paper_firmware.cpp)
-target_include_directories(generated_paper_firmware PRIVATE ${PROJECT_SOURCE_DIR}/generated/paper)
+target_include_directories(generated_paper_firmware PRIVATE ${PROJECT_SOURCE_DIR}/generated/paper ${PROJECT_SOURCE_DIR}/runtime/include)
 set_target_properties(generated_paper_firmware PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
 target_compile_options(generated_paper_firmware PRIVATE -fno-exceptions -fno-rtti -Wall -Wextra -Werror)
 

@@ -1,5 +1,6 @@
 /* QEMU mps2-an386 (Cortex-M4F): 4 MiB SSRAM at 0x00000000 holds the code
-   ("flash"), 4 MiB at 0x20000000 the data and a 6 KiB stack (the high-water mark is ~3.3 KiB). */
+   ("flash"), 4 MiB at 0x20000000 the data and a 7 KiB stack (the high-water mark is ~5.8 KiB: the executor,
+   with its collision and speed rows, lives on it). */
 MEMORY
 {
   FLASH (rx)  : ORIGIN = 0x00000000, LENGTH = 4M
@@ -32,7 +33,7 @@ SECTIONS
   .stack (NOLOAD) : {
     . = ALIGN(8);
     _stack_bottom = .;
-    . = . + 6K;
+    . = . + 7K;
     _stack_top = .;
   } > RAM
 }

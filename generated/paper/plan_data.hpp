@@ -6,67 +6,49 @@
 #include <cmath>
 #include <cstddef>
 
+#include "ltl2cbf_rt/plan_types.hpp"
 #include "plan_config.hpp"
 
 namespace ltl2cbf::generated::paper {
 
 // Formula: G(F((r1.A & r2.B) & F(r1.C & r2.C))) & G(link & !r1.O & !r2.O)
 
-struct Parameters {
-  double gamma, rho, epsilon, alpha, dt;
-};
-inline constexpr Parameters kParameters = {/*gamma=*/1.0, /*rho=*/0.5, /*epsilon=*/0.01, /*alpha=*/1.0, /*dt=*/0.01};
+using ltl2cbf::rt::Dynamics;
+using ltl2cbf::rt::Formulation;
 
-struct Workspace {
-  double xmin, xmax, ymin, ymax;
-};
-inline constexpr Workspace kWorkspace = {-1.6, 1.6, -1.0, 1.0};
+inline constexpr ltl2cbf::rt::Parameters kParameters = {/*gamma=*/1.0, /*rho=*/0.5, /*epsilon=*/0.01, /*alpha=*/1.0, /*dt=*/0.01,
+    /*visit_margin=*/0.02, /*collision_margin=*/0.005, /*collisions=*/true, Formulation::kPaper};
 
-enum class Dynamics { kSingleIntegrator, kUnicycle };
-struct Agent {
-  Dynamics dynamics;
-  double x0, y0, heading;
-  double max_speed;  // < 0: none
-  double projection_distance;
-};
-inline constexpr Agent kAgents[kNumAgents] = {
-    {Dynamics::kSingleIntegrator, -1.3, -0.5, 0.0, -1.0, 0.05},  // r1
-    {Dynamics::kSingleIntegrator, -1.0, -0.6, 0.0, -1.0, 0.05},  // r2
+inline constexpr ltl2cbf::rt::Workspace kWorkspace = {-1.6, 1.6, -1.0, 1.0};
+
+/// dynamics, start (x, y, heading), max_speed (< 0: none), projection distance, body radius and offset,
+/// clearance radius (the body around the controlled point).
+inline constexpr ltl2cbf::rt::Agent kAgents[kNumAgents] = {
+    {Dynamics::kSingleIntegrator, -1.3, -0.5, 0.0, -1.0, 0.05, 0.0, 0.0, 0.0},  // r1
+    {Dynamics::kSingleIntegrator, -1.0, -0.6, 0.0, -1.0, 0.05, 0.0, 0.0, 0.0},  // r2
 };
 
 /// Proposition i is `agent in region` (constraint < 0) or a global constraint (agent, region < 0).
 struct Proposition {
   int agent, region, constraint;
+  double visit_level, avoid_level;
 };
 inline constexpr Proposition kPropositions[kNumPropositions] = {
-    {0, 0, -1},  // r1.A
-    {1, 1, -1},  // r2.B
-    {0, 2, -1},  // r1.C
-    {1, 2, -1},  // r2.C
-    {-1, -1, 0},  // link
-    {0, 3, -1},  // r1.O
-    {1, 3, -1},  // r2.O
+    {0, 0, -1, 0.24888888888888883, -0.01},  // r1.A
+    {1, 1, -1, 0.24888888888888883, -0.01},  // r2.B
+    {0, 2, -1, 0.18999999999999995, -0.01},  // r1.C
+    {1, 2, -1, 0.18999999999999995, -0.01},  // r2.C
+    {-1, -1, 0, 0.001, -0.01},  // link
+    {0, 3, -1, 0.12888888888888883, -0.01},  // r1.O
+    {1, 3, -1, 0.12888888888888883, -0.01},  // r2.O
 };
 
-/// sense +1: h_i >= 0 must hold or become true; -1: -h_i - epsilon >= 0 (Remark 2).
-struct Literal {
-  unsigned char proposition;
-  signed char sense;
-};
-/// R_j = (Σ_j, Γ_j): reach every goal literal (Theorem 1's composite row) while keeping every safe
-/// literal (finite-time invariance, constraint (19)). time_bound: Theorem 1's bound from the worst
-/// start in the workspace (s).
-struct Problem {
-  std::size_t goal_count;
-  Literal goal[kMaxGoals];
-  std::size_t safe_count;
-  Literal safe[kMaxSafe];
-  double time_bound;
-};
+/// R_j = (Σ_j, Γ_j), literals {proposition, sense}, Theorem 1's time bound (s) and the reach row's rate.
+using Problem = ltl2cbf::rt::Problem<kMaxGoals, kMaxSafe>;
 inline constexpr Problem kProblems[kNumProblems] = {
-    {2, {{0, 1}, {1, 1}}, 3, {{4, 1}, {5, -1}, {6, -1}}, 390.33333333333337},
-    {2, {{2, 1}, {3, 1}}, 3, {{4, 1}, {5, -1}, {6, -1}}, 182.49999999999997},
-    {2, {{0, 1}, {1, 1}}, 3, {{4, 1}, {5, -1}, {6, -1}}, 390.33333333333337},
+    {2, {{0, 1}, {1, 1}}, 3, {{4, 1}, {5, -1}, {6, -1}}, 390.33333333333337, 1.0},
+    {2, {{2, 1}, {3, 1}}, 3, {{4, 1}, {5, -1}, {6, -1}}, 182.49999999999997, 1.0},
+    {2, {{0, 1}, {1, 1}}, 3, {{4, 1}, {5, -1}, {6, -1}}, 390.33333333333337, 1.0},
 };
 
 // --- Barrier functions --------------------------------------------------------
@@ -81,6 +63,7 @@ inline void grad_h_A(const double* p, double* g) {
   g[0] = -(22.22222222222222 * dx);
   g[1] = -(88.88888888888889 * dy);
 }
+inline double margin_h_A(bool inside, const double*, double reach) { return inside ? 44.44444444444444 * reach * reach : 0.0; }
 
 /// Region B: h = 1 - (p - c)' P (p - c).
 inline double h_B(const double* p) {
@@ -92,6 +75,7 @@ inline void grad_h_B(const double* p, double* g) {
   g[0] = -(22.22222222222222 * dx);
   g[1] = -(88.88888888888889 * dy);
 }
+inline double margin_h_B(bool inside, const double*, double reach) { return inside ? 44.44444444444444 * reach * reach : 0.0; }
 
 /// Region C: h = 1 - (p - c)' P (p - c).
 inline double h_C(const double* p) {
@@ -103,6 +87,7 @@ inline void grad_h_C(const double* p, double* g) {
   g[0] = -(12.499999999999998 * dx);
   g[1] = -(49.99999999999999 * dy);
 }
+inline double margin_h_C(bool inside, const double*, double reach) { return inside ? 24.999999999999996 * reach * reach : 0.0; }
 
 /// Region O: h = 1 - (p - c)' P (p - c).
 inline double h_O(const double* p) {
@@ -114,6 +99,7 @@ inline void grad_h_O(const double* p, double* g) {
   g[0] = -(22.22222222222222 * dx);
   g[1] = -(16.326530612244902 * dy);
 }
+inline double margin_h_O(bool inside, const double*, double reach) { return inside ? 11.11111111111111 * reach * reach : 0.0; }
 
 /// Constraint link, over the stacked state x.
 inline double h_link(const double* x) { return (((((x[2]) + (0.8)) * ((x[2]) + (0.8))) + (0.2)) - (((x[2]) - (x[0])) * ((x[2]) - (x[0])))) - (((x[3]) - (x[1])) * ((x[3]) - (x[1]))); }
@@ -154,6 +140,20 @@ inline void proposition_gradient(std::size_t i, const double* x, double* g) {
   }
 }
 
+/// The sampled-data margin of proposition i's literal at x (region_barrier.hpp: sampled_margin).
+inline double proposition_margin(std::size_t i, bool inside, const double* x, double reach) {
+  switch (i) {
+    case 0: return margin_h_A(inside, x + 0, reach);
+    case 1: return margin_h_B(inside, x + 2, reach);
+    case 2: return margin_h_C(inside, x + 0, reach);
+    case 3: return margin_h_C(inside, x + 2, reach);
+    case 4: return 5.291502622129181 * reach * reach;  // ½·‖∇²h‖·agents
+    case 5: return margin_h_O(inside, x + 0, reach);
+    case 6: return margin_h_O(inside, x + 2, reach);
+    default: return 0.0;
+  }
+}
+
 /// Everything above as one type, the template argument of the runtime's Executor.
 struct Plan {
   static constexpr std::size_t kNumAgents = ltl2cbf::generated::paper::kNumAgents;
@@ -168,14 +168,19 @@ struct Plan {
   static constexpr std::size_t num_agents() { return kNumAgents; }
   static constexpr std::size_t num_problems() { return kNumProblems; }
   static constexpr std::size_t first_cycle_problem() { return kFirstCycleProblem; }
-  static const Parameters& parameters() { return kParameters; }
-  static const Workspace& workspace() { return kWorkspace; }
-  static const Agent& agent(std::size_t i) { return kAgents[i]; }
   static bool is_region(std::size_t i) { return kPropositions[i].region >= 0; }
   static std::size_t agent_of(std::size_t i) { return static_cast<std::size_t>(kPropositions[i].agent); }
   static const Problem& problem(std::size_t j) { return kProblems[j]; }
   static double value(std::size_t i, const double* x) { return proposition_value(i, x); }
   static void gradient(std::size_t i, const double* x, double* g) { proposition_gradient(i, x, g); }
+  static double visit_level(std::size_t i) { return kPropositions[i].visit_level; }
+  static double avoid_level(std::size_t i) { return kPropositions[i].avoid_level; }
+  static double sampled_margin(std::size_t i, bool inside, const double* x, double reach) {
+    return proposition_margin(i, inside, x, reach);
+  }
+  static const ltl2cbf::rt::Parameters& parameters() { return kParameters; }
+  static const ltl2cbf::rt::Workspace& workspace() { return kWorkspace; }
+  static const ltl2cbf::rt::Agent& agent(std::size_t i) { return kAgents[i]; }
 };
 
 }  // namespace ltl2cbf::generated::paper

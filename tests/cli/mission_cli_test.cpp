@@ -173,7 +173,7 @@ TEST(SimulateCli, StallIsAFailureWithAReason) {
   const Result r = run_in(std::string(LTL2CBF_SPECS), "simulate patrol.ltl --cycles 1");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("violation at"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("stalled in problem R"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("stalled: the composite progress"), std::string::npos) << r.out;
 }
 
 TEST(SimulateCli, BadOptions) {

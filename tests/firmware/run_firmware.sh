@@ -31,5 +31,5 @@ stack=$(awk '/^stack_high_water_bytes/ { print $2 }' "$build/firmware.out")
 echo "firmware matches the host run:"
 summary "$build/firmware.out" | sed 's/^/  /'
 echo "flash (text + data): $((text + data)) bytes"
-echo "RAM (data + bss, with its 6 KiB stack): $((data + bss)) bytes; stack high-water $stack bytes"
+echo "RAM (data + bss, with its 7 KiB stack): $((data + bss)) bytes; stack high-water $stack bytes"
 grep '^instructions_per_step' "$build/firmware.out" | sed 's/^/  /'

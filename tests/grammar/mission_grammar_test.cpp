@@ -22,14 +22,14 @@ TEST(MissionGrammar, PaperSpec) {
   MissionAst ast;
   LtlSyntaxError error;
   ASSERT_TRUE(parse_mission(text, ast, error)) << error.message << " at " << error.begin;
-  ASSERT_EQ(ast.statements.size(), 15u);
+  ASSERT_EQ(ast.statements.size(), 16u);
   const Statement& ws = ast.statements[0];
   EXPECT_EQ(ws.kind, Statement::Kind::Workspace);
   ASSERT_EQ(ws.clauses.size(), 1u);
   EXPECT_EQ(ws.clauses[0].key, "box");
   ASSERT_EQ(ws.clauses[0].values.size(), 2u);
   EXPECT_EQ(ws.clauses[0].values[1].numbers, (std::vector<double>{-1.0, 1.0}));
-  const Statement& r1 = ast.statements[7];
+  const Statement& r1 = ast.statements[8];
   EXPECT_EQ(r1.kind, Statement::Kind::Agent);
   EXPECT_EQ(r1.name, "r1");
   EXPECT_EQ(r1.type, "single_integrator");
@@ -38,10 +38,10 @@ TEST(MissionGrammar, PaperSpec) {
   ASSERT_EQ(r1.clauses[0].values.size(), 1u);
   EXPECT_EQ(r1.clauses[0].values[0].kind, Value::Kind::Point);
   EXPECT_EQ(r1.clauses[0].values[0].numbers, (std::vector<double>{-1.3, -0.5}));
-  const Statement& a = ast.statements[9];
+  const Statement& a = ast.statements[10];
   EXPECT_EQ(a.type, "ellipse");
   EXPECT_EQ(text_of(text, a.clauses[1].span), "axes (0.3, 0.15)");
-  const Statement& link = ast.statements[13];
+  const Statement& link = ast.statements[14];
   EXPECT_EQ(link.kind, Statement::Kind::Constraint);
   EXPECT_EQ(link.expression.kind, Expr::Kind::Subtract);  // lhs - 0
   const Statement& spec = ast.statements.back();

@@ -31,7 +31,7 @@ TEST(PlanFile, DeterministicAndVersioned) {
   const std::string a = compile_to_json("paper.ltl");
   const std::string b = compile_to_json("paper.ltl");
   EXPECT_EQ(a, b);
-  EXPECT_NE(a.find("\"schema\": \"ltl2cbf-plan\",\n  \"version\": 2,"), std::string::npos);
+  EXPECT_NE(a.find("\"schema\": \"ltl2cbf-plan\",\n  \"version\": 3,"), std::string::npos);
   EXPECT_NE(a.find("\"formula\": \"G(F((r1.A & r2.B) & F(r1.C & r2.C))) & G(link & !r1.O & !r2.O)\""),
             std::string::npos);
   EXPECT_NE(a.find("\"lasso\": {"), std::string::npos);
@@ -99,7 +99,7 @@ TEST(PlanFile, BadFilesNameThePathAndWhatWasExpected) {
       {good.substr(0, good.size() / 2), "plan.json:"},
       {good.substr(0, good.size() / 2), "error: cannot read plan 'plan.json': invalid JSON"},
       {"[1, 2]", "plan.json: error: at /: expected a plan object, found an array"},
-      {edit("\"version\": 2", "\"version\": 1"), "at /version: schema version 1 is not supported (this ltl2cbf reads version 2)"},
+      {edit("\"version\": 3", "\"version\": 1"), "at /version: schema version 1 is not supported (this ltl2cbf reads version 3)"},
       {edit("\"schema\": \"ltl2cbf-plan\"", "\"schema\": \"other\""), "at /schema: expected \"ltl2cbf-plan\""},
       {edit("\"gamma\": 1.0,\n      \"rho\"", "\"gamma\": \"fast\",\n      \"rho\""),
        "at /mission/parameters/gamma: expected a number, found a string"},

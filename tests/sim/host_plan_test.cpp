@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <memory>
+
 #include <random>
 
 #include "ltl2cbf_rt/executor.hpp"
@@ -61,40 +64,122 @@ TEST(HostPlan, TablesFollowThePlan) {
 }
 
 // The executor on hand-made situations.
+struct HandMade {
+  testing::CompiledSpec c;
+  std::unique_ptr<HostPlan> plan;
+  std::unique_ptr<rt::Executor<HostPlan>> exec;
+};
+HandMade hand_made(const std::string& text) {
+  HandMade h{testing::compile_mission_text("t.ltl", text), nullptr, nullptr};
+  if (!h.c.plan) return h;
+  h.plan = std::make_unique<HostPlan>(*h.c.m.mission, *h.c.plan, 0.01);
+  h.exec = std::make_unique<rt::Executor<HostPlan>>(*h.plan);
+  return h;
+}
 TEST(Executor, SpeedLimitsRelaxTheReachRowNotSafety) {
-  // One robot far from its goal with a tight speed bound: Theorem 1's row
-  // asks for dh/dt ≥ γ = 1, but |∇h| = 600 and |u| ≤ 1e-4 give at most 0.06,
-  // so the row is relaxed; the bound and the safety rows hold.
-  auto c = testing::compile_mission_text("t.ltl",
-                                      "workspace [-2, 2] x [-2, 2]\nagent a single_integrator at (-1.5, 0) speed 0.0001\n"
-                                      "region G circle center (1.5, 0) radius 0.1\nregion O circle center (0, 1) radius 0.3\n"
-                                      "spec: F a.G & G !a.O\n");
-  ASSERT_TRUE(c.plan);
-  const HostPlan plan(*c.m.mission, *c.plan, 0.01);
-  rt::Executor<HostPlan> exec(plan);
+  // The paper's formulation: one robot far from its goal with a tight speed
+  // bound: Theorem 1's row asks for dh/dt ≥ γ = 1, but |∇h| = 600 and
+  // |u| ≤ 1e-4 give at most 0.06, so the row is relaxed; safety holds.
+  HandMade h = hand_made(
+      "workspace [-2, 2] x [-2, 2]\nparam formulation = paper\n"
+      "agent a single_integrator at (-1.5, 0) speed 0.0001\n"
+      "region G circle center (1.5, 0) radius 0.1\nregion O circle center (0, 1) radius 0.3\n"
+      "spec: F a.G & G !a.O\n");
+  ASSERT_TRUE(h.exec);
+  auto& exec = *h.exec;
   double x[2] = {-1.5, 0}, u[2];
   const rt::StepStatus s = exec.step(x, u);
   EXPECT_EQ(s, rt::StepStatus::kReachRelaxed);
-  EXPECT_LE(std::abs(u[0]), 1e-4 + 1e-15);
+  EXPECT_LE(std::hypot(u[0], u[1]), 1e-4 + 1e-15);  // the speed is a norm
   EXPECT_GT(u[0], 0.0);  // still towards the goal
 }
 
-TEST(Executor, ConflictingSafetyIsReportedAndStops) {
-  // "out" (a.x ≤ −1) and the workspace (a.x ≥ −1) leave only a line; with
-  // the sampling margin, their invariance rows conflict at the boundary.
-  auto c = testing::compile_mission_text("t.ltl",
-                                      "workspace [-1, 1] x [-1, 1]\nagent a single_integrator at (-1, -1)\n"
-                                      "region G circle center (0.5, 0.5) radius 0.1\n"
-                                      "constraint out: -1 - a.x >= 0\n"  // a.x ≤ −1: only the boundary
-                                      "spec: F a.G & G out\n");
-  ASSERT_TRUE(c.plan);
-  const HostPlan plan(*c.m.mission, *c.plan, 0.01);
-  rt::Executor<HostPlan> exec(plan);
+TEST(Executor, DistanceFormulationMovesAtTheRobotsSpeed) {
+  // The same robot at 0.2 m/s: γ_j comes from the speed, so nothing is
+  // relaxed, and the default nominal input heads for the goal at full speed
+  // (within the octagon inscribed in the speed disc).
+  HandMade h = hand_made(
+      "workspace [-2, 2] x [-2, 2]\nagent a single_integrator at (-1.5, 0) speed 0.2\n"
+      "region G circle center (1.5, 0) radius 0.1\nregion O circle center (0, 1) radius 0.3\n"
+      "spec: F a.G & G !a.O\n");
+  ASSERT_TRUE(h.exec);
+  auto& exec = *h.exec;
+  double x[2] = {-1.5, 0}, u[2];
+  EXPECT_EQ(exec.step(x, u), rt::StepStatus::kTracking);
+  const double facet = std::cos(std::acos(-1.0) / 8);  // the octagon's facet lies across the x axis
+  EXPECT_NEAR(u[0], 0.2 * facet, 1e-9);
+  EXPECT_NEAR(u[1], 0.0, 1e-9);
+  // Diagonally the octagon allows 0.2·cos(π/8) at a facet's middle, never more than 0.2.
+  double y[2] = {1.5 - 1.0, -1.0};
+  exec.step(y, u);
+  EXPECT_LE(std::hypot(u[0], u[1]), 0.2 + 1e-12);
+  EXPECT_GE(std::hypot(u[0], u[1]), 0.2 * 0.9238 - 1e-9);
+}
+
+TEST(Executor, EachAgentHasItsOwnSpeed) {
+  HandMade h = hand_made(
+      "workspace [-2, 2] x [-2, 2]\nagent a single_integrator at (-1.5, 0) speed 0.1\n"
+      "agent b single_integrator at (-1.5, 1) speed 0.3\nagent c single_integrator at (-1.5, -1)\n"
+      "region G box x [1, 1.8] y [-1.8, 1.8]\n"
+      "spec: F (a.G & b.G & c.G)\n");
+  ASSERT_TRUE(h.exec);
+  auto& exec = *h.exec;
+  double x[6] = {-1.5, 0, -1.5, 1, -1.5, -1}, u[6];
+  exec.step(x, u);
+  const double facet = std::cos(std::acos(-1.0) / 8);  // the octagon's facet lies across the x axis
+  EXPECT_NEAR(std::hypot(u[0], u[1]), 0.1 * facet, 1e-9);
+  EXPECT_NEAR(std::hypot(u[2], u[3]), 0.3 * facet, 1e-9);
+  // No bound declared: the nominal speed is γ (1 m/s), unlimited by the others.
+  EXPECT_NEAR(std::hypot(u[4], u[5]), 1.0, 1e-9);
+}
+
+TEST(Executor, ConflictingSafetyRecoversWithBodiesFirst) {
+  // "out" (a.x ≤ −1) and the workspace (a.x ≥ −1) leave only a line; at
+  // x = −1 + 1e-9 "out" asks to move left, the workspace forbids it. The
+  // recovery keeps the body row (the workspace) and relaxes "out".
+  HandMade h = hand_made(
+      "workspace [-1, 1] x [-1, 1]\nagent a single_integrator at (-1, -1) speed 0.5\n"
+      "region G circle center (0.5, 0.5) radius 0.1\n"
+      "constraint out: -1 - a.x >= 0\n"  // a.x ≤ −1: only the boundary
+      "spec: F a.G & G out\n");
+  ASSERT_TRUE(h.exec);
+  auto& exec = *h.exec;
   double x[2] = {-1.0 + 1e-9, -1.0}, u[2];
   const rt::StepStatus s = exec.step(x, u);
-  EXPECT_EQ(s, rt::StepStatus::kSafetyInfeasible);
-  EXPECT_EQ(u[0], 0.0);
-  EXPECT_EQ(u[1], 0.0);
+  EXPECT_EQ(s, rt::StepStatus::kSafetyRelaxed);
+  EXPECT_GE(x[0] + 0.01 * u[0], -1.0 - 1e-12);  // the body stays in the workspace
+}
+
+TEST(Executor, ASamplingDipNoLongerFreezesTheTeam) {
+  // A coarse sample left the robot 1 cm past "band" (x ≤ 0.8). Recovering at
+  // γ|ℓ|^ρ = 10 m/s is beyond its 0.2 m/s: the rows conflict. The old
+  // executor returned u = 0 (kSafetyInfeasible) and, the state never
+  // changing, stayed frozen for the rest of the run. Now the least-violation
+  // input drives it back at its speed and tracking resumes.
+  HandMade h = hand_made(
+      "workspace [-1, 1] x [-1, 1]\nparam gamma = 100\n"
+      "agent a single_integrator at (0, 0) speed 0.2\n"
+      "region G circle center (0.5, 0.5) radius 0.1\n"
+      "constraint band: 0.8 - a.x >= 0\n"
+      "spec: F a.G & G band\n");
+  ASSERT_TRUE(h.exec);
+  auto& exec = *h.exec;
+  double x[2] = {0.81, 0.0}, u[2];
+  int relaxed = 0, frozen = 0, step = 0;
+  rt::StepStatus s = exec.step(x, u);
+  EXPECT_EQ(s, rt::StepStatus::kSafetyRelaxed);
+  EXPECT_LT(u[0], -0.15);  // back, at about its speed
+  for (; step < 100 && (s == rt::StepStatus::kSafetyRelaxed || step == 0); ++step) {
+    relaxed += s == rt::StepStatus::kSafetyRelaxed;
+    frozen += s == rt::StepStatus::kSafetyInfeasible;
+    x[0] += 0.01 * u[0];
+    x[1] += 0.01 * u[1];
+    s = exec.step(x, u);
+  }
+  EXPECT_EQ(frozen, 0);
+  EXPECT_LE(relaxed, 10) << "0.01 m at 0.2 m/s is 5 steps";
+  EXPECT_NE(s, rt::StepStatus::kSafetyRelaxed);
+  EXPECT_GE(0.8 - x[0], 0.0);  // band holds again
 }
 
 }  // namespace

@@ -26,26 +26,44 @@ TEST(Simulate, PaperThreeCycles) {
   EXPECT_EQ(r.samples.size(), r.steps);
 }
 
-TEST(Simulate, PaperOnRobotariumUnicycles) {
+// The issue's acceptance run: the paper's mission on GRITSbots at the
+// Robotarium's period, checked ten times per period.
+TEST(Simulate, PaperOnRobotariumUnicyclesKeepsEveryGuarantee) {
   Compiled c = compile("paper_unicycles.ltl");
-  const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton);
-  EXPECT_EQ(r.cycles, 3u);
+  ASSERT_DOUBLE_EQ(c.m.mission->params.dt, 0.033);
+  SimulationOptions options;
+  options.cycles = 6;
+  options.max_time = 198;
+  const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton, options);
+  EXPECT_EQ(r.cycles, 6u) << "in " << r.time << " s";
   EXPECT_TRUE(r.ok()) << (r.violations.empty() ? "" : r.violations[0].what);
-  EXPECT_GE(r.min_h[4], 0.0);
+  EXPECT_GE(r.min_h[4], 0.0);  // link, at every sample and between samples
+  EXPECT_LT(r.max_h[5], 0.0);
+  EXPECT_LT(r.max_h[6], 0.0);
+  EXPECT_EQ(r.body_overlap_steps, 0);  // no body in O or outside the workspace
+  EXPECT_EQ(r.collision_steps, 0);
+  EXPECT_GT(r.min_body_gap, 0.0);
+  EXPECT_EQ(r.actuator_exceedances, 0);
+  EXPECT_EQ(r.frozen_steps, 0);
   ASSERT_FALSE(r.samples.empty());
   EXPECT_EQ(r.samples[0].pose.size(), 6u);  // x, y, θ per robot
 }
 
 TEST(Simulate, MonitorCatchesAViolatingPlan) {
-  // A plan whose cycle forgets the obstacle: the robots may cut through O,
-  // and the monitor must say so (or the run must still avoid it by luck).
-  Compiled c = compile("paper.ltl");
+  // A plan that forgets the obstacle on the straight way to the goal: the
+  // robot crosses O, and the monitor must say so.
+  Compiled c = testing::compile_mission_text("wall.ltl", R"(workspace [-2, 2] x [-1, 1]
+agent r single_integrator at (-1.5, 0) speed 0.5
+region A circle center (1.5, 0) radius 0.2
+region O circle center (0, 0) radius 0.3
+spec: F r.A & G !r.O
+)");
+  ASSERT_TRUE(c.plan);
   plan::Plan bad = *c.plan;
   for (auto* list : {&bad.prefix_problems, &bad.cycle_problems})
-    for (auto& p : *list) p.safe = plan::Letter{p.safe.pos, {}};  // drop !r1.O, !r2.O
+    for (auto& p : *list) p.safe = plan::Letter{p.safe.pos, {}};  // drop !r.O
   const SimulationResult r = simulate(*c.m.mission, bad, *c.automaton);
-  const bool entered_obstacle = r.max_h[5] >= 0 || r.max_h[6] >= 0;
-  EXPECT_TRUE(entered_obstacle) << "the straight paths from the start to A and B cross O";
+  EXPECT_GE(r.max_h[1], 0.0) << "the straight path to A crosses O";
   EXPECT_FALSE(r.trace_in_automaton);
   EXPECT_FALSE(r.ok());
 }
@@ -55,7 +73,11 @@ TEST(Simulate, BlockedRobotsAreReportedAsAStall) {
   const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton);
   ASSERT_FALSE(r.ok());
   ASSERT_FALSE(r.violations.empty());
-  EXPECT_EQ(r.violations.back().what.rfind("stalled in problem R", 0), 0u) << r.violations.back().what;
+  EXPECT_EQ(r.violations.back().what.rfind("stalled: ", 0), 0u) << r.violations.back().what;
+  // The report names the problem, the robot and where it is, and what blocks it.
+  EXPECT_NE(r.stall_report.find("problem R"), std::string::npos) << r.stall_report;
+  EXPECT_NE(r.stall_report.find(" at ("), std::string::npos) << r.stall_report;
+  EXPECT_NE(r.stall_report.find("blocked by:"), std::string::npos) << r.stall_report;
 }
 
 }  // namespace
@@ -68,9 +90,9 @@ namespace {
 // violation, or stops with a stall report (robots blocking each other or an
 // obstacle: a deadlock of the CBF-QP, not a wrong answer).
 TEST(Simulate, EverySpecCompletesOrReportsAStall) {
-  const std::vector<std::string> complete = {"paper.ltl", "paper_unicycles.ltl", "prefix.ltl", "reach_avoid.ltl",
-                                             "shapes.ltl", "mutual_exclusion.ltl", "sequencing.ltl"};
-  const std::vector<std::string> stall = {"patrol.ltl", "five_robots.ltl"};
+  const std::vector<std::string> complete = {"paper.ltl",     "paper_unicycles.ltl",  "prefix.ltl",     "reach_avoid.ltl",
+                                             "shapes.ltl",    "mutual_exclusion.ltl", "sequencing.ltl", "five_robots.ltl"};
+  const std::vector<std::string> stall = {"patrol.ltl"};
   for (const auto& spec : complete) {
     Compiled c = compile(spec);
     const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton);
@@ -82,7 +104,7 @@ TEST(Simulate, EverySpecCompletesOrReportsAStall) {
     Compiled c = compile(spec);
     const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton);
     ASSERT_FALSE(r.violations.empty()) << spec;
-    EXPECT_EQ(r.violations.back().what.rfind("stalled in problem R", 0), 0u) << spec << ": " << r.violations.back().what;
+    EXPECT_EQ(r.violations.back().what.rfind("stalled: ", 0), 0u) << spec << ": " << r.violations.back().what;
     EXPECT_TRUE(r.trace_in_automaton) << spec;  // nothing unsafe happened before the stall
     EXPECT_EQ(r.stop_reason, StopReason::kStalled) << spec;
   }

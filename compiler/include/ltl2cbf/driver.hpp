@@ -29,6 +29,8 @@ inline constexpr std::size_t kMaxInputBytes = std::size_t{16} << 20;
 
 struct CompileOptions {
   plan::PlanOptions planning;
+  /// Plan for the Robotarium: mission::as_robotarium (GRITSbots at 0.033 s).
+  bool robotarium = false;
 };
 
 /// What one compilation made. Movable, not copyable; diagnostics point into

@@ -5,6 +5,7 @@
 #include <limits>
 #include <ostream>
 
+#include "ltl2cbf/mission/limits.hpp"
 #include "ltl2cbf/support/number_text.hpp"
 
 namespace ltl2cbf::barrier {
@@ -12,6 +13,17 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 using Shape = Region::Shape;
+using mission::Formulation;
+
+bool is_ellipse(const Region& r) { return r.shape == Shape::Circle || r.shape == Shape::Ellipse; }
+bool distance_ellipse(const Region& r) { return is_ellipse(r) && r.formulation == Formulation::Distance; }
+/// ‖y‖_P = √(yᵀPy) for y = p − c.
+double ellipse_norm(const Region& r, Vec2 p) {
+  const double dx = p.x - r.center.x, dy = p.y - r.center.y;
+  return std::sqrt(std::max(0.0, dx * (r.P[0] * dx + r.P[1] * dy) + dy * (r.P[2] * dx + r.P[3] * dy)));
+}
+/// The smallest semi-axis b = 1/√λmax(P).
+double minor_axis(const Region& r) { return 1 / std::sqrt(mission::eigenvalues(r.P).largest); }
 
 /// Edge e's signed distance at p, positive on the inner (left) side of a
 /// counter-clockwise polygon, and its inward unit normal.
@@ -73,6 +85,7 @@ double value(const Region& r, Vec2 p) {
   switch (r.shape) {
     case Shape::Circle:
     case Shape::Ellipse: {
+      if (r.formulation == Formulation::Distance) return minor_axis(r) * (1 - ellipse_norm(r, p));
       const double dx = p.x - r.center.x, dy = p.y - r.center.y;
       return 1 - (dx * (r.P[0] * dx + r.P[1] * dy) + dy * (r.P[2] * dx + r.P[3] * dy));
     }
@@ -92,6 +105,13 @@ Vec2 gradient(const Region& r, Vec2 p) {
     case Shape::Circle:
     case Shape::Ellipse: {
       const double dx = p.x - r.center.x, dy = p.y - r.center.y;
+      if (r.formulation == Formulation::Distance) {
+        // −b·Py/‖y‖_P; the cone's tip (the centre) gets 0.
+        const double q = ellipse_norm(r, p);
+        if (!(q > 0)) return {0, 0};
+        const double k = -minor_axis(r) / q;
+        return {k * (r.P[0] * dx + r.P[1] * dy), k * (r.P[2] * dx + r.P[3] * dy)};
+      }
       return {-(2 * r.P[0] * dx + (r.P[1] + r.P[2]) * dy), -((r.P[1] + r.P[2]) * dx + 2 * r.P[3] * dy)};
     }
     case Shape::Box:
@@ -123,7 +143,7 @@ Bounds bounds(const Region& r, const Workspace& w) {
   }
   switch (r.shape) {
     case Shape::Circle:
-    case Shape::Ellipse: b.max = 1.0; break;  // at the centre, inside the workspace
+    case Shape::Ellipse: b.max = r.formulation == Formulation::Distance ? minor_axis(r) : 1.0; break;  // at the centre
     case Shape::Box: {
       const double width = r.vertices[1].x - r.vertices[0].x, height = r.vertices[2].y - r.vertices[1].y;
       b.max = 0.5 * std::min(width, height);
@@ -169,21 +189,206 @@ std::vector<Vec2> outline(const Region& r, const Workspace& w) {
   return inner_polygon(r, w, 128);
 }
 
+double level_at_depth(const Region& r, double depth) {
+  if (!is_ellipse(r) || r.formulation == Formulation::Distance) return depth;
+  // {1 − q² ≥ L} is the ellipse scaled by √(1 − L); the scaled ellipse lies
+  // (s − 1)·b outside (or (1 − s)·b inside) the region, b the minor semi-axis.
+  const double s = 1 - depth / minor_axis(r);
+  return s <= 0 ? -std::numeric_limits<double>::infinity() : 1 - s * s;
+}
+
+namespace {
+
+/// Sutherland–Hodgman: the part of convex `poly` where a·p ≤ c.
+std::vector<Vec2> clip(const std::vector<Vec2>& poly, Vec2 a, double c) {
+  std::vector<Vec2> out;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Vec2 p = poly[i], q = poly[(i + 1) % poly.size()];
+    const double fp = c - (a.x * p.x + a.y * p.y), fq = c - (a.x * q.x + a.y * q.y);
+    if (fp >= 0) out.push_back(p);
+    if ((fp >= 0) != (fq >= 0)) {
+      const double t = fp / (fp - fq);
+      out.push_back({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)});
+    }
+  }
+  return out;
+}
+
+double area(const std::vector<Vec2>& poly) {
+  double a = 0;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Vec2 p = poly[i], q = poly[(i + 1) % poly.size()];
+    a += p.x * q.y - q.x * p.y;
+  }
+  return 0.5 * a;
+}
+
+}  // namespace
+
+std::optional<Region> level_set(const Region& r, double level) {
+  Region out = r;
+  switch (r.shape) {
+    case Shape::Circle:
+    case Shape::Ellipse: {
+      // Distance: q ≤ 1 − L/b; paper: q² ≤ 1 − L. P scales by 1/s².
+      const double s2 = r.formulation == Formulation::Distance ? std::pow(1 - level / minor_axis(r), 2) : 1 - level;
+      if (!(s2 > 0) || (r.formulation == Formulation::Distance && !(1 - level / minor_axis(r) > 0))) return std::nullopt;
+      for (double& v : out.P) v /= s2;
+      const double s = std::sqrt(s2);
+      out.radius *= s;
+      out.axes = {r.axes[0] * s, r.axes[1] * s};
+      return out;
+    }
+    case Shape::Box:
+    case Shape::Polygon: {
+      // Each edge's line moved `level` along its inward normal: the
+      // intersection of the moved half-planes, clipped from a bounding box.
+      double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+      for (Vec2 v : r.vertices) x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
+      const double pad = std::abs(level) + (x1 - x0) + (y1 - y0);
+      std::vector<Vec2> poly{{x0 - pad, y0 - pad}, {x1 + pad, y0 - pad}, {x1 + pad, y1 + pad}, {x0 - pad, y1 + pad}};
+      for (std::size_t e = 0; e < r.vertices.size() && poly.size() >= 3; ++e) {
+        Vec2 n;
+        const double m0 = edge_margin(r, e, {0, 0}, &n);  // margin_e(p) = n·p + m0 ≥ level
+        poly = clip(poly, {-n.x, -n.y}, m0 - level);
+      }
+      // Drop repeated vertices (edges that vanished).
+      std::vector<Vec2> clean;
+      const double tol = 1e-12 * (pad + 1);
+      for (Vec2 v : poly)
+        if (clean.empty() || std::hypot(v.x - clean.back().x, v.y - clean.back().y) > tol) clean.push_back(v);
+      while (clean.size() > 1 && std::hypot(clean.front().x - clean.back().x, clean.front().y - clean.back().y) <= tol)
+        clean.pop_back();
+      if (clean.size() < 3 || !(area(clean) > tol * tol)) return std::nullopt;
+      if (r.shape == Shape::Box && clean.size() != 4) out.shape = Shape::Polygon;
+      out.vertices = clean;
+      return out;
+    }
+    case Shape::HalfPlane: out.offset = r.offset - level; return out;
+  }
+  return std::nullopt;
+}
+
+double sampled_margin(const Region& r, bool inside, Vec2 p, double reach) {
+  // −h is convex for every shape (and h affine for half-planes): the tangent
+  // bounds it from below, no margin.
+  if (!inside || r.shape == Shape::HalfPlane || !(reach > 0)) return 0;
+  if (is_ellipse(r)) {
+    if (r.formulation == Formulation::Paper) return mission::eigenvalues(r.P).largest * reach * reach;  // ½·‖2P‖·reach²
+    const double b = minor_axis(r), h = value(r, p);
+    if (h > reach) return 0;  // 1-Lipschitz: h stays positive
+    // ‖∇²h‖ ≤ 1/(b·q) and q ≥ q(p) − reach/b along the segment.
+    const double q_min = 1 - (h + reach) / b;
+    return q_min > 0 ? std::min(2 * reach, 0.5 * reach * reach / (b * q_min)) : 2 * reach;
+  }
+  // Polygons: h(p+Δ) = min_e (d_e + n_e·Δ) ≥ d* + n*·Δ − max_e (|n_e − n*|·reach − (d_e − d*)).
+  std::vector<double> d(r.vertices.size());
+  std::vector<Vec2> n(r.vertices.size());
+  std::size_t best = 0;
+  for (std::size_t e = 0; e < r.vertices.size(); ++e) {
+    d[e] = edge_margin(r, e, p, &n[e]);
+    if (d[e] < d[best]) best = e;
+  }
+  if (d[best] > reach) return 0;
+  double c = 0;
+  for (std::size_t e = 0; e < d.size(); ++e)
+    c = std::max(c, std::hypot(n[e].x - n[best].x, n[e].y - n[best].y) * reach - (d[e] - d[best]));
+  return c;
+}
+
+double min_gradient_norm(const Region& r) {
+  if (!is_ellipse(r)) return 1;
+  const auto [lo, hi] = mission::eigenvalues(r.P);
+  return r.formulation == Formulation::Distance ? std::sqrt(lo / hi) : 2 * std::sqrt(lo);
+}
+
+double distance_lower_bound(const Region& r, Vec2 p) {
+  if (is_ellipse(r)) return std::max(0.0, minor_axis(r) * (ellipse_norm(r, p) - 1));
+  return std::max(0.0, -value(r, p));
+}
+
+double distance(const Region& r, Vec2 p) {
+  if (value(r, p) >= 0) return 0;
+  switch (r.shape) {
+    case Shape::Circle:
+    case Shape::Ellipse: {
+      // The nearest boundary point c + L(cos t, sin t): a dense scan, then a
+      // golden-section refinement around the best sample.
+      const std::vector<Vec2> unit = ellipse_points(r, 4, 1.0);  // c + L e_x, c + L e_y, ...
+      const Vec2 lx{unit[0].x - r.center.x, unit[0].y - r.center.y}, ly{unit[1].x - r.center.x, unit[1].y - r.center.y};
+      auto dist = [&](double t) {
+        const double x = r.center.x + lx.x * std::cos(t) + ly.x * std::sin(t);
+        const double y = r.center.y + lx.y * std::cos(t) + ly.y * std::sin(t);
+        return std::hypot(p.x - x, p.y - y);
+      };
+      constexpr int kScan = 2048;
+      int best = 0;
+      for (int k = 1; k < kScan; ++k)
+        if (dist(2 * kPi * k / kScan) < dist(2 * kPi * best / kScan)) best = k;
+      double lo = 2 * kPi * (best - 1) / kScan, hi = 2 * kPi * (best + 1) / kScan;
+      for (int k = 0; k < 100; ++k) {
+        const double m1 = lo + (hi - lo) * 0.381966, m2 = hi - (hi - lo) * 0.381966;
+        if (dist(m1) < dist(m2)) hi = m2;
+        else lo = m1;
+      }
+      return std::min(dist(0.5 * (lo + hi)), dist(2 * kPi * best / kScan));
+    }
+    case Shape::Box:
+    case Shape::Polygon: {
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t e = 0; e < r.vertices.size(); ++e) {
+        const Vec2 a = r.vertices[e], b = r.vertices[(e + 1) % r.vertices.size()];
+        const double ex = b.x - a.x, ey = b.y - a.y;
+        const double t = std::clamp(((p.x - a.x) * ex + (p.y - a.y) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+        best = std::min(best, std::hypot(p.x - a.x - t * ex, p.y - a.y - t * ey));
+      }
+      return best;
+    }
+    case Shape::HalfPlane: return -value(r, p);
+  }
+  return 0;
+}
+
 void emit_cpp(std::ostream& out, const Region& r, const std::string& n) {
   const auto num = cpp_literal;
   switch (r.shape) {
     case Shape::Circle:
     case Shape::Ellipse: {
       const double a = r.P[0], b = 0.5 * (r.P[1] + r.P[2]), d = r.P[3];
-      out << "/// Region " << r.name << ": h = 1 - (p - c)' P (p - c).\n";
       const std::string delta =
           "  const double dx = p[0]" + cpp_minus(r.center.x) + ", dy = p[1]" + cpp_minus(r.center.y) + ";\n";
       const bool cross = b != 0;
+      const std::string quadratic =
+          num(a) + " * dx * dx + " + (cross ? num(2 * b) + " * dx * dy + " : "") + num(d) + " * dy * dy";
+      if (r.formulation == Formulation::Distance) {
+        const double minor = minor_axis(r);
+        out << "/// Region " << r.name << ": h = b (1 - sqrt((p - c)' P (p - c))), b = " << short_text(minor)
+            << " m (1-Lipschitz).\n";
+        out << "inline double h_" << n << "(const double* p) {\n" << delta << "  return " << num(minor)
+            << " * (1.0 - std::sqrt(" << quadratic << "));\n}\n";
+        out << "inline void grad_h_" << n << "(const double* p, double* g) {\n" << delta
+            << "  const double q = std::sqrt(" << quadratic << ");\n"
+            << "  if (!(q > 0.0)) {\n    g[0] = g[1] = 0.0;\n    return;\n  }\n"
+            << "  const double k = " << num(-minor) << " / q;\n"
+            << "  g[0] = k * (" << num(a) << " * dx" << (cross ? " + " + num(b) + " * dy" : "") << ");\n"
+            << "  g[1] = k * (" << (cross ? num(b) + " * dx + " : "") << num(d) << " * dy);\n}\n";
+        out << "inline double margin_h_" << n << "(bool inside, const double* p, double reach) {\n"
+            << "  if (!inside || !(reach > 0.0)) return 0.0;\n"
+            << "  const double h = h_" << n << "(p);\n  if (h > reach) return 0.0;\n"
+            << "  const double q_min = 1.0 - (h + reach) / " << num(minor) << ";\n"
+            << "  if (!(q_min > 0.0)) return 2.0 * reach;\n"
+            << "  const double c = 0.5 * reach * reach / (" << num(minor) << " * q_min);\n"
+            << "  return c < 2.0 * reach ? c : 2.0 * reach;\n}\n\n";
+        break;
+      }
+      out << "/// Region " << r.name << ": h = 1 - (p - c)' P (p - c).\n";
       out << "inline double h_" << n << "(const double* p) {\n" << delta << "  return 1.0 - (" << num(a) << " * dx * dx + "
           << (cross ? num(2 * b) + " * dx * dy + " : "") << num(d) << " * dy * dy);\n}\n";
       out << "inline void grad_h_" << n << "(const double* p, double* g) {\n" << delta << "  g[0] = -(" << num(2 * a)
           << " * dx" << (cross ? " + " + num(2 * b) + " * dy" : "") << ");\n"
-          << "  g[1] = -(" << (cross ? num(2 * b) + " * dx + " : "") << num(2 * d) << " * dy);\n}\n\n";
+          << "  g[1] = -(" << (cross ? num(2 * b) + " * dx + " : "") << num(2 * d) << " * dy);\n}\n";
+      out << "inline double margin_h_" << n << "(bool inside, const double*, double reach) { return inside ? "
+          << num(mission::eigenvalues(r.P).largest) << " * reach * reach : 0.0; }\n\n";
       break;
     }
     case Shape::Box:
@@ -214,7 +419,18 @@ void emit_cpp(std::ostream& out, const Region& r, const std::string& n) {
       out << "inline double h_" << n << "(const double* p) { return h_" << n << "_edge(active_edge_" << n
           << "(p), p); }\n";
       out << "inline void grad_h_" << n << "(const double* p, double* g) { grad_h_" << n << "_edge(active_edge_"
-          << n << "(p), g); }\n\n";
+          << n << "(p), g); }\n";
+      out << "inline double margin_h_" << n << "(bool inside, const double* p, double reach) {\n"
+          << "  if (!inside || !(reach > 0.0)) return 0.0;\n"
+          << "  const std::size_t best = active_edge_" << n << "(p);\n"
+          << "  const double d_best = h_" << n << "_edge(best, p);\n  if (d_best > reach) return 0.0;\n"
+          << "  double n_best[2], n_e[2], c = 0.0;\n  grad_h_" << n << "_edge(best, n_best);\n"
+          << "  for (std::size_t e = 0; e < k" << n << "Edges; ++e) {\n"
+          << "    grad_h_" << n << "_edge(e, n_e);\n"
+          << "    const double jump = std::sqrt((n_e[0] - n_best[0]) * (n_e[0] - n_best[0]) + (n_e[1] - n_best[1]) * "
+             "(n_e[1] - n_best[1]));\n"
+          << "    const double m = jump * reach - (h_" << n << "_edge(e, p) - d_best);\n    if (m > c) c = m;\n  }\n"
+          << "  return c;\n}\n\n";
       break;
     }
     case Shape::HalfPlane:
@@ -222,7 +438,8 @@ void emit_cpp(std::ostream& out, const Region& r, const std::string& n) {
       out << "inline double h_" << n << "(const double* p) { return " << num(r.offset) << " - (" << num(r.normal.x)
           << " * p[0] + " << num(r.normal.y) << " * p[1]); }\n";
       out << "inline void grad_h_" << n << "(const double*, double* g) { g[0] = " << num(-r.normal.x)
-          << "; g[1] = " << num(-r.normal.y) << "; }\n\n";
+          << "; g[1] = " << num(-r.normal.y) << "; }\n";
+      out << "inline double margin_h_" << n << "(bool, const double*, double) { return 0.0; }\n\n";
       break;
   }
 }

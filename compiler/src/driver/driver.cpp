@@ -1,5 +1,7 @@
 #include "ltl2cbf/driver.hpp"
 
+#include "ltl2cbf/mission/robotarium.hpp"
+
 #include <sys/stat.h>
 
 #include <chrono>
@@ -101,6 +103,7 @@ Compilation compile_here(std::string name, std::string text, const CompileOption
   c.source = std::make_unique<SourceBuffer>(std::move(name), std::move(text));
   c.mission = mission::parse_mission(*c.factory, *c.source, c.diagnostics);
   if (!c.mission) return c;
+  if (options.robotarium) c.mission = mission::as_robotarium(*c.mission);
   std::optional<automata::BuchiAutomaton> negated;
   if (!translate_both(c, negated)) return c;
   auto result = plan::build_plan(*c.mission, *c.automaton, *negated, *c.source, c.diagnostics, options.planning);

@@ -74,45 +74,47 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
 
   std::ostringstream data;
   data << banner(source) << "// Tables and barrier functions of the plan (paper: Srinivasan, Coogan & Egerstedt, CDC 2018).\n"
-       << "#pragma once\n\n#include <cmath>\n#include <cstddef>\n\n#include \"plan_config.hpp\"\n\n";
+       << "#pragma once\n\n#include <cmath>\n#include <cstddef>\n\n#include \"ltl2cbf_rt/plan_types.hpp\"\n#include \"plan_config.hpp\"\n\n";
   data << "namespace " << ns << " {\n\n";
   data << "// Formula: " << m.formula_text << "\n\n";
-  data << "struct Parameters {\n  double gamma, rho, epsilon, alpha, dt;\n};\n";
-  data << "inline constexpr Parameters kParameters = {/*gamma=*/" << num(m.params.gamma) << ", /*rho=*/"
+  const bool paper = m.params.formulation == mission::Formulation::Paper;
+  data << "using ltl2cbf::rt::Dynamics;\nusing ltl2cbf::rt::Formulation;\n\n";
+  data << "inline constexpr ltl2cbf::rt::Parameters kParameters = {/*gamma=*/" << num(m.params.gamma) << ", /*rho=*/"
        << num(m.params.rho) << ", /*epsilon=*/" << num(m.params.epsilon) << ", /*alpha=*/" << num(m.params.alpha)
-       << ", /*dt=*/" << num(m.params.dt) << "};\n\n";
-  data << "struct Workspace {\n  double xmin, xmax, ymin, ymax;\n};\n";
-  data << "inline constexpr Workspace kWorkspace = {" << num(m.workspace.xmin) << ", " << num(m.workspace.xmax) << ", "
-       << num(m.workspace.ymin) << ", " << num(m.workspace.ymax) << "};\n\n";
-  data << "enum class Dynamics { kSingleIntegrator, kUnicycle };\n";
-  data << "struct Agent {\n  Dynamics dynamics;\n  double x0, y0, heading;\n  double max_speed;  // < 0: none\n"
-       << "  double projection_distance;\n};\n";
-  data << "inline constexpr Agent kAgents[kNumAgents] = {\n";
+       << ", /*dt=*/" << num(m.params.dt) << ",\n    /*visit_margin=*/" << num(m.params.visit_margin)
+       << ", /*collision_margin=*/" << num(m.params.collision_margin)
+       << ", /*collisions=*/" << (m.params.collisions ? "true" : "false") << ", Formulation::"
+       << (paper ? "kPaper" : "kDistance") << "};\n\n";
+  data << "inline constexpr ltl2cbf::rt::Workspace kWorkspace = {" << num(m.workspace.xmin) << ", "
+       << num(m.workspace.xmax) << ", " << num(m.workspace.ymin) << ", " << num(m.workspace.ymax) << "};\n\n";
+  data << "/// dynamics, start (x, y, heading), max_speed (< 0: none), projection distance, body radius and offset,\n"
+          "/// clearance radius (the body around the controlled point).\n";
+  data << "inline constexpr ltl2cbf::rt::Agent kAgents[kNumAgents] = {\n";
   for (const auto& a : m.agents)
     data << "    {" << (a.dynamics == mission::Dynamics::Unicycle ? "Dynamics::kUnicycle" : "Dynamics::kSingleIntegrator")
          << ", " << num(a.start.x) << ", " << num(a.start.y) << ", " << num(a.heading) << ", "
-         << num(a.max_speed ? *a.max_speed : -1.0) << ", " << num(a.projection_distance) << "},  // " << a.name << "\n";
+         << num(a.max_speed ? *a.max_speed : -1.0) << ", " << num(a.projection_distance) << ", " << num(a.radius)
+         << ", " << num(a.body_offset) << ", " << num(a.clearance_radius()) << "},  // " << a.name << "\n";
   data << "};\n\n";
   data << "/// Proposition i is `agent in region` (constraint < 0) or a global constraint (agent, region < 0).\n";
-  data << "struct Proposition {\n  int agent, region, constraint;\n};\n";
+  data << "struct Proposition {\n  int agent, region, constraint;\n  double visit_level, avoid_level;\n};\n";
   data << "inline constexpr Proposition kPropositions[kNumPropositions] = {\n";
-  for (const auto& p : m.propositions)
-    data << "    {" << p.agent << ", " << p.region << ", " << p.constraint << "},  // " << p.name << "\n";
+  for (std::size_t i = 0; i < m.propositions.size(); ++i) {
+    const auto& p = m.propositions[i];
+    data << "    {" << p.agent << ", " << p.region << ", " << p.constraint << ", " << num(barrier::visit_level(m, i))
+         << ", " << num(barrier::avoid_level(m, i)) << "},  // " << p.name << "\n";
+  }
   data << "};\n\n";
-  data << "/// sense +1: h_i >= 0 must hold or become true; -1: -h_i - epsilon >= 0 (Remark 2).\n";
-  data << "struct Literal {\n  unsigned char proposition;\n  signed char sense;\n};\n";
-  data << "/// R_j = (Σ_j, Γ_j): reach every goal literal (Theorem 1's composite row) while keeping every safe\n"
-          "/// literal (finite-time invariance, constraint (19)). time_bound: Theorem 1's bound from the worst\n"
-          "/// start in the workspace (s).\n";
-  data << "struct Problem {\n  std::size_t goal_count;\n  Literal goal[kMaxGoals];\n  std::size_t safe_count;\n"
-       << "  Literal safe[kMaxSafe];\n  double time_bound;\n};\n";
+  data << "/// R_j = (Σ_j, Γ_j), literals {proposition, sense}, Theorem 1's time bound (s) and the reach row's rate.\n";
+  data << "using Problem = ltl2cbf::rt::Problem<kMaxGoals, kMaxSafe>;\n";
   data << "inline constexpr Problem kProblems[kNumProblems] = {\n";
   for (const auto& p : problems) {
     data << "    {" << p.goal.size() << ", ";
     literals(data, p.goal, std::max<std::size_t>(max_goals, 1));
     data << ", " << p.safe.size() << ", ";
     literals(data, p.safe, std::max<std::size_t>(max_safe, 1));
-    data << ", " << num(plan::worst_case_bounds(m, p).composite) << "},\n";
+    const auto b = plan::worst_case_bounds(m, p);
+    data << ", " << num(b.composite) << ", " << num(b.rate) << "},\n";
   }
   data << "};\n\n";
   data << "// --- Barrier functions --------------------------------------------------------\n\n";
@@ -145,6 +147,21 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
            << "(x, g); return;\n";
   }
   data << "    default: return;\n  }\n}\n\n";
+  data << "/// The sampled-data margin of proposition i's literal at x (region_barrier.hpp: sampled_margin).\n";
+  data << "inline double proposition_margin(std::size_t i, bool inside, const double* x, double reach) {\n"
+       << "  switch (i) {\n";
+  for (std::size_t i = 0; i < m.propositions.size(); ++i) {
+    const auto& p = m.propositions[i];
+    if (p.is_region()) {
+      data << "    case " << i << ": return margin_h_" << identifier(m.regions[static_cast<std::size_t>(p.region)].name)
+           << "(inside, x + " << barrier::agent_offset(static_cast<std::size_t>(p.agent)) << ", reach);\n";
+    } else {
+      const auto curvature = barrier::constraint_curvature(m, m.constraints[static_cast<std::size_t>(p.constraint)]);
+      const double k = std::isfinite(curvature.hessian) ? curvature.margin(1.0) : 0.0;
+      data << "    case " << i << ": return " << num(k) << " * reach * reach;  // ½·‖∇²h‖·agents\n";
+    }
+  }
+  data << "    default: return 0.0;\n  }\n}\n\n";
   data << "/// Everything above as one type, the template argument of the runtime's Executor.\n";
   data << "struct Plan {\n"
        << "  static constexpr std::size_t kNumAgents = " << ns << "::kNumAgents;\n"
@@ -159,14 +176,18 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
        << "  static constexpr std::size_t num_agents() { return kNumAgents; }\n"
        << "  static constexpr std::size_t num_problems() { return kNumProblems; }\n"
        << "  static constexpr std::size_t first_cycle_problem() { return kFirstCycleProblem; }\n"
-       << "  static const Parameters& parameters() { return kParameters; }\n"
-       << "  static const Workspace& workspace() { return kWorkspace; }\n"
-       << "  static const Agent& agent(std::size_t i) { return kAgents[i]; }\n"
        << "  static bool is_region(std::size_t i) { return kPropositions[i].region >= 0; }\n"
        << "  static std::size_t agent_of(std::size_t i) { return static_cast<std::size_t>(kPropositions[i].agent); }\n"
        << "  static const Problem& problem(std::size_t j) { return kProblems[j]; }\n"
        << "  static double value(std::size_t i, const double* x) { return proposition_value(i, x); }\n"
        << "  static void gradient(std::size_t i, const double* x, double* g) { proposition_gradient(i, x, g); }\n"
+       << "  static double visit_level(std::size_t i) { return kPropositions[i].visit_level; }\n"
+       << "  static double avoid_level(std::size_t i) { return kPropositions[i].avoid_level; }\n"
+       << "  static double sampled_margin(std::size_t i, bool inside, const double* x, double reach) {\n"
+       << "    return proposition_margin(i, inside, x, reach);\n  }\n"
+       << "  static const ltl2cbf::rt::Parameters& parameters() { return kParameters; }\n"
+       << "  static const ltl2cbf::rt::Workspace& workspace() { return kWorkspace; }\n"
+       << "  static const ltl2cbf::rt::Agent& agent(std::size_t i) { return kAgents[i]; }\n"
        << "};\n\n";
   data << "}  // namespace " << ns << "\n";
   return {{"plan_config.hpp", config.str()}, {"plan_data.hpp", data.str()}};

@@ -194,6 +194,16 @@ class Resolver {
       note(it->second, "previously declared here");
       return;
     }
+    if (st.name == "formulation") {
+      // A word, not a number: `param formulation = distance | paper`.
+      const auto& x = st.expression;
+      if (x.kind == grammar::Expr::Kind::Name && (x.name == "distance" || x.name == "paper"))
+        m_.params.formulation = x.name == "paper" ? Formulation::Paper : Formulation::Distance;
+      else
+        error(x.span, "formulation must be 'distance' (barrier functions in metres, the default) or 'paper' "
+                      "(the paper's quadratic ellipses)");
+      return;
+    }
     auto e = expression(st.expression);
     if (!e) return;
     if (!e->is_constant()) {
@@ -211,6 +221,16 @@ class Resolver {
     else if (st.name == "epsilon") { in_range("epsilon", 0, kMaxEpsilon); m_.params.epsilon = v; }
     else if (st.name == "alpha") { in_range("alpha", 0, kMaxRate); m_.params.alpha = v; }
     else if (st.name == "dt") { in_range("dt", kMinDt, kMaxDt); m_.params.dt = v; }
+    else if (st.name == "visit_margin") {
+      if (!(v >= 0 && v <= kMaxMargin)) error(st.expression.span, "visit_margin must be in [0, " + fmt(kMaxMargin) + "] m, not " + fmt(v));
+      m_.params.visit_margin = v;
+    } else if (st.name == "collision_margin") {
+      if (!(v >= 0 && v <= kMaxMargin)) error(st.expression.span, "collision_margin must be in [0, " + fmt(kMaxMargin) + "] m, not " + fmt(v));
+      m_.params.collision_margin = v;
+    } else if (st.name == "collisions") {
+      if (v != 0 && v != 1) error(st.expression.span, "collisions must be 1 (avoid collisions, the default) or 0 (off), not " + fmt(v));
+      m_.params.collisions = v == 1;
+    }
     else if (st.name == "rho") {
       if (!(v >= 0 && v < 1)) error(st.expression.span, "rho must be in [0, 1), not " + fmt(v));
       m_.params.rho = v;
@@ -349,8 +369,9 @@ class Resolver {
     }
     auto got = a.dynamics == Dynamics::Unicycle
                    ? clauses(st, {{"at", Value::Kind::Point}, {"heading", Value::Kind::Number},
-                                  {"speed", Value::Kind::Number}, {"projection", Value::Kind::Number}})
-                   : clauses(st, {{"at", Value::Kind::Point}, {"speed", Value::Kind::Number}});
+                                  {"speed", Value::Kind::Number}, {"projection", Value::Kind::Number},
+                                  {"radius", Value::Kind::Number}, {"body_offset", Value::Kind::Number}})
+                   : clauses(st, {{"at", Value::Kind::Point}, {"speed", Value::Kind::Number}, {"radius", Value::Kind::Number}});
     if (!require(st, got, "at")) return;
     a.start = point(got["at"]->values[0]);
     if (got.count("heading")) a.heading = number(got["heading"]);
@@ -364,6 +385,21 @@ class Resolver {
       if (!(a.projection_distance >= kMinProjection && a.projection_distance <= kMaxProjection))
         error(got["projection"]->values[0].span, "the projection distance must be in [" + fmt(kMinProjection) + ", " +
                                                      fmt(kMaxProjection) + "] m, not " + fmt(a.projection_distance));
+    }
+    if (a.dynamics == Dynamics::Unicycle) {
+      a.radius = kGritsbotRadius;
+      a.body_offset = kGritsbotBodyOffset;
+    }
+    if (got.count("radius")) {
+      a.radius = number(got["radius"]);
+      if (!(a.radius >= 0 && a.radius <= kMaxRadius))
+        error(got["radius"]->values[0].span, "the radius must be in [0, " + fmt(kMaxRadius) + "] m, not " + fmt(a.radius));
+    }
+    if (got.count("body_offset")) {
+      a.body_offset = number(got["body_offset"]);
+      if (!(std::abs(a.body_offset) <= kMaxRadius))
+        error(got["body_offset"]->values[0].span,
+              "the body offset must be within ±" + fmt(kMaxRadius) + " m, not " + fmt(a.body_offset));
     }
     if (have_workspace && !m_.workspace.contains(a.start))
       error(got["at"]->values[0].span, "agent '" + a.name + "' starts at (" + fmt(a.start.x) + ", " +
@@ -485,6 +521,7 @@ class Resolver {
         if (hi <= 0) error(st.span, "half-plane '" + r.name + "' does not meet the workspace " + workspace_text());
       }
       region_index_[r.name] = static_cast<int>(m_.regions.size());
+      r.formulation = m_.params.formulation;
       m_.regions.push_back(std::move(r));
       return;
     } else {
@@ -495,6 +532,7 @@ class Resolver {
       error(st.span, "region '" + r.name + "' extends outside the workspace " + workspace_text() +
                          " (its bounding box is [" + fmt(bx0) + ", " + fmt(bx1) + "] x [" + fmt(by0) + ", " + fmt(by1) + "])");
     region_index_[r.name] = static_cast<int>(m_.regions.size());
+    r.formulation = m_.params.formulation;
     m_.regions.push_back(std::move(r));
   }
 

@@ -4,6 +4,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "ltl2cbf/barrier/proposition_barrier.hpp"
 #include "ltl2cbf/barrier/state_layout.hpp"
 #include "ltl2cbf/ltl/parse.hpp"
 #include "ltl2cbf/mission/limits.hpp"
@@ -58,8 +59,11 @@ Json function_json(const Mission& m, Literal l, bool goal) {
   } else {
     f["constraint"] = p.name;
   }
-  // h as used in the QP: h for "true", −h − ε for "false" (Remark 2).
-  f["h"] = l.positive ? h_name : "-" + h_name + " - epsilon";
+  // ℓ as used in the QP: h for "true", avoid_level − h for "false" (the body
+  // and Remark 2's ε); a goal counts once ℓ reaches its target.
+  f["h"] = l.positive ? h_name : "avoid_level - " + h_name;
+  if (l.positive) f["visit_level"] = barrier::visit_level(m, l.proposition);
+  else f["avoid_level"] = barrier::avoid_level(m, l.proposition);
   if (goal && p.is_region()) {
     const GoalBound b = goal_bound(m, l);
     f["bound"] = b.max;
@@ -84,6 +88,7 @@ Json problem_json(const Mission& m, const ReachProblem& p) {
           {"rho", m.params.rho},
           {"epsilon", m.params.epsilon},
           {"alpha", m.params.alpha},
+          {"reach_rate", b.rate},
           {"time_bound", {{"composite", b.composite}, {"invariance", b.invariance}}}};
 }
 
@@ -95,7 +100,8 @@ Json region_json(const Region& r) {
       j["center"] = pair(r.center.x, r.center.y);
       if (r.shape == Region::Shape::Circle) j["radius"] = r.radius;
       j["P"] = Json::array({pair(r.P[0], r.P[1]), pair(r.P[2], r.P[3])});
-      j["h"] = "1 - (p - center)' P (p - center)";
+      j["h"] = r.formulation == mission::Formulation::Paper ? "1 - (p - center)' P (p - center)"
+                                                             : "b (1 - sqrt((p - center)' P (p - center))), b = 1/sqrt(max eigenvalue of P)";
       break;
     case Region::Shape::Box:
     case Region::Shape::Polygon: {
@@ -216,6 +222,15 @@ class Reader {
     m.params.epsilon = p["epsilon"].positive();
     m.params.alpha = p["alpha"].positive();
     m.params.dt = p["dt"].positive();
+    const std::string formulation = p["formulation"].string();
+    if (formulation == "paper") m.params.formulation = mission::Formulation::Paper;
+    else if (formulation == "distance") m.params.formulation = mission::Formulation::Distance;
+    else p["formulation"].fail("expected \"distance\" or \"paper\", found \"" + formulation + "\"");
+    m.params.visit_margin = p["visit_margin"].number();
+    m.params.collision_margin = p["collision_margin"].number();
+    const Node collisions = p["collisions"];
+    if (!collisions.j.is_boolean()) collisions.fail("expected a boolean, found " + Node::kind(collisions.j));
+    m.params.collisions = collisions.j.get<bool>();
     const Node agents = n["agents"];
     for (std::size_t i = 0, k = agents.size(1); i < k; ++i) {
       const Node a = agents.at(i);
@@ -231,12 +246,15 @@ class Reader {
         ag.projection_distance = a["projection_distance"].positive();
       }
       if (a.has("max_speed")) ag.max_speed = a["max_speed"].positive();
+      ag.radius = a["radius"].number();
+      if (ag.dynamics == mission::Dynamics::Unicycle) ag.body_offset = a["body_offset"].number();
       if (!agent_index_.emplace(ag.name, m.agents.size()).second) a["name"].fail("agent '" + ag.name + "' is listed twice");
       m.agents.push_back(std::move(ag));
     }
     const Node regions = n["regions"];
     for (std::size_t i = 0, k = regions.size(); i < k; ++i) {
       m.regions.push_back(read_region(regions.at(i), m.workspace));
+      m.regions.back().formulation = m.params.formulation;
       if (!region_index_.emplace(m.regions.back().name, i).second)
         regions.at(i)["name"].fail("region '" + m.regions.back().name + "' is listed twice");
     }
@@ -442,7 +460,10 @@ std::string write_plan_json(const Mission& m, const Plan& plan) {
                   {"workspace", {{"x", pair(m.workspace.xmin, m.workspace.xmax)}, {"y", pair(m.workspace.ymin, m.workspace.ymax)}}},
                   {"parameters",
                    {{"gamma", m.params.gamma}, {"rho", m.params.rho}, {"epsilon", m.params.epsilon},
-                    {"alpha", m.params.alpha}, {"dt", m.params.dt}}}};
+                    {"alpha", m.params.alpha}, {"dt", m.params.dt},
+                    {"formulation", m.params.formulation == mission::Formulation::Paper ? "paper" : "distance"},
+                    {"visit_margin", m.params.visit_margin}, {"collision_margin", m.params.collision_margin},
+                    {"collisions", m.params.collisions}}}};
   Json agents = Json::array();
   for (const auto& a : m.agents) {
     Json j = {{"name", a.name},
@@ -453,6 +474,8 @@ std::string write_plan_json(const Mission& m, const Plan& plan) {
       j["projection_distance"] = a.projection_distance;
     }
     if (a.max_speed) j["max_speed"] = *a.max_speed;
+    j["radius"] = a.radius;
+    if (a.dynamics == mission::Dynamics::Unicycle) j["body_offset"] = a.body_offset;
     agents.push_back(j);
   }
   mission["agents"] = agents;

@@ -10,52 +10,70 @@
 namespace ltl2cbf::sim {
 namespace {
 
-std::size_t fill(const plan::Letter& c, HostLiteral* out) {
-  std::size_t k = 0;
+std::vector<rt::Literal> literals(const plan::Letter& c) {
+  std::vector<rt::Literal> out;
   for (const plan::Literal& l : c.literals())
-    out[k++] = {static_cast<unsigned char>(l.proposition), static_cast<signed char>(l.positive ? 1 : -1)};
-  return k;
+    out.push_back({static_cast<std::uint16_t>(l.proposition), static_cast<signed char>(l.positive ? 1 : -1)});
+  return out;
 }
 
 }  // namespace
 
-bool HostPlan::fits(const mission::Mission& m, const plan::Plan& plan) {
+bool HostPlan::fits(const mission::Mission& m, const plan::Plan&) {
   const std::size_t dim = barrier::state_dim(m.agents.size());
-  if (dim > kMaxStateDim || m.propositions.size() > 255) return false;
+  if (m.propositions.size() > 65535 || m.agents.size() > 65535) return false;
   for (const auto& c : m.constraints) {
     Program program;
     if (!compile_expression(c.h, program) || !program.valid()) return false;
     for (std::size_t v = 0; v < dim; ++v) {
+      if (!c.h.depends_on(static_cast<int>(v))) continue;
       Program g;
       if (!compile_expression(c.h.derivative(static_cast<int>(v)), g) || !g.valid()) return false;
     }
   }
-  for (const auto* list : {&plan.prefix_problems, &plan.cycle_problems})
-    for (const auto& p : *list)
-      if (p.goal.size() > kMaxGoals || p.safe.size() > kMaxSafe)
-        return false;
   return true;
 }
 
 HostPlan::HostPlan(const mission::Mission& m, const plan::Plan& plan, double dt) : mission_(m) {
-  params_ = {m.params.gamma, m.params.rho, m.params.epsilon, m.params.alpha, dt};
+  params_ = {m.params.gamma,        m.params.rho,         m.params.epsilon,
+             m.params.alpha,        dt,                   m.params.visit_margin,
+             m.params.collision_margin, m.params.collisions,
+             m.params.formulation == mission::Formulation::Paper ? rt::Formulation::kPaper : rt::Formulation::kDistance};
   workspace_ = {m.workspace.xmin, m.workspace.xmax, m.workspace.ymin, m.workspace.ymax};
-  for (const auto& a : m.agents) agents_.push_back({a.max_speed ? *a.max_speed : -1.0});
+  for (const auto& a : m.agents)
+    agents_.push_back({a.dynamics == mission::Dynamics::Unicycle ? rt::Dynamics::kUnicycle : rt::Dynamics::kSingleIntegrator,
+                       a.start.x, a.start.y, a.heading, a.max_speed ? *a.max_speed : -1.0, a.projection_distance, a.radius,
+                       a.body_offset, a.clearance_radius()});
   for (const auto* list : {&plan.prefix_problems, &plan.cycle_problems})
     for (const auto& p : *list) {
-      Problem q;
-      q.goal_count = fill(p.goal, q.goal);
-      q.safe_count = fill(p.safe, q.safe);
-      q.time_bound = plan::worst_case_bounds(m, p).composite;
-      problems_.push_back(q);
+      literals_.push_back(literals(p.goal));
+      literals_.push_back(literals(p.safe));
+      const auto b = plan::worst_case_bounds(m, p);
+      problems_.push_back({0, nullptr, 0, nullptr, b.composite, b.rate});
     }
+  for (std::size_t j = 0; j < problems_.size(); ++j) {
+    problems_[j].goal_count = literals_[2 * j].size();
+    problems_[j].goal = literals_[2 * j].data();
+    problems_[j].safe_count = literals_[2 * j + 1].size();
+    problems_[j].safe = literals_[2 * j + 1].data();
+  }
   first_cycle_ = plan.prefix_problems.size();
+  for (std::size_t i = 0; i < m.propositions.size(); ++i) {
+    visit_.push_back(barrier::visit_level(m, i));
+    avoid_.push_back(barrier::avoid_level(m, i));
+  }
   for (const auto& c : m.constraints) {
+    curvature_.push_back(barrier::constraint_curvature(m, c));
     Program value;
     compile_expression(c.h, value);
     constraint_values_.push_back(value);
-    std::vector<Program> g(barrier::state_dim(m.agents.size()));
-    for (std::size_t v = 0; v < g.size(); ++v) compile_expression(c.h.derivative(static_cast<int>(v)), g[v]);
+    std::vector<std::pair<std::size_t, Program>> g;
+    for (std::size_t v = 0; v < state_dim(); ++v) {
+      if (!c.h.depends_on(static_cast<int>(v))) continue;
+      Program d;
+      compile_expression(c.h.derivative(static_cast<int>(v)), d);
+      g.emplace_back(v, d);
+    }
     constraint_gradients_.push_back(std::move(g));
   }
 }
@@ -73,14 +91,24 @@ void HostPlan::gradient(std::size_t i, const double* x, double* g) const {
   for (std::size_t k = 0; k < state_dim(); ++k) g[k] = 0;
   const auto& p = mission_.propositions[i];
   if (!p.is_region()) {
-    const auto& grads = constraint_gradients_[static_cast<std::size_t>(p.constraint)];
-    for (std::size_t k = 0; k < state_dim(); ++k) g[k] = grads[k].evaluate(x);
+    for (const auto& [v, program] : constraint_gradients_[static_cast<std::size_t>(p.constraint)])
+      g[v] = program.evaluate(x);
     return;
   }
   const std::size_t o = barrier::agent_offset(static_cast<std::size_t>(p.agent));
   const mission::Vec2 d = barrier::gradient(mission_.regions[static_cast<std::size_t>(p.region)], {x[o], x[o + 1]});
   g[o] = d.x;
   g[o + 1] = d.y;
+}
+
+double HostPlan::sampled_margin(std::size_t i, bool inside, const double* x, double reach) const {
+  const auto& p = mission_.propositions[i];
+  if (!p.is_region()) {
+    const barrier::Curvature& c = curvature_[static_cast<std::size_t>(p.constraint)];
+    return std::isfinite(c.hessian) ? c.margin(reach) : 0.0;  // unbounded: reported by the compiler
+  }
+  const std::size_t o = barrier::agent_offset(static_cast<std::size_t>(p.agent));
+  return barrier::sampled_margin(mission_.regions[static_cast<std::size_t>(p.region)], inside, {x[o], x[o + 1]}, reach);
 }
 
 }  // namespace ltl2cbf::sim

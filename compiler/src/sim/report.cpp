@@ -15,6 +15,8 @@ const char* status_name(rt::StepStatus s) {
     case rt::StepStatus::kReachRelaxed: return "reach_relaxed";
     case rt::StepStatus::kSafetyInfeasible: return "safety_infeasible";
     case rt::StepStatus::kStalled: return "stalled";
+    case rt::StepStatus::kSafetyRelaxed: return "safety_relaxed";
+    case rt::StepStatus::kInvalidInput: return "invalid_input";
   }
   return "?";
 }
@@ -68,8 +70,22 @@ std::string report_text(const mission::Mission& m, const SimulationResult& r, co
   for (std::size_t i = 0; i < m.propositions.size(); ++i)
     add(std::snprintf(line, sizeof line, "  h_%-12s %10.4g / %-10.4g\n", m.propositions[i].name.c_str(), r.min_h[i],
                       r.max_h[i]));
-  add(std::snprintf(line, sizeof line, "QP: %d steps with the reach row relaxed, %d infeasible, %d stalled\n",
-                    r.relaxed_steps, r.infeasible_steps, r.stalled_steps));
+  add(std::snprintf(line, sizeof line,
+                    "QP: %d steps with the reach row relaxed, %d with safety rows relaxed (recovery), %d frozen, "
+                    "%d stalled\n",
+                    r.relaxed_steps, r.safety_relaxed_steps, r.frozen_steps, r.stalled_steps));
+  if (m.agents.size() > 1)
+    add(std::snprintf(line, sizeof line, "bodies: smallest gap between two bodies %.4f m (at %.2f s)%s\n",
+                      r.min_body_gap, r.min_body_gap_time, m.params.collisions ? "" : "; collision avoidance is off"));
+  add(std::snprintf(line, sizeof line,
+                    "checked %d times per step: %d substeps with a body in a region it must avoid or outside the "
+                    "workspace, %d with bodies overlapping\n",
+                    std::max(1, o.substeps), r.body_overlap_steps, r.collision_steps));
+  bool unicycles = false;
+  for (const auto& a : m.agents) unicycles = unicycles || a.dynamics == mission::Dynamics::Unicycle;
+  if (unicycles)
+    add(std::snprintf(line, sizeof line, "actuators: %d of %zu steps beyond the wheel limits\n", r.actuator_exceedances,
+                      r.steps));
   add(std::snprintf(line, sizeof line, "trace: %zu letters; %s; %s\n", r.trace.size(),
                     r.trace_in_automaton ? "every prefix agrees with the formula's automaton" : "LEFT the automaton",
                     r.lasso_satisfies ? "with its last cycle repeated it satisfies the formula"

@@ -5,6 +5,7 @@
 
 #include "ltl2cbf/support/number_text.hpp"
 
+#include "ltl2cbf/barrier/region_barrier.hpp"
 #include "ltl2cbf/sim/monitor.hpp"
 #include "ltl2cbf/ltl/evaluate.hpp"
 #include "ltl2cbf/sim/host_plan.hpp"
@@ -21,15 +22,78 @@ const char* to_string(StopReason reason) {
   return "?";
 }
 
+namespace {
+
+std::string where(const SourceBuffer* source, SourceRange range) {
+  if (!source) return "";
+  return ", line " + std::to_string(source->position(range.begin).line);
+}
+
+/// Who is blocked, where, in which problem, by which rows, from which mission lines.
+std::string stall_report(const mission::Mission& m, const HostPlan& host, const rt::Executor<HostPlan>& exec,
+                         const Plant& plant, const SourceBuffer* source) {
+  const auto& p = host.problem(exec.problem());
+  std::string out = "problem R" + std::to_string(exec.problem() + 1) + ":";
+  const double* x = plant.points().data();
+  for (std::size_t i = 0; i < p.goal_count; ++i) {
+    const auto& l = p.goal[i];
+    const double ell = exec.literal(l, x), target = exec.target(l);
+    if (ell >= target) continue;
+    const auto& prop = m.propositions[l.proposition];
+    out += " goal " + std::string(l.sense > 0 ? "" : "!") + prop.name + " not reached (" + short_text(ell, 4) +
+           " of " + short_text(target, 4) + ")";
+    if (prop.is_region()) {
+      const std::size_t a = static_cast<std::size_t>(prop.agent);
+      out += ", " + m.agents[a].name + " at (" + short_text(x[2 * a], 4) + ", " + short_text(x[2 * a + 1], 4) + ")";
+    }
+    out += ";";
+  }
+  out += " blocked by:";
+  if (exec.blocking_count() == 0) out += " no row at this step (the robots go back and forth; see the CSV)";
+  for (int k = 0; k < exec.blocking_count(); ++k) {
+    const rt::RowTag t = exec.blocking(k);
+    out += k ? "," : "";
+    switch (t.kind) {
+      case rt::RowKind::kReach: out += " the composite reach row"; break;
+      case rt::RowKind::kGoal:
+      case rt::RowKind::kSafe: {
+        const auto& l = t.kind == rt::RowKind::kGoal ? p.goal[t.index] : p.safe[t.index];
+        const auto& prop = m.propositions[l.proposition];
+        out += std::string(t.kind == rt::RowKind::kGoal ? " goal " : " keep ") + (l.sense > 0 ? "" : "!") + prop.name;
+        if (prop.is_region()) out += " (region " + m.regions[static_cast<std::size_t>(prop.region)].name +
+                                     where(source, m.regions[static_cast<std::size_t>(prop.region)].range) + ")";
+        else out += " (constraint " + prop.name + where(source, m.constraints[static_cast<std::size_t>(prop.constraint)].range) + ")";
+        break;
+      }
+      case rt::RowKind::kWorkspace:
+        out += " the workspace's " + std::string(t.other == 0 ? "left" : t.other == 1 ? "right" : t.other == 2 ? "bottom" : "top") +
+               " edge for " + m.agents[t.index].name;
+        break;
+      case rt::RowKind::kCollision:
+        out += " collision avoidance " + m.agents[t.index].name + "/" + m.agents[t.other].name;
+        break;
+      case rt::RowKind::kSpeed:
+        out += " the speed limit of " + m.agents[t.index].name + " (agent " + m.agents[t.index].name +
+               where(source, m.agents[t.index].range) + ")";
+        break;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, const automata::BuchiAutomaton& automaton,
                           const SimulationOptions& options) {
   SimulationResult r;
   const double dt = options.dt > 0 ? options.dt : m.params.dt;
   HostPlan host(m, plan, dt);
   rt::Executor<HostPlan> exec(host, options.executor);
-  const std::size_t np = m.propositions.size();
-  Plant plant(m, options.unicycle);
-  std::vector<double> u(host.state_dim());
+  const std::size_t np = m.propositions.size(), na = m.agents.size();
+  Plant plant(m, options.executor.unicycle);
+  bool unicycles = false;
+  for (const auto& a : m.agents) unicycles = unicycles || a.dynamics == mission::Dynamics::Unicycle;
+  std::vector<double> dxu(host.state_dim());
   double max_time = options.max_time;
   if (max_time <= 0) {
     double prefix = 0, cycle = 0;
@@ -40,6 +104,7 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
     max_time = std::max(1.5 * (prefix + static_cast<double>(options.cycles) * cycle),
                         300.0 * static_cast<double>(options.cycles + 1));
   }
+  const int substeps = std::max(1, options.substeps);
   r.min_h.assign(np, 1e300);
   r.max_h.assign(np, -1e300);
   TraceMonitor monitor(automaton);
@@ -48,12 +113,15 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
   std::size_t last_problem = exec.problem();
   r.problems.push_back({last_problem, 0, -1, host.problem(last_problem).time_bound});
   std::vector<bool> reported(np * 2, false);
+  bool reported_overlap = false, reported_collision = false;
   bool in_cycle = exec.problem() >= host.first_cycle_problem();
   if (in_cycle) cycle_start_trace.push_back(0);
   double stalled_for = 0;
   double t = 0;
-  r.stop_reason = StopReason::kTimeLimit;
-  while (exec.cycles_completed() < options.cycles && t < max_time && r.steps < options.max_steps) {
+  // Reads the plant's state at time `now`: the trace (Definition 2), the
+  // active problem's safety literals, bodies against must-false regions and
+  // the workspace, and gaps between bodies.
+  auto observe = [&](double now) {
     std::uint64_t letter = 0;
     for (std::size_t i = 0; i < np; ++i) {
       h[i] = host.value(i, plant.points().data());
@@ -63,15 +131,78 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
     }
     if (r.trace.empty() || r.trace.back() != letter) {
       r.trace.push_back(letter);
-      r.trace_times.push_back(t);
+      r.trace_times.push_back(now);
       if (r.trace_in_automaton && !monitor.read(letter)) {
         r.trace_in_automaton = false;
-        r.violations.push_back({t, "the trace left the formula's automaton: no model of the formula starts so"});
+        r.violations.push_back({now, "the trace left the formula's automaton: no model of the formula starts so"});
       }
     }
+    const auto& prob = host.problem(exec.problem());
+    bool overlap = false;
+    for (std::size_t k = 0; k < prob.safe_count; ++k) {
+      const auto& l = prob.safe[k];
+      const bool holds = l.sense > 0 ? h[l.proposition] >= 0 : h[l.proposition] < 0;
+      const std::size_t key = 2 * l.proposition + (l.sense > 0);
+      if (!holds && !reported[key]) {
+        reported[key] = true;
+        r.violations.push_back({now, (l.sense > 0 ? "" : "!") + m.propositions[l.proposition].name +
+                                         " was required during problem R" + std::to_string(exec.problem() + 1) +
+                                         " but failed (h = " + std::to_string(h[l.proposition]) + ")"});
+      }
+      const auto& prop = m.propositions[l.proposition];
+      if (l.sense < 0 && prop.is_region()) {
+        const std::size_t a = static_cast<std::size_t>(prop.agent);
+        const auto& region = m.regions[static_cast<std::size_t>(prop.region)];
+        const mission::Vec2 centre = plant.body_centre(a);
+        double gap = barrier::distance_lower_bound(region, centre) - m.agents[a].radius;
+        if (gap < 0) gap = barrier::distance(region, centre) - m.agents[a].radius;  // exact when close
+        if (gap < 0) {
+          overlap = true;
+          if (!reported_overlap)
+            r.violations.push_back({now, "the body of " + m.agents[a].name + " overlapped region " +
+                                             m.regions[static_cast<std::size_t>(prop.region)].name + " by " +
+                                             short_text(-gap, 3) + " m"});
+          reported_overlap = true;
+        }
+      }
+    }
+    const auto& w = m.workspace;
+    for (std::size_t a = 0; a < na; ++a) {
+      const mission::Vec2 c = plant.body_centre(a);
+      const double rad = m.agents[a].radius;
+      if (c.x - rad < w.xmin || c.x + rad > w.xmax || c.y - rad < w.ymin || c.y + rad > w.ymax) {
+        if (!reported_overlap)
+          r.violations.push_back({now, "the body of " + m.agents[a].name + " left the workspace"});
+        reported_overlap = overlap = true;
+      }
+    }
+    r.body_overlap_steps += overlap;
+    bool collided = false;
+    for (std::size_t a = 0; a < na; ++a)
+      for (std::size_t b = a + 1; b < na; ++b) {
+        const mission::Vec2 ca = plant.body_centre(a), cb = plant.body_centre(b);
+        const double gap = std::hypot(ca.x - cb.x, ca.y - cb.y) - m.agents[a].radius - m.agents[b].radius;
+        if (gap < r.min_body_gap) {
+          r.min_body_gap = gap;
+          r.min_body_gap_time = now;
+        }
+        if (gap < 0) {
+          collided = true;
+          if (m.params.collisions && !reported_collision)
+            r.violations.push_back({now, "the bodies of " + m.agents[a].name + " and " + m.agents[b].name + " overlapped"});
+          reported_collision = reported_collision || m.params.collisions;
+        }
+      }
+    r.collision_steps += collided;
+  };
+  observe(0);
+  r.stop_reason = StopReason::kTimeLimit;
+  while (exec.cycles_completed() < options.cycles && t < max_time && r.steps < options.max_steps) {
     const std::size_t cycles_before = exec.cycles_completed();
-    const rt::StepStatus status = exec.step(plant.points().data(), u.data());
-    if (status == rt::StepStatus::kReachRelaxed) r.problems.back().relaxed = true;
+    const rt::StepStatus status = unicycles ? exec.step_unicycle(plant.poses().data(), dxu.data())
+                                            : exec.step(plant.points().data(), dxu.data());
+    if (status == rt::StepStatus::kReachRelaxed || status == rt::StepStatus::kSafetyRelaxed)
+      r.problems.back().relaxed = true;
     if (exec.problem() != last_problem || exec.cycles_completed() != cycles_before) {
       r.problems.back().end = t;
       // A cycle starts when execution first enters the cycle's problems and
@@ -84,32 +215,22 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
       last_problem = exec.problem();
       r.problems.push_back({last_problem, t, -1, host.problem(last_problem).time_bound});
     }
-    // The active problem's safety literals hold (exact sense, no margins).
-    const auto& prob = host.problem(exec.problem());
-    for (std::size_t k = 0; k < prob.safe_count; ++k) {
-      const auto& l = prob.safe[k];
-      const bool holds = l.sense > 0 ? h[l.proposition] >= 0 : h[l.proposition] < 0;
-      const std::size_t key = 2 * l.proposition + (l.sense > 0);
-      if (!holds && !reported[key]) {
-        reported[key] = true;
-        r.violations.push_back({t, (l.sense > 0 ? "" : "!") + m.propositions[l.proposition].name +
-                                       " was required during problem R" + std::to_string(exec.problem() + 1) +
-                                       " but failed (h = " + std::to_string(h[l.proposition]) + ")"});
-      }
-    }
     r.relaxed_steps += status == rt::StepStatus::kReachRelaxed;
+    r.safety_relaxed_steps += status == rt::StepStatus::kSafetyRelaxed;
     r.stalled_steps += status == rt::StepStatus::kStalled;
+    r.infeasible_steps += status == rt::StepStatus::kSafetyInfeasible;
+    r.frozen_steps += status == rt::StepStatus::kSafetyInfeasible || status == rt::StepStatus::kInvalidInput;
+    r.actuator_exceedances += !plant.within_limits(dxu.data());
     stalled_for = status == rt::StepStatus::kStalled ? stalled_for + dt : 0;
     if (stalled_for > options.give_up_after_stall) {
       r.problems.back().end = -1;
       r.stop_reason = StopReason::kStalled;
-      r.violations.push_back({t, "stalled in problem R" + std::to_string(exec.problem() + 1) +
-                                     ": the composite progress has not risen for " +
+      r.stall_report = stall_report(m, host, exec, plant, options.source);
+      r.violations.push_back({t, "stalled: the composite progress has not risen for " +
                                      short_text(options.give_up_after_stall + options.executor.stall_time) +
-                                     " s (the robots are blocked; see the CSV)"});
+                                     " s; " + r.stall_report});
       break;
     }
-    r.infeasible_steps += status == rt::StepStatus::kSafetyInfeasible;
     Sample s;
     s.t = t;
     s.pose = plant.pose_sample();
@@ -117,7 +238,10 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
     s.h = h;
     s.status = status;
     r.samples.push_back(std::move(s));
-    plant.step(u.data(), dt);
+    for (int k = 1; k <= substeps; ++k) {
+      plant.advance(dxu.data(), dt / substeps);
+      observe(t + dt * k / substeps);
+    }
     t += dt;
     ++r.steps;
     if (options.progress && r.steps % 2000 == 0) options.progress(t, exec.cycles_completed());

@@ -15,8 +15,9 @@ namespace {
 
 struct Options {
   std::string input, csv, figures;
-  int cycles = 3;
+  int cycles = 3, substeps = 10;
   double time = 0, dt = 0;
+  bool robotarium = false;
 };
 
 }  // namespace
@@ -53,19 +54,32 @@ Command add_simulate(CLI::App& app) {
       ->type_name("DT")
       ->check(kNumber)
       ->check(CLI::Range(1e-5, 10.0));
+  cmd->add_flag("--robotarium", o->robotarium,
+                "plan and run for the Robotarium: every agent a GRITSbot unicycle (0.2 m/s, its wheel limits and "
+                "body) at 0.033 s");
+  cmd->add_option("--substeps", o->substeps, "plant steps per control period, each checked (default 10)")
+      ->type_name("K")
+      ->check(kWholeNumber)
+      ->check(CLI::Range(1, 1000));
   cmd->add_option("--csv", o->csv, "every step: time, poses, active problem, every h, QP status")->type_name("FILE");
   cmd->add_option("--figures", o->figures, "P_trajectories.{svg,png} (Fig. 1) and P_barriers.{svg,png} (Fig. 2)")
       ->type_name("P");
   return [o]() {
-    const driver::Compilation c = driver::open_file(o->input);
+    driver::CompileOptions compile;
+    compile.robotarium = o->robotarium;
+    const driver::Compilation c = driver::open_file(o->input, compile);
     if (report(c.diagnostics) || !c.ok()) return 1;
+    if (o->robotarium && c.input == driver::Compilation::Input::PlanFile)
+      return fail("--robotarium plans for GRITSbots: give it the mission file, not a compiled plan");
     const mission::Mission& m = *c.mission;
     if (!sim::HostPlan::fits(m, *c.plan))
-      return fail("the mission exceeds the simulator's capacities (16 agents, 16 goal and 48 safety literals per problem)");
+      return fail("the mission exceeds the simulator's capacities (65535 propositions; 256 instructions per constraint)");
     sim::SimulationOptions options;
     options.cycles = static_cast<std::size_t>(o->cycles);
     options.max_time = o->time;
     options.dt = o->dt;
+    options.substeps = o->substeps;
+    if (c.input == driver::Compilation::Input::Mission) options.source = c.source.get();
     if (::isatty(STDOUT_FILENO)) {
       // A progress bar over the cycles asked for, redrawn in place.
       const std::size_t goal = options.cycles;

@@ -1,32 +1,40 @@
 // Executes a compiled plan: holds the active reachability problem R_j =
 // (Σ_j, Γ_j), switches when Γ_j holds, loops the cycle forever, and each
-// control step solves the minimum-energy CBF-QP of the paper:
+// control step solves the CBF-QP
 //
-//   minimise ‖u‖²  subject to
-//     Σ_i α ∇ℓ_i(x)ᵀ u ≥ −γ · sign(min_i ℓ_i(x) − δ)      composite reach row, Theorem 1 (goals of Γ_j)
-//     ∇ℓ_k(x)ᵀ u ≥ −γ · sign(ℓ_k(x)) · |ℓ_k(x)|^ρ          finite-time invariance (19), for Σ_j
-//                                                         (ℓ_k − δ/2 for literals that must stay true),
-//                                                         for the workspace, and (with ℓ − δ) for goals
-//                                                         whose h is unbounded (must become false, or
-//                                                         global constraints)
-//     |u_c| ≤ v_max                                       speed bounds, when every agent has one
+//   minimise ½‖u − u_nom‖²  subject to rows built by one function per kind:
+//     reach        Σ_i α ∇ℓ_i(x)ᵀu ≥ γ_j · sign(min_i (ℓ_i − v_i))   composite row, Theorem 1 (goals of Γ_j in regions)
+//                  ∇ℓ_k(x)ᵀu ≥ min(γ|ℓ_k − v_k|^ρ, γ_j)               other goals, own rows (unbounded h)
+//     invariance   ∇ℓ_k(x)ᵀu ≥ −κ(ℓ_k) + (c_k + e_k)/dt                (19) for Σ_j, sampled-data tightened
+//     workspace    the body inside the workspace, as invariance rows
+//     collision    ‖p_i − p_j‖ − (R_i + R_j + margin) as invariance rows, for pairs that can bind
+//     speed        each agent's speed norm (an inscribed octagon); unicycles' wheel limits (exact, a diamond)
 //
-// for single integrators ẋ_i = u_i, where ℓ = h for a literal that must be
-// true and ℓ = −h − ε for one that must be false (Remark 2). δ is the
-// switching margin: the goal counts as reached at min ℓ_i ≥ δ, so that noise
-// at the boundary cannot bounce the executor between problems.
+// with ℓ = h for "true" literals and ℓ = avoid_level − h for "false" ones,
+// v_k the visit level (the goal counts once min_i (ℓ_i − v_i) ≥ 0) and
+//   κ(ℓ) = min(γ ℓ^ρ, ℓ/dt) for ℓ ≥ 0, −γ|ℓ|^ρ below:
+// the finite-time rate of (19), never asking a sample to overshoot past 0
+// (with ρ < 1, γℓ^ρ·dt > ℓ near the boundary: the chatter it prevents).
 //
-// When the QP is infeasible the safety rows stay hard and the reach row gets
-// a slack of least violation (status kReachRelaxed); when even the safety
-// rows conflict the input is zero (kSafetyInfeasible). Progress Σ α ℓ_i that
-// does not rise for `stall_time` seconds is reported as kStalled.
+// Sampled-data safety (the input is held for dt): for a displacement Δ with
+// |Δ| ≤ D per agent, ℓ(x + Δ) ≥ ℓ(x) + ∇ℓᵀΔ − c (c = plan.sampled_margin:
+// curvature of concave h, see region_barrier.hpp), and Δ = s·u exactly for
+// single integrators, s·u + e with |e| ≤ ½|u|²s²/l for a unicycle's
+// projected point (the heading turns by ω·s; 0.55 covers rps's Euler step). With the row above,
+// ℓ(x(s)) ≥ ℓ − s·κ(ℓ) ≥ 0 for every s ∈ [0, dt]: the sign holds between
+// samples, not only at them. D needs a speed bound: agents without one use
+// twice their previous input's displacement (a heuristic, not a guarantee).
 //
-// `Plan` provides the capacities kMaxStateDim, kMaxGoals, kMaxSafe and, at run
-// time, state_dim(), num_agents(), num_problems(), first_cycle_problem(),
-// parameters(), workspace(), agent(i), problem(j), is_region(i), agent_of(i), value(i, x),
-// gradient(i, x, g): the
-// generated `ltl2cbf::generated::<mission>::Plan` (all static, fixed sizes) or
-// a host-side plan built from a mission. No heap, no exceptions.
+// When the QP is infeasible, rows are relaxed in a fixed priority, each
+// level with its own slack of least violation: reach rows first
+// (kReachRelaxed), then safety literals that must stay true and constraints,
+// then bodies (collisions, must-false regions, the workspace) — kSafetyRelaxed.
+// Speed and wheel limits are never relaxed (u = 0 satisfies them), so every
+// step has an input and the team resumes as soon as the conflict clears.
+// Non-finite x gives u = 0 and kInvalidInput.
+//
+// `Plan` must pass rt::check_plan_interface (plan_types.hpp). No heap after
+// construction (and none at all for fixed capacities), no exceptions.
 #pragma once
 
 #include <Eigen/Core>
@@ -34,6 +42,7 @@
 #include <cstddef>
 
 #include "ltl2cbf_rt/identity_qp.hpp"
+#include "ltl2cbf_rt/plan_types.hpp"
 #include "ltl2cbf_rt/status.hpp"
 
 namespace ltl2cbf::rt {
@@ -41,132 +50,160 @@ namespace ltl2cbf::rt {
 enum class StepStatus : unsigned char {
   kTracking = 0,           ///< the QP was solved as stated
   kSwitched = 1,           ///< the previous problem's goal was reached; the next one is active
-  kReachRelaxed = 2,       ///< the reach row was relaxed (safety kept)
-  kSafetyInfeasible = 3,   ///< the safety rows have no common solution; u = 0
+  kReachRelaxed = 2,       ///< the reach rows were relaxed (safety kept)
+  kSafetyInfeasible = 3,   ///< no input satisfies even the relaxed rows (non-finite data); u = 0
   kStalled = 4,            ///< no composite progress for stall_time
+  kSafetyRelaxed = 5,      ///< safety rows conflicted; least-violation recovery input
+  kInvalidInput = 6,       ///< the state is not finite; u = 0
+};
+
+/// What a QP row is, for stall reports: `index` is the literal's position in
+/// the problem's goal or safe list, or the agent; `other` the second agent of
+/// a collision row, the side of a workspace row.
+enum class RowKind : unsigned char { kReach, kGoal, kSafe, kWorkspace, kCollision, kSpeed };
+struct RowTag {
+  RowKind kind;
+  unsigned short index, other;
 };
 
 struct ExecutorOptions {
-  double switch_margin = 1e-3;  ///< δ
+  double switch_margin = 1e-3;  ///< kept for plans whose visit levels are 0
   double stall_time = 10.0;     ///< s without progress before kStalled
+  UnicycleLimits unicycle;      ///< GRITSbot
 };
 
 template <class Plan>
 class Executor {
+  static_assert(check_plan_interface<Plan>(), "");
+  static constexpr int cap(std::size_t v) { return v == 0 ? Eigen::Dynamic : static_cast<int>(v); }
+
  public:
-  static constexpr int kMaxN = static_cast<int>(Plan::kMaxStateDim);
-  static constexpr int kVariables = kMaxN + 1;  // u and the reach row's slack
-  static constexpr int kRows =
-      1 + static_cast<int>(Plan::kMaxGoals) + static_cast<int>(Plan::kMaxSafe) + 4 * kMaxN;
+  static constexpr int kMaxN = cap(Plan::kMaxStateDim);
+  static constexpr int kMaxAgents = kMaxN == Eigen::Dynamic ? Eigen::Dynamic : kMaxN / 2;
+  static constexpr int kSlacks = 3;  // reach, safety, bodies
+  static constexpr int kVariables = kMaxN == Eigen::Dynamic ? Eigen::Dynamic : kMaxN + kSlacks;
+  static constexpr int kSpeedRowsPerAgent = 12;  // octagon + diamond
+  static constexpr int capacity_rows(int n) {
+    const int agents = n / 2;
+    const int pairs = agents * (agents - 1) / 2;
+    const int collision = pairs < 8 * agents ? pairs : 8 * agents;
+    return 1 + static_cast<int>(Plan::kMaxGoals) + static_cast<int>(Plan::kMaxSafe) + 4 * agents +
+           kSpeedRowsPerAgent * agents + collision;
+  }
+  static constexpr int kRows = kMaxN == Eigen::Dynamic ? Eigen::Dynamic : capacity_rows(kMaxN);
   using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, kRows, kVariables>;
   using RowVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kRows, 1>;
   using VarVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kVariables, 1>;
+  using StateVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxN, 1>;
+  using AgentVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxAgents, 1>;
+  using TagVector = Eigen::Matrix<unsigned short, Eigen::Dynamic, 3, Eigen::RowMajor, kRows, 3>;
 
-  /// Precondition: `plan` outlives the executor; plan.state_dim() ≤ kMaxStateDim.
+  /// Precondition: `plan` outlives the executor; with fixed capacities,
+  /// plan.state_dim() ≤ kMaxStateDim and problems within kMaxGoals/kMaxSafe.
+  /// With capacities 0 (host plans) this is the only call that allocates.
   explicit Executor(const Plan& plan, ExecutorOptions options = {}) : plan_(plan), options_(options) {
     n_ = static_cast<int>(plan.state_dim());
-    qp_.setup(n_ + 1);
-    A_.resize(kRows, n_ + 1);
-    b_.resize(kRows);
-    f_ = VarVector::Zero(n_ + 1);
-    speed_ = -1;
-    for (std::size_t i = 0; i < plan.num_agents(); ++i) {
-      const double v = plan.agent(i).max_speed;
-      if (v <= 0) {
-        speed_ = -1;
-        break;
+    agents_ = static_cast<int>(plan.num_agents());
+    const int goals = Plan::kMaxGoals == 0 ? max_literals(true) : static_cast<int>(Plan::kMaxGoals);
+    const int safe = Plan::kMaxSafe == 0 ? max_literals(false) : static_cast<int>(Plan::kMaxSafe);
+    const int pairs = agents_ * (agents_ - 1) / 2;
+    max_collision_rows_ = pairs < 8 * agents_ ? pairs : 8 * agents_;
+    capacity_ = 1 + goals + safe + 4 * agents_ + kSpeedRowsPerAgent * agents_ + max_collision_rows_;
+    if (kRows != Eigen::Dynamic && capacity_ > kRows) capacity_ = kRows;
+    qp_.setup(n_ + kSlacks);
+    A_.resize(capacity_, n_ + kSlacks);
+    b_.resize(capacity_);
+    tags_.resize(capacity_, 3);
+    f_ = VarVector::Zero(n_ + kSlacks);
+    points_.resize(n_);
+    u_.resize(n_);
+    gradient_.resize(n_);
+    headings_.resize(agents_);
+    speed_.resize(agents_);
+    reach_.resize(agents_);
+    wobble_.resize(agents_);
+    const double dt = plan.parameters().dt;
+    for (int a = 0; a < agents_; ++a) {
+      const auto& ag = plan.agent(static_cast<std::size_t>(a));
+      double v = ag.max_speed > 0 ? ag.max_speed : 0;
+      if (ag.dynamics == Dynamics::kUnicycle) {
+        const double wheels = options_.unicycle.max_linear;  // the diamond's largest |u|
+        const double k = 0.5 * options_.unicycle.base_length / ag.projection_distance;
+        const double widest = wheels > wheels / k ? wheels : wheels / k;
+        v = v > 0 && v < widest ? v : widest;
+        // |e| ≤ ½·|u|²·dt²/l on the exact arc; 0.55 also covers the
+        // Robotarium's Euler step (the turn ω·dt stays below 1 rad).
+        wobble_(a) = 0.55 * v * v * dt * dt / ag.projection_distance;
+      } else {
+        wobble_(a) = 0;
       }
-      speed_ = speed_ < 0 ? v : (v < speed_ ? v : speed_);
+      speed_(a) = v;                     // 0: unbounded
+      reach_(a) = v * dt + wobble_(a);  // per-period displacement bound D
     }
+    reset();
   }
 
-  /// One control period at the stacked state `x` (kStateDim values): switches
-  /// problems whose goal holds, then writes the input into `u` (kStateDim).
-  StepStatus step(const double* x, double* u) {
-    StepStatus status = StepStatus::kTracking;
-    for (std::size_t k = 0; k < plan_.num_problems() && goal_reached(x); ++k) {
-      advance();
-      status = StepStatus::kSwitched;
+  /// Back to the first problem, as constructed.
+  void reset() {
+    for (int a = 0; a < agents_; ++a)
+      if (!(speed_(a) > 0)) reach_(a) = 0;
+    problem_ = 0;
+    cycles_ = 0;
+    time_in_problem_ = 0;
+    best_progress_ = -1e300;
+    last_progress_time_ = 0;
+    qp_status_ = QpStatus::kSolved;
+    rows_ = 0;
+    blocking_ = 0;
+    collision_rows_dropped_ = false;
+  }
+
+  /// One control period at the stacked controlled points `x` (state_dim
+  /// values): switches problems whose goal holds, then writes the input into
+  /// `u` (state_dim). `u_nom`: the input to stay close to (state_dim), or
+  /// nullptr for the default — in the distance formulation each agent heads
+  /// for its unreached goals at its speed; in the paper's, zero (the
+  /// minimum-energy QP). Unicycle agents stepped here get a heading-free
+  /// speed set (the disc inside their wheel limits); step_unicycle uses the heading.
+  StepStatus step(const double* x, double* u, const double* u_nom = nullptr) {
+    headings_known_ = false;
+    return step_points(x, u, u_nom);
+  }
+
+  /// One control period from poses (x, y, θ per agent, 3·num_agents values):
+  /// the controlled points are the near-identity projections, and `dxu`
+  /// (2·num_agents) receives (v, ω) per unicycle — within the wheel limits,
+  /// never scaled afterwards — and (u_x, u_y) per single integrator.
+  StepStatus step_unicycle(const double* poses, double* dxu) {
+    for (int a = 0; a < agents_; ++a) {
+      const auto& ag = plan_.agent(static_cast<std::size_t>(a));
+      const double th = poses[3 * a + 2];
+      const double l = ag.dynamics == Dynamics::kUnicycle ? ag.projection_distance : 0.0;
+      headings_(a) = th;
+      points_(2 * a) = poses[3 * a] + l * std::cos(th);
+      points_(2 * a + 1) = poses[3 * a + 1] + l * std::sin(th);
     }
-    time_in_problem_ += plan_.parameters().dt;
-    const auto& p = plan_.problem(problem_);
-    const double gamma = plan_.parameters().gamma, rho = plan_.parameters().rho;
-    int rows = 0;
-    A_.setZero();
-    // Composite reach row (Theorem 1) over the goals that must become true
-    // in a region: their h is bounded on the workspace. Goals that must
-    // become false (−h − ε grows without bound away from the region) and
-    // global constraints get their own finite-time rows (19) instead.
-    int reach_row = -1;
-    double lowest = 1e300;
-    for (std::size_t i = 0; i < p.goal_count; ++i) {
-      if (!in_composite(p.goal[i])) continue;
-      if (reach_row < 0) reach_row = rows++;
-      add_gradient(p.goal[i], x, reach_row, plan_.parameters().alpha);
-      const double l = literal(p.goal[i], x);
-      lowest = l < lowest ? l : lowest;
-    }
-    if (reach_row >= 0) b_(reach_row) = -gamma * sign(lowest - options_.switch_margin);
-    for (std::size_t i = 0; i < p.goal_count; ++i) {
-      if (in_composite(p.goal[i])) continue;
-      add_gradient(p.goal[i], x, rows, 1.0, /*break_symmetry=*/true);
-      const double l = literal(p.goal[i], x) - options_.switch_margin;
-      b_(rows++) = -gamma * sign(l) * std::pow(std::abs(l), rho);
-    }
-    const int goal_rows = rows;  // rows [0, goal_rows) are reach rows: relaxable
-    // Finite-time invariance rows (19). Literals that must stay true are kept
-    // with half the switching margin, so that sampling (x changes between
-    // control steps) cannot take h below 0; those that must stay false have
-    // Remark 2's ε already.
-    for (std::size_t i = 0; i < p.safe_count; ++i) {
-      add_gradient(p.safe[i], x, rows, 1.0);
-      const double l = literal(p.safe[i], x) - (p.safe[i].sense > 0 ? 0.5 * options_.switch_margin : 0.0);
-      b_(rows) = -gamma * sign(l) * std::pow(std::abs(l), rho);
-      ++rows;
-    }
-    // The workspace (the paper's domain D) is kept invariant for every agent.
-    const auto& w = plan_.workspace();
-    for (int a = 0; a < n_ / 2; ++a)
-      for (int side = 0; side < 4; ++side) {
-        const int c = 2 * a + side / 2;
-        const double sgn = side % 2 == 0 ? 1.0 : -1.0;  // x − min ≥ 0, max − x ≥ 0
-        const double bound = side == 0 ? w.xmin : side == 1 ? w.xmax : side == 2 ? w.ymin : w.ymax;
-        const double l = sgn * (x[c] - bound);
-        A_(rows, c) = sgn;
-        b_(rows++) = -gamma * sign(l) * std::pow(std::abs(l), rho);
+    headings_known_ = true;
+    const StepStatus status = step_points(points_.data(), u_.data(), nullptr);
+    for (int a = 0; a < agents_; ++a) {
+      const auto& ag = plan_.agent(static_cast<std::size_t>(a));
+      const double ux = u_(2 * a), uy = u_(2 * a + 1);
+      if (ag.dynamics != Dynamics::kUnicycle) {
+        dxu[2 * a] = ux;
+        dxu[2 * a + 1] = uy;
+        continue;
       }
-    // Speed bounds as rows, so that they never bind the slack.
-    if (speed_ > 0)
-      for (int c = 0; c < n_; ++c) {
-        A_(rows, c) = 1;
-        b_(rows++) = -speed_;
-        A_(rows, c) = -1;
-        b_(rows++) = -speed_;
+      const double c = std::cos(headings_(a)), s = std::sin(headings_(a));
+      double v = c * ux + s * uy, w = (-s * ux + c * uy) / ag.projection_distance;
+      // The diamond rows keep the wheels within limits; this only removes rounding.
+      const auto& lim = options_.unicycle;
+      const double wheel = (std::abs(v) + std::abs(w) * 0.5 * lim.base_length) / lim.wheel_radius;
+      if (wheel > lim.max_wheel()) {
+        v *= lim.max_wheel() / wheel;
+        w *= lim.max_wheel() / wheel;
       }
-    const auto A = A_.topRows(rows);
-    const auto b = b_.head(rows);
-    qp_status_ = qp_.solve(A, b, f_, 0.0, true);
-    if (qp_status_ != QpStatus::kSolved && goal_rows > 0) {
-      // Relax the reach rows with one slack σ = s/√W costing ½Wσ² (W = 1e6).
-      for (int r = 0; r < goal_rows; ++r) A_(r, n_) = 1e-3;
-      qp_status_ = qp_.solve(A_.topRows(rows), b_.head(rows), f_, 0.0, false);
-      for (int r = 0; r < goal_rows; ++r) A_(r, n_) = 0;
-      if (qp_status_ == QpStatus::kSolved && status == StepStatus::kTracking) status = StepStatus::kReachRelaxed;
-    }
-    if (qp_status_ != QpStatus::kSolved) {
-      for (int c = 0; c < n_; ++c) u[c] = 0;
-      return StepStatus::kSafetyInfeasible;
-    }
-    for (int c = 0; c < n_; ++c) u[c] = qp_.solution()(c);
-    // Progress: the composite barrier, which Theorem 1 makes rise, plus the
-    // shortfall of the goals that have their own rows (each rises while short).
-    const double now = progress(x);
-    if (now > best_progress_ + 1e-9) {
-      best_progress_ = now;
-      last_progress_time_ = time_in_problem_;
-    } else if (p.goal_count > 0 && time_in_problem_ - last_progress_time_ > options_.stall_time &&
-               status != StepStatus::kSwitched) {
-      status = StepStatus::kStalled;
+      dxu[2 * a] = v;
+      dxu[2 * a + 1] = w;
     }
     return status;
   }
@@ -178,37 +215,61 @@ class Executor {
   /// Seconds spent in the active problem (control periods × dt).
   double time_in_problem() const { return time_in_problem_; }
   QpStatus qp_status() const { return qp_status_; }
+  /// Rows of the last QP and those active at its solution (what blocks the robots).
+  int row_count() const { return rows_; }
+  int blocking_count() const { return blocking_; }
+  RowTag blocking(int k) const { return tag(blocking_rows_[k]); }
+  /// Whether a step had more pairs in range than the collision-row capacity
+  /// (8 per agent for large teams); the closest pairs first is not guaranteed.
+  bool collision_rows_dropped() const { return collision_rows_dropped_; }
+
   /// Progress of the active problem at x: Σ α ℓ_i over the composite row's
-  /// goals plus Σ min(ℓ_k − δ, 0) over the goals with their own rows.
+  /// goals plus Σ min(ℓ_k − v_k, 0) over the goals with their own rows.
   double progress(const double* x) const {
     const auto& p = plan_.problem(problem_);
     double sum = 0;
     for (std::size_t i = 0; i < p.goal_count; ++i) {
       const double l = literal(p.goal[i], x);
       if (in_composite(p.goal[i])) sum += plan_.parameters().alpha * l;
-      else sum += l - options_.switch_margin < 0 ? l - options_.switch_margin : 0.0;
+      else sum += l - target(p.goal[i]) < 0 ? l - target(p.goal[i]) : 0.0;
     }
     return sum;
   }
-  /// ℓ of a literal: h for "true", −h − ε for "false".
-  template <class Literal>
-  double literal(const Literal& l, const double* x) const {
+  /// ℓ of a literal: h for "true", avoid_level − h for "false".
+  template <class L>
+  double literal(const L& l, const double* x) const {
     const double h = plan_.value(l.proposition, x);
-    return l.sense > 0 ? h : -h - plan_.parameters().epsilon;
+    return l.sense > 0 ? h : plan_.avoid_level(l.proposition) - h;
+  }
+  /// The value of ℓ at which a goal literal counts as reached.
+  template <class L>
+  double target(const L& l) const {
+    if (l.sense < 0) return 0.0;
+    const double v = plan_.visit_level(l.proposition);
+    return v > 0 ? v : options_.switch_margin;
   }
 
  private:
   static double sign(double v) { return v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0); }
 
-  template <class Literal>
-  bool in_composite(const Literal& l) const {
+  int max_literals(bool goals) const {
+    std::size_t most = 0;
+    for (std::size_t j = 0; j < plan_.num_problems(); ++j) {
+      const std::size_t k = goals ? plan_.problem(j).goal_count : plan_.problem(j).safe_count;
+      most = k > most ? k : most;
+    }
+    return static_cast<int>(most);
+  }
+
+  template <class L>
+  bool in_composite(const L& l) const {
     return l.sense > 0 && plan_.is_region(l.proposition);
   }
 
   bool goal_reached(const double* x) const {
     const auto& p = plan_.problem(problem_);
     for (std::size_t i = 0; i < p.goal_count; ++i)
-      if (literal(p.goal[i], x) < options_.switch_margin) return false;
+      if (literal(p.goal[i], x) < target(p.goal[i])) return false;
     return true;
   }
 
@@ -223,33 +284,303 @@ class Executor {
     last_progress_time_ = 0;
   }
 
-  /// Adds weight·∇ℓ to a row. With `break_symmetry`, a gradient that
-  /// vanishes (an agent at the centre of a region it must leave) is replaced
-  /// by a unit direction: any direction then increases ℓ, and a zero row
-  /// could never be satisfied.
-  template <class Literal>
-  void add_gradient(const Literal& l, const double* x, int row, double weight, bool break_symmetry = false) {
-    double g[kMaxN];
-    plan_.gradient(l.proposition, x, g);
-    const double s = l.sense > 0 ? weight : -weight;
-    double norm = 0;
-    for (int c = 0; c < n_; ++c) norm += g[c] * g[c];
-    if (break_symmetry && norm < 1e-18 && plan_.is_region(l.proposition)) {
-      for (int c = 0; c < n_; ++c) g[c] = 0;
-      // Along the agent's x axis, with the sign that makes the coefficient +weight.
-      g[2 * plan_.agent_of(l.proposition)] = l.sense > 0 ? 1.0 : -1.0;
-    }
-    for (int c = 0; c < n_; ++c) A_(row, c) += s * g[c];
+  // κ(ℓ) of the invariance rows.
+  double kappa(double l) const {
+    const auto& prm = plan_.parameters();
+    if (l < 0) return -prm.gamma * std::pow(-l, prm.rho);
+    const double rate = prm.gamma * std::pow(l, prm.rho), step = l / prm.dt;
+    return rate < step ? rate : step;
   }
+
+  // --- Rows ----------------------------------------------------------------
+  // Each builder appends rows through begin_row/finish_row; a row's
+  // coefficients and bound are normalised by its gradient's norm so that
+  // relaxation slacks compare like with like (m/s).
+  int begin_row(RowKind kind, int index, int other, int level) {
+    if (rows_ >= capacity_) return -1;
+    const int r = rows_;
+    A_.row(r).setZero();
+    tags_(r, 0) = static_cast<unsigned short>(static_cast<int>(kind) | (level << 8));
+    tags_(r, 1) = static_cast<unsigned short>(index);
+    tags_(r, 2) = static_cast<unsigned short>(other);
+    return r;
+  }
+  void finish_row(int r, double bound) {
+    const double norm = A_.row(r).head(n_).norm();
+    if (!(norm > 0)) {
+      if (!(bound > 0)) return;  // 0 ≥ bound always holds: no row
+      b_(r) = bound;
+    } else {
+      A_.row(r).head(n_) /= norm;
+      b_(r) = bound / norm;
+    }
+    ++rows_;
+  }
+  int level(int r) const { return tags_(r, 0) >> 8; }
+  RowTag tag(int r) const {
+    return {static_cast<RowKind>(tags_(r, 0) & 0xff), tags_(r, 1), tags_(r, 2)};
+  }
+
+  // ∇ℓ into gradient_; returns Σ_a |∇_a ℓ|·e_a (the unicycle term).
+  template <class L>
+  double literal_gradient(const L& l, const double* x, bool break_symmetry = false) {
+    plan_.gradient(l.proposition, x, gradient_.data());
+    if (l.sense < 0) gradient_ = -gradient_;
+    if (break_symmetry && !(gradient_.squaredNorm() > 0) && plan_.is_region(l.proposition)) {
+      // An agent at the centre of a region it must leave: any direction works.
+      gradient_(2 * static_cast<int>(plan_.agent_of(l.proposition))) = 1.0;
+    }
+    double wobble = 0;
+    for (int a = 0; a < agents_; ++a)
+      if (wobble_(a) > 0) wobble += gradient_.template segment<2>(2 * a).norm() * wobble_(a);
+    return wobble;
+  }
+  double literal_reach(std::size_t proposition) const {
+    if (plan_.is_region(proposition)) return reach_(static_cast<int>(plan_.agent_of(proposition)));
+    return reach_.maxCoeff();
+  }
+
+  void add_reach_rows(const double* x) {
+    const auto& p = plan_.problem(problem_);
+    const double alpha = plan_.parameters().alpha;
+    int composite = -1;
+    double lowest = 1e300;
+    for (std::size_t i = 0; i < p.goal_count; ++i) {
+      if (!in_composite(p.goal[i])) continue;
+      if (composite < 0 && (composite = begin_row(RowKind::kReach, 0, 0, 3)) < 0) return;
+      literal_gradient(p.goal[i], x);
+      A_.row(composite).head(n_) += alpha * gradient_.transpose();
+      const double gap = literal(p.goal[i], x) - target(p.goal[i]);
+      lowest = gap < lowest ? gap : lowest;
+    }
+    if (composite >= 0) finish_row(composite, -p.reach_rate * sign(lowest));
+    const auto& prm = plan_.parameters();
+    for (std::size_t i = 0; i < p.goal_count; ++i) {
+      if (in_composite(p.goal[i])) continue;
+      const int r = begin_row(RowKind::kGoal, static_cast<int>(i), 0, 3);
+      if (r < 0) return;
+      literal_gradient(p.goal[i], x, /*break_symmetry=*/true);
+      A_.row(r).head(n_) = gradient_.transpose();
+      const double gap = literal(p.goal[i], x) - target(p.goal[i]);
+      double bound = gap < 0 ? prm.gamma * std::pow(-gap, prm.rho) : -kappa(gap);
+      if (gap < 0 && bound > p.reach_rate) bound = p.reach_rate;
+      finish_row(r, bound);
+    }
+  }
+
+  void add_invariance_rows(const double* x) {
+    const auto& p = plan_.problem(problem_);
+    const double dt = plan_.parameters().dt;
+    for (std::size_t i = 0; i < p.safe_count; ++i) {
+      const auto& l = p.safe[i];
+      // Must-false regions keep a body out: the last to be relaxed.
+      const int body = l.sense < 0 && plan_.is_region(l.proposition);
+      const int r = begin_row(RowKind::kSafe, static_cast<int>(i), 0, body ? 1 : 2);
+      if (r < 0) return;
+      const double wobble = literal_gradient(l, x);
+      A_.row(r).head(n_) = gradient_.transpose();
+      const double c = plan_.sampled_margin(l.proposition, l.sense > 0, x, literal_reach(l.proposition));
+      finish_row(r, -kappa(literal(l, x)) + (c + wobble) / dt);
+    }
+  }
+
+  void add_workspace_rows(const double* x) {
+    const auto& w = plan_.workspace();
+    const double dt = plan_.parameters().dt;
+    for (int a = 0; a < agents_; ++a) {
+      const double R = plan_.agent(static_cast<std::size_t>(a)).clearance_radius;
+      for (int side = 0; side < 4; ++side) {
+        const int c = 2 * a + side / 2;
+        const double sgn = side % 2 == 0 ? 1.0 : -1.0;  // x − (min + R) ≥ 0, (max − R) − x ≥ 0
+        const double bound = side == 0 ? w.xmin + R : side == 1 ? w.xmax - R : side == 2 ? w.ymin + R : w.ymax - R;
+        const int r = begin_row(RowKind::kWorkspace, a, side, 1);
+        if (r < 0) return;
+        A_(r, c) = sgn;
+        finish_row(r, -kappa(sgn * (x[c] - bound)) + wobble_(a) / dt);
+      }
+    }
+  }
+
+  // Rows only for pairs whose row can bind this step: the approach speed
+  // (at most V_i + V_j) exceeds min(γℓ^ρ, ℓ/dt) only for
+  // ℓ < max((V/γ)^(1/ρ), V·dt); beyond, the row holds for every admissible u.
+  void add_collision_rows(const double* x) {
+    const auto& prm = plan_.parameters();
+    if (!prm.collisions) return;
+    for (int i = 0; i < agents_; ++i)
+      for (int j = i + 1; j < agents_; ++j) {
+        const double dx = x[2 * i] - x[2 * j], dy = x[2 * i + 1] - x[2 * j + 1];
+        const double d = std::sqrt(dx * dx + dy * dy);
+        const double l = d - (plan_.agent(static_cast<std::size_t>(i)).clearance_radius +
+                              plan_.agent(static_cast<std::size_t>(j)).clearance_radius + prm.collision_margin);
+        const double V = speed_(i) + speed_(j);
+        if (speed_(i) > 0 && speed_(j) > 0) {
+          const double finite = prm.rho > 0 ? std::pow(V / prm.gamma, 1 / prm.rho) : (V >= prm.gamma ? 1e300 : 0.0);
+          const double range = 2 * (finite > V * prm.dt ? finite : V * prm.dt) + reach_(i) + reach_(j);
+          if (l > range) continue;
+        }
+        if (collision_count_ >= max_collision_rows_) {
+          collision_rows_dropped_ = true;
+          return;
+        }
+        const int r = begin_row(RowKind::kCollision, i, j, 1);
+        if (r < 0) return;
+        ++collision_count_;
+        const double nx = d > 0 ? dx / d : 1.0, ny = d > 0 ? dy / d : 0.0;
+        A_(r, 2 * i) = nx;
+        A_(r, 2 * i + 1) = ny;
+        A_(r, 2 * j) = -nx;
+        A_(r, 2 * j + 1) = -ny;
+        finish_row(r, -kappa(l) + (wobble_(i) + wobble_(j)) / prm.dt);  // ‖·‖ is convex: no curvature margin
+      }
+  }
+
+  void add_speed_rows() {
+    constexpr double kCos8 = 0.92387953251128674;  // cos(π/8): the octagon's facets
+    for (int a = 0; a < agents_; ++a) {
+      const auto& ag = plan_.agent(static_cast<std::size_t>(a));
+      double octagon = ag.max_speed > 0 ? ag.max_speed : 0;
+      if (ag.dynamics == Dynamics::kUnicycle) {
+        // |v| + |ω|·L/2 ≤ r·ω_max with v = u·e_θ, ω = u·e⊥/l: a diamond in
+        // the robot's frame, exact; without the heading, the disc inside it.
+        const auto& lim = options_.unicycle;
+        const double w = lim.max_linear * (1 - 1e-9), k = 0.5 * lim.base_length / ag.projection_distance;
+        if (headings_known_) {
+          const double c = std::cos(headings_(a)), s = std::sin(headings_(a));
+          for (int q = 0; q < 4; ++q) {
+            const double s1 = q & 1 ? -1.0 : 1.0, s2 = q & 2 ? -k : k;
+            const int r = begin_row(RowKind::kSpeed, a, q, 0);
+            if (r < 0) return;
+            A_(r, 2 * a) = -(s1 * c - s2 * s);
+            A_(r, 2 * a + 1) = -(s1 * s + s2 * c);
+            finish_row(r, -w);
+          }
+          if (octagon >= w) octagon = 0;
+        } else {
+          const double disc = w / std::sqrt(1 + k * k);
+          octagon = octagon > 0 && octagon < disc ? octagon : disc;
+        }
+      }
+      if (!(octagon > 0)) continue;
+      for (int q = 0; q < 8; ++q) {
+        const double t = 0.78539816339744831 * q;
+        const int r = begin_row(RowKind::kSpeed, a, 4 + q, 0);
+        if (r < 0) return;
+        A_(r, 2 * a) = -std::cos(t);
+        A_(r, 2 * a + 1) = -std::sin(t);
+        finish_row(r, -octagon * kCos8);
+      }
+    }
+  }
+
+  // The default nominal input: toward each unreached goal at the agent's speed.
+  void default_nominal(const double* x) {
+    f_.setZero();
+    if (plan_.parameters().formulation != Formulation::kDistance) return;
+    const auto& p = plan_.problem(problem_);
+    for (std::size_t i = 0; i < p.goal_count; ++i) {
+      const auto& l = p.goal[i];
+      if (!plan_.is_region(l.proposition) || literal(l, x) >= target(l)) continue;
+      literal_gradient(l, x, true);
+      const int a = static_cast<int>(plan_.agent_of(l.proposition));
+      const double norm = gradient_.template segment<2>(2 * a).norm();
+      if (norm > 0) f_.template segment<2>(2 * a) += gradient_.template segment<2>(2 * a) / norm;
+    }
+    for (int a = 0; a < agents_; ++a) {
+      const double norm = f_.template segment<2>(2 * a).norm();
+      const double v = speed_(a) > 0 ? speed_(a) : plan_.parameters().gamma;
+      if (norm > 0) f_.template segment<2>(2 * a) *= v / norm;
+    }
+  }
+
+  QpStatus solve_with_slacks(int levels) {
+    // Slack s_k relaxes every row of priority ≥ 4 − k by σ = w_k·s_k at cost ½s_k².
+    constexpr double kWeight[kSlacks] = {1e-3, 1e-5, 1e-7};
+    for (int r = 0; r < rows_; ++r)
+      for (int k = 0; k < kSlacks; ++k) A_(r, n_ + k) = k < levels && level(r) == 3 - k ? kWeight[k] : 0.0;
+    return qp_.solve(A_.topRows(rows_), b_.head(rows_), f_, 0.0, levels == 0);
+  }
+
+  StepStatus step_points(const double* x, double* u, const double* u_nom) {
+    for (int c = 0; c < n_; ++c)
+      if (!std::isfinite(x[c]) || (u_nom && !std::isfinite(u_nom[c]))) {
+        for (int k = 0; k < n_; ++k) u[k] = 0;
+        rows_ = blocking_ = 0;
+        return StepStatus::kInvalidInput;
+      }
+    StepStatus status = StepStatus::kTracking;
+    for (std::size_t k = 0; k < plan_.num_problems() && goal_reached(x); ++k) {
+      advance();
+      status = StepStatus::kSwitched;
+    }
+    time_in_problem_ += plan_.parameters().dt;
+    rows_ = 0;
+    collision_count_ = 0;
+    add_reach_rows(x);
+    add_invariance_rows(x);
+    add_workspace_rows(x);
+    add_collision_rows(x);
+    add_speed_rows();
+    if (!A_.topRows(rows_).allFinite() || !b_.head(rows_).allFinite()) {
+      // A barrier function or its gradient is not finite here.
+      for (int k = 0; k < n_; ++k) u[k] = 0;
+      blocking_ = 0;
+      return StepStatus::kInvalidInput;
+    }
+    if (u_nom) {
+      f_.setZero();
+      for (int c = 0; c < n_; ++c) f_(c) = -u_nom[c];
+    } else {
+      default_nominal(x);
+      f_.head(n_) = -f_.head(n_);
+    }
+    int levels = 0;
+    qp_status_ = solve_with_slacks(0);
+    while (qp_status_ != QpStatus::kSolved && levels < kSlacks) qp_status_ = solve_with_slacks(++levels);
+    blocking_ = 0;
+    for (int j = 0; j < qp_.active_count() && blocking_ < kMaxBlocking; ++j)
+      if (qp_.active(j) < rows_) blocking_rows_[blocking_++] = qp_.active(j);
+    if (qp_status_ != QpStatus::kSolved) {
+      for (int c = 0; c < n_; ++c) u[c] = 0;
+      return StepStatus::kSafetyInfeasible;
+    }
+    for (int c = 0; c < n_; ++c) u[c] = qp_.solution()(c);
+    // Agents without a speed bound: the next step's displacement bound is
+    // twice this step's (a heuristic; declare `speed` for the guarantee).
+    for (int a = 0; a < agents_; ++a)
+      if (!(speed_(a) > 0)) reach_(a) = 2 * std::sqrt(u[2 * a] * u[2 * a] + u[2 * a + 1] * u[2 * a + 1]) * plan_.parameters().dt;
+    if (levels >= 2) status = StepStatus::kSafetyRelaxed;
+    else if (levels == 1 && status == StepStatus::kTracking) status = StepStatus::kReachRelaxed;
+    // Progress: the composite barrier, which Theorem 1 makes rise, plus the
+    // shortfall of the goals that have their own rows (each rises while short).
+    const auto& p = plan_.problem(problem_);
+    const double now = progress(x);
+    if (now > best_progress_ + 1e-9) {
+      best_progress_ = now;
+      last_progress_time_ = time_in_problem_;
+    } else if (p.goal_count > 0 && time_in_problem_ - last_progress_time_ > options_.stall_time &&
+               status != StepStatus::kSwitched && status != StepStatus::kSafetyRelaxed) {
+      status = StepStatus::kStalled;
+    }
+    return status;
+  }
+
+  static constexpr int kMaxBlocking = 16;
 
   const Plan& plan_;
   ExecutorOptions options_;
-  int n_ = 0;
+  int n_ = 0, agents_ = 0, capacity_ = 0, rows_ = 0, max_collision_rows_ = 0, collision_count_ = 0;
   IdentityQp<kVariables> qp_;
   RowMatrix A_;
   RowVector b_;
+  TagVector tags_;
   VarVector f_;
-  double speed_ = -1;
+  StateVector points_, u_, gradient_;
+  AgentVector headings_, speed_, reach_, wobble_;
+  bool headings_known_ = false;
+  int blocking_rows_[kMaxBlocking] = {};
+  int blocking_ = 0;
+  bool collision_rows_dropped_ = false;
   std::size_t problem_ = 0;
   std::size_t cycles_ = 0;
   double time_in_problem_ = 0;

@@ -140,6 +140,8 @@ class IdentityQp {
   /// The optimum of the last solve (valid when it returned kSolved).
   const Vector& solution() const { return u_; }
   int active_count() const { return q_; }
+  /// The j-th active constraint (j < active_count()): rows of A first, then the box.
+  int active(int j) const { return active_(j); }
   int iterations() const { return iterations_; }
   void set_max_iterations(int k) { max_iterations_ = k; }
 

@@ -27,6 +27,32 @@ inline bool proposition_holds(const mission::Mission& mission, std::size_t i, st
 void proposition_gradient(const mission::Mission& mission, std::size_t i, std::span<const double> x,
                           std::span<double> g);
 
+/// The level a goal literal must reach for a visit: "r1.A" becomes true when
+/// h ≥ visit_level — the controlled point `visit_margin` metres inside A
+/// (level_at_depth); a global constraint when h ≥ kConstraintVisitLevel.
+inline constexpr double kConstraintVisitLevel = 1e-3;
+double visit_level(const mission::Mission& mission, std::size_t i);
+/// The level h must stay at or below while "!r1.O" holds: the agent's
+/// clearance radius (its body around the controlled point) outside O, and
+/// Remark 2's ε below that; −ε for a global constraint.
+double avoid_level(const mission::Mission& mission, std::size_t i);
+
+/// A bound on the Hessian of a global constraint's h over the workspace
+/// (Frobenius norm of interval bounds of its second derivatives, Boost.Interval;
+/// +inf when an expression cannot be bounded there) and how many agents it involves.
+struct Curvature {
+  double hessian = 0;
+  std::size_t agents = 0;
+  /// The sampled-data margin (region_barrier.hpp's sampled_margin) for
+  /// displacements of at most `reach` per agent: ½·hessian·(agents·reach²).
+  double margin(double reach) const { return 0.5 * hessian * static_cast<double>(agents) * reach * reach; }
+};
+Curvature constraint_curvature(const mission::Mission& mission, const mission::Constraint& constraint);
+
+/// The sampled-data margin of proposition i's literal at x (region_barrier.hpp).
+double sampled_margin(const mission::Mission& mission, std::size_t i, bool inside, std::span<const double> x,
+                      double reach);
+
 /// The C++17 functions `h_<id>(const double* x)` and `grad_h_<id>(const
 /// double* x, double* g)` of a global constraint over the stacked state.
 void emit_constraint_cpp(std::ostream& out, const mission::Constraint& constraint, std::size_t state_dim,

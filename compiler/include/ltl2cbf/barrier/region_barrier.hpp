@@ -4,12 +4,17 @@
 // the outline figures draw, and the generated C++ the runtime runs.
 //
 // h by shape (the region is {p : h(p) ≥ 0}):
-//   circle, ellipse   1 − (p − c)ᵀ P (p − c)             (the paper's form; P symmetric positive definite)
+//   circle, ellipse   distance formulation (default): b·(1 − ‖p − c‖_P), ‖y‖_P = √(yᵀPy), b the smallest
+//                     semi-axis: concave, 1-Lipschitz, in metres; exact signed distance for circles.
+//                     paper formulation: 1 − (p − c)ᵀ P (p − c)   (P symmetric positive definite)
 //   box, polygon      the smallest signed distance to an edge's line, positive inside (concave, piecewise affine)
 //   halfplane         offset − n·p with ‖n‖ = 1
+// In the distance formulation every h is 1-Lipschitz, so |h(p)| is at most
+// the distance from p to the region's edge: a margin in h is a margin in metres.
 #pragma once
 
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,9 +55,40 @@ std::vector<Vec2> outer_polygon(const Region& region, const Workspace& workspace
 /// The boundary to draw (counter-clockwise), clipped to the workspace for half-planes.
 std::vector<Vec2> outline(const Region& region, const Workspace& workspace);
 
+/// The level of h that lies `depth` metres inside the region (outside when
+/// depth < 0) in the sense used for margins: every point with h ≥ level is at
+/// least `depth` inside (depth ≥ 0), and every point with h ≤ level is at least
+/// −depth outside (depth < 0). Distance-formulation and polygonal h: depth
+/// itself; paper ellipses: 1 − (1 − depth/b)² (b the smallest semi-axis;
+/// −inf when depth ≥ b).
+double level_at_depth(const Region& region, double depth);
+/// A region of the same kind whose set {h ≥ 0} is {p : h_r(p) ≥ level}, or
+/// nothing when that set is empty (a shrunk polygon or ellipse that vanishes).
+/// Ellipses scale about their centre; polygon and half-plane edges move
+/// along their normals.
+std::optional<Region> level_set(const Region& region, double level);
+
+/// The sampled-data margin c ≥ 0 of the literal "h ≥ 0 stays true" (`inside`)
+/// or "h stays below a level" (`!inside`, the function −h, convex for every
+/// shape) at p for any displacement |Δ| ≤ reach: either
+/// h(p + Δ) ≥ h(p) + ∇h(p)·Δ − c for every such Δ, or h(p + Δ) > 0 for every
+/// such Δ (sign(−h) likewise). Concave h need the curvature: ellipses ½·‖∇²h‖·reach²
+/// (bounded along the segment), polygons the jump between the active edge's
+/// normal and a nearby edge's; convex −h and half-planes need none.
+double sampled_margin(const Region& region, bool inside, Vec2 p, double reach);
+/// A lower bound of ‖∇h‖ outside the region (where reach rows act): b/a for
+/// distance ellipses, 2√λmin(P) for paper ellipses, 1 for polygons and half-planes.
+double min_gradient_norm(const Region& region);
+/// The Euclidean distance from p to the region (0 inside), for checking bodies.
+double distance(const Region& region, Vec2 p);
+/// A cheap lower bound of distance(): b·(‖p − c‖_P − 1) for ellipses (the
+/// region grown by b·(s − 1) lies inside the ellipse scaled by s), −h otherwise.
+double distance_lower_bound(const Region& region, Vec2 p);
+
 /// The C++17 functions `double h_<id>(const double* p)` and
 /// `void grad_h_<id>(const double* p, double* g)` over one agent's point p,
-/// numbers printed to round-trip exactly; `id` is a C++ identifier.
+/// and `double margin_h_<id>(bool inside, const double* p, double reach)`
+/// (sampled_margin), numbers printed to round-trip exactly; `id` is a C++ identifier.
 void emit_cpp(std::ostream& out, const Region& region, const std::string& id);
 
 }  // namespace ltl2cbf::barrier

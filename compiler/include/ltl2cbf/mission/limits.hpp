@@ -21,6 +21,8 @@ inline constexpr double kMinDt = 1e-5, kMaxDt = 10;
 inline constexpr double kMaxRate = 1e6;           ///< gamma, alpha
 inline constexpr double kMaxEpsilon = 1e3;
 inline constexpr double kMaxSpeed = 1e3;          ///< m/s
+inline constexpr double kMaxRadius = 10;          ///< m, a body's radius and offset
+inline constexpr double kMaxMargin = 10;          ///< m, visit and collision margins
 inline constexpr double kMinProjection = 1e-4, kMaxProjection = 1;  ///< m, a unicycle's projection distance
 
 /// The smallest radius, semi-axis, box side or polygon edge in `workspace`.

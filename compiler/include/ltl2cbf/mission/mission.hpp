@@ -30,8 +30,29 @@ struct Agent {
   double heading = 0;                 ///< unicycle only (rad)
   std::optional<double> max_speed;    ///< m/s
   double projection_distance = 0.05;  ///< unicycle: the point p + l·[cos θ, sin θ] is controlled
-  SourceRange range;                  ///< the declaration
+  /// The body: a disc of this radius (m) centred `body_offset` ahead of the
+  /// pose along the heading. Defaults: a point for single integrators; the
+  /// Robotarium's GRITSbot collider (radius 0.0675 m, 0.025 m ahead) for unicycles.
+  double radius = 0;
+  double body_offset = 0;
+  SourceRange range;  ///< the declaration
+
+  /// The radius of a disc around the controlled point that contains the
+  /// body whatever the heading: keeping this disc clear keeps the body clear.
+  double clearance_radius() const {
+    const double l = dynamics == Dynamics::Unicycle ? projection_distance : 0.0;
+    return radius + (l > body_offset ? l - body_offset : body_offset - l);
+  }
 };
+
+/// Robotarium GRITSbot defaults for unicycles (rps robotarium_abc.py).
+inline constexpr double kGritsbotRadius = 0.0675, kGritsbotBodyOffset = 0.025;
+
+/// How region barrier functions are written (region_barrier.hpp): `Distance`
+/// (the default) makes every h a 1-Lipschitz function in metres, so rates are
+/// speeds and margins are distances; `Paper` keeps the paper's quadratic h for
+/// circles and ellipses (Fig. 1 and Fig. 2 reproduce).
+enum class Formulation { Distance, Paper };
 
 /// A region r = {p : h_r(p) ≥ 0}.
 struct Region {
@@ -46,6 +67,7 @@ struct Region {
   std::vector<Vec2> vertices;           ///< box (4, counter-clockwise) and polygon (convex, counter-clockwise)
   Vec2 normal;                          ///< half-plane: h = offset − normal·p
   double offset = 0;
+  Formulation formulation = Formulation::Distance;  ///< the mission's, copied here by the resolver
   SourceRange range;
   // Its barrier function h_r — value, gradient, bounds, polygons, outline and
   // generated code — is in ltl2cbf/barrier/region_barrier.hpp.
@@ -64,6 +86,10 @@ struct Parameters {
   double epsilon = 0.01;  ///< margin ε for propositions that must stay false (Remark 2)
   double alpha = 1.0;     ///< weight α of every goal function in Theorem 1
   double dt = 0.01;       ///< control period (s)
+  Formulation formulation = Formulation::Distance;
+  double visit_margin = 0.02;       ///< m: a visit puts the controlled point this far inside the region
+  double collision_margin = 0.005;  ///< m: bodies keep at least this gap
+  bool collisions = true;           ///< collision avoidance between every pair of agents
 };
 
 /// What an atomic proposition of the formula means.

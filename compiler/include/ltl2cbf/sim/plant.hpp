@@ -1,39 +1,43 @@
 // The simulated robots: poses, the points the controller steers (the
-// Robotarium's near-identity projection for unicycles), and integration of
-// the controller's input over one period.
+// Robotarium's near-identity projection for unicycles), their bodies, and
+// exact integration of held inputs.
 #pragma once
 
 #include <cstddef>
 #include <vector>
 
 #include "ltl2cbf/mission/mission.hpp"
+#include "ltl2cbf_rt/plan_types.hpp"
 
 namespace ltl2cbf::sim {
-
-/// Robotarium GRITSbot limits: linear speed, wheel speed, geometry.
-struct UnicycleLimits {
-  double max_linear = 0.2, max_wheel = 12.5, wheel_radius = 0.016, base_length = 0.105;
-};
 
 class Plant {
  public:
   /// The agents at their start poses. `mission` outlives the plant.
-  Plant(const mission::Mission& mission, UnicycleLimits limits = {});
+  explicit Plant(const mission::Mission& mission, rt::UnicycleLimits limits = {});
 
-  /// Applies the input u (one velocity of the controlled point per agent,
-  /// stacked like the state) for dt: single integrators move exactly;
-  /// unicycles get v and ω from the projection, scaled to their linear and
-  /// wheel limits, and are integrated by RK4.
-  void step(const double* u, double dt);
+  /// Holds `dxu` for dt — per agent (u_x, u_y) for single integrators, (v, ω)
+  /// for unicycles — integrating exactly (unicycles move on circular arcs).
+  /// Nothing is scaled: commands beyond the actuator limits are applied as
+  /// given and counted by within_limits().
+  void advance(const double* dxu, double dt);
+  /// Whether every unicycle command of `dxu` keeps both wheels within the
+  /// limits, as the Robotarium checks it: |(v ± ω·L/2)/r| ≤ max_wheel.
+  bool within_limits(const double* dxu) const;
+
   /// The controlled points, stacked [x0, y0, x1, y1, ...].
   const std::vector<double>& points() const { return points_; }
+  /// x, y, θ per agent (θ = 0 for single integrators).
+  const std::vector<double>& poses() const { return pose_; }
   /// x, y per agent, and θ for unicycles.
   std::vector<double> pose_sample() const;
+  /// The centre of agent i's body disc (radius mission.agents[i].radius).
+  mission::Vec2 body_centre(std::size_t agent) const;
 
  private:
   void project();
   const mission::Mission& mission_;
-  UnicycleLimits limits_;
+  rt::UnicycleLimits limits_;
   std::vector<double> pose_;    ///< x, y, θ per agent
   std::vector<double> points_;  ///< controlled points
 };

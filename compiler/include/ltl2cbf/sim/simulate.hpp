@@ -15,6 +15,7 @@
 #include "ltl2cbf/mission/mission.hpp"
 #include "ltl2cbf/plan/plan.hpp"
 #include "ltl2cbf/sim/plant.hpp"
+#include "ltl2cbf/support/diagnostic.hpp"
 #include "ltl2cbf_rt/executor.hpp"
 
 namespace ltl2cbf::sim {
@@ -23,7 +24,9 @@ struct SimulationOptions {
   std::size_t cycles = 3;  ///< stop after this many completed cycles
   double max_time = 0;     ///< s; 0: 1.5 × the plan's time bounds for those cycles
   double dt = 0;           ///< s; 0: the mission's control period
-  UnicycleLimits unicycle;  ///< Robotarium GRITSbot limits
+  /// Plant integration steps per control period: safety literals, bodies and
+  /// the trace are checked at each, so between samples as well as at them.
+  int substeps = 10;
   rt::ExecutorOptions executor;  ///< switching margin, and the time without progress before kStalled
   /// The run stops when the executor has reported kStalled for this long
   /// (after its own executor.stall_time without progress).
@@ -34,6 +37,8 @@ struct SimulationOptions {
   /// Called now and then with (simulated time, cycles completed), for a
   /// progress display; may be empty.
   std::function<void(double, std::size_t)> progress;
+  /// The mission's text, for the mission lines a stall report names (may be null).
+  const SourceBuffer* source = nullptr;
 };
 
 struct Sample {
@@ -81,6 +86,15 @@ struct SimulationResult {
   bool lasso_satisfies = false;    ///< prefix · (last completed cycle)^ω satisfies the formula
   std::vector<Violation> violations;
   int relaxed_steps = 0, stalled_steps = 0, infeasible_steps = 0;
+  int safety_relaxed_steps = 0;  ///< least-violation recovery steps
+  int frozen_steps = 0;          ///< steps whose input was forced to zero (infeasible or invalid)
+  int actuator_exceedances = 0;  ///< steps with a wheel command beyond the limits (the Robotarium's count)
+  /// The smallest gap between two bodies over the run, checked between
+  /// samples (m; +inf with one agent), and when it happened.
+  double min_body_gap = 1e300, min_body_gap_time = 0;
+  int body_overlap_steps = 0;    ///< substeps where a body overlapped a region it must avoid, or left the workspace
+  int collision_steps = 0;       ///< substeps where two bodies overlapped
+  std::string stall_report;      ///< who is blocked, where, by which rows (empty unless stalled)
   bool ok() const { return violations.empty() && trace_in_automaton && lasso_satisfies; }
 };
 

@@ -1,0 +1,123 @@
+// The plan types that generated plans (ltl2cbf compile --emit-cpp) and host
+// plans (built at run time from a mission) share, and the interface the
+// Executor needs from a plan, checked at compile time. C++17, no heap.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <type_traits>
+#include <utility>
+
+namespace ltl2cbf::rt {
+
+enum class Dynamics : unsigned char { kSingleIntegrator = 0, kUnicycle = 1 };
+
+/// How region barrier functions are written: in metres (1-Lipschitz; rates
+/// are speeds) or the paper's quadratic ellipses.
+enum class Formulation : unsigned char { kDistance = 0, kPaper = 1 };
+
+struct Parameters {
+  double gamma, rho, epsilon, alpha, dt;
+  double visit_margin;      ///< m (already folded into each proposition's visit level)
+  double collision_margin;  ///< m between bodies
+  bool collisions;          ///< collision rows between agents
+  Formulation formulation;
+};
+
+struct Workspace {
+  double xmin, xmax, ymin, ymax;
+};
+
+struct Agent {
+  Dynamics dynamics;
+  double x0, y0, heading;
+  double max_speed;  ///< m/s, a norm bound; ≤ 0: none declared
+  double projection_distance;
+  double radius, body_offset;
+  double clearance_radius;  ///< a disc around the controlled point that holds the body
+};
+
+/// sense +1: h ≥ 0 must hold (or become true: h ≥ visit level); −1: h must
+/// stay at or below the avoid level (or get there).
+struct Literal {
+  std::uint16_t proposition;
+  signed char sense;
+};
+
+/// R_j = (Σ_j, Γ_j): reach every goal literal (Theorem 1's composite row, at
+/// rate reach_rate) while keeping every safe literal (finite-time invariance).
+/// time_bound: Theorem 1's bound from the worst start in the workspace (s).
+template <std::size_t MaxGoals, std::size_t MaxSafe>
+struct Problem {
+  std::size_t goal_count;
+  Literal goal[MaxGoals];
+  std::size_t safe_count;
+  Literal safe[MaxSafe];
+  double time_bound;
+  double reach_rate;
+};
+
+/// Robotarium GRITSbot actuator limits (rps robotarium_abc.py): the wheels
+/// turn at most max_linear / wheel_radius rad/s.
+struct UnicycleLimits {
+  double max_linear = 0.2, wheel_radius = 0.016, base_length = 0.11;
+  double max_wheel() const { return max_linear / wheel_radius; }
+};
+
+// --- The interface the Executor reads --------------------------------------
+namespace plan_interface {
+template <class P>
+using value_t = decltype(double{std::declval<const P&>().value(std::size_t{}, static_cast<const double*>(nullptr))});
+template <class P>
+using gradient_t = decltype(std::declval<const P&>().gradient(std::size_t{}, static_cast<const double*>(nullptr),
+                                                               static_cast<double*>(nullptr)));
+template <class P>
+using margin_t = decltype(double{std::declval<const P&>().sampled_margin(
+    std::size_t{}, bool{}, static_cast<const double*>(nullptr), double{})});
+template <class P>
+using levels_t = decltype(double{std::declval<const P&>().visit_level(std::size_t{})} +
+                          double{std::declval<const P&>().avoid_level(std::size_t{})});
+template <class P>
+using problem_t = decltype(double{std::declval<const P&>().problem(std::size_t{}).reach_rate} +
+                           double{std::declval<const P&>().problem(std::size_t{}).time_bound} +
+                           std::size_t{std::declval<const P&>().problem(std::size_t{}).goal_count} +
+                           std::size_t{std::declval<const P&>().problem(std::size_t{}).safe_count});
+template <class P>
+using sizes_t = decltype(std::size_t{std::declval<const P&>().state_dim()} +
+                         std::size_t{std::declval<const P&>().num_agents()} +
+                         std::size_t{std::declval<const P&>().num_problems()} +
+                         std::size_t{std::declval<const P&>().first_cycle_problem()});
+template <class P>
+using tables_t = decltype(std::declval<const P&>().parameters().gamma + std::declval<const P&>().workspace().xmin +
+                          std::declval<const P&>().agent(std::size_t{}).clearance_radius +
+                          std::size_t{std::declval<const P&>().agent_of(std::size_t{})} +
+                          bool{std::declval<const P&>().is_region(std::size_t{})});
+template <class P>
+using capacities_t = decltype(std::size_t{P::kMaxStateDim} + std::size_t{P::kMaxGoals} + std::size_t{P::kMaxSafe});
+
+template <class P, template <class> class Op, class = void>
+struct has : std::false_type {};
+template <class P, template <class> class Op>
+struct has<P, Op, std::void_t<Op<P>>> : std::true_type {};
+}  // namespace plan_interface
+
+/// Fails to compile, naming what is missing, unless `Plan` offers what the
+/// Executor reads. Capacities of 0 mean "sized at construction" (host plans).
+template <class Plan>
+constexpr bool check_plan_interface() {
+  using namespace plan_interface;
+  static_assert(has<Plan, capacities_t>::value, "Plan needs static constexpr kMaxStateDim, kMaxGoals, kMaxSafe");
+  static_assert(has<Plan, sizes_t>::value, "Plan needs state_dim(), num_agents(), num_problems(), first_cycle_problem()");
+  static_assert(has<Plan, tables_t>::value,
+                "Plan needs parameters() (rt::Parameters), workspace(), agent(i) (rt::Agent), agent_of(i), is_region(i)");
+  static_assert(has<Plan, problem_t>::value,
+                "Plan needs problem(j) with goal_count, goal[], safe_count, safe[], time_bound, reach_rate");
+  static_assert(has<Plan, value_t>::value, "Plan needs double value(std::size_t proposition, const double* x)");
+  static_assert(has<Plan, gradient_t>::value, "Plan needs gradient(std::size_t proposition, const double* x, double* g)");
+  static_assert(has<Plan, levels_t>::value, "Plan needs double visit_level(i) and avoid_level(i)");
+  static_assert(has<Plan, margin_t>::value,
+                "Plan needs double sampled_margin(std::size_t proposition, bool inside, const double* x, double reach)");
+  return true;
+}
+
+}  // namespace ltl2cbf::rt
