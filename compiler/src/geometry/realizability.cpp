@@ -21,8 +21,9 @@ using mission::Region;
 using mission::Vec2;
 
 struct Realizability::Impl {
-  Polygon workspace;
-  std::vector<Polygon> inner, outer;  // per region
+  std::vector<Polygon> workspace;           // per agent: shrunk by its clearance radius (may be empty)
+  std::vector<Polygon> inner;               // per slot: inside the visit level set
+  std::vector<std::vector<Polygon>> outer;  // per agent, per slot: around the avoid level set
 };
 
 namespace {
@@ -38,7 +39,6 @@ Polygon from_points(const std::vector<Vec2>& pts) {
 
 Realizability::Realizability(const mission::Mission& m, int segments) : impl_(std::make_unique<Impl>()), mission_(m) {
   const auto& w = m.workspace;
-  impl_->workspace = from_points({{w.xmin, w.ymin}, {w.xmax, w.ymin}, {w.xmax, w.ymax}, {w.xmin, w.ymax}});
   slot_.assign(m.regions.size(), -1);
   for (const auto& p : m.propositions)
     if (p.is_region()) slot_[static_cast<std::size_t>(p.region)] = 0;
@@ -47,52 +47,78 @@ Realizability::Realizability(const mission::Mission& m, int segments) : impl_(st
       slot_[r] = static_cast<int>(used_regions_.size());
       used_regions_.push_back(r);
     }
+  // The levels as barrier::visit_level and avoid_level define them, per
+  // region and agent (they do not depend on which proposition names the pair).
   for (std::size_t r : used_regions_) {
+    const Region& region = m.regions[r];
+    const auto visit = barrier::level_set(region, barrier::level_at_depth(region, m.params.visit_margin));
     // Sound approximations of curved regions (barrier::inner_polygon / outer_polygon).
-    impl_->inner.push_back(from_points(barrier::inner_polygon(m.regions[r], w, segments)));
-    impl_->outer.push_back(from_points(barrier::outer_polygon(m.regions[r], w, segments)));
+    impl_->inner.push_back(visit ? from_points(barrier::inner_polygon(*visit, w, segments)) : Polygon());
+  }
+  for (const auto& agent : m.agents) {
+    const double R = agent.clearance_radius();
+    if (w.xmin + R < w.xmax - R && w.ymin + R < w.ymax - R)
+      impl_->workspace.push_back(
+          from_points({{w.xmin + R, w.ymin + R}, {w.xmax - R, w.ymin + R}, {w.xmax - R, w.ymax - R}, {w.xmin + R, w.ymax - R}}));
+    else
+      impl_->workspace.push_back(Polygon());
+    std::vector<Polygon> outer;
+    for (std::size_t r : used_regions_) {
+      const Region& region = m.regions[r];
+      const auto avoid = barrier::level_set(region, barrier::level_at_depth(region, -R) - m.params.epsilon);
+      outer.push_back(avoid ? from_points(barrier::outer_polygon(*avoid, w, segments)) : Polygon());
+    }
+    impl_->outer.push_back(std::move(outer));
   }
 }
 
 Realizability::~Realizability() = default;
 
-bool Realizability::realizable(std::uint64_t inside, std::uint64_t outside) {
+bool Realizability::realizable(int agent, std::uint64_t inside, std::uint64_t outside) {
   if (inside & outside) return false;
-  const auto key = std::make_pair(inside, outside);
+  const auto key = std::make_tuple(agent, inside, outside);
   if (auto it = memo_.find(key); it != memo_.end()) return it->second;
-  PolygonSet set(impl_->workspace);
-  for (std::size_t r = 0; r < impl_->inner.size() && !set.is_empty(); ++r) {
-    if (inside >> r & 1) {
-      if (impl_->inner[r].size() < 3) {
-        set.clear();
-        break;
+  const std::size_t a = static_cast<std::size_t>(agent);
+  bool ok = impl_->workspace[a].size() >= 3;
+  if (ok) {
+    PolygonSet set(impl_->workspace[a]);
+    for (std::size_t r = 0; r < impl_->inner.size() && !set.is_empty(); ++r) {
+      if (inside >> r & 1) {
+        if (impl_->inner[r].size() < 3) {
+          set.clear();
+          break;
+        }
+        set.intersection(impl_->inner[r]);
       }
-      set.intersection(impl_->inner[r]);
     }
+    for (std::size_t r = 0; r < impl_->outer[a].size() && !set.is_empty(); ++r)
+      if ((outside >> r & 1) && impl_->outer[a][r].size() >= 3) set.difference(impl_->outer[a][r]);
+    ok = !set.is_empty();
   }
-  for (std::size_t r = 0; r < impl_->outer.size() && !set.is_empty(); ++r)
-    if ((outside >> r & 1) && impl_->outer[r].size() >= 3) set.difference(impl_->outer[r]);
-  const bool ok = !set.is_empty();
   memo_.emplace(key, ok);
   return ok;
 }
 
-std::optional<Vec2> Realizability::witness(std::uint64_t inside, std::uint64_t outside) {
-  if (!realizable(inside, outside)) return std::nullopt;
-  // The grid point with the largest margin (min over the literals' h, with
-  // the sign that the literal asks for); exact h values, not approximations.
+bool Realizability::visitable(int agent, std::size_t slot) { return realizable(agent, std::uint64_t{1} << slot, 0); }
+
+std::optional<Vec2> Realizability::witness(int agent, std::uint64_t inside, std::uint64_t outside) {
+  if (!realizable(agent, inside, outside)) return std::nullopt;
+  // The grid point with the largest margin (min over the literals' margins
+  // above their levels); exact h values, not approximations.
   const auto& w = mission_.workspace;
+  const double R = mission_.agents[static_cast<std::size_t>(agent)].clearance_radius();
   constexpr int kGrid = 64;
   std::optional<Vec2> best;
   double best_margin = -1e300;
   for (int i = 0; i <= kGrid; ++i)
     for (int j = 0; j <= kGrid; ++j) {
-      const Vec2 p{w.xmin + (w.xmax - w.xmin) * i / kGrid, w.ymin + (w.ymax - w.ymin) * j / kGrid};
+      const Vec2 p{w.xmin + R + (w.xmax - w.xmin - 2 * R) * i / kGrid, w.ymin + R + (w.ymax - w.ymin - 2 * R) * j / kGrid};
       double margin = 1e300;
       for (std::size_t k = 0; k < used_regions_.size(); ++k) {
         const Region& r = mission_.regions[used_regions_[k]];
-        if (inside >> k & 1) margin = std::min(margin, barrier::value(r, p));
-        if (outside >> k & 1) margin = std::min(margin, -barrier::value(r, p));
+        if (inside >> k & 1) margin = std::min(margin, barrier::value(r, p) - barrier::level_at_depth(r, mission_.params.visit_margin));
+        if (outside >> k & 1)
+          margin = std::min(margin, barrier::level_at_depth(r, -R) - mission_.params.epsilon - barrier::value(r, p));
       }
       if (margin > best_margin) {
         best_margin = margin;
@@ -117,7 +143,7 @@ std::pair<std::uint64_t, std::uint64_t> Realizability::agent_literals(automata::
 bool Realizability::realizable(automata::Cube c) {
   for (std::size_t a = 0; a < mission_.agents.size(); ++a) {
     const auto [inside, outside] = agent_literals(c, static_cast<int>(a));
-    if ((inside | outside) && !realizable(inside, outside)) return false;
+    if ((inside | outside) && !realizable(static_cast<int>(a), inside, outside)) return false;
   }
   return true;
 }

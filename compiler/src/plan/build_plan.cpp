@@ -82,14 +82,14 @@ ReachProblem to_problem(const CubeProblem& p) {
 std::string explain_unrealizable(const Mission& m, Realizability& real, Cube label) {
   for (std::size_t a = 0; a < m.agents.size(); ++a) {
     const auto [inside, outside] = real.agent_literals(label, static_cast<int>(a));
-    if (!(inside | outside) || real.realizable(inside, outside)) continue;
+    if (!(inside | outside) || real.realizable(static_cast<int>(a), inside, outside)) continue;
     // Smallest subset, by number of literals.
     const std::uint64_t all = inside | outside;
     std::uint64_t best_in = inside, best_out = outside;
     int best = std::popcount(all);
     for (std::uint64_t sub = all; sub; sub = (sub - 1) & all) {
       const int k = std::popcount(sub);
-      if (k < best && !real.realizable(inside & sub, outside & sub)) {
+      if (k < best && !real.realizable(static_cast<int>(a), inside & sub, outside & sub)) {
         best = k;
         best_in = inside & sub;
         best_out = outside & sub;
@@ -189,7 +189,7 @@ class LassoSearch {
     std::vector<std::optional<Vec2>> pos;
     for (std::size_t a = 0; a < m_.agents.size(); ++a) {
       const auto [inside, outside] = real_.agent_literals(c, static_cast<int>(a));
-      pos.push_back((inside | outside) ? real_.witness(inside, outside) : std::nullopt);
+      pos.push_back((inside | outside) ? real_.witness(static_cast<int>(a), inside, outside) : std::nullopt);
     }
     positions_.push_back(pos);
     return static_cast<std::uint32_t>(letters_.size() - 1);
@@ -520,6 +520,24 @@ std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& ful
   }
   pruned = automata::remove_useless_states(pruned);
   if (pruned.edges[pruned.initial].empty()) {
+    // A goal too small for a visit is the region's fault: say so there.
+    for (std::size_t i = 0; i < m.propositions.size(); ++i) {
+      const auto& p = m.propositions[i];
+      if (!p.is_region()) continue;
+      bool needed = false;
+      for (Cube c : dropped) needed = needed || (c.pos >> i & 1);
+      const int slot = real.slot_of(static_cast<std::size_t>(p.region));
+      if (!needed || real.visitable(p.agent, static_cast<std::size_t>(slot))) continue;
+      const auto& region = m.regions[static_cast<std::size_t>(p.region)];
+      const auto& agent = m.agents[static_cast<std::size_t>(p.agent)];
+      Diagnostic& d = diag.error(&source, region.range,
+                                 "region '" + region.name + "' is too small for " + agent.name +
+                                     " to visit: no point of it lies " + short_text(m.params.visit_margin) +
+                                     " m inside (param visit_margin)");
+      d.notes.push_back(Diagnostic{Severity::Note, &source, m.formula_range,
+                                   "so the formula cannot be satisfied: it needs " + p.name, {}});
+      return std::nullopt;
+    }
     Diagnostic& d = at_formula("unrealizable: the formula has runs, but none that the geometry allows");
     if (!dropped.empty()) {
       // The smallest dropped label explains best.

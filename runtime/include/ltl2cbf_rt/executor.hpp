@@ -67,7 +67,6 @@ struct RowTag {
 };
 
 struct ExecutorOptions {
-  double switch_margin = 1e-3;  ///< kept for plans whose visit levels are 0
   double stall_time = 10.0;     ///< s without progress before kStalled
   UnicycleLimits unicycle;      ///< GRITSbot
 };
@@ -244,9 +243,9 @@ class Executor {
   /// The value of ℓ at which a goal literal counts as reached.
   template <class L>
   double target(const L& l) const {
-    if (l.sense < 0) return 0.0;
-    const double v = plan_.visit_level(l.proposition);
-    return v > 0 ? v : options_.switch_margin;
+    // Problems only move forward, so the margin is not hysteresis: it is
+    // what a visit means (visit_margin inside), as realizability assumed.
+    return l.sense < 0 ? 0.0 : plan_.visit_level(l.proposition);
   }
 
  private:

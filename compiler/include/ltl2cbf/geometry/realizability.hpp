@@ -1,7 +1,9 @@
-// Which combinations of region propositions can hold at once: for one agent,
-// is {p in the workspace : h_r(p) ≥ 0 for r in `inside`, h_r(p) < 0 for r in
-// `outside`} non-empty? Answered with CGAL's exact Boolean operations on
-// polygons (Polygon_set_2 over an exact kernel); CGAL stays in one TU.
+// Which combinations of region propositions can hold at once, as the runtime
+// makes them hold: for one agent, is {p in the workspace shrunk by the
+// agent's clearance radius : h_r(p) ≥ visit level for r in `inside`,
+// h_r(p) > avoid level (the body and ε outside) for r in `outside`} non-empty?
+// (barrier::visit_level, avoid_level.) Answered with CGAL's exact Boolean
+// operations on polygons (Polygon_set_2 over an exact kernel); CGAL stays in one TU.
 //
 // Curved regions are approximated soundly: by inscribed polygons where they
 // must hold and circumscribed ones where they must not, so "realizable" is
@@ -13,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <tuple>
 #include <vector>
 
 #include "ltl2cbf/automata/cube.hpp"
@@ -32,11 +35,16 @@ class Realizability {
 
   /// Region bit sets over the used regions: bit k is mission.regions[region_of_slot(k)]
   /// (slots follow the regions' order; when every region is used, bit r is region r).
-  bool realizable(std::uint64_t inside, std::uint64_t outside);
+  bool realizable(int agent, std::uint64_t inside, std::uint64_t outside);
   std::size_t region_of_slot(std::size_t slot) const { return used_regions_[slot]; }
   std::size_t num_slots() const { return used_regions_.size(); }
+  /// The slot of a region that some proposition names, or -1.
+  int slot_of(std::size_t region) const { return slot_[region]; }
   /// A point deep inside that set (for travel estimates), if realizable.
-  std::optional<mission::Vec2> witness(std::uint64_t inside, std::uint64_t outside);
+  std::optional<mission::Vec2> witness(int agent, std::uint64_t inside, std::uint64_t outside);
+  /// Whether agent `agent` can ever count as visiting slot `slot`'s region:
+  /// some point of its workspace lies the visit margin inside.
+  bool visitable(int agent, std::size_t slot);
 
   /// Whether cube `c` over the mission's propositions (bit i is
   /// mission.propositions[i]) admits a realizable full valuation: each agent's
@@ -51,7 +59,7 @@ class Realizability {
   const mission::Mission& mission_;
   std::vector<std::size_t> used_regions_;  ///< slot → region index
   std::vector<int> slot_;                  ///< region index → slot, or -1
-  std::map<std::pair<std::uint64_t, std::uint64_t>, bool> memo_;
+  std::map<std::tuple<int, std::uint64_t, std::uint64_t>, bool> memo_;
 };
 
 }  // namespace ltl2cbf::geometry
