@@ -11,6 +11,7 @@ function(ltl2cbf_test name)
     LTL2CBF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     LTL2CBF_TEST_DIAGNOSTICS="${CMAKE_CURRENT_SOURCE_DIR}/diagnostics"
     LTL2CBF_SPECS="${PROJECT_SOURCE_DIR}/specs"
+    LTL2CBF_TEST_ROBOTARIUM="${CMAKE_CURRENT_SOURCE_DIR}/robotarium"
     LTL2CBF_BINARY="$<TARGET_FILE:ltl2cbf>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()

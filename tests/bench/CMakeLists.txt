@@ -12,3 +12,7 @@ add_executable(qp_bench qp_bench.cpp)
 target_link_libraries(qp_bench PRIVATE ltl2cbf::runtime benchmark::benchmark)
 target_include_directories(qp_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(qp_bench PRIVATE LTL2CBF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+
+add_executable(executor_bench executor_bench.cpp)
+target_link_libraries(executor_bench PRIVATE ltl2cbf::runtime benchmark::benchmark)
+target_include_directories(executor_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -282,3 +282,40 @@ TEST(MissionCli, DevicesDirectoriesAndFifosAreRefused) {
 }
 
 }  // namespace
+
+// Every mission of specs/ on the Robotarium (GRITSbots, 0.033 s, their
+// wheel limits and bodies): it completes its cycles with no violation — every
+// safety literal kept at every sample and between samples, no body in a
+// region to avoid or in another body, no wheel beyond its limit, no frozen
+// step — or stops with a stall report naming the robot, its position, the
+// problem and the rows that block it. The reports are goldens
+// (tests/robotarium/<spec>.expected: stdout then stderr).
+TEST(SimulateCli, EverySpecOnTheRobotariumGolden) {
+  const std::string specs = LTL2CBF_SPECS;
+  const std::string goldens = std::string(LTL2CBF_TEST_ROBOTARIUM);
+  int cases = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(specs)) {
+    if (entry.path().extension() != ".ltl") continue;
+    ++cases;
+    const std::string name = entry.path().stem().string();
+    const Result r = run_in(specs, "simulate --robotarium " + name + ".ltl");
+    EXPECT_EQ(r.out + r.err, slurp(goldens + "/" + name + ".expected")) << name;
+    if (r.status == 0) {
+      EXPECT_NE(r.out.find(" 0 frozen"), std::string::npos) << name;
+      EXPECT_NE(r.out.find("actuators: 0 of"), std::string::npos) << name;
+      EXPECT_NE(r.out.find(": 0 substeps with a body in a region it must avoid or outside the workspace, 0 with bodies"),
+                std::string::npos)
+          << name;
+      EXPECT_EQ(r.out.find("violation"), std::string::npos) << name;
+    } else if (r.out.find("cycles completed") != std::string::npos) {
+      // Not completed: only a stall, with its report.
+      const auto v = r.out.find("violation at ");
+      ASSERT_NE(v, std::string::npos) << name;
+      EXPECT_NE(r.out.find("stalled: the composite progress", v), std::string::npos) << name << r.out;
+      EXPECT_EQ(r.out.find("violation at ", v + 1), std::string::npos) << name << ": more than the stall";
+      EXPECT_NE(r.out.find("blocked by:", v), std::string::npos) << name;
+      EXPECT_NE(r.out.find(" at (", v), std::string::npos) << name;
+    }
+  }
+  EXPECT_GE(cases, 11);
+}

@@ -69,3 +69,54 @@ TEST(Executor, PaperCompletesThreeCyclesSafely) {
 
 }  // namespace
 }  // namespace ltl2cbf::rt
+
+#include "runtime/team_plan.hpp"
+
+namespace ltl2cbf::rt {
+namespace {
+
+using testing::TeamPlan;
+
+// Two robots swap the ends of a line, head on: without collision rows they
+// pass through each other; with them the bodies never touch, and both arrive.
+TEST(Executor, RobotsSwappingEndsNeverTouch) {
+  for (Dynamics dynamics : {Dynamics::kSingleIntegrator, Dynamics::kUnicycle}) {
+    const TeamPlan plan({-1.0, 0.0, 1.0, 0.0}, {{1.0, 0.0, 0.1}, {-1.0, 0.0, 0.1}}, {0, 0, 0}, dynamics, 0.2, 0.033,
+                        {-1.6, 1.6, -1, 1});
+    Executor<TeamPlan> exec(plan);
+    double poses[6] = {-1.0, 0.0, 0.0, 1.0, 0.0, 3.14159265358979}, dxu[4];
+    double closest = 1e300;
+    bool arrived = false;
+    int step = 0;
+    for (; step < 4000 && !arrived; ++step) {
+      const StepStatus s = exec.step_unicycle(poses, dxu);
+      EXPECT_NE(s, StepStatus::kSafetyInfeasible);
+      // Ten substeps per period, exact arcs (or straight lines).
+      for (int k = 0; k < 10; ++k) {
+        for (int i = 0; i < 2; ++i) {
+          double* p = poses + 3 * i;
+          if (dynamics == Dynamics::kUnicycle) {
+            p[0] += 0.0033 * dxu[2 * i] * std::cos(p[2] + 0.5 * 0.0033 * dxu[2 * i + 1]);
+            p[1] += 0.0033 * dxu[2 * i] * std::sin(p[2] + 0.5 * 0.0033 * dxu[2 * i + 1]);
+            p[2] += 0.0033 * dxu[2 * i + 1];
+          } else {
+            p[0] += 0.0033 * dxu[2 * i];
+            p[1] += 0.0033 * dxu[2 * i + 1];
+          }
+        }
+        const double o = dynamics == Dynamics::kUnicycle ? 0.025 : 0.0;  // the bodies' centres
+        const double ax = poses[0] + o * std::cos(poses[2]), ay = poses[1] + o * std::sin(poses[2]);
+        const double bx = poses[3] + o * std::cos(poses[5]), by = poses[4] + o * std::sin(poses[5]);
+        closest = std::min(closest, std::hypot(ax - bx, ay - by) - plan.agent(0).radius - plan.agent(1).radius);
+      }
+      arrived = exec.cycles_completed() > 0;
+    }
+    EXPECT_TRUE(arrived) << "after " << step << " steps";
+    std::printf("swap (%s): arrived after %d steps, closest gap between bodies %.4f m\n",
+                dynamics == Dynamics::kUnicycle ? "unicycles" : "single integrators", step, closest);
+    EXPECT_GT(closest, 0.0) << "the bodies touched";
+  }
+}
+
+}  // namespace
+}  // namespace ltl2cbf::rt

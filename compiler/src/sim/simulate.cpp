@@ -49,35 +49,38 @@ std::string stall_report(const mission::Mission& m, const HostPlan& host, const 
     out += ";";
   }
   out += " blocked by:";
+  std::vector<std::string> rows;  // each blocking row once
   if (exec.blocking_count() == 0) out += " no row at this step (the robots go back and forth; see the CSV)";
   for (int k = 0; k < exec.blocking_count(); ++k) {
     const rt::RowTag t = exec.blocking(k);
-    out += k ? "," : "";
+    std::string row;
     switch (t.kind) {
-      case rt::RowKind::kReach: out += " the composite reach row"; break;
+      case rt::RowKind::kReach: row += " the composite reach row"; break;
       case rt::RowKind::kGoal:
       case rt::RowKind::kSafe: {
         const auto& l = t.kind == rt::RowKind::kGoal ? p.goal[t.index] : p.safe[t.index];
         const auto& prop = m.propositions[l.proposition];
-        out += std::string(t.kind == rt::RowKind::kGoal ? " goal " : " keep ") + (l.sense > 0 ? "" : "!") + prop.name;
-        if (prop.is_region()) out += " (region " + m.regions[static_cast<std::size_t>(prop.region)].name +
+        row += std::string(t.kind == rt::RowKind::kGoal ? " goal " : " keep ") + (l.sense > 0 ? "" : "!") + prop.name;
+        if (prop.is_region()) row += " (region " + m.regions[static_cast<std::size_t>(prop.region)].name +
                                      where(source, m.regions[static_cast<std::size_t>(prop.region)].range) + ")";
-        else out += " (constraint " + prop.name + where(source, m.constraints[static_cast<std::size_t>(prop.constraint)].range) + ")";
+        else row += " (constraint " + prop.name + where(source, m.constraints[static_cast<std::size_t>(prop.constraint)].range) + ")";
         break;
       }
       case rt::RowKind::kWorkspace:
-        out += " the workspace's " + std::string(t.other == 0 ? "left" : t.other == 1 ? "right" : t.other == 2 ? "bottom" : "top") +
+        row += " the workspace's " + std::string(t.other == 0 ? "left" : t.other == 1 ? "right" : t.other == 2 ? "bottom" : "top") +
                " edge for " + m.agents[t.index].name;
         break;
       case rt::RowKind::kCollision:
-        out += " collision avoidance " + m.agents[t.index].name + "/" + m.agents[t.other].name;
+        row += " collision avoidance " + m.agents[t.index].name + "/" + m.agents[t.other].name;
         break;
       case rt::RowKind::kSpeed:
-        out += " the speed limit of " + m.agents[t.index].name + " (agent " + m.agents[t.index].name +
+        row += " the speed limit of " + m.agents[t.index].name + " (agent " + m.agents[t.index].name +
                where(source, m.agents[t.index].range) + ")";
         break;
     }
+    if (std::find(rows.begin(), rows.end(), row) == rows.end()) rows.push_back(row);
   }
+  for (std::size_t k = 0; k < rows.size(); ++k) out += (k ? "," : "") + rows[k];
   return out;
 }
 

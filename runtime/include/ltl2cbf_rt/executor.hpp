@@ -109,7 +109,14 @@ class Executor {
     max_collision_rows_ = pairs < 8 * agents_ ? pairs : 8 * agents_;
     capacity_ = 1 + goals + safe + 4 * agents_ + kSpeedRowsPerAgent * agents_ + max_collision_rows_;
     if (kRows != Eigen::Dynamic && capacity_ > kRows) capacity_ = kRows;
-    qp_.setup(n_ + kSlacks);
+    if (kMaxN == Eigen::Dynamic) {
+      // Host-sized plans may be large teams: let the QP index A's non-zeros
+      // (collision, speed and workspace rows touch 2–4 inputs and the slacks).
+      const int per_agent_rows = capacity_ - (1 + goals + safe);
+      qp_.setup(n_ + kSlacks, capacity_, per_agent_rows * 7 + (1 + goals + safe) * (n_ + kSlacks));
+    } else {
+      qp_.setup(n_ + kSlacks);  // fixed capacities: no heap at all
+    }
     A_.resize(capacity_, n_ + kSlacks);
     b_.resize(capacity_);
     tags_.resize(capacity_, 3);
