@@ -16,7 +16,6 @@ using Shape = Region::Shape;
 using mission::Formulation;
 
 bool is_ellipse(const Region& r) { return r.shape == Shape::Circle || r.shape == Shape::Ellipse; }
-bool distance_ellipse(const Region& r) { return is_ellipse(r) && r.formulation == Formulation::Distance; }
 /// ‖y‖_P = √(yᵀPy) for y = p − c.
 double ellipse_norm(const Region& r, Vec2 p) {
   const double dx = p.x - r.center.x, dy = p.y - r.center.y;

@@ -502,6 +502,12 @@ std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& ful
     at_formula("unsatisfiable: the formula has no model, so no robot behaviour can satisfy it");
     return std::nullopt;
   }
+  for (const auto& c : m.constraints)
+    if (!std::isfinite(barrier::constraint_curvature(m, c).hessian))
+      diag.warning(&source, c.range,
+                   "the curvature of constraint '" + c.name +
+                       "' cannot be bounded on the workspace (a division or root whose argument can reach 0 there): "
+                       "its rows get no sampled-data margin, so sampling may dip it below 0 between samples");
   Realizability real(m);
   // Prune the edges no realizable valuation satisfies.
   BuchiAutomaton pruned = full;
