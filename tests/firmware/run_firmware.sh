@@ -33,3 +33,9 @@ summary "$build/firmware.out" | sed 's/^/  /'
 echo "flash (text + data): $((text + data)) bytes"
 echo "RAM (data + bss, with its 7 KiB stack): $((data + bss)) bytes; stack high-water $stack bytes"
 grep '^instructions_per_step' "$build/firmware.out" | sed 's/^/  /'
+# The budget a robot's microcontroller gives us (the runtime issue's):
+# 32 KiB of flash, 8 KiB of RAM including the stack.
+if [ $((text + data)) -gt 32768 ] || [ $((data + bss)) -gt 8192 ]; then
+  echo "over budget: flash $((text + data)) bytes (max 32768), RAM $((data + bss)) bytes (max 8192)" >&2
+  exit 1
+fi

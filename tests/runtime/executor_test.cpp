@@ -120,3 +120,27 @@ TEST(Executor, RobotsSwappingEndsNeverTouch) {
 
 }  // namespace
 }  // namespace ltl2cbf::rt
+
+namespace ltl2cbf::rt {
+namespace {
+
+// The compile-time plan check sees what a plan lacks (a static_assert in
+// Executor names it; here the detectors themselves).
+struct NoMarginPlan {
+  static constexpr std::size_t kMaxStateDim = 2, kMaxGoals = 1, kMaxSafe = 1;
+  double value(std::size_t, const double*) const { return 0; }
+  void gradient(std::size_t, const double*, double*) const {}
+};
+TEST(PlanInterface, DetectsWhatAPlanLacks) {
+  using namespace plan_interface;
+  static_assert(has<Paper, value_t>::value && has<Paper, margin_t>::value && has<Paper, problem_t>::value &&
+                has<Paper, tables_t>::value && has<Paper, levels_t>::value && has<Paper, sizes_t>::value);
+  static_assert(has<TeamPlan, margin_t>::value && has<TeamPlan, capacities_t>::value);
+  static_assert(has<NoMarginPlan, value_t>::value && has<NoMarginPlan, gradient_t>::value);
+  static_assert(!has<NoMarginPlan, margin_t>::value && !has<NoMarginPlan, levels_t>::value &&
+                !has<NoMarginPlan, problem_t>::value);
+  SUCCEED();
+}
+
+}  // namespace
+}  // namespace ltl2cbf::rt
