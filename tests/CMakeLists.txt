@@ -54,7 +54,7 @@ function(ltl2cbf_runtime_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 ltl2cbf_runtime_test(runtime_tests
-  runtime/identity_qp_test.cpp runtime/executor_test.cpp runtime/expression_program_test.cpp)
+  runtime/identity_qp_test.cpp runtime/qp_property_test.cpp runtime/executor_test.cpp runtime/expression_program_test.cpp)
 ltl2cbf_runtime_test(runtime_no_malloc_tests runtime/no_malloc_test.cpp)
 target_link_options(runtime_no_malloc_tests PRIVATE -Wl,--wrap=malloc)
 

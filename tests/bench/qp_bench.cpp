@@ -19,8 +19,9 @@ void solve_sequence(benchmark::State& state, const std::string& file, bool warm)
   }
   IdentityQp<> qp;
   // The sparse row index pays off for the larger teams.
+  // Row capacity keeps each row's scale factor for the solve.
   if (seq.n >= 50) qp.setup(seq.n, seq.m, static_cast<int>(seq.colidx.size()));
-  else qp.setup(seq.n);
+  else qp.setup(seq.n, seq.m);
   const double umax = seq.box ? seq.umax : 0.0;
   std::size_t k = 0;
   for (auto _ : state) {

@@ -115,7 +115,7 @@ class Executor {
       const int per_agent_rows = capacity_ - (1 + goals + safe);
       qp_.setup(n_ + kSlacks, capacity_, per_agent_rows * 7 + (1 + goals + safe) * (n_ + kSlacks));
     } else {
-      qp_.setup(n_ + kSlacks);  // fixed capacities: no heap at all
+      qp_.setup(n_ + kSlacks, capacity_);  // fixed capacities: no heap at all
     }
     A_.resize(capacity_, n_ + kSlacks);
     b_.resize(capacity_);
@@ -576,7 +576,7 @@ class Executor {
   const Plan& plan_;
   ExecutorOptions options_;
   int n_ = 0, agents_ = 0, capacity_ = 0, rows_ = 0, max_collision_rows_ = 0, collision_count_ = 0;
-  IdentityQp<kVariables> qp_;
+  IdentityQp<kVariables, kRows> qp_;
   RowMatrix A_;
   RowVector b_;
   TagVector tags_;

@@ -13,9 +13,18 @@
 // method suits the CBF-QP: it starts from the nominal input and only ever adds
 // the few constraints that bind, and it proves infeasibility exactly.
 //
-// Memory: setup() sizes everything (allocating only when MaxN is Dynamic);
-// solve() never allocates. Capacities: n ≤ MaxN variables, any number of
-// general rows. C++17, Eigen only, no exceptions.
+// Decisions do not depend on how a row is scaled: every row is used as
+// (a/‖a‖)ᵀu ≥ b/‖a‖ (norms computed without overflow or underflow), so
+// violations, step lengths, tolerances and the linear-dependence test are in
+// the units of u, whatever the row's magnitude (tested across 10^±10).
+// Non-finite data (NaN or ±inf in A, b or f, NaN for umax) is kInvalidInput;
+// a zero row is dropped when 0 ≥ b holds and proves infeasibility when not.
+//
+// Memory: setup() sizes everything (allocating only when MaxN or MaxRows is
+// Dynamic); solve() never allocates. Capacities: n ≤ MaxN variables; any
+// number of general rows (the first max_rows given to setup() keep their
+// scale factors, the others recompute them when used). C++17, Eigen only,
+// no exceptions.
 #pragma once
 
 #include <Eigen/Core>
@@ -26,7 +35,7 @@
 
 namespace ltl2cbf::rt {
 
-template <int MaxN = Eigen::Dynamic>
+template <int MaxN = Eigen::Dynamic, int MaxRows = Eigen::Dynamic>
 class IdentityQp {
  public:
   using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, MaxN, 1>;
@@ -40,8 +49,11 @@ class IdentityQp {
   /// non-zeros once per call and evaluates constraints sparsely: large teams'
   /// CBF rows touch 2–4 of the n inputs.
   QpStatus setup(int n, int max_rows = 0, int max_nonzeros = 0) {
-    if (n <= 0 || (MaxN != Eigen::Dynamic && n > MaxN)) return QpStatus::kInvalidInput;
+    if (n <= 0 || (MaxN != Eigen::Dynamic && n > MaxN) || max_rows < 0 || max_nonzeros < 0 ||
+        (MaxRows != Eigen::Dynamic && max_rows > MaxRows))
+      return QpStatus::kInvalidInput;
     n_ = n;
+    scale_.resize(max_rows);
     row_start_.resize(max_rows > 0 && max_nonzeros > 0 ? max_rows + 1 : 0);
     columns_.resize(max_rows > 0 && max_nonzeros > 0 ? max_nonzeros : 0);
     values_.resize(columns_.size());
@@ -68,8 +80,16 @@ class IdentityQp {
                  const Eigen::Ref<const Eigen::VectorXd>& f, double umax, bool warm_start) {
     if (A.cols() != n_ || f.size() != n_ || b.size() != A.rows()) return QpStatus::kInvalidInput;
     const int m = static_cast<int>(A.rows());
+    if (std::isnan(umax) || !f.allFinite()) return QpStatus::kInvalidInput;
     const bool box = umax > 0 && std::isfinite(umax);
     const int total = m + (box ? 2 * n_ : 0);
+    // Scale factors 1/‖a_i‖; non-finite data is refused before anything is solved.
+    if (!b.allFinite()) return QpStatus::kInvalidInput;
+    // Rows are checked and scaled as the scans meet them (every row is met
+    // before kSolved is returned); 1/‖a‖ waits until a row is found violated.
+    stored_rows_ = m <= scale_.size() ? m : 0;
+    scale_.head(stored_rows_).setConstant(-1.0);
+    invalid_ = false;
     index_rows(A);
     // Keep the previous active set for the warm start.
     warm_count_ = 0;
@@ -83,21 +103,26 @@ class IdentityQp {
     iterations_ = 0;
     for (;;) {
       // Step 1: a violated constraint p (warm candidates first, then the most violated).
+      u_scale_ = u_.template lpNorm<Eigen::Infinity>();
       int p = -1;
       while (warm_next < warm_count_ && p < 0) {
         const int c = warm_(warm_next++);
-        if (!is_active(c) && slack(A, b, umax, c) < -tolerance(b, umax, c)) p = c;
+        if (!is_active(c)) {
+          const double sl = slack(A, b, umax, c);
+          if (sl < 0 && sl < -tolerance(A, b, umax, c)) p = c;
+        }
       }
       if (p < 0) {
         double worst = 0;
         for (int c = 0; c < total; ++c) {
           const double s = slack(A, b, umax, c);
-          if (s < -tolerance(b, umax, c) && s < worst && !is_active(c)) {
+          if (s < 0 && s < worst && s < -tolerance(A, b, umax, c) && !is_active(c)) {
             worst = s;
             p = c;
           }
         }
       }
+      if (invalid_) return QpStatus::kInvalidInput;
       if (p < 0) return QpStatus::kSolved;
       double lambda_p = 0;
       // Step 2: move towards satisfying p, dropping constraints as needed.
@@ -118,7 +143,8 @@ class IdentityQp {
             drop = j;
           }
         const double zn = normal_dot(A, p, z_);
-        const double t2 = std::abs(zn) > kEpsilon ? -slack(A, b, umax, p) / zn : kInfinity;
+        // zn = ‖z‖² for a unit normal: a primal step exists unless n_p depends on the active normals.
+        const double t2 = zn > kEpsilon * kEpsilon ? -slack(A, b, umax, p) / zn : kInfinity;
         const double t = t1 < t2 ? t1 : t2;
         if (t == kInfinity) return QpStatus::kInfeasible;
         for (int j = 0; j < q_; ++j) lambda_(j) -= t * r_(j);
@@ -175,28 +201,65 @@ class IdentityQp {
     return false;
   }
 
+  // ‖a_c‖ without overflow or underflow: the plain sum of squares when it is
+  // safely in range, else rescaled by the largest entry.
+  static double row_norm(const Eigen::Ref<const RowMatrix>& A, int c) {
+    const double sq = A.row(c).squaredNorm();
+    if (sq > 1e-280 && sq < 1e280) return std::sqrt(sq);
+    if (!A.row(c).allFinite()) return std::numeric_limits<double>::quiet_NaN();
+    const double big = A.row(c).cwiseAbs().maxCoeff();
+    if (!(big > 0)) return 0.0;
+    return big * (A.row(c) / big).norm();
+  }
+  // Row c's scale 1/‖a_c‖ (0 for a zero row), computed when first needed.
+  double row_scale(const Eigen::Ref<const RowMatrix>& A, int c) const {
+    if (c < stored_rows_ && scale_(c) >= 0) return scale_(c);
+    const double norm = row_norm(A, c);
+    if (!std::isfinite(norm)) invalid_ = true;  // NaN or ±inf in the row
+    const double inv = norm > 0 && std::isfinite(norm) ? 1 / norm : 0.0;
+    if (c < stored_rows_) scale_(c) = inv;
+    return inv;
+  }
+
   // Constraint c: rows 0..m-1 of A u ≥ b, then u_k ≥ −umax (m + 2k) and
-  // −u_k ≥ −umax (m + 2k + 1).
+  // −u_k ≥ −umax (m + 2k + 1). The slack of its normalised form when it is
+  // negative; a non-negative slack is returned unscaled (only its sign is
+  // used). A zero row's negative slack stays −b: violated, it is refused as
+  // dependent, which proves infeasibility.
   double slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const Eigen::VectorXd>& b, double umax,
                int c) const {
     const int m = static_cast<int>(A.rows());
     if (c < m) {
-      if (!sparse_) return A.row(c).dot(u_) - b(c);
       double sum = 0;
-      for (int k = row_start_(c); k < row_start_(c + 1); ++k) sum += values_(k) * u_(columns_(k));
-      return sum - b(c);
+      if (!sparse_) sum = A.row(c).dot(u_);
+      else
+        for (int k = row_start_(c); k < row_start_(c + 1); ++k) sum += values_(k) * u_(columns_(k));
+      double raw = sum - b(c);
+      if (!std::isfinite(raw)) {
+        // Non-finite data, or a finite row so large that the product overflows.
+        const double scale = row_scale(A, c);
+        if (invalid_) return 0.0;
+        return (A.row(c) * scale).dot(u_) - b(c) * scale;
+      }
+      if (raw >= 0) return raw;
+      const double scale = row_scale(A, c);
+      return scale > 0 ? raw * scale : raw;
     }
     const int k = (c - m) / 2;
     return (c - m) % 2 == 0 ? u_(k) + umax : umax - u_(k);
   }
-  double tolerance(const Eigen::Ref<const Eigen::VectorXd>& b, double umax, int c) const {
-    return 1e-12 * (1 + std::abs(c < b.size() ? b(c) : umax));
+  // Rounding in a normalised slack is about ε·(|b̂| + ‖u‖).
+  double tolerance(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const Eigen::VectorXd>& b, double umax,
+                   int c) const {
+    const double scale = c < b.size() ? row_scale(A, c) : 1.0;
+    const double bound = c < b.size() ? (scale > 0 ? b(c) * scale : 0.0) : umax;
+    return 1e-12 * (1 + std::abs(bound) + u_scale_);
   }
-  // The normal of constraint c into `out`.
+  // The unit normal of constraint c into `out`.
   void normal(const Eigen::Ref<const RowMatrix>& A, int c, Vector& out) const {
     const int m = static_cast<int>(A.rows());
     if (c < m) {
-      out = A.row(c).transpose();
+      out = A.row(c).transpose() * row_scale(A, c);
     } else {
       out.setZero();
       out((c - m) / 2) = (c - m) % 2 == 0 ? 1.0 : -1.0;
@@ -215,7 +278,7 @@ class IdentityQp {
   }
   double normal_dot(const Eigen::Ref<const RowMatrix>& A, int c, const Vector& v) const {
     const int m = static_cast<int>(A.rows());
-    if (c < m) return A.row(c).dot(v);
+    if (c < m) return A.row(c).dot(v) * row_scale(A, c);
     const int k = (c - m) / 2;
     return (c - m) % 2 == 0 ? v(k) : -v(k);
   }
@@ -277,6 +340,11 @@ class IdentityQp {
   Eigen::Matrix<int, Eigen::Dynamic, 1> row_start_, columns_;
   Eigen::VectorXd values_;
   bool sparse_ = false;
+  // Per-row scale factors and scaled bounds of the current solve.
+  mutable Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, MaxRows, 1> scale_;
+  mutable bool invalid_ = false;  // a row met so far had NaN or ±inf
+  int stored_rows_ = 0;
+  double u_scale_ = 0;  // ‖u‖∞ at the current outer iteration
 };
 
 }  // namespace ltl2cbf::rt
