@@ -29,6 +29,19 @@ void write_plan_summary(std::ostream& out, const mission::Mission& m, const plan
   out << "mission " << m.name << ": " << m.agents.size() << " agents, " << m.regions.size() << " regions, "
       << m.constraints.size() << " constraints\n";
   out << "formula  " << m.formula_text << "\n";
+  for (const auto& a : m.agents) {
+    out << "agent  " << a.name << ": " << (a.dynamics == mission::Dynamics::Unicycle ? "unicycle" : "single integrator")
+        << ", speed " << (a.max_speed ? short_text(*a.max_speed) + " m/s" : std::string("unbounded"));
+    if (a.radius > 0 || a.dynamics == mission::Dynamics::Unicycle)
+      out << ", body radius " << short_text(a.radius) << " m, clear " << short_text(a.clearance_radius())
+          << " m around its point";
+    out << "\n";
+  }
+  out << "runtime  " << (m.params.formulation == mission::Formulation::Paper ? "paper formulation" : "h in metres")
+      << ", a visit " << short_text(m.params.visit_margin) << " m inside, "
+      << (m.params.collisions ? "collision avoidance (gap " + short_text(m.params.collision_margin) + " m)"
+                              : std::string("no collision avoidance"))
+      << ", dt " << short_text(m.params.dt) << " s\n";
   out << "automaton  " << plan.automaton_states << " states, " << plan.automaton_edges << " edges ("
       << plan.pruned_edges << " pruned as geometrically unrealizable)\n";
   out << "lasso  prefix:";
@@ -41,10 +54,11 @@ void write_plan_summary(std::ostream& out, const mission::Mission& m, const plan
     out << "  R" << j + 1 << " (" << (j < plan.prefix_problems.size() ? "prefix" : "cycle") << ")\n";
     out << "    goal  Γ: " << functions_text(m, p.goal) << "\n";
     out << "    safe  Σ: " << functions_text(m, p.safe) << "\n";
-    out << "    QP rows: 1 composite reach row over " << p.goal.size() << " goal function(s) (Theorem 1), "
-        << p.safe.size() << " invariance row(s) (19)\n";
-    out << "    time bound (Theorem 1, worst start in the workspace): "
-        << short_text(plan::worst_case_bounds(m, p).composite, 4) << " s\n";
+    const auto bounds = plan::worst_case_bounds(m, p);
+    out << "    QP rows: 1 composite reach row over " << p.goal.size() << " goal function(s) (Theorem 1, rate "
+        << short_text(bounds.rate, 4) << "), " << p.safe.size()
+        << " invariance row(s) (19); and per step the workspace, speed and collision rows\n";
+    out << "    time bound (Theorem 1, worst start in the workspace): " << short_text(bounds.composite, 4) << " s\n";
   }
 }
 
