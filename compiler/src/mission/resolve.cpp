@@ -401,6 +401,18 @@ class Resolver {
         error(got["body_offset"]->values[0].span,
               "the body offset must be within ±" + fmt(kMaxRadius) + " m, not " + fmt(a.body_offset));
     }
+    if (have_workspace && m_.workspace.contains(a.start)) {
+      // The body must fit in the workspace and start inside it.
+      const double R = a.clearance_radius();
+      const auto& w = m_.workspace;
+      const double room = std::min({a.start.x - w.xmin, w.xmax - a.start.x, a.start.y - w.ymin, w.ymax - a.start.y});
+      if (R > 0 && room < R) {
+        error(got.count("radius") ? got["radius"]->values[0].span : got["at"]->values[0].span,
+              "agent '" + a.name + "' starts with its body outside the workspace " + workspace_text() +
+                  ": its body needs " + fmt(R) + " m between its point and each edge, and has " +
+                  fmt(std::max(room, 0.0)) + " m");
+      }
+    }
     if (have_workspace && !m_.workspace.contains(a.start))
       error(got["at"]->values[0].span, "agent '" + a.name + "' starts at (" + fmt(a.start.x) + ", " +
                                            fmt(a.start.y) + "), outside the workspace " + workspace_text());

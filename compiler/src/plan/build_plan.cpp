@@ -495,6 +495,34 @@ bool check_plan(const Plan& plan, const BuchiAutomaton& negated, Realizability& 
   return true;
 }
 
+namespace {
+
+/// The first problem's regions to avoid must hold with the body: a start
+/// whose body is already within a region it must avoid (its point outside)
+/// could only begin by violating it.
+bool bodies_clear_at_start(const Mission& m, const Plan& plan, const std::vector<double>& x0, const SourceBuffer& source,
+                           Diagnostics& diag) {
+  if (plan.num_problems() == 0) return true;
+  for (const Literal& l : plan.problem(0).safe.literals()) {
+    const auto& p = m.propositions[l.proposition];
+    if (l.positive || !p.is_region()) continue;
+    const double gap = barrier::avoid_level(m, l.proposition) - barrier::proposition_value(m, l.proposition, x0);
+    if (gap >= 0) continue;
+    const auto& agent = m.agents[static_cast<std::size_t>(p.agent)];
+    const auto& region = m.regions[static_cast<std::size_t>(p.region)];
+    Diagnostic& d = diag.error(&source, agent.range,
+                               "agent '" + agent.name + "' starts too close to region '" + region.name +
+                                   "', which it must avoid from the start: its body (" +
+                                   short_text(agent.clearance_radius()) + " m around its point) and ε = " +
+                                   short_text(m.params.epsilon) + " must stay out");
+    d.notes.push_back(Diagnostic{Severity::Note, &source, region.range, "region '" + region.name + "' is here", {}});
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& full, const BuchiAutomaton& negated,
                                      const SourceBuffer& source, Diagnostics& diag, const PlanOptions& options) {
   auto at_formula = [&](std::string message) -> Diagnostic& { return diag.error(&source, m.formula_range, std::move(message)); };
@@ -622,6 +650,7 @@ std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& ful
       fill_plan(plan, p, cy, pruned);
       if (check_plan(plan, negated, real)) {
         found.automaton = pruned;
+        if (!bodies_clear_at_start(m, plan, x0, source, diag)) return std::nullopt;
         return PlanResult{std::move(plan), std::move(found)};
       }
       ++plan.lassos_rejected;
