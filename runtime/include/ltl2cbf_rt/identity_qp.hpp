@@ -226,28 +226,34 @@ class IdentityQp {
   // negative; a non-negative slack is returned unscaled (only its sign is
   // used). A zero row's negative slack stays −b: violated, it is refused as
   // dependent, which proves infeasibility.
-  double slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const Eigen::VectorXd>& b, double umax,
-               int c) const {
+  double slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const Eigen::VectorXd>& b,
+                              double umax, int c) const {
     const int m = static_cast<int>(A.rows());
     if (c < m) {
       double sum = 0;
       if (!sparse_) sum = A.row(c).dot(u_);
       else
         for (int k = row_start_(c); k < row_start_(c + 1); ++k) sum += values_(k) * u_(columns_(k));
-      double raw = sum - b(c);
-      if (!std::isfinite(raw)) {
-        // Non-finite data, or a finite row so large that the product overflows.
-        const double scale = row_scale(A, c);
-        if (invalid_) return 0.0;
-        return (A.row(c) * scale).dot(u_) - b(c) * scale;
-      }
-      if (raw >= 0) return raw;
-      const double scale = row_scale(A, c);
-      return scale > 0 ? raw * scale : raw;
+      const double raw = sum - b(c);
+      if (raw >= 0 && raw < kInfinity) return raw;  // the common case: satisfied
+      return violated_slack(A, b, c, raw);
     }
     const int k = (c - m) / 2;
     return (c - m) % 2 == 0 ? u_(k) + umax : umax - u_(k);
   }
+  // The rarer cases, out of the scan's loop: a violated row (scaled) and
+  // non-finite data, or a finite row so large that its product overflows.
+  double violated_slack(const Eigen::Ref<const RowMatrix>& A,
+                                        const Eigen::Ref<const Eigen::VectorXd>& b, int c, double raw) const {
+    if (!std::isfinite(raw)) {
+      const double scale = row_scale(A, c);
+      if (invalid_) return 0.0;
+      return (A.row(c) * scale).dot(u_) - b(c) * scale;
+    }
+    const double scale = row_scale(A, c);
+    return scale > 0 ? raw * scale : raw;
+  }
+
   // Rounding in a normalised slack is about ε·(|b̂| + ‖u‖).
   double tolerance(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const Eigen::VectorXd>& b, double umax,
                    int c) const {
