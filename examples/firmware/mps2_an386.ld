@@ -1,5 +1,5 @@
 /* QEMU mps2-an386 (Cortex-M4F): 4 MiB SSRAM at 0x00000000 holds the code
-   ("flash"), 4 MiB at 0x20000000 the data and a 7 KiB stack (the high-water mark is ~5.8 KiB: the executor,
+   ("flash"), 4 MiB at 0x20000000 the data and a 7.5 KiB stack (the high-water mark is ~6.5 KiB: the executor,
    with its collision and speed rows, lives on it). */
 MEMORY
 {
@@ -33,7 +33,7 @@ SECTIONS
   .stack (NOLOAD) : {
     . = ALIGN(8);
     _stack_bottom = .;
-    . = . + 7K;
+    . = . + 7680;
     _stack_top = .;
   } > RAM
 }
