@@ -15,6 +15,7 @@ packages=(
   libgtest-dev            # tests/
   libbenchmark-dev        # tests/bench/
   clang libclang-rt-14-dev   # tests/fuzz/ (libFuzzer), the sanitizer runtimes
+  python3-numpy python3-scipy python3-matplotlib   # tests/robotarium/: the Robotarium's simulator (rps)
 )
 
 missing=()
