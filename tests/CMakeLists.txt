@@ -29,7 +29,8 @@ set_target_properties(generated_paper_firmware PROPERTIES CXX_STANDARD 17 CXX_ST
 target_compile_options(generated_paper_firmware PRIVATE -fno-exceptions -fno-rtti -Wall -Wextra -Werror)
 
 ltl2cbf_test(mission_tests
-  mission/expression_test.cpp mission/resolve_test.cpp mission/limits_test.cpp barrier/region_barrier_test.cpp
+  mission/expression_test.cpp mission/resolve_test.cpp mission/limits_test.cpp mission/robotarium_test.cpp
+  barrier/region_barrier_test.cpp
   barrier/proposition_barrier_test.cpp geometry/realizability_test.cpp
   plan/build_plan_test.cpp plan/plan_file_test.cpp emit/plan_cpp_test.cpp emit/plan_summary_test.cpp
   driver/driver_test.cpp)

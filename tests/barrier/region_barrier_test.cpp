@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <sstream>
 
@@ -90,6 +91,132 @@ TEST(RegionBarrier, GeneratedCodeDefinesValueAndGradient) {
     emit_cpp(out, r, "R");
     EXPECT_NE(out.str().find("inline double h_R(const double* p)"), std::string::npos) << r.name;
     EXPECT_NE(out.str().find("inline void grad_h_R("), std::string::npos) << r.name;
+  }
+}
+
+}  // namespace
+}  // namespace ltl2cbf::barrier
+
+namespace ltl2cbf::barrier {
+namespace {
+
+// The distance from p to a region's outline (exact for polygons; ellipses are 128-gons on the curve).
+double distance_to_edge(const Region& r, Vec2 p) {
+  const auto edge = outline(r, shapes().workspace);
+  double best = 1e300;
+  for (std::size_t i = 0; i < edge.size(); ++i) {
+    const Vec2 a = edge[i], b = edge[(i + 1) % edge.size()];
+    const double ex = b.x - a.x, ey = b.y - a.y;
+    const double t = std::clamp(((p.x - a.x) * ex + (p.y - a.y) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+    best = std::min(best, std::hypot(p.x - a.x - t * ex, p.y - a.y - t * ey));
+  }
+  return best;
+}
+
+// Every shape in both formulations.
+std::vector<Region> both_formulations() {
+  std::vector<Region> out;
+  for (Region r : shapes().regions) {
+    r.formulation = mission::Formulation::Distance;
+    out.push_back(r);
+    r.formulation = mission::Formulation::Paper;
+    out.push_back(r);
+  }
+  return out;
+}
+
+TEST(RegionBarrier, DistanceFormulationIsOneLipschitzWithTheSameZeroSet) {
+  const auto& m = shapes();
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> ux(m.workspace.xmin, m.workspace.xmax), uy(m.workspace.ymin, m.workspace.ymax);
+  for (Region r : m.regions) {
+    Region paper = r;
+    r.formulation = mission::Formulation::Distance;
+    paper.formulation = mission::Formulation::Paper;
+    for (int k = 0; k < 500; ++k) {
+      const Vec2 p{ux(rng), uy(rng)}, q{ux(rng), uy(rng)};
+      EXPECT_LE(std::abs(value(r, p) - value(r, q)), std::hypot(p.x - q.x, p.y - q.y) * (1 + 1e-12)) << r.name;
+      EXPECT_EQ(value(r, p) >= 0, value(paper, p) >= 0) << r.name;
+      // |h| is at most the distance to the edge: outside, −h ≤ distance().
+      if (value(r, p) < 0) EXPECT_LE(-value(r, p), distance(r, p) + 1e-9) << r.name;
+    }
+  }
+}
+
+TEST(RegionBarrier, LevelSetsAreTheSuperLevelSets) {
+  std::mt19937_64 rng(12);
+  const auto& m = shapes();
+  std::uniform_real_distribution<double> ux(m.workspace.xmin, m.workspace.xmax), uy(m.workspace.ymin, m.workspace.ymax);
+  for (const Region& r : both_formulations())
+    for (double depth : {-0.2, -0.05, 0.0, 0.02}) {
+      const double level = level_at_depth(r, depth);
+      const auto shifted = level_set(r, level);
+      ASSERT_TRUE(shifted) << r.name << " " << depth;
+      for (int k = 0; k < 500; ++k) {
+        const Vec2 p{ux(rng), uy(rng)};
+        const double h = value(r, p);
+        if (std::abs(h - level) < 1e-9) continue;  // on the edge: either side is fine
+        EXPECT_EQ(value(*shifted, p) >= 0, h >= level) << r.name << " depth " << depth;
+        // The level's meaning: h ≥ level ⇒ at least depth inside; h ≤ level (< 0) ⇒ at least −depth outside.
+        if (depth > 0 && h >= level && r.shape != Region::Shape::HalfPlane)
+          EXPECT_GE(distance_to_edge(r, p), depth - 1e-3) << r.name;
+        if (depth < 0 && h <= level) EXPECT_GE(distance(r, p), -depth - 1e-9) << r.name;
+      }
+    }
+  // A level beyond the deepest point: nothing.
+  for (const Region& r : both_formulations())
+    if (r.shape != Region::Shape::HalfPlane) EXPECT_FALSE(level_set(r, bounds(r, shapes().workspace).max + 1e-3)) << r.name;
+}
+
+TEST(RegionBarrier, SampledMarginBoundsEveryDisplacement) {
+  // The margin's promise: ℓ(p + Δ) ≥ ℓ(p) + ∇ℓ·Δ − c for |Δ| ≤ reach, or ℓ stays positive.
+  std::mt19937_64 rng(13);
+  const auto& m = shapes();
+  std::uniform_real_distribution<double> ux(m.workspace.xmin, m.workspace.xmax), uy(m.workspace.ymin, m.workspace.ymax),
+      angle(0, 6.283185307179586), fraction(0, 1);
+  int near_edge = 0;
+  for (const Region& r : both_formulations())
+    for (bool inside : {true, false})
+      for (int k = 0; k < 3000; ++k) {
+        const Vec2 p{ux(rng), uy(rng)};
+        const double reach = 0.01 + 0.1 * fraction(rng);
+        const double sign = inside ? 1.0 : -1.0;
+        const double l0 = sign * value(r, p);
+        const Vec2 g = gradient(r, p);
+        const double c = sampled_margin(r, inside, p, reach);
+        EXPECT_GE(c, 0.0);
+        const bool stays_positive_claimed = l0 > 0 && c == 0 && inside;
+        for (int j = 0; j < 8; ++j) {
+          const double t = angle(rng), s = reach * fraction(rng);
+          const Vec2 d{s * std::cos(t), s * std::sin(t)};
+          const double l1 = sign * value(r, {p.x + d.x, p.y + d.y});
+          const double tangent = l0 + sign * (g.x * d.x + g.y * d.y) - c;
+          if (stays_positive_claimed && l1 > 0) continue;
+          EXPECT_GE(l1, tangent - 1e-9) << r.name << (inside ? " inside" : " outside") << " at (" << p.x << ", " << p.y
+                                         << ") reach " << reach;
+          near_edge += std::abs(l0) < reach;
+        }
+      }
+  EXPECT_GT(near_edge, 1000);
+}
+
+TEST(RegionBarrier, DistanceIsTheEuclideanDistance) {
+  std::mt19937_64 rng(14);
+  const auto& m = shapes();
+  std::uniform_real_distribution<double> ux(m.workspace.xmin, m.workspace.xmax), uy(m.workspace.ymin, m.workspace.ymax);
+  for (const Region& r : m.regions) {
+    if (r.shape == Region::Shape::HalfPlane) continue;
+    for (int k = 0; k < 200; ++k) {
+      const Vec2 p{ux(rng), uy(rng)};
+      if (value(r, p) >= 0) {
+        EXPECT_EQ(distance(r, p), 0.0);
+        continue;
+      }
+      const double best = distance_to_edge(r, p);  // the outline's points lie on the edge
+      EXPECT_LE(distance(r, p), best + 1e-9) << r.name;
+      EXPECT_GE(distance(r, p), best - 1e-3) << r.name;  // the outline's chords cut at most this close
+      EXPECT_LE(distance_lower_bound(r, p), distance(r, p) + 1e-12) << r.name;
+    }
   }
 }
 
