@@ -15,14 +15,7 @@ namespace ltl2cbf::testing {
 class TeamPlan {
  public:
   static constexpr std::size_t kMaxStateDim = 0, kMaxGoals = 0, kMaxSafe = 0;
-  struct Problem {
-    std::size_t goal_count = 0;
-    const rt::Literal* goal = nullptr;
-    std::size_t safe_count = 0;
-    const rt::Literal* safe = nullptr;
-    double time_bound = 1e9;
-    double reach_rate = 0;
-  };
+  using Problem = rt::ProblemView;
   struct Disc {
     double x, y, r;
   };

@@ -43,17 +43,24 @@ void proposition_gradient(const mission::Mission& m, std::size_t i, std::span<co
     if (h.depends_on(static_cast<int>(k))) g[k] = h.derivative(static_cast<int>(k)).evaluate(x);
 }
 
+double visit_level(const mission::Mission& m, const mission::Region& region) {
+  return level_at_depth(region, m.params.visit_margin);
+}
+
+double avoid_level(const mission::Mission& m, const mission::Agent& agent, const mission::Region& region) {
+  return level_at_depth(region, -agent.clearance_radius()) - m.params.epsilon;
+}
+
 double visit_level(const mission::Mission& m, std::size_t i) {
   const mission::Proposition& p = m.propositions[i];
   if (!p.is_region()) return kConstraintVisitLevel;
-  return level_at_depth(m.regions[static_cast<std::size_t>(p.region)], m.params.visit_margin);
+  return visit_level(m, m.regions[static_cast<std::size_t>(p.region)]);
 }
 
 double avoid_level(const mission::Mission& m, std::size_t i) {
   const mission::Proposition& p = m.propositions[i];
   if (!p.is_region()) return -m.params.epsilon;
-  const double clearance = m.agents[static_cast<std::size_t>(p.agent)].clearance_radius();
-  return level_at_depth(m.regions[static_cast<std::size_t>(p.region)], -clearance) - m.params.epsilon;
+  return avoid_level(m, m.agents[static_cast<std::size_t>(p.agent)], m.regions[static_cast<std::size_t>(p.region)]);
 }
 
 namespace {

@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "ltl2cbf/barrier/proposition_barrier.hpp"
 #include "ltl2cbf/barrier/region_barrier.hpp"
 #include <vector>
 
@@ -51,7 +52,7 @@ Realizability::Realizability(const mission::Mission& m, int segments) : impl_(st
   // region and agent (they do not depend on which proposition names the pair).
   for (std::size_t r : used_regions_) {
     const Region& region = m.regions[r];
-    const auto visit = barrier::level_set(region, barrier::level_at_depth(region, m.params.visit_margin));
+    const auto visit = barrier::level_set(region, barrier::visit_level(m, region));
     // Sound approximations of curved regions (barrier::inner_polygon / outer_polygon).
     impl_->inner.push_back(visit ? from_points(barrier::inner_polygon(*visit, w, segments)) : Polygon());
   }
@@ -65,7 +66,7 @@ Realizability::Realizability(const mission::Mission& m, int segments) : impl_(st
     std::vector<Polygon> outer;
     for (std::size_t r : used_regions_) {
       const Region& region = m.regions[r];
-      const auto avoid = barrier::level_set(region, barrier::level_at_depth(region, -R) - m.params.epsilon);
+      const auto avoid = barrier::level_set(region, barrier::avoid_level(m, agent, region));
       outer.push_back(avoid ? from_points(barrier::outer_polygon(*avoid, w, segments)) : Polygon());
     }
     impl_->outer.push_back(std::move(outer));
@@ -106,7 +107,8 @@ std::optional<Vec2> Realizability::witness(int agent, std::uint64_t inside, std:
   // The grid point with the largest margin (min over the literals' margins
   // above their levels); exact h values, not approximations.
   const auto& w = mission_.workspace;
-  const double R = mission_.agents[static_cast<std::size_t>(agent)].clearance_radius();
+  const mission::Agent& agent_ = mission_.agents[static_cast<std::size_t>(agent)];
+  const double R = agent_.clearance_radius();
   constexpr int kGrid = 64;
   std::optional<Vec2> best;
   double best_margin = -1e300;
@@ -116,9 +118,8 @@ std::optional<Vec2> Realizability::witness(int agent, std::uint64_t inside, std:
       double margin = 1e300;
       for (std::size_t k = 0; k < used_regions_.size(); ++k) {
         const Region& r = mission_.regions[used_regions_[k]];
-        if (inside >> k & 1) margin = std::min(margin, barrier::value(r, p) - barrier::level_at_depth(r, mission_.params.visit_margin));
-        if (outside >> k & 1)
-          margin = std::min(margin, barrier::level_at_depth(r, -R) - mission_.params.epsilon - barrier::value(r, p));
+        if (inside >> k & 1) margin = std::min(margin, barrier::value(r, p) - barrier::visit_level(mission_, r));
+        if (outside >> k & 1) margin = std::min(margin, barrier::avoid_level(mission_, agent_, r) - barrier::value(r, p));
       }
       if (margin > best_margin) {
         best_margin = margin;

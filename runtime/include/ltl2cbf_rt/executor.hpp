@@ -82,14 +82,19 @@ class Executor {
   static constexpr int kSlacks = 3;  // reach, safety, bodies
   static constexpr int kVariables = kMaxN == Eigen::Dynamic ? Eigen::Dynamic : kMaxN + kSlacks;
   static constexpr int kSpeedRowsPerAgent = 12;  // octagon + diamond
-  static constexpr int capacity_rows(int n) {
-    const int agents = n / 2;
+  /// Collision rows: every pair, at most 8 per agent for large teams.
+  static constexpr int collision_capacity(int agents) {
     const int pairs = agents * (agents - 1) / 2;
-    const int collision = pairs < 8 * agents ? pairs : 8 * agents;
-    return 1 + static_cast<int>(Plan::kMaxGoals) + static_cast<int>(Plan::kMaxSafe) + 4 * agents +
-           kSpeedRowsPerAgent * agents + collision;
+    return pairs < 8 * agents ? pairs : 8 * agents;
   }
-  static constexpr int kRows = kMaxN == Eigen::Dynamic ? Eigen::Dynamic : capacity_rows(kMaxN);
+  /// Reach, goal and safe rows, then workspace, speed and collision rows per agent.
+  static constexpr int capacity_rows(int agents, int goals, int safe) {
+    return 1 + goals + safe + (4 + kSpeedRowsPerAgent) * agents + collision_capacity(agents);
+  }
+  static constexpr int kRows =
+      kMaxN == Eigen::Dynamic
+          ? Eigen::Dynamic
+          : capacity_rows(kMaxN / 2, static_cast<int>(Plan::kMaxGoals), static_cast<int>(Plan::kMaxSafe));
   using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, kRows, kVariables>;
   using RowVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kRows, 1>;
   using VarVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kVariables, 1>;
@@ -105,9 +110,8 @@ class Executor {
     agents_ = static_cast<int>(plan.num_agents());
     const int goals = Plan::kMaxGoals == 0 ? max_literals(true) : static_cast<int>(Plan::kMaxGoals);
     const int safe = Plan::kMaxSafe == 0 ? max_literals(false) : static_cast<int>(Plan::kMaxSafe);
-    const int pairs = agents_ * (agents_ - 1) / 2;
-    max_collision_rows_ = pairs < 8 * agents_ ? pairs : 8 * agents_;
-    capacity_ = 1 + goals + safe + 4 * agents_ + kSpeedRowsPerAgent * agents_ + max_collision_rows_;
+    max_collision_rows_ = collision_capacity(agents_);
+    capacity_ = capacity_rows(agents_, goals, safe);
     if (kRows != Eigen::Dynamic && capacity_ > kRows) capacity_ = kRows;
     if (kMaxN == Eigen::Dynamic) {
       // Host-sized plans may be large teams: let the QP index A's non-zeros

@@ -57,6 +57,17 @@ struct Problem {
   double reach_rate;
 };
 
+/// The same problem over literal arrays held elsewhere: for plans sized at
+/// run time (host plans, tests), whose capacities are 0.
+struct ProblemView {
+  std::size_t goal_count = 0;
+  const Literal* goal = nullptr;
+  std::size_t safe_count = 0;
+  const Literal* safe = nullptr;
+  double time_bound = 0;
+  double reach_rate = 0;
+};
+
 /// Robotarium GRITSbot actuator limits (rps robotarium_abc.py): the wheels
 /// turn at most max_linear / wheel_radius rad/s.
 struct UnicycleLimits {

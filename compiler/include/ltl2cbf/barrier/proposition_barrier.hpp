@@ -32,10 +32,13 @@ void proposition_gradient(const mission::Mission& mission, std::size_t i, std::s
 /// (level_at_depth); a global constraint when h ≥ kConstraintVisitLevel.
 inline constexpr double kConstraintVisitLevel = 1e-3;
 double visit_level(const mission::Mission& mission, std::size_t i);
+/// The same for agent-in-region pairs whether or not a proposition names them.
+double visit_level(const mission::Mission& mission, const mission::Region& region);
 /// The level h must stay at or below while "!r1.O" holds: the agent's
 /// clearance radius (its body around the controlled point) outside O, and
 /// Remark 2's ε below that; −ε for a global constraint.
 double avoid_level(const mission::Mission& mission, std::size_t i);
+double avoid_level(const mission::Mission& mission, const mission::Agent& agent, const mission::Region& region);
 
 /// A bound on the Hessian of a global constraint's h over the workspace
 /// (Frobenius norm of interval bounds of its second derivatives, Boost.Interval;

@@ -21,14 +21,7 @@ class HostPlan {
   static constexpr std::size_t kMaxStateDim = 0, kMaxGoals = 0, kMaxSafe = 0;
 
   /// Literals without a fixed capacity: `goal` and `safe` point into the plan.
-  struct Problem {
-    std::size_t goal_count = 0;
-    const rt::Literal* goal = nullptr;
-    std::size_t safe_count = 0;
-    const rt::Literal* safe = nullptr;
-    double time_bound = 0;
-    double reach_rate = 0;
-  };
+  using Problem = rt::ProblemView;
 
   /// Preconditions: fits(mission, plan). `mission` outlives this.
   HostPlan(const mission::Mission& mission, const plan::Plan& plan, double dt);
