@@ -22,8 +22,10 @@ add_library(ltl2cbf_compiler STATIC
   src/barrier/region_barrier.cpp
   src/barrier/proposition_barrier.cpp
   src/geometry/realizability.cpp
+  src/geometry/route.cpp
   src/plan/build_plan.cpp
   src/plan/time_bounds.cpp
+  src/plan/routes.cpp
   src/plan/plan_file.cpp
   src/emit/plan_cpp.cpp
   src/emit/plan_summary.cpp

@@ -17,7 +17,7 @@ using ltl2cbf::rt::Dynamics;
 using ltl2cbf::rt::Formulation;
 
 inline constexpr ltl2cbf::rt::Parameters kParameters = {/*gamma=*/1.0, /*rho=*/0.5, /*epsilon=*/0.01, /*alpha=*/1.0, /*dt=*/0.01,
-    /*visit_margin=*/0.02, /*collision_margin=*/0.005, /*collisions=*/true, Formulation::kPaper};
+    /*visit_margin=*/0.02, /*collision_margin=*/0.005, /*collisions=*/true, Formulation::kPaper, /*waypoint_tolerance=*/0.025};
 
 inline constexpr ltl2cbf::rt::Workspace kWorkspace = {-1.6, 1.6, -1.0, 1.0};
 
@@ -43,12 +43,15 @@ inline constexpr Proposition kPropositions[kNumPropositions] = {
     {1, 3, -1, 0.12888888888888883, -0.01},  // r2.O
 };
 
-/// R_j = (Σ_j, Γ_j), literals {proposition, sense}, Theorem 1's time bound (s) and the reach row's rate.
+/// Routes (plan/routes.hpp): per problem, the waypoints (x, y) an agent follows first.
+
+/// R_j = (Σ_j, Γ_j), literals {proposition, sense[, implied]}, Theorem 1's time bound (s), the reach
+/// row's rate and the routes.
 using Problem = ltl2cbf::rt::Problem<kMaxGoals, kMaxSafe>;
 inline constexpr Problem kProblems[kNumProblems] = {
-    {2, {{0, 1}, {1, 1}}, 3, {{4, 1}, {5, -1}, {6, -1}}, 390.33333333333337, 1.0},
-    {2, {{2, 1}, {3, 1}}, 3, {{4, 1}, {5, -1}, {6, -1}}, 182.49999999999997, 1.0},
-    {2, {{0, 1}, {1, 1}}, 3, {{4, 1}, {5, -1}, {6, -1}}, 390.33333333333337, 1.0},
+    {2, {{0, 1}, {1, 1}}, 3, {{4, 1}, {5, -1}, {6, -1}}, 390.33333333333337, 1.0, 0, nullptr},
+    {2, {{2, 1}, {3, 1}}, 3, {{4, 1}, {5, -1}, {6, -1}}, 182.49999999999997, 1.0, 0, nullptr},
+    {2, {{0, 1}, {1, 1}}, 3, {{4, 1}, {5, -1}, {6, -1}}, 390.33333333333337, 1.0, 0, nullptr},
 };
 
 // --- Barrier functions --------------------------------------------------------

@@ -101,7 +101,7 @@ TEST(MissionCli, EverySpec) {
     }
   }
   EXPECT_GE(compiled, 9);
-  EXPECT_EQ(failing, 2);
+  EXPECT_EQ(failing, 3);  // unsatisfiable, unrealizable, coupled_infeasible
 }
 
 }  // namespace
@@ -170,7 +170,8 @@ TEST(SimulateCli, EveryShapeSurvivesTheJsonRoundTrip) {
 }
 
 TEST(SimulateCli, StallIsAFailureWithAReason) {
-  const Result r = run_in(std::string(LTL2CBF_SPECS), "simulate patrol.ltl --cycles 1");
+  const Result r =
+      run_in(std::string(LTL2CBF_SPECS) + "/..", "simulate tests/data/missions/patrol_without_routes.ltl --cycles 1");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("violation at"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("stalled: the composite progress"), std::string::npos) << r.out;

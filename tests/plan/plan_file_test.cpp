@@ -31,7 +31,7 @@ TEST(PlanFile, DeterministicAndVersioned) {
   const std::string a = compile_to_json("paper.ltl");
   const std::string b = compile_to_json("paper.ltl");
   EXPECT_EQ(a, b);
-  EXPECT_NE(a.find("\"schema\": \"ltl2cbf-plan\",\n  \"version\": 3,"), std::string::npos);
+  EXPECT_NE(a.find("\"schema\": \"ltl2cbf-plan\",\n  \"version\": 4,"), std::string::npos);
   EXPECT_NE(a.find("\"formula\": \"G(F((r1.A & r2.B) & F(r1.C & r2.C))) & G(link & !r1.O & !r2.O)\""),
             std::string::npos);
   EXPECT_NE(a.find("\"lasso\": {"), std::string::npos);
@@ -45,7 +45,7 @@ TEST(PlanFile, EverySpecRoundTripsExactly) {
   int specs = 0;
   for (const auto& entry : std::filesystem::directory_iterator(LTL2CBF_SPECS)) {
     const std::string name = entry.path().filename().string();
-    if (name == "unrealizable.ltl" || name == "unsatisfiable.ltl") continue;
+    if (name == "unrealizable.ltl" || name == "unsatisfiable.ltl" || name == "coupled_infeasible.ltl") continue;
     auto c = testing::compile_spec(name);
     ASSERT_TRUE(c.plan) << name;
     const std::string text = write_plan_json(*c.m.mission, *c.plan);
@@ -99,7 +99,7 @@ TEST(PlanFile, BadFilesNameThePathAndWhatWasExpected) {
       {good.substr(0, good.size() / 2), "plan.json:"},
       {good.substr(0, good.size() / 2), "error: cannot read plan 'plan.json': invalid JSON"},
       {"[1, 2]", "plan.json: error: at /: expected a plan object, found an array"},
-      {edit("\"version\": 3", "\"version\": 1"), "at /version: schema version 1 is not supported (this ltl2cbf reads version 3)"},
+      {edit("\"version\": 4", "\"version\": 1"), "at /version: schema version 1 is not supported (this ltl2cbf reads version 4)"},
       {edit("\"schema\": \"ltl2cbf-plan\"", "\"schema\": \"other\""), "at /schema: expected \"ltl2cbf-plan\""},
       {edit("\"gamma\": 1.0,\n      \"rho\"", "\"gamma\": \"fast\",\n      \"rho\""),
        "at /mission/parameters/gamma: expected a number, found a string"},

@@ -136,12 +136,12 @@ TEST(Executor, EachAgentHasItsOwnSpeed) {
 TEST(Executor, ConflictingSafetyRecoversWithBodiesFirst) {
   // "out" (a.x ≤ −1) and the workspace (a.x ≥ −1) leave only a line; at
   // x = −1 + 1e-9 "out" asks to move left, the workspace forbids it. The
-  // recovery keeps the body row (the workspace) and relaxes "out".
+  // recovery keeps the body row (the workspace) and relaxes "out". (With a
+  // goal region, "G & out" would be refuted at compile time now.)
   HandMade h = hand_made(
       "workspace [-1, 1] x [-1, 1]\nagent a single_integrator at (-1, -1) speed 0.5\n"
-      "region G circle center (0.5, 0.5) radius 0.1\n"
       "constraint out: -1 - a.x >= 0\n"  // a.x ≤ −1: only the boundary
-      "spec: F a.G & G out\n");
+      "spec: G out\n");
   ASSERT_TRUE(h.exec);
   auto& exec = *h.exec;
   double x[2] = {-1.0 + 1e-9, -1.0}, u[2];

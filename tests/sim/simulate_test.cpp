@@ -61,15 +61,25 @@ spec: F r.A & G !r.O
   ASSERT_TRUE(c.plan);
   plan::Plan bad = *c.plan;
   for (auto* list : {&bad.prefix_problems, &bad.cycle_problems})
-    for (auto& p : *list) p.safe = plan::Letter{p.safe.pos, {}};  // drop !r.O
+    for (auto& p : *list) {
+      p.safe = plan::Letter{p.safe.pos, {}};  // drop !r.O
+      p.routes.clear();                       // and the route around it
+    }
   const SimulationResult r = simulate(*c.m.mission, bad, *c.automaton);
   EXPECT_GE(r.max_h[1], 0.0) << "the straight path to A crosses O";
   EXPECT_FALSE(r.trace_in_automaton);
   EXPECT_FALSE(r.ok());
 }
 
+// The patrol without its routes: the CBF-QP alone stops at the wall's corner.
+Compiled patrol_without_routes() {
+  return testing::compile_mission_text(
+      "patrol_without_routes.ltl",
+      testing::read_file(std::string(LTL2CBF_SPECS) + "/../tests/data/missions/patrol_without_routes.ltl"));
+}
+
 TEST(Simulate, BlockedRobotsAreReportedAsAStall) {
-  Compiled c = compile("patrol.ltl");
+  Compiled c = patrol_without_routes();
   const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton);
   ASSERT_FALSE(r.ok());
   ASSERT_FALSE(r.violations.empty());
@@ -90,9 +100,11 @@ namespace {
 // violation, or stops with a stall report (robots blocking each other or an
 // obstacle: a deadlock of the CBF-QP, not a wrong answer).
 TEST(Simulate, EverySpecCompletesOrReportsAStall) {
-  const std::vector<std::string> complete = {"paper.ltl",     "paper_unicycles.ltl",  "prefix.ltl",     "reach_avoid.ltl",
-                                             "shapes.ltl",    "mutual_exclusion.ltl", "sequencing.ltl", "five_robots.ltl"};
-  const std::vector<std::string> stall = {"patrol.ltl"};
+  const std::vector<std::string> complete = {
+      "paper.ltl",        "paper_unicycles.ltl", "prefix.ltl",          "reach_avoid.ltl",       "shapes.ltl",
+      "mutual_exclusion.ltl", "sequencing.ltl",  "five_robots.ltl",     "patrol.ltl",            "wall_opening.ltl",
+      "obstacle_beside_route.ltl", "pickup_delivery.ltl", "box_behind_obstacle.ltl"};
+  const std::vector<std::string> stall = {};
   for (const auto& spec : complete) {
     Compiled c = compile(spec);
     const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton);
@@ -100,7 +112,7 @@ TEST(Simulate, EverySpecCompletesOrReportsAStall) {
     EXPECT_GE(r.cycles, 3u) << spec;
     EXPECT_EQ(r.stop_reason, StopReason::kCyclesCompleted) << spec;
   }
-  for (const auto& spec : stall) {
+  for (const auto& spec : stall) {  // none left: kept for missions that need it
     Compiled c = compile(spec);
     const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton);
     ASSERT_FALSE(r.violations.empty()) << spec;

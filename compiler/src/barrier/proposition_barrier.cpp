@@ -107,6 +107,16 @@ Interval enclose(const mission::Expression& e, const std::vector<Interval>& box)
 
 }  // namespace
 
+Range constraint_range(const mission::Constraint& c, const std::vector<std::pair<mission::Vec2, mission::Vec2>>& boxes) {
+  std::vector<Interval> box;
+  for (const auto& [lo, hi] : boxes) {
+    box.emplace_back(lo.x, hi.x);
+    box.emplace_back(lo.y, hi.y);
+  }
+  const Interval r = enclose(c.h, box);
+  return {r.lower(), r.upper()};
+}
+
 Curvature constraint_curvature(const mission::Mission& m, const mission::Constraint& c) {
   const std::size_t dim = state_dim(m.agents.size());
   std::vector<Interval> box(dim);

@@ -8,6 +8,7 @@
 #include "ltl2cbf/barrier/proposition_barrier.hpp"
 #include "ltl2cbf/barrier/region_barrier.hpp"
 #include "ltl2cbf/barrier/state_layout.hpp"
+#include "ltl2cbf/plan/routes.hpp"
 #include "ltl2cbf/plan/time_bounds.hpp"
 #include "ltl2cbf/support/number_text.hpp"
 
@@ -36,11 +37,14 @@ std::string banner(const std::string& source) {
   return buf;
 }
 
-void literals(std::ostream& out, const plan::Letter& c, std::size_t capacity) {
+void literals(std::ostream& out, const plan::Letter& c, std::size_t capacity, const plan::Letter* implied = nullptr) {
   out << "{";
   std::size_t written = 0;
-  for (const plan::Literal& l : c.literals())
-    out << (written++ ? ", " : "") << "{" << l.proposition << ", " << (l.positive ? "1" : "-1") << "}";
+  for (const plan::Literal& l : c.literals()) {
+    const bool skip = implied && (l.positive ? implied->requires_true(l.proposition) : implied->requires_false(l.proposition));
+    out << (written++ ? ", " : "") << "{" << l.proposition << ", " << (l.positive ? "1" : "-1") << (skip ? ", true" : "")
+        << "}";
+  }
   for (; written < std::max<std::size_t>(capacity, 1); ++written) out << (written ? ", " : "") << "{0, 0}";
   out << "}";
 }
@@ -84,7 +88,7 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
        << ", /*dt=*/" << num(m.params.dt) << ",\n    /*visit_margin=*/" << num(m.params.visit_margin)
        << ", /*collision_margin=*/" << num(m.params.collision_margin)
        << ", /*collisions=*/" << (m.params.collisions ? "true" : "false") << ", Formulation::"
-       << (paper ? "kPaper" : "kDistance") << "};\n\n";
+       << (paper ? "kPaper" : "kDistance") << ", /*waypoint_tolerance=*/" << num(plan::waypoint_tolerance(m)) << "};\n\n";
   data << "inline constexpr ltl2cbf::rt::Workspace kWorkspace = {" << num(m.workspace.xmin) << ", "
        << num(m.workspace.xmax) << ", " << num(m.workspace.ymin) << ", " << num(m.workspace.ymax) << "};\n\n";
   data << "/// dynamics, start (x, y, heading), max_speed (< 0: none), projection distance, body radius and offset,\n"
@@ -105,16 +109,35 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
          << ", " << num(barrier::avoid_level(m, i)) << "},  // " << p.name << "\n";
   }
   data << "};\n\n";
-  data << "/// R_j = (Σ_j, Γ_j), literals {proposition, sense}, Theorem 1's time bound (s) and the reach row's rate.\n";
+  data << "/// Routes (plan/routes.hpp): per problem, the waypoints (x, y) an agent follows first.\n";
+  for (std::size_t j = 0; j < problems.size(); ++j) {
+    const auto& p = problems[j];
+    for (std::size_t k = 0; k < p.routes.size(); ++k) {
+      data << "inline constexpr double kRoute" << j << "_" << k << "[] = {";
+      for (std::size_t w = 0; w < p.routes[k].waypoints.size(); ++w)
+        data << (w ? ", " : "") << num(p.routes[k].waypoints[w].x) << ", " << num(p.routes[k].waypoints[w].y);
+      data << "};  // " << m.agents[p.routes[k].agent].name << "\n";
+    }
+    if (p.routes.empty()) continue;
+    data << "inline constexpr ltl2cbf::rt::Route kRoutes" << j << "[] = {";
+    for (std::size_t k = 0; k < p.routes.size(); ++k)
+      data << (k ? ", " : "") << "{" << p.routes[k].agent << ", " << (p.routes[k].required ? "true" : "false") << ", "
+           << p.routes[k].waypoints.size() << ", kRoute" << j << "_" << k << "}";
+    data << "};\n";
+  }
+  data << "\n/// R_j = (Σ_j, Γ_j), literals {proposition, sense[, implied]}, Theorem 1's time bound (s), the reach\n"
+          "/// row's rate and the routes.\n";
   data << "using Problem = ltl2cbf::rt::Problem<kMaxGoals, kMaxSafe>;\n";
   data << "inline constexpr Problem kProblems[kNumProblems] = {\n";
-  for (const auto& p : problems) {
+  for (std::size_t j = 0; j < problems.size(); ++j) {
+    const auto& p = problems[j];
     data << "    {" << p.goal.size() << ", ";
-    literals(data, p.goal, std::max<std::size_t>(max_goals, 1));
+    literals(data, p.goal, std::max<std::size_t>(max_goals, 1), &p.implied);
     data << ", " << p.safe.size() << ", ";
     literals(data, p.safe, std::max<std::size_t>(max_safe, 1));
     const auto b = plan::worst_case_bounds(m, p);
-    data << ", " << num(b.composite) << ", " << num(b.rate) << "},\n";
+    data << ", " << num(b.composite) << ", " << num(b.rate) << ", " << p.routes.size() << ", "
+         << (p.routes.empty() ? "nullptr" : "kRoutes" + std::to_string(j)) << "},\n";
   }
   data << "};\n\n";
   data << "// --- Barrier functions --------------------------------------------------------\n\n";

@@ -41,9 +41,16 @@ void write_plan_summary(std::ostream& out, const mission::Mission& m, const plan
       << ", a visit " << short_text(m.params.visit_margin) << " m inside, "
       << (m.params.collisions ? "collision avoidance (gap " + short_text(m.params.collision_margin) + " m)"
                               : std::string("no collision avoidance"))
-      << ", dt " << short_text(m.params.dt) << " s\n";
+      << ", dt " << short_text(m.params.dt) << " s, "
+      << (m.params.plans_routes() ? "routes " + short_text(m.params.route_clearance) + " m clear of what they avoid"
+                                  : std::string("no routes"))
+      << "\n";
   out << "automaton  " << plan.automaton_states << " states, " << plan.automaton_edges << " edges ("
-      << plan.pruned_edges << " pruned as geometrically unrealizable)\n";
+      << plan.pruned_edges << " pruned as geometrically unrealizable"
+      << (plan.doubtful_edges ? ", " + std::to_string(plan.doubtful_edges) +
+                                    " set aside: no joint configuration found for their coupled constraints"
+                              : std::string())
+      << ")\n";
   out << "lasso  prefix:";
   for (const auto& l : plan.prefix) out << "  {" << letter_text(m, l) << "}";
   out << "\n       cycle: ";
@@ -59,6 +66,18 @@ void write_plan_summary(std::ostream& out, const mission::Mission& m, const plan
         << short_text(bounds.rate, 4) << "), " << p.safe.size()
         << " invariance row(s) (19); and per step the workspace, speed and collision rows\n";
     out << "    time bound (Theorem 1, worst start in the workspace): " << short_text(bounds.composite, 4) << " s\n";
+    if (!p.implied.empty())
+      out << "    implied: " << functions_text(m, p.implied) << " (the other goals imply them: no rows)\n";
+    for (const auto& r : p.routes) {
+      out << "    route " << m.agents[r.agent].name << ": (" << short_text(r.start.x, 3) << ", " << short_text(r.start.y, 3)
+          << ")";
+      for (const auto& w : r.waypoints) out << " -> (" << short_text(w.x, 3) << ", " << short_text(w.y, 3) << ")";
+      out << ", " << short_text(r.length(), 3) << " m"
+          << (r.required ? (bounds.rate > 0 ? ", within " + short_text(r.length() / bounds.rate, 3) + " s at the reach rate"
+                                            : std::string())
+                         : std::string(", to make room (nominal input only)"))
+          << "\n";
+    }
   }
 }
 

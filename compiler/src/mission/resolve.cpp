@@ -230,6 +230,12 @@ class Resolver {
     } else if (st.name == "collisions") {
       if (v != 0 && v != 1) error(st.expression.span, "collisions must be 1 (avoid collisions, the default) or 0 (off), not " + fmt(v));
       m_.params.collisions = v == 1;
+    } else if (st.name == "routes") {
+      if (v != 0 && v != 1) error(st.expression.span, "routes must be 1 (plan routes, the default) or 0 (head straight for goals), not " + fmt(v));
+      m_.params.routes = v == 1;
+    } else if (st.name == "route_clearance") {
+      if (!(v >= 0 && v <= kMaxMargin)) error(st.expression.span, "route_clearance must be in [0, " + fmt(kMaxMargin) + "] m, not " + fmt(v));
+      m_.params.route_clearance = v;
     }
     else if (st.name == "rho") {
       if (!(v >= 0 && v < 1)) error(st.expression.span, "rho must be in [0, 1), not " + fmt(v));

@@ -11,6 +11,7 @@
 #include "ltl2cbf/automata/postprocess.hpp"
 #include "ltl2cbf/barrier/proposition_barrier.hpp"
 #include "ltl2cbf/plan/plan.hpp"
+#include "ltl2cbf/plan/routes.hpp"
 #include "ltl2cbf/support/number_text.hpp"
 
 namespace ltl2cbf::plan {
@@ -75,7 +76,7 @@ CubeProblem cube_problem(Cube from, Cube to) {
   return {from, to, Cube{to.pos & ~from.pos, to.neg & ~from.neg}, Cube{to.pos & from.pos, to.neg & from.neg}};
 }
 ReachProblem to_problem(const CubeProblem& p) {
-  return {to_letter(p.from), to_letter(p.to), to_letter(p.goal), to_letter(p.safe)};
+  return {to_letter(p.from), to_letter(p.to), to_letter(p.goal), to_letter(p.safe), {}, {}};
 }
 
 /// Why an agent cannot satisfy its literals: the smallest unrealizable subset.
@@ -106,6 +107,21 @@ std::string explain_unrealizable(const Mission& m, Realizability& real, Cube lab
     if (in.empty()) return agent + " would have to be outside " + join(out, " and ") + ", which cover the workspace";
     return agent + " would have to be in " + join(in, " and ") + " but outside " + join(out, " and ") +
            ", and no point of the workspace is";
+  }
+  if (const auto k = real.coupled_conflict(label)) {
+    const auto& p = m.propositions[k->proposition];
+    const auto& c = m.constraints[static_cast<std::size_t>(p.constraint)];
+    std::vector<std::string> where;
+    for (std::size_t i = 0; i < m.propositions.size(); ++i) {
+      const auto& q = m.propositions[i];
+      if (!q.is_region() || !(label.pos >> i & 1)) continue;
+      if (!c.h.depends_on(2 * q.agent) && !c.h.depends_on(2 * q.agent + 1)) continue;
+      where.push_back(m.agents[static_cast<std::size_t>(q.agent)].name + " is in " +
+                      m.regions[static_cast<std::size_t>(q.region)].name);
+    }
+    return "constraint '" + c.name + "' cannot " + (k->positive ? "hold" : "be false") + " while " +
+           (where.empty() ? std::string("the agents are where the formula puts them") : join(where, " and ")) +
+           ": its h lies in [" + fmt(k->lo) + ", " + fmt(k->hi) + "] there";
   }
   return "no agent can satisfy " + join(literal_names(m, label), " & ");
 }
@@ -539,7 +555,7 @@ std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& ful
   Realizability real(m);
   // Prune the edges no realizable valuation satisfies.
   BuchiAutomaton pruned = full;
-  std::size_t pruned_count = 0;
+  std::size_t pruned_count = 0, doubtful_count = 0;
   std::vector<Cube> dropped;
   for (auto& out : pruned.edges) {
     std::vector<BuchiEdge> kept;
@@ -553,6 +569,28 @@ std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& ful
     out = std::move(kept);
   }
   pruned = automata::remove_useless_states(pruned);
+  {
+    // Labels whose coupled constraints no joint configuration was found for
+    // (plan/routes.hpp; a heuristic, not a proof): plan without them when the
+    // rest still has a run, and keep them otherwise.
+    BuchiAutomaton sure = pruned;
+    std::size_t doubtful = 0;
+    std::map<std::pair<std::uint64_t, std::uint64_t>, bool> holds;
+    for (auto& out : sure.edges)
+      std::erase_if(out, [&](const BuchiEdge& e) {
+        auto [it, fresh] = holds.emplace(std::make_pair(e.label.pos, e.label.neg), true);
+        if (fresh) it->second = coupled_letter_holds(m, real, to_letter(e.label));
+        doubtful += !it->second;
+        return !it->second;
+      });
+    if (doubtful) {
+      sure = automata::remove_useless_states(sure);
+      if (!sure.edges[sure.initial].empty()) {
+        pruned = std::move(sure);
+        doubtful_count = doubtful;
+      }
+    }
+  }
   if (pruned.edges[pruned.initial].empty()) {
     // A goal too small for a visit is the region's fault: say so there.
     for (std::size_t i = 0; i < m.propositions.size(); ++i) {
@@ -579,6 +617,10 @@ std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& ful
         return std::popcount(x.pos | x.neg) < std::popcount(y.pos | y.neg);
       });
       d.notes.push_back(Diagnostic{Severity::Note, &source, m.formula_range, explain_unrealizable(m, real, dropped[0]), {}});
+      if (const auto k = real.coupled_conflict(dropped[0])) {
+        const auto& c = m.constraints[static_cast<std::size_t>(m.propositions[k->proposition].constraint)];
+        d.notes.push_back(Diagnostic{Severity::Note, &source, c.range, "constraint '" + c.name + "' is here", {}});
+      }
     }
     return std::nullopt;
   }
@@ -616,8 +658,14 @@ std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& ful
   plan.automaton_states = full.num_states();
   plan.automaton_edges = full.num_edges();
   plan.pruned_edges = pruned_count;
+  plan.doubtful_edges = doubtful_count;
   plan.initial_letter = to_letter(initial);
   int tried = 0;
+  struct Fallback {
+    PlanResult result;
+    Diagnostics diagnostics;
+  };
+  std::optional<Fallback> fallback;
   for (const auto& c : search.candidates()) {
     if (tried++ >= options.max_candidates) break;
     // Steps between consecutive nodes; the first node read the initial letter.
@@ -646,15 +694,37 @@ std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& ful
         {split_leave_enter(short_prefix, pruned), split_leave_enter(short_cycle, pruned)},
         {prefix, cycle},
         {split_leave_enter(prefix, pruned), split_leave_enter(cycle, pruned)}};
+    bool next_candidate = false;
     for (const auto& [p, cy] : variants) {
+      if (next_candidate) break;
       fill_plan(plan, p, cy, pruned);
       if (check_plan(plan, negated, real)) {
         found.automaton = pruned;
         if (!bodies_clear_at_start(m, plan, x0, source, diag)) return std::nullopt;
-        return PlanResult{std::move(plan), std::move(found)};
+        Diagnostics route_diag;
+        Plan routed = plan;
+        const std::size_t unproven = add_routes(m, routed, real, source, route_diag);
+        // Unrolling a cycle pass into the prefix keeps the word; check what is emitted.
+        if (!check_plan(routed, negated, real)) {
+          at_formula("internal error: the plan with its routes fails the plan check");
+          return std::nullopt;
+        }
+        if (unproven == 0) {
+          diag.append(route_diag);
+          return PlanResult{std::move(routed), std::move(found)};
+        }
+        // A coupled constraint may not hold where this lasso needs it: keep
+        // it in reserve and look for one without (the next candidate).
+        if (!fallback) fallback.emplace(Fallback{PlanResult{std::move(routed), found}, std::move(route_diag)});
+        next_candidate = true;
+        continue;
       }
       ++plan.lassos_rejected;
     }
+  }
+  if (fallback) {
+    diag.append(fallback->diagnostics);
+    return std::move(fallback->result);
   }
   at_formula("no plan found: " + std::to_string(plan.lassos_rejected) +
              " candidate lassos were tried and each allows traces that violate the formula");

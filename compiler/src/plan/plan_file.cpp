@@ -8,6 +8,7 @@
 #include "ltl2cbf/barrier/state_layout.hpp"
 #include "ltl2cbf/ltl/parse.hpp"
 #include "ltl2cbf/mission/limits.hpp"
+#include "ltl2cbf/plan/routes.hpp"
 #include "ltl2cbf/plan/time_bounds.hpp"
 
 namespace ltl2cbf::plan {
@@ -72,9 +73,28 @@ Json function_json(const Mission& m, Literal l, bool goal) {
   return f;
 }
 
-Json functions_json(const Mission& m, const Letter& l, bool goal) {
+Json functions_json(const Mission& m, const Letter& l, bool goal, const Letter* implied = nullptr) {
   Json out = Json::array();
-  for (const Literal& x : l.literals()) out.push_back(function_json(m, x, goal));
+  for (const Literal& x : l.literals()) {
+    Json f = function_json(m, x, goal);
+    if (implied) f["implied"] = x.positive ? implied->requires_true(x.proposition) : implied->requires_false(x.proposition);
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+Json routes_json(const Mission& m, const ReachProblem& p, double rate) {
+  Json out = Json::array();
+  for (const Route& r : p.routes) {
+    Json points = Json::array();
+    for (const auto& w : r.waypoints) points.push_back(pair(w.x, w.y));
+    out.push_back({{"agent", m.agents[r.agent].name},
+                   {"required", r.required},
+                   {"start", pair(r.start.x, r.start.y)},
+                   {"waypoints", points},
+                   {"length", r.length()},
+                   {"time_bound", r.required && rate > 0 ? Json(r.length() / rate) : Json(nullptr)}});
+  }
   return out;
 }
 
@@ -82,8 +102,10 @@ Json problem_json(const Mission& m, const ReachProblem& p) {
   const TimeBounds b = worst_case_bounds(m, p);
   return {{"from", letter_json(m, p.from)},
           {"to", letter_json(m, p.to)},
-          {"goal", functions_json(m, p.goal, true)},
+          {"goal", functions_json(m, p.goal, true, &p.implied)},
           {"safe", functions_json(m, p.safe, false)},
+          {"routes", routes_json(m, p, b.rate)},
+          {"waypoint_tolerance", waypoint_tolerance(m)},
           {"gamma", m.params.gamma},
           {"rho", m.params.rho},
           {"epsilon", m.params.epsilon},
@@ -231,6 +253,12 @@ class Reader {
     const Node collisions = p["collisions"];
     if (!collisions.j.is_boolean()) collisions.fail("expected a boolean, found " + Node::kind(collisions.j));
     m.params.collisions = collisions.j.get<bool>();
+    const Node routes = p["routes"];
+    if (!routes.j.is_boolean()) routes.fail("expected a boolean, found " + Node::kind(routes.j));
+    m.params.routes = routes.j.get<bool>();
+    m.params.route_clearance = p["route_clearance"].number();
+    if (!(m.params.route_clearance >= 0 && m.params.route_clearance <= mission::kMaxMargin))
+      p["route_clearance"].fail("expected route_clearance in [0, " + std::to_string(mission::kMaxMargin) + "] m");
     const Node agents = n["agents"];
     for (std::size_t i = 0, k = agents.size(1); i < k; ++i) {
       const Node a = agents.at(i);
@@ -416,6 +444,7 @@ class Reader {
     p.automaton_states = a["states"].count();
     p.automaton_edges = a["edges"].count();
     p.pruned_edges = a["pruned_edges"].count();
+    p.doubtful_edges = a["doubtful_edges"].count();
     p.initial_letter = read_letter(r["initial_letter"], m);
     if (p.initial_letter.size() != m.propositions.size()) r["initial_letter"].fail("expected every proposition's value");
     const Node lasso = r["lasso"];
@@ -445,7 +474,40 @@ class Reader {
     p.to = read_letter(n["to"], m);
     p.goal = read_functions(n["goal"], m);
     p.safe = read_functions(n["safe"], m);
+    std::vector<Literal> implied;
+    const Node goal = n["goal"];
+    for (std::size_t i = 0, k = goal.size(); i < k; ++i) {
+      const Node f = goal.at(i)["implied"];
+      if (!f.j.is_boolean()) f.fail("expected a boolean, found " + Node::kind(f.j));
+      if (f.j.get<bool>()) implied.push_back({proposition(goal.at(i)["proposition"], m), goal.at(i)["sense"].string() == "true"});
+    }
+    p.implied = Letter::of(implied);
+    const Node routes = n["routes"];
+    for (std::size_t i = 0, k = routes.size(); i < k; ++i) {
+      const Node r = routes.at(i);
+      Route route;
+      const std::string agent = r["agent"].string();
+      const auto it = agent_index_.find(agent);
+      if (it == agent_index_.end()) r["agent"].fail("unknown agent '" + agent + "'");
+      route.agent = static_cast<std::uint32_t>(it->second);
+      for (const auto& x : p.routes)
+        if (x.agent == route.agent) r["agent"].fail("a second route for agent '" + agent + "'");
+      const Node required = r["required"];
+      if (!required.j.is_boolean()) required.fail("expected a boolean, found " + Node::kind(required.j));
+      route.required = required.j.get<bool>();
+      route.start = inside(r["start"], m);
+      const Node points = r["waypoints"];
+      for (std::size_t w = 0, kw = points.size(1); w < kw; ++w) route.waypoints.push_back(inside(points.at(w), m));
+      p.routes.push_back(std::move(route));
+    }
     return p;
+  }
+
+  static mission::Vec2 inside(Node n, const Mission& m) {
+    const mission::Vec2 v = n.point();
+    const auto& w = m.workspace;
+    if (!(v.x >= w.xmin && v.x <= w.xmax && v.y >= w.ymin && v.y <= w.ymax)) n.fail("a waypoint outside the workspace");
+    return v;
   }
 
   ltl::FormulaFactory& factory_;
@@ -463,7 +525,8 @@ std::string write_plan_json(const Mission& m, const Plan& plan) {
                     {"alpha", m.params.alpha}, {"dt", m.params.dt},
                     {"formulation", m.params.formulation == mission::Formulation::Paper ? "paper" : "distance"},
                     {"visit_margin", m.params.visit_margin}, {"collision_margin", m.params.collision_margin},
-                    {"collisions", m.params.collisions}}}};
+                    {"collisions", m.params.collisions}, {"routes", m.params.plans_routes()},
+                    {"route_clearance", m.params.route_clearance}}}};
   Json agents = Json::array();
   for (const auto& a : m.agents) {
     Json j = {{"name", a.name},
@@ -499,7 +562,8 @@ std::string write_plan_json(const Mission& m, const Plan& plan) {
   Json props = Json::array();
   for (const auto& p : m.propositions) props.push_back(p.name);
   root["propositions"] = props;
-  root["automaton"] = {{"states", plan.automaton_states}, {"edges", plan.automaton_edges}, {"pruned_edges", plan.pruned_edges}};
+  root["automaton"] = {{"states", plan.automaton_states}, {"edges", plan.automaton_edges}, {"pruned_edges", plan.pruned_edges},
+                        {"doubtful_edges", plan.doubtful_edges}};
   root["initial_letter"] = letter_json(m, plan.initial_letter);
   Json prefix = Json::array(), cycle = Json::array();
   for (const auto& l : plan.prefix) prefix.push_back(letter_json(m, l));

@@ -4,16 +4,18 @@
 
 #include "ltl2cbf/barrier/region_barrier.hpp"
 #include "ltl2cbf/barrier/state_layout.hpp"
+#include "ltl2cbf/plan/routes.hpp"
 #include "ltl2cbf/plan/time_bounds.hpp"
 #include "ltl2cbf/sim/program.hpp"
 
 namespace ltl2cbf::sim {
 namespace {
 
-std::vector<rt::Literal> literals(const plan::Letter& c) {
+std::vector<rt::Literal> literals(const plan::Letter& c, const plan::Letter* implied = nullptr) {
   std::vector<rt::Literal> out;
   for (const plan::Literal& l : c.literals())
-    out.push_back({static_cast<std::uint16_t>(l.proposition), static_cast<signed char>(l.positive ? 1 : -1)});
+    out.push_back({static_cast<std::uint16_t>(l.proposition), static_cast<signed char>(l.positive ? 1 : -1),
+                   implied && (l.positive ? implied->requires_true(l.proposition) : implied->requires_false(l.proposition))});
   return out;
 }
 
@@ -38,7 +40,8 @@ HostPlan::HostPlan(const mission::Mission& m, const plan::Plan& plan, double dt)
   params_ = {m.params.gamma,        m.params.rho,         m.params.epsilon,
              m.params.alpha,        dt,                   m.params.visit_margin,
              m.params.collision_margin, m.params.collisions,
-             m.params.formulation == mission::Formulation::Paper ? rt::Formulation::kPaper : rt::Formulation::kDistance};
+             m.params.formulation == mission::Formulation::Paper ? rt::Formulation::kPaper : rt::Formulation::kDistance,
+             plan::waypoint_tolerance(m)};
   workspace_ = {m.workspace.xmin, m.workspace.xmax, m.workspace.ymin, m.workspace.ymax};
   for (const auto& a : m.agents)
     agents_.push_back({a.dynamics == mission::Dynamics::Unicycle ? rt::Dynamics::kUnicycle : rt::Dynamics::kSingleIntegrator,
@@ -46,16 +49,32 @@ HostPlan::HostPlan(const mission::Mission& m, const plan::Plan& plan, double dt)
                        a.body_offset, a.clearance_radius()});
   for (const auto* list : {&plan.prefix_problems, &plan.cycle_problems})
     for (const auto& p : *list) {
-      literals_.push_back(literals(p.goal));
+      literals_.push_back(literals(p.goal, &p.implied));
       literals_.push_back(literals(p.safe));
       const auto b = plan::worst_case_bounds(m, p);
-      problems_.push_back({0, nullptr, 0, nullptr, b.composite, b.rate});
+      problems_.push_back({0, nullptr, 0, nullptr, b.composite, b.rate, 0, nullptr});
+      std::vector<std::vector<double>> points;
+      for (const auto& r : p.routes) {
+        points.emplace_back();
+        for (const auto& w : r.waypoints) {
+          points.back().push_back(w.x);
+          points.back().push_back(w.y);
+        }
+      }
+      route_points_.push_back(std::move(points));
+      routes_.emplace_back();
+      for (std::size_t k = 0; k < p.routes.size(); ++k)
+        routes_.back().push_back({static_cast<std::uint16_t>(p.routes[k].agent), p.routes[k].required,
+                                  static_cast<std::uint16_t>(p.routes[k].waypoints.size()),
+                                  route_points_.back()[k].data()});
     }
   for (std::size_t j = 0; j < problems_.size(); ++j) {
     problems_[j].goal_count = literals_[2 * j].size();
     problems_[j].goal = literals_[2 * j].data();
     problems_[j].safe_count = literals_[2 * j + 1].size();
     problems_[j].safe = literals_[2 * j + 1].data();
+    problems_[j].route_count = routes_[j].size();
+    problems_[j].routes = routes_[j].data();
   }
   first_cycle_ = plan.prefix_problems.size();
   for (std::size_t i = 0; i < m.propositions.size(); ++i) {

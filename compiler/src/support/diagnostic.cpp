@@ -121,6 +121,11 @@ Diagnostic& Diagnostics::warning(const SourceBuffer* source, SourceRange range, 
   return list_.back();
 }
 
+void Diagnostics::append(const Diagnostics& other) {
+  list_.insert(list_.end(), other.list_.begin(), other.list_.end());
+  error_count_ += other.error_count_;
+}
+
 void Diagnostics::note(const SourceBuffer* source, SourceRange range, std::string message) {
   if (list_.empty()) return;
   list_.back().notes.push_back(Diagnostic{Severity::Note, source, range, std::move(message), {}});

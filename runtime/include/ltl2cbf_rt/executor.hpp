@@ -3,7 +3,9 @@
 // control step solves the CBF-QP
 //
 //   minimise ½‖u − u_nom‖²  subject to rows built by one function per kind:
-//     reach        Σ_i α ∇ℓ_i(x)ᵀu ≥ γ_j · sign(min_i (ℓ_i − v_i))   composite row, Theorem 1 (goals of Γ_j in regions)
+//     reach        Σ_i α ∇ℓ_i(x)ᵀu ≥ γ_j · sign(min_i (ℓ_i − v_i))   composite row, Theorem 1 (goals of Γ_j in regions;
+//                                                                      an agent on a route contributes ℓ = tol − |p − w|
+//                                                                      toward its next waypoint w instead, plan/routes.hpp)
 //                  ∇ℓ_k(x)ᵀu ≥ min(γ|ℓ_k − v_k|^ρ, γ_j)               other goals, own rows (unbounded h)
 //     invariance   ∇ℓ_k(x)ᵀu ≥ −κ(ℓ_k) + (c_k + e_k)/dt                (19) for Σ_j, sampled-data tightened
 //     workspace    the body inside the workspace, as invariance rows
@@ -23,7 +25,7 @@
 // projected point (the heading turns by ω·s; 0.55 covers rps's Euler step). With the row above,
 // ℓ(x(s)) ≥ ℓ − s·κ(ℓ) ≥ 0 for every s ∈ [0, dt]: the sign holds between
 // samples, not only at them. D needs a speed bound: agents without one use
-// twice their previous input's displacement (a heuristic, not a guarantee).
+// twice their previous input's displacement, at least 2γ·dt (a heuristic, not a guarantee).
 //
 // When the QP is infeasible, rows are relaxed in a fixed priority, each
 // level with its own slack of least violation: reach rows first
@@ -31,7 +33,8 @@
 // then bodies (collisions, must-false regions, the workspace) — kSafetyRelaxed.
 // Speed and wheel limits are never relaxed (u = 0 satisfies them), so every
 // step has an input and the team resumes as soon as the conflict clears.
-// Non-finite x gives u = 0 and kInvalidInput.
+// Non-finite x gives u = 0 and kInvalidInput. Goals marked implied get no
+// row (the others imply them); the problem still waits for them.
 //
 // `Plan` must pass rt::check_plan_interface (plan_types.hpp). No heap after
 // construction (and none at all for fixed capacities), no exceptions.
@@ -132,6 +135,8 @@ class Executor {
     speed_.resize(agents_);
     reach_.resize(agents_);
     wobble_.resize(agents_);
+    route_of_.resize(agents_);
+    waypoint_.resize(agents_);
     const double dt = plan.parameters().dt;
     for (int a = 0; a < agents_; ++a) {
       const auto& ag = plan.agent(static_cast<std::size_t>(a));
@@ -156,7 +161,7 @@ class Executor {
   /// Back to the first problem, as constructed.
   void reset() {
     for (int a = 0; a < agents_; ++a)
-      if (!(speed_(a) > 0)) reach_(a) = 0;
+      if (!(speed_(a) > 0)) reach_(a) = 2 * plan_.parameters().gamma * plan_.parameters().dt;
     problem_ = 0;
     cycles_ = 0;
     time_in_problem_ = 0;
@@ -166,6 +171,7 @@ class Executor {
     rows_ = 0;
     blocking_ = 0;
     collision_rows_dropped_ = false;
+    enter_problem();
   }
 
   /// One control period at the stacked controlled points `x` (state_dim
@@ -229,6 +235,12 @@ class Executor {
   int row_count() const { return rows_; }
   int blocking_count() const { return blocking_; }
   RowTag blocking(int k) const { return tag(blocking_rows_[k]); }
+  /// The active problem's route of agent `a`, or nullptr; and the index of
+  /// the waypoint it is heading for (route->count once it has arrived).
+  const Route* route(int a) const {
+    return route_of_(a) < 0 ? nullptr : &plan_.problem(problem_).routes[route_of_(a)];
+  }
+  int waypoint(int a) const { return waypoint_(a); }
   /// Whether a step had more pairs in range than the collision-row capacity
   /// (8 per agent for large teams); the closest pairs first is not guaranteed.
   bool collision_rows_dropped() const { return collision_rows_dropped_; }
@@ -239,9 +251,21 @@ class Executor {
     const auto& p = plan_.problem(problem_);
     double sum = 0;
     for (std::size_t i = 0; i < p.goal_count; ++i) {
+      if (!has_row(p.goal[i])) continue;
       const double l = literal(p.goal[i], x);
       if (in_composite(p.goal[i])) sum += plan_.parameters().alpha * l;
       else sum += l - target(p.goal[i]) < 0 ? l - target(p.goal[i]) : 0.0;
+    }
+    // Agents on a route: minus the length still to go.
+    for (int a = 0; a < agents_; ++a) {
+      const Route* r = routing(a);
+      if (!r || !r->required) continue;
+      double ahead = distance_to(x, a, r->points + 2 * waypoint_(a));
+      for (int k = waypoint_(a) + 1; k < r->count; ++k) {
+        const double dx = r->points[2 * k] - r->points[2 * k - 2], dy = r->points[2 * k + 1] - r->points[2 * k - 1];
+        ahead += std::sqrt(dx * dx + dy * dy);
+      }
+      sum -= plan_.parameters().alpha * ahead;
     }
     return sum;
   }
@@ -275,6 +299,44 @@ class Executor {
   bool in_composite(const L& l) const {
     return l.sense > 0 && plan_.is_region(l.proposition);
   }
+  // Whether a goal literal gets a row (and nominal input): not implied, and
+  // its agent is not still on a required route (a route that is only a
+  // nominal input leaves the agent's goals in the composite row).
+  template <class L>
+  bool has_row(const L& l) const {
+    if (l.implied) return false;
+    if (!plan_.is_region(l.proposition)) return true;
+    const Route* r = routing(static_cast<int>(plan_.agent_of(l.proposition)));
+    return !r || !r->required;
+  }
+  // The route agent a is following, while it has waypoints ahead.
+  const Route* routing(int a) const {
+    const Route* r = route(a);
+    return r && waypoint_(a) < r->count ? r : nullptr;
+  }
+  static double distance_to(const double* x, int a, const double* w) {
+    const double dx = w[0] - x[2 * a], dy = w[1] - x[2 * a + 1];
+    return std::sqrt(dx * dx + dy * dy);
+  }
+  void enter_problem() {
+    for (int a = 0; a < agents_; ++a) {
+      route_of_(a) = -1;
+      waypoint_(a) = 0;
+    }
+    const auto& p = plan_.problem(problem_);
+    for (std::size_t k = 0; k < p.route_count; ++k) route_of_(p.routes[k].agent) = static_cast<int>(k);
+  }
+  // Waypoints reached move each route on; progress restarts with the next leg.
+  void update_waypoints(const double* x) {
+    const double tol = plan_.parameters().waypoint_tolerance;
+    for (int a = 0; a < agents_; ++a) {
+      const Route* r = route(a);
+      if (!r) continue;
+      const int before = waypoint_(a);
+      while (waypoint_(a) < r->count && distance_to(x, a, r->points + 2 * waypoint_(a)) <= tol) ++waypoint_(a);
+      if (waypoint_(a) != before) best_progress_ = -1e300;
+    }
+  }
 
   bool goal_reached(const double* x) const {
     const auto& p = plan_.problem(problem_);
@@ -292,6 +354,7 @@ class Executor {
     time_in_problem_ = 0;
     best_progress_ = -1e300;
     last_progress_time_ = 0;
+    enter_problem();
   }
 
   // κ(ℓ) of the invariance rows.
@@ -356,17 +419,30 @@ class Executor {
     int composite = -1;
     double lowest = 1e300;
     for (std::size_t i = 0; i < p.goal_count; ++i) {
-      if (!in_composite(p.goal[i])) continue;
+      if (!in_composite(p.goal[i]) || !has_row(p.goal[i])) continue;
       if (composite < 0 && (composite = begin_row(RowKind::kReach, 0, 0, 3)) < 0) return;
       literal_gradient(p.goal[i], x);
       A_.row(composite).head(n_) += alpha * gradient_.transpose();
       const double gap = literal(p.goal[i], x) - target(p.goal[i]);
       lowest = gap < lowest ? gap : lowest;
     }
+    // Agents on a route: toward the next waypoint, in the same row (the team
+    // trades progress, as Theorem 1's sum allows).
+    for (int a = 0; a < agents_; ++a) {
+      const Route* route = routing(a);
+      if (!route || !route->required) continue;
+      if (composite < 0 && (composite = begin_row(RowKind::kReach, 0, 0, 3)) < 0) return;
+      const double* w = route->points + 2 * waypoint_(a);
+      const double d = distance_to(x, a, w);  // > tol > 0: update_waypoints moved on otherwise
+      A_(composite, 2 * a) += alpha * (w[0] - x[2 * a]) / d;
+      A_(composite, 2 * a + 1) += alpha * (w[1] - x[2 * a + 1]) / d;
+      const double gap = plan_.parameters().waypoint_tolerance - d;
+      lowest = gap < lowest ? gap : lowest;
+    }
     if (composite >= 0) finish_row(composite, -p.reach_rate * sign(lowest));
     const auto& prm = plan_.parameters();
     for (std::size_t i = 0; i < p.goal_count; ++i) {
-      if (in_composite(p.goal[i])) continue;
+      if (in_composite(p.goal[i]) || !has_row(p.goal[i])) continue;
       const int r = begin_row(RowKind::kGoal, static_cast<int>(i), 0, 3);
       if (r < 0) return;
       literal_gradient(p.goal[i], x, /*break_symmetry=*/true);
@@ -490,16 +566,57 @@ class Executor {
     const auto& p = plan_.problem(problem_);
     for (std::size_t i = 0; i < p.goal_count; ++i) {
       const auto& l = p.goal[i];
-      if (!plan_.is_region(l.proposition) || literal(l, x) >= target(l)) continue;
+      if (!plan_.is_region(l.proposition) || !has_row(l) || literal(l, x) >= target(l)) continue;
       literal_gradient(l, x, true);
       const int a = static_cast<int>(plan_.agent_of(l.proposition));
       const double norm = gradient_.template segment<2>(2 * a).norm();
       if (norm > 0) f_.template segment<2>(2 * a) += gradient_.template segment<2>(2 * a) / norm;
     }
     for (int a = 0; a < agents_; ++a) {
-      const double norm = f_.template segment<2>(2 * a).norm();
       const double v = speed_(a) > 0 ? speed_(a) : plan_.parameters().gamma;
+      if (const Route* r = routing(a)) {
+        // Toward the next waypoint, without overshooting it in one period.
+        const double* w = r->points + 2 * waypoint_(a);
+        const double d = distance_to(x, a, w), speed = d / plan_.parameters().dt < v ? d / plan_.parameters().dt : v;
+        f_(2 * a) = (w[0] - x[2 * a]) / d * speed;
+        f_(2 * a + 1) = (w[1] - x[2 * a + 1]) / d * speed;
+        continue;
+      }
+      const double norm = f_.template segment<2>(2 * a).norm();
       if (norm > 0) f_.template segment<2>(2 * a) *= v / norm;
+    }
+    keep_right(x);
+  }
+
+  // Robots heading for each other through a passage would stop face to face
+  // (the symmetric deadlock of collision CBFs); a right-hand rule breaks the
+  // symmetry: each agent's nominal input turns right, up to 45°, as another
+  // body comes within a body's length ahead of it (Wang, Ames & Egerstedt,
+  // "Safety barrier certificates for collisions-free multirobot systems",
+  // IEEE T-RO 2017, perturb the nominal input for the same reason).
+  void keep_right(const double* x) {
+    if (!plan_.parameters().collisions) return;
+    constexpr double kMaxTurn = 0.78539816339744831;
+    for (int a = 0; a < agents_; ++a) {
+      const double fx = f_(2 * a), fy = f_(2 * a + 1), speed = std::sqrt(fx * fx + fy * fy);
+      if (!(speed > 0)) continue;
+      double turn = 0;
+      for (int b = 0; b < agents_; ++b) {
+        if (b == a) continue;
+        const double dx = x[2 * b] - x[2 * a], dy = x[2 * b + 1] - x[2 * a + 1];
+        if (dx * fx + dy * fy <= 0) continue;  // behind
+        const double R = plan_.agent(static_cast<std::size_t>(a)).clearance_radius +
+                         plan_.agent(static_cast<std::size_t>(b)).clearance_radius + plan_.parameters().collision_margin;
+        const double range = 2 * R + 0.1, gap = std::sqrt(dx * dx + dy * dy) - R;
+        if (gap >= range) continue;
+        const double t = kMaxTurn * (1 - (gap > 0 ? gap : 0) / range);
+        turn = t > turn ? t : turn;
+      }
+      if (turn > 0) {
+        const double c = std::cos(turn), s = std::sin(turn);
+        f_(2 * a) = c * fx + s * fy;  // clockwise
+        f_(2 * a + 1) = -s * fx + c * fy;
+      }
     }
   }
 
@@ -524,6 +641,7 @@ class Executor {
       status = StepStatus::kSwitched;
     }
     time_in_problem_ += plan_.parameters().dt;
+    update_waypoints(x);
     rows_ = 0;
     collision_count_ = 0;
     add_reach_rows(x);
@@ -556,9 +674,13 @@ class Executor {
     }
     for (int c = 0; c < n_; ++c) u[c] = qp_.solution()(c);
     // Agents without a speed bound: the next step's displacement bound is
-    // twice this step's (a heuristic; declare `speed` for the guarantee).
+    // twice this step's, and at least twice the default nominal speed γ's (a
+    // heuristic; declare `speed` for the guarantee).
     for (int a = 0; a < agents_; ++a)
-      if (!(speed_(a) > 0)) reach_(a) = 2 * std::sqrt(u[2 * a] * u[2 * a] + u[2 * a + 1] * u[2 * a + 1]) * plan_.parameters().dt;
+      if (!(speed_(a) > 0)) {
+        const double v = std::sqrt(u[2 * a] * u[2 * a] + u[2 * a + 1] * u[2 * a + 1]), g = plan_.parameters().gamma;
+        reach_(a) = 2 * (v > g ? v : g) * plan_.parameters().dt;
+      }
     if (levels >= 2) status = StepStatus::kSafetyRelaxed;
     else if (levels == 1 && status == StepStatus::kTracking) status = StepStatus::kReachRelaxed;
     // Progress: the composite barrier, which Theorem 1 makes rise, plus the
@@ -587,6 +709,8 @@ class Executor {
   VarVector f_;
   StateVector points_, u_, gradient_;
   AgentVector headings_, speed_, reach_, wobble_;
+  using AgentIndex = Eigen::Matrix<int, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxAgents, 1>;
+  AgentIndex route_of_, waypoint_;  // per agent: its route in the active problem (−1: none), the next waypoint
   bool headings_known_ = false;
   int blocking_rows_[kMaxBlocking] = {};
   int blocking_ = 0;

@@ -22,6 +22,7 @@ struct Parameters {
   double collision_margin;  ///< m between bodies
   bool collisions;          ///< collision rows between agents
   Formulation formulation;
+  double waypoint_tolerance;  ///< m: a route's waypoint counts as reached this close
 };
 
 struct Workspace {
@@ -38,14 +39,27 @@ struct Agent {
 };
 
 /// sense +1: h ≥ 0 must hold (or become true: h ≥ visit level); −1: h must
-/// stay at or below the avoid level (or get there).
+/// stay at or below the avoid level (or get there). `implied` (goals only):
+/// the problem's other goals imply it, so it gets no row, only the wait.
 struct Literal {
   std::uint16_t proposition;
   signed char sense;
+  bool implied = false;
+};
+
+/// The path agent `agent` follows during a problem: `count` waypoints
+/// (x, y) in `points`. Required routes (the agent has goals) get a reach row
+/// per leg; the others are only a nominal input (the agent makes room).
+struct Route {
+  std::uint16_t agent;
+  bool required;
+  std::uint16_t count;
+  const double* points;  ///< 2·count values
 };
 
 /// R_j = (Σ_j, Γ_j): reach every goal literal (Theorem 1's composite row, at
-/// rate reach_rate) while keeping every safe literal (finite-time invariance).
+/// rate reach_rate) while keeping every safe literal (finite-time invariance),
+/// agents with a route following it first.
 /// time_bound: Theorem 1's bound from the worst start in the workspace (s).
 template <std::size_t MaxGoals, std::size_t MaxSafe>
 struct Problem {
@@ -55,6 +69,8 @@ struct Problem {
   Literal safe[MaxSafe];
   double time_bound;
   double reach_rate;
+  std::size_t route_count;
+  const Route* routes;
 };
 
 /// The same problem over literal arrays held elsewhere: for plans sized at
@@ -66,6 +82,8 @@ struct ProblemView {
   const Literal* safe = nullptr;
   double time_bound = 0;
   double reach_rate = 0;
+  std::size_t route_count = 0;
+  const Route* routes = nullptr;
 };
 
 /// Robotarium GRITSbot actuator limits (rps robotarium_abc.py): the wheels
@@ -92,7 +110,10 @@ template <class P>
 using problem_t = decltype(double{std::declval<const P&>().problem(std::size_t{}).reach_rate} +
                            double{std::declval<const P&>().problem(std::size_t{}).time_bound} +
                            std::size_t{std::declval<const P&>().problem(std::size_t{}).goal_count} +
-                           std::size_t{std::declval<const P&>().problem(std::size_t{}).safe_count});
+                           std::size_t{std::declval<const P&>().problem(std::size_t{}).safe_count} +
+                           std::size_t{std::declval<const P&>().problem(std::size_t{}).route_count} +
+                           std::size_t{std::declval<const P&>().problem(std::size_t{}).routes[0].count} +
+                           bool{std::declval<const P&>().problem(std::size_t{}).goal[0].implied});
 template <class P>
 using sizes_t = decltype(std::size_t{std::declval<const P&>().state_dim()} +
                          std::size_t{std::declval<const P&>().num_agents()} +
@@ -122,7 +143,8 @@ constexpr bool check_plan_interface() {
   static_assert(has<Plan, tables_t>::value,
                 "Plan needs parameters() (rt::Parameters), workspace(), agent(i) (rt::Agent), agent_of(i), is_region(i)");
   static_assert(has<Plan, problem_t>::value,
-                "Plan needs problem(j) with goal_count, goal[], safe_count, safe[], time_bound, reach_rate");
+                "Plan needs problem(j) with goal_count, goal[] (rt::Literal), safe_count, safe[], time_bound, reach_rate, "
+                "route_count, routes (rt::Route)");
   static_assert(has<Plan, value_t>::value, "Plan needs double value(std::size_t proposition, const double* x)");
   static_assert(has<Plan, gradient_t>::value, "Plan needs gradient(std::size_t proposition, const double* x, double* g)");
   static_assert(has<Plan, levels_t>::value, "Plan needs double visit_level(i) and avoid_level(i)");

@@ -46,10 +46,37 @@ class Realizability {
   /// some point of its workspace lies the visit margin inside.
   bool visitable(int agent, std::size_t slot);
 
+  /// The set as polygons for route planning, every boundary moved `extra`
+  /// metres further into the set (workspace and regions to stay in shrunk,
+  /// regions to avoid grown): agent `agent` with the visit level of the
+  /// regions in `visit`, h ≥ 0 in `stay`, outside the avoid level of those in
+  /// `outside` (slot bit sets). Rings as doubles, outer boundaries
+  /// counter-clockwise and holes clockwise, so the set lies to the left of
+  /// every edge; curved regions at `segments` sides, inscribed where the set
+  /// must be inside and circumscribed where outside (sound for the set).
+  std::vector<std::vector<mission::Vec2>> polygons(int agent, std::uint64_t visit, std::uint64_t stay,
+                                                   std::uint64_t outside, double extra, int segments = 24) const;
+
   /// Whether cube `c` over the mission's propositions (bit i is
   /// mission.propositions[i]) admits a realizable full valuation: each agent's
-  /// region literals realizable; constraint propositions are left free.
+  /// region literals realizable, and no constraint literal refuted by
+  /// coupled_conflict (constraints are otherwise left free).
   bool realizable(automata::Cube c);
+  /// A constraint literal of `c` that cannot hold while the agents are where
+  /// c's region literals put them: the interval enclosure of its h over the
+  /// boxes around each agent's sets (barrier::constraint_range) lies below 0
+  /// for "c" or at or above 0 for "!c". Sound, not complete: nothing is
+  /// claimed when the boxes are too loose.
+  struct CoupledConflict {
+    std::size_t proposition = 0;
+    bool positive = true;
+    double lo = 0, hi = 0;  ///< the enclosure
+  };
+  std::optional<CoupledConflict> coupled_conflict(automata::Cube c);
+  /// Whether every point where agent `agent` visits the regions in `visit`
+  /// (their visit levels) has its body out of slot `slot`'s region (its avoid
+  /// level): a goal "leave it" that the goal "enter those" implies.
+  bool visit_implies_outside(int agent, std::uint64_t visit, std::size_t slot);
   /// The region slot bit sets of agent `agent`'s literals in `c`.
   std::pair<std::uint64_t, std::uint64_t> agent_literals(automata::Cube c, int agent) const;
 
@@ -59,6 +86,7 @@ class Realizability {
   const mission::Mission& mission_;
   std::vector<std::size_t> used_regions_;  ///< slot → region index
   std::vector<int> slot_;                  ///< region index → slot, or -1
+  std::uint64_t constraint_bits_ = 0;      ///< propositions that are global constraints
   std::map<std::tuple<int, std::uint64_t, std::uint64_t>, bool> memo_;
 };
 

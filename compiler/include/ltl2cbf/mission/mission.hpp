@@ -14,6 +14,7 @@ namespace ltl2cbf::mission {
 
 struct Vec2 {
   double x = 0, y = 0;
+  friend bool operator==(Vec2, Vec2) = default;
 };
 
 struct Workspace {
@@ -90,6 +91,11 @@ struct Parameters {
   double visit_margin = 0.02;       ///< m: a visit puts the controlled point this far inside the region
   double collision_margin = 0.005;  ///< m: bodies keep at least this gap
   bool collisions = true;           ///< collision avoidance between every pair of agents
+  /// Plan routes around what must be avoided (plan/routes.hpp); unset: on in
+  /// the distance formulation, off in the paper's (its QP as published).
+  std::optional<bool> routes;
+  bool plans_routes() const { return routes.value_or(formulation == Formulation::Distance); }
+  double route_clearance = 0.05;    ///< m: routes keep this much more than the body from what they avoid
 };
 
 /// What an atomic proposition of the formula means.

@@ -44,12 +44,33 @@ struct Letter {
   static Letter of(const std::vector<Literal>& literals);
 };
 
+/// The path one agent follows during a problem (plan/routes.hpp): straight
+/// legs through its free space from `start` (where the plan expects it) to
+/// each waypoint in turn, the last inside its goal.
+struct Route {
+  std::uint32_t agent = 0;
+  /// true: the agent has goals in this problem, and each leg gets a reach row
+  /// (Theorem 1 with ℓ = tolerance − |p − waypoint|); false: the agent only
+  /// makes room (a coupled constraint), so the route is a nominal input.
+  bool required = true;
+  mission::Vec2 start;
+  std::vector<mission::Vec2> waypoints;
+  double length() const;
+  friend bool operator==(const Route&, const Route&) = default;
+};
+
 /// One step R_j from letter a_j to a_{j+1} (Definition 4): Γ_j = what a_{j+1}
 /// adds (`goal`), Σ_j = what both keep (`safe`).
 struct ReachProblem {
   Letter from, to;
   Letter goal;
   Letter safe;
+  /// Goal literals that the problem's other goals imply geometrically (a
+  /// region to leave that the region to enter lies outside): the runtime
+  /// builds no row for them (their gradient would fight the others') but
+  /// still waits for them, so the plan check is unchanged.
+  Letter implied;
+  std::vector<Route> routes;  ///< at most one per agent, by agent
 };
 
 /// Definition 4 alone: goal = to \ from, safe = to ∩ from (literal-wise).
@@ -58,6 +79,9 @@ ReachProblem make_problem(const Letter& from, const Letter& to);
 struct Plan {
   std::size_t automaton_states = 0, automaton_edges = 0;
   std::size_t pruned_edges = 0;  ///< edges whose labels no realizable valuation satisfies
+  /// edges set aside because no joint configuration was found for their coupled
+  /// constraints (plan/routes.hpp; not proven unrealizable)
+  std::size_t doubtful_edges = 0;
   Letter initial_letter;         ///< the full valuation at the start positions
   /// The lasso's letters: the word is prefix · cycle^ω. prefix[0] is the
   /// initial letter; the cycle ends with the prefix's last letter (its entry).

@@ -16,7 +16,7 @@
 namespace ltl2cbf::plan {
 
 inline constexpr const char* kPlanSchema = "ltl2cbf-plan";
-inline constexpr int kPlanVersion = 3;
+inline constexpr int kPlanVersion = 4;
 
 /// The plan file's text for `plan`, compiled from `mission`. Deterministic.
 std::string write_plan_json(const mission::Mission& mission, const Plan& plan);

@@ -54,6 +54,8 @@ class HostPlan {
   std::vector<rt::Agent> agents_;
   std::vector<Problem> problems_;
   std::vector<std::vector<rt::Literal>> literals_;  // storage behind problems_
+  std::vector<std::vector<std::vector<double>>> route_points_;  // [problem][route] x, y, ...
+  std::vector<std::vector<rt::Route>> routes_;                  // [problem]
   std::size_t first_cycle_ = 0;
   rt::Parameters params_{};
   rt::Workspace workspace_{};

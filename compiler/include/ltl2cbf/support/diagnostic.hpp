@@ -72,6 +72,8 @@ class Diagnostics {
   /// An error about `source` as a whole (a plan file's structure, say).
   Diagnostic& file_error(const SourceBuffer* source, std::string message);
   Diagnostic& warning(const SourceBuffer* source, SourceRange range, std::string message);
+  /// Appends every diagnostic of `other` (a pass's tentative findings, kept).
+  void append(const Diagnostics& other);
   /// Attaches a note to the most recent diagnostic.
   void note(const SourceBuffer* source, SourceRange range, std::string message);
 
