@@ -105,6 +105,7 @@ Json problem_json(const Mission& m, const ReachProblem& p) {
           {"goal", functions_json(m, p.goal, true, &p.implied)},
           {"safe", functions_json(m, p.safe, false)},
           {"routes", routes_json(m, p, b.rate)},
+          {"shortest_time", p.shortest_time},
           {"waypoint_tolerance", waypoint_tolerance(m)},
           {"gamma", m.params.gamma},
           {"rho", m.params.rho},
@@ -482,6 +483,8 @@ class Reader {
       if (f.j.get<bool>()) implied.push_back({proposition(goal.at(i)["proposition"], m), goal.at(i)["sense"].string() == "true"});
     }
     p.implied = Letter::of(implied);
+    p.shortest_time = n["shortest_time"].number();
+    if (p.shortest_time < 0) n["shortest_time"].fail("expected a non-negative number of seconds");
     const Node routes = n["routes"];
     for (std::size_t i = 0, k = routes.size(); i < k; ++i) {
       const Node r = routes.at(i);

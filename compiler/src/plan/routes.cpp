@@ -13,6 +13,7 @@
 #include "ltl2cbf/plan/time_bounds.hpp"
 #include "ltl2cbf/support/number_text.hpp"
 #include "ltl2cbf_rt/identity_qp.hpp"
+#include "ltl2cbf_rt/plan_types.hpp"
 
 namespace ltl2cbf::plan {
 
@@ -151,11 +152,13 @@ class RoutePlanner {
     p.implied = implied_goals(m_, real_, p);
     const double tol = waypoint_tolerance(m_);
     std::vector<Vec2> before = pos;
+    p.shortest_time = 0;
 
     for (std::size_t a = 0; a < m_.agents.size(); ++a) {
       const int ag = static_cast<int>(a);
       const AgentLiterals l = literals_of(m_, real_, p, ag);
       if (!l.has_goals()) continue;
+      p.shortest_time = std::max(p.shortest_time, shortest_time(ag, pos[a], l));
       const auto r = find_route(m_, real_, ag, pos[a], l, std::nullopt);
       if (!r) {
         warn(m_.formula_range, "no route found for " + m_.agents[a].name + " to " + agent_goals_text(m_, p, ag) +
@@ -202,6 +205,20 @@ class RoutePlanner {
  std::size_t unproven() const { return unproven_.size(); }
 
  private:
+  // The reference the mission time is measured against: no clearance beyond
+  // the body, at the agent's speed limit.
+  double shortest_time(int agent, Vec2 start, const AgentLiterals& l) const {
+    const Rings free = real_.polygons(agent, 0, l.safe_pos, l.safe_neg, 0);
+    const Rings target = real_.polygons(agent, l.goal_pos, l.safe_pos, l.safe_neg | l.goal_neg, 0);
+    const auto r = geometry::shortest_route(free, start, target);
+    if (!r) return 0;
+    const auto& a = m_.agents[static_cast<std::size_t>(agent)];
+    const double wheels = rt::UnicycleLimits{}.max_linear;  // a GRITSbot's fastest straight line
+    double v = a.max_speed ? *a.max_speed : (a.dynamics == mission::Dynamics::Unicycle ? wheels : m_.params.gamma);
+    if (a.dynamics == mission::Dynamics::Unicycle) v = std::min(v, wheels);
+    return geometry::route_length(start, *r) / v;
+  }
+
   // Routes are planned one agent at a time; a constraint that couples agents
   // (a link) may not survive their going around different sides of an
   // obstacle. Run the routes together at the agents' speeds (every agent

@@ -66,6 +66,11 @@ std::string report_text(const mission::Mission& m, const SimulationResult& r, co
                         pr.start, pr.end, pr.end - pr.start, pr.bound,
                         pr.relaxed ? "; reach row relaxed, so it does not apply" : ""));
   }
+  if (r.first_pass_time >= 0 && r.first_pass_shortest > 0)
+    add(std::snprintf(line, sizeof line,
+                      "navigation: the prefix and the first cycle took %.2f s; the robots' shortest paths at their speed "
+                      "limits take %.2f s (%.2fx)\n",
+                      r.first_pass_time, r.first_pass_shortest, r.first_pass_time / r.first_pass_shortest));
   out += "barrier values over the run (min / max of h):\n";
   for (std::size_t i = 0; i < m.propositions.size(); ++i)
     add(std::snprintf(line, sizeof line, "  h_%-12s %10.4g / %-10.4g\n", m.propositions[i].name.c_str(), r.min_h[i],

@@ -114,6 +114,7 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
   std::vector<double> h(np);
   std::vector<std::size_t> cycle_start_trace;  // trace index when each cycle begins
   std::size_t last_problem = exec.problem();
+  for (std::size_t j = 0; j < plan.num_problems(); ++j) r.first_pass_shortest += plan.problem(j).shortest_time;
   r.problems.push_back({last_problem, 0, -1, host.problem(last_problem).time_bound});
   std::vector<bool> reported(np * 2, false);
   bool reported_overlap = false, reported_collision = false;
@@ -208,6 +209,7 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
       r.problems.back().relaxed = true;
     if (exec.problem() != last_problem || exec.cycles_completed() != cycles_before) {
       r.problems.back().end = t;
+      if (exec.cycles_completed() > 0 && r.first_pass_time < 0) r.first_pass_time = t;
       // A cycle starts when execution first enters the cycle's problems and
       // each time it wraps (a step may pass several problems whose goals
       // already hold).

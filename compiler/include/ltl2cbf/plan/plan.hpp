@@ -71,6 +71,10 @@ struct ReachProblem {
   /// still waits for them, so the plan check is unchanged.
   Letter implied;
   std::vector<Route> routes;  ///< at most one per agent, by agent
+  /// s: the slowest agent's shortest path (its body clear of what it avoids,
+  /// other robots ignored) from the planned start to its goals at its speed
+  /// limit (γ for agents without one): what the problem would take at best.
+  double shortest_time = 0;
 };
 
 /// Definition 4 alone: goal = to \ from, safe = to ∩ from (literal-wise).

@@ -95,6 +95,9 @@ struct SimulationResult {
   int body_overlap_steps = 0;    ///< substeps where a body overlapped a region it must avoid, or left the workspace
   int collision_steps = 0;       ///< substeps where two bodies overlapped
   std::string stall_report;      ///< who is blocked, where, by which rows (empty unless stalled)
+  /// The prefix and the first cycle: when they were done (s; < 0: not done)
+  /// and the sum of the problems' shortest-path times (plan::ReachProblem::shortest_time).
+  double first_pass_time = -1, first_pass_shortest = 0;
   bool ok() const { return violations.empty() && trace_in_automaton && lasso_satisfies; }
 };
 
