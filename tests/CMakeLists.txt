@@ -31,7 +31,7 @@ target_compile_options(generated_paper_firmware PRIVATE -fno-exceptions -fno-rtt
 ltl2cbf_test(mission_tests
   mission/expression_test.cpp mission/resolve_test.cpp mission/limits_test.cpp mission/robotarium_test.cpp
   barrier/region_barrier_test.cpp
-  barrier/proposition_barrier_test.cpp geometry/realizability_test.cpp
+  barrier/proposition_barrier_test.cpp geometry/realizability_test.cpp geometry/route_test.cpp plan/routes_test.cpp
   plan/build_plan_test.cpp plan/plan_file_test.cpp emit/plan_cpp_test.cpp emit/plan_summary_test.cpp
   driver/driver_test.cpp)
 target_link_libraries(mission_tests PRIVATE generated_paper_firmware)
