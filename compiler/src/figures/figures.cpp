@@ -71,7 +71,8 @@ bool render(const std::string& base, int width, int height, const std::function<
 }
 
 // Fig. 1.
-void draw_trajectories(cairo_t* cr, const mission::Mission& m, const SimulationResult& r, int width, int height) {
+void draw_trajectories(cairo_t* cr, const mission::Mission& m, const plan::Plan& plan, const SimulationResult& r,
+                       int width, int height) {
   const auto& w = m.workspace;
   const double margin = 40, legend = 120;
   const double sx = (width - 2 * margin - legend) / (w.xmax - w.xmin), sy = (height - 2 * margin) / (w.ymax - w.ymin);
@@ -108,6 +109,23 @@ void draw_trajectories(cairo_t* cr, const mission::Mission& m, const SimulationR
   cairo_stroke(cr);
   for (double x : {w.xmin, 0.5 * (w.xmin + w.xmax), w.xmax}) text(cr, X(x), Y(w.ymin) + 18, fmt(x), 11, true);
   for (double y : {w.ymin, 0.5 * (w.ymin + w.ymax), w.ymax}) text(cr, X(w.xmin) - 34, Y(y) + 4, fmt(y), 11);
+  // The plan's routes: dashed, in the agent's colour, waypoints dotted.
+  for (std::size_t j = 0; j < plan.num_problems(); ++j)
+    for (const auto& route : plan.problem(j).routes) {
+      const Rgb c = color(route.agent);
+      cairo_set_source_rgba(cr, c.r, c.g, c.b, 0.55);
+      cairo_set_line_width(cr, 1.0);
+      const double dash[] = {5, 4};
+      cairo_set_dash(cr, dash, 2, 0);
+      cairo_move_to(cr, X(route.start.x), Y(route.start.y));
+      for (const Vec2& p : route.waypoints) cairo_line_to(cr, X(p.x), Y(p.y));
+      cairo_stroke(cr);
+      cairo_set_dash(cr, nullptr, 0, 0);
+      for (const Vec2& p : route.waypoints) {
+        cairo_arc(cr, X(p.x), Y(p.y), 2.5, 0, 2 * kPi);
+        cairo_fill(cr);
+      }
+    }
   // Trajectories, start (circle) and end (square) marks.
   std::size_t offset = 0;
   for (std::size_t a = 0; a < m.agents.size(); ++a) {
@@ -146,6 +164,30 @@ void draw_trajectories(cairo_t* cr, const mission::Mission& m, const SimulationR
   }
   cairo_set_source_rgb(cr, 0, 0, 0);
   text(cr, width - legend + 10, margin + 30 + 22 * static_cast<double>(m.agents.size()), "o start, [] end", 11);
+  text(cr, width - legend + 10, margin + 48 + 22 * static_cast<double>(m.agents.size()), "- - routes", 11);
+  // A stall: a red cross where each robot with a goal of the blocked problem stopped.
+  if (r.stop_reason == sim::StopReason::kStalled && !r.samples.empty()) {
+    const auto& last = r.samples.back();
+    const auto& problem = plan.problem(last.problem);
+    std::size_t at = 0;
+    cairo_set_source_rgb(cr, 0.85, 0, 0);
+    cairo_set_line_width(cr, 2.5);
+    for (std::size_t a = 0; a < m.agents.size(); ++a) {
+      bool has_goal = false;
+      for (const auto& l : problem.goal.literals())
+        has_goal = has_goal || m.propositions[l.proposition].agent == static_cast<int>(a);
+      if (has_goal) {
+        const double x = X(last.pose[at]), y = Y(last.pose[at + 1]);
+        cairo_move_to(cr, x - 9, y - 9);
+        cairo_line_to(cr, x + 9, y + 9);
+        cairo_move_to(cr, x - 9, y + 9);
+        cairo_line_to(cr, x + 9, y - 9);
+        cairo_stroke(cr);
+        text(cr, x + 11, y - 11, "stalled (R" + std::to_string(last.problem + 1) + ", " + fmt(last.t) + " s)", 11);
+      }
+      at += m.agents[a].dynamics == mission::Dynamics::Unicycle ? 3 : 2;
+    }
+  }
 }
 
 // Fig. 2.
@@ -253,7 +295,7 @@ std::vector<std::string> write_figures(const mission::Mission& m, const plan::Pl
                                        const std::string& prefix, Diagnostics& diagnostics) {
   std::vector<std::string> files;
   const int w1 = 760, h1 = 500, w2 = 900, h2 = 620;
-  if (!render(prefix + "_trajectories", w1, h1, [&](cairo_t* cr) { draw_trajectories(cr, m, r, w1, h1); }, files, diagnostics))
+  if (!render(prefix + "_trajectories", w1, h1, [&](cairo_t* cr) { draw_trajectories(cr, m, plan, r, w1, h1); }, files, diagnostics))
     return {};
   if (!render(prefix + "_barriers", w2, h2, [&](cairo_t* cr) { draw_barriers(cr, m, plan, r, w2, h2); }, files, diagnostics))
     return {};
