@@ -88,6 +88,10 @@ TEST(Simulate, BlockedRobotsAreReportedAsAStall) {
   EXPECT_NE(r.stall_report.find("problem R"), std::string::npos) << r.stall_report;
   EXPECT_NE(r.stall_report.find(" at ("), std::string::npos) << r.stall_report;
   EXPECT_NE(r.stall_report.find("blocked by:"), std::string::npos) << r.stall_report;
+  // And what to change: the wall on the straight way, with no route planned around it.
+  EXPECT_NE(r.stall_report.find("the straight way from r2 to P1 crosses region Wall"), std::string::npos)
+      << r.stall_report;
+  EXPECT_NE(r.stall_report.find("no route around it"), std::string::npos) << r.stall_report;
 }
 
 }  // namespace

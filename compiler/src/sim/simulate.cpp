@@ -81,6 +81,35 @@ std::string stall_report(const mission::Mission& m, const HostPlan& host, const 
     if (std::find(rows.begin(), rows.end(), row) == rows.end()) rows.push_back(row);
   }
   for (std::size_t k = 0; k < rows.size(); ++k) out += (k ? "," : "") + rows[k];
+  // What a user can change: a region to avoid on the straight way to a goal
+  // (where a route would have gone around it).
+  for (std::size_t i = 0; i < p.goal_count; ++i) {
+    const auto& l = p.goal[i];
+    const auto& prop = m.propositions[l.proposition];
+    if (l.sense < 0 || !prop.is_region() || exec.literal(l, x) >= exec.target(l)) continue;
+    const std::size_t a = static_cast<std::size_t>(prop.agent);
+    const auto& goal = m.regions[static_cast<std::size_t>(prop.region)];
+    mission::Vec2 aim{0, 0};
+    const auto outline = barrier::outline(goal, m.workspace);
+    for (const auto& v : outline) aim = {aim.x + v.x / static_cast<double>(outline.size()), aim.y + v.y / static_cast<double>(outline.size())};
+    for (std::size_t k = 0; k < p.safe_count; ++k) {
+      const auto& s = p.safe[k];
+      const auto& sp = m.propositions[s.proposition];
+      if (s.sense > 0 || !sp.is_region() || sp.agent != prop.agent) continue;
+      const auto& obstacle = m.regions[static_cast<std::size_t>(sp.region)];
+      bool crosses = false;
+      for (int q = 1; q <= 64 && !crosses; ++q) {
+        const mission::Vec2 pt{x[2 * a] + (aim.x - x[2 * a]) * q / 64, x[2 * a + 1] + (aim.y - x[2 * a + 1]) * q / 64};
+        crosses = barrier::distance(obstacle, pt) <= m.agents[a].clearance_radius();
+      }
+      if (!crosses) continue;
+      const std::string line = where(source, obstacle.range);
+      out += "; the straight way from " + m.agents[a].name + " to " + goal.name + " crosses region " + obstacle.name +
+             (line.empty() ? "" : " (" + line.substr(2) + ")") +
+             (exec.route(static_cast<int>(a)) ? " (it is on a route: see the plan's routes)"
+                                              : " and the plan has no route around it (param routes = 1 plans one)");
+    }
+  }
   return out;
 }
 
