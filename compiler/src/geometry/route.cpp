@@ -28,10 +28,14 @@ void for_each_edge(const Rings& set, F&& f) {
 
 bool contains(const Rings& set, Vec2 p, double tolerance) {
   bool inside = false, near = false;
+  const double tol2 = tolerance * tolerance;
   for_each_edge(set, [&](Vec2 a, Vec2 b) {
-    if (dist(closest_on_segment(a, b, p), p) <= tolerance) near = true;
     // Even-odd crossing rule: holes lie inside their outer boundaries.
     if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y)) inside = !inside;
+    if (!near) {
+      const Vec2 q = closest_on_segment(a, b, p);
+      near = (q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y) <= tol2;
+    }
   });
   return inside || near;
 }
@@ -63,8 +67,10 @@ bool segment_inside(const Rings& set, Vec2 a, Vec2 b) {
       crosses = true;
   });
   if (crosses) return false;
-  constexpr int kSamples = 16;
-  for (int k = 0; k <= kSamples; ++k) {
+  // The ends are in the set (nodes are); points between them catch a segment
+  // that enters a hole through one vertex and leaves through another.
+  constexpr int kSamples = 4;
+  for (int k = 1; k < kSamples; ++k) {
     const double t = static_cast<double>(k) / kSamples;
     if (!contains(set, {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}, 1e-9)) return false;
   }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <map>
+#include <tuple>
 #include <cmath>
 #include <set>
 #include <string>
@@ -84,28 +86,6 @@ Rings square(Vec2 c, double half) {
   return {{{c.x - half, c.y - half}, {c.x + half, c.y - half}, {c.x + half, c.y + half}, {c.x - half, c.y + half}}};
 }
 
-/// The route from `start` into the agent's goal set (or to `to` when given),
-/// with the clearance halved and then dropped when the full one leaves no path.
-std::optional<std::vector<Vec2>> find_route(const Mission& m, const Realizability& real, int agent, Vec2 start,
-                                            const AgentLiterals& l, std::optional<Vec2> to) {
-  const double tol = waypoint_tolerance(m);
-  for (double scale : {1.0, 0.5, 0.0}) {
-    const double clearance = m.params.route_clearance * scale;
-    const Rings free = real.polygons(agent, 0, l.safe_pos, l.safe_neg, clearance);
-    if (free.empty()) continue;
-    Rings target;
-    if (to) {
-      if (!geometry::contains(free, *to, 1e-7)) continue;
-      target = square(*to, 0.25 * tol);
-    } else {
-      target = real.polygons(agent, l.goal_pos, l.safe_pos, l.safe_neg | l.goal_neg, std::max(clearance, tol * scale));
-    }
-    if (target.empty()) continue;
-    if (auto r = geometry::shortest_route(free, start, target)) return r;
-  }
-  return std::nullopt;
-}
-
 bool has_constraint_literal(const Mission& m, const ReachProblem& p) {
   for (const auto* letter : {&p.goal, &p.safe})
     for (const Literal& l : letter->literals())
@@ -158,8 +138,13 @@ class RoutePlanner {
       const int ag = static_cast<int>(a);
       const AgentLiterals l = literals_of(m_, real_, p, ag);
       if (!l.has_goals()) continue;
-      p.shortest_time = std::max(p.shortest_time, shortest_time(ag, pos[a], l));
-      const auto r = find_route(m_, real_, ag, pos[a], l, std::nullopt);
+      const auto [best, entry] = shortest_time(ag, pos[a], l);
+      p.shortest_time = std::max(p.shortest_time, best);
+      if (!m_.params.plans_routes()) {  // only where the agent will be
+        pos[a] = entry;
+        continue;
+      }
+      const auto r = find_route(ag, pos[a], l, std::nullopt);
       if (!r) {
         warn(m_.formula_range, "no route found for " + m_.agents[a].name + " to " + agent_goals_text(m_, p, ag) +
                                    " in problem R" + std::to_string(index + 1) + " from (" + short_text(pos[a].x, 3) +
@@ -189,9 +174,13 @@ class RoutePlanner {
       } else {
         for (std::size_t a = 0; a < m_.agents.size(); ++a) {
           if (dist((*q)[a], pos[a]) <= tol) continue;
+          if (!m_.params.plans_routes()) {
+            pos[a] = (*q)[a];
+            continue;
+          }
           const int ag = static_cast<int>(a);
           const AgentLiterals l = literals_of(m_, real_, p, ag);
-          const auto r = find_route(m_, real_, ag, before[a], l, (*q)[a]);
+          const auto r = find_route(ag, before[a], l, (*q)[a]);
           if (!r) continue;
           std::erase_if(p.routes, [&](const Route& x) { return x.agent == a; });
           if (!r->empty()) p.routes.push_back({static_cast<std::uint32_t>(a), l.has_goals(), before[a], *r});
@@ -205,18 +194,58 @@ class RoutePlanner {
  std::size_t unproven() const { return unproven_.size(); }
 
  private:
+  // The sets and routes, memoised: the cycle is planned twice (and its first
+  // pass once more), mostly from the same positions.
+  const Rings& polygons(int agent, std::uint64_t visit, std::uint64_t stay, std::uint64_t outside, double extra) {
+    const auto key = std::make_tuple(agent, visit, stay, outside, extra);
+    auto it = polygons_.find(key);
+    if (it == polygons_.end()) it = polygons_.emplace(key, real_.polygons(agent, visit, stay, outside, extra)).first;
+    return it->second;
+  }
+  std::optional<std::vector<Vec2>> route(int agent, Vec2 start, const Rings& free, const Rings& target,
+                                         const std::tuple<std::uint64_t, std::uint64_t, std::uint64_t, std::uint64_t,
+                                                          double, double, double>& what) {
+    const auto key = std::make_tuple(agent, start.x, start.y, what);
+    auto it = routes_.find(key);
+    if (it == routes_.end()) it = routes_.emplace(key, geometry::shortest_route(free, start, target)).first;
+    return it->second;
+  }
+
+  /// The route from `start` into the agent's goal set (or to `to` when given),
+  /// with the clearance halved and then dropped when the full one leaves no path.
+  std::optional<std::vector<Vec2>> find_route(int agent, Vec2 start, const AgentLiterals& l, std::optional<Vec2> to) {
+    const double tol = waypoint_tolerance(m_);
+    for (double scale : {1.0, 0.5, 0.0}) {
+      const double clearance = m_.params.route_clearance * scale;
+      const Rings& free = polygons(agent, 0, l.safe_pos, l.safe_neg, clearance);
+      if (free.empty()) continue;
+      Rings square_target;
+      if (to) {
+        if (!geometry::contains(free, *to, 1e-7)) continue;
+        square_target = square(*to, 0.25 * tol);
+      }
+      const double depth = std::max(clearance, tol * scale);
+      const Rings& target = to ? square_target : polygons(agent, l.goal_pos, l.safe_pos, l.safe_neg | l.goal_neg, depth);
+      if (target.empty()) continue;
+      const auto what = std::make_tuple(l.goal_pos, l.goal_neg, l.safe_pos, l.safe_neg, clearance,
+                                        to ? to->x : -1e300, to ? to->y : depth);
+      if (auto r = route(agent, start, free, target, what)) return r;
+    }
+    return std::nullopt;
+  }
+
   // The reference the mission time is measured against: no clearance beyond
-  // the body, at the agent's speed limit.
-  double shortest_time(int agent, Vec2 start, const AgentLiterals& l) const {
-    const Rings free = real_.polygons(agent, 0, l.safe_pos, l.safe_neg, 0);
-    const Rings target = real_.polygons(agent, l.goal_pos, l.safe_pos, l.safe_neg | l.goal_neg, 0);
-    const auto r = geometry::shortest_route(free, start, target);
-    if (!r) return 0;
+  // the body, at the agent's speed limit; and the point where it enters the goal.
+  std::pair<double, Vec2> shortest_time(int agent, Vec2 start, const AgentLiterals& l) {
+    const Rings& free = polygons(agent, 0, l.safe_pos, l.safe_neg, 0);
+    const Rings& target = polygons(agent, l.goal_pos, l.safe_pos, l.safe_neg | l.goal_neg, 0);
+    const auto r = route(agent, start, free, target, std::make_tuple(l.goal_pos, l.goal_neg, l.safe_pos, l.safe_neg, 0.0, 0.0, -1.0));
+    if (!r) return {0.0, start};
     const auto& a = m_.agents[static_cast<std::size_t>(agent)];
     const double wheels = rt::UnicycleLimits{}.max_linear;  // a GRITSbot's fastest straight line
     double v = a.max_speed ? *a.max_speed : (a.dynamics == mission::Dynamics::Unicycle ? wheels : m_.params.gamma);
     if (a.dynamics == mission::Dynamics::Unicycle) v = std::min(v, wheels);
-    return geometry::route_length(start, *r) / v;
+    return {geometry::route_length(start, *r) / v, r->empty() ? start : r->back()};
   }
 
   // Routes are planned one agent at a time; a constraint that couples agents
@@ -289,6 +318,11 @@ class RoutePlanner {
   Diagnostics& diag_;
   std::set<std::string> said_;
   std::set<std::size_t> unproven_;  // problem indices
+  std::map<std::tuple<int, std::uint64_t, std::uint64_t, std::uint64_t, double>, Rings> polygons_;
+  std::map<std::tuple<int, double, double,
+                      std::tuple<std::uint64_t, std::uint64_t, std::uint64_t, std::uint64_t, double, double, double>>,
+           std::optional<std::vector<Vec2>>>
+      routes_;
 };
 
 bool same_positions(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double tol) {
