@@ -78,6 +78,19 @@ Compiled patrol_without_routes() {
       testing::read_file(std::string(LTL2CBF_SPECS) + "/../tests/data/missions/patrol_without_routes.ltl"));
 }
 
+TEST(Simulate, AForestOfObstaclesIsCrossedOnItsRoutes) {
+  Compiled c = testing::compile_mission_text(
+      "forest.ltl", testing::read_file(std::string(LTL2CBF_SPECS) + "/../tests/data/missions/forest.ltl"));
+  ASSERT_TRUE(c.plan);
+  std::size_t waypoints = 0;
+  for (std::size_t j = 0; j < c.plan->num_problems(); ++j)
+    for (const auto& r : c.plan->problem(j).routes) waypoints += r.waypoints.size();
+  EXPECT_GT(waypoints, 2u);  // it bends around obstacles
+  const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton);
+  EXPECT_TRUE(r.ok()) << (r.violations.empty() ? "" : r.violations[0].what);
+  EXPECT_EQ(r.stop_reason, StopReason::kCyclesCompleted);
+}
+
 TEST(Simulate, BlockedRobotsAreReportedAsAStall) {
   Compiled c = patrol_without_routes();
   const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton);

@@ -148,7 +148,11 @@ class RoutePlanner {
       if (!r) {
         warn(m_.formula_range, "no route found for " + m_.agents[a].name + " to " + agent_goals_text(m_, p, ag) +
                                    " in problem R" + std::to_string(index + 1) + " from (" + short_text(pos[a].x, 3) +
-                                   ", " + short_text(pos[a].y, 3) + "): it heads straight for its goal");
+                                   ", " + short_text(pos[a].y, 3) + ")" +
+                                   (too_complex_ ? " (its free space has more than " + std::to_string(kMaxRouteNodes) +
+                                                       " corners, the route search's budget)"
+                                                 : "") +
+                                   ": it heads straight for its goal");
         continue;
       }
       if (r->empty()) continue;  // already there
@@ -199,15 +203,25 @@ class RoutePlanner {
   const Rings& polygons(int agent, std::uint64_t visit, std::uint64_t stay, std::uint64_t outside, double extra) {
     const auto key = std::make_tuple(agent, visit, stay, outside, extra);
     auto it = polygons_.find(key);
-    if (it == polygons_.end()) it = polygons_.emplace(key, real_.polygons(agent, visit, stay, outside, extra)).first;
+    if (it == polygons_.end())
+      it = polygons_.emplace(key, real_.polygons(agent, visit, stay, outside, extra, kRouteSegments)).first;
     return it->second;
   }
+  // Curved regions at 16 sides for routes (circumscribed where avoided: 2 % of
+  // a radius more than the region), and a budget on the visibility graph.
+  static constexpr int kRouteSegments = 16;
+  static constexpr std::size_t kMaxRouteNodes = 1024;
   std::optional<std::vector<Vec2>> route(int agent, Vec2 start, const Rings& free, const Rings& target,
                                          const std::tuple<std::uint64_t, std::uint64_t, std::uint64_t, std::uint64_t,
                                                           double, double, double>& what) {
     const auto key = std::make_tuple(agent, start.x, start.y, what);
     auto it = routes_.find(key);
-    if (it == routes_.end()) it = routes_.emplace(key, geometry::shortest_route(free, start, target)).first;
+    if (it == routes_.end()) {
+      std::optional<std::vector<Vec2>> found;
+      if (geometry::route_nodes(free) <= kMaxRouteNodes) found = geometry::shortest_route(free, start, target);
+      else too_complex_ = true;
+      it = routes_.emplace(key, std::move(found)).first;
+    }
     return it->second;
   }
 
@@ -318,6 +332,7 @@ class RoutePlanner {
   Diagnostics& diag_;
   std::set<std::string> said_;
   std::set<std::size_t> unproven_;  // problem indices
+  bool too_complex_ = false;         // a free space had more corners than the route budget
   std::map<std::tuple<int, std::uint64_t, std::uint64_t, std::uint64_t, double>, Rings> polygons_;
   std::map<std::tuple<int, double, double,
                       std::tuple<std::uint64_t, std::uint64_t, std::uint64_t, std::uint64_t, double, double, double>>,

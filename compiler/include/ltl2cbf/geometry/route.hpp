@@ -35,6 +35,10 @@ bool segment_inside(const Rings& set, Vec2 a, Vec2 b);
 /// when no path exists or either set is empty.
 std::optional<std::vector<Vec2>> shortest_route(const Rings& free, Vec2 start, const Rings& target);
 
+/// The visibility graph's size for `free`: its reflex vertices (the search
+/// costs about nodes² · edges; callers keep it within a work budget).
+std::size_t route_nodes(const Rings& free);
+
 /// Σ |p_k − p_{k−1}| from `start` along `points`.
 double route_length(Vec2 start, const std::vector<Vec2>& points);
 
