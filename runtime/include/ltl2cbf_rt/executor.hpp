@@ -326,16 +326,31 @@ class Executor {
     const auto& p = plan_.problem(problem_);
     for (std::size_t k = 0; k < p.route_count; ++k) route_of_(p.routes[k].agent) = static_cast<int>(k);
   }
-  // Waypoints reached move each route on; progress restarts with the next leg.
+  // Waypoints reached move each route on; progress restarts with the next
+  // leg. A waypoint another body stands on counts as reached once the agent
+  // is as close as the bodies allow: robots whose routes share a corner (a
+  // passage) would otherwise wait for each other there forever.
   void update_waypoints(const double* x) {
     const double tol = plan_.parameters().waypoint_tolerance;
     for (int a = 0; a < agents_; ++a) {
       const Route* r = route(a);
       if (!r) continue;
       const int before = waypoint_(a);
-      while (waypoint_(a) < r->count && distance_to(x, a, r->points + 2 * waypoint_(a)) <= tol) ++waypoint_(a);
+      while (waypoint_(a) < r->count && (distance_to(x, a, r->points + 2 * waypoint_(a)) <= tol ||
+                                         occupied(x, a, r->points + 2 * waypoint_(a), tol)))
+        ++waypoint_(a);
       if (waypoint_(a) != before) best_progress_ = -1e300;
     }
+  }
+  bool occupied(const double* x, int a, const double* w, double tol) const {
+    const double mine = distance_to(x, a, w);
+    for (int b = 0; b < agents_; ++b) {
+      if (b == a) continue;
+      const double gap = plan_.agent(static_cast<std::size_t>(a)).clearance_radius +
+                         plan_.agent(static_cast<std::size_t>(b)).clearance_radius + plan_.parameters().collision_margin;
+      if (distance_to(x, b, w) < gap && mine <= gap + tol) return true;
+    }
+    return false;
   }
 
   bool goal_reached(const double* x) const {
