@@ -11,3 +11,4 @@ build/ltl2cbf compile specs/paper.ltl -o build/paper.json --dot build/paper.dot
 build/ltl2cbf inspect build/paper.json
 build/ltl2cbf simulate specs/paper.ltl --cycles 3 --csv build/paper.csv --figures build/paper
 build/ltl2cbf simulate specs/paper_unicycles.ltl --cycles 6 --time 198
+build/ltl2cbf simulate specs/patrol.ltl --robotarium --figures build/patrol
