@@ -134,6 +134,42 @@ TEST(PlanFile, BadFilesNameThePathAndWhatWasExpected) {
   EXPECT_NE(errors.find("at /problems/cycle: expected 2 problem(s), one per letter of /lasso/cycle, found 1"), std::string::npos) << errors;
 }
 
+// Routes are read back as written and checked like the rest.
+TEST(PlanFile, RoutesRoundTripAndBadRoutesAreRefused) {
+  const std::string good = compile_to_json("wall_opening.ltl");
+  std::string errors;
+  const auto back = read(good, errors);
+  ASSERT_TRUE(back) << errors;
+  auto c = testing::compile_spec("wall_opening.ltl");
+  ASSERT_TRUE(c.plan);
+  for (std::size_t j = 0; j < c.plan->num_problems(); ++j) {
+    EXPECT_EQ(back->plan.problem(j).routes, c.plan->problem(j).routes) << "R" << j + 1;
+    EXPECT_EQ(back->plan.problem(j).implied, c.plan->problem(j).implied);
+    EXPECT_EQ(back->plan.problem(j).shortest_time, c.plan->problem(j).shortest_time);
+  }
+  auto edit = [&](const std::string& from, const std::string& to) {
+    std::string s = good;
+    const auto k = s.find(from);
+    EXPECT_NE(k, std::string::npos) << from;
+    return k == std::string::npos ? s : s.replace(k, from.size(), to);
+  };
+  const std::pair<std::string, std::string> cases[] = {
+      {edit("\"agent\": \"r1\",\n            \"required\"", "\"agent\": \"r9\",\n            \"required\""),
+       "/routes/0/agent: unknown agent 'r9'"},
+      {edit("\"required\": true", "\"required\": 1"), "/routes/0/required: expected a boolean, found a number"},
+      {edit("\"waypoints\": [\n              [\n                -0.14999999999999997", "\"waypoints\": [\n              [\n                -9"),
+       "/routes/0/waypoints/0: a waypoint outside the workspace"},
+      {edit("\"waypoints\": [\n              [", "\"waypoints\": [], \"x\": [\n              ["), "/routes/0/waypoints: expected 1 to 65535 elements, found 0"},
+      {edit("\"implied\": false", "\"implied\": \"no\""), "/implied: expected a boolean, found a string"},
+      {edit("\"shortest_time\": ", "\"shortest_time\": -"), "/shortest_time: expected a non-negative number of seconds"},
+  };
+  for (const auto& [text, expected] : cases) {
+    std::string e;
+    EXPECT_FALSE(read(text, e)) << expected;
+    EXPECT_NE(e.find(expected), std::string::npos) << "expected: " << expected << "\ngot: " << e;
+  }
+}
+
 TEST(PlanFile, DeepNestingIsRefusedCheaply) {
   std::string deep(100000, '[');
   deep += std::string(100000, ']');

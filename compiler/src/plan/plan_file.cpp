@@ -500,7 +500,8 @@ class Reader {
       route.required = required.j.get<bool>();
       route.start = inside(r["start"], m);
       const Node points = r["waypoints"];
-      for (std::size_t w = 0, kw = points.size(1); w < kw; ++w) route.waypoints.push_back(inside(points.at(w), m));
+      // The runtime counts waypoints in 16 bits.
+      for (std::size_t w = 0, kw = points.size(1, 65535); w < kw; ++w) route.waypoints.push_back(inside(points.at(w), m));
       p.routes.push_back(std::move(route));
     }
     return p;
