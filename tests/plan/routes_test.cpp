@@ -186,7 +186,13 @@ TEST(Routes, CoupledConstraintsAreRefutedOrGivenAConfiguration) {
   ASSERT_TRUE(g.mission) << g.errors;
   Letter all;
   for (std::uint32_t i = 0; i < g.mission->propositions.size(); ++i) all.pos.push_back(i);
-  EXPECT_FALSE(coupled_letter_holds(*g.mission, *std::make_unique<geometry::Realizability>(*g.mission), all));
+  NavigationBudget budget;
+  geometry::Realizability greal(*g.mission);
+  EXPECT_FALSE(coupled_letter_holds(*g.mission, greal, all, budget));
+  EXPECT_LT(budget.sqp_iterations, NavigationBudget{}.sqp_iterations);  // it spent some of it
+  NavigationBudget spent;
+  spent.sqp_iterations = 0;
+  EXPECT_TRUE(coupled_letter_holds(*g.mission, greal, all, spent));  // unknown: not set aside
 }
 
 TEST(Routes, TheExecutorFollowsTheRouteLegByLeg) {

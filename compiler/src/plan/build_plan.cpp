@@ -553,6 +553,7 @@ std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& ful
                        "' cannot be bounded on the workspace (a division or root whose argument can reach 0 there): "
                        "its rows get no sampled-data margin, so sampling may dip it below 0 between samples");
   Realizability real(m);
+  NavigationBudget budget;
   // Prune the edges no realizable valuation satisfies.
   BuchiAutomaton pruned = full;
   std::size_t pruned_count = 0, doubtful_count = 0;
@@ -579,7 +580,7 @@ std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& ful
     for (auto& out : sure.edges)
       std::erase_if(out, [&](const BuchiEdge& e) {
         auto [it, fresh] = holds.emplace(std::make_pair(e.label.pos, e.label.neg), true);
-        if (fresh) it->second = coupled_letter_holds(m, real, to_letter(e.label));
+        if (fresh) it->second = coupled_letter_holds(m, real, to_letter(e.label), budget);
         doubtful += !it->second;
         return !it->second;
       });
@@ -703,7 +704,7 @@ std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& ful
         if (!bodies_clear_at_start(m, plan, x0, source, diag)) return std::nullopt;
         Diagnostics route_diag;
         Plan routed = plan;
-        const std::size_t unproven = add_routes(m, routed, real, source, route_diag);
+        const std::size_t unproven = add_routes(m, routed, real, source, route_diag, budget);
         // Unrolling a cycle pass into the prefix keeps the word; check what is emitted.
         if (routed.prefix.size() != plan.prefix.size() && !check_plan(routed, negated, real)) {
           at_formula("internal error: the plan with its routes fails the plan check");

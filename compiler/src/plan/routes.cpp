@@ -122,8 +122,9 @@ std::vector<Vec2> witnesses(const Mission& m, Realizability& real, const Letter&
 
 class RoutePlanner {
  public:
-  RoutePlanner(const Mission& m, Realizability& real, const SourceBuffer& source, Diagnostics& diag)
-      : m_(m), real_(real), source_(source), diag_(diag) {}
+  RoutePlanner(const Mission& m, Realizability& real, const SourceBuffer& source, Diagnostics& diag,
+               NavigationBudget& budget)
+      : m_(m), real_(real), source_(source), diag_(diag), budget_(budget) {}
 
   /// Plans problem `p` (number `index`, for messages) from `pos`, which it
   /// moves to where the problem leaves the agents.
@@ -150,7 +151,7 @@ class RoutePlanner {
                                    " in problem R" + std::to_string(index + 1) + " from (" + short_text(pos[a].x, 3) +
                                    ", " + short_text(pos[a].y, 3) + ")" +
                                    (too_complex_ ? " (its free space has more than " + std::to_string(kMaxRouteNodes) +
-                                                       " corners, the route search's budget)"
+                                                       " corners, or the route search's budget is spent)"
                                                  : "") +
                                    ": it heads straight for its goal");
         continue;
@@ -168,8 +169,13 @@ class RoutePlanner {
       for (const ConfigurationMargins margins :
            {ConfigurationMargins{tol, m_.params.route_clearance, 1e-2}, ConfigurationMargins{0, 0, barrier::kConstraintVisitLevel}})
         for (const std::vector<Vec2>* from : {static_cast<const std::vector<Vec2>*>(nullptr), &inside})
-          if (!q) q = joint_configuration(m_, p.goal, p.safe, pos, margins, from);
-      if (!q) {
+          if (!q) q = joint_configuration(m_, p.goal, p.safe, pos, margins, from, &budget_.sqp_iterations);
+      if (!q && (m_.agents.size() > budget_.max_agents || budget_.sqp_iterations <= 0)) {
+        warn(constraint_range(p), "problem R" + std::to_string(index + 1) +
+                                      "'s coupled constraints were not checked: the team has more than " +
+                                      std::to_string(budget_.max_agents) +
+                                      " agents or the configuration search's budget is spent");
+      } else if (!q) {
         unproven_.insert(index);
         const SourceRange at = constraint_range(p);
         warn(at, "no positions were found where problem R" + std::to_string(index + 1) +
@@ -218,8 +224,13 @@ class RoutePlanner {
     auto it = routes_.find(key);
     if (it == routes_.end()) {
       std::optional<std::vector<Vec2>> found;
-      if (geometry::route_nodes(free) <= kMaxRouteNodes) found = geometry::shortest_route(free, start, target);
-      else too_complex_ = true;
+      const double nodes = static_cast<double>(geometry::route_nodes(free)) + 1;
+      if (nodes <= kMaxRouteNodes && nodes * nodes <= budget_.route_pairs) {
+        budget_.route_pairs -= nodes * nodes;
+        found = geometry::shortest_route(free, start, target);
+      } else {
+        too_complex_ = true;
+      }
       it = routes_.emplace(key, std::move(found)).first;
     }
     return it->second;
@@ -330,6 +341,7 @@ class RoutePlanner {
   Realizability& real_;
   const SourceBuffer& source_;
   Diagnostics& diag_;
+  NavigationBudget& budget_;
   std::set<std::string> said_;
   std::set<std::size_t> unproven_;  // problem indices
   bool too_complex_ = false;         // a free space had more corners than the route budget
@@ -348,11 +360,12 @@ bool same_positions(const std::vector<Vec2>& a, const std::vector<Vec2>& b, doub
 
 }  // namespace
 
-std::size_t add_routes(const Mission& m, Plan& plan, Realizability& real, const SourceBuffer& source, Diagnostics& diag) {
+std::size_t add_routes(const Mission& m, Plan& plan, Realizability& real, const SourceBuffer& source, Diagnostics& diag,
+                       NavigationBudget& budget) {
   std::vector<Vec2> pos;
   for (const auto& a : m.agents) pos.push_back(a.start);
   const bool routes = m.params.plans_routes();
-  RoutePlanner planner(m, real, source, diag);
+  RoutePlanner planner(m, real, source, diag, budget);
   auto plan_all = [&](std::vector<ReachProblem>& problems, std::size_t first_index) {
     for (std::size_t j = 0; j < problems.size(); ++j) {
       planner.plan(problems[j], first_index + j, pos);
@@ -377,10 +390,10 @@ std::size_t add_routes(const Mission& m, Plan& plan, Realizability& real, const 
   return planner.unproven();
 }
 
-bool coupled_letter_holds(const Mission& m, Realizability& real, const Letter& letter) {
+bool coupled_letter_holds(const Mission& m, Realizability& real, const Letter& letter, NavigationBudget& budget) {
   bool coupled = false;
   for (const Literal& l : letter.literals()) coupled = coupled || !m.propositions[l.proposition].is_region();
-  if (!coupled) return true;
+  if (!coupled || m.agents.size() > budget.max_agents || budget.sqp_iterations <= 0) return true;
   std::vector<Vec2> start;
   for (const auto& a : m.agents) start.push_back(a.start);
   const std::vector<Vec2> inside = witnesses(m, real, letter, start);
@@ -388,14 +401,18 @@ bool coupled_letter_holds(const Mission& m, Realizability& real, const Letter& l
   // edge is one the robots would crawl toward (planning prefers others).
   const double tol = waypoint_tolerance(m);
   const ConfigurationMargins levels{tol, tol, 1e-2};
-  return joint_configuration(m, letter, {}, start, levels, &inside) || joint_configuration(m, letter, {}, start, levels);
+  if (joint_configuration(m, letter, {}, start, levels, &inside, &budget.sqp_iterations) ||
+      joint_configuration(m, letter, {}, start, levels, nullptr, &budget.sqp_iterations))
+    return true;
+  return budget.sqp_iterations <= 0;  // spent on the way: unknown
 }
 
 std::optional<std::vector<Vec2>> joint_configuration(const Mission& m, const Letter& visit, const Letter& keep,
                                                      const std::vector<Vec2>& preferred,
                                                      const ConfigurationMargins& margins,
-                                                     const std::vector<Vec2>* initial) {
+                                                     const std::vector<Vec2>* initial, long* iterations) {
   const std::size_t N = m.agents.size();
+  if (N > NavigationBudget{}.max_agents || (iterations && *iterations <= 0)) return std::nullopt;
   const int n = static_cast<int>(2 * N);
   const double clearance = margins.clearance, tol = margins.visit;
 
@@ -501,6 +518,7 @@ std::optional<std::vector<Vec2>> joint_configuration(const Mission& m, const Let
   for (int it = 0; it < 200; ++it) {
     const double worst = linearise();
     if (worst <= 1e-9) break;
+    if (iterations && (*iterations)-- <= 0) return std::nullopt;
     if (worst >= previous) trust = std::max(0.5 * trust, 1e-4);
     previous = worst;
     for (int v = 0; v < n; ++v) f(v) = -0.1 * (target[static_cast<std::size_t>(v)] - q[static_cast<std::size_t>(v)]);

@@ -35,6 +35,16 @@
 
 namespace ltl2cbf::plan {
 
+/// Work budgets for one compilation (hostile missions must not hang it): the
+/// joint-configuration iterations, the visibility tests of route searches, and
+/// the team size up to which coupled constraints get configurations. Beyond
+/// them, routes and configurations are skipped with a warning ("not checked").
+struct NavigationBudget {
+  long sqp_iterations = 20'000;
+  double route_pairs = 4e6;
+  std::size_t max_agents = 64;
+};
+
 /// The runtime's arrival radius at a waypoint: half the route clearance, so
 /// that cutting a corner by it still keeps half the clearance.
 double waypoint_tolerance(const mission::Mission& mission);
@@ -48,7 +58,7 @@ double waypoint_tolerance(const mission::Mission& mission);
 /// coupled constraints got no joint configuration (so that planning can
 /// prefer a lasso without). Precondition: check_plan(plan).
 std::size_t add_routes(const mission::Mission& mission, Plan& plan, geometry::Realizability& realizability,
-                const SourceBuffer& source, Diagnostics& diagnostics);
+                       const SourceBuffer& source, Diagnostics& diagnostics, NavigationBudget& budget);
 
 /// How deep a configuration must satisfy its literals (m, and h units for constraints).
 struct ConfigurationMargins {
@@ -64,17 +74,22 @@ struct ConfigurationMargins {
 /// sequential QP (the runtime's IdentityQp on the linearisation, in a trust
 /// region) from `initial` (default: `preferred`), each agent staying as
 /// close to `preferred` as it can. Nothing when 200 iterations find none: a
-/// heuristic, never a proof.
+/// heuristic, never a proof. `iterations`, when given, is a budget the
+/// iterations are taken from (nothing once it is spent); teams larger than
+/// NavigationBudget::max_agents get nothing.
 std::optional<std::vector<mission::Vec2>> joint_configuration(const mission::Mission& mission, const Letter& visit,
                                                               const Letter& keep,
                                                               const std::vector<mission::Vec2>& preferred,
                                                               const ConfigurationMargins& margins,
-                                                              const std::vector<mission::Vec2>* initial = nullptr);
+                                                              const std::vector<mission::Vec2>* initial = nullptr,
+                                                              long* iterations = nullptr);
 
 /// Whether cube-level letter `letter` (its constraint literals with the
 /// region literals of the agents they involve) has a joint configuration at
 /// the runtime's own levels; true when it has no constraint literal.
 /// Tried from the start positions and from each agent's realizability witness.
-bool coupled_letter_holds(const mission::Mission& mission, geometry::Realizability& realizability, const Letter& letter);
+/// True also when the budget does not allow the check (unknown is not set aside).
+bool coupled_letter_holds(const mission::Mission& mission, geometry::Realizability& realizability, const Letter& letter,
+                          NavigationBudget& budget);
 
 }  // namespace ltl2cbf::plan
