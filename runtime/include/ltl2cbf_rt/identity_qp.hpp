@@ -103,7 +103,7 @@ class IdentityQp {
     iterations_ = 0;
     for (;;) {
       // Step 1: a violated constraint p (warm candidates first, then the most violated).
-      u_scale_ = u_.template lpNorm<Eigen::Infinity>();
+      u_scale_ = -1;  // ‖u‖∞, computed when a violated row needs its tolerance
       int p = -1;
       while (warm_next < warm_count_ && p < 0) {
         const int c = warm_(warm_next++);
@@ -226,8 +226,10 @@ class IdentityQp {
   // negative; a non-negative slack is returned unscaled (only its sign is
   // used). A zero row's negative slack stays −b: violated, it is refused as
   // dependent, which proves infeasibility.
-  double slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const Eigen::VectorXd>& b,
-                              double umax, int c) const {
+  // Inlined into the scans (a call per row costs more than the row at n = 4);
+  // the rare paths stay out of line.
+  EIGEN_STRONG_INLINE double slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const Eigen::VectorXd>& b,
+                                   double umax, int c) const {
     const int m = static_cast<int>(A.rows());
     if (c < m) {
       double sum = 0;
@@ -243,7 +245,7 @@ class IdentityQp {
   }
   // The rarer cases, out of the scan's loop: a violated row (scaled) and
   // non-finite data, or a finite row so large that its product overflows.
-  double violated_slack(const Eigen::Ref<const RowMatrix>& A,
+  EIGEN_DONT_INLINE double violated_slack(const Eigen::Ref<const RowMatrix>& A,
                                         const Eigen::Ref<const Eigen::VectorXd>& b, int c, double raw) const {
     if (!std::isfinite(raw)) {
       const double scale = row_scale(A, c);
@@ -259,6 +261,7 @@ class IdentityQp {
                    int c) const {
     const double scale = c < b.size() ? row_scale(A, c) : 1.0;
     const double bound = c < b.size() ? (scale > 0 ? b(c) * scale : 0.0) : umax;
+    if (u_scale_ < 0) u_scale_ = u_.template lpNorm<Eigen::Infinity>();
     return 1e-12 * (1 + std::abs(bound) + u_scale_);
   }
   // The unit normal of constraint c into `out`.
@@ -350,7 +353,7 @@ class IdentityQp {
   mutable Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, MaxRows, 1> scale_;
   mutable bool invalid_ = false;  // a row met so far had NaN or ±inf
   int stored_rows_ = 0;
-  double u_scale_ = 0;  // ‖u‖∞ at the current outer iteration
+  mutable double u_scale_ = 0;  // ‖u‖∞ at the current outer iteration (< 0: not yet computed)
 };
 
 }  // namespace ltl2cbf::rt
