@@ -1,0 +1,36 @@
+#!/bin/sh
+# IdentityQp now against IdentityQp at a git revision, side by side in one run
+# on the shared S, M, L sequences (issue 17's "medians do not get worse").
+# Usage: tests/bench/qp_before_after.sh [REVISION]   (default 8a70091^, before the scale-invariance work)
+set -eu
+root=$(cd "$(dirname "$0")/../.." && pwd)
+rev=${1:-8a70091^}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+git -C "$root" show "$rev:runtime/include/ltl2cbf_rt/identity_qp.hpp" |
+  sed -e 's|^namespace ltl2cbf::rt {|namespace ltl2cbf::rt_old {\nusing ltl2cbf::rt::QpStatus;|' \
+      -e 's|^}  // namespace ltl2cbf::rt$|}  // namespace ltl2cbf::rt_old|' > "$work/identity_qp_old.hpp"
+python3 - "$root/tests/bench/qp_bench.cpp" "$work/bench.cpp" <<'PY'
+import re, sys
+s = open(sys.argv[1]).read()
+s = s.replace('#include "ltl2cbf_rt/identity_qp.hpp"', '#include "ltl2cbf_rt/identity_qp.hpp"\n#include "identity_qp_old.hpp"')
+s = s.replace('void solve_sequence(benchmark::State& state, const std::string& file, bool warm) {',
+              'template <class QP>\nvoid solve_sequence(benchmark::State& state, const std::string& file, bool warm) {')
+s = s.replace('  IdentityQp<> qp;', '  QP qp;')
+s = s.replace('}  // namespace\n',
+              'void now(benchmark::State& s, std::string f, bool w) { solve_sequence<ltl2cbf::rt::IdentityQp<>>(s, f, w); }\n'
+              'void before(benchmark::State& s, std::string f, bool w) { solve_sequence<ltl2cbf::rt_old::IdentityQp<>>(s, f, w); }\n'
+              '}  // namespace\n', 1)
+out = []
+for line in s.split('\n'):
+    m = re.match(r'BENCHMARK_CAPTURE\(solve_sequence, (\w+), (.*)\)->Unit\(benchmark::kMicrosecond\);', line)
+    if m:
+        for f in ('now', 'before'):
+            out.append(f'BENCHMARK_CAPTURE({f}, {m.group(1)}, {m.group(2)})->Unit(benchmark::kMicrosecond);')
+    else:
+        out.append(line)
+open(sys.argv[2], 'w').write('\n'.join(out))
+PY
+g++ -std=c++17 -O3 -DNDEBUG -I"$root/runtime/include" -I"$root/tests" -I"$work" -I/usr/include/eigen3 \
+  -DLTL2CBF_TEST_DATA="\"$root/tests/data\"" "$work/bench.cpp" -o "$work/bench" -lbenchmark -lpthread
+"$work/bench" --benchmark_min_time=0.3 2>/dev/null | grep -E '^(now|before)/'
