@@ -107,6 +107,8 @@ bool Realizability::visitable(int agent, std::size_t slot) { return realizable(a
 
 std::optional<Vec2> Realizability::witness(int agent, std::uint64_t inside, std::uint64_t outside) {
   if (!realizable(agent, inside, outside)) return std::nullopt;
+  const auto key = std::make_tuple(agent, inside, outside);
+  if (auto it = witness_memo_.find(key); it != witness_memo_.end()) return it->second;
   // The grid point with the largest margin (min over the literals' margins
   // above their levels); exact h values, not approximations.
   const auto& w = mission_.workspace;
@@ -129,6 +131,7 @@ std::optional<Vec2> Realizability::witness(int agent, std::uint64_t inside, std:
         best = p;
       }
     }
+  witness_memo_.emplace(key, best);
   return best;
 }
 

@@ -88,6 +88,9 @@ class Realizability {
   std::vector<int> slot_;                  ///< region index → slot, or -1
   std::uint64_t constraint_bits_ = 0;      ///< propositions that are global constraints
   std::map<std::tuple<int, std::uint64_t, std::uint64_t>, bool> memo_;
+  /// witness() by the same key: the lasso search and the coupled-constraint
+  /// checks ask for the same sets many times.
+  std::map<std::tuple<int, std::uint64_t, std::uint64_t>, std::optional<mission::Vec2>> witness_memo_;
 };
 
 }  // namespace ltl2cbf::geometry
