@@ -152,5 +152,41 @@ TEST(ResolveFuzz, StructuredMissionsWithRandomNumbers) {
   EXPECT_GT(rejected, 10);
 }
 
+TEST(Resolve, ParameterOverridesReplaceOrAddAndAreChecked) {
+  const std::string text = testing::read_file(std::string(LTL2CBF_SPECS) + "/paper.ltl");
+  auto parse = [&](ParameterOverrides o, Diagnostics& d) {
+    ltl::FormulaFactory f;
+    SourceBuffer src("paper.ltl", text);
+    auto m = parse_mission(f, src, d, o);
+    return std::make_pair(m ? std::optional<Parameters>(m->params) : std::nullopt, format_diagnostics(d));
+  };
+  {
+    Diagnostics d;
+    // dt replaces the file's; visit_margin is not in the file; delta1 is the file's own name.
+    auto [p, text_out] = parse({{"dt", "0.033"}, {"visit_margin", "0.03"}, {"formulation", "distance"}}, d);
+    ASSERT_TRUE(p) << text_out;
+    EXPECT_DOUBLE_EQ(p->dt, 0.033);
+    EXPECT_DOUBLE_EQ(p->visit_margin, 0.03);
+    EXPECT_EQ(p->formulation, Formulation::Distance);
+  }
+  {
+    Diagnostics d;
+    auto [p, out] = parse({{"delta1", "0.9"}}, d);
+    ASSERT_TRUE(p) << out;
+  }
+  for (const auto& [o, expected] : std::vector<std::pair<ParameterOverrides, std::string>>{
+           {{{"dt", "-1"}}, "paper.ltl:8:12: error: dt must be positive, not -1 (set by the override dt=-1)"},
+           {{{"rho", "x"}}, "expected a finite number, found 'x'"},
+           {{{"rho", "nan"}}, "expected a finite number, found 'nan'"},
+           {{{"speed", "1"}}, "parameter override speed=1: unknown parameter 'speed'; parameters: gamma"},
+           {{{"collisions", "2"}}, "parameter override collisions=2: collisions must be 1"},
+           {{{"formulation", "metres"}}, "formulation must be 'distance'"}}) {
+    Diagnostics d;
+    auto [p, out] = parse(o, d);
+    EXPECT_FALSE(p);
+    EXPECT_NE(out.find(expected), std::string::npos) << out;
+  }
+}
+
 }  // namespace
 }  // namespace ltl2cbf::mission

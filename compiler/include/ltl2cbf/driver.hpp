@@ -19,6 +19,7 @@
 #include "ltl2cbf/automata/translate.hpp"
 #include "ltl2cbf/ltl/formula.hpp"
 #include "ltl2cbf/mission/mission.hpp"
+#include "ltl2cbf/mission/resolve.hpp"
 #include "ltl2cbf/plan/plan.hpp"
 #include "ltl2cbf/support/diagnostic.hpp"
 
@@ -31,6 +32,8 @@ struct CompileOptions {
   plan::PlanOptions planning;
   /// Plan for the Robotarium: mission::as_robotarium (GRITSbots at 0.033 s).
   bool robotarium = false;
+  /// Parameters set from outside the file (mission/resolve.hpp), e.g. {"dt", "0.033"}.
+  mission::ParameterOverrides parameters;
 };
 
 /// What one compilation made. Movable, not copyable; diagnostics point into

@@ -101,7 +101,7 @@ Compilation compile_here(std::string name, std::string text, const CompileOption
   Compilation c;
   c.input = Compilation::Input::Mission;
   c.source = std::make_unique<SourceBuffer>(std::move(name), std::move(text));
-  c.mission = mission::parse_mission(*c.factory, *c.source, c.diagnostics);
+  c.mission = mission::parse_mission(*c.factory, *c.source, c.diagnostics, options.parameters);
   if (!c.mission) return c;
   if (options.robotarium) c.mission = mission::as_robotarium(*c.mission);
   std::optional<automata::BuchiAutomaton> negated;

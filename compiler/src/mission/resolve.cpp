@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <set>
@@ -43,7 +44,8 @@ std::string fmt(double v) {
 
 class Resolver {
  public:
-  Resolver(ltl::FormulaFactory& f, const SourceBuffer& s, Diagnostics& d) : factory_(f), src_(s), diag_(d) {}
+  Resolver(ltl::FormulaFactory& f, const SourceBuffer& s, Diagnostics& d, const ParameterOverrides& o)
+      : factory_(f), src_(s), diag_(d), overrides_(o) {}
 
   std::optional<Mission> run() {
     grammar::MissionAst ast;
@@ -56,6 +58,7 @@ class Resolver {
     // Parameters first: expressions elsewhere may use them.
     for (const Statement& st : ast.statements)
       if (st.kind == Statement::Kind::Param) param(st);
+    overrides_beyond_file();
     const Statement* workspace = nullptr;
     const Statement* spec = nullptr;
     for (const Statement& st : ast.statements) {
@@ -194,51 +197,97 @@ class Resolver {
       note(it->second, "previously declared here");
       return;
     }
+    const grammar::Span at = st.expression.span;
+    if (auto o = overrides_.find(st.name); o != overrides_.end()) {
+      set_parameter(st.name, o->second, [&](const std::string& message) {
+        error(at, message + " (set by the override " + st.name + "=" + o->second + ")");
+      });
+      return;
+    }
+    auto report = [&](const std::string& message) { error(at, message); };
     if (st.name == "formulation") {
       // A word, not a number: `param formulation = distance | paper`.
       const auto& x = st.expression;
-      if (x.kind == grammar::Expr::Kind::Name && (x.name == "distance" || x.name == "paper"))
-        m_.params.formulation = x.name == "paper" ? Formulation::Paper : Formulation::Distance;
-      else
-        error(x.span, "formulation must be 'distance' (barrier functions in metres, the default) or 'paper' "
-                      "(the paper's quadratic ellipses)");
+      set_formulation(x.kind == grammar::Expr::Kind::Name ? x.name : std::string(), report);
       return;
     }
     auto e = expression(st.expression);
     if (!e) return;
     if (!e->is_constant()) {
-      error(st.expression.span, "a parameter must be a constant (it may use earlier parameters)");
+      error(at, "a parameter must be a constant (it may use earlier parameters)");
       return;
     }
-    const double v = e->value;
-    params_[st.name] = v;
-    auto in_range = [&](const char* what, double lo, double hi) {
-      if (!(v > 0)) error(st.expression.span, std::string(what) + " must be positive, not " + fmt(v));
-      else if (!(v >= lo && v <= hi))
-        error(st.expression.span, std::string(what) + " must be in [" + fmt(lo) + ", " + fmt(hi) + "], not " + fmt(v));
-    };
-    if (st.name == "gamma") { in_range("gamma", 0, kMaxRate); m_.params.gamma = v; }
-    else if (st.name == "epsilon") { in_range("epsilon", 0, kMaxEpsilon); m_.params.epsilon = v; }
-    else if (st.name == "alpha") { in_range("alpha", 0, kMaxRate); m_.params.alpha = v; }
-    else if (st.name == "dt") { in_range("dt", kMinDt, kMaxDt); m_.params.dt = v; }
-    else if (st.name == "visit_margin") {
-      if (!(v >= 0 && v <= kMaxMargin)) error(st.expression.span, "visit_margin must be in [0, " + fmt(kMaxMargin) + "] m, not " + fmt(v));
-      m_.params.visit_margin = v;
-    } else if (st.name == "collision_margin") {
-      if (!(v >= 0 && v <= kMaxMargin)) error(st.expression.span, "collision_margin must be in [0, " + fmt(kMaxMargin) + "] m, not " + fmt(v));
-      m_.params.collision_margin = v;
-    } else if (st.name == "collisions") {
-      if (v != 0 && v != 1) error(st.expression.span, "collisions must be 1 (avoid collisions, the default) or 0 (off), not " + fmt(v));
-      m_.params.collisions = v == 1;
-    } else if (st.name == "routes") {
-      if (v != 0 && v != 1) error(st.expression.span, "routes must be 1 (plan routes, the default) or 0 (head straight for goals), not " + fmt(v));
-      m_.params.routes = v == 1;
-    } else if (st.name == "route_clearance") {
-      if (!(v >= 0 && v <= kMaxMargin)) error(st.expression.span, "route_clearance must be in [0, " + fmt(kMaxMargin) + "] m, not " + fmt(v));
-      m_.params.route_clearance = v;
+    set_number(st.name, e->value, report);
+  }
+
+  /// Overrides of parameters the file does not declare.
+  void overrides_beyond_file() {
+    for (const auto& [name, text] : overrides_) {
+      if (param_spans_.count(name)) continue;
+      auto report = [&, n = name, t = text](const std::string& message) {
+        diag_.error(&src_, {0, 0}, "parameter override " + n + "=" + t + ": " + message);
+      };
+      const auto& known = known_parameters();
+      if (std::find(known.begin(), known.end(), name) == known.end()) {
+        std::vector<std::string> names(known);
+        for (const auto& [n, span] : param_spans_) names.push_back(n);
+        report("unknown parameter '" + name + "'; parameters: " + join(names));
+        continue;
+      }
+      set_parameter(name, text, report);
     }
-    else if (st.name == "rho") {
-      if (!(v >= 0 && v < 1)) error(st.expression.span, "rho must be in [0, 1), not " + fmt(v));
+  }
+
+  template <class Report>
+  void set_parameter(const std::string& name, const std::string& text, Report report) {
+    if (name == "formulation") return set_formulation(text, report);
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) {
+      report("expected a finite number, found '" + text + "'");
+      return;
+    }
+    set_number(name, v, report);
+  }
+
+  template <class Report>
+  void set_formulation(const std::string& word, Report report) {
+    if (word == "distance" || word == "paper")
+      m_.params.formulation = word == "paper" ? Formulation::Paper : Formulation::Distance;
+    else
+      report("formulation must be 'distance' (barrier functions in metres, the default) or 'paper' "
+             "(the paper's quadratic ellipses)");
+  }
+
+  template <class Report>
+  void set_number(const std::string& name, double v, Report report) {
+    params_[name] = v;
+    auto in_range = [&](const char* what, double lo, double hi) {
+      if (!(v > 0)) report(std::string(what) + " must be positive, not " + fmt(v));
+      else if (!(v >= lo && v <= hi))
+        report(std::string(what) + " must be in [" + fmt(lo) + ", " + fmt(hi) + "], not " + fmt(v));
+    };
+    if (name == "gamma") { in_range("gamma", 0, kMaxRate); m_.params.gamma = v; }
+    else if (name == "epsilon") { in_range("epsilon", 0, kMaxEpsilon); m_.params.epsilon = v; }
+    else if (name == "alpha") { in_range("alpha", 0, kMaxRate); m_.params.alpha = v; }
+    else if (name == "dt") { in_range("dt", kMinDt, kMaxDt); m_.params.dt = v; }
+    else if (name == "visit_margin") {
+      if (!(v >= 0 && v <= kMaxMargin)) report("visit_margin must be in [0, " + fmt(kMaxMargin) + "] m, not " + fmt(v));
+      m_.params.visit_margin = v;
+    } else if (name == "collision_margin") {
+      if (!(v >= 0 && v <= kMaxMargin)) report("collision_margin must be in [0, " + fmt(kMaxMargin) + "] m, not " + fmt(v));
+      m_.params.collision_margin = v;
+    } else if (name == "collisions") {
+      if (v != 0 && v != 1) report("collisions must be 1 (avoid collisions, the default) or 0 (off), not " + fmt(v));
+      m_.params.collisions = v == 1;
+    } else if (name == "routes") {
+      if (v != 0 && v != 1) report("routes must be 1 (plan routes, the default) or 0 (head straight for goals), not " + fmt(v));
+      m_.params.routes = v == 1;
+    } else if (name == "route_clearance") {
+      if (!(v >= 0 && v <= kMaxMargin)) report("route_clearance must be in [0, " + fmt(kMaxMargin) + "] m, not " + fmt(v));
+      m_.params.route_clearance = v;
+    } else if (name == "rho") {
+      if (!(v >= 0 && v < 1)) report("rho must be in [0, 1), not " + fmt(v));
       m_.params.rho = v;
     }
   }
@@ -657,6 +706,7 @@ class Resolver {
   ltl::FormulaFactory& factory_;
   const SourceBuffer& src_;
   Diagnostics& diag_;
+  const ParameterOverrides& overrides_;
   Mission m_;
   std::map<std::string, double> params_;
   std::map<std::string, grammar::Span> param_spans_, agent_spans_, region_spans_, constraint_spans_;
@@ -670,10 +720,17 @@ class Resolver {
 }  // namespace
 
 std::optional<Mission> parse_mission(ltl::FormulaFactory& factory, const SourceBuffer& source,
-                                     Diagnostics& diagnostics) {
+                                     Diagnostics& diagnostics, const ParameterOverrides& overrides) {
   std::optional<Mission> result;
-  run_for_input(source.text().size(), [&] { result = Resolver(factory, source, diagnostics).run(); });
+  run_for_input(source.text().size(), [&] { result = Resolver(factory, source, diagnostics, overrides).run(); });
   return result;
+}
+
+const std::vector<std::string>& known_parameters() {
+  static const std::vector<std::string> names{"gamma", "rho", "epsilon", "alpha", "dt", "formulation",
+                                              "visit_margin", "collision_margin", "collisions", "routes",
+                                              "route_clearance"};
+  return names;
 }
 
 }  // namespace ltl2cbf::mission

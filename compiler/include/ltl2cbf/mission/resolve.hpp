@@ -1,13 +1,22 @@
 // Parsing and resolving a mission file into a typed Mission.
 #pragma once
 
+#include <map>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "ltl2cbf/ltl/formula.hpp"
 #include "ltl2cbf/mission/mission.hpp"
 #include "ltl2cbf/support/diagnostic.hpp"
 
 namespace ltl2cbf::mission {
+
+/// Parameters set from outside the file (the Python module's keyword
+/// arguments): name → value as the file would write it ("0.033", "paper").
+/// Each replaces the file's `param` of that name, or sets it when the file
+/// has none; checked as the file's are, errors naming the override.
+using ParameterOverrides = std::map<std::string, std::string>;
 
 /// Parses `source` (a .ltl mission file) and resolves every name. Reports at
 /// their source: syntax errors, unknown or repeated clauses, duplicate names,
@@ -16,6 +25,9 @@ namespace ltl2cbf::mission {
 /// would not read back as propositions. Returns nothing when there is an
 /// error. The formula is built in `factory`.
 std::optional<Mission> parse_mission(ltl::FormulaFactory& factory, const SourceBuffer& source,
-                                     Diagnostics& diagnostics);
+                                     Diagnostics& diagnostics, const ParameterOverrides& overrides = {});
+
+/// The parameters the compiler reads (others a file declares are names for its expressions).
+const std::vector<std::string>& known_parameters();
 
 }  // namespace ltl2cbf::mission
