@@ -45,7 +45,7 @@ if(LTL2CBF_SANITIZE OR LTL2CBF_FUZZ)
 endif()
 
 # The simulator: plant, trace monitor, closed loop over the runtime's Executor.
-add_library(ltl2cbf_sim STATIC src/sim/plant.cpp src/sim/monitor.cpp src/sim/host_plan.cpp src/sim/simulate.cpp
+add_library(ltl2cbf_sim STATIC src/sim/plant.cpp src/sim/monitor.cpp src/sim/run_monitor.cpp src/sim/host_plan.cpp src/sim/simulate.cpp
   src/sim/report.cpp)
 add_library(ltl2cbf::sim ALIAS ltl2cbf_sim)
 target_link_libraries(ltl2cbf_sim PUBLIC ltl2cbf::compiler ltl2cbf::runtime)

@@ -49,6 +49,15 @@ void Plant::advance(const double* dxu, double dt) {
   project();
 }
 
+void Plant::set_poses(const double* poses) {
+  for (std::size_t i = 0; i < mission_.agents.size(); ++i) {
+    pose_[3 * i] = poses[3 * i];
+    pose_[3 * i + 1] = poses[3 * i + 1];
+    pose_[3 * i + 2] = mission_.agents[i].dynamics == Dynamics::Unicycle ? poses[3 * i + 2] : 0.0;
+  }
+  project();
+}
+
 bool Plant::within_limits(const double* dxu) const {
   for (std::size_t i = 0; i < mission_.agents.size(); ++i) {
     if (mission_.agents[i].dynamics != Dynamics::Unicycle) continue;

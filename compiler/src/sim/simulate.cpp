@@ -6,7 +6,7 @@
 #include "ltl2cbf/support/number_text.hpp"
 
 #include "ltl2cbf/barrier/region_barrier.hpp"
-#include "ltl2cbf/sim/monitor.hpp"
+#include "ltl2cbf/sim/run_monitor.hpp"
 #include "ltl2cbf/ltl/evaluate.hpp"
 #include "ltl2cbf/sim/host_plan.hpp"
 
@@ -121,7 +121,6 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
   const double dt = options.dt > 0 ? options.dt : m.params.dt;
   HostPlan host(m, plan, dt);
   rt::Executor<HostPlan> exec(host, options.executor);
-  const std::size_t np = m.propositions.size(), na = m.agents.size();
   Plant plant(m, options.executor.unicycle);
   bool unicycles = false;
   for (const auto& a : m.agents) unicycles = unicycles || a.dynamics == mission::Dynamics::Unicycle;
@@ -137,96 +136,18 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
                         300.0 * static_cast<double>(options.cycles + 1));
   }
   const int substeps = std::max(1, options.substeps);
-  r.min_h.assign(np, 1e300);
-  r.max_h.assign(np, -1e300);
-  TraceMonitor monitor(automaton);
-  std::vector<double> h(np);
   std::vector<std::size_t> cycle_start_trace;  // trace index when each cycle begins
   std::size_t last_problem = exec.problem();
   for (std::size_t j = 0; j < plan.num_problems(); ++j) r.first_pass_shortest += plan.problem(j).shortest_time;
   r.problems.push_back({last_problem, 0, -1, host.problem(last_problem).time_bound});
-  std::vector<bool> reported(np * 2, false);
-  bool reported_overlap = false, reported_collision = false;
   bool in_cycle = exec.problem() >= host.first_cycle_problem();
   if (in_cycle) cycle_start_trace.push_back(0);
   double stalled_for = 0;
   double t = 0;
-  // Reads the plant's state at time `now`: the trace (Definition 2), the
-  // active problem's safety literals, bodies against must-false regions and
-  // the workspace, and gaps between bodies.
+  RunMonitor watch(m, host, automaton);
   auto observe = [&](double now) {
-    std::uint64_t letter = 0;
-    for (std::size_t i = 0; i < np; ++i) {
-      h[i] = host.value(i, plant.points().data());
-      r.min_h[i] = std::min(r.min_h[i], h[i]);
-      r.max_h[i] = std::max(r.max_h[i], h[i]);
-      if (h[i] >= 0) letter |= std::uint64_t{1} << i;
-    }
-    if (r.trace.empty() || r.trace.back() != letter) {
-      r.trace.push_back(letter);
-      r.trace_times.push_back(now);
-      if (r.trace_in_automaton && !monitor.read(letter)) {
-        r.trace_in_automaton = false;
-        r.violations.push_back({now, "the trace left the formula's automaton: no model of the formula starts so"});
-      }
-    }
-    const auto& prob = host.problem(exec.problem());
-    bool overlap = false;
-    for (std::size_t k = 0; k < prob.safe_count; ++k) {
-      const auto& l = prob.safe[k];
-      const bool holds = l.sense > 0 ? h[l.proposition] >= 0 : h[l.proposition] < 0;
-      const std::size_t key = 2 * l.proposition + (l.sense > 0);
-      if (!holds && !reported[key]) {
-        reported[key] = true;
-        r.violations.push_back({now, (l.sense > 0 ? "" : "!") + m.propositions[l.proposition].name +
-                                         " was required during problem R" + std::to_string(exec.problem() + 1) +
-                                         " but failed (h = " + std::to_string(h[l.proposition]) + ")"});
-      }
-      const auto& prop = m.propositions[l.proposition];
-      if (l.sense < 0 && prop.is_region()) {
-        const std::size_t a = static_cast<std::size_t>(prop.agent);
-        const auto& region = m.regions[static_cast<std::size_t>(prop.region)];
-        const mission::Vec2 centre = plant.body_centre(a);
-        double gap = barrier::distance_lower_bound(region, centre) - m.agents[a].radius;
-        if (gap < 0) gap = barrier::distance(region, centre) - m.agents[a].radius;  // exact when close
-        if (gap < 0) {
-          overlap = true;
-          if (!reported_overlap)
-            r.violations.push_back({now, "the body of " + m.agents[a].name + " overlapped region " +
-                                             m.regions[static_cast<std::size_t>(prop.region)].name + " by " +
-                                             short_text(-gap, 3) + " m"});
-          reported_overlap = true;
-        }
-      }
-    }
-    const auto& w = m.workspace;
-    for (std::size_t a = 0; a < na; ++a) {
-      const mission::Vec2 c = plant.body_centre(a);
-      const double rad = m.agents[a].radius;
-      if (c.x - rad < w.xmin || c.x + rad > w.xmax || c.y - rad < w.ymin || c.y + rad > w.ymax) {
-        if (!reported_overlap)
-          r.violations.push_back({now, "the body of " + m.agents[a].name + " left the workspace"});
-        reported_overlap = overlap = true;
-      }
-    }
-    r.body_overlap_steps += overlap;
-    bool collided = false;
-    for (std::size_t a = 0; a < na; ++a)
-      for (std::size_t b = a + 1; b < na; ++b) {
-        const mission::Vec2 ca = plant.body_centre(a), cb = plant.body_centre(b);
-        const double gap = std::hypot(ca.x - cb.x, ca.y - cb.y) - m.agents[a].radius - m.agents[b].radius;
-        if (gap < r.min_body_gap) {
-          r.min_body_gap = gap;
-          r.min_body_gap_time = now;
-        }
-        if (gap < 0) {
-          collided = true;
-          if (m.params.collisions && !reported_collision)
-            r.violations.push_back({now, "the bodies of " + m.agents[a].name + " and " + m.agents[b].name + " overlapped"});
-          reported_collision = reported_collision || m.params.collisions;
-        }
-      }
-    r.collision_steps += collided;
+    watch.observe(now, plant, exec.problem());
+    r.trace_in_automaton = watch.trace_in_automaton();
   };
   observe(0);
   r.stop_reason = StopReason::kTimeLimit;
@@ -244,7 +165,7 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
       // already hold).
       std::size_t starts = exec.cycles_completed() - cycles_before;
       if (!in_cycle && (exec.problem() >= host.first_cycle_problem() || starts > 0)) ++starts;
-      for (std::size_t k = 0; k < std::min<std::size_t>(starts, 2); ++k) cycle_start_trace.push_back(r.trace.size() - 1);
+      for (std::size_t k = 0; k < std::min<std::size_t>(starts, 2); ++k) cycle_start_trace.push_back(watch.trace().size() - 1);
       in_cycle = in_cycle || starts > 0 || exec.problem() >= host.first_cycle_problem();
       last_problem = exec.problem();
       r.problems.push_back({last_problem, t, -1, host.problem(last_problem).time_bound});
@@ -269,7 +190,7 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
     s.t = t;
     s.pose = plant.pose_sample();
     s.problem = exec.problem();
-    s.h = h;
+    s.h = watch.h();
     s.status = status;
     r.samples.push_back(std::move(s));
     for (int k = 1; k <= substeps; ++k) {
@@ -282,6 +203,15 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
   }
   r.time = t;
   r.cycles = exec.cycles_completed();
+  r.min_h = watch.min_h();
+  r.max_h = watch.max_h();
+  r.trace = watch.trace();
+  r.trace_times = watch.trace_times();
+  r.min_body_gap = watch.min_body_gap();
+  r.min_body_gap_time = watch.min_body_gap_time();
+  r.body_overlap_steps = watch.body_overlap_steps();
+  r.collision_steps = watch.collision_steps();
+  r.violations.insert(r.violations.begin(), watch.violations().begin(), watch.violations().end());
   if (r.cycles >= options.cycles) r.stop_reason = StopReason::kCyclesCompleted;
   else if (r.stop_reason == StopReason::kTimeLimit && r.steps >= options.max_steps) {
     r.stop_reason = StopReason::kStepLimit;

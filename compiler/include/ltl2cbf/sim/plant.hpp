@@ -24,6 +24,9 @@ class Plant {
   /// Whether every unicycle command of `dxu` keeps both wheels within the
   /// limits, as the Robotarium checks it: |(v ± ω·L/2)/r| ≤ max_wheel.
   bool within_limits(const double* dxu) const;
+  /// Places the agents at `poses` (x, y, θ per agent; θ ignored for single
+  /// integrators): for checking poses measured elsewhere (sim/run_monitor.hpp).
+  void set_poses(const double* poses);
 
   /// The controlled points, stacked [x0, y0, x1, y1, ...].
   const std::vector<double>& points() const { return points_; }

@@ -15,6 +15,7 @@
 #include "ltl2cbf/mission/mission.hpp"
 #include "ltl2cbf/plan/plan.hpp"
 #include "ltl2cbf/sim/plant.hpp"
+#include "ltl2cbf/sim/run_monitor.hpp"
 #include "ltl2cbf/support/diagnostic.hpp"
 #include "ltl2cbf_rt/executor.hpp"
 
@@ -54,11 +55,6 @@ struct ProblemRun {
   double start = 0, end = -1;  ///< end < 0: still running
   double bound = 0;            ///< Theorem 1's bound (worst start)
   bool relaxed = false;        ///< the reach row was relaxed at some step (input bounds): the bound does not apply
-};
-
-struct Violation {
-  double t = 0;
-  std::string what;
 };
 
 /// Why a simulation ended.

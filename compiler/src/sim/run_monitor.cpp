@@ -1,0 +1,95 @@
+#include "ltl2cbf/sim/run_monitor.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ltl2cbf/barrier/region_barrier.hpp"
+#include "ltl2cbf/support/number_text.hpp"
+
+namespace ltl2cbf::sim {
+
+RunMonitor::RunMonitor(const mission::Mission& m, const HostPlan& plan, const automata::BuchiAutomaton& automaton)
+    : mission_(m),
+      plan_(plan),
+      automaton_(automaton),
+      h_(m.propositions.size()),
+      min_h_(m.propositions.size(), 1e300),
+      max_h_(m.propositions.size(), -1e300),
+      reported_(2 * m.propositions.size(), false) {}
+
+void RunMonitor::observe(double now, const Plant& plant, std::size_t problem) {
+  const auto& m = mission_;
+  const std::size_t np = m.propositions.size(), na = m.agents.size();
+  std::uint64_t letter = 0;
+  for (std::size_t i = 0; i < np; ++i) {
+    h_[i] = plan_.value(i, plant.points().data());
+    min_h_[i] = std::min(min_h_[i], h_[i]);
+    max_h_[i] = std::max(max_h_[i], h_[i]);
+    if (h_[i] >= 0) letter |= std::uint64_t{1} << i;
+  }
+  if (trace_.empty() || trace_.back() != letter) {
+    trace_.push_back(letter);
+    trace_times_.push_back(now);
+    if (trace_in_automaton_ && !automaton_.read(letter)) {
+      trace_in_automaton_ = false;
+      violations_.push_back({now, "the trace left the formula's automaton: no model of the formula starts so"});
+    }
+  }
+  const auto& prob = plan_.problem(problem);
+  bool overlap = false;
+  for (std::size_t k = 0; k < prob.safe_count; ++k) {
+    const auto& l = prob.safe[k];
+    const bool holds = l.sense > 0 ? h_[l.proposition] >= 0 : h_[l.proposition] < 0;
+    const std::size_t key = 2 * l.proposition + (l.sense > 0);
+    if (!holds && !reported_[key]) {
+      reported_[key] = true;
+      violations_.push_back({now, (l.sense > 0 ? "" : "!") + m.propositions[l.proposition].name +
+                                      " was required during problem R" + std::to_string(problem + 1) +
+                                      " but failed (h = " + std::to_string(h_[l.proposition]) + ")"});
+    }
+    const auto& prop = m.propositions[l.proposition];
+    if (l.sense < 0 && prop.is_region()) {
+      const std::size_t a = static_cast<std::size_t>(prop.agent);
+      const auto& region = m.regions[static_cast<std::size_t>(prop.region)];
+      const mission::Vec2 centre = plant.body_centre(a);
+      double gap = barrier::distance_lower_bound(region, centre) - m.agents[a].radius;
+      if (gap < 0) gap = barrier::distance(region, centre) - m.agents[a].radius;  // exact when close
+      if (gap < 0) {
+        overlap = true;
+        if (!reported_overlap_)
+          violations_.push_back({now, "the body of " + m.agents[a].name + " overlapped region " + region.name + " by " +
+                                          short_text(-gap, 3) + " m"});
+        reported_overlap_ = true;
+      }
+    }
+  }
+  const auto& w = m.workspace;
+  for (std::size_t a = 0; a < na; ++a) {
+    const mission::Vec2 c = plant.body_centre(a);
+    const double rad = m.agents[a].radius;
+    if (c.x - rad < w.xmin || c.x + rad > w.xmax || c.y - rad < w.ymin || c.y + rad > w.ymax) {
+      if (!reported_overlap_) violations_.push_back({now, "the body of " + m.agents[a].name + " left the workspace"});
+      reported_overlap_ = overlap = true;
+    }
+  }
+  body_overlap_steps_ += overlap;
+  bool collided = false;
+  for (std::size_t a = 0; a < na; ++a)
+    for (std::size_t b = a + 1; b < na; ++b) {
+      const mission::Vec2 ca = plant.body_centre(a), cb = plant.body_centre(b);
+      const double gap = std::hypot(ca.x - cb.x, ca.y - cb.y) - m.agents[a].radius - m.agents[b].radius;
+      if (gap < min_body_gap_) {
+        min_body_gap_ = gap;
+        min_body_gap_time_ = now;
+      }
+      if (gap < 0) {
+        collided = true;
+        if (m.params.collisions && !reported_collision_)
+          violations_.push_back({now, "the bodies of " + m.agents[a].name + " and " + m.agents[b].name + " overlapped"});
+        reported_collision_ = reported_collision_ || m.params.collisions;
+      }
+    }
+  collision_steps_ += collided;
+}
+
+}  // namespace ltl2cbf::sim
