@@ -7,6 +7,7 @@ option(LTL2CBF_BUILD_COMPILER "Build the mission compiler and the ltl2cbf CLI" O
 option(LTL2CBF_BUILD_TESTS "Build the GoogleTest suite and benchmarks" OFF)
 option(LTL2CBF_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LTL2CBF_FUZZ "Build the libFuzzer harnesses (clang), everything instrumented" OFF)
+option(LTL2CBF_BUILD_PYTHON "Build the Python module (pybind11; not with sanitizers)" ON)
 
 if(LTL2CBF_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -31,8 +32,22 @@ if(LTL2CBF_BUILD_COMPILER)
   find_package(CLI11 2.1 REQUIRED)            # the command line
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # simulation figures
+  if(LTL2CBF_BUILD_PYTHON AND NOT LTL2CBF_SANITIZE AND NOT LTL2CBF_FUZZ)
+    # Debian's interpreter, the one python3-numpy and rps's packages are for
+    # (a pyenv or venv python3 earlier on PATH would lack them).
+    if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+      set(Python_EXECUTABLE /usr/bin/python3)
+    endif()
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+    find_package(pybind11 2.6 CONFIG REQUIRED)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the static libraries link into the module
+  endif()
   add_subdirectory(grammar)
   add_subdirectory(compiler)
+  if(LTL2CBF_BUILD_PYTHON AND NOT LTL2CBF_SANITIZE AND NOT LTL2CBF_FUZZ)
+    add_subdirectory(python)
+  endif()
 endif()
 
 if(LTL2CBF_BUILD_TESTS)

@@ -1,0 +1,131 @@
+"""ltl2cbf from Python: compile a mission, run its plan in an rps script.
+
+    import ltl2cbf
+    plan = ltl2cbf.compile("specs/paper.ltl", robotarium=True)   # or dt=0.033, gamma=2, ...
+    ctl = ltl2cbf.Executor(plan)
+    dxu, status = ctl.step_unicycle(r.get_poses())               # 3×N poses in, 2×N (v, ω) out
+
+Arrays use the Robotarium's layout: one column per agent (2×N points and
+inputs, 3×N poses). Errors in a mission or plan file raise ltl2cbf.Error with
+the located diagnostics (file:line:col: error: ... and a caret). Everything
+here calls the compiler library and the runtime (the _ltl2cbf extension);
+ltl2cbf.portable is the numpy-only executor for the real Robotarium.
+"""
+import enum
+import os
+
+import numpy as np
+
+from . import _ltl2cbf
+from ._ltl2cbf import Error, Plan
+
+__all__ = ["Error", "Plan", "Status", "Executor", "Monitor", "SimulationResult", "compile", "load", "simulate"]
+
+
+class Status(enum.IntEnum):
+    """What one control step did (the runtime's rt::StepStatus)."""
+    TRACKING = 0           # the QP was solved as stated
+    SWITCHED = 1           # the previous problem's goal was reached; the next one is active
+    REACH_RELAXED = 2      # the reach rows were relaxed (safety kept)
+    SAFETY_INFEASIBLE = 3  # no input satisfies even the relaxed rows; u = 0
+    STALLED = 4            # no progress for stall_time seconds
+    SAFETY_RELAXED = 5     # safety rows conflicted; least-violation recovery input
+    INVALID_INPUT = 6      # the state (or u_nom) is not finite; u = 0
+
+
+def _parameter_text(name, value):
+    if isinstance(value, bool):
+        return "1" if value else "0"
+    if isinstance(value, (int, float, np.integer, np.floating)):
+        return repr(float(value))
+    if isinstance(value, str):
+        return value
+    raise TypeError("parameter %s: expected a number, a bool or a word, not %s" % (name, type(value).__name__))
+
+
+def compile(path_or_text, robotarium=False, name="mission.ltl", **parameters):
+    """Compiles a mission into a proven Plan.
+
+    path_or_text: a .ltl file's path, or the mission's text (any string with a
+    newline). robotarium=True plans for Robotarium GRITSbots at 0.033 s (as
+    `ltl2cbf compile --robotarium`). Keyword parameters replace or add the
+    mission's `param` values (dt=0.033, gamma=2.0, formulation="paper",
+    collisions=False, ...), checked as the file's are. Raises ltl2cbf.Error.
+    """
+    overrides = {k: _parameter_text(k, v) for k, v in parameters.items()}
+    if isinstance(path_or_text, os.PathLike):
+        path_or_text = os.fspath(path_or_text)
+    if not isinstance(path_or_text, str):
+        raise TypeError("compile() takes a path or the mission's text, not %s" % type(path_or_text).__name__)
+    is_path = "\n" not in path_or_text
+    return _ltl2cbf.compile(path_or_text, is_path, path_or_text if is_path else name, robotarium, overrides)
+
+
+def load(plan_json_path):
+    """Reads a plan file (ltl2cbf compile -o plan.json) and proves it again. Raises ltl2cbf.Error."""
+    return _ltl2cbf.load(os.fspath(plan_json_path))
+
+
+class Executor:
+    """Runs a plan: the runtime's executor (Theorem 1's composite QP, the
+    invariance conditions (19), switching problems when Γ_j holds)."""
+
+    def __init__(self, plan, stall_time=10.0):
+        self.plan = plan
+        self._exec = _ltl2cbf.Executor(plan, stall_time)
+
+    def step(self, points, u_nom=None):
+        """One period at the controlled points (2×N): returns (u 2×N, Status)."""
+        u, status = self._exec.step(points, u_nom)
+        return u, Status(status)
+
+    def step_unicycle(self, poses):
+        """One period from poses (3×N, as rps's get_poses()): returns (dxu 2×N, Status),
+        (v, ω) for unicycles within the GRITSbots' wheel limits, (u_x, u_y) for single integrators."""
+        dxu, status = self._exec.step_unicycle(poses)
+        return dxu, Status(status)
+
+    @property
+    def problem(self):
+        """The active problem's index into plan.problems."""
+        return self._exec.problem
+
+    @property
+    def cycles_completed(self):
+        return self._exec.cycles_completed
+
+    @property
+    def time_in_problem(self):
+        return self._exec.time_in_problem
+
+    def reset(self):
+        """Back to the first problem."""
+        self._exec.reset()
+
+
+Monitor = _ltl2cbf.Monitor
+Monitor.__doc__ = """Checks a run as `ltl2cbf simulate` does, one observation at a time:
+observe(t, poses 3×N, problem) follows the trace through the formula's
+automaton, checks every safety literal of the active problem, bodies against
+the regions they must avoid and the workspace, and gaps between bodies;
+returns False when the observation added a violation (see .violations)."""
+
+
+class SimulationResult:
+    """What simulate() returns: samples as arrays (t: K, poses: K×3×N, h: K×P
+    in plan.propositions' order, problem: K, status: K as Status values),
+    cycles, time, stop_reason, violations [(t, text)], ok, stall_report."""
+
+    def __init__(self, fields):
+        self.__dict__.update(fields)
+        self.status = np.asarray(self.status)
+
+    def __repr__(self):
+        return "<SimulationResult %d cycles in %.2f s, %s, %d violations>" % (
+            self.cycles, self.time, self.stop_reason, len(self.violations))
+
+
+def simulate(plan, cycles=3, max_time=0.0, dt=0.0, substeps=10, stall_time=10.0):
+    """Closed-loop simulation as `ltl2cbf simulate` runs it (unicycles through
+    the Robotarium's projection, each period checked at `substeps` points)."""
+    return SimulationResult(_ltl2cbf.simulate(plan, cycles, max_time, dt, substeps, stall_time))

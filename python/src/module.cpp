@@ -1,0 +1,395 @@
+// The Python module's compiled part, ltl2cbf._ltl2cbf: a thin driver over the
+// driver API (ltl2cbf/driver.hpp), the runtime's Executor over a host plan,
+// the run monitor and the simulator. It converts between numpy arrays in the
+// Robotarium's layout (2×N points and inputs, 3×N poses) and the stacked
+// state, and turns diagnostics into exceptions; python/ltl2cbf/__init__.py
+// adds the Pythonic surface (IntEnum statuses, keyword overrides).
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ltl2cbf/driver.hpp"
+#include "ltl2cbf/emit/plan_summary.hpp"
+#include "ltl2cbf/plan/plan_file.hpp"
+#include "ltl2cbf/sim/host_plan.hpp"
+#include "ltl2cbf/sim/plant.hpp"
+#include "ltl2cbf/sim/run_monitor.hpp"
+#include "ltl2cbf/sim/simulate.hpp"
+#include "ltl2cbf_rt/executor.hpp"
+
+namespace py = pybind11;
+using namespace ltl2cbf;
+
+namespace {
+
+/// A compilation error: carries the located diagnostics' text.
+struct CompileError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// One compiled or loaded plan, shared by the executors and monitors made from it.
+struct PlanHandle {
+  driver::Compilation c;
+  std::unique_ptr<sim::HostPlan> host;
+  std::vector<std::string> warnings;
+
+  const mission::Mission& mission() const { return *c.mission; }
+  std::size_t agents() const { return c.mission->agents.size(); }
+};
+using PlanPtr = std::shared_ptr<PlanHandle>;
+
+PlanPtr finish(driver::Compilation c) {
+  if (!c.ok()) {
+    std::string text = format_diagnostics(c.diagnostics);
+    if (text.empty()) text = "error: the mission did not compile";
+    throw CompileError(text);
+  }
+  if (!sim::HostPlan::fits(*c.mission, *c.plan))
+    throw CompileError("error: the plan does not fit the runtime (more than 65535 propositions, or a constraint "
+                       "longer than 256 instructions)");
+  auto h = std::make_shared<PlanHandle>();
+  h->c = std::move(c);
+  for (const auto& d : h->c.diagnostics.all())
+    if (d.severity == Severity::Warning) {
+      std::ostringstream one;
+      format_diagnostic(one, d);
+      h->warnings.push_back(one.str());
+    }
+  h->host = std::make_unique<sim::HostPlan>(*h->c.mission, *h->c.plan, h->c.mission->params.dt);
+  return h;
+}
+
+PlanPtr compile(const std::string& text_or_path, bool is_path, const std::string& name, bool robotarium,
+                const std::map<std::string, std::string>& parameters) {
+  driver::CompileOptions options;
+  options.robotarium = robotarium;
+  options.parameters = parameters;
+  driver::Compilation c;
+  {
+    py::gil_scoped_release unlocked;
+    c = is_path ? driver::compile_mission_file(text_or_path, options)
+                : driver::compile_mission_text(name, text_or_path, options);
+  }
+  return finish(std::move(c));
+}
+
+PlanPtr load(const std::string& path) {
+  driver::Compilation c;
+  {
+    py::gil_scoped_release unlocked;
+    c = driver::load_plan_file(path);
+  }
+  return finish(std::move(c));
+}
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+/// A (rows × N) array, N the number of agents, into per-agent groups of `rows` values.
+std::vector<double> columns(const Array& a, py::ssize_t rows, std::size_t agents, const char* what) {
+  if (a.ndim() != 2 || a.shape(0) != rows || a.shape(1) != static_cast<py::ssize_t>(agents))
+    throw py::value_error(std::string(what) + " must be a " + std::to_string(rows) + "×" + std::to_string(agents) +
+                          " array (one column per agent, as rps's get_poses() gives), not of shape " +
+                          [&] {
+                            std::string s = "(";
+                            for (py::ssize_t k = 0; k < a.ndim(); ++k) s += (k ? ", " : "") + std::to_string(a.shape(k));
+                            return s + ")";
+                          }());
+  std::vector<double> out(static_cast<std::size_t>(rows) * agents);
+  auto v = a.unchecked<2>();
+  for (std::size_t i = 0; i < agents; ++i)
+    for (py::ssize_t r = 0; r < rows; ++r) out[static_cast<std::size_t>(rows) * i + static_cast<std::size_t>(r)] = v(r, static_cast<py::ssize_t>(i));
+  return out;
+}
+
+py::array_t<double> to_columns(const double* stacked, py::ssize_t rows, std::size_t agents) {
+  py::array_t<double> out({rows, static_cast<py::ssize_t>(agents)});
+  auto v = out.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < agents; ++i)
+    for (py::ssize_t r = 0; r < rows; ++r) v(r, static_cast<py::ssize_t>(i)) = stacked[static_cast<std::size_t>(rows) * i + static_cast<std::size_t>(r)];
+  return out;
+}
+
+std::size_t proposition_index(const PlanHandle& p, const std::string& name) {
+  const auto& props = p.mission().propositions;
+  for (std::size_t i = 0; i < props.size(); ++i)
+    if (props[i].name == name) return i;
+  std::string known;
+  for (const auto& q : props) known += (known.empty() ? "" : ", ") + q.name;
+  throw py::key_error("no proposition '" + name + "' in this plan; propositions: " + known);
+}
+
+py::list literals(const PlanHandle& p, const rt::Literal* l, std::size_t count) {
+  py::list out;
+  for (std::size_t k = 0; k < count; ++k) {
+    py::dict d;
+    d["proposition"] = p.mission().propositions[l[k].proposition].name;
+    d["sense"] = l[k].sense > 0;
+    d["implied"] = l[k].implied;
+    out.append(d);
+  }
+  return out;
+}
+
+py::list problems(const PlanHandle& p) {
+  py::list out;
+  const auto& host = *p.host;
+  for (std::size_t j = 0; j < host.num_problems(); ++j) {
+    const auto& pr = host.problem(j);
+    py::dict d;
+    d["index"] = j;
+    d["in_cycle"] = j >= host.first_cycle_problem();
+    d["goal"] = literals(p, pr.goal, pr.goal_count);   // Γ_j
+    d["safe"] = literals(p, pr.safe, pr.safe_count);   // Σ_j
+    d["time_bound"] = pr.time_bound;
+    d["reach_rate"] = pr.reach_rate;
+    py::list routes;
+    for (std::size_t k = 0; k < pr.route_count; ++k) {
+      py::dict r;
+      r["agent"] = p.mission().agents[pr.routes[k].agent].name;
+      r["required"] = pr.routes[k].required;
+      r["waypoints"] = to_columns(pr.routes[k].points, 2, pr.routes[k].count);
+      routes.append(r);
+    }
+    d["routes"] = routes;
+    out.append(d);
+  }
+  return out;
+}
+
+py::dict parameters(const mission::Mission& m) {
+  py::dict d;
+  const auto& p = m.params;
+  d["gamma"] = p.gamma;
+  d["rho"] = p.rho;
+  d["epsilon"] = p.epsilon;
+  d["alpha"] = p.alpha;
+  d["dt"] = p.dt;
+  d["formulation"] = p.formulation == mission::Formulation::Paper ? "paper" : "distance";
+  d["visit_margin"] = p.visit_margin;
+  d["collision_margin"] = p.collision_margin;
+  d["collisions"] = p.collisions;
+  d["routes"] = p.plans_routes();
+  d["route_clearance"] = p.route_clearance;
+  return d;
+}
+
+class Executor {
+ public:
+  Executor(PlanPtr plan, double stall_time) : plan_(std::move(plan)), exec_(*plan_->host, options(stall_time)) {
+    u_.resize(plan_->host->state_dim());
+  }
+  py::tuple step(const Array& points, const std::optional<Array>& u_nom) {
+    const std::size_t n = plan_->agents();
+    const std::vector<double> x = columns(points, 2, n, "points");
+    std::vector<double> nominal;
+    if (u_nom) nominal = columns(*u_nom, 2, n, "u_nom");
+    const rt::StepStatus s = exec_.step(x.data(), u_.data(), u_nom ? nominal.data() : nullptr);
+    return py::make_tuple(to_columns(u_.data(), 2, n), static_cast<int>(s));
+  }
+  py::tuple step_unicycle(const Array& poses) {
+    const std::size_t n = plan_->agents();
+    const std::vector<double> x = columns(poses, 3, n, "poses");
+    const rt::StepStatus s = exec_.step_unicycle(x.data(), u_.data());
+    return py::make_tuple(to_columns(u_.data(), 2, n), static_cast<int>(s));
+  }
+  std::size_t problem() const { return exec_.problem(); }
+  std::size_t cycles_completed() const { return exec_.cycles_completed(); }
+  double time_in_problem() const { return exec_.time_in_problem(); }
+  void reset() { exec_.reset(); }
+
+ private:
+  static rt::ExecutorOptions options(double stall_time) {
+    rt::ExecutorOptions o;
+    o.stall_time = stall_time;
+    return o;
+  }
+  PlanPtr plan_;
+  rt::Executor<sim::HostPlan> exec_;
+  std::vector<double> u_;
+};
+
+class Monitor {
+ public:
+  explicit Monitor(PlanPtr plan)
+      : plan_(std::move(plan)), plant_(plan_->mission()), watch_(plan_->mission(), *plan_->host, *plan_->c.automaton) {}
+  /// Poses 3×N (x, y, θ), or points 2×N when every agent is a single integrator.
+  bool observe(double t, const Array& poses, std::size_t problem) {
+    const std::size_t n = plan_->agents();
+    if (problem >= plan_->host->num_problems())
+      throw py::value_error("problem " + std::to_string(problem) + " does not exist; the plan has " +
+                            std::to_string(plan_->host->num_problems()));
+    std::vector<double> p(3 * n, 0.0);
+    if (poses.ndim() == 2 && poses.shape(0) == 2) {
+      for (const auto& a : plan_->mission().agents)
+        if (a.dynamics == mission::Dynamics::Unicycle)
+          throw py::value_error("agent " + a.name + " is a unicycle: observe poses (3×N), not points");
+      const auto xy = columns(poses, 2, n, "points");
+      for (std::size_t i = 0; i < n; ++i) p[3 * i] = xy[2 * i], p[3 * i + 1] = xy[2 * i + 1];
+    } else {
+      p = columns(poses, 3, n, "poses");
+    }
+    plant_.set_poses(p.data());
+    const std::size_t before = watch_.violations().size();
+    watch_.observe(t, plant_, problem);
+    return watch_.violations().size() == before;
+  }
+  py::list violations() const {
+    py::list out;
+    for (const auto& v : watch_.violations()) out.append(py::make_tuple(v.t, v.what));
+    return out;
+  }
+  bool ok() const { return watch_.violations().empty(); }
+  bool trace_in_automaton() const { return watch_.trace_in_automaton(); }
+  py::array_t<double> h() const { return py::array_t<double>(watch_.h().size(), watch_.h().data()); }
+  py::array_t<double> min_h() const { return py::array_t<double>(watch_.min_h().size(), watch_.min_h().data()); }
+  py::array_t<double> max_h() const { return py::array_t<double>(watch_.max_h().size(), watch_.max_h().data()); }
+  double min_body_gap() const { return watch_.min_body_gap(); }
+  std::vector<std::uint64_t> trace() const { return watch_.trace(); }
+
+ private:
+  PlanPtr plan_;
+  sim::Plant plant_;
+  sim::RunMonitor watch_;
+};
+
+py::dict simulate(const PlanPtr& plan, std::size_t cycles, double max_time, double dt, int substeps, double stall_time) {
+  sim::SimulationOptions o;
+  o.cycles = cycles;
+  o.max_time = max_time;
+  o.dt = dt;
+  o.substeps = substeps;
+  o.executor.stall_time = stall_time;
+  if (plan->c.input == driver::Compilation::Input::Mission) o.source = plan->c.source.get();
+  sim::SimulationResult r;
+  {
+    py::gil_scoped_release unlocked;
+    r = sim::simulate(plan->mission(), *plan->c.plan, *plan->c.automaton, o);
+  }
+  const std::size_t n = plan->agents(), k = r.samples.size(), np = plan->mission().propositions.size();
+  py::array_t<double> t(static_cast<py::ssize_t>(k)), poses({static_cast<py::ssize_t>(k), py::ssize_t{3}, static_cast<py::ssize_t>(n)}),
+      h({static_cast<py::ssize_t>(k), static_cast<py::ssize_t>(np)});
+  py::array_t<long> problem(static_cast<py::ssize_t>(k)), status(static_cast<py::ssize_t>(k));
+  auto tv = t.mutable_unchecked<1>();
+  auto pv = poses.mutable_unchecked<3>();
+  auto hv = h.mutable_unchecked<2>();
+  auto prv = problem.mutable_unchecked<1>();
+  auto sv = status.mutable_unchecked<1>();
+  for (std::size_t s = 0; s < k; ++s) {
+    const auto& sample = r.samples[s];
+    const auto ss = static_cast<py::ssize_t>(s);
+    tv(ss) = sample.t;
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto ii = static_cast<py::ssize_t>(i);
+      pv(ss, 0, ii) = sample.pose[at++];
+      pv(ss, 1, ii) = sample.pose[at++];
+      pv(ss, 2, ii) = plan->mission().agents[i].dynamics == mission::Dynamics::Unicycle ? sample.pose[at++] : 0.0;
+    }
+    for (std::size_t i = 0; i < np; ++i) hv(ss, static_cast<py::ssize_t>(i)) = sample.h[i];
+    prv(ss) = static_cast<long>(sample.problem);
+    sv(ss) = static_cast<long>(sample.status);
+  }
+  py::dict d;
+  d["t"] = t;
+  d["poses"] = poses;
+  d["h"] = h;
+  d["problem"] = problem;
+  d["status"] = status;
+  d["cycles"] = r.cycles;
+  d["time"] = r.time;
+  d["steps"] = r.steps;
+  d["stop_reason"] = sim::to_string(r.stop_reason);
+  py::list violations;
+  for (const auto& v : r.violations) violations.append(py::make_tuple(v.t, v.what));
+  d["violations"] = violations;
+  d["ok"] = r.ok();
+  d["stall_report"] = r.stall_report;
+  d["min_h"] = py::array_t<double>(r.min_h.size(), r.min_h.data());
+  d["max_h"] = py::array_t<double>(r.max_h.size(), r.max_h.data());
+  d["min_body_gap"] = r.min_body_gap;
+  d["actuator_exceedances"] = r.actuator_exceedances;
+  d["trace"] = r.trace;
+  d["trace_times"] = r.trace_times;
+  return d;
+}
+
+template <class T>
+std::vector<std::string> names(const std::vector<T>& items) {
+  std::vector<std::string> out;
+  for (const auto& i : items) out.push_back(i.name);
+  return out;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_ltl2cbf, m) {
+  m.doc() = "ltl2cbf's compiled part (import ltl2cbf instead)";
+  py::register_exception<CompileError>(m, "Error", PyExc_ValueError);
+  m.def("compile", &compile, py::arg("text_or_path"), py::arg("is_path"), py::arg("name"), py::arg("robotarium"),
+        py::arg("parameters"));
+  m.def("load", &load, py::arg("path"));
+  py::class_<PlanHandle, PlanPtr>(m, "Plan")
+      .def_property_readonly("name", [](const PlanHandle& p) { return p.mission().name; })
+      .def_property_readonly("formula", [](const PlanHandle& p) { return p.mission().formula_text; })
+      .def_property_readonly("agents", [](const PlanHandle& p) { return names(p.mission().agents); })
+      .def_property_readonly("regions", [](const PlanHandle& p) { return names(p.mission().regions); })
+      .def_property_readonly("constraints", [](const PlanHandle& p) { return names(p.mission().constraints); })
+      .def_property_readonly("propositions", [](const PlanHandle& p) { return p.c.proposition_names(); })
+      .def_property_readonly("parameters", [](const PlanHandle& p) { return parameters(p.mission()); })
+      .def_property_readonly("dt", [](const PlanHandle& p) { return p.mission().params.dt; })
+      .def_property_readonly("problems", &problems)
+      .def_property_readonly("first_cycle_problem", [](const PlanHandle& p) { return p.host->first_cycle_problem(); })
+      .def_property_readonly("warnings", [](const PlanHandle& p) { return p.warnings; })
+      .def_property_readonly("dynamics", [](const PlanHandle& p) {
+        std::vector<std::string> out;
+        for (const auto& a : p.mission().agents)
+          out.push_back(a.dynamics == mission::Dynamics::Unicycle ? "unicycle" : "single_integrator");
+        return out;
+      })
+      .def("value", [](const PlanHandle& p, const std::string& name, const Array& points) {
+        const auto x = columns(points, 2, p.agents(), "points");
+        return p.host->value(proposition_index(p, name), x.data());
+      }, py::arg("name"), py::arg("points"))
+      .def("initial_poses", [](const PlanHandle& p) {
+        std::vector<double> poses;
+        for (const auto& a : p.mission().agents) {
+          poses.push_back(a.start.x);
+          poses.push_back(a.start.y);
+          poses.push_back(a.dynamics == mission::Dynamics::Unicycle ? a.heading : 0.0);
+        }
+        return to_columns(poses.data(), 3, p.agents());
+      })
+      .def("to_json", [](const PlanHandle& p) { return plan::write_plan_json(p.mission(), *p.c.plan); })
+      .def("summary", [](const PlanHandle& p) {
+        std::ostringstream out;
+        emit::write_plan_summary(out, p.mission(), *p.c.plan);
+        return out.str();
+      });
+  py::class_<Executor>(m, "Executor")
+      .def(py::init<PlanPtr, double>(), py::arg("plan"), py::arg("stall_time") = 10.0)
+      .def("step", &Executor::step, py::arg("points"), py::arg("u_nom") = py::none())
+      .def("step_unicycle", &Executor::step_unicycle, py::arg("poses"))
+      .def_property_readonly("problem", &Executor::problem)
+      .def_property_readonly("cycles_completed", &Executor::cycles_completed)
+      .def_property_readonly("time_in_problem", &Executor::time_in_problem)
+      .def("reset", &Executor::reset);
+  py::class_<Monitor>(m, "Monitor")
+      .def(py::init<PlanPtr>(), py::arg("plan"))
+      .def("observe", &Monitor::observe, py::arg("t"), py::arg("poses"), py::arg("problem"))
+      .def_property_readonly("violations", &Monitor::violations)
+      .def_property_readonly("ok", &Monitor::ok)
+      .def_property_readonly("trace_in_automaton", &Monitor::trace_in_automaton)
+      .def_property_readonly("h", &Monitor::h)
+      .def_property_readonly("min_h", &Monitor::min_h)
+      .def_property_readonly("max_h", &Monitor::max_h)
+      .def_property_readonly("min_body_gap", &Monitor::min_body_gap)
+      .def_property_readonly("trace", &Monitor::trace);
+  m.def("simulate", &simulate, py::arg("plan"), py::arg("cycles"), py::arg("max_time"), py::arg("dt"),
+        py::arg("substeps"), py::arg("stall_time"));
+}
