@@ -15,7 +15,8 @@ packages=(
   libgtest-dev            # tests/
   libbenchmark-dev        # tests/bench/
   clang libclang-rt-14-dev   # tests/fuzz/ (libFuzzer), the sanitizer runtimes
-  python3-numpy python3-scipy python3-matplotlib   # tests/robotarium/: the Robotarium's simulator (rps)
+  python3-numpy python3-scipy python3-matplotlib python3-cvxopt   # tests/robotarium/: the Robotarium's simulator (rps)
+  python3-dev pybind11-dev python3-pytest   # python/: the module ltl2cbf, tests/python/
 )
 
 missing=()

@@ -105,3 +105,16 @@ else()
   message(WARNING "the Robotarium simulator (rps) is not at ${LTL2CBF_RPS_DIR}: the Rps.* tests are not defined "
                   "(set LTL2CBF_RPS_DIR)")
 endif()
+
+# The Python module and the portable executor (pytest, Debian's python3-pytest),
+# with the built module first on the path; the rps examples skip with a
+# message when rps is absent.
+if(TARGET _ltl2cbf)
+  foreach(file test_module test_portable test_robotarium_examples)
+    add_test(NAME Python.${file}
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/${file}.py
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(Python.${file} PROPERTIES TIMEOUT 900
+      ENVIRONMENT "PYTHONPATH=${LTL2CBF_PYTHON_DIR};LTL2CBF_RPS_DIR=${LTL2CBF_RPS_DIR};MPLBACKEND=Agg")
+  endforeach()
+endif()

@@ -25,5 +25,7 @@ int report(const Diagnostics& diagnostics);
 bool write_output(const std::string& path, const std::string& text);
 /// An error without a location, as "ltl2cbf: error: ..."; returns 1.
 int fail(const std::string& message);
+/// Registers `--robotarium` and `--param NAME=VALUE` (repeatable) into `options`.
+void add_compile_options(CLI::App* command, driver::CompileOptions& options);
 
 }  // namespace ltl2cbf::cli

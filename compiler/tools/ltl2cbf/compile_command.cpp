@@ -12,6 +12,7 @@ namespace {
 
 struct Options {
   std::string input, output, cpp_dir, dot;
+  driver::CompileOptions compile;
 };
 
 }  // namespace
@@ -25,8 +26,9 @@ Command add_compile(CLI::App& app) {
   cmd->add_option("--emit-cpp", o->cpp_dir, "write plan_config.hpp and plan_data.hpp (C++17, for the runtime) into DIR")
       ->type_name("DIR");
   cmd->add_option("--dot", o->dot, "write the Büchi automaton as Graphviz, the chosen lasso in bold")->type_name("FILE");
+  add_compile_options(cmd, o->compile);
   return [o]() {
-    const driver::Compilation c = driver::compile_mission_file(o->input);
+    const driver::Compilation c = driver::compile_mission_file(o->input, o->compile);
     if (report(c.diagnostics) || !c.ok()) return 1;
     if (!write_output(o->output, plan::write_plan_json(*c.mission, *c.plan))) return 1;
     if (!o->cpp_dir.empty()) {

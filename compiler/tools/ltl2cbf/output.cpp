@@ -42,4 +42,27 @@ bool write_output(const std::string& path, const std::string& text) {
   return true;
 }
 
+void add_compile_options(CLI::App* cmd, driver::CompileOptions& options) {
+  cmd->add_flag("--robotarium", options.robotarium,
+                "plan for the Robotarium: every agent a GRITSbot unicycle (0.2 m/s, its wheel limits and body) at "
+                "0.033 s");
+  cmd->add_option_function<std::vector<std::string>>(
+         "--param",
+         [&options](const std::vector<std::string>& items) {
+           for (const std::string& item : items) {
+             const auto eq = item.find('=');
+             options.parameters[item.substr(0, eq)] = eq == std::string::npos ? std::string() : item.substr(eq + 1);
+           }
+         },
+         "set a mission parameter, replacing the file's (e.g. --param dt=0.033 --param formulation=distance)")
+      ->type_name("NAME=VALUE")
+      ->check(CLI::Validator(
+          [](std::string& s) {
+            const auto eq = s.find('=');
+            return eq == std::string::npos || eq == 0 || eq + 1 == s.size() ? "expected NAME=VALUE, not '" + s + "'"
+                                                                             : std::string();
+          },
+          ""));
+}
+
 }  // namespace ltl2cbf::cli

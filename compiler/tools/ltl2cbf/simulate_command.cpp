@@ -17,7 +17,7 @@ struct Options {
   std::string input, csv, figures;
   int cycles = 3, substeps = 10;
   double time = 0, dt = 0;
-  bool robotarium = false;
+  driver::CompileOptions compile;
 };
 
 }  // namespace
@@ -54,9 +54,7 @@ Command add_simulate(CLI::App& app) {
       ->type_name("DT")
       ->check(kNumber)
       ->check(CLI::Range(1e-5, 10.0));
-  cmd->add_flag("--robotarium", o->robotarium,
-                "plan and run for the Robotarium: every agent a GRITSbot unicycle (0.2 m/s, its wheel limits and "
-                "body) at 0.033 s");
+  add_compile_options(cmd, o->compile);
   cmd->add_option("--substeps", o->substeps, "plant steps per control period, each checked (default 10)")
       ->type_name("K")
       ->check(kWholeNumber)
@@ -65,12 +63,10 @@ Command add_simulate(CLI::App& app) {
   cmd->add_option("--figures", o->figures, "P_trajectories.{svg,png} (Fig. 1) and P_barriers.{svg,png} (Fig. 2)")
       ->type_name("P");
   return [o]() {
-    driver::CompileOptions compile;
-    compile.robotarium = o->robotarium;
-    const driver::Compilation c = driver::open_file(o->input, compile);
+    const driver::Compilation c = driver::open_file(o->input, o->compile);
     if (report(c.diagnostics) || !c.ok()) return 1;
-    if (o->robotarium && c.input == driver::Compilation::Input::PlanFile)
-      return fail("--robotarium plans for GRITSbots: give it the mission file, not a compiled plan");
+    if ((o->compile.robotarium || !o->compile.parameters.empty()) && c.input == driver::Compilation::Input::PlanFile)
+      return fail("--robotarium and --param change the mission: give it the mission file, not a compiled plan");
     const mission::Mission& m = *c.mission;
     if (!sim::HostPlan::fits(m, *c.plan))
       return fail("the mission exceeds the simulator's capacities (65535 propositions; 256 instructions per constraint)");

@@ -1,0 +1,151 @@
+"""The compiled module: compile, load, Plan, Executor, Monitor, simulate."""
+import json
+
+import numpy as np
+import pytest
+
+import ltl2cbf
+from conftest import spec
+
+
+@pytest.fixture(scope="module")
+def paper():
+    return ltl2cbf.compile(spec("paper.ltl"))
+
+
+@pytest.fixture(scope="module")
+def gritsbots():
+    return ltl2cbf.compile(spec("paper_unicycles.ltl"))
+
+
+def test_plan_names_and_problems(paper):
+    assert paper.name == "paper"
+    assert paper.agents == ["r1", "r2"]
+    assert paper.regions == ["A", "B", "C", "O"]
+    assert paper.constraints == ["link"]
+    assert paper.propositions == ["r1.A", "r2.B", "r1.C", "r2.C", "link", "r1.O", "r2.O"]
+    assert paper.dynamics == ["single_integrator"] * 2
+    problems = paper.problems
+    assert [p["in_cycle"] for p in problems] == [False, True, True]
+    assert [g["proposition"] for g in problems[0]["goal"]] == ["r1.A", "r2.B"]
+    assert {(s["proposition"], s["sense"]) for s in problems[0]["safe"]} == {("link", True), ("r1.O", False),
+                                                                            ("r2.O", False)}
+    assert all(p["time_bound"] > 0 and p["reach_rate"] > 0 for p in problems)
+    assert paper.parameters["formulation"] == "paper"
+
+
+def test_values_and_initial_poses(paper):
+    poses = paper.initial_poses()
+    assert poses.shape == (3, 2)
+    np.testing.assert_allclose(poses[:2], [[-1.3, -1.0], [-0.5, -0.6]])
+    # Connectivity at the start: (−1.0 + 0.8)² + 0.2 − (0.3² + 0.1²) = 0.14; A's centre has h = 1.
+    assert paper.value("link", poses[:2]) == pytest.approx(0.14, abs=1e-12)
+    assert paper.value("r1.A", np.array([[0.9, 0.0], [0.7, 0.0]])) == pytest.approx(1.0, abs=1e-12)
+    with pytest.raises(KeyError, match="no proposition 'r3.A'"):
+        paper.value("r3.A", poses[:2])
+    with pytest.raises(ValueError, match="2×2 array"):
+        paper.value("link", np.zeros(4))
+
+
+def test_compile_text_and_overrides():
+    text = open(spec("paper.ltl")).read()
+    plan = ltl2cbf.compile(text, dt=0.033, formulation="distance", collisions=False)
+    assert plan.dt == 0.033
+    assert plan.parameters["formulation"] == "distance"
+    assert plan.parameters["collisions"] is False
+    assert ltl2cbf.compile(spec("paper.ltl"), robotarium=True).dynamics == ["unicycle"] * 2
+
+
+def test_errors_carry_the_located_diagnostic():
+    with pytest.raises(ltl2cbf.Error) as e:
+        ltl2cbf.compile(spec("paper.ltl"), dt=-1)
+    assert "paper.ltl:8:12: error: dt must be positive, not -1" in str(e.value)
+    assert "^~~~" in str(e.value)  # the caret under the value
+    with pytest.raises(ltl2cbf.Error, match=r"mission.ltl:3:9: error: unknown atomic proposition .r1.Nowhere."):
+        ltl2cbf.compile("workspace [-1, 1] x [-1, 1]\nagent r1 single_integrator at (0, 0)\nspec: F r1.Nowhere\n")
+    with pytest.raises(ltl2cbf.Error, match="unknown parameter 'speed'"):
+        ltl2cbf.compile(spec("paper.ltl"), speed=1)
+    with pytest.raises(ltl2cbf.Error, match="cannot read 'no/such.ltl': no such file"):
+        ltl2cbf.compile("no/such.ltl")
+    with pytest.raises(TypeError):
+        ltl2cbf.compile(spec("paper.ltl"), dt=[1])
+    assert issubclass(ltl2cbf.Error, ValueError)
+
+
+def test_to_json_and_load_round_trip(paper, tmp_path):
+    text = paper.to_json()
+    assert json.loads(text)["schema"] == "ltl2cbf-plan"
+    path = tmp_path / "plan.json"
+    path.write_text(text)
+    loaded = ltl2cbf.load(path)
+    assert loaded.to_json() == text
+    assert loaded.propositions == paper.propositions
+    edited = json.loads(text)
+    edited["problems"]["cycle"][0]["safe"] = []  # some trace could now leave the connectivity set
+    path.write_text(json.dumps(edited))
+    with pytest.raises(ltl2cbf.Error, match="does not prove its formula"):
+        ltl2cbf.load(path)
+    assert "problem" in paper.summary().lower()
+
+
+def test_executor_steps_points_and_unicycles(paper, gritsbots):
+    ctl = ltl2cbf.Executor(paper)
+    u, status = ctl.step(paper.initial_poses()[:2])
+    assert u.shape == (2, 2) and isinstance(status, ltl2cbf.Status) and status == ltl2cbf.Status.TRACKING
+    u_nom = np.array([[0.1, 0.0], [0.0, 0.1]])
+    u2, _ = ctl.step(paper.initial_poses()[:2], u_nom)
+    assert not np.allclose(u, u2)
+    bad = paper.initial_poses()[:2].copy()
+    bad[0, 1] = np.nan
+    u, status = ctl.step(bad)
+    assert status == ltl2cbf.Status.INVALID_INPUT and not u.any()
+    with pytest.raises(ValueError, match="points must be a 2×2 array"):
+        ctl.step(np.zeros((3, 2)))
+    g = ltl2cbf.Executor(gritsbots)
+    dxu, status = g.step_unicycle(gritsbots.initial_poses())
+    assert dxu.shape == (2, 2)
+    # Within the GRITSbots' wheel limits: |v ± ω·L/2| / r ≤ 0.2 / 0.016.
+    assert np.all(np.abs(dxu[0]) + np.abs(dxu[1]) * 0.055 <= 0.2 + 1e-12)
+    assert g.problem == 0 and g.cycles_completed == 0
+
+
+def test_executor_runs_cycles_and_resets(gritsbots):
+    ctl = ltl2cbf.Executor(gritsbots)
+    poses = gritsbots.initial_poses()
+    dt = gritsbots.dt
+    for _ in range(3000):
+        dxu, _ = ctl.step_unicycle(poses)
+        poses = poses + dt * np.vstack([dxu[0] * np.cos(poses[2]), dxu[0] * np.sin(poses[2]), dxu[1]])
+        if ctl.cycles_completed >= 2:
+            break
+    assert ctl.cycles_completed >= 2
+    ctl.reset()
+    assert ctl.problem == 0 and ctl.cycles_completed == 0
+
+
+def test_simulate_returns_arrays(gritsbots):
+    r = ltl2cbf.simulate(gritsbots, cycles=2)
+    assert r.ok and r.cycles == 2 and r.stop_reason == "cycles_completed"
+    k = len(r.t)
+    assert r.poses.shape == (k, 3, 2) and r.h.shape == (k, 7) and r.problem.shape == (k,)
+    assert r.h[:, 4].min() >= 0 and r.h[:, 5:].max() < 0  # link kept, O never entered
+    assert r.min_h[4] >= 0 and r.actuator_exceedances == 0
+    assert set(np.unique(r.status)) <= {int(s) for s in ltl2cbf.Status}
+
+
+def test_monitor_agrees_with_simulate_and_catches_violations(gritsbots):
+    r = ltl2cbf.simulate(gritsbots, cycles=1, substeps=1)
+    mon = ltl2cbf.Monitor(gritsbots)
+    for t, poses, problem in zip(r.t, r.poses, r.problem):
+        assert mon.observe(t, poses, int(problem))
+    assert mon.ok and mon.trace_in_automaton and not mon.violations
+    np.testing.assert_allclose(mon.h, r.h[-1], atol=1e-12)
+    assert mon.min_body_gap > 0
+    inside_o = np.array([[0.25, -1.0], [0.0, -0.6], [0.0, 0.0]])
+    assert not mon.observe(r.t[-1] + 0.033, inside_o, int(r.problem[-1]))
+    text = " ".join(v for _, v in mon.violations)
+    assert "!r1.O was required" in text and "overlapped region O" in text
+    with pytest.raises(ValueError, match="does not exist"):
+        mon.observe(0.0, inside_o, 99)
+    with pytest.raises(ValueError, match="is a unicycle"):
+        mon.observe(0.0, inside_o[:2], 0)
