@@ -50,6 +50,32 @@ if(LTL2CBF_BUILD_COMPILER)
   endif()
 endif()
 
+# The package: `cmake --install build --prefix P` installs the CLI, the
+# runtime's headers, the compiler library (with the grammar and simulator
+# libraries it needs) and a package config, so that find_package(ltl2cbf)
+# gives ltl2cbf::runtime (header-only, Eigen only), ltl2cbf::compiler and
+# ltl2cbf::sim.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY runtime/include/ltl2cbf_rt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(ltl2cbf_exported ltl2cbf_runtime)
+if(LTL2CBF_BUILD_COMPILER)
+  install(DIRECTORY compiler/include/ltl2cbf grammar/include/ltl2cbf DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+          PATTERN figures EXCLUDE)  # the figures (Cairo) stay inside the CLI
+  install(TARGETS ltl2cbf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  list(APPEND ltl2cbf_exported ltl2cbf_grammar ltl2cbf_compiler ltl2cbf_sim)
+endif()
+install(TARGETS ${ltl2cbf_exported} EXPORT ltl2cbfTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(ltl2cbf_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/ltl2cbf)
+install(EXPORT ltl2cbfTargets NAMESPACE ltl2cbf:: DESTINATION ${ltl2cbf_cmake_dir})
+set(LTL2CBF_WITH_COMPILER ${LTL2CBF_BUILD_COMPILER})
+configure_package_config_file(cmake/ltl2cbfConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/ltl2cbfConfig.cmake
+                              INSTALL_DESTINATION ${ltl2cbf_cmake_dir})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ltl2cbfConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ltl2cbfConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ltl2cbfConfigVersion.cmake
+        DESTINATION ${ltl2cbf_cmake_dir})
+
 if(LTL2CBF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -32,7 +32,9 @@ add_library(ltl2cbf_compiler STATIC
   src/driver/driver.cpp
 )
 add_library(ltl2cbf::compiler ALIAS ltl2cbf_compiler)
-target_include_directories(ltl2cbf_compiler PUBLIC include)
+target_include_directories(ltl2cbf_compiler PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                   $<INSTALL_INTERFACE:include>)
+set_target_properties(ltl2cbf_compiler PROPERTIES EXPORT_NAME compiler)
 target_compile_features(ltl2cbf_compiler PUBLIC cxx_std_20)
 find_package(Threads REQUIRED)
 target_link_libraries(ltl2cbf_compiler PUBLIC ltl2cbf::grammar ltl2cbf::runtime Threads::Threads
@@ -48,6 +50,7 @@ endif()
 add_library(ltl2cbf_sim STATIC src/sim/plant.cpp src/sim/monitor.cpp src/sim/run_monitor.cpp src/sim/host_plan.cpp src/sim/simulate.cpp
   src/sim/report.cpp)
 add_library(ltl2cbf::sim ALIAS ltl2cbf_sim)
+set_target_properties(ltl2cbf_sim PROPERTIES EXPORT_NAME sim)
 target_link_libraries(ltl2cbf_sim PUBLIC ltl2cbf::compiler ltl2cbf::runtime)
 target_compile_options(ltl2cbf_sim PRIVATE -Wall -Wextra)
 

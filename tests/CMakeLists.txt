@@ -118,3 +118,11 @@ if(TARGET _ltl2cbf)
       ENVIRONMENT "PYTHONPATH=${LTL2CBF_PYTHON_DIR};LTL2CBF_RPS_DIR=${LTL2CBF_RPS_DIR};MPLBACKEND=Agg")
   endforeach()
 endif()
+
+# The CMake package: install, then find_package(ltl2cbf) from a consumer project.
+if(NOT LTL2CBF_SANITIZE)
+  add_test(NAME Package.InstallAndFindPackage
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/consume.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+                   ${PROJECT_BINARY_DIR}/package_check)
+  set_tests_properties(Package.InstallAndFindPackage PROPERTIES TIMEOUT 900)
+endif()
