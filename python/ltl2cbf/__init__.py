@@ -13,6 +13,7 @@ ltl2cbf.portable is the numpy-only executor for the real Robotarium.
 """
 import enum
 import os
+import warnings
 
 import numpy as np
 
@@ -73,6 +74,8 @@ class Executor:
     def __init__(self, plan, stall_time=10.0):
         self.plan = plan
         self._exec = _ltl2cbf.Executor(plan, stall_time)
+        self._points = [a for a, d in zip(plan.agents, plan.dynamics) if d != "unicycle"]
+        self._warned = False
 
     def step(self, points, u_nom=None):
         """One period at the controlled points (2×N): returns (u 2×N, Status)."""
@@ -82,6 +85,11 @@ class Executor:
     def step_unicycle(self, poses):
         """One period from poses (3×N, as rps's get_poses()): returns (dxu 2×N, Status),
         (v, ω) for unicycles within the GRITSbots' wheel limits, (u_x, u_y) for single integrators."""
+        if self._points and not self._warned:
+            self._warned = True
+            warnings.warn("agents %s are single integrators: their columns of dxu are (u_x, u_y), not (v, ω); "
+                          "for Robotarium GRITSbots compile with robotarium=True" % ", ".join(self._points),
+                          stacklevel=2)
         dxu, status = self._exec.step_unicycle(poses)
         return dxu, Status(status)
 

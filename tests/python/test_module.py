@@ -109,6 +109,14 @@ def test_executor_steps_points_and_unicycles(paper, gritsbots):
     assert g.problem == 0 and g.cycles_completed == 0
 
 
+def test_unicycle_steps_of_single_integrators_warn(paper):
+    ctl = ltl2cbf.Executor(paper)
+    with pytest.warns(UserWarning, match="r1, r2 are single integrators.*robotarium=True"):
+        dxu, _ = ctl.step_unicycle(paper.initial_poses())
+    u, _ = ltl2cbf.Executor(paper).step(paper.initial_poses()[:2])
+    np.testing.assert_allclose(dxu, u)  # (u_x, u_y), as documented
+
+
 def test_executor_runs_cycles_and_resets(gritsbots):
     ctl = ltl2cbf.Executor(gritsbots)
     poses = gritsbots.initial_poses()

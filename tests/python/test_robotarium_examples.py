@@ -82,3 +82,9 @@ def test_portable_submission_in_rps(rps, tmp_path):
     finally:
         sys.path.remove(str(tmp_path))
     check_run(g, poses, printed)
+
+
+def test_readme_shows_the_module_script_as_it_is():
+    script = open(os.path.join(ROOT, "examples", "robotarium", "paper_module.py")).read()
+    code = script.split('"""', 2)[2].strip()
+    assert code in open(os.path.join(ROOT, "README.md")).read()
