@@ -318,6 +318,9 @@ class _Agent:
             raise PlanError("at %s: no \"clearance_radius\": the plan was written by an older ltl2cbf; compile it "
                             "again" % path)
         self.clearance_radius = float(j["clearance_radius"])
+        if not (self.projection_distance > 0 and self.radius >= 0 and self.clearance_radius >= 0
+                and all(math.isfinite(v) for v in self.start + [self.heading, self.max_speed])):
+            raise PlanError("at %s: a size is out of range" % path)
 
 
 class _Literal:
@@ -356,9 +359,18 @@ class PortableExecutor:
             return cls(json.load(f), **kwargs)
 
     def __init__(self, plan, stall_time=10.0):
-        """plan: the plan file's JSON (a dict, or its text)."""
-        if isinstance(plan, str):
-            plan = json.loads(plan)
+        """plan: the plan file's JSON (a dict, or its text). Raises PlanError when it cannot be run."""
+        try:
+            if isinstance(plan, str):
+                plan = json.loads(plan)
+            self._read(plan, stall_time)
+        except PlanError:
+            raise
+        except (KeyError, TypeError, ValueError, IndexError, AttributeError, ZeroDivisionError) as e:
+            raise PlanError("not a plan this executor can run (%s: %s); compile it again with ltl2cbf"
+                            % (type(e).__name__, e)) from None
+
+    def _read(self, plan, stall_time):
         if not isinstance(plan, dict) or plan.get("schema") != "ltl2cbf-plan":
             raise PlanError("at /schema: not an ltl2cbf plan file")
         if plan.get("version") != 4:
@@ -372,6 +384,10 @@ class PortableExecutor:
         self.collision_margin = float(prm["collision_margin"])
         self.collisions = bool(prm["collisions"])
         self.stall_time = stall_time
+        for name, ok in (("gamma", self.gamma > 0), ("rho", 0 <= self.rho < 1), ("alpha", self.alpha > 0),
+                         ("dt", self.dt > 0), ("collision_margin", self.collision_margin >= 0)):
+            if not ok:  # also NaN
+                raise PlanError("at /mission/parameters/%s: out of range" % name)
         self.workspace = (float(m["workspace"]["x"][0]), float(m["workspace"]["x"][1]),
                           float(m["workspace"]["y"][0]), float(m["workspace"]["y"][1]))
         self.agents = [_Agent(a, "/mission/agents/%d" % k) for k, a in enumerate(m["agents"])]

@@ -131,3 +131,26 @@ def test_plans_it_cannot_run_are_refused_with_the_path():
         ctl.step_unicycle(np.zeros((2, 2)))
     u, status = ctl.step(np.full((2, 2), np.inf))
     assert status == portable.Status.INVALID_INPUT and not u.any()
+
+
+def test_damaged_plans_give_plan_errors_only():
+    text = ltl2cbf.compile(spec("reach_avoid.ltl"), robotarium=True).to_json()
+    rng = np.random.default_rng(11)
+    refused = 0
+    for _ in range(400):
+        chars = list(text)
+        for _ in range(rng.integers(1, 4)):  # a few bytes changed, deleted or duplicated
+            k = int(rng.integers(0, len(chars)))
+            op = rng.integers(0, 3)
+            if op == 0:
+                chars[k] = chr(int(rng.integers(32, 127)))
+            elif op == 1:
+                del chars[k]
+            else:
+                chars.insert(k, chars[k])
+        try:
+            ctl = portable.PortableExecutor("".join(chars))
+            ctl.step_unicycle(ctl.initial_poses())
+        except portable.PlanError:
+            refused += 1
+    assert refused > 100
