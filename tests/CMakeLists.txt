@@ -81,13 +81,14 @@ set_tests_properties(Generated.EverySpecBuildsWithFirmwareFlags PROPERTIES TIMEO
 
 # Plans run in the Robotarium's own Python simulator (rps, MIT, a copy kept for
 # tests beside the project: ../shared/vendor), the way its users run them:
-# get_poses, the runtime's unicycle step, set_velocities, step — and rps's own
-# checks (collisions, boundaries, actuator limits) must report nothing.
+# get_poses, the module's Executor.step_unicycle, set_velocities, step — and
+# rps's own checks (collisions, boundaries, actuator limits) must report nothing.
 set(LTL2CBF_RPS_DIR "${PROJECT_SOURCE_DIR}/../shared/vendor/robotarium_python_simulator"
     CACHE PATH "The Robotarium Python simulator (rps), for tests")
-add_executable(rps_step_server robotarium/rps_step_server.cpp)
-target_link_libraries(rps_step_server PRIVATE ltl2cbf::compiler ltl2cbf::sim)
-if(EXISTS "${LTL2CBF_RPS_DIR}/rps/robotarium.py")
+if(NOT EXISTS "${LTL2CBF_RPS_DIR}/rps/robotarium.py")
+  message(WARNING "the Robotarium simulator (rps) is not at ${LTL2CBF_RPS_DIR}: the Rps.* tests are not defined "
+                  "and tests/python skips its rps examples (set LTL2CBF_RPS_DIR)")
+elseif(TARGET _ltl2cbf)
   # name, mission, cycles, the compile option
   foreach(run "paper_unicycles;6;" "reach_avoid;3;--robotarium" "sequencing;3;--robotarium"
               "mutual_exclusion;3;--robotarium" "prefix;3;--robotarium" "patrol;3;--robotarium"
@@ -97,13 +98,11 @@ if(EXISTS "${LTL2CBF_RPS_DIR}/rps/robotarium.py")
     list(GET run 1 cycles)
     list(GET run 2 option)
     add_test(NAME Rps.${spec}
-             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/robotarium/rps_run.py
-                     $<TARGET_FILE:rps_step_server> ${PROJECT_SOURCE_DIR}/specs/${spec}.ltl ${cycles} 6000 ${option})
-    set_tests_properties(Rps.${spec} PROPERTIES ENVIRONMENT "PYTHONPATH=${LTL2CBF_RPS_DIR};MPLBACKEND=Agg" TIMEOUT 600)
+             COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/robotarium/rps_run.py
+                     ${PROJECT_SOURCE_DIR}/specs/${spec}.ltl ${cycles} 6000 ${option})
+    set_tests_properties(Rps.${spec} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${LTL2CBF_PYTHON_DIR}:${LTL2CBF_RPS_DIR};MPLBACKEND=Agg" TIMEOUT 600)
   endforeach()
-else()
-  message(WARNING "the Robotarium simulator (rps) is not at ${LTL2CBF_RPS_DIR}: the Rps.* tests are not defined "
-                  "(set LTL2CBF_RPS_DIR)")
 endif()
 
 # The Python module and the portable executor (pytest, Debian's python3-pytest),
