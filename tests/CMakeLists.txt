@@ -93,7 +93,7 @@ elseif(TARGET _ltl2cbf)
   foreach(run "paper_unicycles;6;" "reach_avoid;3;--robotarium" "sequencing;3;--robotarium"
               "mutual_exclusion;3;--robotarium" "prefix;3;--robotarium" "patrol;3;--robotarium"
               "five_robots;3;--robotarium" "wall_opening;3;--robotarium" "box_behind_obstacle;3;--robotarium"
-              "pickup_delivery;3;--robotarium" "obstacle_beside_route;3;--robotarium")
+              "pickup_delivery;3;--robotarium" "obstacle_beside_route;3;--robotarium" "patrol8;3;")
     list(GET run 0 spec)
     list(GET run 1 cycles)
     list(GET run 2 option)

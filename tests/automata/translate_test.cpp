@@ -136,6 +136,45 @@ TEST(Translate, KnownSmallAutomata) {
   }
 }
 
+// The multi-robot patrol form: G F p0 & ... & G F p(n-1) has an (n+1)-state
+// Büchi automaton; absorbing each pending F p_i into its G F p_i keeps the
+// construction linear (it was exponential: 2^n generalized states).
+TEST(Translate, GFConjunctionsStayLinear) {
+  for (int n : {1, 2, 8, 16, 32}) {
+    std::string text;
+    for (int i = 0; i < n; ++i) text += (i ? " & G F p" : "G F p") + std::to_string(i);
+    for (const std::string& form : {text, "G(" + [&] {
+                                      std::string inner;
+                                      for (int i = 0; i < n; ++i) inner += (i ? " & F p" : "F p") + std::to_string(i);
+                                      return inner;
+                                    }() + ")"}) {
+      ltl::FormulaFactory m;
+      SourceBuffer src("t", form);
+      Diagnostics d;
+      auto parsed = ltl::parse_formula(m, src, d);
+      TranslateOptions options;
+      options.max_work = 2'000'000;  // linear work; the plain construction needs 4^n
+      auto r = automata::translate(m, parsed.formula, parsed.ap_names, d, options);
+      ASSERT_TRUE(r) << form << "\n" << format_diagnostics(d);
+      EXPECT_EQ(r->num_states(), static_cast<std::size_t>(n + 1)) << form;
+      // Accepts exactly the words where every p_i recurs.
+      ltl::LassoWord all;  // every p_i at once, forever; then each one in turn
+      all.cycle = {n == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1};
+      EXPECT_TRUE(automata::accepts(*r, all)) << form;
+      ltl::LassoWord turns;
+      for (int i = 0; i < n; ++i) turns.cycle.push_back(std::uint64_t{1} << i);
+      EXPECT_TRUE(automata::accepts(*r, turns)) << form;
+      turns.cycle.pop_back();  // p(n-1) never again
+      if (n > 1) EXPECT_FALSE(automata::accepts(*r, turns)) << form;
+      std::mt19937_64 rng(static_cast<unsigned>(n));
+      for (int k = 0; k < 200; ++k) {
+        const auto w = testing::random_word(rng, std::min(n, 64));
+        EXPECT_EQ(automata::accepts(*r, w), ltl::evaluate(parsed.formula, w, parsed.ap_names)) << form;
+      }
+    }
+  }
+}
+
 TEST(Translate, FalseGivesTheEmptyAutomaton) {
   ltl::FormulaFactory m;
   Diagnostics d;
@@ -186,10 +225,11 @@ TEST(Translate, WorkLimitStopsExponentialFormulas) {
       s = nested ? "(p" + std::to_string(i) + " " + op + " " + s + ")" : s + " " + op + " p" + std::to_string(i);
     return s;
   };
-  std::string fs, gfs;
+  std::string fs, fgs;
   for (int i = 0; i < 20; ++i) fs += (i ? " & F p" : "F p") + std::to_string(i);
-  for (int i = 0; i < 30; ++i) gfs += (i ? " & G F p" : "G F p") + std::to_string(i);
-  for (const std::string& text : {fs, gfs, chain("xor", 30, false), chain("<->", 26, true)}) {
+  // F(p_i & F !p_i) for 16 i: 3^16 generalized states, whatever the construction.
+  for (int i = 0; i < 16; ++i) fgs += (i ? " & F(p" : "F(p") + std::to_string(i) + " & F !p" + std::to_string(i) + ")";
+  for (const std::string& text : {fs, fgs, chain("xor", 30, false), chain("<->", 26, true)}) {
     ltl::FormulaFactory m;
     SourceBuffer src("t", text);
     Diagnostics d;

@@ -116,11 +116,27 @@ namespace {
 // Every mission of specs/ that compiles either completes three cycles with no
 // violation, or stops with a stall report (robots blocking each other or an
 // obstacle: a deadlock of the CBF-QP, not a wrong answer).
+// Eight robots, two cells each (G F × 16: a 17-state automaton, which the
+// translator used to build through 2^16 generalized states): every robot
+// visits both of its cells every cycle, bodies apart, wheels within limits.
+TEST(Simulate, EightRobotPatrolVisitsEveryCellEachCycle) {
+  Compiled c = compile("patrol8.ltl");
+  EXPECT_EQ(c.automaton->num_states(), 17u);
+  SimulationOptions options;
+  options.cycles = 2;
+  const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton, options);
+  ASSERT_TRUE(r.ok()) << (r.violations.empty() ? "" : r.violations[0].what);
+  EXPECT_EQ(r.cycles, 2u);
+  for (std::size_t i = 0; i < 16; ++i) EXPECT_GE(r.max_h[i], 0.0) << c.m.mission->propositions[i].name;
+  EXPECT_GT(r.min_body_gap, 0.0);
+  EXPECT_EQ(r.actuator_exceedances, 0);
+}
+
 TEST(Simulate, EverySpecCompletesOrReportsAStall) {
   const std::vector<std::string> complete = {
       "paper.ltl",        "paper_unicycles.ltl", "prefix.ltl",          "reach_avoid.ltl",       "shapes.ltl",
       "mutual_exclusion.ltl", "sequencing.ltl",  "five_robots.ltl",     "patrol.ltl",            "wall_opening.ltl",
-      "obstacle_beside_route.ltl", "pickup_delivery.ltl", "box_behind_obstacle.ltl"};
+      "obstacle_beside_route.ltl", "pickup_delivery.ltl", "box_behind_obstacle.ltl", "patrol8.ltl"};
   const std::vector<std::string> stall = {};
   for (const auto& spec : complete) {
     Compiled c = compile(spec);

@@ -30,6 +30,28 @@ bool subset(std::uint64_t a, std::uint64_t b) { return (a & ~b) == 0; }
 /// translate(), which reports it as an error.
 struct TooLarge {};
 
+/// Obligations made redundant by others: G ψ in a state implies every
+/// conjunct of ψ that is itself a state (G ψ re-imposes its δ at every step),
+/// so the conjunct is dropped from the state and counted as pending for the
+/// acceptance condition instead. G F p0 & ... & G F pn then has one
+/// generalized state instead of 2^n (the pending F p_i would otherwise tell
+/// states apart); acceptance becomes letter-wise (see acceptance()).
+struct Absorption {
+  std::vector<std::uint64_t> absorbs;  ///< per alternating state: the states it makes redundant (transitively)
+  /// The states `mask` makes redundant.
+  std::uint64_t absorbed(std::uint64_t mask) const {
+    std::uint64_t out = 0;
+    while (mask) {
+      const int q = std::countr_zero(mask);
+      mask &= mask - 1;
+      if (static_cast<std::size_t>(q) < absorbs.size()) out |= absorbs[static_cast<std::size_t>(q)];
+    }
+    return out;
+  }
+  std::uint64_t canonical(std::uint64_t mask) const { return mask & ~absorbed(mask); }
+  std::uint64_t closure(std::uint64_t mask) const { return mask | absorbed(mask); }
+};
+
 /// Elementary steps (terms built, pairs compared) one translation may still
 /// take: bounds its time whatever the formula, deterministically (products of
 /// many eventualities grow as 2^n). Owned by one Translator.
@@ -67,7 +89,7 @@ void remove_dominated(Terms& terms, WorkBudget& budget) {
   terms = std::move(kept);
 }
 
-Terms product(const Terms& a, const Terms& b, WorkBudget& budget) {
+Terms product(const Terms& a, const Terms& b, WorkBudget& budget, const Absorption& absorption) {
   Terms out;
   const std::size_t size = a.size() * b.size();
   budget.spend(size);
@@ -75,29 +97,76 @@ Terms product(const Terms& a, const Terms& b, WorkBudget& budget) {
   for (const Term& x : a)
     for (const Term& y : b) {
       const Cube c = x.label & y.label;
-      if (c.satisfiable()) out.push_back({c, x.next | y.next});
+      if (c.satisfiable()) out.push_back({c, absorption.canonical(x.next | y.next)});
     }
   remove_dominated(out, budget);
   return out;
 }
 
-Terms sum(Terms a, const Terms& b, WorkBudget& budget) {
+Terms sum(Terms a, const Terms& b, WorkBudget& budget, const Absorption& absorption) {
   a.insert(a.end(), b.begin(), b.end());
+  for (Term& t : a) t.next = absorption.canonical(t.next);
   remove_dominated(a, budget);
   return a;
 }
 
+/// Acceptance set k's letters on one edge, when only some of the label's
+/// letters fulfil eventuality k (a DNF within the label).
+struct PartialAcceptance {
+  int set;
+  std::vector<Cube> letters;
+  friend bool operator==(const PartialAcceptance&, const PartialAcceptance&) = default;
+};
+
 struct GbaEdge {
   Cube label;
   std::uint32_t target;
-  std::uint64_t acc;  ///< bit k: in acceptance set k
+  std::uint64_t acc;  ///< bit k: every letter of the label is in acceptance set k
+  std::vector<PartialAcceptance> partial;  ///< sets that only some letters are in (sorted by set)
   friend bool operator==(const GbaEdge&, const GbaEdge&) = default;
+
+  /// The letters of this edge in set k: all (full), some (a DNF) or none.
+  const std::vector<Cube>* letters_in(int k) const {
+    for (const auto& p : partial)
+      if (p.set == k) return &p.letters;
+    return nullptr;
+  }
+  bool full(int k) const { return acc >> k & 1; }
+  bool any(int k) const { return full(k) || letters_in(k) != nullptr; }
 };
+
+/// Whether on edge e every letter in set k is also in set j.
+bool acceptance_implies(const GbaEdge& e, int k, int j) {
+  if (!e.any(k) || e.full(j)) return true;
+  if (!e.any(j)) return false;
+  const std::vector<Cube>& to = *e.letters_in(j);
+  if (e.full(k)) return implies(e.label, to);
+  for (const Cube& c : *e.letters_in(k))
+    if (!implies(c, to)) return false;
+  return true;
+}
+
+/// Whether on edge i's letters, edge j accepts at least what i accepts, set by set.
+bool acceptance_covers(const GbaEdge& j, const GbaEdge& i, std::size_t sets) {
+  for (std::size_t k = 0; k < sets; ++k) {
+    const int s = static_cast<int>(k);
+    if (!i.any(s) || j.full(s)) continue;
+    if (!j.any(s)) return false;
+    const std::vector<Cube>& to = *j.letters_in(s);
+    if (i.full(s)) {
+      if (!implies(i.label, to)) return false;
+    } else {
+      for (const Cube& c : *i.letters_in(s))
+        if (!implies(c, to)) return false;
+    }
+  }
+  return true;
+}
 
 class Translator {
  public:
-  Translator(const std::vector<std::string>& propositions, const TranslateOptions& options)
-      : options_(options) {
+  Translator(const std::vector<std::string>& propositions, const TranslateOptions& options, bool absorb)
+      : options_(options), absorb_(absorb) {
     for (std::size_t i = 0; i < propositions.size(); ++i) ap_index_.emplace(propositions[i], i);
   }
 
@@ -139,9 +208,60 @@ class Translator {
         acc_state_.push_back(static_cast<int>(i));
       }
     }
+    // G ψ absorbs the conjuncts of ψ that are states, transitively.
+    absorption_.absorbs.assign(states_.size(), 0);
+    for (std::size_t i = 0; i < states_.size() && absorb_; ++i) {
+      if (states_[i]->op() != Op::G) continue;
+      const Formula psi = states_[i]->child(0);
+      std::vector<Formula> conjuncts;
+      if (psi->op() == Op::And) conjuncts.assign(psi->children().begin(), psi->children().end());
+      else conjuncts.push_back(psi);
+      for (Formula c : conjuncts)
+        if (auto it = state_index_.find(c); it != state_index_.end() && it->second != i && absorbable(c))
+          absorption_.absorbs[i] |= std::uint64_t{1} << it->second;
+    }
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (std::size_t i = 0; i < states_.size(); ++i) {
+        const std::uint64_t more = absorption_.absorbed(absorption_.absorbs[i]) & ~(std::uint64_t{1} << i);
+        if ((more & ~absorption_.absorbs[i]) != 0) {
+          absorption_.absorbs[i] |= more;
+          changed = true;
+        }
+      }
+    }
+    absorb_ = false;  // letter-wise acceptance only where something was absorbed
+    for (std::uint64_t a : absorption_.absorbs) absorb_ = absorb_ || a != 0;
     state_delta_.resize(states_.size());
     for (std::size_t i = 0; i < states_.size(); ++i) state_delta_[i] = delta(states_[i]);
     return true;
+  }
+
+  /// Whether a state may be absorbed: anything but an eventuality whose
+  /// fulfilment leaves obligations behind. An absorbed eventuality's
+  /// discharge must show in the letter alone (F p, p U q, p M q with p, q
+  /// Boolean): the state no longer records it (a term that discharges it
+  /// into new obligations would be dominated by the one that postpones it).
+  static bool absorbable(Formula f) {
+    auto boolean = [](Formula g) {
+      std::vector<Formula> todo{g};
+      while (!todo.empty()) {
+        Formula h = todo.back();
+        todo.pop_back();
+        switch (h->op()) {
+          case Op::U: case Op::R: case Op::W: case Op::M: case Op::F: case Op::G: return false;
+          default: break;
+        }
+        for (Formula c : h->children()) todo.push_back(c);
+      }
+      return true;
+    };
+    switch (f->op()) {
+      case Op::F: return boolean(f->child(0));
+      case Op::U: return boolean(f->child(1));
+      case Op::M: return boolean(f->child(0)) && boolean(f->child(1));
+      default: return true;
+    }
   }
 
   /// δ of a formula: its one-step unfolding as terms (Gastin & Oddoux, Def. 2).
@@ -149,6 +269,7 @@ class Translator {
     if (auto it = delta_memo_.find(f); it != delta_memo_.end()) return it->second;
     Terms r;
     auto self = [&] { return Terms{Term{Cube{}, std::uint64_t{1} << state_index_.at(f)}}; };
+    const Absorption& ab = absorption_;
     switch (f->op()) {
       case Op::True: r = {Term{}}; break;
       case Op::False: break;
@@ -156,19 +277,28 @@ class Translator {
       case Op::Not: r = {Term{Cube{0, std::uint64_t{1} << ap_index_.at(f->child(0)->name())}, 0}}; break;
       case Op::And: {
         r = {Term{}};
-        for (Formula c : f->children()) r = product(r, delta(c), budget_);
+        for (Formula c : f->children()) r = product(r, delta(c), budget_, ab);
         break;
       }
       case Op::Or:
-        for (Formula c : f->children()) r = sum(std::move(r), delta(c), budget_);
+        for (Formula c : f->children()) r = sum(std::move(r), delta(c), budget_, ab);
         break;
       case Op::U:
-      case Op::W: r = sum(delta(f->child(1)), product(delta(f->child(0)), self(), budget_), budget_); break;
-      case Op::F: r = sum(delta(f->child(0)), self(), budget_); break;
-      case Op::R: r = product(delta(f->child(1)), sum(delta(f->child(0)), self(), budget_), budget_); break;
-      case Op::G: r = product(delta(f->child(0)), self(), budget_); break;
+      case Op::W: r = sum(delta(f->child(1)), product(delta(f->child(0)), self(), budget_, ab), budget_, ab); break;
+      case Op::F: r = sum(delta(f->child(0)), self(), budget_, ab); break;
+      case Op::R: r = product(delta(f->child(1)), sum(delta(f->child(0)), self(), budget_, ab), budget_, ab); break;
+      case Op::G:
+        // Conjunct by conjunct, starting from the state itself: each product
+        // absorbs what G f makes redundant at once (G(F p0 & ... & F pn) stays
+        // one term instead of 2^n on the way).
+        r = self();
+        if (f->child(0)->op() == Op::And)
+          for (Formula c : f->child(0)->children()) r = product(r, delta(c), budget_, ab);
+        else
+          r = product(r, delta(f->child(0)), budget_, ab);
+        break;
       case Op::M:
-        r = sum(product(delta(f->child(0)), delta(f->child(1)), budget_), product(delta(f->child(1)), self(), budget_), budget_);
+        r = sum(product(delta(f->child(0)), delta(f->child(1)), budget_, ab), product(delta(f->child(1)), self(), budget_, ab), budget_, ab);
         break;
       default: break;  // not in NNF: excluded by the caller
     }
@@ -176,23 +306,41 @@ class Translator {
   }
 
   // --- Generalized Büchi automaton -------------------------------------------
-  /// Acceptance of a step that reads `label` into `next`: in set k unless the
-  /// eventuality k stays pending without having had a chance to be fulfilled
-  /// (Gastin & Oddoux, Def. 8).
-  std::uint64_t acceptance(Cube label, std::uint64_t next) const {
-    std::uint64_t acc = 0;
+  /// Acceptance of a step that reads `label` into `next`, letter by letter:
+  /// a letter is in set k unless eventuality k stays pending (in `next`, or
+  /// absorbed by a state of it) without that letter fulfilling it (Gastin &
+  /// Oddoux, Def. 8, with the letter instead of the whole label: a term of
+  /// δ(q_k) that leaves q_k and whose obligations `next` already has).
+  void acceptance(Cube label, std::uint64_t next, GbaEdge& edge) {
+    edge.acc = 0;
+    edge.partial.clear();
+    const std::uint64_t have = absorption_.closure(next);
     for (std::size_t k = 0; k < acc_state_.size(); ++k) {
       const std::uint64_t bit = std::uint64_t{1} << acc_state_[k];
-      bool in = !(next & bit);
-      if (!in)
-        for (const Term& t : state_delta_[acc_state_[k]])
-          if (!(t.next & bit) && label.implies(t.label) && subset(t.next, next)) {
-            in = true;
-            break;
-          }
-      if (in) acc |= std::uint64_t{1} << k;
+      if (!(have & bit)) {
+        edge.acc |= std::uint64_t{1} << k;
+        continue;
+      }
+      std::vector<Cube> letters;
+      bool all = false;
+      for (const Term& t : state_delta_[acc_state_[k]]) {
+        if ((t.next & bit) || !subset(t.next, have)) continue;
+        if (label.implies(t.label)) {
+          all = true;
+          break;
+        }
+        const Cube c = label & t.label;
+        if (c.satisfiable()) letters.push_back(c);
+      }
+      budget_.spend(letters.size() + 1);
+      if (!all && !letters.empty()) {
+        letters = simplify_dnf(std::move(letters));
+        all = implies(label, letters);
+      }
+      if (all) edge.acc |= std::uint64_t{1} << k;
+      // Without absorption, Gastin & Oddoux's edge-wise acceptance as published.
+      else if (!letters.empty() && absorb_) edge.partial.push_back({static_cast<int>(k), std::move(letters)});
     }
-    return acc;
   }
 
   /// Builds the GBA on the fly from δ(formula). State 0 is the initial one.
@@ -223,12 +371,14 @@ class Translator {
         while (m) {
           const int q = std::countr_zero(m);
           m &= m - 1;
-          terms = product(terms, state_delta_[q], budget_);
+          terms = product(terms, state_delta_[q], budget_, absorption_);
         }
       }
-      std::vector<GbaEdge> edges;
-      edges.reserve(terms.size());
-      for (const Term& t : terms) edges.push_back({t.label, 0, acceptance(t.label, t.next)});
+      std::vector<GbaEdge> edges(terms.size());
+      for (std::size_t i = 0; i < terms.size(); ++i) {
+        edges[i].label = terms[i].label;
+        acceptance(terms[i].label, terms[i].next, edges[i]);
+      }
       // Drop edges dominated by one with a weaker label, fewer obligations and
       // at least the same acceptance (Gastin & Oddoux §4, simplification).
       std::vector<bool> dropped(terms.size(), false);
@@ -237,15 +387,15 @@ class Translator {
         for (std::size_t j = 0; j < terms.size() && !dropped[i]; ++j) {
           if (i == j || dropped[j]) continue;
           if (terms[i].label.implies(terms[j].label) && subset(terms[j].next, terms[i].next) &&
-              subset(edges[i].acc, edges[j].acc))
+              acceptance_covers(edges[j], edges[i], acc_state_.size()))
             dropped[i] = true;
         }
       std::vector<GbaEdge> kept;
       for (std::size_t i = 0; i < terms.size(); ++i)
         if (!dropped[i]) {
-          GbaEdge e = edges[i];
+          GbaEdge e = std::move(edges[i]);
           e.target = state_for(terms[i].next);
-          kept.push_back(e);
+          kept.push_back(std::move(e));
         }
       gba_edges_.push_back(std::move(kept));
     }
@@ -263,12 +413,22 @@ class Translator {
       std::map<std::vector<std::uint64_t>, std::uint32_t> sig_id;
       std::vector<std::uint32_t> next(n);
       for (std::size_t s = 0; s < n; ++s) {
-        std::vector<std::array<std::uint64_t, 4>> sig;
-        for (const GbaEdge& e : gba_edges_[s]) sig.push_back({e.label.pos, e.label.neg, cls[e.target], e.acc});
+        std::vector<std::vector<std::uint64_t>> sig;
+        for (const GbaEdge& e : gba_edges_[s]) {
+          std::vector<std::uint64_t> one{e.label.pos, e.label.neg, cls[e.target], e.acc};
+          for (const auto& p : e.partial) {
+            one.push_back(~static_cast<std::uint64_t>(p.set));
+            for (const Cube& c : p.letters) one.insert(one.end(), {c.pos, c.neg});
+          }
+          sig.push_back(std::move(one));
+        }
         std::sort(sig.begin(), sig.end());
         sig.erase(std::unique(sig.begin(), sig.end()), sig.end());
         std::vector<std::uint64_t> flat{cls[s]};  // refine, never coarsen
-        for (auto& a : sig) flat.insert(flat.end(), a.begin(), a.end());
+        for (auto& a : sig) {
+          flat.push_back(a.size());
+          flat.insert(flat.end(), a.begin(), a.end());
+        }
         next[s] = sig_id.emplace(std::move(flat), static_cast<std::uint32_t>(sig_id.size())).first->second;
       }
       const std::size_t new_classes = sig_id.size();
@@ -315,22 +475,22 @@ class Translator {
     const std::uint64_t all = acc_count_ == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << acc_count_) - 1;
     std::vector<std::uint64_t> some(count, 0), every(count, all);
     std::vector<bool> has_inner(count, false);
+    std::vector<std::vector<const GbaEdge*>> inner(count);
     for (std::size_t s = 0; s < n; ++s)
       for (const GbaEdge& e : gba_edges_[s])
         if (scc[e.target] == scc[s]) {
           has_inner[scc[s]] = true;
-          some[scc[s]] |= e.acc;
+          std::uint64_t any = e.acc;
+          for (const auto& p : e.partial) any |= std::uint64_t{1} << p.set;
+          some[scc[s]] |= any;
           every[scc[s]] &= e.acc;
+          inner[scc[s]].push_back(&e);
         }
     // Per SCC: the ordered list of acceptance sets to count, or "rejecting".
-    // A set that holds on every inner edge carrying another counted set is
+    // A set that holds on every inner letter carrying another counted set is
     // implied by it there and need not be counted.
     std::vector<std::vector<int>> levels(count);
     std::vector<bool> rejecting(count, false);
-    std::vector<std::vector<std::uint64_t>> inner_acc(count);
-    for (std::size_t s = 0; s < n; ++s)
-      for (const GbaEdge& e : gba_edges_[s])
-        if (scc[e.target] == scc[s]) inner_acc[scc[s]].push_back(e.acc);
     for (std::uint32_t c = 0; c < count; ++c) {
       if (!has_inner[c] || (some[c] & all) != all) {
         rejecting[c] = true;
@@ -346,8 +506,11 @@ class Translator {
           const int k = candidates[x];
           if (k == j || k < 0) continue;
           bool subset_of_j = true;
-          for (std::uint64_t acc : inner_acc[c])
-            if ((acc >> k & 1) && !(acc >> j & 1)) subset_of_j = false;
+          for (const GbaEdge* e : inner[c])
+            if (!acceptance_implies(*e, k, j)) {
+              subset_of_j = false;
+              break;
+            }
           implied = subset_of_j;
         }
         if (implied) candidates[i] = -1;  // dropped; later sets cannot rely on it
@@ -376,17 +539,42 @@ class Translator {
       const auto [q, level] = todo[i];
       const std::uint32_t c = scc[q];
       for (const GbaEdge& e : gba_edges_[q]) {
-        std::uint32_t target_level;
         if (scc[e.target] != c || rejecting[c]) {
-          target_level = 0;
-        } else {
-          const auto& lv = levels[c];
-          std::uint32_t l = level == lv.size() ? 0 : level;
-          while (l < lv.size() && (e.acc >> lv[l] & 1)) ++l;
-          target_level = l;
+          const std::uint32_t t = state_for(e.target, 0);
+          ba.edges[i].push_back({t, e.label});
+          continue;
         }
-        const std::uint32_t t = state_for(e.target, target_level);
-        ba.edges[i].push_back({t, e.label});
+        // The letters that fulfil the awaited set move on to the next one,
+        // and so on; the others stay at their level.
+        const auto& lv = levels[c];
+        std::vector<std::pair<std::vector<Cube>, std::uint32_t>> todo_letters{
+            {{e.label}, level == lv.size() ? 0 : level}};
+        auto emit = [&](const std::vector<Cube>& letters, std::uint32_t at) {
+          const std::uint32_t t = state_for(e.target, at);
+          for (const Cube& cube : simplify_dnf(letters)) ba.edges[i].push_back({t, cube});
+        };
+        while (!todo_letters.empty()) {
+          auto [letters, l] = std::move(todo_letters.back());
+          todo_letters.pop_back();
+          if (l == lv.size() || !e.any(lv[l])) {
+            emit(letters, l);
+            continue;
+          }
+          if (e.full(lv[l])) {
+            todo_letters.push_back({std::move(letters), l + 1});
+            continue;
+          }
+          const std::vector<Cube>& in = *e.letters_in(lv[l]);
+          std::vector<Cube> yes, no;
+          for (const Cube& x : letters) {
+            for (const Cube& y : in)
+              if ((x & y).satisfiable()) yes.push_back(x & y);
+            const auto rest = subtract(x, in);
+            no.insert(no.end(), rest.begin(), rest.end());
+          }
+          if (!no.empty()) emit(no, l);
+          if (!yes.empty()) todo_letters.push_back({std::move(yes), l + 1});
+        }
       }
     }
     return ba;
@@ -394,17 +582,21 @@ class Translator {
 
  private:
   const TranslateOptions& options_;
+  bool absorb_;
   std::unordered_map<std::string, std::size_t> ap_index_;
   std::vector<Formula> states_;
   std::unordered_map<Formula, std::size_t> state_index_;
   std::vector<int> acc_state_;  ///< alternating state of each acceptance set
   std::vector<Terms> state_delta_;
+  Absorption absorption_;
   std::unordered_map<Formula, Terms> delta_memo_;
   std::vector<std::vector<GbaEdge>> gba_edges_;
   std::size_t acc_count_ = 0;
 
  public:
   std::size_t acceptance_sets() const { return acc_count_; }
+  /// Whether some obligation was absorbed (else the construction is the plain one).
+  bool absorbed_anything() const { return absorb_; }
 };
 
 }  // namespace
@@ -420,30 +612,52 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
   }
   const Formula f = options.simplify_formula ? ltl::simplify(factory, formula) : ltl::to_nnf(factory, formula);
   if (f == factory.ff()) return empty_automaton(propositions);
-  Translator t(propositions, options);
-  t.budget_.left = options.max_work;
-  try {
-    if (!t.collect_states(f) || !t.build_gba(f)) {
-      diagnostics.error(at, t.error);
-      return result;
+  // Two constructions, the smaller result kept: with absorbed obligations
+  // (linear on G F conjunctions, where the plain one is exponential) and
+  // without (smaller on some formulas, where the pending obligations the
+  // absorbed construction forgets let the degeneralization count less).
+  // Each has the whole work budget; an error only when both fail.
+  std::string error;
+  std::uint64_t first_work = 0;
+  bool from_plain = false;
+  for (bool absorb : {true, false}) {
+    Translator t(propositions, options, absorb);
+    // The second construction gets a budget in proportion to the first's
+    // work: where absorption made the automaton linear, the plain one would
+    // spend the whole budget failing.
+    t.budget_.left = absorb || !result ? options.max_work : std::min(options.max_work, 50 * first_work + 1'000'000);
+    try {
+      if (!t.collect_states(f) || !t.build_gba(f)) {
+        if (error.empty()) error = t.error;
+        continue;
+      }
+    } catch (const TooLarge&) {
+      if (error.empty())
+        error = "the formula is too large to translate: its automaton's construction exceeds the work limit (" +
+                std::to_string(options.max_work) + " steps; TranslateOptions::max_work)";
+      continue;
     }
-  } catch (const TooLarge&) {
-    diagnostics.error(at, "the formula is too large to translate: its automaton's construction exceeds the work limit (" +
-                              std::to_string(options.max_work) + " steps; TranslateOptions::max_work)");
-    return result;
+    if (absorb) first_work = options.max_work - t.budget_.left;
+    const bool plain = !t.absorbed_anything();
+    t.merge_equivalent_gba_states();
+    // The order in which the degeneralization counts acceptance sets changes
+    // the result's size; with few sets every order is tried and the smallest
+    // reduced automaton kept.
+    std::vector<int> order(t.acceptance_sets());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+    const bool try_orders = options.postprocess && order.size() >= 2 && order.size() <= 3;
+    do {
+      BuchiAutomaton ba = t.degeneralize(propositions, order);
+      BuchiAutomaton reduced = options.postprocess ? reduce(ba) : remove_useless_states(ba);
+      // Ties go to the plain construction: its automata commit to an order of
+      // the eventualities later (more freedom for the plan's lasso search).
+      if (!result || reduced.num_states() < result->num_states() ||
+          (!absorb && reduced.num_states() == result->num_states() && !from_plain))
+        result = std::move(reduced), from_plain = !absorb;
+    } while (try_orders && std::next_permutation(order.begin(), order.end()));
+    if (plain) break;  // nothing absorbed: this was the plain construction already
   }
-  t.merge_equivalent_gba_states();
-  // The order in which the degeneralization counts acceptance sets changes
-  // the result's size; with few sets every order is tried and the smallest
-  // reduced automaton kept.
-  std::vector<int> order(t.acceptance_sets());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
-  const bool try_orders = options.postprocess && order.size() >= 2 && order.size() <= 3;
-  do {
-    BuchiAutomaton ba = t.degeneralize(propositions, order);
-    BuchiAutomaton reduced = options.postprocess ? reduce(ba) : remove_useless_states(ba);
-    if (!result || reduced.num_states() < result->num_states()) result = std::move(reduced);
-  } while (try_orders && std::next_permutation(order.begin(), order.end()));
+  if (!result) diagnostics.error(at, error);
   return result;
 }
 
