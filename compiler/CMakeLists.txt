@@ -46,6 +46,18 @@ if(LTL2CBF_SANITIZE OR LTL2CBF_FUZZ)
   set_source_files_properties(src/geometry/realizability.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 endif()
 
+# The sparse control-step QP for large teams (host only): SuiteSparse's CHOLMOD.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+add_library(ltl2cbf_qp STATIC src/qp/sparse_qp.cpp)
+add_library(ltl2cbf::qp ALIAS ltl2cbf_qp)
+target_include_directories(ltl2cbf_qp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                             $<INSTALL_INTERFACE:include> PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(ltl2cbf_qp PUBLIC ltl2cbf::runtime PRIVATE ${CHOLMOD_LIBRARY})
+target_compile_features(ltl2cbf_qp PUBLIC cxx_std_20)
+target_compile_options(ltl2cbf_qp PRIVATE -Wall -Wextra)
+set_target_properties(ltl2cbf_qp PROPERTIES EXPORT_NAME qp)
+
 # The simulator: plant, trace monitor, closed loop over the runtime's Executor.
 add_library(ltl2cbf_sim STATIC src/sim/plant.cpp src/sim/monitor.cpp src/sim/run_monitor.cpp src/sim/host_plan.cpp src/sim/simulate.cpp
   src/sim/report.cpp)

@@ -8,6 +8,7 @@ packages=(
   libboost-dev            # Boost.Spirit X3 (grammar/)
   libeigen3-dev           # runtime and numerics
   libcgal-dev libgmp-dev libmpfr-dev   # realizability (compiler/src/geometry)
+  libsuitesparse-dev      # the sparse control-step QP for large teams (compiler/src/qp, CHOLMOD)
   libcairo2-dev           # simulation figures (compiler/src/figures/)
   nlohmann-json3-dev      # plan files (compiler/src/plan/plan_file.cpp)
   libcli11-dev            # the command line (compiler/tools/ltl2cbf/)

@@ -9,9 +9,11 @@ target_link_libraries(compile_bench PRIVATE ltl2cbf::compiler benchmark::benchma
 target_compile_definitions(compile_bench PRIVATE LTL2CBF_SPECS="${PROJECT_SOURCE_DIR}/specs")
 
 add_executable(qp_bench qp_bench.cpp)
-target_link_libraries(qp_bench PRIVATE ltl2cbf::runtime benchmark::benchmark)
+target_link_libraries(qp_bench PRIVATE ltl2cbf::runtime ltl2cbf::qp benchmark::benchmark)
 target_include_directories(qp_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_compile_definitions(qp_bench PRIVATE LTL2CBF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+# XL.bin (27 MB) is read where the shared benchmark set is, never copied in.
+target_compile_definitions(qp_bench PRIVATE LTL2CBF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data"
+                                            LTL2CBF_SHARED_QP="${PROJECT_SOURCE_DIR}/../shared/bench/qp")
 
 add_executable(executor_bench executor_bench.cpp)
 target_link_libraries(executor_bench PRIVATE ltl2cbf::runtime benchmark::benchmark)

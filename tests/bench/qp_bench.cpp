@@ -4,6 +4,10 @@
 // this next to cvxopt on the same steps and prints the ratios.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
+
+#include "ltl2cbf/qp/sparse_qp.hpp"
 #include "ltl2cbf_rt/identity_qp.hpp"
 #include "runtime/qp_data.hpp"
 
@@ -33,8 +37,63 @@ void solve_sequence(benchmark::State& state, const std::string& file, bool warm)
   state.counters["m"] = seq.m;
 }
 
+std::string path_of(const std::string& file) {
+  return file == "XL.bin" ? std::string(LTL2CBF_SHARED_QP) + "/" + file : std::string(LTL2CBF_TEST_DATA) + "/qp/" + file;
+}
+
+/// The sparse solver (CHOLMOD) on the same sequences; also the worst error
+/// against the files' exact optima and how often it needed the dual method.
+void sparse_sequence(benchmark::State& state, const std::string& file, bool warm) {
+  const auto seq = ltl2cbf::testing::load_qp_sequence(path_of(file), false);
+  if (seq.steps.empty()) {
+    state.SkipWithError(("missing " + path_of(file)).c_str());
+    return;
+  }
+  ltl2cbf::qp::SparseQp qp;
+  const double umax = seq.box ? seq.umax : 0.0;
+  std::size_t k = 0;
+  double worst = 0, solves = 0, fallbacks = 0, iterations = 0;
+  if (warm) {  // a persistent workspace has solved the previous step: the first, cold, solve is not timed
+    const ltl2cbf::qp::CsrView A{seq.m, seq.n, seq.rowptr.data(), seq.colidx.data(), seq.values[0].data()};
+    qp.solve(A, seq.steps[0].b.data(), seq.steps[0].f.data(), umax, false);
+    k = 1;
+  }
+  std::vector<double> times;
+  for (auto _ : state) {
+    const auto& st = seq.steps[k];
+    const ltl2cbf::qp::CsrView A{seq.m, seq.n, seq.rowptr.data(), seq.colidx.data(), seq.values[k].data()};
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(qp.solve(A, st.b.data(), st.f.data(), umax, warm));
+    times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    state.PauseTiming();
+    worst = std::max(worst, (qp.solution() - st.xref).lpNorm<Eigen::Infinity>());
+    fallbacks += qp.stats().fell_back;
+    iterations += qp.stats().iterations;
+    ++solves;
+    k = (k + 1) % seq.steps.size();
+    if (warm && k == 0) {  // the sequence starts again: its first step is a cold start, not timed
+      const ltl2cbf::qp::CsrView A0{seq.m, seq.n, seq.rowptr.data(), seq.colidx.data(), seq.values[0].data()};
+      qp.solve(A0, seq.steps[0].b.data(), seq.steps[0].f.data(), umax, false);
+      k = 1;
+    }
+    state.ResumeTiming();
+  }
+  std::sort(times.begin(), times.end());
+  state.counters["median_us"] = times.empty() ? 0.0 : times[times.size() / 2];
+  state.counters["n"] = seq.n;
+  state.counters["m"] = seq.m;
+  state.counters["max_error"] = worst;
+  state.counters["fallbacks"] = fallbacks / solves;
+  state.counters["iterations"] = iterations / solves;
+}
+
 }  // namespace
 
+BENCHMARK_CAPTURE(sparse_sequence, S_warm_sparse, std::string("S.bin"), true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(sparse_sequence, M_warm_sparse, std::string("M.bin"), true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(sparse_sequence, L_cold_sparse, std::string("L.bin"), false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(sparse_sequence, L_warm_sparse, std::string("L.bin"), true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(sparse_sequence, XL_warm_sparse, std::string("XL.bin"), true)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(solve_sequence, S_cold, std::string("S.bin"), false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(solve_sequence, S_warm, std::string("S.bin"), true)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(solve_sequence, Sb_cold, std::string("Sb.bin"), false)->Unit(benchmark::kMicrosecond);

@@ -26,7 +26,8 @@ struct QpSequence {
 };
 
 /// Reads `path`; an empty sequence (no steps) when the file is missing or short.
-inline QpSequence load_qp_sequence(const std::string& path) {
+/// `dense`: also build each step's A as a dense matrix (not for XL: 98 MB a step).
+inline QpSequence load_qp_sequence(const std::string& path, bool dense = true) {
   QpSequence s;
   std::FILE* file = std::fopen(path.c_str(), "rb");
   if (!file) return s;
@@ -59,8 +60,8 @@ inline QpSequence load_qp_sequence(const std::string& path) {
     if (!read(vals.data(), vals.size() * 8) || !read(st.b.data(), static_cast<std::size_t>(s.m) * 8) ||
         !read(st.f.data(), static_cast<std::size_t>(s.n) * 8) || !read(st.xref.data(), static_cast<std::size_t>(s.n) * 8))
       return QpSequence{};
-    st.A = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>::Zero(s.m, s.n);
-    for (int i = 0; i < s.m; ++i)
+    if (dense) st.A = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>::Zero(s.m, s.n);
+    for (int i = 0; i < s.m && dense; ++i)
       for (int j = s.rowptr[static_cast<std::size_t>(i)]; j < s.rowptr[static_cast<std::size_t>(i) + 1]; ++j)
         st.A(i, s.colidx[static_cast<std::size_t>(j)]) = vals[static_cast<std::size_t>(j)];
     s.values.push_back(std::move(vals));

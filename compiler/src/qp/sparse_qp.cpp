@@ -1,0 +1,268 @@
+#include "ltl2cbf/qp/sparse_qp.hpp"
+
+#include <cholmod.h>
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+
+#include "ltl2cbf_rt/identity_qp.hpp"
+
+namespace ltl2cbf::qp {
+namespace {
+
+// Active sets up to this size are factored densely (Eigen's LLT): below it
+// CHOLMOD's analysis costs more than the dense flops.
+constexpr int kDenseLimit = 160;
+constexpr int kMaxIterations = 12;
+
+}  // namespace
+
+struct SparseQp::Impl {
+  cholmod_common cm;
+  // The rows as used: normalised (‖a_i‖ = 1), zero rows dropped, box rows appended.
+  int n = 0, rows = 0;
+  std::vector<int> rowptr, colidx;
+  std::vector<double> values, b;
+  std::vector<int> active, next;        // W (row indices), sorted
+  std::vector<int> position;            // row → its place in W, or −1
+  std::vector<std::vector<int>> by_column;  // per variable: positions in W of the rows that touch it
+  Eigen::VectorXd lambda, residual;
+  Eigen::MatrixXd gram;
+  int last_rows = -1, last_n = -1;
+  // The exact fallback: the dense dual method, on a dense copy of A.
+  rt::IdentityQp<> dual;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> dense;
+  bool dual_ready = false;
+
+  Impl() {
+    cholmod_start(&cm);
+    cm.print = 0;
+    cm.error_handler = nullptr;
+  }
+  ~Impl() { cholmod_finish(&cm); }
+
+  /// λ for the active set: (A_W A_Wᵀ) λ = b_W + A_W f. False when A_W's rows are (nearly) dependent.
+  bool multipliers(const double* f) {
+    const int k = static_cast<int>(active.size());
+    lambda.resize(k);
+    if (k == 0) return true;
+    Eigen::VectorXd rhs(k);
+    for (int p = 0; p < k; ++p) {
+      const int i = active[static_cast<std::size_t>(p)];
+      double s = b[static_cast<std::size_t>(i)];
+      for (int e = rowptr[static_cast<std::size_t>(i)]; e < rowptr[static_cast<std::size_t>(i) + 1]; ++e)
+        s += values[static_cast<std::size_t>(e)] * f[colidx[static_cast<std::size_t>(e)]];
+      rhs(p) = s;
+    }
+    return k <= kDenseLimit ? dense_solve(rhs) : cholmod_solve_gram(rhs);
+  }
+
+  bool dense_solve(const Eigen::VectorXd& rhs) {
+    const int k = static_cast<int>(active.size());
+    gram.setZero(k, k);
+    for (auto& c : by_column) c.clear();
+    for (int p = 0; p < k; ++p) {
+      const int i = active[static_cast<std::size_t>(p)];
+      for (int e = rowptr[static_cast<std::size_t>(i)]; e < rowptr[static_cast<std::size_t>(i) + 1]; ++e)
+        by_column[static_cast<std::size_t>(colidx[static_cast<std::size_t>(e)])].push_back(p);
+    }
+    // G_pq = Σ over shared variables of a_p·a_q: walk each row's variables' lists.
+    std::vector<double> value_at(static_cast<std::size_t>(n), 0.0);
+    for (int p = 0; p < k; ++p) {
+      const int i = active[static_cast<std::size_t>(p)];
+      for (int e = rowptr[static_cast<std::size_t>(i)]; e < rowptr[static_cast<std::size_t>(i) + 1]; ++e) {
+        const int c = colidx[static_cast<std::size_t>(e)];
+        const double v = values[static_cast<std::size_t>(e)];
+        for (int q : by_column[static_cast<std::size_t>(c)]) {
+          if (q > p) break;
+          const int j = active[static_cast<std::size_t>(q)];
+          for (int g = rowptr[static_cast<std::size_t>(j)]; g < rowptr[static_cast<std::size_t>(j) + 1]; ++g)
+            if (colidx[static_cast<std::size_t>(g)] == c) gram(p, q) += v * values[static_cast<std::size_t>(g)];
+        }
+      }
+    }
+    Eigen::LLT<Eigen::MatrixXd, Eigen::Lower> llt(gram);
+    if (llt.info() != Eigen::Success) return false;
+    // Unit rows give a unit diagonal: a tiny pivot means a dependent row.
+    if (!(llt.matrixLLT().diagonal().minCoeff() > 1e-6)) return false;
+    lambda = llt.solve(rhs);
+    return lambda.allFinite();
+  }
+
+  bool cholmod_solve_gram(const Eigen::VectorXd& rhs) {
+    const int k = static_cast<int>(active.size());
+    // A_W as a k × n matrix in compressed columns; CHOLMOD factors A_W A_Wᵀ.
+    std::vector<int> count(static_cast<std::size_t>(n) + 1, 0);
+    std::size_t nnz = 0;
+    for (int i : active)
+      for (int e = rowptr[static_cast<std::size_t>(i)]; e < rowptr[static_cast<std::size_t>(i) + 1]; ++e, ++nnz)
+        ++count[static_cast<std::size_t>(colidx[static_cast<std::size_t>(e)]) + 1];
+    cholmod_sparse* S = cholmod_allocate_sparse(static_cast<std::size_t>(k), static_cast<std::size_t>(n), nnz, 1, 1, 0,
+                                                CHOLMOD_REAL, &cm);
+    if (!S) return false;
+    int* Sp = static_cast<int*>(S->p);
+    int* Si = static_cast<int*>(S->i);
+    double* Sx = static_cast<double*>(S->x);
+    for (int c = 0; c < n; ++c) count[static_cast<std::size_t>(c) + 1] += count[static_cast<std::size_t>(c)];
+    for (int c = 0; c <= n; ++c) Sp[c] = count[static_cast<std::size_t>(c)];
+    for (int p = 0; p < k; ++p) {
+      const int i = active[static_cast<std::size_t>(p)];
+      for (int e = rowptr[static_cast<std::size_t>(i)]; e < rowptr[static_cast<std::size_t>(i) + 1]; ++e) {
+        const int c = colidx[static_cast<std::size_t>(e)];
+        const int at = count[static_cast<std::size_t>(c)]++;
+        Si[at] = p;
+        Sx[at] = values[static_cast<std::size_t>(e)];
+      }
+    }
+    bool ok = false;
+    cholmod_factor* L = cholmod_analyze(S, &cm);
+    if (L && cholmod_factorize(S, L, &cm) && cm.status == CHOLMOD_OK && L->minor == static_cast<std::size_t>(k) &&
+        cholmod_rcond(L, &cm) > 1e-12) {
+      cholmod_dense* B = cholmod_allocate_dense(static_cast<std::size_t>(k), 1, static_cast<std::size_t>(k), CHOLMOD_REAL, &cm);
+      if (B) {
+        std::copy(rhs.data(), rhs.data() + k, static_cast<double*>(B->x));
+        cholmod_dense* X = cholmod_solve(CHOLMOD_A, L, B, &cm);
+        if (X) {
+          const double* x = static_cast<const double*>(X->x);
+          lambda = Eigen::Map<const Eigen::VectorXd>(x, k);
+          ok = lambda.allFinite();
+          cholmod_free_dense(&X, &cm);
+        }
+        cholmod_free_dense(&B, &cm);
+      }
+    }
+    if (L) cholmod_free_factor(&L, &cm);
+    cholmod_free_sparse(&S, &cm);
+    return ok;
+  }
+};
+
+SparseQp::SparseQp() : impl_(std::make_unique<Impl>()) {}
+SparseQp::~SparseQp() = default;
+
+rt::QpStatus SparseQp::solve(const CsrView& A, const double* b, const double* f, double umax, bool warm) {
+  Impl& s = *impl_;
+  stats_ = {};
+  const int m = A.rows, n = A.cols;
+  if (m < 0 || n <= 0 || std::isnan(umax)) return rt::QpStatus::kInvalidInput;
+  for (int k = 0; k < n; ++k)
+    if (!std::isfinite(f[k])) return rt::QpStatus::kInvalidInput;
+  for (int i = 0; i < m; ++i)
+    if (!std::isfinite(b[i])) return rt::QpStatus::kInvalidInput;
+  for (int e = 0; e < A.rowptr[m]; ++e)
+    if (!std::isfinite(A.values[e])) return rt::QpStatus::kInvalidInput;
+  const bool box = umax > 0 && std::isfinite(umax);
+  // Rows as used: each normalised by its norm (computed without overflow).
+  s.n = n;
+  s.rowptr.assign(1, 0);
+  s.colidx.clear();
+  s.values.clear();
+  s.b.clear();
+  for (int i = 0; i < m; ++i) {
+    double big = 0;
+    for (int e = A.rowptr[i]; e < A.rowptr[i + 1]; ++e) big = std::max(big, std::abs(A.values[e]));
+    double norm = 0;
+    if (big > 0) {
+      for (int e = A.rowptr[i]; e < A.rowptr[i + 1]; ++e) norm += (A.values[e] / big) * (A.values[e] / big);
+      norm = big * std::sqrt(norm);
+    }
+    if (!(norm > 0)) {
+      if (b[i] > 0) return rt::QpStatus::kInfeasible;  // 0 ≥ b fails
+      s.b.push_back(-1e300);  // keeps row numbering: a row that always holds
+      s.rowptr.push_back(static_cast<int>(s.colidx.size()));
+      continue;
+    }
+    for (int e = A.rowptr[i]; e < A.rowptr[i + 1]; ++e) {
+      s.colidx.push_back(A.colidx[e]);
+      s.values.push_back(A.values[e] / norm);
+    }
+    s.b.push_back(b[i] / norm);
+    s.rowptr.push_back(static_cast<int>(s.colidx.size()));
+  }
+  if (box)
+    for (int k = 0; k < n; ++k)
+      for (double sign : {1.0, -1.0}) {
+        s.colidx.push_back(k);
+        s.values.push_back(sign);
+        s.b.push_back(-umax);
+        s.rowptr.push_back(static_cast<int>(s.colidx.size()));
+      }
+  s.rows = static_cast<int>(s.b.size());
+  s.by_column.resize(static_cast<std::size_t>(n));
+  if (!warm || s.last_rows != s.rows || s.last_n != n) s.active.clear();
+  s.last_rows = s.rows;
+  s.last_n = n;
+  s.position.assign(static_cast<std::size_t>(s.rows), -1);
+
+  const Eigen::Map<const Eigen::VectorXd> fv(f, n);
+  double bscale = 1;
+  for (double v : s.b) bscale = std::max(bscale, v > -1e299 ? std::abs(v) : 0.0);
+  bool settled = false;
+  for (int it = 0; it < kMaxIterations; ++it) {
+    ++stats_.iterations;
+    if (!s.multipliers(f)) break;  // dependent active rows: the dual method
+    u_ = -fv;
+    for (std::size_t p = 0; p < s.active.size(); ++p) {
+      const int i = s.active[p];
+      for (int e = s.rowptr[static_cast<std::size_t>(i)]; e < s.rowptr[static_cast<std::size_t>(i) + 1]; ++e)
+        u_(s.colidx[static_cast<std::size_t>(e)]) += s.lambda(static_cast<Eigen::Index>(p)) * s.values[static_cast<std::size_t>(e)];
+    }
+    // Tolerances in the units of u (rows are unit vectors).
+    const double tol_p = 1e-10 * (bscale + u_.lpNorm<Eigen::Infinity>());
+    const double tol_d = 1e-12 * (1 + (s.lambda.size() ? s.lambda.lpNorm<Eigen::Infinity>() : 0.0));
+    for (std::size_t p = 0; p < s.active.size(); ++p) s.position[static_cast<std::size_t>(s.active[p])] = static_cast<int>(p);
+    s.next.clear();
+    bool optimal = true;
+    for (int i = 0; i < s.rows; ++i) {
+      const int p = s.position[static_cast<std::size_t>(i)];
+      if (p >= 0) {
+        const double l = s.lambda(p);
+        if (l < -tol_d) optimal = false;
+        if (l > tol_d) s.next.push_back(i);
+        continue;
+      }
+      double r = -s.b[static_cast<std::size_t>(i)];
+      for (int e = s.rowptr[static_cast<std::size_t>(i)]; e < s.rowptr[static_cast<std::size_t>(i) + 1]; ++e)
+        r += s.values[static_cast<std::size_t>(e)] * u_(s.colidx[static_cast<std::size_t>(e)]);
+      if (r < -tol_p) {
+        optimal = false;
+        s.next.push_back(i);
+      }
+    }
+    for (int i : s.active) s.position[static_cast<std::size_t>(i)] = -1;
+    if (optimal) {
+      settled = true;
+      break;
+    }
+    if (s.next == s.active) break;  // no progress: the dual method
+    s.active.swap(s.next);
+  }
+  if (settled) {
+    stats_.active = static_cast<int>(s.active.size());
+    return rt::QpStatus::kSolved;
+  }
+  // The exact dual method (Goldfarb–Idnani) on the problem as given.
+  stats_.fell_back = true;
+  if (!s.dual_ready || s.dense.rows() != m || s.dense.cols() != n) {
+    s.dual.setup(n, m, A.rowptr[m]);
+    s.dual_ready = true;
+  }
+  s.dense.setZero(m, n);
+  for (int i = 0; i < m; ++i)
+    for (int e = A.rowptr[i]; e < A.rowptr[i + 1]; ++e) s.dense(i, A.colidx[e]) = A.values[e];
+  const rt::QpStatus status =
+      s.dual.solve(s.dense, Eigen::Map<const Eigen::VectorXd>(b, m), fv, box ? umax : 0.0, false);
+  s.active.clear();
+  if (status == rt::QpStatus::kSolved) {
+    u_ = s.dual.solution();
+    // Its active general rows start the next step (box rows are found again).
+    for (int j = 0; j < s.dual.active_count(); ++j)
+      if (s.dual.active(j) < m) s.active.push_back(s.dual.active(j));
+    std::sort(s.active.begin(), s.active.end());
+    stats_.active = s.dual.active_count();
+  }
+  return status;
+}
+
+}  // namespace ltl2cbf::qp

@@ -1,0 +1,99 @@
+#include "ltl2cbf/qp/sparse_qp.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "ltl2cbf_rt/identity_qp.hpp"
+#include "runtime/qp_data.hpp"
+
+namespace ltl2cbf::qp {
+namespace {
+
+CsrView view(const testing::QpSequence& seq, std::size_t step) {
+  return {seq.m, seq.n, seq.rowptr.data(), seq.colidx.data(), seq.values[step].data()};
+}
+
+// The shared CBF-QP sequences, every step, cold and warm: the files' exact optima.
+TEST(SparseQp, SharedSequencesMatchTheirExactSolutions) {
+  for (const char* file : {"S.bin", "Sb.bin", "M.bin", "L.bin"}) {
+    const auto seq = testing::load_qp_sequence(std::string(LTL2CBF_TEST_DATA) + "/qp/" + file, false);
+    ASSERT_FALSE(seq.steps.empty()) << file;
+    for (bool warm : {false, true}) {
+      SparseQp qp;
+      for (std::size_t k = 0; k < seq.steps.size(); ++k) {
+        const auto& st = seq.steps[k];
+        ASSERT_EQ(qp.solve(view(seq, k), st.b.data(), st.f.data(), seq.box ? seq.umax : 0.0, warm),
+                  rt::QpStatus::kSolved)
+            << file << " step " << k;
+        EXPECT_LE((qp.solution() - st.xref).lpNorm<Eigen::Infinity>(), 1e-9) << file << " step " << k << " warm " << warm;
+      }
+    }
+  }
+}
+
+// Random sparse problems (robots on a line, rows over pairs and single
+// robots, scaled by 10^±6), against the dense dual method.
+TEST(SparseQp, RandomSparseProblemsAgreeWithTheDualMethod) {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> g(0, 1);
+  std::uniform_real_distribution<double> scale(-6, 6);
+  int solved = 0, infeasible = 0, fell_back = 0;
+  SparseQp sparse;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int robots = 2 + static_cast<int>(rng() % 120), n = 2 * robots;
+    std::vector<int> rowptr{0}, colidx;
+    std::vector<double> values, b;
+    const int m = static_cast<int>(robots * (1 + rng() % 4));
+    for (int i = 0; i < m; ++i) {
+      const int a = static_cast<int>(rng() % robots), c = std::min(robots - 1, a + 1 + static_cast<int>(rng() % 3));
+      const double s = std::pow(10.0, scale(rng));
+      for (int v : {2 * a, 2 * a + 1}) colidx.push_back(v), values.push_back(s * g(rng));
+      if (c != a && rng() % 2)
+        for (int v : {2 * c, 2 * c + 1}) colidx.push_back(v), values.push_back(s * g(rng));
+      rowptr.push_back(static_cast<int>(colidx.size()));
+      b.push_back(s * (g(rng) - 1.5));
+    }
+    Eigen::VectorXd f(n);
+    for (int k = 0; k < n; ++k) f(k) = g(rng);
+    const double umax = rng() % 2 ? 0.0 : 2.0;
+    const CsrView A{m, n, rowptr.data(), colidx.data(), values.data()};
+    const auto s1 = sparse.solve(A, b.data(), f.data(), umax, trial % 2 == 1);
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> dense = Eigen::MatrixXd::Zero(m, n);
+    for (int i = 0; i < m; ++i)
+      for (int e = rowptr[i]; e < rowptr[i + 1]; ++e) dense(i, colidx[e]) = values[e];
+    rt::IdentityQp<> reference;
+    reference.setup(n, m);
+    const auto s2 = reference.solve(dense, Eigen::Map<Eigen::VectorXd>(b.data(), m), f, umax, false);
+    ASSERT_EQ(s1, s2) << "trial " << trial;
+    if (s1 == rt::QpStatus::kSolved) {
+      ++solved;
+      EXPECT_LE((sparse.solution() - reference.solution()).lpNorm<Eigen::Infinity>(), 1e-8 * (1 + reference.solution().lpNorm<Eigen::Infinity>()))
+          << "trial " << trial;
+    } else {
+      ++infeasible;
+    }
+    fell_back += sparse.stats().fell_back;
+  }
+  EXPECT_GT(solved, 100);
+  EXPECT_GT(infeasible, 10);
+  RecordProperty("fell_back", fell_back);
+}
+
+TEST(SparseQp, NonFiniteDataIsInvalidInput) {
+  const std::vector<int> rowptr{0, 2}, colidx{0, 1};
+  std::vector<double> values{1, 1}, b{0.5};
+  double f[2] = {0, 0};
+  SparseQp qp;
+  const CsrView A{1, 2, rowptr.data(), colidx.data(), values.data()};
+  EXPECT_EQ(qp.solve(A, b.data(), f, 0, false), rt::QpStatus::kSolved);
+  EXPECT_NEAR(qp.solution()(0), 0.25, 1e-15);
+  f[1] = std::nan("");
+  EXPECT_EQ(qp.solve(A, b.data(), f, 0, false), rt::QpStatus::kInvalidInput);
+  f[1] = 0;
+  values[0] = INFINITY;
+  EXPECT_EQ(qp.solve(A, b.data(), f, 0, false), rt::QpStatus::kInvalidInput);
+}
+
+}  // namespace
+}  // namespace ltl2cbf::qp
