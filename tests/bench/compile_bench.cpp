@@ -35,4 +35,5 @@ BENCHMARK_CAPTURE(compile, paper, std::string("paper.ltl"))->Unit(benchmark::kMi
 BENCHMARK_CAPTURE(compile, sequencing, std::string("sequencing.ltl"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(compile, patrol, std::string("patrol.ltl"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(compile, five_robots, std::string("five_robots.ltl"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(compile, patrol8, std::string("patrol8.ltl"))->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

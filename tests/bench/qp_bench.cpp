@@ -37,6 +37,36 @@ void solve_sequence(benchmark::State& state, const std::string& file, bool warm)
   state.counters["m"] = seq.m;
 }
 
+std::string path_of(const std::string& file);
+
+/// The dense solver on XL: each step's dense A (98 MB) is filled outside the timing.
+void dense_xl(benchmark::State& state, bool warm) {
+  const auto seq = ltl2cbf::testing::load_qp_sequence(path_of("XL.bin"), false);
+  if (seq.steps.empty()) {
+    state.SkipWithError(("missing " + path_of("XL.bin")).c_str());
+    return;
+  }
+  IdentityQp<> qp;
+  qp.setup(seq.n, seq.m, static_cast<int>(seq.colidx.size()));
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> A(seq.m, seq.n);
+  std::size_t k = 0;
+  std::vector<double> times;
+  for (auto _ : state) {
+    state.PauseTiming();
+    A.setZero();
+    for (int i = 0; i < seq.m; ++i)
+      for (int e = seq.rowptr[static_cast<std::size_t>(i)]; e < seq.rowptr[static_cast<std::size_t>(i) + 1]; ++e)
+        A(i, seq.colidx[static_cast<std::size_t>(e)]) = seq.values[k][static_cast<std::size_t>(e)];
+    state.ResumeTiming();
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(qp.solve(A, seq.steps[k].b, seq.steps[k].f, seq.umax, warm));
+    times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    k = (k + 1) % seq.steps.size();
+  }
+  std::sort(times.begin(), times.end());
+  state.counters["median_us"] = times[times.size() / 2];
+}
+
 std::string path_of(const std::string& file) {
   return file == "XL.bin" ? std::string(LTL2CBF_SHARED_QP) + "/" + file : std::string(LTL2CBF_TEST_DATA) + "/qp/" + file;
 }
@@ -94,6 +124,7 @@ BENCHMARK_CAPTURE(sparse_sequence, M_warm_sparse, std::string("M.bin"), true)->U
 BENCHMARK_CAPTURE(sparse_sequence, L_cold_sparse, std::string("L.bin"), false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(sparse_sequence, L_warm_sparse, std::string("L.bin"), true)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(sparse_sequence, XL_warm_sparse, std::string("XL.bin"), true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(dense_xl, XL_warm, true)->Unit(benchmark::kMicrosecond)->Iterations(12);
 BENCHMARK_CAPTURE(solve_sequence, S_cold, std::string("S.bin"), false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(solve_sequence, S_warm, std::string("S.bin"), true)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(solve_sequence, Sb_cold, std::string("Sb.bin"), false)->Unit(benchmark::kMicrosecond);

@@ -9,10 +9,10 @@ import sys
 import time
 
 import numpy as np
-from cvxopt import matrix, solvers
+from cvxopt import matrix, solvers, spmatrix
 
 
-def load(path):
+def load(path, dense=True, max_steps=None):
     data = open(path, "rb").read()
     N, n, m, nnz, steps, box = struct.unpack_from("<6i", data, 0)
     (umax,) = struct.unpack_from("<d", data, 24)
@@ -20,14 +20,18 @@ def load(path):
     rowptr = np.frombuffer(data, "<i4", m + 1, at); at += 4 * (m + 1)
     colidx = np.frombuffer(data, "<i4", nnz, at); at += 4 * nnz
     out = []
-    for _ in range(steps):
+    for _ in range(steps if max_steps is None else min(steps, max_steps)):
         vals = np.frombuffer(data, "<f8", nnz, at); at += 8 * nnz
         b = np.frombuffer(data, "<f8", m, at); at += 8 * m
         f = np.frombuffer(data, "<f8", n, at); at += 8 * n
         xref = np.frombuffer(data, "<f8", n, at); at += 8 * n
-        A = np.zeros((m, n))
-        for i in range(m):
-            A[i, colidx[rowptr[i]:rowptr[i + 1]]] = vals[rowptr[i]:rowptr[i + 1]]
+        if dense:
+            A = np.zeros((m, n))
+            for i in range(m):
+                A[i, colidx[rowptr[i]:rowptr[i + 1]]] = vals[rowptr[i]:rowptr[i + 1]]
+        else:  # cvxopt's sparse matrices (XL's dense A would be 98 MB a step)
+            rows = np.repeat(np.arange(m), np.diff(rowptr))
+            A = spmatrix(list(vals), list(rows), list(colidx), (m, n))
         out.append((A, b.copy(), f.copy(), xref.copy()))
     return n, bool(box), umax, out
 
@@ -38,11 +42,21 @@ def solve_all(n, box, umax, steps, options):
     times, worst = [], 0.0
     for A, b, f, xref in steps:
         # cvxopt: minimize ½xᵀPx + qᵀx s.t. Gx ≤ h.
-        G, h = -A, -b
-        if box:
-            G = np.vstack([G, np.eye(n), -np.eye(n)])
-            h = np.concatenate([h, umax * np.ones(n), umax * np.ones(n)])
-        P, q, Gm, hm = matrix(np.eye(n)), matrix(f), matrix(G), matrix(h)
+        if isinstance(A, spmatrix):
+            from cvxopt import sparse, spdiag
+            G = -A
+            h = -b
+            if box:
+                I = spdiag([1.0] * n)
+                G = sparse([G, I, -I])
+                h = np.concatenate([h, umax * np.ones(n), umax * np.ones(n)])
+            P, q, Gm, hm = spdiag([1.0] * n), matrix(f), G, matrix(h)
+        else:
+            G, h = -A, -b
+            if box:
+                G = np.vstack([G, np.eye(n), -np.eye(n)])
+                h = np.concatenate([h, umax * np.ones(n), umax * np.ones(n)])
+            P, q, Gm, hm = matrix(np.eye(n)), matrix(f), matrix(G), matrix(h)
         t0 = time.perf_counter()
         sol = solvers.qp(P, q, Gm, hm)
         times.append((time.perf_counter() - t0) * 1e6)
@@ -61,6 +75,12 @@ def main():
         for mode, options in (("robotarium", robotarium), ("default", default)):
             median, worst = solve_all(n, box, umax, steps, options)
             print(f"cvxopt_{mode}/{name} {median:.2f} {worst:.3g}")
+    # XL (1000 robots), read where the shared set is; sparse matrices, 3 steps.
+    xl = os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared", "bench", "qp", "XL.bin")
+    if os.path.exists(xl):
+        n, box, umax, steps = load(xl, dense=False, max_steps=3)
+        median, worst = solve_all(n, box, umax, steps, robotarium)
+        print(f"cvxopt_robotarium/XL {median:.2f} {worst:.3g}")
 
 
 if __name__ == "__main__":
