@@ -44,6 +44,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "ltl2cbf_rt/dense_rows.hpp"
 #include "ltl2cbf_rt/identity_qp.hpp"
 #include "ltl2cbf_rt/plan_types.hpp"
 #include "ltl2cbf_rt/status.hpp"
@@ -74,7 +75,9 @@ struct ExecutorOptions {
   UnicycleLimits unicycle;      ///< GRITSbot
 };
 
-template <class Plan>
+/// `Rows`: the QP's rows and solver (dense_rows.hpp's interface); DenseRows
+/// unless a host executor of a large team brings a sparse one.
+template <class Plan, template <int, int> class Rows = DenseRows>
 class Executor {
   static_assert(check_plan_interface<Plan>(), "");
   static constexpr int cap(std::size_t v) { return v == 0 ? Eigen::Dynamic : static_cast<int>(v); }
@@ -120,11 +123,10 @@ class Executor {
       // Host-sized plans may be large teams: let the QP index A's non-zeros
       // (collision, speed and workspace rows touch 2–4 inputs and the slacks).
       const int per_agent_rows = capacity_ - (1 + goals + safe);
-      qp_.setup(n_ + kSlacks, capacity_, per_agent_rows * 7 + (1 + goals + safe) * (n_ + kSlacks));
+      A_.setup(n_ + kSlacks, capacity_, per_agent_rows * 7 + (1 + goals + safe) * (n_ + kSlacks));
     } else {
-      qp_.setup(n_ + kSlacks, capacity_);  // fixed capacities: no heap at all
+      A_.setup(n_ + kSlacks, capacity_, 0);  // fixed capacities: no heap at all
     }
-    A_.resize(capacity_, n_ + kSlacks);
     b_.resize(capacity_);
     tags_.resize(capacity_, 3);
     f_ = VarVector::Zero(n_ + kSlacks);
@@ -387,19 +389,19 @@ class Executor {
   int begin_row(RowKind kind, int index, int other, int level) {
     if (rows_ >= capacity_) return -1;
     const int r = rows_;
-    A_.row(r).setZero();
+    A_.clear_row(r);
     tags_(r, 0) = static_cast<unsigned short>(static_cast<int>(kind) | (level << 8));
     tags_(r, 1) = static_cast<unsigned short>(index);
     tags_(r, 2) = static_cast<unsigned short>(other);
     return r;
   }
   void finish_row(int r, double bound) {
-    const double norm = A_.row(r).head(n_).norm();
+    const double norm = A_.norm(r, n_);
     if (!(norm > 0)) {
       if (!(bound > 0)) return;  // 0 ≥ bound always holds: no row
       b_(r) = bound;
     } else {
-      A_.row(r).head(n_) /= norm;
+      A_.divide(r, n_, norm);
       b_(r) = bound / norm;
     }
     ++rows_;
@@ -437,7 +439,7 @@ class Executor {
       if (!in_composite(p.goal[i]) || !has_row(p.goal[i])) continue;
       if (composite < 0 && (composite = begin_row(RowKind::kReach, 0, 0, 3)) < 0) return;
       literal_gradient(p.goal[i], x);
-      A_.row(composite).head(n_) += alpha * gradient_.transpose();
+      A_.add_vector(composite, gradient_, alpha);
       const double gap = literal(p.goal[i], x) - target(p.goal[i]);
       lowest = gap < lowest ? gap : lowest;
     }
@@ -449,8 +451,8 @@ class Executor {
       if (composite < 0 && (composite = begin_row(RowKind::kReach, 0, 0, 3)) < 0) return;
       const double* w = route->points + 2 * waypoint_(a);
       const double d = distance_to(x, a, w);  // > tol > 0: update_waypoints moved on otherwise
-      A_(composite, 2 * a) += alpha * (w[0] - x[2 * a]) / d;
-      A_(composite, 2 * a + 1) += alpha * (w[1] - x[2 * a + 1]) / d;
+      A_.add(composite, 2 * a, alpha * (w[0] - x[2 * a]) / d);
+      A_.add(composite, 2 * a + 1, alpha * (w[1] - x[2 * a + 1]) / d);
       const double gap = plan_.parameters().waypoint_tolerance - d;
       lowest = gap < lowest ? gap : lowest;
     }
@@ -461,7 +463,7 @@ class Executor {
       const int r = begin_row(RowKind::kGoal, static_cast<int>(i), 0, 3);
       if (r < 0) return;
       literal_gradient(p.goal[i], x, /*break_symmetry=*/true);
-      A_.row(r).head(n_) = gradient_.transpose();
+      A_.add_vector(r, gradient_, 1.0);  // a fresh row
       const double gap = literal(p.goal[i], x) - target(p.goal[i]);
       double bound = gap < 0 ? prm.gamma * std::pow(-gap, prm.rho) : -kappa(gap);
       if (gap < 0 && bound > p.reach_rate) bound = p.reach_rate;
@@ -479,7 +481,7 @@ class Executor {
       const int r = begin_row(RowKind::kSafe, static_cast<int>(i), 0, body ? 1 : 2);
       if (r < 0) return;
       const double wobble = literal_gradient(l, x);
-      A_.row(r).head(n_) = gradient_.transpose();
+      A_.add_vector(r, gradient_, 1.0);  // a fresh row
       const double c = plan_.sampled_margin(l.proposition, l.sense > 0, x, literal_reach(l.proposition));
       finish_row(r, -kappa(literal(l, x)) + (c + wobble) / dt);
     }
@@ -496,7 +498,7 @@ class Executor {
         const double bound = side == 0 ? w.xmin + R : side == 1 ? w.xmax - R : side == 2 ? w.ymin + R : w.ymax - R;
         const int r = begin_row(RowKind::kWorkspace, a, side, 1);
         if (r < 0) return;
-        A_(r, c) = sgn;
+        A_.set(r, c, sgn);
         finish_row(r, -kappa(sgn * (x[c] - bound)) + wobble_(a) / dt);
       }
     }
@@ -528,10 +530,10 @@ class Executor {
         if (r < 0) return;
         ++collision_count_;
         const double nx = d > 0 ? dx / d : 1.0, ny = d > 0 ? dy / d : 0.0;
-        A_(r, 2 * i) = nx;
-        A_(r, 2 * i + 1) = ny;
-        A_(r, 2 * j) = -nx;
-        A_(r, 2 * j + 1) = -ny;
+        A_.set(r, 2 * i, nx);
+        A_.set(r, 2 * i + 1, ny);
+        A_.set(r, 2 * j, -nx);
+        A_.set(r, 2 * j + 1, -ny);
         finish_row(r, -kappa(l) + (wobble_(i) + wobble_(j)) / prm.dt);  // ‖·‖ is convex: no curvature margin
       }
   }
@@ -552,8 +554,8 @@ class Executor {
             const double s1 = q & 1 ? -1.0 : 1.0, s2 = q & 2 ? -k : k;
             const int r = begin_row(RowKind::kSpeed, a, q, 0);
             if (r < 0) return;
-            A_(r, 2 * a) = -(s1 * c - s2 * s);
-            A_(r, 2 * a + 1) = -(s1 * s + s2 * c);
+            A_.set(r, 2 * a, -(s1 * c - s2 * s));
+            A_.set(r, 2 * a + 1, -(s1 * s + s2 * c));
             finish_row(r, -w);
           }
           if (octagon >= w) octagon = 0;
@@ -567,8 +569,8 @@ class Executor {
         const double t = 0.78539816339744831 * q;
         const int r = begin_row(RowKind::kSpeed, a, 4 + q, 0);
         if (r < 0) return;
-        A_(r, 2 * a) = -std::cos(t);
-        A_(r, 2 * a + 1) = -std::sin(t);
+        A_.set(r, 2 * a, -std::cos(t));
+        A_.set(r, 2 * a + 1, -std::sin(t));
         finish_row(r, -octagon * kCos8);
       }
     }
@@ -639,8 +641,8 @@ class Executor {
     // Slack s_k relaxes every row of priority ≥ 4 − k by σ = w_k·s_k at cost ½s_k².
     constexpr double kWeight[kSlacks] = {1e-3, 1e-5, 1e-7};
     for (int r = 0; r < rows_; ++r)
-      for (int k = 0; k < kSlacks; ++k) A_(r, n_ + k) = k < levels && level(r) == 3 - k ? kWeight[k] : 0.0;
-    return qp_.solve(A_.topRows(rows_), b_.head(rows_), f_, 0.0, levels == 0);
+      for (int k = 0; k < kSlacks; ++k) A_.set(r, n_ + k, k < levels && level(r) == 3 - k ? kWeight[k] : 0.0);
+    return A_.solve(rows_, b_, f_, levels == 0);
   }
 
   StepStatus step_points(const double* x, double* u, const double* u_nom) {
@@ -664,7 +666,7 @@ class Executor {
     add_workspace_rows(x);
     add_collision_rows(x);
     add_speed_rows();
-    if (!A_.topRows(rows_).allFinite() || !b_.head(rows_).allFinite()) {
+    if (!A_.finite(rows_) || !b_.head(rows_).allFinite()) {
       // A barrier function or its gradient is not finite here.
       for (int k = 0; k < n_; ++k) u[k] = 0;
       blocking_ = 0;
@@ -681,13 +683,13 @@ class Executor {
     qp_status_ = solve_with_slacks(0);
     while (qp_status_ != QpStatus::kSolved && levels < kSlacks) qp_status_ = solve_with_slacks(++levels);
     blocking_ = 0;
-    for (int j = 0; j < qp_.active_count() && blocking_ < kMaxBlocking; ++j)
-      if (qp_.active(j) < rows_) blocking_rows_[blocking_++] = qp_.active(j);
+    for (int j = 0; j < A_.active_count() && blocking_ < kMaxBlocking; ++j)
+      if (A_.active(j) < rows_) blocking_rows_[blocking_++] = A_.active(j);
     if (qp_status_ != QpStatus::kSolved) {
       for (int c = 0; c < n_; ++c) u[c] = 0;
       return StepStatus::kSafetyInfeasible;
     }
-    for (int c = 0; c < n_; ++c) u[c] = qp_.solution()(c);
+    for (int c = 0; c < n_; ++c) u[c] = A_.solution(c);
     // Agents without a speed bound: the next step's displacement bound is
     // twice this step's, and at least twice the default nominal speed γ's (a
     // heuristic; declare `speed` for the guarantee).
@@ -717,8 +719,7 @@ class Executor {
   const Plan& plan_;
   ExecutorOptions options_;
   int n_ = 0, agents_ = 0, capacity_ = 0, rows_ = 0, max_collision_rows_ = 0, collision_count_ = 0;
-  IdentityQp<kVariables, kRows> qp_;
-  RowMatrix A_;
+  Rows<kRows, kVariables> A_;  // the QP's rows and its solver
   RowVector b_;
   TagVector tags_;
   VarVector f_;
