@@ -63,7 +63,7 @@ if(LTL2CBF_BUILD_COMPILER)
   install(DIRECTORY compiler/include/ltl2cbf grammar/include/ltl2cbf DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
           PATTERN figures EXCLUDE)  # the figures (Cairo) stay inside the CLI
   install(TARGETS ltl2cbf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-  list(APPEND ltl2cbf_exported ltl2cbf_grammar ltl2cbf_compiler ltl2cbf_sim)
+  list(APPEND ltl2cbf_exported ltl2cbf_grammar ltl2cbf_compiler ltl2cbf_qp ltl2cbf_sim)
 endif()
 install(TARGETS ${ltl2cbf_exported} EXPORT ltl2cbfTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -63,7 +63,7 @@ add_library(ltl2cbf_sim STATIC src/sim/plant.cpp src/sim/monitor.cpp src/sim/run
   src/sim/report.cpp)
 add_library(ltl2cbf::sim ALIAS ltl2cbf_sim)
 set_target_properties(ltl2cbf_sim PROPERTIES EXPORT_NAME sim)
-target_link_libraries(ltl2cbf_sim PUBLIC ltl2cbf::compiler ltl2cbf::runtime)
+target_link_libraries(ltl2cbf_sim PUBLIC ltl2cbf::compiler ltl2cbf::runtime ltl2cbf::qp)
 target_compile_options(ltl2cbf_sim PRIVATE -Wall -Wextra)
 
 # Figures of a simulation: the only library that links Cairo.

@@ -210,7 +210,7 @@ class Executor {
     return o;
   }
   PlanPtr plan_;
-  rt::Executor<sim::HostPlan> exec_;
+  sim::HostExecutor exec_;
   std::vector<double> u_;
 };
 

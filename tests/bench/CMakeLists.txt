@@ -18,3 +18,7 @@ target_compile_definitions(qp_bench PRIVATE LTL2CBF_TEST_DATA="${CMAKE_CURRENT_S
 add_executable(executor_bench executor_bench.cpp)
 target_link_libraries(executor_bench PRIVATE ltl2cbf::runtime benchmark::benchmark)
 target_include_directories(executor_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+
+add_executable(host_executor_bench host_executor_bench.cpp)
+target_link_libraries(host_executor_bench PRIVATE ltl2cbf::sim benchmark::benchmark)
+target_compile_definitions(host_executor_bench PRIVATE LTL2CBF_SPECS="${PROJECT_SOURCE_DIR}/specs")

@@ -10,6 +10,11 @@ count=0
 for spec in "$src"/specs/*.ltl; do
   name=$(basename "$spec" .ltl)
   "$bin" check "$spec" >/dev/null 2>&1 || continue   # the two failing specs
+  agents=$(grep -c '^agent ' "$spec")
+  if [ "$agents" -gt 16 ]; then   # fixed capacities grow as agents²: large teams run the host executor
+    echo "$name: $agents agents, not a firmware plan (skipped)"
+    continue
+  fi
   "$bin" compile "$spec" -o /dev/null --emit-cpp "$work/$name"
   cat > "$work/$name/check.cpp" <<CPP
 #include "plan_data.hpp"

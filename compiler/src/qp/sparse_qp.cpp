@@ -144,6 +144,7 @@ SparseQp::~SparseQp() = default;
 rt::QpStatus SparseQp::solve(const CsrView& A, const double* b, const double* f, double umax, bool warm) {
   Impl& s = *impl_;
   stats_ = {};
+  active_rows_.clear();
   const int m = A.rows, n = A.cols;
   if (m < 0 || n <= 0 || std::isnan(umax)) return rt::QpStatus::kInvalidInput;
   for (int k = 0; k < n; ++k)
@@ -240,6 +241,9 @@ rt::QpStatus SparseQp::solve(const CsrView& A, const double* b, const double* f,
   }
   if (settled) {
     stats_.active = static_cast<int>(s.active.size());
+    active_rows_.clear();
+    for (int i : s.active)
+      if (i < m) active_rows_.push_back(i);
     return rt::QpStatus::kSolved;
   }
   // The exact dual method (Goldfarb–Idnani) on the problem as given.
@@ -262,6 +266,7 @@ rt::QpStatus SparseQp::solve(const CsrView& A, const double* b, const double* f,
     std::sort(s.active.begin(), s.active.end());
     stats_.active = s.dual.active_count();
   }
+  active_rows_ = s.active;
   return status;
 }
 

@@ -30,7 +30,7 @@ std::string where(const SourceBuffer* source, SourceRange range) {
 }
 
 /// Who is blocked, where, in which problem, by which rows, from which mission lines.
-std::string stall_report(const mission::Mission& m, const HostPlan& host, const rt::Executor<HostPlan>& exec,
+std::string stall_report(const mission::Mission& m, const HostPlan& host, const HostExecutor& exec,
                          const Plant& plant, const SourceBuffer* source) {
   const auto& p = host.problem(exec.problem());
   std::string out = "problem R" + std::to_string(exec.problem() + 1) + ":";
@@ -120,7 +120,7 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
   SimulationResult r;
   const double dt = options.dt > 0 ? options.dt : m.params.dt;
   HostPlan host(m, plan, dt);
-  rt::Executor<HostPlan> exec(host, options.executor);
+  HostExecutor exec(host, options.executor);
   Plant plant(m, options.executor.unicycle);
   bool unicycles = false;
   for (const auto& a : m.agents) unicycles = unicycles || a.dynamics == mission::Dynamics::Unicycle;

@@ -56,12 +56,15 @@ class SparseQp {
   rt::QpStatus solve(const CsrView& A, const double* b, const double* f, double umax, bool warm);
   const Eigen::VectorXd& solution() const { return u_; }
   const SparseQpStats& stats() const { return stats_; }
+  /// The general rows (indices into A) active at the last solution, sorted; box rows not included.
+  const std::vector<int>& active_rows() const { return active_rows_; }
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
   Eigen::VectorXd u_;
   SparseQpStats stats_;
+  std::vector<int> active_rows_;
 };
 
 }  // namespace ltl2cbf::qp

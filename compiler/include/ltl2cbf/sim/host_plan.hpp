@@ -11,6 +11,8 @@
 #include "ltl2cbf/barrier/state_layout.hpp"
 #include "ltl2cbf/mission/mission.hpp"
 #include "ltl2cbf/plan/plan.hpp"
+#include "ltl2cbf/sim/host_rows.hpp"
+#include "ltl2cbf_rt/executor.hpp"
 #include "ltl2cbf_rt/expression_program.hpp"
 #include "ltl2cbf_rt/plan_types.hpp"
 
@@ -67,5 +69,9 @@ class HostPlan {
   std::vector<Program> constraint_values_;
   std::vector<std::vector<std::pair<std::size_t, Program>>> constraint_gradients_;  // [constraint] (variable, ∂h)
 };
+
+/// The executor host runs use (simulate, the Python module): the runtime's,
+/// with dense rows for small teams and sparse ones for large (host_rows.hpp).
+using HostExecutor = rt::Executor<HostPlan, HostRows>;
 
 }  // namespace ltl2cbf::sim

@@ -1,0 +1,131 @@
+// The executor's rows and solver on the host (rt::Executor's Rows backend,
+// runtime/include/ltl2cbf_rt/dense_rows.hpp's interface), chosen by size:
+// small teams keep the dense rows and IdentityQp (the firmware's, so host
+// runs match them); from kSparseFromAgents agents on, rows are kept sparse
+// (per-row entries, compressed into CSR for each solve) and solved by
+// qp::SparseQp (CHOLMOD). A dense matrix for 1000 robots would be 384 MB;
+// the sparse rows are ~25 non-zeros per agent.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "ltl2cbf/qp/sparse_qp.hpp"
+#include "ltl2cbf_rt/dense_rows.hpp"
+
+namespace ltl2cbf::sim {
+
+/// Teams of at least this many agents get the sparse path.
+inline constexpr int kSparseFromAgents = 40;
+
+template <int MaxRows, int MaxVars>
+class HostRows {
+  static_assert(MaxRows == Eigen::Dynamic && MaxVars == Eigen::Dynamic, "host plans are sized at run time");
+
+ public:
+  using RowVector = Eigen::VectorXd;
+  using VarVector = Eigen::VectorXd;
+
+  void setup(int vars, int capacity, int nonzeros) {
+    sparse_ = vars - 3 >= 2 * kSparseFromAgents;  // state dim = 2 · agents; 3 slack columns
+    vars_ = vars;
+    if (!sparse_) {
+      dense_.setup(vars, capacity, nonzeros);
+      return;
+    }
+    rows_.assign(static_cast<std::size_t>(capacity), {});
+    qp_ = std::make_unique<qp::SparseQp>();
+  }
+  bool sparse() const { return sparse_; }
+
+  void clear_row(int r) {
+    if (!sparse_) return dense_.clear_row(r);
+    rows_[static_cast<std::size_t>(r)].clear();
+  }
+  void set(int r, int c, double v) {
+    if (!sparse_) return dense_.set(r, c, v);
+    auto& row = rows_[static_cast<std::size_t>(r)];
+    for (auto& e : row)
+      if (e.first == c) {
+        e.second = v;
+        return;
+      }
+    row.emplace_back(c, v);
+  }
+  void add(int r, int c, double v) {
+    if (!sparse_) return dense_.add(r, c, v);
+    auto& row = rows_[static_cast<std::size_t>(r)];
+    for (auto& e : row)
+      if (e.first == c) {
+        e.second += v;
+        return;
+      }
+    row.emplace_back(c, v);
+  }
+  template <class V>
+  void add_vector(int r, const V& g, double scale) {
+    if (!sparse_) return dense_.add_vector(r, g, scale);
+    for (Eigen::Index c = 0; c < g.size(); ++c)
+      if (g(c) != 0) add(r, static_cast<int>(c), scale * g(c));
+  }
+  double norm(int r, int n) const {
+    if (!sparse_) return dense_.norm(r, n);
+    // As Eigen's norm: the square root of the sum of squares, in column order.
+    auto row = rows_[static_cast<std::size_t>(r)];
+    std::sort(row.begin(), row.end());
+    double sum = 0;
+    for (const auto& e : row)
+      if (e.first < n) sum += e.second * e.second;
+    return std::sqrt(sum);
+  }
+  void divide(int r, int n, double d) {
+    if (!sparse_) return dense_.divide(r, n, d);
+    for (auto& e : rows_[static_cast<std::size_t>(r)])
+      if (e.first < n) e.second /= d;
+  }
+  bool finite(int rows) const {
+    if (!sparse_) return dense_.finite(rows);
+    for (int r = 0; r < rows; ++r)
+      for (const auto& e : rows_[static_cast<std::size_t>(r)])
+        if (!std::isfinite(e.second)) return false;
+    return true;
+  }
+  rt::QpStatus solve(int rows, const RowVector& b, const VarVector& f, bool warm) {
+    if (!sparse_) return dense_.solve(rows, b, f, warm);
+    rowptr_.assign(1, 0);
+    colidx_.clear();
+    values_.clear();
+    for (int r = 0; r < rows; ++r) {
+      auto& row = rows_[static_cast<std::size_t>(r)];
+      std::sort(row.begin(), row.end());
+      for (const auto& e : row)
+        if (e.second != 0) {
+          colidx_.push_back(e.first);
+          values_.push_back(e.second);
+        }
+      rowptr_.push_back(static_cast<int>(colidx_.size()));
+    }
+    const qp::CsrView A{rows, vars_, rowptr_.data(), colidx_.data(), values_.data()};
+    return qp_->solve(A, b.data(), f.data(), 0.0, warm);
+  }
+  int active_count() const {
+    return sparse_ ? static_cast<int>(qp_->active_rows().size()) : dense_.active_count();
+  }
+  int active(int j) const { return sparse_ ? qp_->active_rows()[static_cast<std::size_t>(j)] : dense_.active(j); }
+  double solution(int c) const { return sparse_ ? qp_->solution()(c) : dense_.solution(c); }
+
+ private:
+  bool sparse_ = false;
+  int vars_ = 0;
+  rt::DenseRows<Eigen::Dynamic, Eigen::Dynamic> dense_;
+  std::vector<std::vector<std::pair<int, double>>> rows_;
+  std::vector<int> rowptr_, colidx_;
+  std::vector<double> values_;
+  std::unique_ptr<qp::SparseQp> qp_;
+};
+
+}  // namespace ltl2cbf::sim
