@@ -42,11 +42,15 @@ struct SparseQp::Impl {
   }
   ~Impl() { cholmod_finish(&cm); }
 
-  /// λ for the active set: (A_W A_Wᵀ) λ = b_W + A_W f. False when A_W's rows are (nearly) dependent.
-  bool multipliers(const double* f) {
+  /// What multipliers() found: the multipliers, a row of W that depends on
+  /// the others (its position; dropped by the caller), or a failure.
+  static constexpr int kMultipliers = -1, kFailed = -2;
+
+  /// λ for the active set: (A_W A_Wᵀ) λ = b_W + A_W f.
+  int multipliers(const double* f) {
     const int k = static_cast<int>(active.size());
     lambda.resize(k);
-    if (k == 0) return true;
+    if (k == 0) return kMultipliers;
     Eigen::VectorXd rhs(k);
     for (int p = 0; p < k; ++p) {
       const int i = active[static_cast<std::size_t>(p)];
@@ -58,7 +62,7 @@ struct SparseQp::Impl {
     return k <= kDenseLimit ? dense_solve(rhs) : cholmod_solve_gram(rhs);
   }
 
-  bool dense_solve(const Eigen::VectorXd& rhs) {
+  int dense_solve(const Eigen::VectorXd& rhs) {
     const int k = static_cast<int>(active.size());
     gram.setZero(k, k);
     for (auto& c : by_column) c.clear();
@@ -82,15 +86,25 @@ struct SparseQp::Impl {
         }
       }
     }
-    Eigen::LLT<Eigen::MatrixXd, Eigen::Lower> llt(gram);
-    if (llt.info() != Eigen::Success) return false;
     // Unit rows give a unit diagonal: a tiny pivot means a dependent row.
-    if (!(llt.matrixLLT().diagonal().minCoeff() > 1e-6)) return false;
-    lambda = llt.solve(rhs);
-    return lambda.allFinite();
+    Eigen::LLT<Eigen::MatrixXd, Eigen::Lower> llt(gram);
+    if (llt.info() == Eigen::Success && llt.matrixLLT().diagonal().minCoeff() > 1e-6) {
+      lambda = llt.solve(rhs);
+      return lambda.allFinite() ? kMultipliers : kFailed;
+    }
+    // Which row: the pivoted LDLᵀ puts dependent rows last, with D ≈ 0.
+    Eigen::LDLT<Eigen::MatrixXd, Eigen::Lower> ldlt(gram.selfadjointView<Eigen::Lower>());
+    std::vector<int> order(static_cast<std::size_t>(k));
+    for (int i = 0; i < k; ++i) order[static_cast<std::size_t>(i)] = i;
+    const auto& t = ldlt.transpositionsP();
+    for (int i = 0; i < k; ++i) std::swap(order[static_cast<std::size_t>(i)], order[static_cast<std::size_t>(t.coeff(i))]);
+    const Eigen::VectorXd d = ldlt.vectorD();
+    for (int i = k - 1; i >= 0; --i)
+      if (!(d(i) > 1e-12)) return order[static_cast<std::size_t>(i)];
+    return kFailed;
   }
 
-  bool cholmod_solve_gram(const Eigen::VectorXd& rhs) {
+  int cholmod_solve_gram(const Eigen::VectorXd& rhs) {
     const int k = static_cast<int>(active.size());
     // A_W as a k × n matrix in compressed columns; CHOLMOD factors A_W A_Wᵀ.
     std::vector<int> count(static_cast<std::size_t>(n) + 1, 0);
@@ -100,7 +114,7 @@ struct SparseQp::Impl {
         ++count[static_cast<std::size_t>(colidx[static_cast<std::size_t>(e)]) + 1];
     cholmod_sparse* S = cholmod_allocate_sparse(static_cast<std::size_t>(k), static_cast<std::size_t>(n), nnz, 1, 1, 0,
                                                 CHOLMOD_REAL, &cm);
-    if (!S) return false;
+    if (!S) return kFailed;
     int* Sp = static_cast<int*>(S->p);
     int* Si = static_cast<int*>(S->i);
     double* Sx = static_cast<double*>(S->x);
@@ -115,10 +129,12 @@ struct SparseQp::Impl {
         Sx[at] = values[static_cast<std::size_t>(e)];
       }
     }
-    bool ok = false;
+    int result = kFailed;
     cholmod_factor* L = cholmod_analyze(S, &cm);
-    if (L && cholmod_factorize(S, L, &cm) && cm.status == CHOLMOD_OK && L->minor == static_cast<std::size_t>(k) &&
-        cholmod_rcond(L, &cm) > 1e-12) {
+    if (L && cholmod_factorize(S, L, &cm) && L->minor < static_cast<std::size_t>(k)) {
+      // Not positive definite at pivot `minor` (in CHOLMOD's order): that row depends on earlier ones.
+      result = L->Perm ? static_cast<const int*>(L->Perm)[L->minor] : static_cast<int>(L->minor);
+    } else if (L && cm.status == CHOLMOD_OK && cholmod_rcond(L, &cm) > 1e-12) {
       cholmod_dense* B = cholmod_allocate_dense(static_cast<std::size_t>(k), 1, static_cast<std::size_t>(k), CHOLMOD_REAL, &cm);
       if (B) {
         std::copy(rhs.data(), rhs.data() + k, static_cast<double*>(B->x));
@@ -126,7 +142,7 @@ struct SparseQp::Impl {
         if (X) {
           const double* x = static_cast<const double*>(X->x);
           lambda = Eigen::Map<const Eigen::VectorXd>(x, k);
-          ok = lambda.allFinite();
+          result = lambda.allFinite() ? kMultipliers : kFailed;
           cholmod_free_dense(&X, &cm);
         }
         cholmod_free_dense(&B, &cm);
@@ -134,7 +150,7 @@ struct SparseQp::Impl {
     }
     if (L) cholmod_free_factor(&L, &cm);
     cholmod_free_sparse(&S, &cm);
-    return ok;
+    return result;
   }
 };
 
@@ -202,7 +218,18 @@ rt::QpStatus SparseQp::solve(const CsrView& A, const double* b, const double* f,
   bool settled = false;
   for (int it = 0; it < kMaxIterations; ++it) {
     ++stats_.iterations;
-    if (!s.multipliers(f)) break;  // dependent active rows: the dual method
+    // Rows of W that depend on others leave it (their multiplier is 0;
+    // the certificate below still checks them).
+    int found = Impl::kFailed;
+    for (int dropped = 0; dropped <= 256; ++dropped) {
+      found = s.multipliers(f);
+      if (found < 0) break;
+      s.active.erase(s.active.begin() + found);
+    }
+    if (found != Impl::kMultipliers) {  // the dual method
+      stats_.fallback_reason = 1;
+      break;
+    }
     u_ = -fv;
     for (std::size_t p = 0; p < s.active.size(); ++p) {
       const int i = s.active[p];
@@ -236,7 +263,10 @@ rt::QpStatus SparseQp::solve(const CsrView& A, const double* b, const double* f,
       settled = true;
       break;
     }
-    if (s.next == s.active) break;  // no progress: the dual method
+    if (s.next == s.active) {  // no progress: the dual method
+      stats_.fallback_reason = 2;
+      break;
+    }
     s.active.swap(s.next);
   }
   if (settled) {
@@ -248,6 +278,7 @@ rt::QpStatus SparseQp::solve(const CsrView& A, const double* b, const double* f,
   }
   // The exact dual method (Goldfarb–Idnani) on the problem as given.
   stats_.fell_back = true;
+  if (stats_.fallback_reason == 0) stats_.fallback_reason = 3;
   if (!s.dual_ready || s.dense.rows() != m || s.dense.cols() != n) {
     s.dual.setup(n, m, A.rowptr[m]);
     s.dual_ready = true;

@@ -39,6 +39,9 @@ struct CsrView {
 struct SparseQpStats {
   int iterations = 0;      ///< active-set iterations of the last solve
   bool fell_back = false;  ///< the last solve needed the dual method
+  /// Why: 1 the active rows' Gram matrix could not be factored, 2 the
+  /// active set stopped changing short of optimal, 3 the iteration limit.
+  int fallback_reason = 0;
   int active = 0;          ///< rows active at the solution (box rows included)
 };
 
