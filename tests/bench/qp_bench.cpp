@@ -28,13 +28,18 @@ void solve_sequence(benchmark::State& state, const std::string& file, bool warm)
   else qp.setup(seq.n, seq.m);
   const double umax = seq.box ? seq.umax : 0.0;
   std::size_t k = 0;
+  std::vector<double> times;
   for (auto _ : state) {
     const auto& st = seq.steps[k];
+    const auto t0 = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(qp.solve(st.A, st.b, st.f, umax, warm));
+    times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
     k = (k + 1) % seq.steps.size();
   }
+  std::sort(times.begin(), times.end());
   state.counters["n"] = seq.n;
   state.counters["m"] = seq.m;
+  state.counters["median_us"] = times[times.size() / 2];
 }
 
 std::string path_of(const std::string& file);

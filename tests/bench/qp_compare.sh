@@ -15,7 +15,7 @@ csv=$("$build/tests/bench/qp_bench" --benchmark_format=csv --benchmark_min_time=
 ours=$(echo "$csv" | awk -F, '/^"solve_sequence/ { gsub(/"/, "", $1); sub(/solve_sequence\//, "", $1); print $1, $3 }')
 # Per-solve medians of the sparse solver and of the dense one on XL (the median_us counter).
 medians=$(echo "$csv" | awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "\"median_us\"" || $i == "median_us") c = i }
-                                /^"(sparse_sequence|dense_xl)/ { gsub(/"/, "", $1); sub(/^[a-z_]+\//, "", $1); print $1, $c, $(c - 2) }')
+                                /^"(sparse_sequence|dense_xl|solve_sequence)/ { gsub(/"/, "", $1); sub(/^[a-z_]+\//, "", $1); sub(/\/iterations:[0-9]+/, "", $1); print $1, $c }')
 theirs=$($py tests/bench/qp_cvxopt.py)
 echo "| file | ltl2cbf cold (us) | ltl2cbf warm (us) | cvxopt, Robotarium options (us) | cvxopt default (us) | cvxopt Robotarium / ltl2cbf warm |"
 echo "|---|---|---|---|---|---|"
@@ -32,8 +32,7 @@ echo "Dense (IdentityQp) and sparse (SparseQp, CHOLMOD) side by side, warm, medi
 echo "| file | dense warm | sparse warm | dense / sparse | sparse max error vs xref | cvxopt (Robotarium options) |"
 echo "|---|---|---|---|---|---|"
 for f in S M L XL; do
-  dense=$(echo "$ours" | awk -v k="${f}_warm" '$1 == k { printf "%.4g", $2 }')
-  [ "$f" = XL ] && dense=$(echo "$medians" | awk '$1 == "XL_warm" { printf "%.4g", $2 }')
+  dense=$(echo "$medians" | awk -v k="${f}_warm" '$1 == k { printf "%.4g", $2 }')
   sparse=$(echo "$medians" | awk -v k="${f}_warm_sparse" '$1 == k { printf "%.4g", $2 }')
   err=$(echo "$csv" | awk -F, -v k="sparse_sequence/${f}_warm_sparse" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i ~ /max_error/) c = i }
         { x = $1; gsub(/"/, "", x) } x == k { print $c }')

@@ -31,7 +31,7 @@ def load(path, dense=True, max_steps=None):
                 A[i, colidx[rowptr[i]:rowptr[i + 1]]] = vals[rowptr[i]:rowptr[i + 1]]
         else:  # cvxopt's sparse matrices (XL's dense A would be 98 MB a step)
             rows = np.repeat(np.arange(m), np.diff(rowptr))
-            A = spmatrix(list(vals), list(rows), list(colidx), (m, n))
+            A = spmatrix([float(v) for v in vals], [int(r) for r in rows], [int(c) for c in colidx], (m, n))
         out.append((A, b.copy(), f.copy(), xref.copy()))
     return n, bool(box), umax, out
 
