@@ -1,4 +1,5 @@
 // ltl2cbf compile: a mission → a proven plan (JSON), optionally C++ headers and the automaton as DOT.
+#include <cstdio>
 #include <filesystem>
 #include <sstream>
 
@@ -37,6 +38,14 @@ Command add_compile(CLI::App& app) {
       if (ec) return fail("cannot create directory '" + o->cpp_dir + "': " + ec.message());
       for (const auto& file : emit::emit_cpp(*c.mission, *c.plan, o->input))
         if (!write_output((std::filesystem::path(o->cpp_dir) / file.name).string(), file.text)) return 1;
+      // Fixed capacities hold every row dense: ~(16·N + 8·N) rows × (2·N + 3) columns.
+      const std::size_t n = c.mission->agents.size();
+      if (n > 16)
+        std::fprintf(stderr,
+                     "ltl2cbf: warning: the generated plan's executor keeps its QP rows dense in fixed capacities "
+                     "(about %.0f KiB for %zu agents, growing as agents²): it suits firmware for small teams; run "
+                     "large teams with the host executor (ltl2cbf simulate, the Python module), whose rows are sparse\n",
+                     24.0 * static_cast<double>(n) * (2.0 * static_cast<double>(n) + 3) * 8 / 1024, n);
     }
     if (!o->dot.empty()) {
       std::ostringstream dot;
