@@ -154,3 +154,16 @@ def test_damaged_plans_give_plan_errors_only():
         except portable.PlanError:
             refused += 1
     assert refused > 100
+
+
+def test_a_hundred_robots_sparse_path_agrees_with_the_portable_executor():
+    # 100 agents: the module's executor keeps its rows sparse and solves with
+    # SparseQp (CHOLMOD); the portable one is dense numpy. Same inputs.
+    plan = ltl2cbf.compile(spec("swarm100.ltl"))
+    cpp, py = ltl2cbf.Executor(plan), portable.PortableExecutor(plan.to_json())
+    poses = plan.initial_poses().copy()
+    for _ in range(8):
+        (u1, s1), (u2, s2) = cpp.step_unicycle(poses), py.step_unicycle(poses)
+        assert int(s1) == s2
+        np.testing.assert_allclose(u1, u2, rtol=0, atol=1e-9)
+        poses = poses + plan.dt * np.vstack([u1[0] * np.cos(poses[2]), u1[0] * np.sin(poses[2]), u1[1]])
