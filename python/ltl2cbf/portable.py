@@ -742,7 +742,7 @@ class PortableExecutor:
             if r is not None:
                 w = r[2][self.waypoint[a]]
                 d = self._distance_to(x, a, w)
-                speed = min(d / self.dt, v) if d / self.dt < v else v
+                speed = min(d / self.dt, v)
                 f[2 * a] = (w[0] - x[2 * a]) / d * speed
                 f[2 * a + 1] = (w[1] - x[2 * a + 1]) / d * speed
                 continue

@@ -74,11 +74,8 @@ class HostRows {
   }
   double norm(int r, int n) const {
     if (!sparse_) return dense_.norm(r, n);
-    // As Eigen's norm: the square root of the sum of squares, in column order.
-    auto row = rows_[static_cast<std::size_t>(r)];
-    std::sort(row.begin(), row.end());
     double sum = 0;
-    for (const auto& e : row)
+    for (const auto& e : rows_[static_cast<std::size_t>(r)])
       if (e.first < n) sum += e.second * e.second;
     return std::sqrt(sum);
   }

@@ -33,7 +33,6 @@ class RunMonitor {
 
   /// Each kind of violation once, when it first happened.
   const std::vector<Violation>& violations() const { return violations_; }
-  std::vector<Violation>& violations() { return violations_; }
   /// Every proposition's h at the last observation, and min/max over all.
   const std::vector<double>& h() const { return h_; }
   const std::vector<double>& min_h() const { return min_h_; }
