@@ -16,7 +16,7 @@ function(ltl2cbf_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-ltl2cbf_test(support_tests support/diagnostic_test.cpp support/large_stack_test.cpp grammar/mission_grammar_test.cpp)
+ltl2cbf_test(support_tests support/bits_test.cpp support/diagnostic_test.cpp support/large_stack_test.cpp grammar/mission_grammar_test.cpp)
 ltl2cbf_test(ltl_tests
   ltl/formula_test.cpp ltl/parse_test.cpp ltl/simplify_test.cpp ltl/evaluate_test.cpp)
 ltl2cbf_test(automata_tests

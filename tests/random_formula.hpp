@@ -37,11 +37,19 @@ inline ltl::Formula random_formula(ltl::FormulaFactory& m, std::mt19937_64& rng,
 
 inline ltl::LassoWord random_word(std::mt19937_64& rng, int props, int max_prefix = 4, int max_cycle = 4) {
   ltl::LassoWord w;
-  const std::uint64_t mask = (std::uint64_t{1} << props) - 1;
+  auto letter = [&] {
+    Bits l;
+    for (int k = 0; k < props; k += 64) {
+      const std::uint64_t bits = rng();
+      for (int b = 0; b < 64 && k + b < props; ++b)
+        if (bits >> b & 1) l.set(static_cast<std::size_t>(k + b));
+    }
+    return l;
+  };
   const int p = static_cast<int>(rng() % static_cast<unsigned>(max_prefix + 1));
   const int c = 1 + static_cast<int>(rng() % static_cast<unsigned>(max_cycle));
-  for (int i = 0; i < p; ++i) w.prefix.push_back(rng() & mask);
-  for (int i = 0; i < c; ++i) w.cycle.push_back(rng() & mask);
+  for (int i = 0; i < p; ++i) w.prefix.push_back(letter());
+  for (int i = 0; i < c; ++i) w.cycle.push_back(letter());
   return w;
 }
 

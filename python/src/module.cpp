@@ -214,6 +214,14 @@ class Executor {
   std::vector<double> u_;
 };
 
+/// Letters as Python ints (bit i: proposition i holds), any number of propositions.
+py::list letters_to_ints(const std::vector<Bits>& letters) {
+  const py::object to_int = py::module_::import("builtins").attr("int");
+  py::list out;
+  for (const Bits& l : letters) out.append(to_int(l.hex(), 16));
+  return out;
+}
+
 class Monitor {
  public:
   explicit Monitor(PlanPtr plan)
@@ -250,7 +258,7 @@ class Monitor {
   py::array_t<double> min_h() const { return py::array_t<double>(watch_.min_h().size(), watch_.min_h().data()); }
   py::array_t<double> max_h() const { return py::array_t<double>(watch_.max_h().size(), watch_.max_h().data()); }
   double min_body_gap() const { return watch_.min_body_gap(); }
-  std::vector<std::uint64_t> trace() const { return watch_.trace(); }
+  py::list trace() const { return letters_to_ints(watch_.trace()); }
 
  private:
   PlanPtr plan_;
@@ -314,7 +322,7 @@ py::dict simulate(const PlanPtr& plan, std::size_t cycles, double max_time, doub
   d["max_h"] = py::array_t<double>(r.max_h.size(), r.max_h.data());
   d["min_body_gap"] = r.min_body_gap;
   d["actuator_exceedances"] = r.actuator_exceedances;
-  d["trace"] = r.trace;
+  d["trace"] = letters_to_ints(r.trace);
   d["trace_times"] = r.trace_times;
   return d;
 }

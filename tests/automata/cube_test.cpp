@@ -5,9 +5,7 @@
 namespace ltl2cbf::automata {
 namespace {
 
-constexpr Cube lit(int i, bool positive = true) {
-  return positive ? Cube{std::uint64_t{1} << i, 0} : Cube{0, std::uint64_t{1} << i};
-}
+Cube lit(int i, bool positive = true) { return Cube::literal(static_cast<std::size_t>(i), positive); }
 
 TEST(Cube, ImplicationAndConsistency) {
   const Cube a = lit(0), na = lit(0, false), b = lit(1);
@@ -42,6 +40,31 @@ TEST(Cube, Labels) {
   EXPECT_EQ(hoa_label(std::vector<Cube>{Cube{}}), "t");
   const std::vector<std::string> names{"r1.A", "link", "x"};
   EXPECT_EQ(named_label(std::vector<Cube>{a & nb}, names), "r1.A & !link");
+}
+
+// Cubes over propositions past one machine word behave as small ones.
+TEST(Cube, PropositionsPast64) {
+  const Cube a = lit(3), b = lit(70), c = lit(130, false);
+  EXPECT_TRUE((a & b & c).implies(b & c));
+  EXPECT_FALSE((b & c).implies(a));
+  EXPECT_FALSE((b & lit(70, false)).satisfiable());
+  Letter l;
+  l.set(70);
+  EXPECT_TRUE((b & c).contains(l));
+  l.set(130);
+  EXPECT_FALSE((b & c).contains(l));
+  // b & c | b & !c | !b is valid; dropping a cube breaks it.
+  EXPECT_TRUE(is_tautology(std::vector<Cube>{b & c, b & lit(130), lit(70, false)}));
+  EXPECT_FALSE(is_tautology(std::vector<Cube>{b & c, lit(70, false)}));
+  EXPECT_EQ(simplify_dnf({b & c, b & lit(130)}), std::vector<Cube>{b});
+  // true minus b&c: !b | b&!!c, as disjoint cubes.
+  const auto rest = subtract(Cube{}, {b & c});
+  EXPECT_TRUE(pairwise_disjoint(rest));
+  std::vector<Cube> all = rest;
+  all.push_back(b & c);
+  EXPECT_TRUE(is_tautology(all));
+  for (const Cube& r : rest) EXPECT_FALSE((r & b & c).satisfiable());
+  EXPECT_EQ(hoa_label(std::vector<Cube>{a & b & c}), "3&70&!130");
 }
 
 }  // namespace

@@ -38,9 +38,9 @@ std::string check_against_oracle(ltl::FormulaFactory& m, ltl::Formula f, const s
     if (automata::accepts(a, w) != expected) {
       std::ostringstream msg;
       msg << "formula " << ltl::to_string(f) << ": word prefix [";
-      for (auto l : w.prefix) msg << l << ' ';
+      for (const auto& l : w.prefix) msg << l.hex() << ' ';
       msg << "] cycle [";
-      for (auto l : w.cycle) msg << l << ' ';
+      for (const auto& l : w.cycle) msg << l.hex() << ' ';
       msg << "] satisfies=" << expected << " accepted=" << !expected;
       return msg.str();
     }
@@ -140,7 +140,7 @@ TEST(Translate, KnownSmallAutomata) {
 // Büchi automaton; absorbing each pending F p_i into its G F p_i keeps the
 // construction linear (it was exponential: 2^n generalized states).
 TEST(Translate, GFConjunctionsStayLinear) {
-  for (int n : {1, 2, 8, 16, 32}) {
+  for (int n : {1, 2, 8, 16, 32, 100}) {
     std::string text;
     for (int i = 0; i < n; ++i) text += (i ? " & G F p" : "G F p") + std::to_string(i);
     for (const std::string& form : {text, "G(" + [&] {
@@ -159,16 +159,16 @@ TEST(Translate, GFConjunctionsStayLinear) {
       EXPECT_EQ(r->num_states(), static_cast<std::size_t>(n + 1)) << form;
       // Accepts exactly the words where every p_i recurs.
       ltl::LassoWord all;  // every p_i at once, forever; then each one in turn
-      all.cycle = {n == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1};
+      all.cycle = {Bits::first(static_cast<std::size_t>(n))};
       EXPECT_TRUE(automata::accepts(*r, all)) << form;
       ltl::LassoWord turns;
-      for (int i = 0; i < n; ++i) turns.cycle.push_back(std::uint64_t{1} << i);
+      for (int i = 0; i < n; ++i) turns.cycle.push_back(Bits::single(static_cast<std::size_t>(i)));
       EXPECT_TRUE(automata::accepts(*r, turns)) << form;
       turns.cycle.pop_back();  // p(n-1) never again
       if (n > 1) EXPECT_FALSE(automata::accepts(*r, turns)) << form;
       std::mt19937_64 rng(static_cast<unsigned>(n));
       for (int k = 0; k < 200; ++k) {
-        const auto w = testing::random_word(rng, std::min(n, 64));
+        const auto w = testing::random_word(rng, n);
         EXPECT_EQ(automata::accepts(*r, w), ltl::evaluate(parsed.formula, w, parsed.ap_names)) << form;
       }
     }
@@ -185,18 +185,51 @@ TEST(Translate, FalseGivesTheEmptyAutomaton) {
   EXPECT_TRUE(r->edges[0].empty());
 }
 
-TEST(Translate, RejectsTooManyPropositions) {
+// No limit on propositions or temporal subformulas: 130 of each, past the
+// 64 of one machine word.
+TEST(Translate, ManyPropositionsAndSubformulas) {
+  ltl::FormulaFactory m;
+  std::vector<ltl::Formula> ops;
+  std::vector<std::string> names;
+  for (int i = 0; i < 130; ++i) {
+    names.push_back("q" + std::to_string(i));
+    ops.push_back(i < 129 ? m.G(m.not_(m.ap(names.back()))) : m.G(m.F(m.ap(names.back()))));
+  }
+  Diagnostics d;
+  auto r = automata::translate(m, m.and_(ops), names, d);
+  ASSERT_TRUE(r) << format_diagnostics(d);
+  EXPECT_EQ(r->propositions.size(), 130u);
+  EXPECT_LE(r->num_states(), 2u);
+  ltl::LassoWord w;
+  w.cycle = {Bits::single(129), Bits{}};
+  EXPECT_TRUE(automata::accepts(*r, w));
+  w.cycle[1].set(100);  // q100 once per cycle
+  EXPECT_FALSE(automata::accepts(*r, w));
+  w.cycle = {Bits{}};  // q129 never
+  EXPECT_FALSE(automata::accepts(*r, w));
+  // Labels name propositions past 64 in HOA.
+  std::string labels;
+  for (std::uint32_t s = 0; s < r->num_states(); ++s)
+    for (const auto& [t, l] : r->merged_edges(s)) labels += automata::hoa_label(l) + " ";
+  EXPECT_NE(labels.find("!100"), std::string::npos) << labels;
+  EXPECT_NE(labels.find("129"), std::string::npos) << labels;
+}
+
+// Exponential formulas over many propositions end at the work budget, with an error.
+TEST(Translate, ManyEventualitiesHitTheWorkBudget) {
   ltl::FormulaFactory m;
   std::vector<ltl::Formula> ops;
   std::vector<std::string> names;
   for (int i = 0; i < 65; ++i) {
     names.push_back("q" + std::to_string(i));
-    ops.push_back(m.F(m.ap(names.back())));
+    ops.push_back(m.F(m.and_(m.ap(names.back()), m.F(m.not_(m.ap(names.back()))))));
   }
+  TranslateOptions options;
+  options.max_work = 5'000'000;
   Diagnostics d;
-  auto r = automata::translate(m, m.and_(ops), names, d);
+  auto r = automata::translate(m, m.and_(ops), names, d, options);
   EXPECT_FALSE(r);
-  EXPECT_NE(format_diagnostics(d).find("at most 64"), std::string::npos);
+  EXPECT_NE(format_diagnostics(d).find("work limit"), std::string::npos) << format_diagnostics(d);
 }
 
 TEST(Translate, StateLimitStopsBlowUp) {

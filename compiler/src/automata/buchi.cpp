@@ -33,8 +33,8 @@ bool BuchiAutomaton::is_deterministic() const {
     for (std::size_t i = 0; i < merged.size(); ++i) {
       if (!pairwise_disjoint(merged[i].second)) return false;
       for (std::size_t j = i + 1; j < merged.size(); ++j)
-        for (Cube a : merged[i].second)
-          for (Cube b : merged[j].second)
+        for (const Cube& a : merged[i].second)
+          for (const Cube& b : merged[j].second)
             if ((a & b).satisfiable()) return false;
     }
   }
@@ -117,7 +117,7 @@ bool accepts(const BuchiAutomaton& a, const LassoWord& word) {
   // i + 1, and the last position loops back to the start of the cycle.
   const std::size_t len = word.prefix.size() + word.cycle.size();
   if (word.cycle.empty()) return false;
-  auto letter = [&](std::size_t i) {
+  auto letter = [&](std::size_t i) -> const Bits& {
     return i < word.prefix.size() ? word.prefix[i] : word.cycle[i - word.prefix.size()];
   };
   auto next = [&](std::size_t i) { return i + 1 < len ? i + 1 : word.prefix.size(); };

@@ -1,23 +1,33 @@
 #include "ltl2cbf/automata/cube.hpp"
 
 #include <algorithm>
-#include <bit>
 
 namespace ltl2cbf::automata {
 
-bool implies(Cube c, std::span<const Cube> dnf) {
+std::optional<bool> implies_within(const Cube& c, std::span<const Cube> dnf, std::uint64_t& work) {
+  if (work < dnf.size() + 1) {
+    work = 0;
+    return std::nullopt;
+  }
+  work -= dnf.size() + 1;
   std::vector<Cube> rest;
   rest.reserve(dnf.size());
-  for (Cube d : dnf) {
+  for (const Cube& d : dnf) {
     if (!(c & d).satisfiable()) continue;
     if (c.implies(d)) return true;
-    rest.push_back({d.pos & ~c.pos, d.neg & ~c.neg});
+    rest.push_back({d.pos - c.pos, d.neg - c.neg});
   }
   if (rest.empty()) return false;
   // Split on a proposition that the first remaining cube mentions.
-  const std::uint64_t vars = rest[0].pos | rest[0].neg;
-  const std::uint64_t v = vars & (~vars + 1);
-  return implies(Cube{c.pos | v, c.neg}, rest) && implies(Cube{c.pos, c.neg | v}, rest);
+  const std::size_t v = rest[0].variables().lowest();
+  const auto with = implies_within(c & Cube::literal(v, true), rest, work);
+  if (!with || !*with) return with;
+  return implies_within(c & Cube::literal(v, false), rest, work);
+}
+
+bool implies(const Cube& c, std::span<const Cube> dnf) {
+  std::uint64_t unlimited = ~std::uint64_t{0};
+  return *implies_within(c, dnf, unlimited);
 }
 
 bool pairwise_disjoint(std::span<const Cube> cubes) {
@@ -45,11 +55,12 @@ std::vector<Cube> simplify_dnf(std::vector<Cube> dnf) {
     // Resolution on one literal: x&v | x&!v = x.
     for (std::size_t i = 0; i < dnf.size() && !changed; ++i)
       for (std::size_t j = i + 1; j < dnf.size(); ++j) {
-        const Cube a = dnf[i], b = dnf[j];
-        if ((a.pos | a.neg) != (b.pos | b.neg)) continue;
-        const std::uint64_t diff = a.pos ^ b.pos;
-        if (std::popcount(diff) != 1) continue;
-        dnf[i] = Cube{a.pos & ~diff, a.neg & ~diff};
+        const Cube& a = dnf[i];
+        const Cube& b = dnf[j];
+        if (a.variables() != b.variables()) continue;
+        const Bits diff = a.pos ^ b.pos;
+        if (diff.count() != 1) continue;
+        dnf[i] = Cube{a.pos - diff, a.neg - diff};
         dnf.erase(dnf.begin() + static_cast<std::ptrdiff_t>(j));
         changed = true;
         break;
@@ -58,11 +69,11 @@ std::vector<Cube> simplify_dnf(std::vector<Cube> dnf) {
   return dnf;
 }
 
-std::vector<Cube> subtract(Cube c, const std::vector<Cube>& cover) {
+std::vector<Cube> subtract(const Cube& c, const std::vector<Cube>& cover) {
   std::vector<Cube> pieces{c};
-  for (Cube d : cover) {
+  for (const Cube& d : cover) {
     std::vector<Cube> next;
-    for (Cube p : pieces) {
+    for (const Cube& p : pieces) {
       if (!(p & d).satisfiable()) {
         next.push_back(p);
         continue;
@@ -70,16 +81,15 @@ std::vector<Cube> subtract(Cube c, const std::vector<Cube>& cover) {
       // p minus d: for each literal of d that p lacks, the part of p that
       // agrees with d's earlier literals and falsifies this one.
       Cube prefix = p;
-      for (std::size_t i = 0; i < kMaxPropositions; ++i) {
-        const std::uint64_t bit = std::uint64_t{1} << i;
-        if ((d.pos & bit) && !(p.pos & bit)) {
-          next.push_back(Cube{prefix.pos, prefix.neg | bit});
-          prefix.pos |= bit;
-        } else if ((d.neg & bit) && !(p.neg & bit)) {
-          next.push_back(Cube{prefix.pos | bit, prefix.neg});
-          prefix.neg |= bit;
+      d.variables().for_each([&](std::size_t i) {
+        if (d.pos.test(i) && !p.pos.test(i)) {
+          next.push_back(prefix & Cube::literal(i, false));
+          prefix.pos.set(i);
+        } else if (d.neg.test(i) && !p.neg.test(i)) {
+          next.push_back(prefix & Cube::literal(i, true));
+          prefix.neg.set(i);
         }
-      }
+      });
     }
     pieces = std::move(next);
     if (pieces.empty()) break;
@@ -97,19 +107,17 @@ std::string render(std::span<const Cube> dnf, const char* and_sep, const char* o
   std::string out;
   for (std::size_t k = 0; k < dnf.size(); ++k) {
     if (k) out += or_sep;
-    const Cube c = dnf[k];
+    const Cube& c = dnf[k];
     if (c.is_true()) {
       out += true_text;
       continue;
     }
     bool first = true;
-    for (std::size_t i = 0; i < kMaxPropositions; ++i) {
-      const std::uint64_t bit = std::uint64_t{1} << i;
-      if (!((c.pos | c.neg) & bit)) continue;
+    c.variables().for_each([&](std::size_t i) {
       if (!first) out += and_sep;
       first = false;
-      literal(out, i, (c.neg & bit) != 0);
-    }
+      literal(out, i, c.neg.test(i));
+    });
   }
   return out;
 }

@@ -67,12 +67,35 @@ BuchiAutomaton remove_useless_states(const BuchiAutomaton& a) {
   return b;
 }
 
-std::vector<std::vector<bool>> direct_simulation(const BuchiAutomaton& a) {
+std::vector<std::vector<bool>> direct_simulation(const BuchiAutomaton& a, std::uint64_t& work) {
   const std::size_t n = a.num_states();
   std::vector<std::vector<bool>> sim(n, std::vector<bool>(n));
   for (std::size_t p = 0; p < n; ++p)
     for (std::size_t q = 0; q < n; ++q) sim[p][q] = !a.accepting[p] || a.accepting[q];
+  const Bits every = Bits::first(a.propositions.size());
   std::vector<Cube> cover;
+  // Whether q's edges into states that simulate e's target read every letter
+  // of e. Cheap cases first: one edge's label alone covers e's, or e's
+  // smallest or largest letter is read by none (then e is not covered).
+  auto covered = [&](const BuchiEdge& e, std::size_t q) {
+    cover.clear();
+    if (work < a.edges[q].size() + 1) {
+      work = 0;
+      return false;
+    }
+    work -= a.edges[q].size() + 1;
+    for (const BuchiEdge& f : a.edges[q])
+      if (sim[e.target][f.target]) {
+        if (e.label.implies(f.label)) return true;
+        cover.push_back(f.label);
+      }
+    for (const Letter& probe : {e.label.pos, every - e.label.neg}) {
+      bool read = false;
+      for (const Cube& c : cover) read = read || c.contains(probe);
+      if (!read) return false;
+    }
+    return implies_within(e.label, cover, work).value_or(false);
+  };
   bool changed = true;
   while (changed) {
     changed = false;
@@ -80,10 +103,7 @@ std::vector<std::vector<bool>> direct_simulation(const BuchiAutomaton& a) {
       for (std::size_t q = 0; q < n; ++q) {
         if (p == q || !sim[p][q]) continue;
         for (const BuchiEdge& e : a.edges[p]) {
-          cover.clear();
-          for (const BuchiEdge& f : a.edges[q])
-            if (sim[e.target][f.target]) cover.push_back(f.label);
-          if (!implies(e.label, cover)) {
+          if (!covered(e, q)) {
             sim[p][q] = false;
             changed = true;
             break;
@@ -94,8 +114,9 @@ std::vector<std::vector<bool>> direct_simulation(const BuchiAutomaton& a) {
   return sim;
 }
 
-BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states) {
+BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states, std::uint64_t max_work) {
   BuchiAutomaton a = remove_useless_states(input);
+  std::uint64_t work = max_work;
   for (int round = 0; round < 16; ++round) {
     const std::size_t n = a.num_states();
     if (n > max_states) break;
@@ -104,7 +125,7 @@ BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states) {
     const auto transient = transient_states(a);
     for (std::size_t s = 0; s < n; ++s)
       if (transient[s]) a.accepting[s] = true;
-    const auto sim = direct_simulation(a);
+    const auto sim = direct_simulation(a, work);
     // Quotient: each state's class is its smallest simulation-equivalent state.
     std::vector<std::uint32_t> rep(n);
     for (std::uint32_t p = 0; p < n; ++p) {
@@ -156,7 +177,7 @@ BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states) {
           }
         }
         if (same_target_cover) continue;
-        for (Cube piece : subtract(out[i].label, cover)) kept.push_back({out[i].target, piece});
+        for (Cube& piece : subtract(out[i].label, cover)) kept.push_back({out[i].target, piece});
       }
       out = std::move(kept);
     }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <map>
 #include <unordered_map>
 
@@ -19,12 +18,10 @@ using ltl::Op;
 /// satisfy every alternating state of `next` (a bit set).
 struct Term {
   Cube label;
-  std::uint64_t next = 0;
+  Bits next;
   friend bool operator==(const Term&, const Term&) = default;
 };
 using Terms = std::vector<Term>;
-
-bool subset(std::uint64_t a, std::uint64_t b) { return (a & ~b) == 0; }
 
 /// Thrown when a transition grows past the translation's budget; caught in
 /// translate(), which reports it as an error.
@@ -37,19 +34,19 @@ struct TooLarge {};
 /// generalized state instead of 2^n (the pending F p_i would otherwise tell
 /// states apart); acceptance becomes letter-wise (see acceptance()).
 struct Absorption {
-  std::vector<std::uint64_t> absorbs;  ///< per alternating state: the states it makes redundant (transitively)
+  std::vector<Bits> absorbs;  ///< per alternating state: the states it makes redundant (transitively)
+  bool any = false;           ///< some state absorbs another
   /// The states `mask` makes redundant.
-  std::uint64_t absorbed(std::uint64_t mask) const {
-    std::uint64_t out = 0;
-    while (mask) {
-      const int q = std::countr_zero(mask);
-      mask &= mask - 1;
-      if (static_cast<std::size_t>(q) < absorbs.size()) out |= absorbs[static_cast<std::size_t>(q)];
-    }
+  Bits absorbed(const Bits& mask) const {
+    Bits out;
+    if (!any) return out;
+    mask.for_each([&](std::size_t q) {
+      if (q < absorbs.size()) out |= absorbs[q];
+    });
     return out;
   }
-  std::uint64_t canonical(std::uint64_t mask) const { return mask & ~absorbed(mask); }
-  std::uint64_t closure(std::uint64_t mask) const { return mask | absorbed(mask); }
+  Bits canonical(const Bits& mask) const { return any ? mask - absorbed(mask) : mask; }
+  Bits closure(const Bits& mask) const { return any ? mask | absorbed(mask) : mask; }
 };
 
 /// Elementary steps (terms built, pairs compared) one translation may still
@@ -67,8 +64,8 @@ struct WorkBudget {
 /// disjunction keeps its meaning (Gastin & Oddoux §3, "simplification").
 void remove_dominated(Terms& terms, WorkBudget& budget) {
   std::sort(terms.begin(), terms.end(), [](const Term& a, const Term& b) {
-    const int pa = std::popcount(a.next) + std::popcount(a.label.pos | a.label.neg);
-    const int pb = std::popcount(b.next) + std::popcount(b.label.pos | b.label.neg);
+    const std::size_t pa = a.next.count() + a.label.pos.count() + a.label.neg.count();
+    const std::size_t pb = b.next.count() + b.label.pos.count() + b.label.neg.count();
     if (pa != pb) return pa < pb;
     if (a.next != b.next) return a.next < b.next;
     return a.label < b.label;
@@ -80,7 +77,7 @@ void remove_dominated(Terms& terms, WorkBudget& budget) {
     bool dominated = false;
     budget.spend(kept.size() + 1);
     for (const Term& k : kept)
-      if (t.label.implies(k.label) && subset(k.next, t.next)) {
+      if (t.label.implies(k.label) && k.next.subset_of(t.next)) {
         dominated = true;
         break;
       }
@@ -121,7 +118,7 @@ struct PartialAcceptance {
 struct GbaEdge {
   Cube label;
   std::uint32_t target;
-  std::uint64_t acc;  ///< bit k: every letter of the label is in acceptance set k
+  Bits acc;  ///< member k: every letter of the label is in acceptance set k
   std::vector<PartialAcceptance> partial;  ///< sets that only some letters are in (sorted by set)
   friend bool operator==(const GbaEdge&, const GbaEdge&) = default;
 
@@ -131,7 +128,7 @@ struct GbaEdge {
       if (p.set == k) return &p.letters;
     return nullptr;
   }
-  bool full(int k) const { return acc >> k & 1; }
+  bool full(int k) const { return acc.test(static_cast<std::size_t>(k)); }
   bool any(int k) const { return full(k) || letters_in(k) != nullptr; }
 };
 
@@ -183,10 +180,6 @@ class Translator {
       if (!seen.emplace(g, true).second) continue;
       switch (g->op()) {
         case Op::U: case Op::R: case Op::W: case Op::M: case Op::F: case Op::G:
-          if (states_.size() == 64) {
-            error = "the formula has more than 64 temporal subformulas; at most 64 are supported";
-            return false;
-          }
           state_index_.emplace(g, states_.size());
           states_.push_back(g);
           break;
@@ -209,7 +202,7 @@ class Translator {
       }
     }
     // G ψ absorbs the conjuncts of ψ that are states, transitively.
-    absorption_.absorbs.assign(states_.size(), 0);
+    absorption_.absorbs.assign(states_.size(), Bits{});
     for (std::size_t i = 0; i < states_.size() && absorb_; ++i) {
       if (states_[i]->op() != Op::G) continue;
       const Formula psi = states_[i]->child(0);
@@ -218,20 +211,22 @@ class Translator {
       else conjuncts.push_back(psi);
       for (Formula c : conjuncts)
         if (auto it = state_index_.find(c); it != state_index_.end() && it->second != i && absorbable(c))
-          absorption_.absorbs[i] |= std::uint64_t{1} << it->second;
+          absorption_.absorbs[i].set(it->second);
     }
-    for (bool changed = true; changed;) {
+    absorb_ = false;  // letter-wise acceptance only where something was absorbed
+    for (const Bits& a : absorption_.absorbs) absorb_ = absorb_ || a.any();
+    absorption_.any = absorb_;
+    for (bool changed = absorb_; changed;) {
       changed = false;
       for (std::size_t i = 0; i < states_.size(); ++i) {
-        const std::uint64_t more = absorption_.absorbed(absorption_.absorbs[i]) & ~(std::uint64_t{1} << i);
-        if ((more & ~absorption_.absorbs[i]) != 0) {
+        Bits more = absorption_.absorbed(absorption_.absorbs[i]);
+        more.reset(i);
+        if (!more.subset_of(absorption_.absorbs[i])) {
           absorption_.absorbs[i] |= more;
           changed = true;
         }
       }
     }
-    absorb_ = false;  // letter-wise acceptance only where something was absorbed
-    for (std::uint64_t a : absorption_.absorbs) absorb_ = absorb_ || a != 0;
     state_delta_.resize(states_.size());
     for (std::size_t i = 0; i < states_.size(); ++i) state_delta_[i] = delta(states_[i]);
     return true;
@@ -268,13 +263,13 @@ class Translator {
   const Terms& delta(Formula f) {
     if (auto it = delta_memo_.find(f); it != delta_memo_.end()) return it->second;
     Terms r;
-    auto self = [&] { return Terms{Term{Cube{}, std::uint64_t{1} << state_index_.at(f)}}; };
+    auto self = [&] { return Terms{Term{Cube{}, Bits::single(state_index_.at(f))}}; };
     const Absorption& ab = absorption_;
     switch (f->op()) {
       case Op::True: r = {Term{}}; break;
       case Op::False: break;
-      case Op::Ap: r = {Term{Cube{std::uint64_t{1} << ap_index_.at(f->name()), 0}, 0}}; break;
-      case Op::Not: r = {Term{Cube{0, std::uint64_t{1} << ap_index_.at(f->child(0)->name())}, 0}}; break;
+      case Op::Ap: r = {Term{Cube::literal(ap_index_.at(f->name()), true), {}}}; break;
+      case Op::Not: r = {Term{Cube::literal(ap_index_.at(f->child(0)->name()), false), {}}}; break;
       case Op::And: {
         r = {Term{}};
         for (Formula c : f->children()) r = product(r, delta(c), budget_, ab);
@@ -311,20 +306,20 @@ class Translator {
   /// absorbed by a state of it) without that letter fulfilling it (Gastin &
   /// Oddoux, Def. 8, with the letter instead of the whole label: a term of
   /// δ(q_k) that leaves q_k and whose obligations `next` already has).
-  void acceptance(Cube label, std::uint64_t next, GbaEdge& edge) {
-    edge.acc = 0;
+  void acceptance(const Cube& label, const Bits& next, GbaEdge& edge) {
+    edge.acc = Bits{};
     edge.partial.clear();
-    const std::uint64_t have = absorption_.closure(next);
+    const Bits have = absorption_.closure(next);
     for (std::size_t k = 0; k < acc_state_.size(); ++k) {
-      const std::uint64_t bit = std::uint64_t{1} << acc_state_[k];
-      if (!(have & bit)) {
-        edge.acc |= std::uint64_t{1} << k;
+      const auto q = static_cast<std::size_t>(acc_state_[k]);
+      if (!have.test(q)) {
+        edge.acc.set(k);
         continue;
       }
       std::vector<Cube> letters;
       bool all = false;
       for (const Term& t : state_delta_[acc_state_[k]]) {
-        if ((t.next & bit) || !subset(t.next, have)) continue;
+        if (t.next.test(q) || !t.next.subset_of(have)) continue;
         if (label.implies(t.label)) {
           all = true;
           break;
@@ -337,7 +332,7 @@ class Translator {
         letters = simplify_dnf(std::move(letters));
         all = implies(label, letters);
       }
-      if (all) edge.acc |= std::uint64_t{1} << k;
+      if (all) edge.acc.set(k);
       // Without absorption, Gastin & Oddoux's edge-wise acceptance as published.
       else if (!letters.empty() && absorb_) edge.partial.push_back({static_cast<int>(k), std::move(letters)});
     }
@@ -346,9 +341,9 @@ class Translator {
   /// Builds the GBA on the fly from δ(formula). State 0 is the initial one.
   bool build_gba(Formula f) {
     std::vector<Terms> out_terms;
-    std::unordered_map<std::uint64_t, std::uint32_t> id_of;
-    std::vector<std::uint64_t> mask_of;
-    auto state_for = [&](std::uint64_t mask) -> std::uint32_t {
+    std::unordered_map<Bits, std::uint32_t, BitsHash> id_of;
+    std::vector<Bits> mask_of;
+    auto state_for = [&](const Bits& mask) -> std::uint32_t {
       auto [it, inserted] = id_of.emplace(mask, static_cast<std::uint32_t>(mask_of.size()));
       if (inserted) mask_of.push_back(mask);
       return it->second;
@@ -356,7 +351,7 @@ class Translator {
     // The initial pseudo-state reads δ(formula); it is not an alternating state.
     gba_edges_.clear();
     std::vector<Terms> pending{delta(f)};
-    mask_of.push_back(~std::uint64_t{0});  // placeholder key for the initial state
+    mask_of.push_back(Bits::single(states_.size()));  // placeholder key for the initial state: no alternating state
     for (std::size_t s = 0; s < mask_of.size(); ++s) {
       if (mask_of.size() > options_.max_states) {
         error = "the automaton exceeds " + std::to_string(options_.max_states) + " states";
@@ -367,12 +362,7 @@ class Translator {
         terms = pending[0];
       } else {
         terms = {Term{}};
-        std::uint64_t m = mask_of[s];
-        while (m) {
-          const int q = std::countr_zero(m);
-          m &= m - 1;
-          terms = product(terms, state_delta_[q], budget_, absorption_);
-        }
+        mask_of[s].for_each([&](std::size_t q) { terms = product(terms, state_delta_[q], budget_, absorption_); });
       }
       std::vector<GbaEdge> edges(terms.size());
       for (std::size_t i = 0; i < terms.size(); ++i) {
@@ -386,7 +376,7 @@ class Translator {
       for (std::size_t i = 0; i < terms.size(); ++i)
         for (std::size_t j = 0; j < terms.size() && !dropped[i]; ++j) {
           if (i == j || dropped[j]) continue;
-          if (terms[i].label.implies(terms[j].label) && subset(terms[j].next, terms[i].next) &&
+          if (terms[i].label.implies(terms[j].label) && terms[j].next.subset_of(terms[i].next) &&
               acceptance_covers(edges[j], edges[i], acc_state_.size()))
             dropped[i] = true;
         }
@@ -415,10 +405,17 @@ class Translator {
       for (std::size_t s = 0; s < n; ++s) {
         std::vector<std::vector<std::uint64_t>> sig;
         for (const GbaEdge& e : gba_edges_[s]) {
-          std::vector<std::uint64_t> one{e.label.pos, e.label.neg, cls[e.target], e.acc};
+          std::vector<std::uint64_t> one;
+          e.label.pos.append_key(one);
+          e.label.neg.append_key(one);
+          one.push_back(cls[e.target]);
+          e.acc.append_key(one);
           for (const auto& p : e.partial) {
             one.push_back(~static_cast<std::uint64_t>(p.set));
-            for (const Cube& c : p.letters) one.insert(one.end(), {c.pos, c.neg});
+            for (const Cube& c : p.letters) {
+              c.pos.append_key(one);
+              c.neg.append_key(one);
+            }
           }
           sig.push_back(std::move(one));
         }
@@ -472,17 +469,16 @@ class Translator {
       for (const GbaEdge& e : gba_edges_[s]) shape.edges[s].push_back({e.target, e.label});
     std::uint32_t count = 0;
     const auto scc = strongly_connected_components(shape, count);
-    const std::uint64_t all = acc_count_ == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << acc_count_) - 1;
-    std::vector<std::uint64_t> some(count, 0), every(count, all);
+    const Bits all = Bits::first(acc_count_);
+    std::vector<Bits> some(count), every(count, all);
     std::vector<bool> has_inner(count, false);
     std::vector<std::vector<const GbaEdge*>> inner(count);
     for (std::size_t s = 0; s < n; ++s)
       for (const GbaEdge& e : gba_edges_[s])
         if (scc[e.target] == scc[s]) {
           has_inner[scc[s]] = true;
-          std::uint64_t any = e.acc;
-          for (const auto& p : e.partial) any |= std::uint64_t{1} << p.set;
-          some[scc[s]] |= any;
+          some[scc[s]] |= e.acc;
+          for (const auto& p : e.partial) some[scc[s]].set(static_cast<std::size_t>(p.set));
           every[scc[s]] &= e.acc;
           inner[scc[s]].push_back(&e);
         }
@@ -492,13 +488,13 @@ class Translator {
     std::vector<std::vector<int>> levels(count);
     std::vector<bool> rejecting(count, false);
     for (std::uint32_t c = 0; c < count; ++c) {
-      if (!has_inner[c] || (some[c] & all) != all) {
+      if (!has_inner[c] || !all.subset_of(some[c])) {
         rejecting[c] = true;
         continue;
       }
       std::vector<int> candidates;
       for (int k : order)
-        if (!(every[c] >> k & 1)) candidates.push_back(k);
+        if (!every[c].test(static_cast<std::size_t>(k))) candidates.push_back(k);
       for (std::size_t i = 0; i < candidates.size(); ++i) {
         const int j = candidates[i];
         bool implied = false;
@@ -605,11 +601,6 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
                                         const std::vector<std::string>& propositions, Diagnostics& diagnostics,
                                         const TranslateOptions& options, SourceSite at) {
   std::optional<BuchiAutomaton> result;
-  if (propositions.size() > kMaxPropositions) {
-    diagnostics.error(at, "the formula has " + std::to_string(propositions.size()) +
-                              " atomic propositions; at most 64 are supported");
-    return result;
-  }
   const Formula f = options.simplify_formula ? ltl::simplify(factory, formula) : ltl::to_nnf(factory, formula);
   if (f == factory.ff()) return empty_automaton(propositions);
   // Two constructions, the smaller result kept: with absorbed obligations

@@ -44,8 +44,8 @@ Realizability::Realizability(const mission::Mission& m, int segments) : impl_(st
   slot_.assign(m.regions.size(), -1);
   for (const auto& p : m.propositions)
     if (p.is_region()) slot_[static_cast<std::size_t>(p.region)] = 0;
-  for (std::size_t i = 0; i < m.propositions.size() && i < 64; ++i)
-    if (!m.propositions[i].is_region()) constraint_bits_ |= std::uint64_t{1} << i;
+  for (std::size_t i = 0; i < m.propositions.size(); ++i)
+    if (!m.propositions[i].is_region()) constraint_bits_.set(i);
   for (std::size_t r = 0; r < m.regions.size(); ++r)
     if (slot_[r] == 0) {
       slot_[r] = static_cast<int>(used_regions_.size());
@@ -78,34 +78,34 @@ Realizability::Realizability(const mission::Mission& m, int segments) : impl_(st
 
 Realizability::~Realizability() = default;
 
-bool Realizability::realizable(int agent, std::uint64_t inside, std::uint64_t outside) {
-  if (inside & outside) return false;
+bool Realizability::realizable(int agent, const Bits& inside, const Bits& outside) {
+  if (inside.intersects(outside)) return false;
   const auto key = std::make_tuple(agent, inside, outside);
   if (auto it = memo_.find(key); it != memo_.end()) return it->second;
   const std::size_t a = static_cast<std::size_t>(agent);
   bool ok = impl_->workspace[a].size() >= 3;
   if (ok) {
     PolygonSet set(impl_->workspace[a]);
-    for (std::size_t r = 0; r < impl_->inner.size() && !set.is_empty(); ++r) {
-      if (inside >> r & 1) {
-        if (impl_->inner[r].size() < 3) {
-          set.clear();
-          break;
-        }
-        set.intersection(impl_->inner[r]);
+    for (std::size_t r = inside.lowest(); r != Bits::npos && r < impl_->inner.size() && !set.is_empty();
+         r = inside.next(r + 1)) {
+      if (impl_->inner[r].size() < 3) {
+        set.clear();
+        break;
       }
+      set.intersection(impl_->inner[r]);
     }
-    for (std::size_t r = 0; r < impl_->outer[a].size() && !set.is_empty(); ++r)
-      if ((outside >> r & 1) && impl_->outer[a][r].size() >= 3) set.difference(impl_->outer[a][r]);
+    for (std::size_t r = outside.lowest(); r != Bits::npos && r < impl_->outer[a].size() && !set.is_empty();
+         r = outside.next(r + 1))
+      if (impl_->outer[a][r].size() >= 3) set.difference(impl_->outer[a][r]);
     ok = !set.is_empty();
   }
   memo_.emplace(key, ok);
   return ok;
 }
 
-bool Realizability::visitable(int agent, std::size_t slot) { return realizable(agent, std::uint64_t{1} << slot, 0); }
+bool Realizability::visitable(int agent, std::size_t slot) { return realizable(agent, Bits::single(slot), {}); }
 
-std::optional<Vec2> Realizability::witness(int agent, std::uint64_t inside, std::uint64_t outside) {
+std::optional<Vec2> Realizability::witness(int agent, const Bits& inside, const Bits& outside) {
   if (!realizable(agent, inside, outside)) return std::nullopt;
   const auto key = std::make_tuple(agent, inside, outside);
   if (auto it = witness_memo_.find(key); it != witness_memo_.end()) return it->second;
@@ -117,14 +117,18 @@ std::optional<Vec2> Realizability::witness(int agent, std::uint64_t inside, std:
   constexpr int kGrid = 64;
   std::optional<Vec2> best;
   double best_margin = -1e300;
+  const std::vector<std::size_t> in = inside.members(), out = outside.members();
   for (int i = 0; i <= kGrid; ++i)
     for (int j = 0; j <= kGrid; ++j) {
       const Vec2 p{w.xmin + R + (w.xmax - w.xmin - 2 * R) * i / kGrid, w.ymin + R + (w.ymax - w.ymin - 2 * R) * j / kGrid};
       double margin = 1e300;
-      for (std::size_t k = 0; k < used_regions_.size(); ++k) {
+      for (std::size_t k : in) {
         const Region& r = mission_.regions[used_regions_[k]];
-        if (inside >> k & 1) margin = std::min(margin, barrier::value(r, p) - barrier::visit_level(mission_, r));
-        if (outside >> k & 1) margin = std::min(margin, barrier::avoid_level(mission_, agent_, r) - barrier::value(r, p));
+        margin = std::min(margin, barrier::value(r, p) - barrier::visit_level(mission_, r));
+      }
+      for (std::size_t k : out) {
+        const Region& r = mission_.regions[used_regions_[k]];
+        margin = std::min(margin, barrier::avoid_level(mission_, agent_, r) - barrier::value(r, p));
       }
       if (margin > best_margin) {
         best_margin = margin;
@@ -135,17 +139,18 @@ std::optional<Vec2> Realizability::witness(int agent, std::uint64_t inside, std:
   return best;
 }
 
-std::vector<std::vector<Vec2>> Realizability::polygons(int agent, std::uint64_t visit, std::uint64_t stay,
-                                                       std::uint64_t outside, double extra, int segments) const {
+std::vector<std::vector<Vec2>> Realizability::polygons(int agent, const Bits& visit, const Bits& stay,
+                                                       const Bits& outside, double extra, int segments) const {
   const auto& w = mission_.workspace;
   const mission::Agent& ag = mission_.agents[static_cast<std::size_t>(agent)];
   const double R = ag.clearance_radius() + extra;
   std::vector<std::vector<Vec2>> rings;
   if (!(w.xmin + R < w.xmax - R && w.ymin + R < w.ymax - R)) return rings;
   PolygonSet set(from_points({{w.xmin + R, w.ymin + R}, {w.xmax - R, w.ymin + R}, {w.xmax - R, w.ymax - R}, {w.xmin + R, w.ymax - R}}));
-  for (std::size_t k = 0; k < used_regions_.size() && !set.is_empty(); ++k) {
+  const Bits any = visit | stay | outside;
+  for (std::size_t k = any.lowest(); k != Bits::npos && k < used_regions_.size() && !set.is_empty(); k = any.next(k + 1)) {
     const Region& region = mission_.regions[used_regions_[k]];
-    const bool in_visit = visit >> k & 1, in_stay = stay >> k & 1;
+    const bool in_visit = visit.test(k), in_stay = stay.test(k);
     if (in_visit || in_stay) {
       const double depth = (in_visit ? mission_.params.visit_margin : 0.0) + extra;
       const auto level = barrier::level_set(region, barrier::level_at_depth(region, depth));
@@ -154,7 +159,7 @@ std::vector<std::vector<Vec2>> Realizability::polygons(int agent, std::uint64_t 
       if (inner.size() < 3) return rings;
       set.intersection(inner);
     }
-    if (outside >> k & 1) {
+    if (outside.test(k)) {
       const double grown = std::min(barrier::avoid_level(mission_, ag, region),
                                     barrier::level_at_depth(region, -(ag.clearance_radius() + extra)));
       const auto level = barrier::level_set(region, grown);
@@ -178,28 +183,42 @@ std::vector<std::vector<Vec2>> Realizability::polygons(int agent, std::uint64_t 
   return rings;
 }
 
-std::pair<std::uint64_t, std::uint64_t> Realizability::agent_literals(automata::Cube c, int agent) const {
-  std::uint64_t inside = 0, outside = 0;
-  for (std::size_t i = 0; i < mission_.propositions.size(); ++i) {
-    const auto& p = mission_.propositions[i];
-    if (!p.is_region() || p.agent != agent) continue;
-    const auto bit = std::uint64_t{1} << slot_[static_cast<std::size_t>(p.region)];
-    if (c.pos >> i & 1) inside |= bit;
-    if (c.neg >> i & 1) outside |= bit;
-  }
+std::pair<Bits, Bits> Realizability::agent_literals(const automata::Cube& c, int agent) const {
+  Bits inside, outside;
+  auto add = [&](const Bits& literals, Bits& slots) {
+    literals.for_each([&](std::size_t i) {
+      if (i >= mission_.propositions.size()) return;
+      const auto& p = mission_.propositions[i];
+      if (p.is_region() && p.agent == agent) slots.set(static_cast<std::size_t>(slot_[static_cast<std::size_t>(p.region)]));
+    });
+  };
+  add(c.pos, inside);
+  add(c.neg, outside);
   return {inside, outside};
 }
 
-bool Realizability::realizable(automata::Cube c) {
-  for (std::size_t a = 0; a < mission_.agents.size(); ++a) {
-    const auto [inside, outside] = agent_literals(c, static_cast<int>(a));
-    if ((inside | outside) && !realizable(static_cast<int>(a), inside, outside)) return false;
-  }
+bool Realizability::realizable(const automata::Cube& c) {
+  // Each agent's literals, in one pass over the cube (large teams: the cube
+  // mentions few of the agents).
+  std::map<int, std::pair<Bits, Bits>> by_agent;
+  auto add = [&](const Bits& literals, bool positive) {
+    literals.for_each([&](std::size_t i) {
+      if (i >= mission_.propositions.size()) return;
+      const auto& p = mission_.propositions[i];
+      if (!p.is_region()) return;
+      auto& sets = by_agent[p.agent];
+      (positive ? sets.first : sets.second).set(static_cast<std::size_t>(slot_[static_cast<std::size_t>(p.region)]));
+    });
+  };
+  add(c.pos, true);
+  add(c.neg, false);
+  for (const auto& [agent, sets] : by_agent)
+    if (!realizable(agent, sets.first, sets.second)) return false;
   return !coupled_conflict(c);
 }
 
-std::optional<Realizability::CoupledConflict> Realizability::coupled_conflict(automata::Cube c) {
-  if (!((c.pos | c.neg) & constraint_bits_)) return std::nullopt;
+std::optional<Realizability::CoupledConflict> Realizability::coupled_conflict(const automata::Cube& c) {
+  if (!c.variables().intersects(constraint_bits_)) return std::nullopt;
   // Each agent's box: the workspace shrunk by its clearance, cut to the
   // bounding boxes of the regions it must visit.
   std::vector<std::pair<Vec2, Vec2>> boxes;
@@ -207,9 +226,9 @@ std::optional<Realizability::CoupledConflict> Realizability::coupled_conflict(au
   for (std::size_t a = 0; a < mission_.agents.size(); ++a) {
     const double R = mission_.agents[a].clearance_radius();
     Vec2 lo{w.xmin + R, w.ymin + R}, hi{w.xmax - R, w.ymax - R};
-    const std::uint64_t inside = agent_literals(c, static_cast<int>(a)).first;
-    for (std::size_t k = 0; k < impl_->inner.size(); ++k)
-      if ((inside >> k & 1) && impl_->inner[k].size() >= 3) {
+    const Bits inside = agent_literals(c, static_cast<int>(a)).first;
+    for (std::size_t k = inside.lowest(); k != Bits::npos && k < impl_->inner.size(); k = inside.next(k + 1))
+      if (impl_->inner[k].size() >= 3) {
         const auto b = impl_->inner[k].bbox();
         lo = {std::max(lo.x, b.xmin()), std::max(lo.y, b.ymin())};
         hi = {std::min(hi.x, b.xmax()), std::min(hi.y, b.ymax())};
@@ -217,25 +236,24 @@ std::optional<Realizability::CoupledConflict> Realizability::coupled_conflict(au
     if (lo.x > hi.x || lo.y > hi.y) return std::nullopt;  // the agent's own literals already fail
     boxes.push_back({lo, hi});
   }
-  for (std::size_t i = 0; i < mission_.propositions.size() && i < 64; ++i) {
+  const Bits constraint_literals = c.variables() & constraint_bits_;
+  for (std::size_t i = constraint_literals.lowest(); i != Bits::npos; i = constraint_literals.next(i + 1)) {
     const auto& p = mission_.propositions[i];
-    const bool pos = c.pos >> i & 1, neg = c.neg >> i & 1;
-    if (p.is_region() || !(pos || neg)) continue;
+    const bool pos = c.pos.test(i), neg = c.neg.test(i);
     const auto r = barrier::constraint_range(mission_.constraints[static_cast<std::size_t>(p.constraint)], boxes);
     if ((pos && r.hi < 0) || (neg && r.lo >= 0)) return CoupledConflict{i, pos, r.lo, r.hi};
   }
   return std::nullopt;
 }
 
-bool Realizability::visit_implies_outside(int agent, std::uint64_t visit, std::size_t slot) {
+bool Realizability::visit_implies_outside(int agent, const Bits& visit, std::size_t slot) {
   const std::size_t a = static_cast<std::size_t>(agent);
-  if (!visit || impl_->outer[a][slot].size() < 3 || impl_->workspace[a].size() < 3) return false;
+  if (visit.none() || impl_->outer[a][slot].size() < 3 || impl_->workspace[a].size() < 3) return false;
   PolygonSet set(impl_->workspace[a]);
-  for (std::size_t k = 0; k < impl_->inner.size(); ++k)
-    if (visit >> k & 1) {
-      if (impl_->inner[k].size() < 3) return false;
-      set.intersection(impl_->inner[k]);
-    }
+  for (std::size_t k = visit.lowest(); k != Bits::npos && k < impl_->inner.size(); k = visit.next(k + 1)) {
+    if (impl_->inner[k].size() < 3) return false;
+    set.intersection(impl_->inner[k]);
+  }
   set.intersection(impl_->outer[a][slot]);
   return set.is_empty();
 }

@@ -21,7 +21,7 @@ class Evaluator {
       case Op::Ap: {
         auto it = index_.find(f->name());
         if (it != index_.end())
-          for (std::size_t i = 0; i < n_; ++i) v[i] = (letter(i) >> it->second) & 1;
+          for (std::size_t i = 0; i < n_; ++i) v[i] = letter(i).test(it->second);
         break;
       }
       case Op::Not: { const auto& a = values(f->child(0)); for (std::size_t i = 0; i < n_; ++i) v[i] = !a[i]; break; }
@@ -53,7 +53,7 @@ class Evaluator {
   }
 
  private:
-  std::uint64_t letter(std::size_t i) const {
+  const Bits& letter(std::size_t i) const {
     return i < word_.prefix.size() ? word_.prefix[i] : word_.cycle[i - word_.prefix.size()];
   }
   std::size_t next(std::size_t i) const { return i + 1 < n_ ? i + 1 : word_.prefix.size(); }

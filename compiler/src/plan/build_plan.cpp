@@ -28,11 +28,11 @@ std::string literal_text(const Mission& m, std::size_t i, bool positive) {
   return (positive ? "" : "!") + m.propositions[i].name;
 }
 
-std::vector<std::string> literal_names(const Mission& m, Cube c) {
+std::vector<std::string> literal_names(const Mission& m, const Cube& c) {
   std::vector<std::string> out;
   for (std::size_t i = 0; i < m.propositions.size(); ++i) {
-    if (c.pos >> i & 1) out.push_back(literal_text(m, i, true));
-    if (c.neg >> i & 1) out.push_back(literal_text(m, i, false));
+    if (c.pos.test(i)) out.push_back(literal_text(m, i, true));
+    if (c.neg.test(i)) out.push_back(literal_text(m, i, false));
   }
   return out;
 }
@@ -45,26 +45,17 @@ std::string join(const std::vector<std::string>& v, const char* sep) {
 
 std::string fmt(double v) { return short_text(v, 3); }
 
-Letter to_letter(Cube c) {
+Letter to_letter(const Cube& c) {
   Letter l;
-  for (std::uint32_t i = 0; i < automata::kMaxPropositions; ++i) {
-    if (c.pos >> i & 1) l.pos.push_back(i);
-    if (c.neg >> i & 1) l.neg.push_back(i);
-  }
+  c.pos.for_each([&](std::size_t i) { l.pos.push_back(static_cast<std::uint32_t>(i)); });
+  c.neg.for_each([&](std::size_t i) { l.neg.push_back(static_cast<std::uint32_t>(i)); });
   return l;
 }
 
-/// The cube of a letter; nothing when it names a proposition beyond the cube's 64.
-std::optional<Cube> to_cube(const Letter& l) {
+Cube to_cube(const Letter& l) {
   Cube c;
-  for (std::uint32_t i : l.pos) {
-    if (i >= automata::kMaxPropositions) return std::nullopt;
-    c.pos |= std::uint64_t{1} << i;
-  }
-  for (std::uint32_t i : l.neg) {
-    if (i >= automata::kMaxPropositions) return std::nullopt;
-    c.neg |= std::uint64_t{1} << i;
-  }
+  for (std::uint32_t i : l.pos) c.pos.set(i);
+  for (std::uint32_t i : l.neg) c.neg.set(i);
   return c;
 }
 
@@ -72,35 +63,48 @@ std::optional<Cube> to_cube(const Letter& l) {
 struct CubeProblem {
   Cube from, to, goal, safe;
 };
-CubeProblem cube_problem(Cube from, Cube to) {
-  return {from, to, Cube{to.pos & ~from.pos, to.neg & ~from.neg}, Cube{to.pos & from.pos, to.neg & from.neg}};
+CubeProblem cube_problem(const Cube& from, const Cube& to) {
+  return {from, to, Cube{to.pos - from.pos, to.neg - from.neg}, Cube{to.pos & from.pos, to.neg & from.neg}};
 }
 ReachProblem to_problem(const CubeProblem& p) {
   return {to_letter(p.from), to_letter(p.to), to_letter(p.goal), to_letter(p.safe), {}, {}};
 }
 
 /// Why an agent cannot satisfy its literals: the smallest unrealizable subset.
-std::string explain_unrealizable(const Mission& m, Realizability& real, Cube label) {
+std::string explain_unrealizable(const Mission& m, Realizability& real, const Cube& label) {
   for (std::size_t a = 0; a < m.agents.size(); ++a) {
-    const auto [inside, outside] = real.agent_literals(label, static_cast<int>(a));
-    if (!(inside | outside) || real.realizable(static_cast<int>(a), inside, outside)) continue;
-    // Smallest subset, by number of literals.
-    const std::uint64_t all = inside | outside;
-    std::uint64_t best_in = inside, best_out = outside;
-    int best = std::popcount(all);
-    for (std::uint64_t sub = all; sub; sub = (sub - 1) & all) {
-      const int k = std::popcount(sub);
-      if (k < best && !real.realizable(static_cast<int>(a), inside & sub, outside & sub)) {
-        best = k;
-        best_in = inside & sub;
-        best_out = outside & sub;
+    const int agent_index = static_cast<int>(a);
+    const auto [inside, outside] = real.agent_literals(label, agent_index);
+    if ((inside | outside).none() || real.realizable(agent_index, inside, outside)) continue;
+    Bits best_in = inside, best_out = outside;
+    const std::vector<std::size_t> all = (inside | outside).members();
+    if (all.size() <= 12) {
+      // Smallest subset, by number of literals.
+      std::size_t best = all.size();
+      for (std::uint32_t pick = 1; pick < (1U << all.size()); ++pick) {
+        const auto k = static_cast<std::size_t>(std::popcount(pick));
+        if (k >= best) continue;
+        Bits sub;
+        for (std::size_t j = 0; j < all.size(); ++j)
+          if (pick >> j & 1) sub.set(all[j]);
+        if (!real.realizable(agent_index, inside & sub, outside & sub)) {
+          best = k;
+          best_in = inside & sub;
+          best_out = outside & sub;
+        }
+      }
+    } else {
+      // Many literals: a minimal subset (no literal can go), greedily.
+      for (std::size_t j : all) {
+        Bits in = best_in, out = best_out;
+        in.reset(j);
+        out.reset(j);
+        if (!real.realizable(agent_index, in, out)) best_in = std::move(in), best_out = std::move(out);
       }
     }
     std::vector<std::string> in, out;
-    for (std::size_t k = 0; k < real.num_slots(); ++k) {
-      if (best_in >> k & 1) in.push_back(m.regions[real.region_of_slot(k)].name);
-      if (best_out >> k & 1) out.push_back(m.regions[real.region_of_slot(k)].name);
-    }
+    best_in.for_each([&](std::size_t k) { in.push_back(m.regions[real.region_of_slot(k)].name); });
+    best_out.for_each([&](std::size_t k) { out.push_back(m.regions[real.region_of_slot(k)].name); });
     const std::string& agent = m.agents[a].name;
     if (out.empty())
       return agent + " would have to be in " + join(in, " and ") + " at once, but they do not intersect";
@@ -114,7 +118,7 @@ std::string explain_unrealizable(const Mission& m, Realizability& real, Cube lab
     std::vector<std::string> where;
     for (std::size_t i = 0; i < m.propositions.size(); ++i) {
       const auto& q = m.propositions[i];
-      if (!q.is_region() || !(label.pos >> i & 1)) continue;
+      if (!q.is_region() || !label.pos.test(i)) continue;
       if (!c.h.depends_on(2 * q.agent) && !c.h.depends_on(2 * q.agent + 1)) continue;
       where.push_back(m.agents[static_cast<std::size_t>(q.agent)].name + " is in " +
                       m.regions[static_cast<std::size_t>(q.region)].name);
@@ -136,7 +140,7 @@ struct Node {
 
 class LassoSearch {
  public:
-  LassoSearch(const BuchiAutomaton& a, const Mission& m, Realizability& real, Cube initial)
+  LassoSearch(const BuchiAutomaton& a, const Mission& m, Realizability& real, const Cube& initial)
       : a_(a), m_(m), real_(real) {
     letters_.push_back(initial);
     // Positions of the initial letter are the agents' real start positions.
@@ -189,7 +193,7 @@ class LassoSearch {
     return out;
   }
 
-  Cube letter(std::uint32_t node) const { return letters_[nodes_[node].letter]; }
+  const Cube& letter(std::uint32_t node) const { return letters_[nodes_[node].letter]; }
   std::uint32_t state(std::uint32_t node) const { return nodes_[node].state; }
 
  private:
@@ -198,14 +202,14 @@ class LassoSearch {
   /// A small cost per step, so that equal travel prefers fewer problems.
   static constexpr double kStepCost = 1e-3;
 
-  std::uint32_t letter_id(Cube c) {
+  std::uint32_t letter_id(const Cube& c) {
     for (std::uint32_t i = 0; i < letters_.size(); ++i)
       if (letters_[i] == c) return i;
     letters_.push_back(c);
     std::vector<std::optional<Vec2>> pos;
     for (std::size_t a = 0; a < m_.agents.size(); ++a) {
       const auto [inside, outside] = real_.agent_literals(c, static_cast<int>(a));
-      pos.push_back((inside | outside) ? real_.witness(static_cast<int>(a), inside, outside) : std::nullopt);
+      pos.push_back((inside | outside).any() ? real_.witness(static_cast<int>(a), inside, outside) : std::nullopt);
     }
     positions_.push_back(pos);
     return static_cast<std::uint32_t>(letters_.size() - 1);
@@ -228,8 +232,9 @@ class LassoSearch {
       const auto& p = positions_[from][a];
       const auto& q = positions_[to][a];
       if (!p || !q) continue;
-      const Cube f = letters_[from], t = letters_[to];
-      if (t.pos == (t.pos & f.pos) && t.neg == (t.neg & f.neg)) continue;  // already satisfied
+      const Cube& f = letters_[from];
+      const Cube& t = letters_[to];
+      if (f.implies(t)) continue;  // already satisfied
       cost += std::hypot(p->x - q->x, p->y - q->y);
     }
     return cost;
@@ -325,22 +330,22 @@ CubeProblem problem_for(const Step& step, const BuchiAutomaton& a) {
   int best = -1;
   for (const BuchiEdge& e : a.edges[step.wait]) {
     if (e.target != step.wait || !(e.label & step.from).satisfiable()) continue;
-    const Cube k{e.label.pos & step.from.pos, e.label.neg & step.from.neg};
-    const int score = std::popcount(k.pos | k.neg);
+    Cube k{e.label.pos & step.from.pos, e.label.neg & step.from.neg};
+    const int score = static_cast<int>(k.pos.count() + k.neg.count());
     if (score > best) {
       best = score;
-      keep = k;
+      keep = std::move(k);
     }
   }
   CubeProblem p = cube_problem(step.from, step.to);
-  keep.pos &= ~step.to.neg;
-  keep.neg &= ~step.to.pos;
-  p.safe = Cube{p.safe.pos | keep.pos, p.safe.neg | keep.neg};
-  p.goal = Cube{step.to.pos & ~p.safe.pos, step.to.neg & ~p.safe.neg};
+  keep.pos -= step.to.neg;
+  keep.neg -= step.to.pos;
+  p.safe = p.safe & keep;
+  p.goal = Cube{step.to.pos - p.safe.pos, step.to.neg - p.safe.neg};
   return p;
 }
 
-bool implied_by(Cube x, Cube y) { return (x.pos & ~y.pos) == 0 && (x.neg & ~y.neg) == 0; }
+bool implied_by(const Cube& x, const Cube& y) { return y.implies(x); }
 
 /// Drops steps whose target letter the source letter already satisfies (they
 /// only move the automaton): the next step then starts from the earlier
@@ -369,7 +374,7 @@ std::vector<Step> split_leave_enter(const std::vector<Step>& steps, const BuchiA
   std::vector<Step> out;
   for (const Step& s : steps) {
     const CubeProblem p = problem_for(s, a);
-    if (p.goal.neg && p.goal.pos) {
+    if (p.goal.neg.any() && p.goal.pos.any()) {
       // Meanwhile, what is to become true and is false now stays false.
       const Cube mid{p.safe.pos, p.safe.neg | p.goal.neg | (s.from.neg & p.goal.pos)};
       out.push_back({s.from, mid, s.wait});
@@ -443,14 +448,22 @@ ReachProblem make_problem(const Letter& from, const Letter& to) {
 bool check_plan(const Plan& plan, const BuchiAutomaton& negated, Realizability& real) {
   // Plan automaton: state j runs problem j (prefix problems, then the cycle's).
   std::vector<CubeProblem> problems;
+  const std::size_t props = negated.propositions.size();
+  auto in_range = [&](const Letter& l) {
+    for (const auto* v : {&l.pos, &l.neg})
+      for (std::uint32_t i : *v)
+        if (i >= props) return false;
+    return true;
+  };
+  if (!in_range(plan.initial_letter)) return false;  // a letter over propositions the formula does not have
   for (std::size_t j = 0; j < plan.num_problems(); ++j) {
     const ReachProblem& r = plan.problem(j);
-    const auto from = to_cube(r.from), to = to_cube(r.to), goal = to_cube(r.goal), safe = to_cube(r.safe);
-    if (!from || !to || !goal || !safe) return false;
-    problems.push_back({*from, *to, *goal, *safe});
+    for (const Letter* l : {&r.from, &r.to, &r.goal, &r.safe})
+      if (!in_range(*l)) return false;
+    problems.push_back({to_cube(r.from), to_cube(r.to), to_cube(r.goal), to_cube(r.safe)});
   }
-  const auto initial_letter = to_cube(plan.initial_letter);
-  if (!initial_letter || plan.cycle_problems.empty()) return false;
+  const Cube initial_letter = to_cube(plan.initial_letter);
+  if (plan.cycle_problems.empty()) return false;
   const std::size_t first_cycle = plan.prefix_problems.size();
   const std::size_t k = problems.size();
   // State `pre` reads the initial letter as problem 0 would; state `done`
@@ -467,11 +480,11 @@ bool check_plan(const Plan& plan, const BuchiAutomaton& negated, Realizability& 
     const Cube ends = problems[j].goal & problems[j].safe;
     if (!ends.satisfiable() || !real.realizable(ends)) return false;  // a problem that can never end
     plan_edges[j].push_back({ends, j == first_cycle ? done : next(j)});
-    for (Cube stay : automata::subtract(problems[j].safe, {ends})) plan_edges[j].push_back({stay, j});
+    for (Cube& stay : automata::subtract(problems[j].safe, {ends})) plan_edges[j].push_back({std::move(stay), j});
   }
   plan_edges[done] = plan_edges[next(first_cycle)];
   for (const auto& [cube, target] : plan_edges[0])
-    if ((cube & *initial_letter).satisfiable()) plan_edges[pre].push_back({cube & *initial_letter, target});
+    if ((cube & initial_letter).satisfiable()) plan_edges[pre].push_back({cube & initial_letter, target});
   // Product with the automaton of ¬φ; accepting pairs need both marks on one cycle.
   const std::size_t nn = negated.num_states();
   BuchiAutomaton product;
@@ -576,10 +589,10 @@ std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& ful
     // rest still has a run, and keep them otherwise.
     BuchiAutomaton sure = pruned;
     std::size_t doubtful = 0;
-    std::map<std::pair<std::uint64_t, std::uint64_t>, bool> holds;
+    std::map<Cube, bool> holds;
     for (auto& out : sure.edges)
       std::erase_if(out, [&](const BuchiEdge& e) {
-        auto [it, fresh] = holds.emplace(std::make_pair(e.label.pos, e.label.neg), true);
+        auto [it, fresh] = holds.emplace(e.label, true);
         if (fresh) it->second = coupled_letter_holds(m, real, to_letter(e.label), budget);
         doubtful += !it->second;
         return !it->second;
@@ -598,7 +611,7 @@ std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& ful
       const auto& p = m.propositions[i];
       if (!p.is_region()) continue;
       bool needed = false;
-      for (Cube c : dropped) needed = needed || (c.pos >> i & 1);
+      for (const Cube& c : dropped) needed = needed || c.pos.test(i);
       const int slot = real.slot_of(static_cast<std::size_t>(p.region));
       if (!needed || real.visitable(p.agent, static_cast<std::size_t>(slot))) continue;
       const auto& region = m.regions[static_cast<std::size_t>(p.region)];
@@ -614,8 +627,8 @@ std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& ful
     Diagnostic& d = at_formula("unrealizable: the formula has runs, but none that the geometry allows");
     if (!dropped.empty()) {
       // The smallest dropped label explains best.
-      std::sort(dropped.begin(), dropped.end(), [](Cube x, Cube y) {
-        return std::popcount(x.pos | x.neg) < std::popcount(y.pos | y.neg);
+      std::sort(dropped.begin(), dropped.end(), [](const Cube& x, const Cube& y) {
+        return x.variables().count() < y.variables().count();
       });
       d.notes.push_back(Diagnostic{Severity::Note, &source, m.formula_range, explain_unrealizable(m, real, dropped[0]), {}});
       if (const auto k = real.coupled_conflict(dropped[0])) {
@@ -629,17 +642,18 @@ std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& ful
   const std::vector<double> x0 = barrier::start_state(m);
   Cube initial;
   for (std::size_t i = 0; i < m.propositions.size(); ++i)
-    (barrier::proposition_holds(m, i, x0) ? initial.pos : initial.neg) |= std::uint64_t{1} << i;
+    (barrier::proposition_holds(m, i, x0) ? initial.pos : initial.neg).set(i);
   bool can_start = false;
-  std::uint64_t conflict_everywhere = ~std::uint64_t{0};
+  std::optional<Bits> conflict_everywhere;
   for (const BuchiEdge& e : pruned.edges[pruned.initial]) {
     if (e.label.contains(initial.pos)) can_start = true;
-    conflict_everywhere &= (e.label.pos & initial.neg) | (e.label.neg & initial.pos);
+    const Bits conflict = (e.label.pos & initial.neg) | (e.label.neg & initial.pos);
+    conflict_everywhere = conflict_everywhere ? *conflict_everywhere & conflict : conflict;
   }
   if (!can_start) {
-    if (conflict_everywhere) {
-      const auto i = static_cast<std::size_t>(std::countr_zero(conflict_everywhere));
-      const bool needs_true = (initial.neg >> i & 1) != 0;
+    if (conflict_everywhere && conflict_everywhere->any()) {
+      const std::size_t i = conflict_everywhere->lowest();
+      const bool needs_true = initial.neg.test(i);
       const auto& p = m.propositions[i];
       const double h = barrier::proposition_value(m, i, x0);
       std::string what = p.is_region() ? m.agents[static_cast<std::size_t>(p.agent)].name + " starts " +

@@ -39,9 +39,9 @@ bool smooth(const Region& r) {
 
 /// One agent's region literals in a problem, as realizability slot sets.
 struct AgentLiterals {
-  std::uint64_t goal_pos = 0, goal_neg = 0, safe_pos = 0, safe_neg = 0;
+  Bits goal_pos, goal_neg, safe_pos, safe_neg;
   bool smooth_goals = true;
-  bool has_goals() const { return (goal_pos | goal_neg) != 0; }
+  bool has_goals() const { return goal_pos.any() || goal_neg.any(); }
 };
 
 AgentLiterals literals_of(const Mission& m, Realizability& real, const ReachProblem& p, int agent) {
@@ -53,8 +53,8 @@ AgentLiterals literals_of(const Mission& m, Realizability& real, const ReachProb
       if (goal && (l.positive ? p.implied.requires_true(l.proposition) : p.implied.requires_false(l.proposition))) continue;
       const int slot = real.slot_of(static_cast<std::size_t>(prop.region));
       if (slot < 0) continue;
-      const auto bit = std::uint64_t{1} << slot;
-      (goal ? (l.positive ? out.goal_pos : out.goal_neg) : (l.positive ? out.safe_pos : out.safe_neg)) |= bit;
+      (goal ? (l.positive ? out.goal_pos : out.goal_neg) : (l.positive ? out.safe_pos : out.safe_neg))
+          .set(static_cast<std::size_t>(slot));
       if (goal && !smooth(m.regions[static_cast<std::size_t>(prop.region)])) out.smooth_goals = false;
     }
   };
@@ -69,14 +69,14 @@ Letter implied_goals(const Mission& m, Realizability& real, const ReachProblem& 
   for (const Literal& l : p.goal.literals()) {
     const auto& prop = m.propositions[l.proposition];
     if (l.positive || !prop.is_region()) continue;
-    std::uint64_t visit = 0;
+    Bits visit;
     for (const Literal& k : p.goal.literals()) {
       const auto& q = m.propositions[k.proposition];
       if (k.positive && q.is_region() && q.agent == prop.agent)
-        visit |= std::uint64_t{1} << real.slot_of(static_cast<std::size_t>(q.region));
+        visit.set(static_cast<std::size_t>(real.slot_of(static_cast<std::size_t>(q.region))));
     }
     const int slot = real.slot_of(static_cast<std::size_t>(prop.region));
-    if (visit && slot >= 0 && real.visit_implies_outside(prop.agent, visit, static_cast<std::size_t>(slot)))
+    if (visit.any() && slot >= 0 && real.visit_implies_outside(prop.agent, visit, static_cast<std::size_t>(slot)))
       implied.push_back(l);
   }
   return Letter::of(implied);
@@ -107,14 +107,14 @@ std::string agent_goals_text(const Mission& m, const ReachProblem& p, int agent)
 std::vector<Vec2> witnesses(const Mission& m, Realizability& real, const Letter& letter, const std::vector<Vec2>& pos) {
   std::vector<Vec2> out = pos;
   for (std::size_t a = 0; a < m.agents.size(); ++a) {
-    std::uint64_t inside = 0, outside = 0;
+    Bits inside, outside;
     for (const Literal& l : letter.literals()) {
       const auto& prop = m.propositions[l.proposition];
       if (!prop.is_region() || prop.agent != static_cast<int>(a)) continue;
       const int slot = real.slot_of(static_cast<std::size_t>(prop.region));
-      if (slot >= 0) (l.positive ? inside : outside) |= std::uint64_t{1} << slot;
+      if (slot >= 0) (l.positive ? inside : outside).set(static_cast<std::size_t>(slot));
     }
-    if (!(inside | outside)) continue;
+    if (inside.none() && outside.none()) continue;
     if (const auto w = real.witness(static_cast<int>(a), inside, outside)) out[a] = *w;
   }
   return out;
@@ -206,7 +206,7 @@ class RoutePlanner {
  private:
   // The sets and routes, memoised: the cycle is planned twice (and its first
   // pass once more), mostly from the same positions.
-  const Rings& polygons(int agent, std::uint64_t visit, std::uint64_t stay, std::uint64_t outside, double extra) {
+  const Rings& polygons(int agent, const Bits& visit, const Bits& stay, const Bits& outside, double extra) {
     const auto key = std::make_tuple(agent, visit, stay, outside, extra);
     auto it = polygons_.find(key);
     if (it == polygons_.end())
@@ -218,8 +218,7 @@ class RoutePlanner {
   static constexpr int kRouteSegments = 16;
   static constexpr std::size_t kMaxRouteNodes = 1024;
   std::optional<std::vector<Vec2>> route(int agent, Vec2 start, const Rings& free, const Rings& target,
-                                         const std::tuple<std::uint64_t, std::uint64_t, std::uint64_t, std::uint64_t,
-                                                          double, double, double>& what) {
+                                         const std::tuple<Bits, Bits, Bits, Bits, double, double, double>& what) {
     const auto key = std::make_tuple(agent, start.x, start.y, what);
     auto it = routes_.find(key);
     if (it == routes_.end()) {
@@ -242,7 +241,7 @@ class RoutePlanner {
     const double tol = waypoint_tolerance(m_);
     for (double scale : {1.0, 0.5, 0.0}) {
       const double clearance = m_.params.route_clearance * scale;
-      const Rings& free = polygons(agent, 0, l.safe_pos, l.safe_neg, clearance);
+      const Rings& free = polygons(agent, {}, l.safe_pos, l.safe_neg, clearance);
       if (free.empty()) continue;
       Rings square_target;
       if (to) {
@@ -262,7 +261,7 @@ class RoutePlanner {
   // The reference the mission time is measured against: no clearance beyond
   // the body, at the agent's speed limit; and the point where it enters the goal.
   std::pair<double, Vec2> shortest_time(int agent, Vec2 start, const AgentLiterals& l) {
-    const Rings& free = polygons(agent, 0, l.safe_pos, l.safe_neg, 0);
+    const Rings& free = polygons(agent, {}, l.safe_pos, l.safe_neg, 0);
     const Rings& target = polygons(agent, l.goal_pos, l.safe_pos, l.safe_neg | l.goal_neg, 0);
     const auto r = route(agent, start, free, target, std::make_tuple(l.goal_pos, l.goal_neg, l.safe_pos, l.safe_neg, 0.0, 0.0, -1.0));
     if (!r) return {0.0, start};
@@ -345,9 +344,8 @@ class RoutePlanner {
   std::set<std::string> said_;
   std::set<std::size_t> unproven_;  // problem indices
   bool too_complex_ = false;         // a free space had more corners than the route budget
-  std::map<std::tuple<int, std::uint64_t, std::uint64_t, std::uint64_t, double>, Rings> polygons_;
-  std::map<std::tuple<int, double, double,
-                      std::tuple<std::uint64_t, std::uint64_t, std::uint64_t, std::uint64_t, double, double, double>>,
+  std::map<std::tuple<int, Bits, Bits, Bits, double>, Rings> polygons_;
+  std::map<std::tuple<int, double, double, std::tuple<Bits, Bits, Bits, Bits, double, double, double>>,
            std::optional<std::vector<Vec2>>>
       routes_;
 };

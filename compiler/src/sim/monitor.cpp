@@ -6,7 +6,7 @@ TraceMonitor::TraceMonitor(const automata::BuchiAutomaton& a) : automaton_(a), s
   states_[a.initial] = true;
 }
 
-bool TraceMonitor::read(std::uint64_t letter) {
+bool TraceMonitor::read(const Bits& letter) {
   if (!alive_) return false;
   std::vector<bool> next(automaton_.num_states(), false);
   bool any = false;

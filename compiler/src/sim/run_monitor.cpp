@@ -20,12 +20,12 @@ RunMonitor::RunMonitor(const mission::Mission& m, const HostPlan& plan, const au
 void RunMonitor::observe(double now, const Plant& plant, std::size_t problem) {
   const auto& m = mission_;
   const std::size_t np = m.propositions.size(), na = m.agents.size();
-  std::uint64_t letter = 0;
+  Bits letter;
   for (std::size_t i = 0; i < np; ++i) {
     h_[i] = plan_.value(i, plant.points().data());
     min_h_[i] = std::min(min_h_[i], h_[i]);
     max_h_[i] = std::max(max_h_[i], h_[i]);
-    if (h_[i] >= 0) letter |= std::uint64_t{1} << i;
+    if (h_[i] >= 0) letter.set(i);
   }
   if (trace_.empty() || trace_.back() != letter) {
     trace_.push_back(letter);

@@ -1,39 +1,57 @@
-// Edge labels: conjunctions of literals (cubes) over at most 64 atomic
-// propositions, and disjunctions of cubes. Small and fast instead of BDDs:
-// missions have a handful of propositions.
+// Edge labels: conjunctions of literals (cubes) over any number of atomic
+// propositions, and disjunctions of cubes. A cube stands for every letter
+// that agrees with its literals, so a label over 100 propositions is one
+// cube, not 2^100 letters. Small and fast instead of BDDs: labels of
+// LTL-derived automata are short disjunctions, and sets of at most 64
+// propositions never allocate.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "ltl2cbf/support/bits.hpp"
+
 namespace ltl2cbf::automata {
 
-/// The maximum number of atomic propositions of one automaton.
-inline constexpr std::size_t kMaxPropositions = 64;
+/// A letter: the set of propositions that are true.
+using Letter = Bits;
 
-/// A conjunction of literals: proposition i is required true when bit i of
-/// `pos` is set, required false when bit i of `neg` is set. The empty cube is
-/// `true`; a cube with pos & neg != 0 is unsatisfiable (never stored).
+/// A conjunction of literals: proposition i is required true when i is in
+/// `pos`, required false when i is in `neg`. The empty cube is `true`; a cube
+/// with pos ∩ neg ≠ ∅ is unsatisfiable (never stored).
 struct Cube {
-  std::uint64_t pos = 0;
-  std::uint64_t neg = 0;
+  Bits pos;
+  Bits neg;
 
-  friend bool operator==(Cube, Cube) = default;
-  bool satisfiable() const { return (pos & neg) == 0; }
-  bool is_true() const { return pos == 0 && neg == 0; }
-  Cube operator&(Cube o) const { return {pos | o.pos, neg | o.neg}; }
+  /// The cube of one literal.
+  static Cube literal(std::size_t proposition, bool positive) {
+    Cube c;
+    (positive ? c.pos : c.neg).set(proposition);
+    return c;
+  }
+  friend bool operator==(const Cube&, const Cube&) = default;
+  bool satisfiable() const { return !pos.intersects(neg); }
+  bool is_true() const { return pos.none() && neg.none(); }
+  /// The propositions the cube mentions.
+  Bits variables() const { return pos | neg; }
+  Cube operator&(const Cube& o) const { return {pos | o.pos, neg | o.neg}; }
   /// Every letter of this cube is a letter of `o`.
-  bool implies(Cube o) const { return (o.pos & ~pos) == 0 && (o.neg & ~neg) == 0; }
-  /// `letter` has bit i set when proposition i is true.
-  bool contains(std::uint64_t letter) const { return (pos & ~letter) == 0 && (neg & letter) == 0; }
-  bool operator<(Cube o) const { return pos != o.pos ? pos < o.pos : neg < o.neg; }
+  bool implies(const Cube& o) const { return o.pos.subset_of(pos) && o.neg.subset_of(neg); }
+  /// Whether `letter` (the true propositions) satisfies the cube.
+  bool contains(const Letter& letter) const { return pos.subset_of(letter) && !neg.intersects(letter); }
+  bool operator<(const Cube& o) const { return pos != o.pos ? pos < o.pos : neg < o.neg; }
 };
 
 /// Whether every letter of `c` satisfies some cube of `dnf` (c ⇒ ∨dnf).
 /// Shannon expansion on the propositions the cubes mention; exact.
-bool implies(Cube c, std::span<const Cube> dnf);
+bool implies(const Cube& c, std::span<const Cube> dnf);
+/// implies() within a work limit: `work` is decreased by the cubes it visits;
+/// when it runs out the answer is unknown (nothing). For optional reductions
+/// that may give up, never for a decision that must be exact.
+std::optional<bool> implies_within(const Cube& c, std::span<const Cube> dnf, std::uint64_t& work);
 /// Whether ∨dnf is valid.
 inline bool is_tautology(std::span<const Cube> dnf) { return implies(Cube{}, dnf); }
 /// Whether the cubes share no letter pairwise.
@@ -43,7 +61,7 @@ bool pairwise_disjoint(std::span<const Cube> cubes);
 std::vector<Cube> simplify_dnf(std::vector<Cube> dnf);
 
 /// The letters of `c` that no cube of `cover` has, as disjoint cubes.
-std::vector<Cube> subtract(Cube c, const std::vector<Cube>& cover);
+std::vector<Cube> subtract(const Cube& c, const std::vector<Cube>& cover);
 
 /// HOA label text over proposition indices: "0&!1 | 2", "t" for true.
 std::string hoa_label(std::span<const Cube> dnf);

@@ -14,13 +14,24 @@ BuchiAutomaton remove_useless_states(const BuchiAutomaton& a);
 /// sim[p][q] when q directly simulates p. Labels are cubes, so the step
 /// condition asks that each of p's edges be covered by the union of q's edges
 /// into simulating targets. Quadratic in states: call on small automata.
-std::vector<std::vector<bool>> direct_simulation(const BuchiAutomaton& a);
+/// `work` bounds the cube operations of the covering checks (decreased as
+/// they run); a check the budget cannot finish counts as failed, so the
+/// result is then a smaller simulation (at least the identity), never a
+/// wrong one.
+std::vector<std::vector<bool>> direct_simulation(const BuchiAutomaton& a, std::uint64_t& work);
+inline std::vector<std::vector<bool>> direct_simulation(const BuchiAutomaton& a) {
+  std::uint64_t unlimited = ~std::uint64_t{0};
+  return direct_simulation(a, unlimited);
+}
 
 /// Quotient by direct-simulation equivalence, and removal of edges into
 /// states that a sibling edge's target strictly simulates (Somenzi & Bloem
 /// 2000, §4; sound for direct simulation, Clemente & Mayr 2019), repeated with
 /// remove_useless_states until nothing changes. Automata with more than
-/// `max_states` states are only pruned.
-BuchiAutomaton reduce(const BuchiAutomaton& a, std::size_t max_states = 1500);
+/// `max_states` states are only pruned. `max_work` bounds the simulation's
+/// cube operations over all rounds (tens of milliseconds): an automaton whose
+/// simulation needs more is reduced less (G F p0 & ... & G F p99, whose 101
+/// states are already minimal, would need seconds).
+BuchiAutomaton reduce(const BuchiAutomaton& a, std::size_t max_states = 1500, std::uint64_t max_work = 1'000'000);
 
 }  // namespace ltl2cbf::automata

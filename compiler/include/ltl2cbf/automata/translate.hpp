@@ -34,9 +34,9 @@ struct TranslateOptions {
 /// automaton over `propositions`, which must list every atomic proposition of
 /// the formula (extra ones are kept and unused). The automaton accepts exactly
 /// the words that satisfy the formula.
-/// Fails with an error at `at` in `diagnostics` (and returns nothing) when
-/// there are more than 64 propositions or more than 64 temporal subformulas,
-/// or when `options.max_states` or `options.max_work` is exceeded.
+/// Any number of propositions and temporal subformulas. Fails with an error
+/// at `at` in `diagnostics` (and returns nothing) only when
+/// `options.max_states` or `options.max_work` is exceeded.
 std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formula formula,
                                         const std::vector<std::string>& propositions, Diagnostics& diagnostics,
                                         const TranslateOptions& options = {}, SourceSite at = {});

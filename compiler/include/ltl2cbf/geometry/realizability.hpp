@@ -25,23 +25,22 @@ namespace ltl2cbf::geometry {
 
 class Realizability {
  public:
-  /// Precondition: `mission` outlives this object; its propositions use at
-  /// most 64 distinct regions (regions no proposition names are ignored, so a
-  /// mission may declare any number).
+  /// Precondition: `mission` outlives this object. Regions no proposition
+  /// names are ignored.
   explicit Realizability(const mission::Mission& mission, int segments = 48);
   ~Realizability();
   Realizability(const Realizability&) = delete;
   Realizability& operator=(const Realizability&) = delete;
 
-  /// Region bit sets over the used regions: bit k is mission.regions[region_of_slot(k)]
-  /// (slots follow the regions' order; when every region is used, bit r is region r).
-  bool realizable(int agent, std::uint64_t inside, std::uint64_t outside);
+  /// Region sets over the used regions: member k is mission.regions[region_of_slot(k)]
+  /// (slots follow the regions' order; when every region is used, slot r is region r).
+  bool realizable(int agent, const Bits& inside, const Bits& outside);
   std::size_t region_of_slot(std::size_t slot) const { return used_regions_[slot]; }
   std::size_t num_slots() const { return used_regions_.size(); }
   /// The slot of a region that some proposition names, or -1.
   int slot_of(std::size_t region) const { return slot_[region]; }
   /// A point deep inside that set (for travel estimates), if realizable.
-  std::optional<mission::Vec2> witness(int agent, std::uint64_t inside, std::uint64_t outside);
+  std::optional<mission::Vec2> witness(int agent, const Bits& inside, const Bits& outside);
   /// Whether agent `agent` can ever count as visiting slot `slot`'s region:
   /// some point of its workspace lies the visit margin inside.
   bool visitable(int agent, std::size_t slot);
@@ -50,18 +49,18 @@ class Realizability {
   /// metres further into the set (workspace and regions to stay in shrunk,
   /// regions to avoid grown): agent `agent` with the visit level of the
   /// regions in `visit`, h ≥ 0 in `stay`, outside the avoid level of those in
-  /// `outside` (slot bit sets). Rings as doubles, outer boundaries
+  /// `outside` (slot sets). Rings as doubles, outer boundaries
   /// counter-clockwise and holes clockwise, so the set lies to the left of
   /// every edge; curved regions at `segments` sides, inscribed where the set
   /// must be inside and circumscribed where outside (sound for the set).
-  std::vector<std::vector<mission::Vec2>> polygons(int agent, std::uint64_t visit, std::uint64_t stay,
-                                                   std::uint64_t outside, double extra, int segments = 24) const;
+  std::vector<std::vector<mission::Vec2>> polygons(int agent, const Bits& visit, const Bits& stay,
+                                                   const Bits& outside, double extra, int segments = 24) const;
 
-  /// Whether cube `c` over the mission's propositions (bit i is
+  /// Whether cube `c` over the mission's propositions (member i is
   /// mission.propositions[i]) admits a realizable full valuation: each agent's
   /// region literals realizable, and no constraint literal refuted by
   /// coupled_conflict (constraints are otherwise left free).
-  bool realizable(automata::Cube c);
+  bool realizable(const automata::Cube& c);
   /// A constraint literal of `c` that cannot hold while the agents are where
   /// c's region literals put them: the interval enclosure of its h over the
   /// boxes around each agent's sets (barrier::constraint_range) lies below 0
@@ -72,13 +71,13 @@ class Realizability {
     bool positive = true;
     double lo = 0, hi = 0;  ///< the enclosure
   };
-  std::optional<CoupledConflict> coupled_conflict(automata::Cube c);
+  std::optional<CoupledConflict> coupled_conflict(const automata::Cube& c);
   /// Whether every point where agent `agent` visits the regions in `visit`
   /// (their visit levels) has its body out of slot `slot`'s region (its avoid
   /// level): a goal "leave it" that the goal "enter those" implies.
-  bool visit_implies_outside(int agent, std::uint64_t visit, std::size_t slot);
-  /// The region slot bit sets of agent `agent`'s literals in `c`.
-  std::pair<std::uint64_t, std::uint64_t> agent_literals(automata::Cube c, int agent) const;
+  bool visit_implies_outside(int agent, const Bits& visit, std::size_t slot);
+  /// The region slot sets of agent `agent`'s literals in `c`.
+  std::pair<Bits, Bits> agent_literals(const automata::Cube& c, int agent) const;
 
  private:
   struct Impl;
@@ -86,11 +85,11 @@ class Realizability {
   const mission::Mission& mission_;
   std::vector<std::size_t> used_regions_;  ///< slot → region index
   std::vector<int> slot_;                  ///< region index → slot, or -1
-  std::uint64_t constraint_bits_ = 0;      ///< propositions that are global constraints
-  std::map<std::tuple<int, std::uint64_t, std::uint64_t>, bool> memo_;
+  Bits constraint_bits_;                   ///< propositions that are global constraints
+  std::map<std::tuple<int, Bits, Bits>, bool> memo_;
   /// witness() by the same key: the lasso search and the coupled-constraint
   /// checks ask for the same sets many times.
-  std::map<std::tuple<int, std::uint64_t, std::uint64_t>, std::optional<mission::Vec2>> witness_memo_;
+  std::map<std::tuple<int, Bits, Bits>, std::optional<mission::Vec2>> witness_memo_;
 };
 
 }  // namespace ltl2cbf::geometry

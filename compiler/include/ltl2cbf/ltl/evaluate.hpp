@@ -8,14 +8,15 @@
 #include <vector>
 
 #include "ltl2cbf/ltl/formula.hpp"
+#include "ltl2cbf/support/bits.hpp"
 
 namespace ltl2cbf::ltl {
 
-/// An ultimately periodic word prefix · cycle^ω. Letter bit i is the truth of
-/// proposition i. Precondition for evaluation: `cycle` is not empty.
+/// An ultimately periodic word prefix · cycle^ω. A letter is the set of true
+/// propositions (member i: proposition i holds). Precondition for evaluation: `cycle` is not empty.
 struct LassoWord {
-  std::vector<std::uint64_t> prefix;
-  std::vector<std::uint64_t> cycle;
+  std::vector<Bits> prefix;
+  std::vector<Bits> cycle;
 };
 
 /// Whether `word` satisfies `f` (at position 0). `propositions[i]` names bit

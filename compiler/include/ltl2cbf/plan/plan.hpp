@@ -135,8 +135,8 @@ std::optional<PlanResult> build_plan(const mission::Mission& mission, const auto
 /// allowed — intersected with `negated` (an automaton of ¬φ over the same
 /// propositions); letters no realizable valuation has are left out. True when
 /// the intersection is empty and every problem can end (Γ_j ∧ Σ_j is
-/// realizable). False also when a letter names a proposition the automaton
-/// cannot represent, or when the cycle is empty.
+/// realizable). False also when a letter names a proposition beyond the
+/// automaton's, or when the cycle is empty.
 bool check_plan(const Plan& plan, const automata::BuchiAutomaton& negated, geometry::Realizability& realizability);
 
 }  // namespace ltl2cbf::plan

@@ -17,7 +17,7 @@ class TraceMonitor {
   explicit TraceMonitor(const automata::BuchiAutomaton& automaton);
   /// Reads one letter (bit i set: proposition i holds). Returns whether some
   /// run can still read the trace; once false it stays false.
-  bool read(std::uint64_t letter);
+  bool read(const Bits& letter);
   bool alive() const { return alive_; }
 
  private:

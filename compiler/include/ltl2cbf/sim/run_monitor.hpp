@@ -38,7 +38,7 @@ class RunMonitor {
   const std::vector<double>& min_h() const { return min_h_; }
   const std::vector<double>& max_h() const { return max_h_; }
   /// The letters where they changed (bit i: proposition i holds), with times.
-  const std::vector<std::uint64_t>& trace() const { return trace_; }
+  const std::vector<Bits>& trace() const { return trace_; }
   const std::vector<double>& trace_times() const { return trace_times_; }
   /// Whether the trace so far can still be extended to a model of the formula.
   bool trace_in_automaton() const { return trace_in_automaton_; }
@@ -53,7 +53,7 @@ class RunMonitor {
   const HostPlan& plan_;
   TraceMonitor automaton_;
   std::vector<double> h_, min_h_, max_h_;
-  std::vector<std::uint64_t> trace_;
+  std::vector<Bits> trace_;
   std::vector<double> trace_times_;
   bool trace_in_automaton_ = true;
   std::vector<Violation> violations_;

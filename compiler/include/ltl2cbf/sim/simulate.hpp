@@ -76,7 +76,7 @@ struct SimulationResult {
   /// Per proposition: min and max of h over the run.
   std::vector<double> min_h, max_h;
   /// The trace: letters (bit i = proposition i) where they change, with times.
-  std::vector<std::uint64_t> trace;
+  std::vector<Bits> trace;
   std::vector<double> trace_times;
   bool trace_in_automaton = true;  ///< every trace prefix can still be extended to a model
   bool lasso_satisfies = false;    ///< prefix · (last completed cycle)^ω satisfies the formula

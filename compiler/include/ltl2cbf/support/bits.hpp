@@ -1,0 +1,203 @@
+// Sets of small indices (propositions, automaton states, acceptance sets,
+// region slots) without an upper bound. The first 64 indices live in one
+// inline word, so sets over small missions never allocate; larger indices
+// spill into a vector. boost::dynamic_bitset always allocates and requires
+// operands of one size, which costs the translator its speed on the common
+// case of a few propositions.
+#pragma once
+
+#include <algorithm>
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ltl2cbf {
+
+/// A finite set of non-negative integers. Value semantics; equality, order
+/// and hash depend only on the members (the spill vector never ends in a zero
+/// word).
+class Bits {
+ public:
+  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+
+  Bits() = default;
+  /// The set whose members are the set bits of `word` (indices 0–63);
+  /// implicit, as std::bitset's constructor from an integer.
+  Bits(std::uint64_t word) : w0_(word) {}  // NOLINT(google-explicit-constructor)
+  /// {i}.
+  static Bits single(std::size_t i) {
+    Bits b;
+    b.set(i);
+    return b;
+  }
+  /// {0, …, n−1}.
+  static Bits first(std::size_t n) {
+    Bits b;
+    if (n == 0) return b;
+    const std::size_t words = (n + 63) / 64;
+    b.w0_ = ~std::uint64_t{0};
+    if (words > 1) b.rest_.assign(words - 1, ~std::uint64_t{0});
+    std::uint64_t& last = words > 1 ? b.rest_.back() : b.w0_;
+    if (n % 64) last = (std::uint64_t{1} << (n % 64)) - 1;
+    return b;
+  }
+
+  bool test(std::size_t i) const { return (word(i / 64) >> (i % 64)) & 1U; }
+  void set(std::size_t i) {
+    if (i < 64) {
+      w0_ |= std::uint64_t{1} << i;
+      return;
+    }
+    const std::size_t k = i / 64 - 1;
+    if (rest_.size() <= k) rest_.resize(k + 1, 0);
+    rest_[k] |= std::uint64_t{1} << (i % 64);
+  }
+  void reset(std::size_t i) {
+    if (i < 64) {
+      w0_ &= ~(std::uint64_t{1} << i);
+      return;
+    }
+    const std::size_t k = i / 64 - 1;
+    if (k >= rest_.size()) return;
+    rest_[k] &= ~(std::uint64_t{1} << (i % 64));
+    trim();
+  }
+
+  bool none() const { return w0_ == 0 && rest_.empty(); }
+  bool any() const { return !none(); }
+  std::size_t count() const {
+    std::size_t n = static_cast<std::size_t>(std::popcount(w0_));
+    for (std::uint64_t w : rest_) n += static_cast<std::size_t>(std::popcount(w));
+    return n;
+  }
+  /// The smallest member, or npos for the empty set.
+  std::size_t lowest() const { return next(0); }
+  /// The smallest member ≥ i, or npos.
+  std::size_t next(std::size_t i) const {
+    for (std::size_t k = i / 64; k < words(); ++k) {
+      std::uint64_t w = word(k);
+      if (k == i / 64) w &= ~std::uint64_t{0} << (i % 64);
+      if (w) return k * 64 + static_cast<std::size_t>(std::countr_zero(w));
+    }
+    return npos;
+  }
+  /// The largest member + 1 (0 for the empty set).
+  std::size_t extent() const {
+    if (none()) return 0;
+    const std::uint64_t top = rest_.empty() ? w0_ : rest_.back();
+    return (words() - 1) * 64 + 64 - static_cast<std::size_t>(std::countl_zero(top));
+  }
+  /// Calls f(i) for every member i, in increasing order.
+  template <class F>
+  void for_each(F&& f) const {
+    for (std::size_t k = 0; k < words(); ++k)
+      for (std::uint64_t w = word(k); w; w &= w - 1) f(k * 64 + static_cast<std::size_t>(std::countr_zero(w)));
+  }
+  /// The members in increasing order.
+  std::vector<std::size_t> members() const {
+    std::vector<std::size_t> out;
+    for_each([&](std::size_t i) { out.push_back(i); });
+    return out;
+  }
+
+  bool subset_of(const Bits& o) const {
+    if ((w0_ & ~o.w0_) != 0 || rest_.size() > o.rest_.size()) return false;
+    for (std::size_t k = 0; k < rest_.size(); ++k)
+      if (rest_[k] & ~o.rest_[k]) return false;
+    return true;
+  }
+  bool intersects(const Bits& o) const {
+    if (w0_ & o.w0_) return true;
+    const std::size_t n = std::min(rest_.size(), o.rest_.size());
+    for (std::size_t k = 0; k < n; ++k)
+      if (rest_[k] & o.rest_[k]) return true;
+    return false;
+  }
+
+  Bits& operator|=(const Bits& o) {
+    w0_ |= o.w0_;
+    if (rest_.size() < o.rest_.size()) rest_.resize(o.rest_.size(), 0);
+    for (std::size_t k = 0; k < o.rest_.size(); ++k) rest_[k] |= o.rest_[k];
+    return *this;
+  }
+  Bits& operator&=(const Bits& o) {
+    w0_ &= o.w0_;
+    if (rest_.size() > o.rest_.size()) rest_.resize(o.rest_.size());
+    for (std::size_t k = 0; k < rest_.size(); ++k) rest_[k] &= o.rest_[k];
+    trim();
+    return *this;
+  }
+  /// Set difference: removes o's members.
+  Bits& operator-=(const Bits& o) {
+    w0_ &= ~o.w0_;
+    const std::size_t n = std::min(rest_.size(), o.rest_.size());
+    for (std::size_t k = 0; k < n; ++k) rest_[k] &= ~o.rest_[k];
+    trim();
+    return *this;
+  }
+  Bits& operator^=(const Bits& o) {
+    w0_ ^= o.w0_;
+    if (rest_.size() < o.rest_.size()) rest_.resize(o.rest_.size(), 0);
+    for (std::size_t k = 0; k < o.rest_.size(); ++k) rest_[k] ^= o.rest_[k];
+    trim();
+    return *this;
+  }
+  friend Bits operator|(Bits a, const Bits& b) { return a |= b; }
+  friend Bits operator&(Bits a, const Bits& b) { return a &= b; }
+  friend Bits operator-(Bits a, const Bits& b) { return a -= b; }
+  friend Bits operator^(Bits a, const Bits& b) { return a ^= b; }
+
+  friend bool operator==(const Bits&, const Bits&) = default;
+  /// The order of the sets read as binary integers (bit i = member i).
+  friend bool operator<(const Bits& a, const Bits& b) {
+    if (a.rest_.size() != b.rest_.size()) return a.rest_.size() < b.rest_.size();
+    for (std::size_t k = a.rest_.size(); k-- > 0;)
+      if (a.rest_[k] != b.rest_[k]) return a.rest_[k] < b.rest_[k];
+    return a.w0_ < b.w0_;
+  }
+
+  std::size_t hash() const {
+    std::uint64_t h = w0_ * 0x9E3779B97F4A7C15ULL;
+    for (std::uint64_t w : rest_) h = (h ^ w) * 0x9E3779B97F4A7C15ULL + (h >> 29);
+    return static_cast<std::size_t>(h ^ (h >> 32));
+  }
+
+  /// Number of 64-bit words that hold members (at least 1).
+  std::size_t words() const { return 1 + rest_.size(); }
+  /// Word k (members 64k … 64k+63); 0 beyond the stored words.
+  std::uint64_t word(std::size_t k) const { return k == 0 ? w0_ : k - 1 < rest_.size() ? rest_[k - 1] : 0; }
+  /// Appends the length and the words, so that concatenated keys stay unambiguous.
+  void append_key(std::vector<std::uint64_t>& key) const {
+    key.push_back(rest_.size());
+    key.push_back(w0_);
+    key.insert(key.end(), rest_.begin(), rest_.end());
+  }
+  /// Lower-case hexadecimal, most significant first, no leading zeros ("0" when empty).
+  std::string hex() const {
+    static constexpr char kDigits[] = "0123456789abcdef";
+    std::string out;
+    for (std::size_t k = words(); k-- > 0;)
+      for (int s = 60; s >= 0; s -= 4) {
+        const auto d = (word(k) >> s) & 0xF;
+        if (out.empty() && d == 0) continue;
+        out += kDigits[d];
+      }
+    return out.empty() ? "0" : out;
+  }
+
+ private:
+  void trim() {
+    while (!rest_.empty() && rest_.back() == 0) rest_.pop_back();
+  }
+
+  std::uint64_t w0_ = 0;
+  std::vector<std::uint64_t> rest_;  ///< words 1…; never ends in 0
+};
+
+struct BitsHash {
+  std::size_t operator()(const Bits& b) const { return b.hash(); }
+};
+
+}  // namespace ltl2cbf
