@@ -24,6 +24,7 @@ add_library(ltl2cbf_compiler STATIC
   src/geometry/realizability.cpp
   src/geometry/route.cpp
   src/plan/build_plan.cpp
+  src/plan/parts.cpp
   src/plan/time_bounds.cpp
   src/plan/routes.cpp
   src/plan/plan_file.cpp

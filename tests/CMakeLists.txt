@@ -32,7 +32,7 @@ ltl2cbf_test(mission_tests
   mission/expression_test.cpp mission/resolve_test.cpp mission/limits_test.cpp mission/robotarium_test.cpp
   barrier/region_barrier_test.cpp
   barrier/proposition_barrier_test.cpp geometry/realizability_test.cpp geometry/route_test.cpp plan/routes_test.cpp
-  plan/build_plan_test.cpp plan/plan_file_test.cpp emit/plan_cpp_test.cpp emit/plan_summary_test.cpp
+  plan/build_plan_test.cpp plan/parts_test.cpp plan/plan_file_test.cpp emit/plan_cpp_test.cpp emit/plan_summary_test.cpp
   driver/driver_test.cpp)
 target_link_libraries(mission_tests PRIVATE generated_paper_firmware)
 ltl2cbf_test(sim_tests sim/plant_test.cpp sim/monitor_test.cpp sim/simulate_test.cpp sim/host_plan_test.cpp

@@ -44,8 +44,8 @@ inline LoadedMission load_spec(const std::string& file) {
 struct CompiledSpec {
   LoadedMission m;
   std::optional<plan::Plan> plan;
-  std::optional<automata::BuchiAutomaton> automaton;  ///< the formula's
-  std::optional<plan::PlanSearch> search;
+  std::vector<automata::BuchiAutomaton> automata;  ///< the formula's (one per independent part)
+  std::vector<plan::PlanSearch> searches;
 };
 
 /// A mission given as text, compiled through the driver; the test fails when that fails.
@@ -58,8 +58,8 @@ inline CompiledSpec compile_mission_text(const std::string& name, const std::str
   out.m.source = std::move(c.source);
   out.m.mission = std::move(c.mission);
   out.plan = std::move(c.plan);
-  out.automaton = std::move(c.automaton);
-  out.search = std::move(c.search);
+  out.automata = std::move(c.automata);
+  out.searches = std::move(c.searches);
   return out;
 }
 

@@ -225,7 +225,7 @@ py::list letters_to_ints(const std::vector<Bits>& letters) {
 class Monitor {
  public:
   explicit Monitor(PlanPtr plan)
-      : plan_(std::move(plan)), plant_(plan_->mission()), watch_(plan_->mission(), *plan_->host, *plan_->c.automaton) {}
+      : plan_(std::move(plan)), plant_(plan_->mission()), watch_(plan_->mission(), *plan_->host, plan_->c.automata) {}
   /// Poses 3×N (x, y, θ), or points 2×N when every agent is a single integrator.
   bool observe(double t, const Array& poses, std::size_t problem) {
     const std::size_t n = plan_->agents();
@@ -277,7 +277,7 @@ py::dict simulate(const PlanPtr& plan, std::size_t cycles, double max_time, doub
   sim::SimulationResult r;
   {
     py::gil_scoped_release unlocked;
-    r = sim::simulate(plan->mission(), *plan->c.plan, *plan->c.automaton, o);
+    r = sim::simulate(plan->mission(), *plan->c.plan, plan->c.automata, o);
   }
   const std::size_t n = plan->agents(), k = r.samples.size(), np = plan->mission().propositions.size();
   py::array_t<double> t(static_cast<py::ssize_t>(k)), poses({static_cast<py::ssize_t>(k), py::ssize_t{3}, static_cast<py::ssize_t>(n)}),

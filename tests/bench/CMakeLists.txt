@@ -6,6 +6,7 @@ target_compile_definitions(translate_bench PRIVATE LTL2CBF_TEST_DATA="${CMAKE_CU
 
 add_executable(compile_bench compile_bench.cpp)
 target_link_libraries(compile_bench PRIVATE ltl2cbf::compiler benchmark::benchmark)
+target_include_directories(compile_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(compile_bench PRIVATE LTL2CBF_SPECS="${PROJECT_SOURCE_DIR}/specs")
 
 add_executable(qp_bench qp_bench.cpp)

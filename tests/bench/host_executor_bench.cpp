@@ -1,7 +1,9 @@
 // One control step of a large team on the host, dense rows (IdentityQp)
 // against sparse rows (SparseQp, CHOLMOD), side by side on the same states:
-// the poses of a closed-loop run of specs/swarm100.ltl (100 GRITSbots, 32 of
-// them crossing through the others), replayed in order.
+// the poses of a closed-loop run, replayed in order, of specs/swarm100.ltl
+// (100 GRITSbots, 32 of them crossing through the others) and of
+// specs/coverage100.ltl (100 GRITSbots spreading from a block to one cell
+// each, 100 propositions).
 #include <benchmark/benchmark.h>
 
 #include <fstream>
@@ -21,28 +23,30 @@ struct Run {
   std::vector<std::vector<double>> poses;  // x, y, θ per agent, per step
 };
 
-const Run& run() {
-  static Run r = [] {
-    Run out;
-    out.c = driver::compile_mission_file(std::string(LTL2CBF_SPECS) + "/swarm100.ltl");
-    if (!out.c.ok()) return out;
-    const auto& m = *out.c.mission;
-    sim::SimulationOptions options;
-    options.cycles = 1;
-    options.substeps = 1;
-    const auto result = sim::simulate(m, *out.c.plan, *out.c.automaton, options);
-    for (const auto& s : result.samples) out.poses.push_back(s.pose);  // unicycles: x, y, θ each
-    out.plan = std::make_unique<sim::HostPlan>(m, *out.c.plan, m.params.dt);
-    return out;
-  }();
-  return r;
+Run make_run(const std::string& spec) {
+  Run out;
+  out.c = driver::compile_mission_file(std::string(LTL2CBF_SPECS) + "/" + spec);
+  if (!out.c.ok()) return out;
+  const auto& m = *out.c.mission;
+  sim::SimulationOptions options;
+  options.cycles = 1;
+  options.substeps = 1;
+  const auto result = sim::simulate(m, *out.c.plan, out.c.automata, options);
+  for (const auto& s : result.samples) out.poses.push_back(s.pose);  // unicycles: x, y, θ each
+  out.plan = std::make_unique<sim::HostPlan>(m, *out.c.plan, m.params.dt);
+  return out;
+}
+
+const Run& run(int mission) {
+  static Run swarm = make_run("swarm100.ltl"), coverage = make_run("coverage100.ltl");
+  return mission == 0 ? swarm : coverage;
 }
 
 template <class Executor>
 void step(benchmark::State& state) {
-  const Run& r = run();
+  const Run& r = run(static_cast<int>(state.range(0)));
   if (r.poses.empty()) {
-    state.SkipWithError("swarm100.ltl did not compile or run");
+    state.SkipWithError("the mission did not compile or run");
     return;
   }
   Executor exec(*r.plan);
@@ -63,6 +67,8 @@ void step(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK_TEMPLATE(step, rt::Executor<sim::HostPlan>)->Name("swarm100/dense")->Unit(benchmark::kMicrosecond);
-BENCHMARK_TEMPLATE(step, sim::HostExecutor)->Name("swarm100/sparse")->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(step, rt::Executor<sim::HostPlan>)->Name("swarm100/dense")->Arg(0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(step, sim::HostExecutor)->Name("swarm100/sparse")->Arg(0)->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(step, rt::Executor<sim::HostPlan>)->Name("coverage100/dense")->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(step, sim::HostExecutor)->Name("coverage100/sparse")->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

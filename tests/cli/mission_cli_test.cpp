@@ -47,6 +47,20 @@ TEST(MissionCli, CompileAndInspectThePaper) {
   const Result k = run_in(root, "check specs/paper.ltl");
   EXPECT_EQ(k.status, 0);
   EXPECT_EQ(k.out, "specs/paper.ltl: ok: 3-state automaton, a plan of 1 + 2 problems (cycle)\n");
+  // A team planned part by part says so, and its DOT file has one graph per part.
+  const Result p = run_in(root, "check specs/patrol8.ltl");
+  EXPECT_EQ(p.status, 0);
+  EXPECT_EQ(p.out.find("specs/patrol8.ltl: ok: 8 independent parts (24 automaton states)"), 0u) << p.out;
+  const auto dot = std::filesystem::temp_directory_path() / ("ltl2cbf_parts_" + std::to_string(::getpid()) + ".dot");
+  const Result d = run_in(root, "compile specs/patrol8.ltl -o '" + tmp.string() + "' --dot '" + dot.string() + "'");
+  ASSERT_EQ(d.status, 0) << d.err;
+  std::ifstream in(dot);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::size_t graphs = 0;
+  for (std::size_t at = text.find("digraph"); at != std::string::npos; at = text.find("digraph", at + 1)) ++graphs;
+  EXPECT_EQ(graphs, 8u);
+  EXPECT_NE(text.find("part 8 of 8"), std::string::npos);
+  std::filesystem::remove(dot);
 }
 
 // Bad and tampered plan files: inspect and simulate refuse them with the same message.

@@ -19,12 +19,13 @@ TEST(Driver, CompilesThePaperFromAFile) {
   EXPECT_TRUE(c.diagnostics.empty());
   EXPECT_EQ(c.input, Compilation::Input::Mission);
   EXPECT_EQ(c.mission->name, "paper");
-  EXPECT_EQ(c.automaton->num_states(), 3u);
+  ASSERT_EQ(c.automata.size(), 1u);
+  EXPECT_EQ(c.automata[0].num_states(), 3u);
   EXPECT_EQ(c.plan->automaton_states, 3u);
   EXPECT_EQ(c.plan->prefix_problems.size(), 1u);
   EXPECT_EQ(c.plan->cycle_problems.size(), 2u);
-  ASSERT_TRUE(c.search);
-  EXPECT_FALSE(c.search->lasso_edges.empty());
+  ASSERT_EQ(c.searches.size(), 1u);
+  EXPECT_FALSE(c.searches[0].lasso_edges.empty());
   EXPECT_EQ(c.proposition_names(),
             (std::vector<std::string>{"r1.A", "r2.B", "r1.C", "r2.C", "link", "r1.O", "r2.O"}));
 }
@@ -59,9 +60,10 @@ TEST(Driver, APlanFileLoadsProvenAndMatchesTheCompilation) {
   const Compilation l = load_plan_text("paper.json", json);
   ASSERT_TRUE(l.ok()) << format_diagnostics(l.diagnostics);
   EXPECT_EQ(l.input, Compilation::Input::PlanFile);
-  EXPECT_EQ(l.automaton->num_states(), c.automaton->num_states());
+  ASSERT_EQ(l.automata.size(), 1u);
+  EXPECT_EQ(l.automata[0].num_states(), c.automata[0].num_states());
   EXPECT_EQ(plan::write_plan_json(*l.mission, *l.plan), json);
-  EXPECT_FALSE(l.search);
+  EXPECT_TRUE(l.searches.empty());
 }
 
 TEST(Driver, OpenFileTellsPlansFromMissionsByContent) {

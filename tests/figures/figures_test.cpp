@@ -19,7 +19,7 @@ TEST(Figures, WritesSvgAndPngForBothFigures) {
   testing::CompiledSpec c = testing::compile_spec("paper.ltl");
   SimulationOptions options;
   options.cycles = 1;
-  const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton, options);
+  const SimulationResult r = simulate(*c.m.mission, *c.plan, c.automata, options);
   const auto dir = std::filesystem::temp_directory_path() / ("ltl2cbf_fig_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   Diagnostics error;

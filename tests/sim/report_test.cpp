@@ -14,7 +14,7 @@ TEST(Report, TextAndCsvOfOneCycle) {
   ASSERT_TRUE(c.plan);
   SimulationOptions options;
   options.cycles = 1;
-  const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton, options);
+  const SimulationResult r = simulate(*c.m.mission, *c.plan, c.automata, options);
   const std::string text = report_text(*c.m.mission, r, options);
   EXPECT_EQ(text.rfind("simulated ", 0), 0u) << text;
   EXPECT_NE(text.find(" steps of 0.01 s): 1 of 1 cycles completed\n"), std::string::npos) << text;

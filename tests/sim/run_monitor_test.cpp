@@ -15,10 +15,10 @@ TEST(RunMonitor, ReplayedSamplesGiveSimulatesTrace) {
   SimulationOptions options;
   options.cycles = 1;
   options.substeps = 1;
-  const SimulationResult r = simulate(m, *c.plan, *c.automaton, options);
+  const SimulationResult r = simulate(m, *c.plan, c.automata, options);
   ASSERT_EQ(r.cycles, 1u);
   HostPlan host(m, *c.plan, m.params.dt);
-  RunMonitor watch(m, host, *c.automaton);
+  RunMonitor watch(m, host, c.automata);
   Plant plant(m);
   std::vector<double> poses(3 * m.agents.size());
   for (const Sample& s : r.samples) {
@@ -39,7 +39,7 @@ TEST(RunMonitor, ReportsAnObstacleEnteredABodyOutsideAndAnImpossibleTrace) {
   auto c = testing::compile_spec("paper_unicycles.ltl");
   const auto& m = *c.m.mission;
   HostPlan host(m, *c.plan, m.params.dt);
-  RunMonitor watch(m, host, *c.automaton);
+  RunMonitor watch(m, host, c.automata);
   Plant plant(m);
   // r1 in the middle of O (0.3, 0), r2 half outside the workspace's right edge.
   const std::vector<double> poses{0.25, 0.0, 0.0, 1.58, -0.6, 0.0};

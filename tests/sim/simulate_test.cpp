@@ -13,7 +13,7 @@ Compiled compile(const std::string& spec) { return testing::compile_spec(spec); 
 
 TEST(Simulate, PaperThreeCycles) {
   Compiled c = compile("paper.ltl");
-  const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton);
+  const SimulationResult r = simulate(*c.m.mission, *c.plan, c.automata);
   EXPECT_EQ(r.cycles, 3u);
   EXPECT_TRUE(r.ok()) << (r.violations.empty() ? "" : r.violations[0].what);
   EXPECT_GE(r.min_h[4], 0.0);  // link at every step
@@ -34,7 +34,7 @@ TEST(Simulate, PaperOnRobotariumUnicyclesKeepsEveryGuarantee) {
   SimulationOptions options;
   options.cycles = 6;
   options.max_time = 198;
-  const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton, options);
+  const SimulationResult r = simulate(*c.m.mission, *c.plan, c.automata, options);
   EXPECT_EQ(r.cycles, 6u) << "in " << r.time << " s";
   EXPECT_TRUE(r.ok()) << (r.violations.empty() ? "" : r.violations[0].what);
   EXPECT_GE(r.min_h[4], 0.0);  // link, at every sample and between samples
@@ -65,7 +65,7 @@ spec: F r.A & G !r.O
       p.safe = plan::Letter{p.safe.pos, {}};  // drop !r.O
       p.routes.clear();                       // and the route around it
     }
-  const SimulationResult r = simulate(*c.m.mission, bad, *c.automaton);
+  const SimulationResult r = simulate(*c.m.mission, bad, c.automata);
   EXPECT_GE(r.max_h[1], 0.0) << "the straight path to A crosses O";
   EXPECT_FALSE(r.trace_in_automaton);
   EXPECT_FALSE(r.ok());
@@ -86,14 +86,14 @@ TEST(Simulate, AForestOfObstaclesIsCrossedOnItsRoutes) {
   for (std::size_t j = 0; j < c.plan->num_problems(); ++j)
     for (const auto& r : c.plan->problem(j).routes) waypoints += r.waypoints.size();
   EXPECT_GT(waypoints, 2u);  // it bends around obstacles
-  const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton);
+  const SimulationResult r = simulate(*c.m.mission, *c.plan, c.automata);
   EXPECT_TRUE(r.ok()) << (r.violations.empty() ? "" : r.violations[0].what);
   EXPECT_EQ(r.stop_reason, StopReason::kCyclesCompleted);
 }
 
 TEST(Simulate, BlockedRobotsAreReportedAsAStall) {
   Compiled c = patrol_without_routes();
-  const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton);
+  const SimulationResult r = simulate(*c.m.mission, *c.plan, c.automata);
   ASSERT_FALSE(r.ok());
   ASSERT_FALSE(r.violations.empty());
   EXPECT_EQ(r.violations.back().what.rfind("stalled: ", 0), 0u) << r.violations.back().what;
@@ -116,15 +116,16 @@ namespace {
 // Every mission of specs/ that compiles either completes three cycles with no
 // violation, or stops with a stall report (robots blocking each other or an
 // obstacle: a deadlock of the CBF-QP, not a wrong answer).
-// Eight robots, two cells each (G F × 16: a 17-state automaton, which the
-// translator used to build through 2^16 generalized states): every robot
+// Eight robots, two cells each (G F × 16, independent per robot: eight
+// 3-state automata, planned part by part and run side by side): every robot
 // visits both of its cells every cycle, bodies apart, wheels within limits.
 TEST(Simulate, EightRobotPatrolVisitsEveryCellEachCycle) {
   Compiled c = compile("patrol8.ltl");
-  EXPECT_EQ(c.automaton->num_states(), 17u);
+  ASSERT_EQ(c.automata.size(), 8u);
+  for (const auto& a : c.automata) EXPECT_EQ(a.num_states(), 3u);
   SimulationOptions options;
   options.cycles = 2;
-  const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton, options);
+  const SimulationResult r = simulate(*c.m.mission, *c.plan, c.automata, options);
   ASSERT_TRUE(r.ok()) << (r.violations.empty() ? "" : r.violations[0].what);
   EXPECT_EQ(r.cycles, 2u);
   for (std::size_t i = 0; i < 16; ++i) EXPECT_GE(r.max_h[i], 0.0) << c.m.mission->propositions[i].name;
@@ -132,23 +133,40 @@ TEST(Simulate, EightRobotPatrolVisitsEveryCellEachCycle) {
   EXPECT_EQ(r.actuator_exceedances, 0);
 }
 
+// A hundred GRITSbots, one cell each (100 propositions, past one machine
+// word): the block spreads, every robot reaches its own cell every cycle,
+// bodies never touch, wheels within limits.
+TEST(Simulate, HundredRobotsCoverEveryCell) {
+  Compiled c = compile("coverage100.ltl");
+  ASSERT_EQ(c.m.mission->propositions.size(), 100u);
+  SimulationOptions options;
+  options.cycles = 2;
+  const SimulationResult r = simulate(*c.m.mission, *c.plan, c.automata, options);
+  ASSERT_TRUE(r.ok()) << (r.violations.empty() ? "" : r.violations[0].what);
+  EXPECT_GE(r.cycles, 2u);  // once parked, a cycle ends at the step it starts
+  for (std::size_t i = 0; i < 100; ++i) EXPECT_GE(r.max_h[i], 0.0) << c.m.mission->propositions[i].name;
+  EXPECT_GT(r.min_body_gap, 0.0);
+  EXPECT_EQ(r.actuator_exceedances, 0);
+  EXPECT_GT(r.trace.back().extent(), 64u);  // letters over propositions past 64
+}
+
 TEST(Simulate, EverySpecCompletesOrReportsAStall) {
   const std::vector<std::string> complete = {
       "paper.ltl",        "paper_unicycles.ltl", "prefix.ltl",          "reach_avoid.ltl",       "shapes.ltl",
       "mutual_exclusion.ltl", "sequencing.ltl",  "five_robots.ltl",     "patrol.ltl",            "wall_opening.ltl",
       "obstacle_beside_route.ltl", "pickup_delivery.ltl", "box_behind_obstacle.ltl", "patrol8.ltl",
-      "swarm100.ltl"};
+      "swarm100.ltl",     "coverage100.ltl"};
   const std::vector<std::string> stall = {};
   for (const auto& spec : complete) {
     Compiled c = compile(spec);
-    const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton);
+    const SimulationResult r = simulate(*c.m.mission, *c.plan, c.automata);
     EXPECT_TRUE(r.ok()) << spec << ": " << (r.violations.empty() ? "" : r.violations[0].what);
     EXPECT_GE(r.cycles, 3u) << spec;
     EXPECT_EQ(r.stop_reason, StopReason::kCyclesCompleted) << spec;
   }
   for (const auto& spec : stall) {  // none left: kept for missions that need it
     Compiled c = compile(spec);
-    const SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton);
+    const SimulationResult r = simulate(*c.m.mission, *c.plan, c.automata);
     ASSERT_FALSE(r.violations.empty()) << spec;
     EXPECT_EQ(r.violations.back().what.rfind("stalled: ", 0), 0u) << spec << ": " << r.violations.back().what;
     EXPECT_TRUE(r.trace_in_automaton) << spec;  // nothing unsafe happened before the stall
@@ -166,12 +184,12 @@ TEST(Simulate, TimeLimitAndStepCapAreReasons) {
   Compiled c = compile("paper.ltl");
   SimulationOptions options;
   options.max_time = 5;
-  SimulationResult r = simulate(*c.m.mission, *c.plan, *c.automaton, options);
+  SimulationResult r = simulate(*c.m.mission, *c.plan, c.automata, options);
   EXPECT_EQ(r.stop_reason, StopReason::kTimeLimit);
   EXPECT_FALSE(r.ok());
   options.max_time = 0;
   options.max_steps = 100;
-  r = simulate(*c.m.mission, *c.plan, *c.automaton, options);
+  r = simulate(*c.m.mission, *c.plan, c.automata, options);
   EXPECT_EQ(r.steps, 100u);
   EXPECT_EQ(r.stop_reason, StopReason::kStepLimit);
   ASSERT_FALSE(r.violations.empty());

@@ -45,11 +45,15 @@ struct Compilation {
   std::unique_ptr<ltl::FormulaFactory> factory = std::make_unique<ltl::FormulaFactory>();
   Diagnostics diagnostics;
   std::optional<mission::Mission> mission;
-  /// The formula's Büchi automaton over mission->propositions (the run-time monitor's).
-  std::optional<automata::BuchiAutomaton> automaton;
+  /// The formula's Büchi automata over mission->propositions (the run-time
+  /// monitor's): one, or one per independent part of the formula
+  /// (plan/parts.hpp), whose languages intersect to the formula's. Empty when
+  /// translation failed.
+  std::vector<automata::BuchiAutomaton> automata;
   std::optional<plan::Plan> plan;
-  /// The pruned automaton and the lasso's edges: for compiled missions only (not in plan files).
-  std::optional<plan::PlanSearch> search;
+  /// Per automaton, the pruned automaton and the lasso's edges: for compiled
+  /// missions only (empty for plan files).
+  std::vector<plan::PlanSearch> searches;
 
   /// A proven plan and no error.
   bool ok() const { return plan.has_value() && !diagnostics.has_errors(); }

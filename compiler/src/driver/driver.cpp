@@ -13,20 +13,53 @@
 #include "ltl2cbf/geometry/realizability.hpp"
 #include "ltl2cbf/ltl/parse.hpp"
 #include "ltl2cbf/mission/resolve.hpp"
+#include "ltl2cbf/plan/parts.hpp"
 #include "ltl2cbf/plan/plan_file.hpp"
 #include "ltl2cbf/support/large_stack.hpp"
 
 namespace ltl2cbf::driver {
 namespace {
 
-/// φ and ¬φ over the mission's propositions, into `c`; false on error.
-bool translate_both(Compilation& c, std::optional<automata::BuchiAutomaton>& negated) {
+/// φ and ¬φ over the mission's propositions, per independent part of φ
+/// (plan/parts.hpp; usually one part, the whole formula). With several parts
+/// also the whole formula when it translates within a small budget to at most
+/// 64 states (its product automaton can be exponential in the parts, and a
+/// lasso search over a large one costs more than lockstep parts gain): into
+/// `whole`, else left empty; not tried when `whole` is null. False on error.
+bool translate_parts(Compilation& c, std::vector<plan::PartAutomata>& parts,
+                     std::optional<plan::PartAutomata>* whole) {
   const SourceSite at{c.input == Compilation::Input::Mission ? c.source.get() : nullptr, c.mission->formula_range};
   const auto names = c.proposition_names();
-  c.automaton = automata::translate(*c.factory, c.mission->formula, names, c.diagnostics, {}, at);
-  if (!c.automaton) return false;
-  negated = automata::translate(*c.factory, c.factory->not_(c.mission->formula), names, c.diagnostics, {}, at);
-  return negated.has_value();
+  for (const plan::FormulaPart& part : plan::independent_parts(*c.factory, *c.mission)) {
+    auto positive = automata::translate(*c.factory, part.formula, names, c.diagnostics, {}, at);
+    if (!positive) return false;
+    auto negated = automata::translate(*c.factory, c.factory->not_(part.formula), names, c.diagnostics, {}, at);
+    if (!negated) return false;
+    parts.push_back({std::move(*positive), std::move(*negated)});
+  }
+  if (whole && parts.size() > 1) {
+    automata::TranslateOptions small;
+    small.max_states = 2000;
+    small.max_work = 2'000'000;
+    Diagnostics ignored;  // too large is expected here: the parts stand in for it
+    auto positive = automata::translate(*c.factory, c.mission->formula, names, ignored, small, at);
+    auto negated = positive ? automata::translate(*c.factory, c.factory->not_(c.mission->formula), names, ignored, small, at)
+                            : std::nullopt;
+    constexpr std::size_t kMaxWholeStates = 64;
+    if (positive && negated && positive->num_states() <= kMaxWholeStates)
+      *whole = plan::PartAutomata{std::move(*positive), std::move(*negated)};
+  }
+  return true;
+}
+
+/// The automata the plan was made in (the run-time monitor's): the parts', or the whole formula's.
+void keep_automata(Compilation& c, std::vector<plan::PartAutomata>& parts, std::optional<plan::PartAutomata>& whole,
+                   bool in_parts) {
+  if (!in_parts && whole) {
+    c.automata.push_back(std::move(whole->automaton));
+    return;
+  }
+  for (auto& part : parts) c.automata.push_back(std::move(part.automaton));
 }
 
 /// A compilation that stops at reading its input.
@@ -104,12 +137,15 @@ Compilation compile_here(std::string name, std::string text, const CompileOption
   c.mission = mission::parse_mission(*c.factory, *c.source, c.diagnostics, options.parameters);
   if (!c.mission) return c;
   if (options.robotarium) c.mission = mission::as_robotarium(*c.mission);
-  std::optional<automata::BuchiAutomaton> negated;
-  if (!translate_both(c, negated)) return c;
-  auto result = plan::build_plan(*c.mission, *c.automaton, *negated, *c.source, c.diagnostics, options.planning);
+  std::vector<plan::PartAutomata> parts;
+  std::optional<plan::PartAutomata> whole;
+  if (!translate_parts(c, parts, &whole)) return c;
+  auto result = plan::build_plan_in_parts(*c.mission, parts, whole ? &*whole : nullptr, *c.source, c.diagnostics,
+                                          options.planning);
+  keep_automata(c, parts, whole, result && result->in_parts);
   if (!result) return c;
   c.plan = std::move(result->plan);
-  c.search = std::move(result->search);
+  c.searches = std::move(result->searches);
   return c;
 }
 
@@ -148,8 +184,8 @@ Compilation load_plan_here(std::string name, std::string text) {
   auto file = plan::read_plan_json(*c.source, *c.factory, c.diagnostics);
   if (!file) return c;
   c.mission = std::move(file->mission);
-  std::optional<automata::BuchiAutomaton> negated;
-  if (!translate_both(c, negated)) return c;
+  std::vector<plan::PartAutomata> parts;
+  if (!translate_parts(c, parts, nullptr)) return c;
   // The plan check of the compiler, applied to what was read: a plan file is
   // untrusted input that is about to drive robots.
   geometry::Realizability realizability(*c.mission);
@@ -161,13 +197,17 @@ Compilation load_plan_here(std::string name, std::string text) {
     c.diagnostics.file_error(c.source.get(), "the plan's initial letter is not what holds at the agents' start positions");
     return c;
   }
-  if (!plan::check_plan(file->plan, *negated, realizability)) {
+  bool proven = true;
+  for (const auto& part : parts) proven = proven && plan::check_plan(file->plan, part.negated, realizability);
+  if (!proven) {
     c.diagnostics.file_error(c.source.get(), "the plan does not prove its formula: some trace it allows violates '" +
                                                  c.mission->formula_text +
                                                  "' (was it edited?); compile the mission again");
     return c;
   }
   c.plan = std::move(file->plan);
+  std::optional<plan::PartAutomata> none;
+  keep_automata(c, parts, none, true);  // the parts prove what the whole formula would
   return c;
 }
 

@@ -8,6 +8,7 @@
 #include <CGAL/Polygon_set_2.h>
 
 #include <cmath>
+#include <optional>
 
 #include "ltl2cbf/barrier/proposition_barrier.hpp"
 #include "ltl2cbf/barrier/region_barrier.hpp"
@@ -22,12 +23,6 @@ using PolygonSet = CGAL::Polygon_set_2<Kernel>;
 using mission::Region;
 using mission::Vec2;
 
-struct Realizability::Impl {
-  std::vector<Polygon> workspace;           // per agent: shrunk by its clearance radius (may be empty)
-  std::vector<Polygon> inner;               // per slot: inside the visit level set
-  std::vector<std::vector<Polygon>> outer;  // per agent, per slot: around the avoid level set
-};
-
 namespace {
 
 Polygon from_points(const std::vector<Vec2>& pts) {
@@ -38,6 +33,25 @@ Polygon from_points(const std::vector<Vec2>& pts) {
 }
 
 }  // namespace
+
+struct Realizability::Impl {
+  std::vector<Polygon> workspace;  // per agent: shrunk by its clearance radius (may be empty)
+  std::vector<Polygon> inner;      // per slot: inside the visit level set
+  /// Per agent, per slot: around the avoid level set, built when first asked
+  /// (a large team's agents each name few of the regions).
+  std::vector<std::vector<std::optional<Polygon>>> outer;
+  int segments = 48;
+
+  const Polygon& outer_of(const mission::Mission& m, std::size_t agent, std::size_t slot, std::size_t region) {
+    auto& cached = outer[agent][slot];
+    if (!cached) {
+      const Region& r = m.regions[region];
+      const auto avoid = barrier::level_set(r, barrier::avoid_level(m, m.agents[agent], r));
+      cached = avoid ? from_points(barrier::outer_polygon(*avoid, m.workspace, segments)) : Polygon();
+    }
+    return *cached;
+  }
+};
 
 Realizability::Realizability(const mission::Mission& m, int segments) : impl_(std::make_unique<Impl>()), mission_(m) {
   const auto& w = m.workspace;
@@ -66,14 +80,9 @@ Realizability::Realizability(const mission::Mission& m, int segments) : impl_(st
           from_points({{w.xmin + R, w.ymin + R}, {w.xmax - R, w.ymin + R}, {w.xmax - R, w.ymax - R}, {w.xmin + R, w.ymax - R}}));
     else
       impl_->workspace.push_back(Polygon());
-    std::vector<Polygon> outer;
-    for (std::size_t r : used_regions_) {
-      const Region& region = m.regions[r];
-      const auto avoid = barrier::level_set(region, barrier::avoid_level(m, agent, region));
-      outer.push_back(avoid ? from_points(barrier::outer_polygon(*avoid, w, segments)) : Polygon());
-    }
-    impl_->outer.push_back(std::move(outer));
+    impl_->outer.emplace_back(used_regions_.size());
   }
+  impl_->segments = segments;
 }
 
 Realizability::~Realizability() = default;
@@ -95,8 +104,10 @@ bool Realizability::realizable(int agent, const Bits& inside, const Bits& outsid
       set.intersection(impl_->inner[r]);
     }
     for (std::size_t r = outside.lowest(); r != Bits::npos && r < impl_->outer[a].size() && !set.is_empty();
-         r = outside.next(r + 1))
-      if (impl_->outer[a][r].size() >= 3) set.difference(impl_->outer[a][r]);
+         r = outside.next(r + 1)) {
+      const Polygon& around = impl_->outer_of(mission_, a, r, used_regions_[r]);
+      if (around.size() >= 3) set.difference(around);
+    }
     ok = !set.is_empty();
   }
   memo_.emplace(key, ok);
@@ -248,13 +259,14 @@ std::optional<Realizability::CoupledConflict> Realizability::coupled_conflict(co
 
 bool Realizability::visit_implies_outside(int agent, const Bits& visit, std::size_t slot) {
   const std::size_t a = static_cast<std::size_t>(agent);
-  if (visit.none() || impl_->outer[a][slot].size() < 3 || impl_->workspace[a].size() < 3) return false;
+  const Polygon& around = impl_->outer_of(mission_, a, slot, used_regions_[slot]);
+  if (visit.none() || around.size() < 3 || impl_->workspace[a].size() < 3) return false;
   PolygonSet set(impl_->workspace[a]);
   for (std::size_t k = visit.lowest(); k != Bits::npos && k < impl_->inner.size(); k = visit.next(k + 1)) {
     if (impl_->inner[k].size() < 3) return false;
     set.intersection(impl_->inner[k]);
   }
-  set.intersection(impl_->outer[a][slot]);
+  set.intersection(around);
   return set.is_empty();
 }
 

@@ -203,8 +203,8 @@ class LassoSearch {
   static constexpr double kStepCost = 1e-3;
 
   std::uint32_t letter_id(const Cube& c) {
-    for (std::uint32_t i = 0; i < letters_.size(); ++i)
-      if (letters_[i] == c) return i;
+    auto [it, inserted] = letter_index_.emplace(c, static_cast<std::uint32_t>(letters_.size()));
+    if (!inserted) return it->second;
     letters_.push_back(c);
     std::vector<std::optional<Vec2>> pos;
     for (std::size_t a = 0; a < m_.agents.size(); ++a) {
@@ -227,15 +227,12 @@ class LassoSearch {
   /// Estimated travel from letter `from` to letter `to`: agents whose
   /// literals `to` changes move between the letters' witness points.
   double travel(std::uint32_t from, std::uint32_t to) const {
+    if (letters_[from].implies(letters_[to])) return 0;  // already satisfied
     double cost = 0;
     for (std::size_t a = 0; a < m_.agents.size(); ++a) {
       const auto& p = positions_[from][a];
       const auto& q = positions_[to][a];
-      if (!p || !q) continue;
-      const Cube& f = letters_[from];
-      const Cube& t = letters_[to];
-      if (f.implies(t)) continue;  // already satisfied
-      cost += std::hypot(p->x - q->x, p->y - q->y);
+      if (p && q) cost += std::hypot(p->x - q->x, p->y - q->y);
     }
     return cost;
   }
@@ -306,6 +303,7 @@ class LassoSearch {
   const Mission& m_;
   Realizability& real_;
   std::vector<Cube> letters_;
+  std::map<Cube, std::uint32_t> letter_index_;
   std::vector<std::vector<std::optional<Vec2>>> positions_;
   std::vector<Node> nodes_;
   std::map<Node, std::uint32_t> index_;
@@ -554,6 +552,13 @@ bool bodies_clear_at_start(const Mission& m, const Plan& plan, const std::vector
 
 std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& full, const BuchiAutomaton& negated,
                                      const SourceBuffer& source, Diagnostics& diag, const PlanOptions& options) {
+  Realizability real(m);
+  return build_plan(m, full, negated, source, diag, options, real);
+}
+
+std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& full, const BuchiAutomaton& negated,
+                                     const SourceBuffer& source, Diagnostics& diag, const PlanOptions& options,
+                                     Realizability& real) {
   auto at_formula = [&](std::string message) -> Diagnostic& { return diag.error(&source, m.formula_range, std::move(message)); };
   if (full.edges[full.initial].empty()) {
     at_formula("unsatisfiable: the formula has no model, so no robot behaviour can satisfy it");
@@ -565,7 +570,6 @@ std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& ful
                    "the curvature of constraint '" + c.name +
                        "' cannot be bounded on the workspace (a division or root whose argument can reach 0 there): "
                        "its rows get no sampled-data margin, so sampling may dip it below 0 between samples");
-  Realizability real(m);
   NavigationBudget budget;
   // Prune the edges no realizable valuation satisfies.
   BuchiAutomaton pruned = full;
@@ -726,11 +730,11 @@ std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& ful
         }
         if (unproven == 0) {
           diag.append(route_diag);
-          return PlanResult{std::move(routed), std::move(found)};
+          return PlanResult{std::move(routed), {std::move(found)}};
         }
         // A coupled constraint may not hold where this lasso needs it: keep
         // it in reserve and look for one without (the next candidate).
-        if (!fallback) fallback.emplace(Fallback{PlanResult{std::move(routed), found}, std::move(route_diag)});
+        if (!fallback) fallback.emplace(Fallback{PlanResult{std::move(routed), {found}}, std::move(route_diag)});
         next_candidate = true;
         continue;
       }

@@ -8,10 +8,11 @@
 
 namespace ltl2cbf::sim {
 
-RunMonitor::RunMonitor(const mission::Mission& m, const HostPlan& plan, const automata::BuchiAutomaton& automaton)
+RunMonitor::RunMonitor(const mission::Mission& m, const HostPlan& plan,
+                       const std::vector<automata::BuchiAutomaton>& automata)
     : mission_(m),
       plan_(plan),
-      automaton_(automaton),
+      automaton_(automata),
       h_(m.propositions.size()),
       min_h_(m.propositions.size(), 1e300),
       max_h_(m.propositions.size(), -1e300),

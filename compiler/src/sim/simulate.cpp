@@ -115,7 +115,7 @@ std::string stall_report(const mission::Mission& m, const HostPlan& host, const 
 
 }  // namespace
 
-SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, const automata::BuchiAutomaton& automaton,
+SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, const std::vector<automata::BuchiAutomaton>& automata,
                           const SimulationOptions& options) {
   SimulationResult r;
   const double dt = options.dt > 0 ? options.dt : m.params.dt;
@@ -144,7 +144,7 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
   if (in_cycle) cycle_start_trace.push_back(0);
   double stalled_for = 0;
   double t = 0;
-  RunMonitor watch(m, host, automaton);
+  RunMonitor watch(m, host, automata);
   auto observe = [&](double now) {
     watch.observe(now, plant, exec.problem());
     r.trace_in_automaton = watch.trace_in_automaton();

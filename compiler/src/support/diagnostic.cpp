@@ -126,6 +126,18 @@ void Diagnostics::append(const Diagnostics& other) {
   error_count_ += other.error_count_;
 }
 
+void Diagnostics::append_new(const Diagnostics& other) {
+  for (const Diagnostic& d : other.list_) {
+    const bool known = std::any_of(list_.begin(), list_.end(), [&](const Diagnostic& k) {
+      return k.severity == d.severity && k.source == d.source && k.range.begin == d.range.begin &&
+             k.range.end == d.range.end && k.message == d.message;
+    });
+    if (known) continue;
+    list_.push_back(d);
+    if (d.severity == Severity::Error) ++error_count_;
+  }
+}
+
 void Diagnostics::note(const SourceBuffer* source, SourceRange range, std::string message) {
   if (list_.empty()) return;
   list_.back().notes.push_back(Diagnostic{Severity::Note, source, range, std::move(message), {}});

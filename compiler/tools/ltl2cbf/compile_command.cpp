@@ -48,11 +48,16 @@ Command add_compile(CLI::App& app) {
                      24.0 * static_cast<double>(n) * (2.0 * static_cast<double>(n) + 3) * 8 / 1024, n);
     }
     if (!o->dot.empty()) {
+      // One graph per automaton: the formula's, or each independent part's.
       std::ostringstream dot;
-      automata::PrintOptions options;
-      options.name = c.mission->formula_text;
-      options.highlight = c.search->lasso_edges;
-      automata::print_dot(dot, c.search->automaton, options);
+      for (const auto& search : c.searches) {
+        automata::PrintOptions options;
+        options.name = c.searches.size() == 1 ? c.mission->formula_text
+                                               : "part " + std::to_string(&search - c.searches.data() + 1) + " of " +
+                                                     std::to_string(c.searches.size()) + " of " + c.mission->formula_text;
+        options.highlight = search.lasso_edges;
+        automata::print_dot(dot, search.automaton, options);
+      }
       if (!write_output(o->dot, dot.str())) return 1;
     }
     return 0;

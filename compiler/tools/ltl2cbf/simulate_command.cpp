@@ -87,7 +87,7 @@ Command add_simulate(CLI::App& app) {
         std::fflush(stdout);
       };
     }
-    const sim::SimulationResult r = sim::simulate(m, *c.plan, *c.automaton, options);
+    const sim::SimulationResult r = sim::simulate(m, *c.plan, c.automata, options);
     if (options.progress) std::printf("\r%70s\r", "");
     if (!write_output("-", sim::report_text(m, r, options))) return 1;
     if (!o->csv.empty() && !write_output(o->csv, sim::csv_text(m, r))) return 1;

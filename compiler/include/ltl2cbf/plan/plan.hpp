@@ -115,7 +115,9 @@ struct PlanOptions {
 
 struct PlanResult {
   Plan plan;
-  PlanSearch search;
+  /// One per automaton planned in: the formula's, or each independent part's (plan/parts.hpp).
+  std::vector<PlanSearch> searches;
+  bool in_parts = false;  ///< planned part by part (build_plan_in_parts), not over the whole formula
 };
 
 /// Prunes the edges of `automaton` (the formula's, over the mission's
@@ -128,6 +130,12 @@ struct PlanResult {
 std::optional<PlanResult> build_plan(const mission::Mission& mission, const automata::BuchiAutomaton& automaton,
                                      const automata::BuchiAutomaton& negated, const SourceBuffer& source,
                                      Diagnostics& diagnostics, const PlanOptions& options = {});
+/// The same with the mission's realizability tables built by the caller
+/// (shared when planning several parts of one mission).
+std::optional<PlanResult> build_plan(const mission::Mission& mission, const automata::BuchiAutomaton& automaton,
+                                     const automata::BuchiAutomaton& negated, const SourceBuffer& source,
+                                     Diagnostics& diagnostics, const PlanOptions& options,
+                                     geometry::Realizability& realizability);
 
 /// The plan automaton's language — every trace the plan can produce as the
 /// executor runs it (during problem j every instant satisfies Σ_j; it ends at

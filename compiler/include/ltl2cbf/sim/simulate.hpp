@@ -98,9 +98,9 @@ struct SimulationResult {
 };
 
 /// Runs the plan from the mission's start until `options.cycles` cycles are
-/// completed or the time limit passes. `automaton` is the formula's Büchi
-/// automaton over mission.propositions.
+/// completed or the time limit passes. `automata` are the formula's Büchi
+/// automata over mission.propositions (driver::Compilation::automata).
 SimulationResult simulate(const mission::Mission& mission, const plan::Plan& plan,
-                          const automata::BuchiAutomaton& automaton, const SimulationOptions& options = {});
+                          const std::vector<automata::BuchiAutomaton>& automata, const SimulationOptions& options = {});
 
 }  // namespace ltl2cbf::sim

@@ -74,6 +74,8 @@ class Diagnostics {
   Diagnostic& warning(const SourceBuffer* source, SourceRange range, std::string message);
   /// Appends every diagnostic of `other` (a pass's tentative findings, kept).
   void append(const Diagnostics& other);
+  /// Appends those of `other` not already here (same severity, place and message).
+  void append_new(const Diagnostics& other);
   /// Attaches a note to the most recent diagnostic.
   void note(const SourceBuffer* source, SourceRange range, std::string message);
 
