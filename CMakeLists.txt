@@ -32,6 +32,7 @@ if(LTL2CBF_BUILD_COMPILER)
   find_package(CLI11 2.1 REQUIRED)            # the command line
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # simulation figures
+  pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)   # the viewer's automaton layout (Graphviz)
   if(LTL2CBF_BUILD_PYTHON AND NOT LTL2CBF_SANITIZE AND NOT LTL2CBF_FUZZ)
     # Debian's interpreter, the one python3-numpy and rps's packages are for
     # (a pyenv or venv python3 earlier on PATH would lack them).

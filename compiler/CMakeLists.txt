@@ -73,6 +73,12 @@ add_library(ltl2cbf::figures ALIAS ltl2cbf_figures)
 target_link_libraries(ltl2cbf_figures PUBLIC ltl2cbf::sim PRIVATE PkgConfig::CAIRO)
 target_compile_options(ltl2cbf_figures PRIVATE -Wall -Wextra)
 
+# The plan viewer (one HTML page): the only library that links Graphviz.
+add_library(ltl2cbf_view STATIC src/view/view.cpp src/view/viewer_page.cpp)
+add_library(ltl2cbf::view ALIAS ltl2cbf_view)
+target_link_libraries(ltl2cbf_view PUBLIC ltl2cbf::sim PRIVATE PkgConfig::GVC nlohmann_json::nlohmann_json)
+target_compile_options(ltl2cbf_view PRIVATE -Wall -Wextra)
+
 # The CLI: one source file per command, over the driver API.
 add_executable(ltl2cbf
   tools/ltl2cbf/main.cpp
@@ -81,8 +87,9 @@ add_executable(ltl2cbf
   tools/ltl2cbf/check_command.cpp
   tools/ltl2cbf/compile_command.cpp
   tools/ltl2cbf/inspect_command.cpp
-  tools/ltl2cbf/simulate_command.cpp)
-target_link_libraries(ltl2cbf PRIVATE ltl2cbf::compiler ltl2cbf::sim ltl2cbf::figures CLI11::CLI11)
+  tools/ltl2cbf/simulate_command.cpp
+  tools/ltl2cbf/view_command.cpp)
+target_link_libraries(ltl2cbf PRIVATE ltl2cbf::compiler ltl2cbf::sim ltl2cbf::figures ltl2cbf::view CLI11::CLI11)
 target_compile_definitions(ltl2cbf PRIVATE LTL2CBF_VERSION="${PROJECT_VERSION}")
 target_compile_options(ltl2cbf PRIVATE -Wall -Wextra)
 set_target_properties(ltl2cbf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -10,6 +10,8 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev   # realizability (compiler/src/geometry)
   libsuitesparse-dev      # the sparse control-step QP for large teams (compiler/src/qp, CHOLMOD)
   libcairo2-dev           # simulation figures (compiler/src/figures/)
+  libgraphviz-dev         # the plan viewer's automaton layout (compiler/src/view/)
+  chromium                # tests/view/: the viewer in a real (headless) browser
   nlohmann-json3-dev      # plan files (compiler/src/plan/plan_file.cpp)
   libcli11-dev            # the command line (compiler/tools/ltl2cbf/)
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm  # examples/firmware

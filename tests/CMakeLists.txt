@@ -38,6 +38,8 @@ target_link_libraries(mission_tests PRIVATE generated_paper_firmware)
 ltl2cbf_test(sim_tests sim/plant_test.cpp sim/monitor_test.cpp sim/simulate_test.cpp sim/host_plan_test.cpp
   sim/report_test.cpp sim/run_monitor_test.cpp sim/host_rows_test.cpp)
 ltl2cbf_test(figures_tests figures/figures_test.cpp)
+ltl2cbf_test(view_tests view/view_test.cpp)
+target_link_libraries(view_tests PRIVATE ltl2cbf::view nlohmann_json::nlohmann_json)
 ltl2cbf_test(qp_tests qp/sparse_qp_test.cpp)
 target_link_libraries(qp_tests PRIVATE ltl2cbf::qp)
 target_link_libraries(figures_tests PRIVATE ltl2cbf::figures)
@@ -126,4 +128,20 @@ if(NOT LTL2CBF_SANITIZE)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/consume.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
                    ${PROJECT_BINARY_DIR}/package_check)
   set_tests_properties(Package.InstallAndFindPackage PROPERTIES TIMEOUT 900)
+endif()
+
+# The plan viewer in a real browser (Debian's chromium, which the set-up
+# commands install): every spec's page with and without a run, the slider,
+# a screenshot. Not under the sanitizers (the browser, not ours, dominates).
+if(NOT LTL2CBF_SANITIZE)
+  find_program(LTL2CBF_CHROMIUM chromium)
+  if(NOT LTL2CBF_CHROMIUM)
+    message(WARNING "chromium not found: Browser.EverySpecViewer will fail (scripts/deps.sh installs it)")
+    set(LTL2CBF_CHROMIUM "")
+  endif()
+  add_test(NAME Browser.EverySpecViewer
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/view/browser_check.py $<TARGET_FILE:ltl2cbf>
+                   ${PROJECT_SOURCE_DIR}/specs ${PROJECT_BINARY_DIR}/viewer_check "${LTL2CBF_CHROMIUM}")
+  set_tests_properties(Browser.EverySpecViewer PROPERTIES TIMEOUT 1200
+    ENVIRONMENT "BROWSER_PROFILE=${PROJECT_BINARY_DIR}/viewer_check/profile")
 endif()

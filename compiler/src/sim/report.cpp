@@ -1,12 +1,12 @@
 #include "ltl2cbf/sim/report.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <sstream>
 
 namespace ltl2cbf::sim {
-
-namespace {
 
 const char* status_name(rt::StepStatus s) {
   switch (s) {
@@ -20,8 +20,6 @@ const char* status_name(rt::StepStatus s) {
   }
   return "?";
 }
-
-}  // namespace
 
 std::string csv_text(const mission::Mission& m, const SimulationResult& r) {
   std::ostringstream out;
@@ -49,6 +47,86 @@ std::string csv_text(const mission::Mission& m, const SimulationResult& r) {
     out << ',' << status_name(s.status) << '\n';
   }
   return out.str();
+}
+
+std::optional<std::vector<Sample>> read_csv(const mission::Mission& m, const SourceBuffer& csv, Diagnostics& d) {
+  const std::string& text = csv.text();
+  // The header csv_text writes for this mission.
+  std::string header = "t";
+  std::size_t pose_size = 0;
+  for (const auto& a : m.agents) {
+    header += "," + a.name + ".x," + a.name + ".y";
+    pose_size += 2;
+    if (a.dynamics == mission::Dynamics::Unicycle) header += "," + a.name + ".theta", ++pose_size;
+  }
+  header += ",problem";
+  for (const auto& p : m.propositions) header += ",h_" + p.name;
+  header += ",status";
+  std::vector<Sample> out;
+  std::size_t line_start = 0;
+  for (std::size_t line = 0; line_start < text.size(); ++line) {
+    std::size_t end = text.find('\n', line_start);
+    if (end == std::string::npos) end = text.size();
+    std::string row = text.substr(line_start, end - line_start);
+    if (!row.empty() && row.back() == '\r') row.pop_back();
+    const std::size_t at = line_start;
+    line_start = end + 1;
+    if (line == 0) {
+      if (row != header) {
+        d.error(&csv, {at, at + row.size()}, "this is not a run of mission '" + m.name +
+                                                  "': expected the header of 'ltl2cbf simulate --csv' for it");
+        return std::nullopt;
+      }
+      continue;
+    }
+    if (row.empty()) continue;
+    Sample s;
+    std::size_t field = 0, pos = 0;
+    const std::size_t fields = 1 + pose_size + 1 + m.propositions.size() + 1;
+    while (true) {
+      std::size_t comma = row.find(',', pos);
+      const std::string value = row.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+      const SourceRange range{at + pos, at + pos + std::max<std::size_t>(value.size(), 1)};
+      if (field + 1 == fields) {
+        bool known = false;
+        for (int k = 0; k <= static_cast<int>(rt::StepStatus::kInvalidInput); ++k)
+          if (value == status_name(static_cast<rt::StepStatus>(k))) s.status = static_cast<rt::StepStatus>(k), known = true;
+        if (!known) {
+          d.error(&csv, range, "expected an executor status (tracking, switched, reach_relaxed, ...), found '" + value + "'");
+          return std::nullopt;
+        }
+      } else if (field < fields) {
+        char* stop = nullptr;
+        const double v = std::strtod(value.c_str(), &stop);
+        if (value.empty() || stop != value.c_str() + value.size()) {
+          d.error(&csv, range, "expected a number, found '" + value + "'");
+          return std::nullopt;
+        }
+        if (field == 0) s.t = v;
+        else if (field <= pose_size) s.pose.push_back(v);
+        else if (field == pose_size + 1) {
+          if (v < 1 || v > 1e9 || v != std::floor(v)) {
+            d.error(&csv, range, "expected a problem number (1, 2, ...), found '" + value + "'");
+            return std::nullopt;
+          }
+          s.problem = static_cast<std::size_t>(v) - 1;
+        } else s.h.push_back(v);
+      }
+      ++field;
+      if (comma == std::string::npos) break;
+      pos = comma + 1;
+    }
+    if (field != fields) {
+      d.error(&csv, {at, at + row.size()}, "expected " + std::to_string(fields) + " fields, found " + std::to_string(field));
+      return std::nullopt;
+    }
+    out.push_back(std::move(s));
+  }
+  if (out.empty()) {
+    d.file_error(&csv, "the run has no steps");
+    return std::nullopt;
+  }
+  return out;
 }
 
 std::string report_text(const mission::Mission& m, const SimulationResult& r, const SimulationOptions& o) {

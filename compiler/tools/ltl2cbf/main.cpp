@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1, 1);
   app.fallthrough(false);
   const Command commands[] = {add_translate(app), add_check(app), add_compile(app), add_inspect(app),
-                              add_simulate(app)};
+                              add_simulate(app),  add_view(app)};
   if (argc == 1) {
     std::cerr << app.help() << "\nltl2cbf: error: no command given\n";
     return 1;
@@ -42,8 +42,8 @@ int main(int argc, char** argv) {
   }
   int status = 1;
   const auto subcommands = app.get_subcommands();
-  const char* names[] = {"translate", "check", "compile", "inspect", "simulate"};
-  for (std::size_t i = 0; i < 5; ++i)
+  const char* names[] = {"translate", "check", "compile", "inspect", "simulate", "view"};
+  for (std::size_t i = 0; i < std::size(names); ++i)
     if (subcommands.front()->get_name() == names[i]) status = commands[i]();
   // Output that could not be written is a failure.
   std::cout.flush();

@@ -9,12 +9,13 @@
 #include "ltl2cbf/sim/host_plan.hpp"
 #include "ltl2cbf/sim/report.hpp"
 #include "ltl2cbf/sim/simulate.hpp"
+#include "ltl2cbf/view/view.hpp"
 
 namespace ltl2cbf::cli {
 namespace {
 
 struct Options {
-  std::string input, csv, figures;
+  std::string input, csv, figures, html;
   int cycles = 3, substeps = 10;
   double time = 0, dt = 0;
   driver::CompileOptions compile;
@@ -62,6 +63,8 @@ Command add_simulate(CLI::App& app) {
   cmd->add_option("--csv", o->csv, "every step: time, poses, active problem, every h, QP status")->type_name("FILE");
   cmd->add_option("--figures", o->figures, "P_trajectories.{svg,png} (Fig. 1) and P_barriers.{svg,png} (Fig. 2)")
       ->type_name("P");
+  cmd->add_option("--html", o->html, "the plan viewer with this run (ltl2cbf view): one self-contained page")
+      ->type_name("FILE");
   return [o]() {
     const driver::Compilation c = driver::open_file(o->input, o->compile);
     if (report(c.diagnostics) || !c.ok()) return 1;
@@ -98,6 +101,16 @@ Command add_simulate(CLI::App& app) {
       std::string line = "figures:";
       for (const auto& f : files) line += " " + f;
       if (!write_output("-", line + "\n")) return 1;
+    }
+    if (!o->html.empty()) {
+      view::ViewInput in;
+      in.mission = &m;
+      in.plan = &*c.plan;
+      in.automata = &c.automata;
+      in.searches = c.searches.empty() ? nullptr : &c.searches;
+      in.run = &r.samples;
+      in.source = c.input == driver::Compilation::Input::Mission ? c.source.get() : nullptr;
+      if (!write_output(o->html, view::viewer_html(in))) return 1;
     }
     return r.ok() ? 0 : 1;
   };

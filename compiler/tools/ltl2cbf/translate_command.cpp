@@ -75,7 +75,7 @@ Command add_translate(CLI::App& app) {
         Diagnostics diagnostics;
         const driver::Translation t = driver::translate_formula(*in.source, line, diagnostics);
         if (t.automaton) {
-          const automata::PrintOptions print{ltl::to_string(t.formula), true};
+          const automata::PrintOptions print{ltl::to_string(t.formula), true, {}};
           if (o->dot) automata::print_dot(out, *t.automaton, print);
           else if (o->stats)
             out << t.automaton->num_states() << ',' << t.automaton->num_edges() << ','

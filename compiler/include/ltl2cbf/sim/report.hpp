@@ -2,10 +2,13 @@
 // simulate` prints, and the CSV of every step.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "ltl2cbf/mission/mission.hpp"
 #include "ltl2cbf/sim/simulate.hpp"
+#include "ltl2cbf/support/diagnostic.hpp"
 
 namespace ltl2cbf::sim {
 
@@ -16,5 +19,14 @@ std::string report_text(const mission::Mission& mission, const SimulationResult&
 /// One line per step: t, the poses (x, y and θ for unicycles), the active
 /// problem (1-based), every proposition's h and the executor's status.
 std::string csv_text(const mission::Mission& mission, const SimulationResult& result);
+/// Reads csv_text's output back (a run for the viewer): the header must name
+/// this mission's agents and propositions in csv_text's order. Errors (a
+/// header of another mission, a short row, a field that is not a number or
+/// a status) go to `diagnostics` at the line and column, and nothing is
+/// returned.
+std::optional<std::vector<Sample>> read_csv(const mission::Mission& mission, const SourceBuffer& csv,
+                                            Diagnostics& diagnostics);
+/// The status's CSV name ("tracking", "stalled", ...).
+const char* status_name(rt::StepStatus status);
 
 }  // namespace ltl2cbf::sim
