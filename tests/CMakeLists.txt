@@ -42,7 +42,7 @@ ltl2cbf_test(view_tests view/view_test.cpp)
 target_link_libraries(view_tests PRIVATE ltl2cbf::view nlohmann_json::nlohmann_json)
 ltl2cbf_test(qp_tests qp/sparse_qp_test.cpp)
 target_link_libraries(qp_tests PRIVATE ltl2cbf::qp)
-target_link_libraries(figures_tests PRIVATE ltl2cbf::figures)
+target_link_libraries(figures_tests PRIVATE ltl2cbf::figures PkgConfig::CAIRO)
 ltl2cbf_test(cli_tests cli/translate_cli_test.cpp cli/mission_cli_test.cpp)
 add_dependencies(cli_tests ltl2cbf)
 

@@ -208,9 +208,50 @@ TEST(SimulateCli, BadOptions) {
 
 namespace {
 
+// The viewer from a plan file and a run CSV; a run of another mission, a
+// damaged run and an unwritable page are errors with exit status 1.
+TEST(ViewCli, PlanFileWithRunAndBadRuns) {
+  const std::string root = std::string(LTL2CBF_SPECS) + "/..";
+  const auto dir = std::filesystem::temp_directory_path() / ("ltl2cbf_view_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string plan = (dir / "plan.json").string(), csv = (dir / "run.csv").string(),
+                    page = (dir / "page.html").string();
+  ASSERT_EQ(run_in(root, "compile specs/paper_unicycles.ltl -o '" + plan + "'").status, 0);
+  ASSERT_EQ(run_in(root, "simulate '" + plan + "' --cycles 1 --csv '" + csv + "'").status, 0);
+  const Result ok = run_in(root, "view '" + plan + "' --run '" + csv + "' -o '" + page + "'");
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  std::ifstream in(page);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"switches\""), std::string::npos);
+  // A run of another mission.
+  const std::string other = (dir / "other.csv").string();
+  ASSERT_EQ(run_in(root, "simulate specs/prefix.ltl --cycles 1 --csv '" + other + "'").status, 0);
+  const Result wrong = run_in(root, "view '" + plan + "' --run '" + other + "' -o '" + page + "'");
+  EXPECT_EQ(wrong.status, 1);
+  EXPECT_NE(wrong.err.find(other + ":1:1: error: this is not a run of mission 'paper_unicycles'"), std::string::npos) << wrong.err;
+  EXPECT_NE(wrong.err.find("^"), std::string::npos);
+  // A damaged line.
+  {
+    std::ifstream good(csv);
+    std::string header, first;
+    std::getline(good, header);
+    std::getline(good, first);
+    std::ofstream bad(other);
+    bad << header << "\n" << first.substr(0, first.find(',')) << ",oops\n";
+  }
+  const Result damaged = run_in(root, "view '" + plan + "' --run '" + other + "' -o '" + page + "'");
+  EXPECT_EQ(damaged.status, 1);
+  EXPECT_NE(damaged.err.find(":2:"), std::string::npos) << damaged.err;
+  // An unwritable page.
+  const Result unwritable = run_in(root, "view '" + plan + "' -o /nonexistent/dir/page.html");
+  EXPECT_EQ(unwritable.status, 1);
+  EXPECT_NE(unwritable.err.find("/nonexistent/dir/page.html"), std::string::npos) << unwritable.err;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, HelpAndVersionForEveryCommand) {
   const std::string root = std::string(LTL2CBF_SPECS);
-  for (const char* command : {"translate", "check", "compile", "inspect", "simulate"}) {
+  for (const char* command : {"translate", "check", "compile", "inspect", "simulate", "view"}) {
     const Result r = run_in(root, std::string(command) + " --help");
     EXPECT_EQ(r.status, 0) << command << r.err;
     EXPECT_NE(r.out.find(std::string("Usage: ltl2cbf ") + command), std::string::npos) << command << r.out;

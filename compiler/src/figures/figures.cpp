@@ -81,26 +81,84 @@ void draw_trajectories(cairo_t* cr, const mission::Mission& m, const plan::Plan&
   auto Y = [&](double y) { return margin + (w.ymax - y) * s; };
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
-  // Regions: filled, labelled at their centroid.
+  // Regions by role: goals filled green, regions kept out hatched red, the
+  // others outlined grey; labels placed clear of the start and end marks.
+  const auto roles = plan::region_roles(m, plan);
+  std::vector<Vec2> marks;  // start and end marks, in pixels
+  {
+    std::size_t at = 0;
+    for (const auto& agent : m.agents) {
+      if (!r.samples.empty()) {
+        marks.push_back({X(r.samples.front().pose[at]), Y(r.samples.front().pose[at + 1])});
+        marks.push_back({X(r.samples.back().pose[at]), Y(r.samples.back().pose[at + 1])});
+      }
+      at += agent.dynamics == mission::Dynamics::Unicycle ? 3 : 2;
+    }
+  }
+  std::vector<Vec2> placed;
   for (std::size_t i = 0; i < m.regions.size(); ++i) {
     const auto pts = barrier::outline(m.regions[i], w);
     if (pts.size() < 3) continue;
-    const Rgb c = color(i + 2);
-    cairo_move_to(cr, X(pts[0].x), Y(pts[0].y));
+    auto path = [&] {
+      cairo_move_to(cr, X(pts[0].x), Y(pts[0].y));
+      for (const Vec2& p : pts) cairo_line_to(cr, X(p.x), Y(p.y));
+      cairo_close_path(cr);
+    };
     Vec2 centroid{0, 0};
     for (const Vec2& p : pts) {
-      cairo_line_to(cr, X(p.x), Y(p.y));
       centroid.x += p.x / static_cast<double>(pts.size());
       centroid.y += p.y / static_cast<double>(pts.size());
     }
-    cairo_close_path(cr);
-    cairo_set_source_rgba(cr, c.r, c.g, c.b, 0.18);
-    cairo_fill_preserve(cr);
-    cairo_set_source_rgba(cr, c.r, c.g, c.b, 0.9);
-    cairo_set_line_width(cr, 1.2);
-    cairo_stroke(cr);
+    const plan::RegionRole role = roles[i];
+    path();
+    if (role == plan::RegionRole::Goal) {
+      cairo_set_source_rgba(cr, 0.17, 0.63, 0.17, 0.30);
+      cairo_fill_preserve(cr);
+      cairo_set_source_rgb(cr, 0.1, 0.43, 0.1);
+      cairo_set_line_width(cr, 1.4);
+      cairo_stroke(cr);
+    } else if (role == plan::RegionRole::Avoid) {
+      cairo_set_source_rgba(cr, 0.84, 0.15, 0.16, 0.12);
+      cairo_fill_preserve(cr);
+      cairo_save(cr);
+      cairo_clip(cr);
+      cairo_set_source_rgba(cr, 0.7, 0.13, 0.13, 0.8);
+      cairo_set_line_width(cr, 1.0);
+      for (double d = -height; d < width + height; d += 8) {  // hatching at 45°
+        cairo_move_to(cr, d, 0);
+        cairo_line_to(cr, d + height, height);
+      }
+      cairo_stroke(cr);
+      cairo_restore(cr);
+      path();
+      cairo_set_source_rgb(cr, 0.7, 0.13, 0.13);
+      cairo_set_line_width(cr, 1.6);
+      cairo_stroke(cr);
+    } else {
+      cairo_set_source_rgba(cr, 0.55, 0.55, 0.55, 0.12);
+      cairo_fill_preserve(cr);
+      cairo_set_source_rgb(cr, 0.45, 0.45, 0.45);
+      cairo_set_line_width(cr, 1.0);
+      const double dash[] = {4, 3};
+      cairo_set_dash(cr, dash, 2, 0);
+      cairo_stroke(cr);
+      cairo_set_dash(cr, nullptr, 0, 0);
+    }
+    // The first of a few places near the centroid that no mark or label crowds.
+    Vec2 at{X(centroid.x), Y(centroid.y) + 5};
+    for (const Vec2 d : {Vec2{0, 0}, Vec2{0, 20}, Vec2{0, -20}, Vec2{28, 0}, Vec2{-28, 0}, Vec2{0, 34}, Vec2{0, -34}}) {
+      const Vec2 c{X(centroid.x) + d.x, Y(centroid.y) + 5 + d.y};
+      bool clear = true;
+      for (const Vec2& k : marks) clear = clear && std::hypot(k.x - c.x, k.y - 5 - c.y) > 16;
+      for (const Vec2& k : placed) clear = clear && std::hypot(k.x - c.x, k.y - c.y) > 18;
+      if (clear) {
+        at = c;
+        break;
+      }
+    }
+    placed.push_back(at);
     cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
-    text(cr, X(centroid.x), Y(centroid.y) + 5, m.regions[i].name, 14, true);
+    text(cr, at.x, at.y, m.regions[i].name, 14, true);
   }
   // Workspace frame and ticks.
   cairo_set_source_rgb(cr, 0, 0, 0);
@@ -163,8 +221,22 @@ void draw_trajectories(cairo_t* cr, const mission::Mission& m, const plan::Plan&
     offset += stride;
   }
   cairo_set_source_rgb(cr, 0, 0, 0);
-  text(cr, width - legend + 10, margin + 30 + 22 * static_cast<double>(m.agents.size()), "o start, [] end", 11);
-  text(cr, width - legend + 10, margin + 48 + 22 * static_cast<double>(m.agents.size()), "- - routes", 11);
+  const double ly = margin + 30 + 22 * static_cast<double>(m.agents.size());
+  text(cr, width - legend + 10, ly, "o start, [] end", 11);
+  text(cr, width - legend + 10, ly + 18, "- - routes", 11);
+  // The regions' roles.
+  const struct {
+    double r, g, b;
+    const char* what;
+  } role_keys[] = {{0.17, 0.63, 0.17, "goal"}, {0.84, 0.15, 0.16, "must avoid"}, {0.55, 0.55, 0.55, "free"}};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double y = ly + 40 + 18 * static_cast<double>(k);
+    cairo_set_source_rgba(cr, role_keys[k].r, role_keys[k].g, role_keys[k].b, 0.5);
+    cairo_rectangle(cr, width - legend + 10, y - 10, 14, 12);
+    cairo_fill(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    text(cr, width - legend + 30, y, role_keys[k].what, 11);
+  }
   // A stall: a red cross where each robot with a goal of the blocked problem stopped.
   if (r.stop_reason == sim::StopReason::kStalled && !r.samples.empty()) {
     const auto& last = r.samples.back();
@@ -196,13 +268,22 @@ void draw_barriers(cairo_t* cr, const mission::Mission& m, const plan::Plan& pla
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
   if (r.samples.empty()) return;
-  // The propositions that are some problem's goal, and the composite progress.
+  // The propositions that are some problem's goal, the global constraints
+  // (dashed), and the composite progress.
   std::vector<std::size_t> goals;
-  for (std::size_t i = 0; i < m.propositions.size(); ++i)
+  for (std::size_t i = 0; i < m.propositions.size(); ++i) {
+    bool goal = !m.propositions[i].is_region();
     for (std::size_t j = 0; j < plan.num_problems(); ++j)
-      if (plan.problem(j).goal.requires_true(static_cast<std::uint32_t>(i)) &&
-          std::find(goals.begin(), goals.end(), i) == goals.end())
-        goals.push_back(i);
+      goal = goal || plan.problem(j).goal.requires_true(static_cast<std::uint32_t>(i));
+    if (goal) goals.push_back(i);
+  }
+  // Where the run stalled (or a reach row was relaxed), marked on both panels.
+  double stalled_at = -1;
+  for (const auto& smp : r.samples)
+    if (smp.status == rt::StepStatus::kStalled) {
+      stalled_at = smp.t;
+      break;
+    }
   const double t0 = 0, t1 = std::max(r.samples.back().t, 1e-9);
   const double left = 70, right = 160, top = 30, gap = 50;
   const double panel = (height - top - gap - 40) / 2;
@@ -235,6 +316,15 @@ void draw_barriers(cairo_t* cr, const mission::Mission& m, const plan::Plan& pla
         cairo_stroke(cr);
       }
     cairo_set_dash(cr, nullptr, 0, 0);
+    if (stalled_at >= 0) {
+      cairo_set_source_rgb(cr, 0.85, 0, 0);
+      cairo_set_line_width(cr, 2);
+      cairo_move_to(cr, T(stalled_at), y0);
+      cairo_line_to(cr, T(stalled_at), y0 + panel);
+      cairo_stroke(cr);
+      text(cr, T(stalled_at) + 4, y0 + 14, "stalled (" + fmt(stalled_at) + " s)", 11);
+      cairo_set_line_width(cr, 1);
+    }
     curves(Y);
   };
   const std::size_t step = std::max<std::size_t>(1, r.samples.size() / 3000);
@@ -242,11 +332,17 @@ void draw_barriers(cairo_t* cr, const mission::Mission& m, const plan::Plan& pla
   double hlo = -1;
   for (const auto& smp : r.samples)
     for (std::size_t g : goals) hlo = std::min(hlo, smp.h[g]);
-  draw_panel(top, hlo, 1.2, "goal functions h(x(t)) (signed log scale)", [&](auto Y) {
+  double hhi = 1.2;
+  for (const auto& smp : r.samples)
+    for (std::size_t g : goals) hhi = std::max(hhi, smp.h[g]);
+  draw_panel(top, hlo, hhi, "goal functions and constraints h(x(t)) (signed log scale; constraints dashed)", [&](auto Y) {
     for (std::size_t g = 0; g < goals.size(); ++g) {
       const Rgb c = color(g);
+      const bool constraint = !m.propositions[goals[g]].is_region();
       cairo_set_source_rgb(cr, c.r, c.g, c.b);
-      cairo_set_line_width(cr, 1.4);
+      cairo_set_line_width(cr, constraint ? 2.0 : 1.4);
+      const double dash[] = {6, 3};
+      cairo_set_dash(cr, dash, constraint ? 2 : 0, 0);
       for (std::size_t k = 0; k < r.samples.size(); k += step) {
         const double x = T(r.samples[k].t), y = Y(r.samples[k].h[goals[g]]);
         if (k == 0) cairo_move_to(cr, x, y);
@@ -257,6 +353,7 @@ void draw_barriers(cairo_t* cr, const mission::Mission& m, const plan::Plan& pla
       cairo_move_to(cr, width - right + 10, ly - 4);
       cairo_line_to(cr, width - right + 30, ly - 4);
       cairo_stroke(cr);
+      cairo_set_dash(cr, nullptr, 0, 0);
       cairo_set_source_rgb(cr, 0, 0, 0);
       text(cr, width - right + 36, ly, "h " + m.propositions[goals[g]].name, 11);
     }

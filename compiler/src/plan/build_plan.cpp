@@ -424,6 +424,20 @@ Letter Letter::of(const std::vector<Literal>& literals) {
   return l;
 }
 
+std::vector<RegionRole> region_roles(const Mission& m, const Plan& plan) {
+  std::vector<RegionRole> role(m.regions.size(), RegionRole::Free);
+  auto mark = [&](const std::vector<std::uint32_t>& literals, RegionRole r) {
+    for (std::uint32_t i : literals)
+      if (i < m.propositions.size() && m.propositions[i].is_region()) {
+        auto& current = role[static_cast<std::size_t>(m.propositions[i].region)];
+        if (current != RegionRole::Goal) current = r;
+      }
+  };
+  for (std::size_t j = 0; j < plan.num_problems(); ++j) mark(plan.problem(j).safe.neg, RegionRole::Avoid);
+  for (std::size_t j = 0; j < plan.num_problems(); ++j) mark(plan.problem(j).goal.pos, RegionRole::Goal);
+  return role;
+}
+
 ReachProblem make_problem(const Letter& from, const Letter& to) {
   auto difference = [](const std::vector<std::uint32_t>& x, const std::vector<std::uint32_t>& y) {
     std::vector<std::uint32_t> out;

@@ -118,16 +118,9 @@ json page_data(const ViewInput& in) {
                                        ? in.source->position(m.formula_range.begin).line
                                        : 0},
                   {"workspace", {m.workspace.xmin, m.workspace.xmax, m.workspace.ymin, m.workspace.ymax}}};
-  // Regions by role: a goal somewhere in the plan, else kept out somewhere, else free.
-  std::vector<std::string> role(m.regions.size(), "free");
-  for (std::size_t j = 0; j < plan.num_problems(); ++j) {
-    const auto& p = plan.problem(j);
-    for (std::uint32_t i : p.safe.neg)
-      if (m.propositions[i].is_region()) role[static_cast<std::size_t>(m.propositions[i].region)] = "avoid";
-  }
-  for (std::size_t j = 0; j < plan.num_problems(); ++j)
-    for (std::uint32_t i : plan.problem(j).goal.pos)
-      if (m.propositions[i].is_region()) role[static_cast<std::size_t>(m.propositions[i].region)] = "goal";
+  const auto roles = plan::region_roles(m, plan);
+  std::vector<std::string> role;
+  for (auto r : roles) role.push_back(r == plan::RegionRole::Goal ? "goal" : r == plan::RegionRole::Avoid ? "avoid" : "free");
   json regions = json::array();
   for (std::size_t r = 0; r < m.regions.size(); ++r)
     regions.push_back({{"name", m.regions[r].name},

@@ -101,6 +101,13 @@ struct Plan {
   }
 };
 
+/// What a region is to a plan, for figures and the viewer: some problem's
+/// goal enters it (Goal), else some problem's Σ keeps a robot out (Avoid),
+/// else Free.
+enum class RegionRole { Goal, Avoid, Free };
+/// Per mission region.
+std::vector<RegionRole> region_roles(const mission::Mission& mission, const Plan& plan);
+
 /// What planning found besides the plan: the automaton the lasso runs in
 /// (the formula's, pruned of unrealizable edges) and the (source, target)
 /// pairs of its edges that the lasso takes. Not stored in plan files.
