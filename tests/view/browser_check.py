@@ -140,6 +140,11 @@ def check_page(chromium, page, mission, with_run, slider=False):
         bodies = lambda d: re.findall(r'<circle class="body"[^>]*cx="([-0-9.e]+)" cy="([-0-9.e]+)"', d)
         if bodies(dom) == bodies(later):
             fail(page + ": moving the slider did not move the robots")
+        # Play runs the animation (the browser's virtual time lets its timer fire).
+        playing = dump_dom(chromium, "file://" + page + "#play")
+        frame = re.search(r'data-frame="(\d+)"', playing)
+        if not frame or int(frame.group(1)) == 0 or bodies(playing) == bodies(dom):
+            fail(page + ": play did not move the robots")
     return dom
 
 

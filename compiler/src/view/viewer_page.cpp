@@ -283,8 +283,15 @@ tr.problem.active { background: #fff4c2; } tr.problem:hover { background: #eef5f
         show(frame + per);
       }, 33);
     });
+    // "#frame=K" opens at frame K through the slider's own handler; "#play"
+    // presses play (for sharing a moment of a run, and for the browser tests).
+    show(0);
     const m = /frame=(\d+)/.exec(location.hash);
-    show(m ? +m[1] : 0);
+    if (m) {
+      slider.value = m[1];
+      slider.dispatchEvent(new Event("input"));
+    }
+    if (/play/.test(location.hash)) play.click();
   } else {
     html("div", {class: "note"}, document.getElementById("controls"), "No run: ltl2cbf view plan.json --run run.csv (from ltl2cbf simulate --csv) animates one.");
   }
