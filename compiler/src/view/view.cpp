@@ -102,9 +102,19 @@ json literals(const ViewInput& in, const plan::Letter& letter) {
   return out;
 }
 
+/// Drawing precision: 0.1 mm and 1e-4 in h are below a pixel (the page would
+/// otherwise carry 17 digits per number: 3× its size).
+double rounded(double v) { return std::isfinite(v) ? std::round(v * 1e4) / 1e4 : v; }  // non-finite: null
+
+json rounded(const std::vector<double>& v) {
+  json out = json::array();
+  for (double x : v) out.push_back(rounded(x));
+  return out;
+}
+
 json points(const std::vector<mission::Vec2>& pts) {
   json out = json::array();
-  for (const auto& p : pts) out.push_back({p.x, p.y});
+  for (const auto& p : pts) out.push_back({rounded(p.x), rounded(p.y)});
   return out;
 }
 
@@ -195,9 +205,9 @@ json page_data(const ViewInput& in) {
     json t = json::array(), poses = json::array(), problem = json::array(), h = json::array(), status = json::array();
     for (std::size_t i : keep) {
       t.push_back(run[i].t);
-      poses.push_back(run[i].pose);
+      poses.push_back(rounded(run[i].pose));
       problem.push_back(run[i].problem);
-      h.push_back(run[i].h);
+      h.push_back(rounded(run[i].h));
       status.push_back(sim::status_name(run[i].status));
     }
     json events = json::array();

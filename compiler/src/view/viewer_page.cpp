@@ -224,7 +224,7 @@ tr.problem.active { background: #fff4c2; } tr.problem:hover { background: #eef5f
     // Barrier values of every proposition (goals, safety literals, constraints).
     const H = 300, top = 10, bottom = 30;
     let lo = 0, hi = 0;
-    for (const row of run.h) for (const v of row) { if (isFinite(v)) { lo = Math.min(lo, v); hi = Math.max(hi, v); } }
+    for (const row of run.h) for (const v of row) { if (v !== null && isFinite(v)) { lo = Math.min(lo, v); hi = Math.max(hi, v); } }
     lo = Math.max(lo, -Math.max(4 * Math.abs(hi), 1));
     if (hi - lo < 1e-9) hi = lo + 1;
     const ty = (v) => top + (H - top - bottom) * (hi - Math.min(Math.max(v, lo), hi)) / (hi - lo);
@@ -241,7 +241,7 @@ tr.problem.active { background: #fff4c2; } tr.problem:hover { background: #eef5f
     D.propositions.forEach((p, i) => {
       const line = el("polyline", {class: "h", "data-proposition": p.name, fill: "none", stroke: color(i),
                                    "stroke-width": p.region ? 1.3 : 2.2, "stroke-dasharray": p.region ? "" : "6 3",
-                                   points: run.h.map((row, f) => tx(run.t[f]) + "," + ty(row[i])).join(" ")}, bp);
+                                   points: run.h.map((row, f) => tx(run.t[f]) + "," + ty(row[i] === null ? lo : row[i])).join(" ")}, bp);
       el("title", {}, line).textContent = "h_" + p.name;
     });
     for (const e of run.events) {
