@@ -89,7 +89,7 @@ Realizability::~Realizability() = default;
 
 bool Realizability::realizable(int agent, const Bits& inside, const Bits& outside) {
   if (inside.intersects(outside)) return false;
-  const auto key = std::make_tuple(agent, inside, outside);
+  SetsKey key{agent, inside, outside};
   if (auto it = memo_.find(key); it != memo_.end()) return it->second;
   const std::size_t a = static_cast<std::size_t>(agent);
   bool ok = impl_->workspace[a].size() >= 3;
@@ -118,7 +118,7 @@ bool Realizability::visitable(int agent, std::size_t slot) { return realizable(a
 
 std::optional<Vec2> Realizability::witness(int agent, const Bits& inside, const Bits& outside) {
   if (!realizable(agent, inside, outside)) return std::nullopt;
-  const auto key = std::make_tuple(agent, inside, outside);
+  SetsKey key{agent, inside, outside};
   if (auto it = witness_memo_.find(key); it != witness_memo_.end()) return it->second;
   // The grid point with the largest margin (min over the literals' margins
   // above their levels); exact h values, not approximations.

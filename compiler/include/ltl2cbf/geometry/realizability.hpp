@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <map>
+#include <unordered_map>
 #include <memory>
 #include <optional>
 #include <tuple>
@@ -86,10 +87,22 @@ class Realizability {
   std::vector<std::size_t> used_regions_;  ///< slot → region index
   std::vector<int> slot_;                  ///< region index → slot, or -1
   Bits constraint_bits_;                   ///< propositions that are global constraints
-  std::map<std::tuple<int, Bits, Bits>, bool> memo_;
+  /// Memo keys: an agent and its inside and outside slot sets (hashed: large
+  /// teams ask millions of times, and ordered keys of bit sets compare slowly).
+  struct SetsKey {
+    int agent;
+    Bits inside, outside;
+    friend bool operator==(const SetsKey&, const SetsKey&) = default;
+  };
+  struct SetsKeyHash {
+    std::size_t operator()(const SetsKey& k) const {
+      return k.inside.hash() * 31 + k.outside.hash() * 17 + static_cast<std::size_t>(k.agent);
+    }
+  };
+  std::unordered_map<SetsKey, bool, SetsKeyHash> memo_;
   /// witness() by the same key: the lasso search and the coupled-constraint
   /// checks ask for the same sets many times.
-  std::map<std::tuple<int, Bits, Bits>, std::optional<mission::Vec2>> witness_memo_;
+  std::unordered_map<SetsKey, std::optional<mission::Vec2>, SetsKeyHash> witness_memo_;
 };
 
 }  // namespace ltl2cbf::geometry
