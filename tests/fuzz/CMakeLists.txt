@@ -5,3 +5,8 @@ foreach(name fuzz_ltl fuzz_mission fuzz_plan)
   target_link_libraries(${name} PRIVATE ltl2cbf::compiler)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# Reading a run back (the viewer's --run): needs the simulator's CSV reader.
+add_executable(fuzz_run fuzz_run.cpp)
+target_link_libraries(fuzz_run PRIVATE ltl2cbf::compiler ltl2cbf::sim)
+target_link_options(fuzz_run PRIVATE -fsanitize=fuzzer)
+target_compile_definitions(fuzz_run PRIVATE LTL2CBF_SPECS="${PROJECT_SOURCE_DIR}/specs")
