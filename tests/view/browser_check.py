@@ -140,6 +140,11 @@ def check_page(chromium, page, mission, with_run, slider=False):
         bodies = lambda d: re.findall(r'<circle class="body"[^>]*cx="([-0-9.e]+)" cy="([-0-9.e]+)"', d)
         if bodies(dom) == bodies(later):
             fail(page + ": moving the slider did not move the robots")
+        # Hovering a problem lights up its lasso edges (#problem=J does what the hover does).
+        want = sum(len(a["problem_edges"][0]) for a in mission["automata"] if a["svg"])
+        linked = dump_dom(chromium, "file://" + page + "#problem=0")
+        if count(r'class="edge linked"', linked) != want:
+            fail("%s: %d automaton edges linked to R1, expected %d" % (page, count(r'class="edge linked"', linked), want))
         # Play runs the animation (the browser's virtual time lets its timer fire).
         playing = dump_dom(chromium, "file://" + page + "#play")
         frame = re.search(r'data-frame="(\d+)"', playing)

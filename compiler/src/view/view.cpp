@@ -188,10 +188,34 @@ json page_data(const ViewInput& in) {
     }
     json lasso = json::array();
     for (const auto& [s, t] : options.highlight) lasso.push_back({s, t});
+    // Per problem, the lasso's edges labelled with its target letter (the
+    // lasso search's letters are edge labels), else those the letter implies:
+    // what hovering a problem lights up in the drawing.
+    json per_problem = json::array();
+    for (std::size_t j = 0; j < plan.num_problems(); ++j) {
+      automata::Cube to;
+      for (std::uint32_t i : plan.problem(j).to.pos) to.pos.set(i);
+      for (std::uint32_t i : plan.problem(j).to.neg) to.neg.set(i);
+      json exact = json::array(), implied = json::array();
+      const std::set<std::pair<std::uint32_t, std::uint32_t>> distinct(options.highlight.begin(), options.highlight.end());
+      for (const auto& [s, t] : distinct) {
+        if (s >= drawn.num_states()) continue;
+        bool same = false, reads = false;
+        for (const auto& e : drawn.edges[s])
+          if (e.target == t) {
+            same = same || e.label == to;
+            reads = reads || to.implies(e.label);
+          }
+        if (same) exact.push_back({s, t});
+        else if (reads) implied.push_back({s, t});
+      }
+      per_problem.push_back(exact.empty() ? implied : exact);
+    }
     automata.push_back({{"states", drawn.num_states()},
                         {"edges", drawn.num_edges()},
                         {"svg", svg.empty() ? json(nullptr) : json(svg)},
-                        {"lasso", lasso}});
+                        {"lasso", lasso},
+                        {"problem_edges", per_problem}});
   }
   d["automata"] = automata;
   if (in.run && !in.run->empty()) {

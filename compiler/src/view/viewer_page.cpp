@@ -34,6 +34,8 @@ tr.problem.active { background: #fff4c2; } tr.problem:hover { background: #eef5f
 #time { width: 480px; }
 .automaton { display: inline-block; border: 1px solid #ddd; margin: 4px; padding: 4px; max-width: 100%; overflow: auto; vertical-align: top; }
 .automaton svg { max-width: 640px; height: auto; }
+.automaton g.edge.linked path { stroke: #ff7f0e; stroke-width: 5; }
+.automaton g.edge.linked text { fill: #c25400; font-weight: bold; }
 .note { color: #666; }
 .event { stroke: #000; stroke-width: 1; }
 .event[data-status="stalled"] { fill: #d62728; } .event[data-status="reach_relaxed"] { fill: #ff7f0e; }
@@ -169,22 +171,32 @@ tr.problem.active { background: #fff4c2; } tr.problem:hover { background: #eef5f
     }
     html("td", {}, tr, p.bound === null ? "—" : p.bound.toFixed(1));
     html("td", {}, tr, p.shortest.toFixed(1));
-    tr.addEventListener("mouseenter", () => highlightRoutes(j));
-    tr.addEventListener("mouseleave", () => highlightRoutes(-1));
+    tr.addEventListener("mouseenter", () => { highlightRoutes(j); linkEdges(j); });
+    tr.addEventListener("mouseleave", () => { highlightRoutes(-1); linkEdges(-1); });
     return tr;
   });
   function highlightRoutes(j) {
     for (const r of routeLayer.children) r.style.opacity = j < 0 || +r.dataset.problem === j ? "" : "0.15";
   }
 
-  // --- Automata.
+  // --- Automata: hovering a problem lights up the lasso edges that read its target letter.
   const automata = document.getElementById("automata");
-  D.automata.forEach((a, k) => {
+  const boxes = D.automata.map((a, k) => {
     const box = html("div", {class: "automaton", "data-states": a.states, "data-edges": a.edges}, automata);
     if (D.automata.length > 1) html("div", {class: "note"}, box, "part " + (k + 1) + " of " + D.automata.length);
     if (a.svg) box.insertAdjacentHTML("beforeend", a.svg);
     else html("div", {class: "note"}, box, a.states + " states, " + a.edges + " edges: too large to draw here (ltl2cbf compile --dot)");
+    return box;
   });
+  function linkEdges(j) {
+    D.automata.forEach((a, k) => {
+      const wanted = new Set(j < 0 ? [] : a.problem_edges[j].map(([s, t]) => s + "->" + t));
+      for (const g of boxes[k].querySelectorAll("g.edge")) {
+        const title = g.querySelector("title");
+        g.classList.toggle("linked", !!title && wanted.has(title.textContent.trim()));
+      }
+    });
+  }
 
   // --- A run: slider, play, timeline, barrier values.
   const run = D.run;
@@ -295,6 +307,8 @@ tr.problem.active { background: #fff4c2; } tr.problem:hover { background: #eef5f
   } else {
     html("div", {class: "note"}, document.getElementById("controls"), "No run: ltl2cbf view plan.json --run run.csv (from ltl2cbf simulate --csv) animates one.");
   }
+  const pm = /problem=(\d+)/.exec(location.hash);
+  if (pm && +pm[1] < rows.length) { highlightRoutes(+pm[1]); linkEdges(+pm[1]); }
   document.body.dataset.regions = D.regions.length;
   document.body.dataset.robots = D.agents.length;
   document.body.dataset.rendered = "yes";
