@@ -9,10 +9,13 @@ add_library(ltl2cbf_compiler STATIC
   src/ltl/print.cpp
   src/ltl/simplify.cpp
   src/ltl/evaluate.cpp
+  src/ltl/classes.cpp
   src/automata/cube.cpp
   src/automata/buchi.cpp
   src/automata/translate.cpp
   src/automata/postprocess.cpp
+  src/automata/wdba.cpp
+  src/automata/containment.cpp
   src/automata/hoa.cpp
   src/mission/expression.cpp
   src/mission/resolve.cpp

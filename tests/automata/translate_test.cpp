@@ -65,16 +65,23 @@ TEST(TranslateOracle, EveryPatternFormula) {
 }
 
 TEST(TranslateOracle, FiveThousandRandomFormulasPerConfiguration) {
-  // Three configurations: the default pipeline, no formula rewriting, and no
-  // automaton reduction, so that each stage is checked on its own.
+  // Five configurations, so that each stage is checked on its own: the
+  // default pipeline, no formula rewriting, no reduction at all, the
+  // obligation minimisation alone on the unreduced automaton, and everything
+  // but the obligation minimisation.
   TranslateOptions plain;
   plain.simplify_formula = false;
   TranslateOptions unreduced;
   unreduced.postprocess = false;
-  const TranslateOptions configs[] = {TranslateOptions{}, plain, unreduced};
+  unreduced.minimize_obligations = false;
+  TranslateOptions obligations_only = unreduced;
+  obligations_only.minimize_obligations = true;
+  TranslateOptions no_obligations;
+  no_obligations.minimize_obligations = false;
+  const TranslateOptions configs[] = {TranslateOptions{}, plain, unreduced, obligations_only, no_obligations};
   const auto props = testing::prop_names(4);
   int failures = 0;
-  for (int c = 0; c < 3; ++c) {
+  for (int c = 0; c < 5; ++c) {
     std::mt19937_64 rng(1000 + static_cast<unsigned>(c));
     for (int i = 0; i < 5000 && failures < 5; ++i) {
       ltl::FormulaFactory m;

@@ -28,13 +28,13 @@ std::vector<Pattern> load() { return testing::load_patterns(LTL2CBF_TEST_DATA); 
 // Parse and translate, each iteration with a fresh factory (as the CLI does
 // per formula). Parsing is a small part; it is included because pausing the
 // timer costs more than it.
-void translate_one(benchmark::State& state, const std::string& text) {
+void translate_one(benchmark::State& state, const std::string& text, const automata::TranslateOptions& options) {
   for (auto _ : state) {
     ltl::FormulaFactory m;
     SourceBuffer src("bench", text);
     Diagnostics d;
     auto parsed = ltl::parse_formula(m, src, d);
-    auto r = automata::translate(m, parsed.formula, parsed.ap_names, d);
+    auto r = automata::translate(m, parsed.formula, parsed.ap_names, d, options);
     benchmark::DoNotOptimize(r);
   }
 }
@@ -58,10 +58,22 @@ BENCHMARK(BM_AllPatterns)->Unit(benchmark::kMillisecond);
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (const Pattern& p : load())
+  // BM_Translate: the default pipeline; BM_TranslateSimulationOnly: rewriting
+  // and simulation only, without the obligation minimisation (wdba.hpp) and
+  // the containment rewriting (containment.hpp), to measure what they cost.
+  automata::TranslateOptions no_obligations;
+  no_obligations.minimize_obligations = false;
+  no_obligations.containment = false;
+  for (const Pattern& p : load()) {
     benchmark::RegisterBenchmark(("BM_Translate/" + p.id).c_str(),
-                                 [text = p.formula](benchmark::State& s) { translate_one(s, text); })
+                                 [text = p.formula](benchmark::State& s) { translate_one(s, text, {}); })
         ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_TranslateSimulationOnly/" + p.id).c_str(),
+                                 [text = p.formula, no_obligations](benchmark::State& s) {
+                                   translate_one(s, text, no_obligations);
+                                 })
+        ->Unit(benchmark::kMicrosecond);
+  }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -5,7 +5,10 @@
 #include <map>
 #include <unordered_map>
 
+#include "ltl2cbf/automata/containment.hpp"
 #include "ltl2cbf/automata/postprocess.hpp"
+#include "ltl2cbf/automata/wdba.hpp"
+#include "ltl2cbf/ltl/classes.hpp"
 #include "ltl2cbf/ltl/simplify.hpp"
 
 namespace ltl2cbf::automata {
@@ -648,7 +651,43 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
     } while (try_orders && std::next_permutation(order.begin(), order.end()));
     if (plain) break;  // nothing absorbed: this was the plain construction already
   }
-  if (!result) diagnostics.error(at, error);
+  if (!result) {
+    diagnostics.error(at, error);
+    return result;
+  }
+  if (options.minimize_obligations && result->num_states() > 1) {
+    if (auto w = minimize_wdba(*result)) {
+      BuchiAutomaton trimmed = remove_useless_states(*w);
+      if (trimmed.num_states() < result->num_states()) {
+        // The powerset construction is exact for obligations (Dax et al.,
+        // Theorem 3). A syntactic obligation is one; any other formula's
+        // result must agree with the automaton and with its negation's.
+        bool exact = ltl::syntactic_classes(f).obligation;
+        if (!exact) {
+          TranslateOptions inner = options;
+          inner.minimize_obligations = false;
+          inner.containment = false;
+          Diagnostics ignored;
+          const auto negation = translate(factory, factory.not_(formula), propositions, ignored, inner, at);
+          exact = negation && wdba_equivalent(*w, *result, *negation).value_or(false);
+        }
+        if (exact) result = std::move(trimmed);
+      }
+    }
+  }
+  // Containment checks cost translations: only where a rewrite could
+  // remove states that matter (on the patterns, automata of up to three
+  // states gain nothing from them).
+  if (options.containment && result->num_states() >= 4) {
+    const Formula g = simplify_by_containment(factory, f, propositions);
+    if (g != f) {
+      TranslateOptions inner = options;
+      inner.containment = false;
+      Diagnostics ignored;
+      auto other = translate(factory, g, propositions, ignored, inner, at);
+      if (other && other->num_states() < result->num_states()) result = std::move(other);
+    }
+  }
   return result;
 }
 

@@ -28,6 +28,7 @@ std::vector<SourceRange> non_empty_lines(const std::string& text) {
 struct Options {
   std::vector<std::pair<char, std::string>> inputs;  ///< ('f', formula) or ('F', file), in command-line order
   bool hoa = false, dot = false, stats = false;
+  std::vector<std::string> without;  ///< reductions switched off
 };
 
 }  // namespace
@@ -48,11 +49,23 @@ Command add_translate(CLI::App& app) {
   auto* hoa = cmd->add_flag("--hoa", o->hoa, "print HOA v1 (default), as Spot's ltl2tgba -B does");
   auto* dot = cmd->add_flag("--dot", o->dot, "print Graphviz DOT");
   auto* stats = cmd->add_flag("--stats", o->stats, "print 'states,edges,time_us' per formula");
+  cmd->add_option("--without", o->without,
+                  "switch a reduction off (repeatable): simplify (formula rewriting), simulation (automaton "
+                  "reduction), wdba (obligation minimisation), containment (containment-based rewriting)")
+      ->type_name("REDUCTION")
+      ->check(CLI::IsMember({"simplify", "simulation", "wdba", "containment"}));
   hoa->excludes(dot)->excludes(stats);
   dot->excludes(stats);
   return [o, cmd]() {
     if (o->inputs.empty()) return fail("translate needs a formula (-f) or a file (-F); see 'ltl2cbf translate --help'");
     (void)cmd;
+    automata::TranslateOptions options;
+    for (const std::string& r : o->without) {
+      if (r == "simplify") options.simplify_formula = false;
+      if (r == "simulation") options.postprocess = false;
+      if (r == "wdba") options.minimize_obligations = false;
+      if (r == "containment") options.containment = false;
+    }
     std::vector<Input> inputs;
     for (const auto& [kind, value] : o->inputs) {
       Input in;
@@ -73,7 +86,7 @@ Command add_translate(CLI::App& app) {
     for (const Input& in : inputs)
       for (SourceRange line : in.lines) {
         Diagnostics diagnostics;
-        const driver::Translation t = driver::translate_formula(*in.source, line, diagnostics);
+        const driver::Translation t = driver::translate_formula(*in.source, line, diagnostics, options);
         if (t.automaton) {
           const automata::PrintOptions print{ltl::to_string(t.formula), true, {}};
           if (o->dot) automata::print_dot(out, *t.automaton, print);

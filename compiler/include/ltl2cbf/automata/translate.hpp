@@ -21,6 +21,13 @@ namespace ltl2cbf::automata {
 struct TranslateOptions {
   bool simplify_formula = true;  ///< rewrite with ltl::simplify first
   bool postprocess = true;       ///< SCC pruning and direct-simulation reduction
+  /// When the language is an obligation (checked against the negation's
+  /// automaton), the minimal weak deterministic automaton if it is smaller
+  /// (wdba.hpp).
+  bool minimize_obligations = true;
+  /// Also translate the formula rewritten by language-containment checks
+  /// (containment.hpp) and keep the smaller automaton.
+  bool containment = true;
   /// Limit on generalized-automaton states; beyond it translation fails with
   /// an error instead of exhausting time or memory.
   std::size_t max_states = 200000;

@@ -1,0 +1,115 @@
+#include "ltl2cbf/automata/containment.hpp"
+
+#include <map>
+#include <unordered_map>
+
+#include "ltl2cbf/ltl/simplify.hpp"
+
+namespace ltl2cbf::automata {
+namespace {
+
+using ltl::Formula;
+using ltl::Op;
+
+class Simplifier {
+ public:
+  Simplifier(ltl::FormulaFactory& m, const std::vector<std::string>& propositions, const ContainmentOptions& options)
+      : m_(m), propositions_(propositions), options_(options) {
+    check_options_.postprocess = false;  // emptiness needs no reduction
+    check_options_.minimize_obligations = false;
+    check_options_.containment = false;
+    check_options_.max_work = options.check_work;
+  }
+
+  Formula rewrite(Formula f) {
+    if (f->is_boolean()) return f;
+    if (const auto it = done_.find(f); it != done_.end()) return it->second;
+    std::vector<Formula> kids;
+    for (Formula c : f->children()) kids.push_back(rewrite(c));
+    Formula out = m_.make(f->op(), kids);
+    if (out->op() == f->op() && out->size() == kids.size()) out = rewrite_node(out);
+    done_.emplace(f, out);
+    return out;
+  }
+
+ private:
+  /// Whether L(a) ⊆ L(b), when it can be decided within the budgets.
+  bool implies(Formula a, Formula b) {
+    if (a == b || a == m_.ff() || b == m_.tt()) return true;
+    if (a->is_boolean() && b->is_boolean()) return false;  // the syntactic rules' business
+    const auto key = std::make_pair(a, b);
+    if (const auto it = memo_.find(key); it != memo_.end()) return it->second;
+    bool result = false;
+    if (checks_ < options_.max_checks) {
+      ++checks_;
+      Diagnostics ignored;
+      const auto counter = translate(m_, m_.and_(a, ltl::to_nnf(m_, m_.not_(b))), propositions_, ignored,
+                                     check_options_);
+      // translate() returns the empty automaton (one rejecting state, no
+      // edges) exactly when nothing is accepted after pruning.
+      result = counter && counter->num_states() == 1 && !counter->accepting[0] && counter->edges[0].empty();
+    }
+    memo_.emplace(key, result);
+    return result;
+  }
+  Formula negation(Formula a) { return ltl::to_nnf(m_, m_.not_(a)); }
+
+  Formula rewrite_node(Formula f) {
+    switch (f->op()) {
+      case Op::And:
+      case Op::Or: {
+        const bool is_and = f->op() == Op::And;
+        std::vector<Formula> kept(f->children());
+        for (std::size_t i = 0; i < kept.size(); ++i) {
+          for (std::size_t j = 0; j < kept.size(); ++j) {
+            if (i == j || !kept[i] || !kept[j]) continue;
+            // Or: drop i when i ⇒ j; And: drop i when j ⇒ i.
+            if (is_and ? implies(kept[j], kept[i]) : implies(kept[i], kept[j])) {
+              kept[i] = nullptr;
+              break;
+            }
+          }
+        }
+        std::vector<Formula> rest;
+        for (Formula k : kept)
+          if (k) rest.push_back(k);
+        return rest.size() == f->size() ? f : is_and ? m_.and_(rest) : m_.or_(rest);
+      }
+      case Op::U:
+      case Op::W: {
+        const Formula a = f->child(0), b = f->child(1);
+        if (implies(a, b)) return b;
+        if (implies(negation(b), a)) return f->op() == Op::U ? m_.F(b) : m_.tt();
+        return f;
+      }
+      case Op::R:
+      case Op::M: {
+        const Formula a = f->child(0), b = f->child(1);
+        if (implies(b, a)) return b;
+        if (implies(b, negation(a))) return f->op() == Op::R ? m_.G(b) : m_.ff();
+        return f;
+      }
+      default:
+        return f;
+    }
+  }
+
+  ltl::FormulaFactory& m_;
+  const std::vector<std::string>& propositions_;
+  const ContainmentOptions& options_;
+  TranslateOptions check_options_;
+  std::size_t checks_ = 0;
+  std::map<std::pair<Formula, Formula>, bool> memo_;
+  std::unordered_map<Formula, Formula> done_;
+};
+
+}  // namespace
+
+ltl::Formula simplify_by_containment(ltl::FormulaFactory& factory, ltl::Formula f,
+                                     const std::vector<std::string>& propositions,
+                                     const ContainmentOptions& options) {
+  Simplifier s(factory, propositions, options);
+  return ltl::simplify(factory, s.rewrite(f));
+}
+
+}  // namespace ltl2cbf::automata

@@ -1,0 +1,331 @@
+#include "ltl2cbf/automata/wdba.hpp"
+
+#include <algorithm>
+#include <map>
+#include <unordered_map>
+
+namespace ltl2cbf::automata {
+namespace {
+
+Bits label_variables(const BuchiAutomaton& a) {
+  Bits v;
+  for (const auto& out : a.edges)
+    for (const BuchiEdge& e : out) v |= e.label.variables();
+  return v;
+}
+
+/// Every letter over `vars` (the other propositions false), in binary order.
+std::vector<Letter> letters_over(const std::vector<std::size_t>& vars) {
+  std::vector<Letter> out(std::size_t{1} << vars.size());
+  for (std::size_t k = 0; k < out.size(); ++k)
+    for (std::size_t i = 0; i < vars.size(); ++i)
+      if ((k >> i) & 1U) out[k].set(vars[i]);
+  return out;
+}
+
+/// Cubes for the letters [begin, end) of letters_over(vars) (a range fixed
+/// on the variables from `depth` up, `prefix` their cube), grouped by their
+/// target: the largest ranges with one target become one cube each (the
+/// leaves of a decision tree on the highest variable first), linear in the
+/// letters where a DNF of their minterms would be quadratic to simplify.
+void shannon_cover(const std::vector<std::uint32_t>& targets, const std::vector<std::size_t>& vars,
+                   std::size_t begin, std::size_t end, std::size_t depth, const Cube& prefix,
+                   std::map<std::uint32_t, std::vector<Cube>>& out) {
+  if (std::all_of(targets.begin() + static_cast<std::ptrdiff_t>(begin), targets.begin() + static_cast<std::ptrdiff_t>(end),
+                  [&](std::uint32_t t) { return t == targets[begin]; })) {
+    out[targets[begin]].push_back(prefix);
+    return;
+  }
+  const std::size_t mid = begin + (end - begin) / 2;  // variable depth-1 false below mid, true above
+  shannon_cover(targets, vars, begin, mid, depth - 1, prefix & Cube::literal(vars[depth - 1], false), out);
+  shannon_cover(targets, vars, mid, end, depth - 1, prefix & Cube::literal(vars[depth - 1], true), out);
+}
+
+/// Whether some run of `a` from the initial state visits an accepting state
+/// infinitely often (every state reachable, as the products below build them).
+bool has_accepting_cycle(const BuchiAutomaton& a) {
+  std::uint32_t count = 0;
+  const auto scc = strongly_connected_components(a, count);
+  std::vector<bool> inner(count, false), acc(count, false);
+  for (std::uint32_t s = 0; s < a.num_states(); ++s) {
+    if (a.accepting[s]) acc[scc[s]] = true;
+    for (const BuchiEdge& e : a.edges[s])
+      if (scc[e.target] == scc[s]) inner[scc[s]] = true;
+  }
+  for (std::uint32_t c = 0; c < count; ++c)
+    if (inner[c] && acc[c]) return true;
+  return false;
+}
+
+/// States of a product built breadth-first from its initial pair; ids in a
+/// dense table (the factors are small: minimize_wdba's limits bound them).
+class PairNumbering {
+ public:
+  PairNumbering(std::size_t left, std::size_t right) : right_(right), ids_(left * right, kUnset) {}
+  /// The id of (p, q), creating it (and its state in `out`) if new.
+  std::uint32_t id(std::uint32_t p, std::uint32_t q, BuchiAutomaton& out) {
+    std::uint32_t& slot = ids_[p * right_ + q];
+    if (slot == kUnset) {
+      slot = static_cast<std::uint32_t>(pairs_.size());
+      pairs_.emplace_back(p, q);
+      out.accepting.push_back(false);
+      out.edges.emplace_back();
+    }
+    return slot;
+  }
+  std::pair<std::uint32_t, std::uint32_t> pair(std::size_t id) const { return pairs_[id]; }
+  std::size_t size() const { return pairs_.size(); }
+
+ private:
+  static constexpr std::uint32_t kUnset = ~std::uint32_t{0};
+  std::size_t right_;
+  std::vector<std::uint32_t> ids_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_;
+};
+
+/// The target of deterministic, complete `w` from `s` on `letter`.
+std::uint32_t successor(const BuchiAutomaton& w, std::uint32_t s, const Letter& letter) {
+  for (const BuchiEdge& e : w.edges[s])
+    if (e.label.contains(letter)) return e.target;
+  return s;  // unreachable for a complete automaton
+}
+
+/// Whether `b` × `w` has an accepting cycle where b's states are accepting
+/// and w's have acceptance `w_accepting`. `w` is weak, so a cycle of the
+/// product stays in one SCC of w, whose states share their acceptance.
+bool product_nonempty(const BuchiAutomaton& b, const BuchiAutomaton& w, bool w_accepting,
+                      const std::vector<Letter>& letters) {
+  BuchiAutomaton p;
+  PairNumbering ids(b.num_states(), w.num_states());
+  ids.id(b.initial, w.initial, p);
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const auto [q, s] = ids.pair(k);
+    p.accepting[k] = b.accepting[q] && w.accepting[s] == w_accepting;
+    for (const Letter& l : letters) {
+      const std::uint32_t s2 = successor(w, s, l);
+      for (const BuchiEdge& e : b.edges[q])
+        if (e.label.contains(l)) {
+          const std::uint32_t t = ids.id(e.target, s2, p);
+          p.edges[k].push_back({t, Cube{}});
+        }
+    }
+  }
+  return has_accepting_cycle(p);
+}
+
+/// Scratch space of accepts_loop_from, reused across its calls.
+struct LoopScratch {
+  std::vector<std::uint32_t> reached_in;  ///< per (state, position): the search that reached it
+  std::vector<std::uint32_t> stack;
+  std::uint32_t search = 0;
+};
+
+/// Whether `a` accepts cycle^ω from some state of `from`: an accepting pair
+/// (q, i) of the product with the cycle, reachable from some (p, 0), that
+/// reaches itself. Dense marks, no allocation once the scratch has grown.
+bool accepts_loop_from(const BuchiAutomaton& a, const std::vector<std::uint32_t>& from,
+                       const std::vector<Letter>& cycle, LoopScratch& scratch) {
+  const std::uint32_t k = static_cast<std::uint32_t>(cycle.size());
+  const std::size_t pairs = a.num_states() * k;
+  if (scratch.reached_in.size() < pairs) scratch.reached_in.assign(pairs, 0);
+  auto& mark = scratch.reached_in;
+  auto& stack = scratch.stack;
+  // Reaches every pair from the pairs on the stack, marking them with a new
+  // search number; stops early (true) when `goal` is marked.
+  const auto search = [&](std::size_t goal) {
+    const std::uint32_t id = ++scratch.search;
+    for (std::uint32_t x : stack) mark[x] = id;
+    while (!stack.empty()) {
+      const std::uint32_t x = stack.back();
+      stack.pop_back();
+      const std::uint32_t q = x / k, i = x % k;
+      for (const BuchiEdge& e : a.edges[q]) {
+        if (!e.label.contains(cycle[i])) continue;
+        const std::uint32_t y = e.target * k + (i + 1) % k;
+        if (y == goal) {
+          stack.clear();
+          return true;
+        }
+        if (mark[y] != id) mark[y] = id, stack.push_back(y);
+      }
+    }
+    return false;
+  };
+  stack.clear();
+  for (std::uint32_t p : from) stack.push_back(p * k);
+  search(pairs);  // no goal: marks the reachable pairs
+  std::vector<std::uint32_t> reachable_accepting;
+  const std::uint32_t reach_id = scratch.search;
+  for (std::size_t x = 0; x < pairs; ++x)
+    if (mark[x] == reach_id && a.accepting[x / k]) reachable_accepting.push_back(static_cast<std::uint32_t>(x));
+  for (std::uint32_t x : reachable_accepting) {
+    stack.assign(1, x);
+    // x itself is marked by the search, so only an edge back to it finds it.
+    if (search(x)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::optional<BuchiAutomaton> minimize_wdba(const BuchiAutomaton& a, const WdbaLimits& limits) {
+  const std::vector<std::size_t> vars = label_variables(a).members();
+  if (vars.size() > limits.max_variables) return std::nullopt;
+  const std::vector<Letter> letters = letters_over(vars);
+  const std::size_t nl = letters.size();
+
+  // Powerset construction; the empty set is the rejecting sink.
+  std::vector<std::vector<std::uint32_t>> sets{{a.initial}};
+  std::map<std::vector<std::uint32_t>, std::uint32_t> index{{sets[0], 0}};
+  std::vector<std::uint32_t> next;  // next[s * nl + letter]
+  std::vector<std::uint32_t> succ;
+  for (std::size_t s = 0; s < sets.size(); ++s) {
+    for (std::size_t l = 0; l < nl; ++l) {
+      succ.clear();
+      for (std::uint32_t q : sets[s])
+        for (const BuchiEdge& e : a.edges[q])
+          if (e.label.contains(letters[l])) succ.push_back(e.target);
+      std::sort(succ.begin(), succ.end());
+      succ.erase(std::unique(succ.begin(), succ.end()), succ.end());
+      const auto it = index.find(succ);
+      if (it != index.end()) {
+        next.push_back(it->second);
+        continue;
+      }
+      if (sets.size() >= limits.max_subsets) return std::nullopt;
+      next.push_back(static_cast<std::uint32_t>(sets.size()));
+      index.emplace(succ, static_cast<std::uint32_t>(sets.size()));
+      sets.push_back(succ);
+    }
+  }
+  const std::size_t n = sets.size();
+  const auto step = [&](std::size_t s, std::size_t l) { return next[s * nl + l]; };
+
+  BuchiAutomaton graph;  // the powerset automaton's shape, for its SCCs
+  graph.accepting.assign(n, false);
+  graph.edges.resize(n);
+  for (std::size_t s = 0; s < n; ++s) {
+    graph.edges[s].reserve(nl);
+    for (std::size_t l = 0; l < nl; ++l) graph.edges[s].push_back({step(s, l), Cube{}});
+  }
+  std::uint32_t count = 0;
+  const auto scc = strongly_connected_components(graph, count);
+
+  // Löding's colouring, sinks first (SCC ids are reverse topological): a
+  // transient SCC takes its successors' smallest colour, a cyclic one the
+  // largest colour not above that with its own parity (even: accepting).
+  const std::uint32_t top = 2 * count + 2;
+  std::vector<std::uint32_t> colour(count, top), below(count, top);
+  std::vector<bool> cyclic(count, false);
+  std::vector<std::vector<std::uint32_t>> members(count);
+  LoopScratch scratch;
+  std::vector<Letter> self_loop(1);
+  for (std::uint32_t s = 0; s < n; ++s) members[scc[s]].push_back(s);
+  for (std::uint32_t c = 0; c < count; ++c) {
+    for (std::uint32_t s : members[c])
+      for (std::size_t l = 0; l < nl; ++l) {
+        const std::uint32_t d = scc[step(s, l)];
+        if (d == c) cyclic[c] = true;
+        else below[c] = std::min(below[c], colour[d]);
+      }
+    if (!cyclic[c]) {
+      colour[c] = below[c];
+      continue;
+    }
+    // A cycle of the SCC through its first state: breadth-first back to it.
+    const std::uint32_t root = members[c][0];
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> parent(n, {~0U, 0});  // (state, letter)
+    std::vector<std::uint32_t> queue{root};
+    std::vector<Letter> cycle;
+    for (std::size_t i = 0; i < queue.size() && cycle.empty(); ++i)
+      for (std::size_t l = 0; l < nl; ++l) {
+        const std::uint32_t t = step(queue[i], l);
+        if (scc[t] != c) continue;
+        if (t == root) {
+          cycle.push_back(letters[l]);
+          for (std::uint32_t x = queue[i]; x != root; x = parent[x].first) cycle.push_back(letters[parent[x].second]);
+          std::reverse(cycle.begin(), cycle.end());
+          break;
+        }
+        if (parent[t].first == ~0U && t != root) {
+          parent[t] = {queue[i], static_cast<std::uint32_t>(l)};
+          queue.push_back(t);
+        }
+      }
+    const bool accepting = accepts_loop_from(a, sets[root], cycle, scratch);
+    // If the result is exact, every cycle of the SCC gets the same verdict
+    // from a (a word reaching subset P accepts u^ω iff some state of P does).
+    // The self-loops are cheap to try, and they refute most non-obligations
+    // (G F a: a rejected !a loop beside an accepted a loop).
+    for (std::uint32_t s : members[c])
+      for (std::size_t l = 0; l < nl; ++l)
+        if (step(s, l) == s) {
+          self_loop[0] = letters[l];
+          if (accepts_loop_from(a, sets[s], self_loop, scratch) != accepting) return std::nullopt;
+          break;
+        }
+    const std::uint32_t m = below[c];
+    colour[c] = (m % 2 == 0) == accepting ? m : m - 1;
+  }
+
+  // Moore's partition refinement, starting from the colours' parities: the
+  // states sorted by (block, successors' blocks), equal keys one block.
+  std::vector<std::uint32_t> block(n);
+  for (std::size_t s = 0; s < n; ++s) block[s] = colour[scc[s]] % 2 == 0 ? 1 : 0;
+  std::size_t blocks = 0;
+  const std::size_t width = nl + 1;
+  std::vector<std::uint32_t> key(n * width), order(n);
+  for (;;) {
+    for (std::size_t s = 0; s < n; ++s) {
+      key[s * width] = block[s];
+      for (std::size_t l = 0; l < nl; ++l) key[s * width + l + 1] = block[step(s, l)];
+    }
+    const auto less = [&](std::uint32_t x, std::uint32_t y) {
+      return std::lexicographical_compare(key.begin() + x * width, key.begin() + (x + 1) * width,
+                                          key.begin() + y * width, key.begin() + (y + 1) * width);
+    };
+    for (std::size_t s = 0; s < n; ++s) order[s] = static_cast<std::uint32_t>(s);
+    std::sort(order.begin(), order.end(), less);
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i > 0 && less(order[i - 1], order[i])) ++count;
+      block[order[i]] = static_cast<std::uint32_t>(count);
+    }
+    ++count;
+    if (count == blocks) break;
+    blocks = count;
+  }
+
+  BuchiAutomaton w;
+  w.propositions = a.propositions;
+  w.initial = block[0];
+  w.accepting.assign(blocks, false);
+  w.edges.resize(blocks);
+  std::vector<bool> done(blocks, false);
+  for (std::size_t s = 0; s < n; ++s) {
+    const std::uint32_t b = block[s];
+    if (done[b]) continue;
+    done[b] = true;
+    w.accepting[b] = colour[scc[s]] % 2 == 0;
+    std::vector<std::uint32_t> targets(nl);
+    for (std::size_t l = 0; l < nl; ++l) targets[l] = block[step(s, l)];
+    std::map<std::uint32_t, std::vector<Cube>> by_target;
+    shannon_cover(targets, vars, 0, nl, vars.size(), Cube{}, by_target);
+    for (auto& [target, cubes] : by_target)
+      for (const Cube& c : simplify_dnf(std::move(cubes))) w.edges[b].push_back({target, c});
+  }
+  return w;
+}
+
+std::optional<bool> wdba_equivalent(const BuchiAutomaton& w, const BuchiAutomaton& a, const BuchiAutomaton& not_a,
+                                    const WdbaLimits& limits) {
+  const std::vector<std::size_t> vars = (label_variables(w) | label_variables(a) | label_variables(not_a)).members();
+  if (vars.size() > limits.max_variables + 2) return std::nullopt;
+  const std::vector<Letter> letters = letters_over(vars);
+  // L(a) ⊆ L(w): no accepting run of a whose w-run ends rejecting (w is
+  // complete and deterministic, so its complement flips its acceptance);
+  // L(w) ⊆ L(a): no word both w and not_a accept.
+  return !product_nonempty(a, w, false, letters) && !product_nonempty(not_a, w, true, letters);
+}
+
+}  // namespace ltl2cbf::automata

@@ -1,0 +1,115 @@
+#include "ltl2cbf/automata/wdba.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "ltl2cbf/automata/translate.hpp"
+#include "ltl2cbf/ltl/evaluate.hpp"
+#include "ltl2cbf/ltl/parse.hpp"
+#include "random_formula.hpp"
+
+namespace ltl2cbf {
+namespace {
+
+struct Pair {
+  automata::BuchiAutomaton a, not_a;
+  std::vector<std::string> props;
+  ltl::Formula formula = nullptr;
+};
+
+// The formula's automaton and its negation's, without the obligation step.
+Pair translate_both(ltl::FormulaFactory& m, const std::string& text) {
+  SourceBuffer src("t", text);
+  Diagnostics d;
+  auto parsed = ltl::parse_formula(m, src, d);
+  EXPECT_TRUE(parsed) << format_diagnostics(d);
+  automata::TranslateOptions options;
+  options.minimize_obligations = false;
+  Pair p;
+  p.props = parsed.ap_names;
+  p.formula = parsed.formula;
+  p.a = *automata::translate(m, parsed.formula, p.props, d, options);
+  p.not_a = *automata::translate(m, m.not_(parsed.formula), p.props, d, options);
+  return p;
+}
+
+TEST(Wdba, ObligationsBecomeMinimalWeakDeterministicAutomata) {
+  struct Case { const char* formula; std::size_t states; };  // states with the rejecting sink
+  const Case cases[] = {
+      {"F a | G b", 3},           // {start (accepting), waiting for a, done}
+      {"!F a W F a", 1},          // valid: one accepting state
+      {"a U b", 3},
+      {"G(a -> G b)", 3},
+      {"F a -> (!b U a)", 4},
+  };
+  for (const Case& c : cases) {
+    ltl::FormulaFactory m;
+    const Pair p = translate_both(m, c.formula);
+    const auto w = automata::minimize_wdba(p.a);
+    ASSERT_TRUE(w) << c.formula;
+    EXPECT_EQ(w->num_states(), c.states) << c.formula;
+    EXPECT_TRUE(w->is_deterministic()) << c.formula;
+    EXPECT_TRUE(w->is_complete()) << c.formula;
+    EXPECT_EQ(automata::wdba_equivalent(*w, p.a, p.not_a), true) << c.formula;
+  }
+}
+
+// Recurrence and persistence properties have no weak deterministic
+// automaton: the powerset construction gets them wrong, and either its own
+// cycles or the check say so.
+TEST(Wdba, TheCheckRejectsWhatIsNoObligation) {
+  int refuted_by_cycles = 0;
+  for (const char* text : {"G F a", "F G a", "G F a -> G F b", "G(a -> F b)", "F G a | G F b", "G F(a & F b)"}) {
+    ltl::FormulaFactory m;
+    const Pair p = translate_both(m, text);
+    const auto w = automata::minimize_wdba(p.a);
+    if (!w) {
+      ++refuted_by_cycles;
+      continue;
+    }
+    EXPECT_EQ(automata::wdba_equivalent(*w, p.a, p.not_a), false) << text;
+  }
+  EXPECT_GE(refuted_by_cycles, 1);  // G F a's self-loops disagree
+}
+
+TEST(Wdba, LimitsGiveNothing) {
+  ltl::FormulaFactory m;
+  const Pair p = translate_both(m, "F(a & b & c) | G d");
+  automata::WdbaLimits tight;
+  tight.max_variables = 3;
+  EXPECT_FALSE(automata::minimize_wdba(p.a, tight));
+  tight.max_variables = 1;  // the products may take two more: 3 < 4
+  EXPECT_FALSE(automata::wdba_equivalent(*automata::minimize_wdba(p.a), p.a, p.not_a, tight));
+  tight = {};
+  tight.max_subsets = 2;
+  EXPECT_FALSE(automata::minimize_wdba(p.a, tight));
+}
+
+// Whenever the check accepts, the automaton agrees with the formula on words.
+TEST(Wdba, AcceptedResultsAgreeWithTheFormula) {
+  std::mt19937_64 rng(2007);
+  const auto props = testing::prop_names(3);
+  int accepted = 0;
+  for (int i = 0; i < 1500; ++i) {
+    ltl::FormulaFactory m;
+    const ltl::Formula f = testing::random_formula(m, rng, 1 + static_cast<int>(rng() % 15), 3);
+    Diagnostics d;
+    automata::TranslateOptions options;
+    options.minimize_obligations = false;
+    const auto a = automata::translate(m, f, props, d, options);
+    const auto not_a = automata::translate(m, m.not_(f), props, d, options);
+    ASSERT_TRUE(a && not_a);
+    const auto w = automata::minimize_wdba(*a);
+    if (!w || !automata::wdba_equivalent(*w, *a, *not_a).value_or(false)) continue;
+    ++accepted;
+    for (int k = 0; k < 30; ++k) {
+      const auto word = testing::random_word(rng, 3);
+      ASSERT_EQ(automata::accepts(*w, word), ltl::evaluate(f, word, props)) << ltl::to_string(f);
+    }
+  }
+  EXPECT_GT(accepted, 300);  // most small random formulas are obligations
+}
+
+}  // namespace
+}  // namespace ltl2cbf
