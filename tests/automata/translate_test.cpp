@@ -65,23 +65,28 @@ TEST(TranslateOracle, EveryPatternFormula) {
 }
 
 TEST(TranslateOracle, FiveThousandRandomFormulasPerConfiguration) {
-  // Five configurations, so that each stage is checked on its own: the
+  // Six configurations, so that each stage is checked on its own: the
   // default pipeline, no formula rewriting, no reduction at all, the
-  // obligation minimisation alone on the unreduced automaton, and everything
-  // but the obligation minimisation.
+  // obligation minimisation alone and the containment rewriting alone on the
+  // unreduced automaton, and everything but those two.
   TranslateOptions plain;
   plain.simplify_formula = false;
   TranslateOptions unreduced;
   unreduced.postprocess = false;
   unreduced.minimize_obligations = false;
+  unreduced.containment = false;
   TranslateOptions obligations_only = unreduced;
   obligations_only.minimize_obligations = true;
-  TranslateOptions no_obligations;
-  no_obligations.minimize_obligations = false;
-  const TranslateOptions configs[] = {TranslateOptions{}, plain, unreduced, obligations_only, no_obligations};
+  TranslateOptions containment_only = unreduced;
+  containment_only.containment = true;
+  TranslateOptions simulation_only;
+  simulation_only.minimize_obligations = false;
+  simulation_only.containment = false;
+  const TranslateOptions configs[] = {TranslateOptions{}, plain,           unreduced, obligations_only,
+                                      containment_only,   simulation_only};
   const auto props = testing::prop_names(4);
   int failures = 0;
-  for (int c = 0; c < 5; ++c) {
+  for (int c = 0; c < 6; ++c) {
     std::mt19937_64 rng(1000 + static_cast<unsigned>(c));
     for (int i = 0; i < 5000 && failures < 5; ++i) {
       ltl::FormulaFactory m;

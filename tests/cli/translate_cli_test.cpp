@@ -48,6 +48,23 @@ TEST(TranslateCli, StatsOneLinePerFormulaFromStdin) {
   EXPECT_EQ(count, 2);
 }
 
+// Each reduction can be switched off: "!F a W F a" is valid, which the
+// obligation minimisation sees (one state) and the construction alone does not.
+TEST(TranslateCli, WithoutSwitchesReductionsOff) {
+  const auto states = [](const CliRun& r) { return std::atoi(r.out.c_str()); };
+  const CliRun all = run("translate -f '!F a W F a' --stats");
+  EXPECT_EQ(all.status, 0) << all.err;
+  EXPECT_EQ(states(all), 1);
+  const CliRun without = run("translate -f '!F a W F a' --stats --without wdba --without containment");
+  EXPECT_EQ(without.status, 0) << without.err;
+  EXPECT_GT(states(without), 1);
+  for (const char* r : {"simplify", "simulation"})
+    EXPECT_EQ(run(std::string("translate -f 'F a' --stats --without ") + r).status, 0) << r;
+  const CliRun bad = run("translate -f a --without everything");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("everything"), std::string::npos) << bad.err;
+}
+
 TEST(TranslateCli, DotOutput) {
   const CliRun r = run("translate -f 'a U b' --dot");
   EXPECT_EQ(r.status, 0);
