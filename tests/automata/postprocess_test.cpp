@@ -52,5 +52,31 @@ TEST(Postprocess, PrunesEdgesToSimulatedSiblings) {
   EXPECT_FALSE(accepts(b, {{}, {0}}));
 }
 
+TEST(Postprocess, MergesReverseSimulationEquivalentStates) {
+  // Props a, b. 0 -a-> 1 and 0 -a-> 2; 1 -b-> 3 and 2 -!b-> 4, 3 and 4
+  // accepting loops on true. 1 and 2 are reached the same way but neither
+  // simulates the other forwards: only reverse simulation merges them (and
+  // then 3 and 4, reached from the merged state, merge both ways).
+  BuchiAutomaton a;
+  a.propositions = {"a", "b"};
+  a.accepting = {false, false, false, true, true};
+  const Cube pa = Cube::literal(0, true), pb = Cube::literal(1, true), nb = Cube::literal(1, false);
+  a.edges = {{{1, pa}, {2, pa}}, {{3, pb}}, {{4, nb}}, {{3, Cube{}}}, {{4, Cube{}}}};
+  std::uint64_t work = ~std::uint64_t{0};
+  const auto direct = direct_simulation(a, work);
+  EXPECT_FALSE(direct[1][2] || direct[2][1]);
+  const auto reverse = reverse_simulation(a, work);
+  EXPECT_TRUE(reverse[1][2] && reverse[2][1]);
+  EXPECT_FALSE(reverse[1][0]);  // only the initial state reverse-simulates the initial state
+  const BuchiAutomaton without = reduce(a, 1500, 1'000'000, false);
+  const BuchiAutomaton with = reduce(a);
+  EXPECT_LT(with.num_states(), without.num_states());
+  for (const BuchiAutomaton* r : {&with, &without}) {
+    EXPECT_TRUE(accepts(*r, {{1, 2}, {0}}));  // a, then b
+    EXPECT_TRUE(accepts(*r, {{1, 0}, {0}}));  // a, then !b
+    EXPECT_FALSE(accepts(*r, {{0}, {0}}));    // no a first
+  }
+}
+
 }  // namespace
 }  // namespace ltl2cbf::automata

@@ -65,10 +65,11 @@ TEST(TranslateOracle, EveryPatternFormula) {
 }
 
 TEST(TranslateOracle, FiveThousandRandomFormulasPerConfiguration) {
-  // Six configurations, so that each stage is checked on its own: the
+  // Seven configurations, so that each stage is checked on its own: the
   // default pipeline, no formula rewriting, no reduction at all, the
   // obligation minimisation alone and the containment rewriting alone on the
-  // unreduced automaton, and everything but those two.
+  // unreduced automaton, both simulations without those two, and direct
+  // simulation alone.
   TranslateOptions plain;
   plain.simplify_formula = false;
   TranslateOptions unreduced;
@@ -82,11 +83,13 @@ TEST(TranslateOracle, FiveThousandRandomFormulasPerConfiguration) {
   TranslateOptions simulation_only;
   simulation_only.minimize_obligations = false;
   simulation_only.containment = false;
-  const TranslateOptions configs[] = {TranslateOptions{}, plain,           unreduced, obligations_only,
-                                      containment_only,   simulation_only};
+  TranslateOptions direct_only = simulation_only;
+  direct_only.reverse_simulation = false;
+  const TranslateOptions configs[] = {TranslateOptions{}, plain,           unreduced,  obligations_only,
+                                      containment_only,   simulation_only, direct_only};
   const auto props = testing::prop_names(4);
   int failures = 0;
-  for (int c = 0; c < 6; ++c) {
+  for (int c = 0; c < 7; ++c) {
     std::mt19937_64 rng(1000 + static_cast<unsigned>(c));
     for (int i = 0; i < 5000 && failures < 5; ++i) {
       ltl::FormulaFactory m;

@@ -58,17 +58,19 @@ BENCHMARK(BM_AllPatterns)->Unit(benchmark::kMillisecond);
 }  // namespace
 
 int main(int argc, char** argv) {
-  // BM_Translate: the default pipeline; BM_TranslateSimulationOnly: rewriting
-  // and simulation only, without the obligation minimisation (wdba.hpp) and
-  // the containment rewriting (containment.hpp), to measure what they cost.
+  // BM_Translate: the default pipeline; BM_TranslateDirectOnly: rewriting and
+  // direct simulation only, without reverse simulation, the obligation
+  // minimisation (wdba.hpp) and the containment rewriting (containment.hpp),
+  // to measure what they cost.
   automata::TranslateOptions no_obligations;
   no_obligations.minimize_obligations = false;
   no_obligations.containment = false;
+  no_obligations.reverse_simulation = false;
   for (const Pattern& p : load()) {
     benchmark::RegisterBenchmark(("BM_Translate/" + p.id).c_str(),
                                  [text = p.formula](benchmark::State& s) { translate_one(s, text, {}); })
         ->Unit(benchmark::kMicrosecond);
-    benchmark::RegisterBenchmark(("BM_TranslateSimulationOnly/" + p.id).c_str(),
+    benchmark::RegisterBenchmark(("BM_TranslateDirectOnly/" + p.id).c_str(),
                                  [text = p.formula, no_obligations](benchmark::State& s) {
                                    translate_one(s, text, no_obligations);
                                  })

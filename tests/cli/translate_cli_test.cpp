@@ -58,7 +58,7 @@ TEST(TranslateCli, WithoutSwitchesReductionsOff) {
   const CliRun without = run("translate -f '!F a W F a' --stats --without wdba --without containment");
   EXPECT_EQ(without.status, 0) << without.err;
   EXPECT_GT(states(without), 1);
-  for (const char* r : {"simplify", "simulation"})
+  for (const char* r : {"simplify", "simulation", "reverse"})
     EXPECT_EQ(run(std::string("translate -f 'F a' --stats --without ") + r).status, 0) << r;
   const CliRun bad = run("translate -f a --without everything");
   EXPECT_EQ(bad.status, 1);

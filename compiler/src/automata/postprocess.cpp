@@ -21,6 +21,36 @@ std::vector<bool> transient_states(const BuchiAutomaton& a) {
   return out;
 }
 
+/// The automaton with every state merged into its representative (edges and
+/// acceptance carried over; equivalent states share their acceptance when
+/// the simulation respects it).
+/// Each state's class: its smallest `sim`-equivalent state.
+std::vector<std::uint32_t> representatives(const std::vector<std::vector<bool>>& sim) {
+  const std::size_t n = sim.size();
+  std::vector<std::uint32_t> rep(n);
+  for (std::uint32_t p = 0; p < n; ++p) {
+    rep[p] = p;
+    for (std::uint32_t q = 0; q < p; ++q)
+      if (sim[p][q] && sim[q][p]) {
+        rep[p] = rep[q];
+        break;
+      }
+  }
+  return rep;
+}
+
+BuchiAutomaton quotient(const BuchiAutomaton& a, const std::vector<std::uint32_t>& rep) {
+  const std::size_t n = a.num_states();
+  BuchiAutomaton b;
+  b.propositions = a.propositions;
+  b.initial = rep[a.initial];
+  b.accepting = a.accepting;
+  b.edges.resize(n);
+  for (std::uint32_t p = 0; p < n; ++p)
+    for (const BuchiEdge& e : a.edges[p]) b.edges[rep[p]].push_back({rep[e.target], e.label});
+  return b;
+}
+
 }  // namespace
 
 BuchiAutomaton remove_useless_states(const BuchiAutomaton& a) {
@@ -67,11 +97,13 @@ BuchiAutomaton remove_useless_states(const BuchiAutomaton& a) {
   return b;
 }
 
-std::vector<std::vector<bool>> direct_simulation(const BuchiAutomaton& a, std::uint64_t& work) {
+namespace {
+
+/// The greatest simulation within `sim` (the pairs allowed at the start):
+/// q simulates p while every edge of p is covered by q's edges into states
+/// that simulate its target. Shared by the direct and the reverse relation.
+void refine_simulation(const BuchiAutomaton& a, std::vector<std::vector<bool>>& sim, std::uint64_t& work) {
   const std::size_t n = a.num_states();
-  std::vector<std::vector<bool>> sim(n, std::vector<bool>(n));
-  for (std::size_t p = 0; p < n; ++p)
-    for (std::size_t q = 0; q < n; ++q) sim[p][q] = !a.accepting[p] || a.accepting[q];
   const Bits every = Bits::first(a.propositions.size());
   std::vector<Cube> cover;
   // Whether q's edges into states that simulate e's target read every letter
@@ -111,10 +143,36 @@ std::vector<std::vector<bool>> direct_simulation(const BuchiAutomaton& a, std::u
         }
       }
   }
+}
+
+}  // namespace
+
+std::vector<std::vector<bool>> direct_simulation(const BuchiAutomaton& a, std::uint64_t& work) {
+  const std::size_t n = a.num_states();
+  std::vector<std::vector<bool>> sim(n, std::vector<bool>(n));
+  for (std::size_t p = 0; p < n; ++p)
+    for (std::size_t q = 0; q < n; ++q) sim[p][q] = !a.accepting[p] || a.accepting[q];
+  refine_simulation(a, sim, work);
   return sim;
 }
 
-BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states, std::uint64_t max_work) {
+std::vector<std::vector<bool>> reverse_simulation(const BuchiAutomaton& a, std::uint64_t& work) {
+  const std::size_t n = a.num_states();
+  BuchiAutomaton reversed;
+  reversed.propositions = a.propositions;
+  reversed.accepting = a.accepting;
+  reversed.edges.resize(n);
+  for (std::uint32_t p = 0; p < n; ++p)
+    for (const BuchiEdge& e : a.edges[p]) reversed.edges[e.target].push_back({p, e.label});
+  std::vector<std::vector<bool>> sim(n, std::vector<bool>(n));
+  for (std::size_t p = 0; p < n; ++p)
+    for (std::size_t q = 0; q < n; ++q)
+      sim[p][q] = (!a.accepting[p] || a.accepting[q]) && (p != a.initial || q == a.initial);
+  refine_simulation(reversed, sim, work);
+  return sim;
+}
+
+BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states, std::uint64_t max_work, bool reverse) {
   BuchiAutomaton a = remove_useless_states(input);
   std::uint64_t work = max_work;
   for (int round = 0; round < 16; ++round) {
@@ -126,23 +184,8 @@ BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states, std::
     for (std::size_t s = 0; s < n; ++s)
       if (transient[s]) a.accepting[s] = true;
     const auto sim = direct_simulation(a, work);
-    // Quotient: each state's class is its smallest simulation-equivalent state.
-    std::vector<std::uint32_t> rep(n);
-    for (std::uint32_t p = 0; p < n; ++p) {
-      rep[p] = p;
-      for (std::uint32_t q = 0; q < p; ++q)
-        if (sim[p][q] && sim[q][p]) {
-          rep[p] = rep[q];
-          break;
-        }
-    }
-    BuchiAutomaton b;
-    b.propositions = a.propositions;
-    b.initial = rep[a.initial];
-    b.accepting = a.accepting;
-    b.edges.resize(n);
-    for (std::uint32_t p = 0; p < n; ++p)
-      for (const BuchiEdge& e : a.edges[p]) b.edges[rep[p]].push_back({rep[e.target], e.label});
+    const auto rep = representatives(sim);
+    BuchiAutomaton b = quotient(a, rep);
     // Prune edges covered by edges into strictly simulating targets, or by
     // edges into the same target with a weaker label.
     std::vector<Cube> cover;
@@ -182,6 +225,7 @@ BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states, std::
       out = std::move(kept);
     }
     b = remove_useless_states(b);
+    if (reverse && b.num_states() > 1) b = remove_useless_states(quotient(b, representatives(reverse_simulation(b, work))));
     const bool same = b.num_states() == a.num_states() && b.num_edges() == a.num_edges();
     std::size_t edges_a = 0, edges_b = 0;
     for (const auto& o : a.edges) edges_a += o.size();

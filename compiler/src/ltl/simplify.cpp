@@ -109,9 +109,21 @@ class Simplifier {
       }
       case Op::U:
         if (f->child(1)->is_eventual()) return f->child(1);
+        // ξ U b = b | (ξ & F b) for suspendable ξ (its truth is the same at every position).
+        if (suspendable(f->child(0))) return m_.or_(f->child(1), m_.and_(f->child(0), m_.F(f->child(1))));
+        return f;
+      case Op::W:
+        if (suspendable(f->child(0))) return m_.or_(f->child(0), f->child(1));  // ξ W b = ξ | b
+        if (f->child(1)->is_eventual()) return m_.or_(f->child(1), m_.G(f->child(0)));  // a W e = e | G a
         return f;
       case Op::R:
         if (f->child(1)->is_universal()) return f->child(1);
+        // ξ R b = G b | (ξ & b) for suspendable ξ.
+        if (suspendable(f->child(0))) return m_.or_(m_.G(f->child(1)), m_.and_(f->child(0), f->child(1)));
+        return f;
+      case Op::M:
+        if (suspendable(f->child(0))) return m_.and_(f->child(0), f->child(1));  // ξ M b = ξ & b
+        if (f->child(1)->is_universal()) return m_.and_(f->child(1), m_.F(f->child(0)));  // a M u = u & F a
         return f;
       case Op::And:
       case Op::Or:

@@ -51,9 +51,10 @@ Command add_translate(CLI::App& app) {
   auto* stats = cmd->add_flag("--stats", o->stats, "print 'states,edges,time_us' per formula");
   cmd->add_option("--without", o->without,
                   "switch a reduction off (repeatable): simplify (formula rewriting), simulation (automaton "
-                  "reduction), wdba (obligation minimisation), containment (containment-based rewriting)")
+                  "reduction), reverse (reverse-simulation quotients), wdba (obligation minimisation), "
+                  "containment (containment-based rewriting)")
       ->type_name("REDUCTION")
-      ->check(CLI::IsMember({"simplify", "simulation", "wdba", "containment"}));
+      ->check(CLI::IsMember({"simplify", "simulation", "reverse", "wdba", "containment"}));
   hoa->excludes(dot)->excludes(stats);
   dot->excludes(stats);
   return [o, cmd]() {
@@ -63,6 +64,7 @@ Command add_translate(CLI::App& app) {
     for (const std::string& r : o->without) {
       if (r == "simplify") options.simplify_formula = false;
       if (r == "simulation") options.postprocess = false;
+      if (r == "reverse") options.reverse_simulation = false;
       if (r == "wdba") options.minimize_obligations = false;
       if (r == "containment") options.containment = false;
     }

@@ -24,6 +24,13 @@ inline std::vector<std::vector<bool>> direct_simulation(const BuchiAutomaton& a)
   return direct_simulation(a, unlimited);
 }
 
+/// Reverse (backward direct) simulation (Somenzi & Bloem 2000, §4): sim[p][q]
+/// when q reverse-simulates p: p accepting ⇒ q accepting, p initial ⇒ q
+/// initial, and every edge into p is covered by edges into q from states
+/// reverse-simulating its source. Its equivalence is good for quotienting
+/// (Clemente & Mayr 2019). `work` as for direct_simulation.
+std::vector<std::vector<bool>> reverse_simulation(const BuchiAutomaton& a, std::uint64_t& work);
+
 /// Quotient by direct-simulation equivalence, and removal of edges into
 /// states that a sibling edge's target strictly simulates (Somenzi & Bloem
 /// 2000, §4; sound for direct simulation, Clemente & Mayr 2019), repeated with
@@ -32,6 +39,8 @@ inline std::vector<std::vector<bool>> direct_simulation(const BuchiAutomaton& a)
 /// cube operations over all rounds (tens of milliseconds): an automaton whose
 /// simulation needs more is reduced less (G F p0 & ... & G F p99, whose 101
 /// states are already minimal, would need seconds).
-BuchiAutomaton reduce(const BuchiAutomaton& a, std::size_t max_states = 1500, std::uint64_t max_work = 1'000'000);
+/// With `reverse`, each round also quotients by reverse-simulation equivalence.
+BuchiAutomaton reduce(const BuchiAutomaton& a, std::size_t max_states = 1500, std::uint64_t max_work = 1'000'000,
+                      bool reverse = true);
 
 }  // namespace ltl2cbf::automata

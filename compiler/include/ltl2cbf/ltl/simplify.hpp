@@ -16,7 +16,10 @@ Formula to_nnf(FormulaFactory& factory, Formula f);
 ///  - Etessami & Holzmann, "Optimizing Büchi automata" (CONCUR 2000), §4:
 ///    F e = e and a U e = e for purely eventual e; G u = u and a R u = u for
 ///    purely universal u (so F F a = F a, G F G a = F G a, F G F a = G F a);
-///    F(a & s) = F a & s and G(a | s) = G a | s for s both eventual and universal.
+///    F(a & s) = F a & s and G(a | s) = G a | s for s both eventual and universal;
+///    for such s (suspendable: true at every position or at none) also
+///    s U b = b | (s & F b), s W b = s | b, s R b = G b | (s & b), s M b = s & b;
+///    a W e = e | G a for eventual e, a M u = u & F a for universal u.
 ///  - Somenzi & Bloem, "Efficient Büchi automata from LTL formulae" (CAV 2000),
 ///    Table 1: (a U c) & (b U c) = (a & b) U c, (a U b) | (a U c) = a U (b | c),
 ///    (a R b) & (a R c) = a R (b & c), (a R c) | (b R c) = (a | b) R c,
