@@ -291,3 +291,31 @@ TEST(Translate, WorkLimitStopsExponentialFormulas) {
 
 }  // namespace
 }  // namespace ltl2cbf
+
+namespace ltl2cbf {
+namespace {
+
+// satisfiable() decides emptiness on the generalized automaton: it agrees
+// with the full translation on random formulas.
+TEST(Satisfiable, AgreesWithTheTranslation) {
+  ltl::FormulaFactory m;
+  const auto a = m.ap("a");
+  EXPECT_EQ(automata::satisfiable(m, m.and_(m.F(a), m.G(m.not_(a))), {"a"}, 100000), false);
+  EXPECT_EQ(automata::satisfiable(m, m.and_(m.G(m.F(a)), m.F(m.G(m.not_(a)))), {"a"}, 100000), false);
+  EXPECT_EQ(automata::satisfiable(m, m.and_(m.G(m.F(a)), m.G(m.F(m.not_(a)))), {"a"}, 100000), true);
+  EXPECT_EQ(automata::satisfiable(m, m.and_(m.G(m.F(a)), m.G(m.F(m.not_(a)))), {"a"}, 1), std::nullopt);
+  std::mt19937_64 rng(31);
+  const auto props = testing::prop_names(3);
+  for (int i = 0; i < 2000; ++i) {
+    ltl::FormulaFactory f;
+    const ltl::Formula g = testing::random_formula(f, rng, 1 + static_cast<int>(rng() % 20), 3);
+    Diagnostics d;
+    const auto aut = automata::translate(f, g, props, d);
+    ASSERT_TRUE(aut);
+    const bool empty = aut->num_states() == 1 && !aut->accepting[0] && aut->edges[0].empty();
+    EXPECT_EQ(automata::satisfiable(f, g, props, 10'000'000), !empty) << ltl::to_string(g);
+  }
+}
+
+}  // namespace
+}  // namespace ltl2cbf

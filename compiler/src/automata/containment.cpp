@@ -14,12 +14,7 @@ using ltl::Op;
 class Simplifier {
  public:
   Simplifier(ltl::FormulaFactory& m, const std::vector<std::string>& propositions, const ContainmentOptions& options)
-      : m_(m), propositions_(propositions), options_(options) {
-    check_options_.postprocess = false;  // emptiness needs no reduction
-    check_options_.minimize_obligations = false;
-    check_options_.containment = false;
-    check_options_.max_work = options.check_work;
-  }
+      : m_(m), propositions_(propositions), options_(options) {}
 
   Formula rewrite(Formula f) {
     if (f->is_boolean()) return f;
@@ -42,12 +37,7 @@ class Simplifier {
     bool result = false;
     if (checks_ < options_.max_checks) {
       ++checks_;
-      Diagnostics ignored;
-      const auto counter = translate(m_, m_.and_(a, ltl::to_nnf(m_, m_.not_(b))), propositions_, ignored,
-                                     check_options_);
-      // translate() returns the empty automaton (one rejecting state, no
-      // edges) exactly when nothing is accepted after pruning.
-      result = counter && counter->num_states() == 1 && !counter->accepting[0] && counter->edges[0].empty();
+      result = satisfiable(m_, m_.and_(a, negation(b)), propositions_, options_.check_work) == false;
     }
     memo_.emplace(key, result);
     return result;
@@ -97,7 +87,6 @@ class Simplifier {
   ltl::FormulaFactory& m_;
   const std::vector<std::string>& propositions_;
   const ContainmentOptions& options_;
-  TranslateOptions check_options_;
   std::size_t checks_ = 0;
   std::map<std::pair<Formula, Formula>, bool> memo_;
   std::unordered_map<Formula, Formula> done_;

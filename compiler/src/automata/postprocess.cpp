@@ -172,6 +172,11 @@ std::vector<std::vector<bool>> reverse_simulation(const BuchiAutomaton& a, std::
   return sim;
 }
 
+BuchiAutomaton reverse_quotient(const BuchiAutomaton& a, std::uint64_t max_work) {
+  std::uint64_t work = max_work;
+  return remove_useless_states(quotient(a, representatives(reverse_simulation(a, work))));
+}
+
 BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states, std::uint64_t max_work, bool reverse) {
   BuchiAutomaton a = remove_useless_states(input);
   std::uint64_t work = max_work;

@@ -396,6 +396,32 @@ class Translator {
     return true;
   }
 
+  /// Whether the generalized automaton accepts some word: an SCC whose inner
+  /// edges meet every acceptance set (a partial edge meets its sets on some
+  /// of its letters, which a run may choose). Every state is reachable.
+  bool gba_nonempty() const {
+    BuchiAutomaton shape;
+    shape.accepting.assign(gba_edges_.size(), false);
+    shape.edges.resize(gba_edges_.size());
+    for (std::size_t s = 0; s < gba_edges_.size(); ++s)
+      for (const GbaEdge& e : gba_edges_[s]) shape.edges[s].push_back({e.target, Cube{}});
+    std::uint32_t count = 0;
+    const auto scc = strongly_connected_components(shape, count);
+    std::vector<Bits> met(count);
+    std::vector<bool> cyclic(count, false);
+    for (std::size_t s = 0; s < gba_edges_.size(); ++s)
+      for (const GbaEdge& e : gba_edges_[s]) {
+        if (scc[e.target] != scc[s]) continue;
+        cyclic[scc[s]] = true;
+        met[scc[s]] |= e.acc;
+        for (const auto& p : e.partial) met[scc[s]].set(static_cast<std::size_t>(p.set));
+      }
+    const Bits all = Bits::first(acc_count_);
+    for (std::uint32_t c = 0; c < count; ++c)
+      if (cyclic[c] && all.subset_of(met[c])) return true;
+    return false;
+  }
+
   /// Merges GBA states with the same outgoing edges (same labels, acceptance
   /// and target classes), by partition refinement.
   void merge_equivalent_gba_states() {
@@ -600,6 +626,23 @@ class Translator {
 
 }  // namespace
 
+std::optional<bool> satisfiable(ltl::FormulaFactory& factory, ltl::Formula formula,
+                                const std::vector<std::string>& propositions, std::uint64_t max_work) {
+  const Formula f = ltl::simplify(factory, formula);
+  if (f == factory.ff()) return false;
+  if (f == factory.tt()) return true;
+  TranslateOptions options;
+  options.max_work = max_work;
+  Translator t(propositions, options, true);
+  t.budget_.left = max_work;
+  try {
+    if (!t.collect_states(f) || !t.build_gba(f)) return std::nullopt;
+  } catch (const TooLarge&) {
+    return std::nullopt;
+  }
+  return t.gba_nonempty();
+}
+
 std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formula formula,
                                         const std::vector<std::string>& propositions, Diagnostics& diagnostics,
                                         const TranslateOptions& options, SourceSite at) {
@@ -642,7 +685,7 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
     const bool try_orders = options.postprocess && order.size() >= 2 && order.size() <= 3;
     do {
       BuchiAutomaton ba = t.degeneralize(propositions, order);
-      BuchiAutomaton reduced = options.postprocess ? reduce(ba, 1500, 1'000'000, options.reverse_simulation) : remove_useless_states(ba);
+      BuchiAutomaton reduced = options.postprocess ? reduce(ba, 1500, 1'000'000, false) : remove_useless_states(ba);
       // Ties go to the plain construction: its automata commit to an order of
       // the eventualities later (more freedom for the plan's lasso search).
       if (!result || reduced.num_states() < result->num_states() ||
@@ -655,7 +698,13 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
     diagnostics.error(at, error);
     return result;
   }
-  if (options.minimize_obligations && result->num_states() > 1) {
+  // Reverse simulation once, on the smallest candidate (it costs as much as
+  // the direct one); when it merges states, direct simulation again.
+  if (options.postprocess && options.reverse_simulation && result->num_states() > 1) {
+    BuchiAutomaton merged = reverse_quotient(*result);
+    if (merged.num_states() < result->num_states()) result = reduce(merged, 1500, 1'000'000, false);
+  }
+  if (options.minimize_obligations && result->num_states() > 2) {
     if (auto w = minimize_wdba(*result)) {
       BuchiAutomaton trimmed = remove_useless_states(*w);
       if (trimmed.num_states() < result->num_states()) {

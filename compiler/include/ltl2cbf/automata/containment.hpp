@@ -16,9 +16,9 @@ namespace ltl2cbf::automata {
 struct ContainmentOptions {
   /// Language-containment checks (translations) at most; the remaining
   /// subformulas are left as they are.
-  std::size_t max_checks = 24;
-  /// Work budget of each check's translation (TranslateOptions::max_work);
-  /// a check that exceeds it counts as "no".
+  std::size_t max_checks = 8;
+  /// Work budget of each check's construction (satisfiable()); a check that
+  /// exceeds it counts as "no".
   std::uint64_t check_work = 200'000;
 };
 

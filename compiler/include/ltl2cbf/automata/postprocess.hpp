@@ -31,6 +31,10 @@ inline std::vector<std::vector<bool>> direct_simulation(const BuchiAutomaton& a)
 /// (Clemente & Mayr 2019). `work` as for direct_simulation.
 std::vector<std::vector<bool>> reverse_simulation(const BuchiAutomaton& a, std::uint64_t& work);
 
+/// Quotient by reverse-simulation equivalence, pruned (remove_useless_states).
+/// `max_work` as for reduce().
+BuchiAutomaton reverse_quotient(const BuchiAutomaton& a, std::uint64_t max_work = 1'000'000);
+
 /// Quotient by direct-simulation equivalence, and removal of edges into
 /// states that a sibling edge's target strictly simulates (Somenzi & Bloem
 /// 2000, §4; sound for direct simulation, Clemente & Mayr 2019), repeated with

@@ -49,4 +49,11 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
                                         const std::vector<std::string>& propositions, Diagnostics& diagnostics,
                                         const TranslateOptions& options = {}, SourceSite at = {});
 
+/// Whether some word satisfies `formula` (propositions as for translate()):
+/// the generalized automaton of the construction, tested for an SCC that
+/// meets every acceptance set, without degeneralization or reduction.
+/// Nothing when the construction exceeds `max_work` steps.
+std::optional<bool> satisfiable(ltl::FormulaFactory& factory, ltl::Formula formula,
+                                const std::vector<std::string>& propositions, std::uint64_t max_work);
+
 }  // namespace ltl2cbf::automata
