@@ -31,7 +31,7 @@ class Simplifier {
   /// Whether L(a) ⊆ L(b), when it can be decided within the budgets.
   bool implies(Formula a, Formula b) {
     if (a == b || a == m_.ff() || b == m_.tt()) return true;
-    if (a->is_boolean() && b->is_boolean()) return false;  // the syntactic rules' business
+    if (a->is_boolean() || b->is_boolean()) return false;  // worth a check only between temporal sides
     const auto key = std::make_pair(a, b);
     if (const auto it = memo_.find(key); it != memo_.end()) return it->second;
     bool result = false;

@@ -693,6 +693,7 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
         result = std::move(reduced), from_plain = !absorb;
     } while (try_orders && std::next_permutation(order.begin(), order.end()));
     if (plain) break;  // nothing absorbed: this was the plain construction already
+    if (!options.postprocess) break;  // unreduced: the first construction will do
   }
   if (!result) {
     diagnostics.error(at, error);
@@ -713,7 +714,10 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
         // result must agree with the automaton and with its negation's.
         bool exact = ltl::syntactic_classes(f).obligation;
         if (!exact) {
+          // Any automaton of the negation serves the check: the unreduced one
+          // of one construction is the cheapest.
           TranslateOptions inner = options;
+          inner.postprocess = false;
           inner.minimize_obligations = false;
           inner.containment = false;
           Diagnostics ignored;

@@ -8,6 +8,10 @@
 
 #include "ltl2cbf/driver.hpp"
 
+namespace ltl2cbf::sim {
+struct Sample;
+}
+
 namespace ltl2cbf::cli {
 
 using Command = std::function<int()>;
@@ -26,6 +30,10 @@ int report(const Diagnostics& diagnostics);
 bool write_output(const std::string& path, const std::string& text);
 /// An error without a location, as "ltl2cbf: error: ..."; returns 1.
 int fail(const std::string& message);
+
+/// The viewer page of a compilation (its mission `m`: compiled, or the plan
+/// file's), with `run` if not null. One home for what view and simulate --html show.
+std::string viewer_page(const driver::Compilation& c, const mission::Mission& m, const std::vector<sim::Sample>* run);
 /// Registers `--robotarium` and `--param NAME=VALUE` (repeatable) into `options`.
 void add_compile_options(CLI::App* command, driver::CompileOptions& options);
 

@@ -9,7 +9,6 @@
 #include "ltl2cbf/sim/host_plan.hpp"
 #include "ltl2cbf/sim/report.hpp"
 #include "ltl2cbf/sim/simulate.hpp"
-#include "ltl2cbf/view/view.hpp"
 
 namespace ltl2cbf::cli {
 namespace {
@@ -103,14 +102,7 @@ Command add_simulate(CLI::App& app) {
       if (!write_output("-", line + "\n")) return 1;
     }
     if (!o->html.empty()) {
-      view::ViewInput in;
-      in.mission = &m;
-      in.plan = &*c.plan;
-      in.automata = &c.automata;
-      in.searches = c.searches.empty() ? nullptr : &c.searches;
-      in.run = &r.samples;
-      in.source = c.input == driver::Compilation::Input::Mission ? c.source.get() : nullptr;
-      if (!write_output(o->html, view::viewer_html(in))) return 1;
+      if (!write_output(o->html, viewer_page(c, m, &r.samples))) return 1;
     }
     return r.ok() ? 0 : 1;
   };

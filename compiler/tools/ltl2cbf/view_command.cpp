@@ -34,15 +34,19 @@ Command add_view(CLI::App& app) {
       if (run && !view::check_run(*c.plan, *run, o->run, d)) run.reset();
       if (!run) return report(d) | 1;
     }
-    view::ViewInput in;
-    in.mission = &*c.mission;
-    in.plan = &*c.plan;
-    in.automata = &c.automata;
-    in.searches = c.searches.empty() ? nullptr : &c.searches;
-    in.run = run ? &*run : nullptr;
-    in.source = c.input == driver::Compilation::Input::Mission ? c.source.get() : nullptr;
-    return write_output(o->output, view::viewer_html(in)) ? 0 : 1;
+    return write_output(o->output, viewer_page(c, *c.mission, run ? &*run : nullptr)) ? 0 : 1;
   };
+}
+
+std::string viewer_page(const driver::Compilation& c, const mission::Mission& m, const std::vector<sim::Sample>* run) {
+  view::ViewInput in;
+  in.mission = &m;
+  in.plan = &*c.plan;
+  in.automata = &c.automata;
+  in.searches = c.searches.empty() ? nullptr : &c.searches;
+  in.run = run;
+  in.source = c.input == driver::Compilation::Input::Mission ? c.source.get() : nullptr;
+  return view::viewer_html(in);
 }
 
 }  // namespace ltl2cbf::cli

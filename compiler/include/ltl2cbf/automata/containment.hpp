@@ -23,8 +23,9 @@ struct ContainmentOptions {
 };
 
 /// An equivalent formula, rewritten bottom-up where containment holds
-/// (every check with at least one temporal side; Boolean sides are left to
-/// the syntactic rules):
+/// (checks only between two temporal sides: a Boolean side rarely gains and
+/// a check costs a construction; Boolean sides are left to the syntactic
+/// rules):
 ///  - a ∨ b = b and a ∧ b = a when a ⇒ b;
 ///  - a U b = b and a W b = b when a ⇒ b; a U b = F b and a W b = true when ¬b ⇒ a;
 ///  - a R b = b and a M b = b when b ⇒ a; a R b = G b and a M b = false when b ⇒ ¬a.

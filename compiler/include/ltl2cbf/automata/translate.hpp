@@ -20,7 +20,10 @@ namespace ltl2cbf::automata {
 
 struct TranslateOptions {
   bool simplify_formula = true;  ///< rewrite with ltl::simplify first
-  bool postprocess = true;       ///< SCC pruning and direct-simulation reduction
+  /// Direct-simulation reduction, and the smaller of two constructions (with
+  /// and without absorbed obligations); without it, SCC pruning of the first
+  /// construction only.
+  bool postprocess = true;
   bool reverse_simulation = true;  ///< with postprocess: also reverse-simulation quotients
   /// When the language is an obligation (checked against the negation's
   /// automaton), the minimal weak deterministic automaton if it is smaller
