@@ -709,9 +709,9 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
     if (auto w = minimize_wdba(*result)) {
       BuchiAutomaton trimmed = remove_useless_states(*w);
       if (trimmed.num_states() < result->num_states()) {
-        // The powerset construction is exact for obligations (Dax et al.,
-        // Theorem 3). A syntactic obligation is one; any other formula's
-        // result must agree with the automaton and with its negation's.
+        // The powerset construction is exact for obligation languages (Dax,
+        // Eisinger & Klaedtke 2007). A syntactic obligation is one; any other
+        // formula's result must agree with the automaton and its negation's.
         bool exact = ltl::syntactic_classes(f).obligation;
         if (!exact) {
           // Any automaton of the negation serves the check: the unreduced one
@@ -728,9 +728,9 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
       }
     }
   }
-  // Containment checks cost translations: only where a rewrite could
-  // remove states that matter (on the patterns, automata of up to three
-  // states gain nothing from them).
+  // Containment checks cost constructions, and a rewrite one more
+  // translation: only where it could remove states that matter (on the
+  // patterns, automata of up to three states gain nothing from it).
   if (options.containment && result->num_states() >= 4) {
     const Formula g = simplify_by_containment(factory, f, propositions);
     if (g != f) {
