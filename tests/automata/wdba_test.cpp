@@ -84,6 +84,10 @@ TEST(Wdba, LimitsGiveNothing) {
   tight = {};
   tight.max_subsets = 2;
   EXPECT_FALSE(automata::minimize_wdba(p.a, tight));
+  tight = {};
+  tight.max_work = 10;  // edge visits: the powerset and the products give up
+  EXPECT_FALSE(automata::minimize_wdba(p.a, tight));
+  EXPECT_FALSE(automata::wdba_equivalent(*automata::minimize_wdba(p.a), p.a, p.not_a, tight));
 }
 
 // Whenever the check accepts, the automaton agrees with the formula on words.

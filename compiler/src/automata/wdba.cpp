@@ -93,14 +93,17 @@ std::uint32_t successor(const BuchiAutomaton& w, std::uint32_t s, const Letter& 
 /// Whether `b` × `w` has an accepting cycle where b's states are accepting
 /// and w's have acceptance `w_accepting`. `w` is weak, so a cycle of the
 /// product stays in one SCC of w, whose states share their acceptance.
-bool product_nonempty(const BuchiAutomaton& b, const BuchiAutomaton& w, bool w_accepting,
-                      const std::vector<Letter>& letters) {
+std::optional<bool> product_nonempty(const BuchiAutomaton& b, const BuchiAutomaton& w, bool w_accepting,
+                                     const std::vector<Letter>& letters, std::uint64_t work) {
   BuchiAutomaton p;
   PairNumbering ids(b.num_states(), w.num_states());
   ids.id(b.initial, w.initial, p);
   for (std::size_t k = 0; k < ids.size(); ++k) {
     const auto [q, s] = ids.pair(k);
     p.accepting[k] = b.accepting[q] && w.accepting[s] == w_accepting;
+    const std::uint64_t cost = letters.size() * (b.edges[q].size() + w.edges[s].size());
+    if (cost > work) return std::nullopt;
+    work -= cost;
     for (const Letter& l : letters) {
       const std::uint32_t s2 = successor(w, s, l);
       for (const BuchiEdge& e : b.edges[q])
@@ -179,7 +182,13 @@ std::optional<BuchiAutomaton> minimize_wdba(const BuchiAutomaton& a, const WdbaL
   std::map<std::vector<std::uint32_t>, std::uint32_t> index{{sets[0], 0}};
   std::vector<std::uint32_t> next;  // next[s * nl + letter]
   std::vector<std::uint32_t> succ;
+  std::uint64_t work = limits.max_work;
   for (std::size_t s = 0; s < sets.size(); ++s) {
+    std::uint64_t cost = 0;
+    for (std::uint32_t q : sets[s]) cost += a.edges[q].size() + 1;
+    cost *= nl;
+    if (cost > work) return std::nullopt;
+    work -= cost;
     for (std::size_t l = 0; l < nl; ++l) {
       succ.clear();
       for (std::uint32_t q : sets[s])
@@ -325,7 +334,12 @@ std::optional<bool> wdba_equivalent(const BuchiAutomaton& w, const BuchiAutomato
   // L(a) ⊆ L(w): no accepting run of a whose w-run ends rejecting (w is
   // complete and deterministic, so its complement flips its acceptance);
   // L(w) ⊆ L(a): no word both w and not_a accept.
-  return !product_nonempty(a, w, false, letters) && !product_nonempty(not_a, w, true, letters);
+  const auto missed = product_nonempty(a, w, false, letters, limits.max_work);
+  if (!missed) return std::nullopt;
+  if (*missed) return false;
+  const auto extra = product_nonempty(not_a, w, true, letters, limits.max_work);
+  if (!extra) return std::nullopt;
+  return !*extra;
 }
 
 }  // namespace ltl2cbf::automata

@@ -26,6 +26,10 @@ struct WdbaLimits {
   std::size_t max_variables = 6;
   /// Subsets built before giving up.
   std::size_t max_subsets = 128;
+  /// Edge visits (per letter) of the powerset construction, and of each
+  /// product of wdba_equivalent(), before giving up: a bound on the time
+  /// whatever the automata's sizes.
+  std::uint64_t max_work = 4'000'000;
 };
 
 /// A complete weak deterministic Büchi automaton: every SCC's states are all
@@ -40,7 +44,7 @@ std::optional<BuchiAutomaton> minimize_wdba(const BuchiAutomaton& a, const WdbaL
 /// exactly L(a), given `not_a` accepting the complement of L(a): both
 /// L(w) ∩ L(not_a) and L(a) ∖ L(w) must be empty. Products over letters of
 /// the propositions the three mention: returns nothing past
-/// `limits.max_variables + 2` of them.
+/// `limits.max_variables + 2` of them or `limits.max_work` edge visits.
 std::optional<bool> wdba_equivalent(const BuchiAutomaton& w, const BuchiAutomaton& a, const BuchiAutomaton& not_a,
                                     const WdbaLimits& limits = {});
 
