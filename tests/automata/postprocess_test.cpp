@@ -78,5 +78,28 @@ TEST(Postprocess, MergesReverseSimulationEquivalentStates) {
   }
 }
 
+TEST(Postprocess, TransientStatesMarkedNonAcceptingMergeWithTheirTwin) {
+  // G b & F G !a, as G(b xor G F a) becomes: the initial state 0 (on no cycle) has the edges
+  // of the non-accepting loop state 1. Marked accepting (the default, which
+  // lets transient states be simulated more often), 0 and 1 differ; marked
+  // non-accepting they merge.
+  BuchiAutomaton a;
+  a.propositions = {"b", "a"};
+  a.accepting = {false, false, true};
+  const Cube b{0b01, 0}, b_not_a{0b01, 0b10};
+  a.edges = {{{1, b}, {2, b_not_a}}, {{1, b}, {2, b_not_a}}, {{2, b_not_a}}};
+  const BuchiAutomaton marked = reduce(a, 1500, 1'000'000, false);
+  const BuchiAutomaton unmarked = reduce(a, 1500, 1'000'000, false, false);
+  EXPECT_EQ(marked.num_states(), 3u);
+  EXPECT_EQ(unmarked.num_states(), 2u);
+  for (const BuchiAutomaton* r : {&marked, &unmarked}) {
+    EXPECT_TRUE(accepts(*r, {{1}, {1}}));       // b & !a forever
+    EXPECT_TRUE(accepts(*r, {{3}, {1}}));       // a & b, then b & !a forever
+    EXPECT_FALSE(accepts(*r, {{1}, {1, 3}}));   // a infinitely often
+    EXPECT_FALSE(accepts(*r, {{1}, {3}}));      // a from some point
+    EXPECT_FALSE(accepts(*r, {{0}, {1}}));      // no b first
+  }
+}
+
 }  // namespace
 }  // namespace ltl2cbf::automata

@@ -177,9 +177,9 @@ BuchiAutomaton reverse_quotient(const BuchiAutomaton& a, std::uint64_t max_work)
   return remove_useless_states(quotient(a, representatives(reverse_simulation(a, work))));
 }
 
-BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states, std::uint64_t max_work, bool reverse) {
+namespace {
+BuchiAutomaton reduce_marked(const BuchiAutomaton& input, std::size_t max_states, std::uint64_t& work, bool reverse, bool transient_accepting) {
   BuchiAutomaton a = remove_useless_states(input);
-  std::uint64_t work = max_work;
   for (int round = 0; round < 16; ++round) {
     const std::size_t n = a.num_states();
     if (n > max_states) break;
@@ -187,7 +187,7 @@ BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states, std::
     // them simulate more states.
     const auto transient = transient_states(a);
     for (std::size_t s = 0; s < n; ++s)
-      if (transient[s]) a.accepting[s] = true;
+      if (transient[s]) a.accepting[s] = transient_accepting;
     const auto sim = direct_simulation(a, work);
     const auto rep = representatives(sim);
     BuchiAutomaton b = quotient(a, rep);
@@ -243,6 +243,13 @@ BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states, std::
   for (std::size_t s = 0; s < a.num_states(); ++s)
     if (transient[s]) a.accepting[s] = false;
   return a;
+}
+}  // namespace
+
+BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states, std::uint64_t max_work, bool reverse,
+                      bool transient_accepting) {
+  std::uint64_t work = max_work;
+  return reduce_marked(input, max_states, work, reverse, transient_accepting);
 }
 
 }  // namespace ltl2cbf::automata

@@ -705,6 +705,15 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
     BuchiAutomaton merged = reverse_quotient(*result);
     if (merged.num_states() < result->num_states()) result = reduce(merged, 1500, 1'000'000, false);
   }
+  // The simulation marks states on no cycle accepting (their mark is free),
+  // which lets them be simulated by more states but keeps a transient state
+  // apart from a non-accepting twin (the initial state of G b & F G !a,
+  // which G(b xor (G F a & G F b)) becomes, and its loop): once more with
+  // them non-accepting, on the chosen result.
+  if (options.postprocess && result->num_states() > 1) {
+    BuchiAutomaton other = reduce(*result, 1500, 1'000'000, false, false);
+    if (other.num_states() < result->num_states()) result = std::move(other);
+  }
   if (options.minimize_obligations && result->num_states() > 2) {
     if (auto w = minimize_wdba(*result)) {
       BuchiAutomaton trimmed = remove_useless_states(*w);

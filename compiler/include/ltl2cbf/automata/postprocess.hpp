@@ -44,7 +44,11 @@ BuchiAutomaton reverse_quotient(const BuchiAutomaton& a, std::uint64_t max_work 
 /// simulation needs more is reduced less (G F p0 & ... & G F p99, whose 101
 /// states are already minimal, would need seconds).
 /// With `reverse`, each round also quotients by reverse-simulation equivalence.
+/// States on no cycle have a free acceptance mark: with `transient_accepting`
+/// they are marked accepting for the simulation (more states simulate them),
+/// else non-accepting (they can merge with a non-accepting twin); neither
+/// choice is always smaller.
 BuchiAutomaton reduce(const BuchiAutomaton& a, std::size_t max_states = 1500, std::uint64_t max_work = 1'000'000,
-                      bool reverse = true);
+                      bool reverse = true, bool transient_accepting = true);
 
 }  // namespace ltl2cbf::automata
