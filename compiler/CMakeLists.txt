@@ -10,6 +10,7 @@ add_library(ltl2cbf_compiler STATIC
   src/ltl/simplify.cpp
   src/ltl/evaluate.cpp
   src/ltl/classes.cpp
+  src/ltl/implication.cpp
   src/automata/cube.cpp
   src/automata/buchi.cpp
   src/automata/translate.cpp

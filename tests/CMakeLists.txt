@@ -18,7 +18,8 @@ endfunction()
 
 ltl2cbf_test(support_tests support/bits_test.cpp support/diagnostic_test.cpp support/large_stack_test.cpp grammar/mission_grammar_test.cpp)
 ltl2cbf_test(ltl_tests
-  ltl/formula_test.cpp ltl/parse_test.cpp ltl/simplify_test.cpp ltl/evaluate_test.cpp ltl/classes_test.cpp)
+  ltl/formula_test.cpp ltl/parse_test.cpp ltl/simplify_test.cpp ltl/evaluate_test.cpp ltl/classes_test.cpp
+  ltl/implication_test.cpp)
 ltl2cbf_test(automata_tests
   automata/cube_test.cpp automata/buchi_test.cpp automata/postprocess_test.cpp
   automata/translate_test.cpp automata/hoa_test.cpp automata/wdba_test.cpp

@@ -46,10 +46,14 @@ TEST(Containment, EachRewriteWhereItsImplicationHolds) {
 
 TEST(Containment, NoChecksLeftNoRewrite) {
   ltl::FormulaFactory m;
-  const ltl::Formula f = parse(m, "(G a) U (F a)");
+  // F a & G((a -> F b) & !b) is unsatisfiable, which only the automaton
+  // check shows.
+  const ltl::Formula f = parse(m, "(F a & G((a -> F b) & !b)) U (G c)");
+  EXPECT_EQ(automata::simplify_by_containment(m, f, {"a", "b", "c"}), parse(m, "G c"));
   automata::ContainmentOptions none;
   none.max_checks = 0;
-  EXPECT_EQ(automata::simplify_by_containment(m, f, {"a"}, none), ltl::simplify(m, f));
+  EXPECT_EQ(automata::simplify_by_containment(m, f, {"a", "b", "c"}, none), ltl::simplify(m, f));
+  EXPECT_NE(ltl::simplify(m, f), parse(m, "G c"));
 }
 
 // Every rewrite is an equivalence: the result agrees with the formula on
@@ -60,7 +64,9 @@ TEST(Containment, RandomFormulasKeepTheirMeaning) {
   int changed = 0;
   for (int i = 0; i < 1500; ++i) {
     ltl::FormulaFactory m;
-    const ltl::Formula f = ltl::simplify(m, testing::random_formula(m, rng, 1 + static_cast<int>(rng() % 20), 3));
+    // Unsimplified, so that the rewriting meets the redundancies the
+    // syntactic simplifier would otherwise remove first.
+    const ltl::Formula f = ltl::to_nnf(m, testing::random_formula(m, rng, 1 + static_cast<int>(rng() % 20), 3));
     const ltl::Formula g = automata::simplify_by_containment(m, f, props);
     if (g == f) continue;
     ++changed;

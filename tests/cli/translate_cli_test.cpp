@@ -48,14 +48,14 @@ TEST(TranslateCli, StatsOneLinePerFormulaFromStdin) {
   EXPECT_EQ(count, 2);
 }
 
-// Each reduction can be switched off: "!F a W F a" is valid, which the
+// Each reduction can be switched off: "F a U F(!F b W b)" is valid, which the
 // obligation minimisation sees (one state) and the construction alone does not.
 TEST(TranslateCli, WithoutSwitchesReductionsOff) {
   const auto states = [](const CliRun& r) { return std::atoi(r.out.c_str()); };
-  const CliRun all = run("translate -f '!F a W F a' --stats");
+  const CliRun all = run("translate -f 'F a U F(!F b W b)' --stats");
   EXPECT_EQ(all.status, 0) << all.err;
   EXPECT_EQ(states(all), 1);
-  const CliRun without = run("translate -f '!F a W F a' --stats --without wdba --without containment");
+  const CliRun without = run("translate -f 'F a U F(!F b W b)' --stats --without wdba --without containment");
   EXPECT_EQ(without.status, 0) << without.err;
   EXPECT_GT(states(without), 1);
   for (const char* r : {"simplify", "simulation", "reverse"})

@@ -3,6 +3,7 @@
 #include <map>
 #include <unordered_map>
 
+#include "ltl2cbf/ltl/implication.hpp"
 #include "ltl2cbf/ltl/simplify.hpp"
 
 namespace ltl2cbf::automata {
@@ -30,58 +31,20 @@ class Simplifier {
  private:
   /// Whether L(a) ⊆ L(b), when it can be decided within the budgets.
   bool implies(Formula a, Formula b) {
-    if (a == b || a == m_.ff() || b == m_.tt()) return true;
+    if (syntactic_(a, b)) return true;
     if (a->is_boolean() || b->is_boolean()) return false;  // worth a check only between temporal sides
     const auto key = std::make_pair(a, b);
     if (const auto it = memo_.find(key); it != memo_.end()) return it->second;
     bool result = false;
     if (checks_ < options_.max_checks) {
       ++checks_;
-      result = satisfiable(m_, m_.and_(a, negation(b)), propositions_, options_.check_work) == false;
+      result = satisfiable(m_, m_.and_(a, ltl::to_nnf(m_, m_.not_(b))), propositions_, options_.check_work) == false;
     }
     memo_.emplace(key, result);
     return result;
   }
-  Formula negation(Formula a) { return ltl::to_nnf(m_, m_.not_(a)); }
-
   Formula rewrite_node(Formula f) {
-    switch (f->op()) {
-      case Op::And:
-      case Op::Or: {
-        const bool is_and = f->op() == Op::And;
-        std::vector<Formula> kept(f->children());
-        for (std::size_t i = 0; i < kept.size(); ++i) {
-          for (std::size_t j = 0; j < kept.size(); ++j) {
-            if (i == j || !kept[i] || !kept[j]) continue;
-            // Or: drop i when i ⇒ j; And: drop i when j ⇒ i.
-            if (is_and ? implies(kept[j], kept[i]) : implies(kept[i], kept[j])) {
-              kept[i] = nullptr;
-              break;
-            }
-          }
-        }
-        std::vector<Formula> rest;
-        for (Formula k : kept)
-          if (k) rest.push_back(k);
-        return rest.size() == f->size() ? f : is_and ? m_.and_(rest) : m_.or_(rest);
-      }
-      case Op::U:
-      case Op::W: {
-        const Formula a = f->child(0), b = f->child(1);
-        if (implies(a, b)) return b;
-        if (implies(negation(b), a)) return f->op() == Op::U ? m_.F(b) : m_.tt();
-        return f;
-      }
-      case Op::R:
-      case Op::M: {
-        const Formula a = f->child(0), b = f->child(1);
-        if (implies(b, a)) return b;
-        if (implies(b, negation(a))) return f->op() == Op::R ? m_.G(b) : m_.ff();
-        return f;
-      }
-      default:
-        return f;
-    }
+    return ltl::rewrite_by_implication(m_, f, [&](Formula a, Formula b) { return implies(a, b); });
   }
 
   ltl::FormulaFactory& m_;
@@ -89,6 +52,7 @@ class Simplifier {
   const ContainmentOptions& options_;
   std::size_t checks_ = 0;
   std::map<std::pair<Formula, Formula>, bool> memo_;
+  ltl::SyntacticImplication syntactic_;
   std::unordered_map<Formula, Formula> done_;
 };
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <unordered_map>
 
+#include "ltl2cbf/ltl/implication.hpp"
+
 namespace ltl2cbf::ltl {
 namespace {
 
@@ -80,6 +82,12 @@ class Simplifier {
   static bool suspendable(Formula f) { return f->is_eventual() && f->is_universal(); }
 
   Formula rewrite(Formula f) {
+    const Formula g = rewrite_shape(f);
+    if (g != f) return g;
+    return rewrite_by_implication(m_, f, [&](Formula a, Formula b) { return implies_(a, b); });
+  }
+
+  Formula rewrite_shape(Formula f) {
     switch (f->op()) {
       case Op::F: {
         Formula a = f->child(0);
@@ -226,6 +234,7 @@ class Simplifier {
 
   FormulaFactory& m_;
   std::unordered_map<Formula, Formula> memo_;
+  SyntacticImplication implies_;
 };
 
 }  // namespace

@@ -1,0 +1,39 @@
+// Implications between LTL formulas, and the rewrites they allow (Somenzi &
+// Bloem, "Efficient Büchi automata from LTL formulae", CAV 2000, §3; the
+// rules of Spot's simplifier under "synt_impl" and "containment_checks").
+#pragma once
+
+#include <functional>
+#include <map>
+#include <utility>
+
+#include "ltl2cbf/ltl/formula.hpp"
+
+namespace ltl2cbf::ltl {
+
+/// Decides a ⇒ b from the formulas' shapes: Boolean sides by their truth
+/// tables (when together they mention at most 8 propositions), temporal ones
+/// by structural rules (a ⇒ F b when a ⇒ b; a U b ⇒ c U d when a ⇒ c and
+/// b ⇒ d; ...). Sound, not complete: false means "not shown". Inputs in
+/// negation normal form. Results are memoised for the object's lifetime.
+class SyntacticImplication {
+ public:
+  bool operator()(Formula a, Formula b);
+
+ private:
+  bool compute(Formula a, Formula b);
+  std::map<std::pair<Formula, Formula>, bool> memo_;
+};
+
+/// One node of `f` (in negation normal form) rewritten by implications
+/// between its operands, decided by `implies` (each call a ⇒ b):
+/// a ∨ b = b and a ∧ b = a when a ⇒ b; a ∨ b = true when ¬a ⇒ b and
+/// a ∧ b = false when a ⇒ ¬b; a U b = a W b = b when a ⇒ b, a U b = F b and
+/// a W b = true when ¬b ⇒ a, a U b = F b also when F b ⇒ a; a R b = a M b = b
+/// when b ⇒ a, a R b = G b and a M b = false when b ⇒ ¬a, a R b = G b also
+/// when a ⇒ G b. Returns `f` when no rule applies; the result
+/// is never larger than `f`.
+Formula rewrite_by_implication(FormulaFactory& factory, Formula f,
+                               const std::function<bool(Formula, Formula)>& implies);
+
+}  // namespace ltl2cbf::ltl
