@@ -13,23 +13,21 @@ git -C "$root" show "$rev:runtime/include/ltl2cbf_rt/identity_qp.hpp" |
 python3 - "$root/tests/bench/qp_bench.cpp" "$work/bench.cpp" <<'PY'
 import re, sys
 s = open(sys.argv[1]).read()
-s = s.replace('#include "ltl2cbf_rt/identity_qp.hpp"', '#include "ltl2cbf_rt/identity_qp.hpp"\n#include "identity_qp_old.hpp"')
-s = s.replace('void solve_sequence(benchmark::State& state, const std::string& file, bool warm) {',
-              'template <class QP>\nvoid solve_sequence(benchmark::State& state, const std::string& file, bool warm) {')
-s = s.replace('  IdentityQp<> qp;', '  QP qp;')
-s = s.replace('}  // namespace\n',
-              'void now(benchmark::State& s, std::string f, bool w) { solve_sequence<ltl2cbf::rt::IdentityQp<>>(s, f, w); }\n'
-              'void before(benchmark::State& s, std::string f, bool w) { solve_sequence<ltl2cbf::rt_old::IdentityQp<>>(s, f, w); }\n'
-              '}  // namespace\n', 1)
-out = []
-for line in s.split('\n'):
-    m = re.match(r'BENCHMARK_CAPTURE\(solve_sequence, (\w+), (.*)\)->Unit\(benchmark::kMicrosecond\);', line)
-    if m:
-        for f in ('now', 'before'):
-            out.append(f'BENCHMARK_CAPTURE({f}, {m.group(1)}, {m.group(2)})->Unit(benchmark::kMicrosecond);')
-    else:
-        out.append(line)
-open(sys.argv[2], 'w').write('\n'.join(out))
+# The dense solver's per-step loop, as qp_bench.cpp times it, over both versions.
+start = s.index('void solve_sequence(benchmark::State& state, const std::string& file, bool warm) {')
+end = s.index('\n}\n', start) + 3
+body = s[start:end].replace('void solve_sequence(', 'template <class QP>\nvoid solve_sequence(').replace('  IdentityQp<> qp;', '  QP qp;')
+out = ['#include <benchmark/benchmark.h>', '#include <algorithm>', '#include <chrono>',
+       '#include "ltl2cbf_rt/identity_qp.hpp"', '#include "identity_qp_old.hpp"', '#include "runtime/qp_data.hpp"',
+       'namespace {', body,
+       'void now(benchmark::State& s, std::string f, bool w) { solve_sequence<ltl2cbf::rt::IdentityQp<>>(s, f, w); }',
+       'void before(benchmark::State& s, std::string f, bool w) { solve_sequence<ltl2cbf::rt_old::IdentityQp<>>(s, f, w); }',
+       '}  // namespace']
+for m in re.finditer(r'BENCHMARK_CAPTURE\(solve_sequence, (\w+), (.*)\)->Unit\(benchmark::kMicrosecond\);', s):
+    for f in ('now', 'before'):
+        out.append(f'BENCHMARK_CAPTURE({f}, {m.group(1)}, {m.group(2)})->Unit(benchmark::kMicrosecond);')
+out.append('BENCHMARK_MAIN();')
+open(sys.argv[2], 'w').write('\n'.join(out) + '\n')
 PY
 g++ -std=c++17 -O3 -DNDEBUG -I"$root/runtime/include" -I"$root/tests" -I"$work" -I/usr/include/eigen3 \
   -DLTL2CBF_TEST_DATA="\"$root/tests/data\"" "$work/bench.cpp" -o "$work/bench" -lbenchmark -lpthread

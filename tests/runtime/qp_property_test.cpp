@@ -308,6 +308,20 @@ TEST(QpProperty, NonFiniteDataIsInvalidInput) {
   EXPECT_EQ(status(A, bi, f, 0), QpStatus::kInvalidInput);
   bi(1) = -inf;
   EXPECT_EQ(status(A, bi, f, 0), QpStatus::kInvalidInput);
+  bi(1) = nan;
+  EXPECT_EQ(status(A, bi, f, 0), QpStatus::kInvalidInput);
+  for (const double bad : {nan, inf, -inf}) {  // on a zero row, with the sparse row index, beyond the stored rows
+    Matrix Z2 = Matrix::Zero(2, 2);
+    Vector bz = b;
+    bz(1) = bad;
+    EXPECT_EQ(status(Z2, bz, f, 0), QpStatus::kInvalidInput) << bad;
+    IdentityQp<> sparse;
+    sparse.setup(2, 2, 4);
+    EXPECT_EQ(sparse.solve(A, bz, f, 0, false), QpStatus::kInvalidInput) << bad;
+    IdentityQp<> unstored;
+    unstored.setup(2);
+    EXPECT_EQ(unstored.solve(A, bz, f, 0, true), QpStatus::kInvalidInput) << bad;
+  }
   Matrix An = A;
   An(1, 0) = nan;  // a row that holds at u = −f would have been dropped silently
   EXPECT_EQ(status(An, b, f, 0), QpStatus::kInvalidInput);

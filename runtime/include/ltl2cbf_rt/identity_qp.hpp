@@ -80,15 +80,14 @@ class IdentityQp {
                  const Eigen::Ref<const Eigen::VectorXd>& f, double umax, bool warm_start) {
     if (A.cols() != n_ || f.size() != n_ || b.size() != A.rows()) return QpStatus::kInvalidInput;
     const int m = static_cast<int>(A.rows());
-    if (std::isnan(umax) || !f.allFinite()) return QpStatus::kInvalidInput;
+    if (std::isnan(umax) || !all_finite(f.data(), n_)) return QpStatus::kInvalidInput;
     const bool box = umax > 0 && std::isfinite(umax);
     const int total = m + (box ? 2 * n_ : 0);
-    // Scale factors 1/‖a_i‖; non-finite data is refused before anything is solved.
-    if (!b.allFinite()) return QpStatus::kInvalidInput;
-    // Rows are checked and scaled as the scans meet them (every row is met
-    // before kSolved is returned); 1/‖a‖ waits until a row is found violated.
+    // Rows and their bounds are checked and scaled as the scans meet them
+    // (every row is met before kSolved is returned: a non-finite b_i makes
+    // its slack non-finite); 1/‖a‖ waits until a row is found violated.
     stored_rows_ = m <= scale_.size() ? m : 0;
-    scale_.head(stored_rows_).setConstant(-1.0);
+    for (int i = 0; i < stored_rows_; ++i) scale_(i) = -1.0;
     invalid_ = false;
     index_rows(A);
     // Keep the previous active set for the warm start.
@@ -175,6 +174,28 @@ class IdentityQp {
   static constexpr double kInfinity = std::numeric_limits<double>::infinity();
   static constexpr double kEpsilon = 1e-14;
 
+  // Plain loops for the short vectors of a control step: Eigen's dynamic-size
+  // reductions peel for alignment, which costs more than the work at n = 4.
+  // Four partial sums: the compiler pairs them into vector operations.
+  static double dot(const double* x, const double* y, int n) {
+    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+    int i = 0;
+    for (; i + 3 < n; i += 4) {
+      s0 += x[i] * y[i];
+      s1 += x[i + 1] * y[i + 1];
+      s2 += x[i + 2] * y[i + 2];
+      s3 += x[i + 3] * y[i + 3];
+    }
+    for (; i < n; ++i) s0 += x[i] * y[i];
+    return (s0 + s2) + (s1 + s3);
+  }
+  // x·0 is 0 for a finite x and NaN for ±inf or NaN, and a sum of zeros never overflows.
+  static bool all_finite(const double* x, int n) {
+    double zero = 0;
+    for (int i = 0; i < n; ++i) zero += x[i] * 0.0;
+    return zero == 0;
+  }
+
   // A's non-zeros by row, when the capacity from setup() allows.
   void index_rows(const Eigen::Ref<const RowMatrix>& A) {
     const int m = static_cast<int>(A.rows());
@@ -204,7 +225,8 @@ class IdentityQp {
   // ‖a_c‖ without overflow or underflow: the plain sum of squares when it is
   // safely in range, else rescaled by the largest entry.
   static double row_norm(const Eigen::Ref<const RowMatrix>& A, int c) {
-    const double sq = A.row(c).squaredNorm();
+    const double* row = A.row(c).data();
+    const double sq = dot(row, row, static_cast<int>(A.cols()));
     if (sq > 1e-280 && sq < 1e280) return std::sqrt(sq);
     if (!A.row(c).allFinite()) return std::numeric_limits<double>::quiet_NaN();
     const double big = A.row(c).cwiseAbs().maxCoeff();
@@ -233,11 +255,13 @@ class IdentityQp {
     const int m = static_cast<int>(A.rows());
     if (c < m) {
       double sum = 0;
-      if (!sparse_) sum = A.row(c).dot(u_);
+      if (!sparse_) sum = dot(A.row(c).data(), u_.data(), n_);
       else
         for (int k = row_start_(c); k < row_start_(c + 1); ++k) sum += values_(k) * u_(columns_(k));
       const double raw = sum - b(c);
       if (raw >= 0 && raw < kInfinity) return raw;  // the common case: satisfied
+      // Violated, with its scale known (from an earlier scan of this solve).
+      if (raw > -kInfinity && c < stored_rows_ && scale_(c) > 0) return raw * scale_(c);
       return violated_slack(A, b, c, raw);
     }
     const int k = (c - m) / 2;
@@ -248,6 +272,7 @@ class IdentityQp {
   EIGEN_DONT_INLINE double violated_slack(const Eigen::Ref<const RowMatrix>& A,
                                         const Eigen::Ref<const Eigen::VectorXd>& b, int c, double raw) const {
     if (!std::isfinite(raw)) {
+      if (!std::isfinite(b(c))) invalid_ = true;
       const double scale = row_scale(A, c);
       if (invalid_) return 0.0;
       return (A.row(c) * scale).dot(u_) - b(c) * scale;
@@ -268,7 +293,9 @@ class IdentityQp {
   void normal(const Eigen::Ref<const RowMatrix>& A, int c, Vector& out) const {
     const int m = static_cast<int>(A.rows());
     if (c < m) {
-      out = A.row(c).transpose() * row_scale(A, c);
+      const double scale = row_scale(A, c);
+      const double* row = A.row(c).data();
+      for (int i = 0; i < n_; ++i) out(i) = row[i] * scale;
     } else {
       out.setZero();
       out((c - m) / 2) = (c - m) % 2 == 0 ? 1.0 : -1.0;
@@ -280,14 +307,15 @@ class IdentityQp {
     normal(A, p, z_);
     for (int pass = 0; pass < 2; ++pass)
       for (int j = 0; j < q_; ++j) {
-        const double c = J_.col(j).dot(z_);
+        const double* q = J_.col(j).data();
+        const double c = dot(q, z_.data(), n_);
         d_(j) = pass == 0 ? c : d_(j) + c;
-        z_.noalias() -= c * J_.col(j);
+        for (int i = 0; i < n_; ++i) z_(i) -= c * q[i];
       }
   }
   double normal_dot(const Eigen::Ref<const RowMatrix>& A, int c, const Vector& v) const {
     const int m = static_cast<int>(A.rows());
-    if (c < m) return A.row(c).dot(v) * row_scale(A, c);
+    if (c < m) return dot(A.row(c).data(), v.data(), n_) * row_scale(A, c);
     const int k = (c - m) / 2;
     return (c - m) % 2 == 0 ? v(k) : -v(k);
   }
