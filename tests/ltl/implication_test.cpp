@@ -79,7 +79,8 @@ TEST(RewriteByImplication, EachRule) {
     FormulaFactory m;
     SyntacticImplication implies;
     const Formula f = parse(m, c.formula);
-    const Formula got = rewrite_by_implication(m, f, [&](Formula x, Formula y) { return implies(x, y); });
+    const Formula got = rewrite_by_implication(
+        m, f, [&](Formula x, Formula y) { return implies(x, y); }, [&](Formula x) { return to_nnf(m, m.not_(x)); });
     EXPECT_EQ(got, parse(m, c.expected)) << c.formula << " gave " << to_string(got);
   }
 }

@@ -44,7 +44,9 @@ class Simplifier {
     return result;
   }
   Formula rewrite_node(Formula f) {
-    return ltl::rewrite_by_implication(m_, f, [&](Formula a, Formula b) { return implies(a, b); });
+    return ltl::rewrite_by_implication(
+        m_, f, [&](Formula a, Formula b) { return implies(a, b); },
+        [&](Formula a) { return ltl::to_nnf(m_, m_.not_(a)); });
   }
 
   ltl::FormulaFactory& m_;

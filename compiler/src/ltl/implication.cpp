@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <vector>
 
-#include "ltl2cbf/ltl/simplify.hpp"
 
 namespace ltl2cbf::ltl {
 namespace {
@@ -109,8 +108,8 @@ bool SyntacticImplication::compute(Formula a, Formula b) {
   }
 }
 
-Formula rewrite_by_implication(FormulaFactory& m, Formula f, const std::function<bool(Formula, Formula)>& implies) {
-  const auto negation = [&](Formula g) { return to_nnf(m, m.not_(g)); };
+Formula rewrite_by_implication(FormulaFactory& m, Formula f, const std::function<bool(Formula, Formula)>& implies,
+                               const std::function<Formula(Formula)>& negation) {
   switch (f->op()) {
     case Op::And:
     case Op::Or: {

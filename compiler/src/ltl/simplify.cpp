@@ -62,7 +62,7 @@ class Nnf {
 
 class Simplifier {
  public:
-  explicit Simplifier(FormulaFactory& f) : m_(f) {}
+  explicit Simplifier(FormulaFactory& f) : m_(f), nnf_(f) {}
 
   Formula run(Formula f) {
     if (auto it = memo_.find(f); it != memo_.end()) return it->second;
@@ -84,7 +84,8 @@ class Simplifier {
   Formula rewrite(Formula f) {
     const Formula g = rewrite_shape(f);
     if (g != f) return g;
-    return rewrite_by_implication(m_, f, [&](Formula a, Formula b) { return implies_(a, b); });
+    return rewrite_by_implication(
+        m_, f, [&](Formula a, Formula b) { return implies_(a, b); }, [&](Formula a) { return nnf_.run(a, true); });
   }
 
   Formula rewrite_shape(Formula f) {
@@ -235,6 +236,7 @@ class Simplifier {
   FormulaFactory& m_;
   std::unordered_map<Formula, Formula> memo_;
   SyntacticImplication implies_;
+  Nnf nnf_;  // negations for the implication rules, memoised
 };
 
 }  // namespace

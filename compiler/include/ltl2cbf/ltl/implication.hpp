@@ -32,8 +32,11 @@ class SyntacticImplication {
 /// a W b = true when ¬b ⇒ a, a U b = F b also when F b ⇒ a; a R b = a M b = b
 /// when b ⇒ a, a R b = G b and a M b = false when b ⇒ ¬a, a R b = G b also
 /// when a ⇒ G b. Returns `f` when no rule applies; the result
-/// is never larger than `f`.
+/// is never larger than `f`. `negation` gives a formula's negation in
+/// negation normal form (to_nnf of its negation; callers that rewrite many
+/// nodes pass a memoised one).
 Formula rewrite_by_implication(FormulaFactory& factory, Formula f,
-                               const std::function<bool(Formula, Formula)>& implies);
+                               const std::function<bool(Formula, Formula)>& implies,
+                               const std::function<Formula(Formula)>& negation);
 
 }  // namespace ltl2cbf::ltl
