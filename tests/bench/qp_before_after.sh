@@ -1,6 +1,8 @@
 #!/bin/sh
 # IdentityQp now against IdentityQp at a git revision, side by side in one run
 # on the shared S, M, L sequences (issue 17's "medians do not get worse").
+# Then, with valgrind, instructions per warm solve of each version on S, Sb and M
+# (callgrind: figures that do not depend on the machine's load).
 # Usage: tests/bench/qp_before_after.sh [REVISION]   (default 8a70091^, before the scale-invariance work)
 set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -32,3 +34,40 @@ PY
 g++ -std=c++17 -O3 -DNDEBUG -I"$root/runtime/include" -I"$root/tests" -I"$work" -I/usr/include/eigen3 \
   -DLTL2CBF_TEST_DATA="\"$root/tests/data\"" "$work/bench.cpp" -o "$work/bench" -lbenchmark -lpthread
 "$work/bench" --benchmark_min_time=0.3 2>/dev/null | grep -E '^(now|before)/'
+command -v valgrind > /dev/null || exit 0
+cat > "$work/count.cpp" <<'CPP'
+#include <cstdio>
+#include <string>
+#include "ltl2cbf_rt/identity_qp.hpp"
+#include "identity_qp_old.hpp"
+#include "runtime/qp_data.hpp"
+// 100 warm passes over one sequence with the version named by argv[2].
+template <class QP> double passes(const ltl2cbf::testing::QpSequence& seq) {
+  QP qp;
+  qp.setup(seq.n, seq.m);
+  double sum = 0;
+  for (int r = 0; r < 100; ++r)
+    for (const auto& st : seq.steps) {
+      qp.solve(st.A, st.b, st.f, seq.box ? seq.umax : 0.0, true);
+      sum += qp.solution()(0);
+    }
+  return sum;
+}
+int main(int argc, char** argv) {
+  const auto seq = ltl2cbf::testing::load_qp_sequence(std::string(LTL2CBF_TEST_DATA) + "/qp/" + argv[1]);
+  const int passes_run = argc > 2 ? (std::string(argv[2]) == "now" ? 1 : 2) : 0;
+  if (passes_run == 1) std::printf("%f\n", passes<ltl2cbf::rt::IdentityQp<>>(seq));
+  if (passes_run == 2) std::printf("%f\n", passes<ltl2cbf::rt_old::IdentityQp<>>(seq));
+  return seq.steps.empty();
+}
+CPP
+g++ -std=c++17 -O3 -DNDEBUG -I"$root/runtime/include" -I"$root/tests" -I"$work" -I/usr/include/eigen3 \
+  -DLTL2CBF_TEST_DATA="\"$root/tests/data\"" "$work/count.cpp" -o "$work/count"
+refs() { valgrind --tool=callgrind --callgrind-out-file=/dev/null "$work/count" "$@" 2>&1 | grep -o 'refs: *[0-9,]*' | tr -dc 0-9; }
+for file in S.bin Sb.bin M.bin; do
+  load=$(refs "$file")  # reading the file, no solve
+  now=$(refs "$file" now)
+  before=$(refs "$file" before)
+  awk -v f="$file" -v l="$load" -v n="$now" -v b="$before" \
+    'BEGIN { printf "%s warm: %.0f instructions per solve now, %.0f before (%.2fx)\n", f, (n - l) / 10000, (b - l) / 10000, (n - l) / (b - l) }'
+done
