@@ -28,6 +28,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -97,12 +98,15 @@ class IdentityQp {
         if (active_(j) < total) warm_(warm_count_++) = active_(j);
     int warm_next = 0;
     // Unconstrained optimum, empty active set.
-    u_ = -f;
+    u_scale_ = 0;
+    for (int i = 0; i < n_; ++i) {
+      u_(i) = -f(i);
+      u_scale_ = std::max(u_scale_, std::abs(u_(i)));
+    }
     q_ = 0;
     iterations_ = 0;
     for (;;) {
       // Step 1: a violated constraint p (warm candidates first, then the most violated).
-      u_scale_ = -1;  // ‖u‖∞, computed when a violated row needs its tolerance
       int p = -1;
       while (warm_next < warm_count_ && p < 0) {
         const int c = warm_(warm_next++);
@@ -112,12 +116,26 @@ class IdentityQp {
         }
       }
       if (p < 0) {
+        // The most violated inactive row; when it is within its rounding
+        // tolerance, the most violated of those beyond theirs (a second scan,
+        // rare: the same choice as filtering by tolerance in one scan).
         double worst = 0;
         for (int c = 0; c < total; ++c) {
           const double s = slack(A, b, umax, c);
-          if (s < 0 && s < worst && s < -tolerance(A, b, umax, c) && !is_active(c)) {
+          if (s < worst && !is_active(c)) {
             worst = s;
             p = c;
+          }
+        }
+        if (p >= 0 && !(worst < -tolerance(A, b, umax, p))) {
+          p = -1;
+          worst = 0;
+          for (int c = 0; c < total; ++c) {
+            const double s = slack(A, b, umax, c);
+            if (s < worst && s < -tolerance(A, b, umax, c) && !is_active(c)) {
+              worst = s;
+              p = c;
+            }
           }
         }
       }
@@ -152,7 +170,11 @@ class IdentityQp {
           remove(drop);
           continue;
         }
-        u_.noalias() += t * z_;
+        u_scale_ = 0;
+        for (int i = 0; i < n_; ++i) {
+          u_(i) += t * z_(i);
+          u_scale_ = std::max(u_scale_, std::abs(u_(i)));
+        }
         if (t2 <= t1) {
           if (!add(p, lambda_p)) return QpStatus::kInfeasible;
           break;
@@ -286,7 +308,6 @@ class IdentityQp {
                    int c) const {
     const double scale = c < b.size() ? row_scale(A, c) : 1.0;
     const double bound = c < b.size() ? (scale > 0 ? b(c) * scale : 0.0) : umax;
-    if (u_scale_ < 0) u_scale_ = u_.template lpNorm<Eigen::Infinity>();
     return 1e-12 * (1 + std::abs(bound) + u_scale_);
   }
   // The unit normal of constraint c into `out`.
@@ -297,7 +318,7 @@ class IdentityQp {
       const double* row = A.row(c).data();
       for (int i = 0; i < n_; ++i) out(i) = row[i] * scale;
     } else {
-      out.setZero();
+      for (int i = 0; i < n_; ++i) out(i) = 0.0;
       out((c - m) / 2) = (c - m) % 2 == 0 ? 1.0 : -1.0;
     }
   }
@@ -334,7 +355,7 @@ class IdentityQp {
   bool add(int p, double lambda_p) {
     const double norm = z_.norm();
     if (norm <= kEpsilon) return false;
-    J_.col(q_) = z_ / norm;
+    for (int i = 0; i < n_; ++i) J_(i, q_) = z_(i) / norm;
     for (int i = 0; i < q_; ++i) R_(i, q_) = d_(i);
     R_(q_, q_) = norm;
     active_(q_) = p;
@@ -381,7 +402,7 @@ class IdentityQp {
   mutable Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, MaxRows, 1> scale_;
   mutable bool invalid_ = false;  // a row met so far had NaN or ±inf
   int stored_rows_ = 0;
-  mutable double u_scale_ = 0;  // ‖u‖∞ at the current outer iteration (< 0: not yet computed)
+  double u_scale_ = 0;  // ‖u‖∞, kept with u
 };
 
 }  // namespace ltl2cbf::rt
