@@ -58,6 +58,20 @@ TEST(SyntacticImplication, TooManyPropositionsForATableIsNotShown) {
   EXPECT_TRUE(implies(parse(m, "p0 & p1 & p2 & p3"), parse(m, "(p0 & p1 & p2) | (p0 & !p3)")));
 }
 
+// A hash-consed xor chain is linear as a DAG and exponential as a tree: the
+// truth tables walk the DAG (a walk of the tree would not end).
+TEST(SyntacticImplication, XorChainsAreWalkedAsDags) {
+  FormulaFactory m;
+  Formula chain = m.ap("p0"), small = m.ap("p0");
+  for (int i = 1; i < 40; ++i) chain = m.xor_(chain, m.ap("p" + std::to_string(i)));
+  for (int i = 1; i < 4; ++i) small = m.xor_(small, m.ap("p" + std::to_string(i % 3)));
+  SyntacticImplication implies;
+  const Formula nnf = to_nnf(m, chain);
+  EXPECT_FALSE(implies(nnf, to_nnf(m, m.not_(chain))));  // over 8 propositions: not shown
+  EXPECT_TRUE(implies(to_nnf(m, small), to_nnf(m, m.xor_(m.ap("p1"), m.ap("p2")))));  // p0 ^ p1 ^ p2 ^ p0 = p1 ^ p2
+  EXPECT_EQ(simplify(m, chain)->op(), Op::Or);
+}
+
 TEST(RewriteByImplication, EachRule) {
   struct Case { const char* formula; const char* expected; };
   const Case cases[] = {

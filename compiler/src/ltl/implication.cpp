@@ -1,6 +1,9 @@
 #include "ltl2cbf/ltl/implication.hpp"
 
 #include <algorithm>
+#include <bitset>
+#include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 
@@ -8,39 +11,56 @@ namespace ltl2cbf::ltl {
 namespace {
 
 constexpr std::size_t kMaxTablePropositions = 8;
+using TruthTable = std::bitset<std::size_t{1} << kMaxTablePropositions>;
 
-void collect_propositions(Formula f, std::vector<Formula>& out) {
+/// The propositions `f` mentions, added to `out`; false once there are more
+/// than kMaxTablePropositions. Walks the formula as a DAG: a hash-consed
+/// xor chain is linear as a DAG and exponential as a tree.
+bool collect_propositions(Formula f, std::vector<Formula>& out, std::unordered_set<Formula>& seen) {
+  if (!seen.insert(f).second) return true;
   if (f->op() == Op::Ap) {
     if (std::find(out.begin(), out.end(), f) == out.end()) out.push_back(f);
-    return;
+    return out.size() <= kMaxTablePropositions;
   }
-  for (Formula c : f->children()) collect_propositions(c, out);
+  for (Formula c : f->children())
+    if (!collect_propositions(c, out, seen)) return false;
+  return true;
 }
 
-/// A Boolean formula's value under `values` (bit i: propositions[i]).
-bool evaluate_boolean(Formula f, const std::vector<Formula>& propositions, unsigned values) {
-  auto kid = [&](std::size_t i) { return evaluate_boolean(f->child(i), propositions, values); };
+/// A Boolean formula's truth table over `propositions` (bit v: its value when
+/// proposition i is bit i of v), node by node over the DAG.
+TruthTable truth_table(Formula f, const std::vector<Formula>& propositions,
+                       std::unordered_map<Formula, TruthTable>& memo) {
+  if (const auto it = memo.find(f); it != memo.end()) return it->second;
+  const std::size_t rows = std::size_t{1} << propositions.size();
+  TruthTable all;
+  for (std::size_t v = 0; v < rows; ++v) all.set(v);
+  auto kid = [&](std::size_t i) { return truth_table(f->child(i), propositions, memo); };
+  TruthTable t;
   switch (f->op()) {
-    case Op::True: return true;
-    case Op::False: return false;
+    case Op::True: t = all; break;
+    case Op::False: break;
     case Op::Ap: {
-      const auto i = std::find(propositions.begin(), propositions.end(), f) - propositions.begin();
-      return (values >> i) & 1u;
+      const auto i = static_cast<std::size_t>(std::find(propositions.begin(), propositions.end(), f) -
+                                              propositions.begin());
+      for (std::size_t v = 0; v < rows; ++v) t[v] = (v >> i) & 1u;
+      break;
     }
-    case Op::Not: return !kid(0);
+    case Op::Not: t = all & ~kid(0); break;
     case Op::And:
-      for (std::size_t i = 0; i < f->size(); ++i)
-        if (!kid(i)) return false;
-      return true;
+      t = all;
+      for (std::size_t i = 0; i < f->size(); ++i) t &= kid(i);
+      break;
     case Op::Or:
-      for (std::size_t i = 0; i < f->size(); ++i)
-        if (kid(i)) return true;
-      return false;
-    case Op::Xor: return kid(0) != kid(1);
-    case Op::Equiv: return kid(0) == kid(1);
-    case Op::Implies: return !kid(0) || kid(1);
-    default: return false;  // not Boolean: excluded by the caller
+      for (std::size_t i = 0; i < f->size(); ++i) t |= kid(i);
+      break;
+    case Op::Xor: t = kid(0) ^ kid(1); break;
+    case Op::Equiv: t = all & ~(kid(0) ^ kid(1)); break;
+    case Op::Implies: t = all & (~kid(0) | kid(1)); break;
+    default: break;  // not Boolean: excluded by the caller
   }
+  memo.emplace(f, t);
+  return t;
 }
 
 }  // namespace
@@ -58,13 +78,14 @@ bool SyntacticImplication::compute(Formula a, Formula b) {
   auto& implies = *this;
   if (a->is_boolean() && b->is_boolean()) {
     std::vector<Formula> propositions;
-    collect_propositions(a, propositions);
-    collect_propositions(b, propositions);
-    if (propositions.size() > kMaxTablePropositions) return false;
-    for (unsigned v = 0; v < (1u << propositions.size()); ++v)
-      if (evaluate_boolean(a, propositions, v) && !evaluate_boolean(b, propositions, v)) return false;
-    return true;
+    std::unordered_set<Formula> seen;
+    if (!collect_propositions(a, propositions, seen) || !collect_propositions(b, propositions, seen)) return false;
+    std::unordered_map<Formula, TruthTable> tables;
+    return (truth_table(a, propositions, tables) & ~truth_table(b, propositions, tables)).none();
   }
+  // Structural rules recurse over pairs of subformulas: bounded, so that a
+  // huge formula costs at most this many steps per simplification.
+  if (++steps_ > kMaxSteps) return false;
   const auto& as = a->children();
   const auto& bs = b->children();
   // Operands of ∧ and ∨ first: a ⇒ b₁ ∨ b₂ when a ⇒ one of them, and so on.

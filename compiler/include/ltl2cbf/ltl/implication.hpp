@@ -15,14 +15,18 @@ namespace ltl2cbf::ltl {
 /// tables (when together they mention at most 8 propositions), temporal ones
 /// by structural rules (a ⇒ F b when a ⇒ b; a U b ⇒ c U d when a ⇒ c and
 /// b ⇒ d; ...). Sound, not complete: false means "not shown". Inputs in
-/// negation normal form. Results are memoised for the object's lifetime.
+/// negation normal form. Results are memoised for the object's lifetime, and
+/// the structural rules take at most 200 000 steps over it (then nothing
+/// more is shown): time stays bounded on huge formulas.
 class SyntacticImplication {
  public:
   bool operator()(Formula a, Formula b);
 
  private:
   bool compute(Formula a, Formula b);
+  static constexpr std::size_t kMaxSteps = 200000;
   std::map<std::pair<Formula, Formula>, bool> memo_;
+  std::size_t steps_ = 0;  ///< structural steps taken (past kMaxSteps nothing more is shown)
 };
 
 /// One node of `f` (in negation normal form) rewritten by implications
