@@ -177,14 +177,16 @@ BuchiAutomaton reverse_quotient(const BuchiAutomaton& a, std::uint64_t max_work)
   return remove_useless_states(quotient(a, representatives(reverse_simulation(a, work))));
 }
 
-namespace {
-BuchiAutomaton reduce_marked(const BuchiAutomaton& input, std::size_t max_states, std::uint64_t& work, bool reverse, bool transient_accepting) {
+BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states, std::uint64_t max_work, bool reverse,
+                      bool transient_accepting) {
   BuchiAutomaton a = remove_useless_states(input);
+  std::uint64_t work = max_work;
   for (int round = 0; round < 16; ++round) {
     const std::size_t n = a.num_states();
     if (n > max_states) break;
-    // Acceptance of states on no cycle is free: marking them accepting lets
-    // them simulate more states.
+    // Acceptance of states on no cycle is free: marked accepting they are
+    // simulated by more states, non-accepting they can merge with a
+    // non-accepting twin (see transient_accepting in the header).
     const auto transient = transient_states(a);
     for (std::size_t s = 0; s < n; ++s)
       if (transient[s]) a.accepting[s] = transient_accepting;
@@ -243,13 +245,6 @@ BuchiAutomaton reduce_marked(const BuchiAutomaton& input, std::size_t max_states
   for (std::size_t s = 0; s < a.num_states(); ++s)
     if (transient[s]) a.accepting[s] = false;
   return a;
-}
-}  // namespace
-
-BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states, std::uint64_t max_work, bool reverse,
-                      bool transient_accepting) {
-  std::uint64_t work = max_work;
-  return reduce_marked(input, max_states, work, reverse, transient_accepting);
 }
 
 }  // namespace ltl2cbf::automata
