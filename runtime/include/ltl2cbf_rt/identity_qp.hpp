@@ -98,11 +98,8 @@ class IdentityQp {
         if (active_(j) < total) warm_(warm_count_++) = active_(j);
     int warm_next = 0;
     // Unconstrained optimum, empty active set.
-    u_scale_ = 0;
-    for (int i = 0; i < n_; ++i) {
-      u_(i) = -f(i);
-      u_scale_ = std::max(u_scale_, std::abs(u_(i)));
-    }
+    for (int i = 0; i < n_; ++i) u_(i) = -f(i);
+    u_scale_ = -1;
     q_ = 0;
     iterations_ = 0;
     for (;;) {
@@ -141,6 +138,7 @@ class IdentityQp {
       }
       if (invalid_) return QpStatus::kInvalidInput;
       if (p < 0) return QpStatus::kSolved;
+      p_scale_ = p < m ? row_scale(A, p) : 1.0;  // once: project() and the step length use it
       double lambda_p = 0;
       // Step 2: move towards satisfying p, dropping constraints as needed.
       for (;;) {
@@ -170,11 +168,8 @@ class IdentityQp {
           remove(drop);
           continue;
         }
-        u_scale_ = 0;
-        for (int i = 0; i < n_; ++i) {
-          u_(i) += t * z_(i);
-          u_scale_ = std::max(u_scale_, std::abs(u_(i)));
-        }
+        for (int i = 0; i < n_; ++i) u_(i) += t * z_(i);
+        u_scale_ = -1;
         if (t2 <= t1) {
           if (!add(p, lambda_p)) return QpStatus::kInfeasible;
           break;
@@ -282,8 +277,18 @@ class IdentityQp {
         for (int k = row_start_(c); k < row_start_(c + 1); ++k) sum += values_(k) * u_(columns_(k));
       const double raw = sum - b(c);
       if (raw >= 0 && raw < kInfinity) return raw;  // the common case: satisfied
-      // Violated, with its scale known (from an earlier scan of this solve).
-      if (raw > -kInfinity && c < stored_rows_ && scale_(c) > 0) return raw * scale_(c);
+      if (raw < 0 && raw > -kInfinity) {
+        // Violated, with its scale known (from an earlier scan of this solve)...
+        if (c < stored_rows_ && scale_(c) > 0) return raw * scale_(c);
+        // ... or its norm safely in range: 1/‖a‖ now, kept for the solve.
+        const double* row = A.row(c).data();
+        const double sq = dot(row, row, n_);
+        if (sq > 1e-280 && sq < 1e280) {
+          const double scale = 1 / std::sqrt(sq);
+          if (c < stored_rows_) scale_(c) = scale;
+          return raw * scale;
+        }
+      }
       return violated_slack(A, b, c, raw);
     }
     const int k = (c - m) / 2;
@@ -308,14 +313,18 @@ class IdentityQp {
                    int c) const {
     const double scale = c < b.size() ? row_scale(A, c) : 1.0;
     const double bound = c < b.size() ? (scale > 0 ? b(c) * scale : 0.0) : umax;
+    if (u_scale_ < 0) {
+      u_scale_ = 0;
+      for (int i = 0; i < n_; ++i) u_scale_ = std::max(u_scale_, std::abs(u_(i)));
+    }
     return 1e-12 * (1 + std::abs(bound) + u_scale_);
   }
-  // The unit normal of constraint c into `out`.
+  // The unit normal of constraint c (the chosen p, scaled by p_scale_) into `out`.
   void normal(const Eigen::Ref<const RowMatrix>& A, int c, Vector& out) const {
     const int m = static_cast<int>(A.rows());
     if (c < m) {
-      const double scale = row_scale(A, c);
       const double* row = A.row(c).data();
+      const double scale = p_scale_;
       for (int i = 0; i < n_; ++i) out(i) = row[i] * scale;
     } else {
       for (int i = 0; i < n_; ++i) out(i) = 0.0;
@@ -336,7 +345,7 @@ class IdentityQp {
   }
   double normal_dot(const Eigen::Ref<const RowMatrix>& A, int c, const Vector& v) const {
     const int m = static_cast<int>(A.rows());
-    if (c < m) return dot(A.row(c).data(), v.data(), n_) * row_scale(A, c);
+    if (c < m) return dot(A.row(c).data(), v.data(), n_) * p_scale_;
     const int k = (c - m) / 2;
     return (c - m) % 2 == 0 ? v(k) : -v(k);
   }
@@ -353,7 +362,7 @@ class IdentityQp {
   // Adds constraint p: Q₁ gains z/‖z‖ (z from project()), R the column
   // [d₁; ‖z‖]. Fails on a normal dependent on the active ones.
   bool add(int p, double lambda_p) {
-    const double norm = z_.norm();
+    const double norm = std::sqrt(dot(z_.data(), z_.data(), n_));
     if (norm <= kEpsilon) return false;
     for (int i = 0; i < n_; ++i) J_(i, q_) = z_(i) / norm;
     for (int i = 0; i < q_; ++i) R_(i, q_) = d_(i);
@@ -402,7 +411,8 @@ class IdentityQp {
   mutable Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, MaxRows, 1> scale_;
   mutable bool invalid_ = false;  // a row met so far had NaN or ±inf
   int stored_rows_ = 0;
-  double u_scale_ = 0;  // ‖u‖∞, kept with u
+  mutable double u_scale_ = -1;  // ‖u‖∞ when known, −1 after u changed (tolerances need it rarely)
+  double p_scale_ = 1;  // 1/‖a_p‖ of the constraint being added (1 for the box)
 };
 
 }  // namespace ltl2cbf::rt
