@@ -92,6 +92,9 @@ TEST(Postprocess, TransientStatesMarkedNonAcceptingMergeWithTheirTwin) {
   const BuchiAutomaton unmarked = reduce(a, 1500, 1'000'000, false, false);
   EXPECT_EQ(marked.num_states(), 3u);
   EXPECT_EQ(unmarked.num_states(), 2u);
+  EXPECT_TRUE(has_transient_states(a));
+  EXPECT_TRUE(has_transient_states(marked));   // the translator reduces once more for those
+  EXPECT_FALSE(has_transient_states(unmarked));  // 0 merged into the loop
   for (const BuchiAutomaton* r : {&marked, &unmarked}) {
     EXPECT_TRUE(accepts(*r, {{1}, {1}}));       // b & !a forever
     EXPECT_TRUE(accepts(*r, {{3}, {1}}));       // a & b, then b & !a forever

@@ -4,25 +4,46 @@
 
 namespace ltl2cbf::automata {
 
-std::optional<bool> implies_within(const Cube& c, std::span<const Cube> dnf, std::uint64_t& work) {
-  if (work < dnf.size() + 1) {
+namespace {
+
+// One level of the Shannon expansion over cubes [begin, end) of `given` (the
+// caller's DNF) or, when `given` is null, of `pool`. Each level appends its
+// cofactors to `pool` and removes them on return, so that one buffer (kept
+// per thread) serves every level and every call: a vector per level was the
+// translator's largest allocation count.
+std::optional<bool> implies_in_pool(const Cube& c, const Cube* given, std::vector<Cube>& pool,
+                                    std::size_t begin, std::size_t end, std::uint64_t& work) {
+  if (work < end - begin + 1) {
     work = 0;
     return std::nullopt;
   }
-  work -= dnf.size() + 1;
-  std::vector<Cube> rest;
-  rest.reserve(dnf.size());
-  for (const Cube& d : dnf) {
+  work -= end - begin + 1;
+  const std::size_t start = pool.size();
+  const auto done = [&](std::optional<bool> answer) {
+    pool.resize(start);
+    return answer;
+  };
+  for (std::size_t i = begin; i < end; ++i) {
+    const Cube& d = given ? given[i] : pool[i];
     if (!(c & d).satisfiable()) continue;
-    if (c.implies(d)) return true;
-    rest.push_back({d.pos - c.pos, d.neg - c.neg});
+    if (c.implies(d)) return done(true);
+    Cube cofactor{d.pos - c.pos, d.neg - c.neg};  // built before push_back may move pool's cubes
+    pool.push_back(std::move(cofactor));
   }
-  if (rest.empty()) return false;
+  if (pool.size() == start) return done(false);
   // Split on a proposition that the first remaining cube mentions.
-  const std::size_t v = rest[0].variables().lowest();
-  const auto with = implies_within(c & Cube::literal(v, true), rest, work);
-  if (!with || !*with) return with;
-  return implies_within(c & Cube::literal(v, false), rest, work);
+  const std::size_t v = pool[start].variables().lowest();
+  const std::size_t stop = pool.size();
+  const auto with = implies_in_pool(c & Cube::literal(v, true), nullptr, pool, start, stop, work);
+  if (!with || !*with) return done(with);
+  return done(implies_in_pool(c & Cube::literal(v, false), nullptr, pool, start, stop, work));
+}
+
+}  // namespace
+
+std::optional<bool> implies_within(const Cube& c, std::span<const Cube> dnf, std::uint64_t& work) {
+  thread_local std::vector<Cube> pool;  // as it was after each call: every level removes what it added
+  return implies_in_pool(c, dnf.data(), pool, 0, dnf.size(), work);
 }
 
 bool implies(const Cube& c, std::span<const Cube> dnf) {

@@ -21,6 +21,15 @@ std::vector<bool> transient_states(const BuchiAutomaton& a) {
   return out;
 }
 
+}  // namespace
+
+bool has_transient_states(const BuchiAutomaton& a) {
+  const auto transient = transient_states(a);
+  return std::find(transient.begin(), transient.end(), true) != transient.end();
+}
+
+namespace {
+
 /// The automaton with every state merged into its representative (edges and
 /// acceptance carried over; equivalent states share their acceptance when
 /// the simulation respects it).

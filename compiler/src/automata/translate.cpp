@@ -709,8 +709,9 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
   // which lets them be simulated by more states but keeps a transient state
   // apart from a non-accepting twin (the initial state of G b & F G !a,
   // which G(b xor (G F a & G F b)) becomes, and its loop): once more with
-  // them non-accepting, on the chosen result.
-  if (options.postprocess && result->num_states() > 1) {
+  // them non-accepting, on the chosen result (which, without such states,
+  // is already reduced: the marking changes nothing).
+  if (options.postprocess && result->num_states() > 1 && has_transient_states(*result)) {
     BuchiAutomaton other = reduce(*result, 1500, 1'000'000, false, false);
     if (other.num_states() < result->num_states()) result = std::move(other);
   }

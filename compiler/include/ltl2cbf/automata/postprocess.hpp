@@ -35,6 +35,9 @@ std::vector<std::vector<bool>> reverse_simulation(const BuchiAutomaton& a, std::
 /// `max_work` as for reduce().
 BuchiAutomaton reverse_quotient(const BuchiAutomaton& a, std::uint64_t max_work = 1'000'000);
 
+/// Whether some state lies on no cycle (its acceptance mark is then free).
+bool has_transient_states(const BuchiAutomaton& a);
+
 /// Quotient by direct-simulation equivalence, and removal of edges into
 /// states that a sibling edge's target strictly simulates (Somenzi & Bloem
 /// 2000, §4; sound for direct simulation, Clemente & Mayr 2019), repeated with
