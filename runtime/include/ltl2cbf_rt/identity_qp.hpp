@@ -331,17 +331,23 @@ class IdentityQp {
       out((c - m) / 2) = (c - m) % 2 == 0 ? 1.0 : -1.0;
     }
   }
-  // d₁ = Q₁ᵀ n_p and z = n_p − Q₁ d₁, with one re-orthogonalisation (CGS2,
-  // Giraud et al. 2005) so that z stays orthogonal to Q₁ to rounding.
+  // d₁ = Q₁ᵀ n_p and z = n_p − Q₁ d₁ by classical Gram–Schmidt, repeated once
+  // (CGS2, Giraud et al. 2005) unless the first pass kept ‖z‖ ≥ ‖n_p‖/√2:
+  // then z is already orthogonal to Q₁ to rounding (Kahan's criterion, "twice
+  // is enough": Parlett, The Symmetric Eigenvalue Problem, §6.9). n_p is a
+  // unit vector (or zero).
   void project(const Eigen::Ref<const RowMatrix>& A, int p) {
     normal(A, p, z_);
-    for (int pass = 0; pass < 2; ++pass)
+    if (q_ == 0) return;
+    for (int pass = 0; pass < 2; ++pass) {
       for (int j = 0; j < q_; ++j) {
         const double* q = J_.col(j).data();
         const double c = dot(q, z_.data(), n_);
         d_(j) = pass == 0 ? c : d_(j) + c;
         for (int i = 0; i < n_; ++i) z_(i) -= c * q[i];
       }
+      if (pass == 0 && dot(z_.data(), z_.data(), n_) >= 0.5) return;
+    }
   }
   double normal_dot(const Eigen::Ref<const RowMatrix>& A, int c, const Vector& v) const {
     const int m = static_cast<int>(A.rows());
