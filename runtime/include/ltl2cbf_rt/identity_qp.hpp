@@ -168,7 +168,7 @@ class IdentityQp {
           remove(drop);
           continue;
         }
-        for (int i = 0; i < n_; ++i) u_(i) += t * z_(i);
+        axpy(t, z_.data(), u_.data(), n_);
         u_scale_ = -1;
         if (t2 <= t1) {
           if (!add(p, lambda_p)) return QpStatus::kInfeasible;
@@ -205,6 +205,14 @@ class IdentityQp {
     }
     for (; i < n; ++i) s0 += x[i] * y[i];
     return (s0 + s2) + (s1 + s3);
+  }
+  // y += a·x and out = x·a on distinct arrays (restrict lets the compiler use
+  // vector operations without an overlap check).
+  static void axpy(double a, const double* __restrict x, double* __restrict y, int n) {
+    for (int i = 0; i < n; ++i) y[i] += a * x[i];
+  }
+  static void scaled(const double* __restrict x, double a, double* __restrict out, int n) {
+    for (int i = 0; i < n; ++i) out[i] = x[i] * a;
   }
   // x·0 is 0 for a finite x and NaN for ±inf or NaN, and a sum of zeros never overflows.
   static bool all_finite(const double* x, int n) {
@@ -324,8 +332,7 @@ class IdentityQp {
     const int m = static_cast<int>(A.rows());
     if (c < m) {
       const double* row = A.row(c).data();
-      const double scale = p_scale_;
-      for (int i = 0; i < n_; ++i) out(i) = row[i] * scale;
+      scaled(row, p_scale_, out.data(), n_);
     } else {
       for (int i = 0; i < n_; ++i) out(i) = 0.0;
       out((c - m) / 2) = (c - m) % 2 == 0 ? 1.0 : -1.0;
@@ -344,7 +351,7 @@ class IdentityQp {
         const double* q = J_.col(j).data();
         const double c = dot(q, z_.data(), n_);
         d_(j) = pass == 0 ? c : d_(j) + c;
-        for (int i = 0; i < n_; ++i) z_(i) -= c * q[i];
+        axpy(-c, q, z_.data(), n_);
       }
       if (pass == 0 && dot(z_.data(), z_.data(), n_) >= 0.5) return;
     }
