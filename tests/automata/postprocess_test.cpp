@@ -2,6 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
+#include "ltl2cbf/automata/translate.hpp"
+#include "ltl2cbf/ltl/evaluate.hpp"
+#include "ltl2cbf/ltl/parse.hpp"
+#include "random_formula.hpp"
+
 namespace ltl2cbf::automata {
 namespace {
 
@@ -102,6 +109,88 @@ TEST(Postprocess, TransientStatesMarkedNonAcceptingMergeWithTheirTwin) {
     EXPECT_FALSE(accepts(*r, {{1}, {3}}));      // a from some point
     EXPECT_FALSE(accepts(*r, {{0}, {1}}));      // no b first
   }
+}
+
+// The automaton of `text` with the given reductions (over p0, p1, ...).
+BuchiAutomaton automaton_of(ltl::FormulaFactory& m, const std::string& text, const std::vector<std::string>& props,
+                            const TranslateOptions& options) {
+  SourceBuffer src("f", text);
+  Diagnostics d;
+  const auto parsed = ltl::parse_formula(m, src, d);
+  EXPECT_TRUE(parsed) << text;
+  auto a = translate(m, parsed.formula, props, d, options);
+  EXPECT_TRUE(a.has_value()) << text;
+  return a ? *a : empty_automaton(props);
+}
+
+TranslateOptions without_merging() {
+  TranslateOptions o;
+  o.merge_states = false;
+  return o;
+}
+
+TranslateOptions unreduced() {
+  TranslateOptions o;
+  o.postprocess = false;
+  o.minimize_obligations = false;
+  o.containment = false;
+  o.merge_states = false;
+  return o;
+}
+
+TEST(LanguagesDisjoint, ProductHasNoCycleAcceptingForBoth) {
+  ltl::FormulaFactory m;
+  const auto props = testing::prop_names(2);
+  const auto always = automaton_of(m, "G p0", props, unreduced());
+  const auto eventually_not = automaton_of(m, "F !p0", props, unreduced());
+  const auto infinitely_p1 = automaton_of(m, "G F p1", props, unreduced());
+  const auto finitely_p1 = automaton_of(m, "F G !p1", props, unreduced());
+  std::uint64_t work = 1'000'000;
+  EXPECT_EQ(languages_disjoint(always, eventually_not, work), std::optional<bool>(true));
+  EXPECT_EQ(languages_disjoint(always, infinitely_p1, work), std::optional<bool>(false));  // G p0 & G F p1
+  // Both sides have accepting cycles, on different letters, in one product graph.
+  EXPECT_EQ(languages_disjoint(infinitely_p1, finitely_p1, work), std::optional<bool>(true));
+  std::uint64_t none = 1;
+  EXPECT_EQ(languages_disjoint(infinitely_p1, finitely_p1, none), std::nullopt);  // the budget ran out
+  EXPECT_EQ(none, 0u);
+}
+
+TEST(MergeStates, PostponedBranchingKeepsTheLanguage) {
+  // G F !b | F !a: the initial state chooses between the G F part and waiting
+  // for !a; merged into the waiting state (the G F part can start later) and
+  // reduced, 3 states (Spot's ltl2tgba -B: 4).
+  ltl::FormulaFactory m;
+  const std::vector<std::string> props{"a", "b"};
+  const std::string text = "G F !b | F !a";
+  const auto a = automaton_of(m, text, props, without_merging());
+  const auto negation = automaton_of(m, "!(" + text + ")", props, unreduced());
+  const BuchiAutomaton merged = reduce(merge_states(a, negation));
+  EXPECT_EQ(a.num_states(), 5u);
+  EXPECT_EQ(merged.num_states(), 3u);
+  EXPECT_EQ(automaton_of(m, text, props, {}).num_states(), 3u);  // the translator's default does it
+  SourceBuffer src("f", text);
+  Diagnostics d;
+  const auto f = ltl::parse_formula(m, src, d).formula;
+  std::mt19937_64 rng(5);
+  for (int i = 0; i < 2000; ++i) {
+    const auto w = testing::random_word(rng, 2);
+    ASSERT_EQ(accepts(merged, w), ltl::evaluate(f, w, props));
+  }
+}
+
+TEST(MergeStates, RefusesMergesThatAddWords) {
+  // F p0: merging the waiting state into the accepting sink (or the other
+  // way) would accept G !p0, which the negation's automaton accepts too.
+  ltl::FormulaFactory m;
+  const auto props = testing::prop_names(1);
+  const auto a = automaton_of(m, "F p0", props, {});
+  const auto negation = automaton_of(m, "G !p0", props, unreduced());
+  EXPECT_EQ(a.num_states(), 2u);
+  EXPECT_EQ(merge_states(a, negation).num_states(), 2u);
+  // With no work allowed, nothing is merged either.
+  const auto b = automaton_of(m, "G F !p1 | F !p0", testing::prop_names(2), without_merging());
+  const auto negation_b = automaton_of(m, "!(G F !p1 | F !p0)", testing::prop_names(2), unreduced());
+  EXPECT_EQ(merge_states(b, negation_b, 0).num_states(), b.num_states());
 }
 
 }  // namespace

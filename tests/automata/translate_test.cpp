@@ -65,31 +65,35 @@ TEST(TranslateOracle, EveryPatternFormula) {
 }
 
 TEST(TranslateOracle, FiveThousandRandomFormulasPerConfiguration) {
-  // Seven configurations, so that each stage is checked on its own: the
+  // Eight configurations, so that each stage is checked on its own: the
   // default pipeline, no formula rewriting, no reduction at all, the
-  // obligation minimisation alone and the containment rewriting alone on the
-  // unreduced automaton, both simulations without those two, and direct
-  // simulation alone.
+  // obligation minimisation alone, the containment rewriting alone and the
+  // state merging alone on the unreduced automaton, both simulations without
+  // those three, and direct simulation alone.
   TranslateOptions plain;
   plain.simplify_formula = false;
   TranslateOptions unreduced;
   unreduced.postprocess = false;
   unreduced.minimize_obligations = false;
   unreduced.containment = false;
+  unreduced.merge_states = false;
   TranslateOptions obligations_only = unreduced;
   obligations_only.minimize_obligations = true;
   TranslateOptions containment_only = unreduced;
   containment_only.containment = true;
+  TranslateOptions merge_only = unreduced;
+  merge_only.merge_states = true;
   TranslateOptions simulation_only;
   simulation_only.minimize_obligations = false;
   simulation_only.containment = false;
+  simulation_only.merge_states = false;
   TranslateOptions direct_only = simulation_only;
   direct_only.reverse_simulation = false;
-  const TranslateOptions configs[] = {TranslateOptions{}, plain,           unreduced,  obligations_only,
-                                      containment_only,   simulation_only, direct_only};
+  const TranslateOptions configs[] = {TranslateOptions{}, plain,      unreduced,       obligations_only,
+                                      containment_only,   merge_only, simulation_only, direct_only};
   const auto props = testing::prop_names(4);
   int failures = 0;
-  for (int c = 0; c < 7; ++c) {
+  for (int c = 0; c < 8; ++c) {
     std::mt19937_64 rng(1000 + static_cast<unsigned>(c));
     for (int i = 0; i < 5000 && failures < 5; ++i) {
       ltl::FormulaFactory m;

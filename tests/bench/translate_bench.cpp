@@ -60,12 +60,13 @@ BENCHMARK(BM_AllPatterns)->Unit(benchmark::kMillisecond);
 int main(int argc, char** argv) {
   // BM_Translate: the default pipeline; BM_TranslateDirectOnly: rewriting and
   // direct simulation only, without reverse simulation, the obligation
-  // minimisation (wdba.hpp) and the containment rewriting (containment.hpp),
-  // to measure what they cost.
+  // minimisation (wdba.hpp), the containment rewriting (containment.hpp) and
+  // the state merging (merge_states), to measure what they cost.
   automata::TranslateOptions no_obligations;
   no_obligations.minimize_obligations = false;
   no_obligations.containment = false;
   no_obligations.reverse_simulation = false;
+  no_obligations.merge_states = false;
   for (const Pattern& p : load()) {
     benchmark::RegisterBenchmark(("BM_Translate/" + p.id).c_str(),
                                  [text = p.formula](benchmark::State& s) { translate_one(s, text, {}); })

@@ -13,7 +13,7 @@ base=$(count -f a)
 out=$(mktemp)
 /usr/bin/python3 -c 'import csv, sys; [print(r["formula"]) for r in csv.DictReader(open(sys.argv[1]))]' \
   tests/data/ltl_patterns.csv | while IFS= read -r f; do
-  echo "$(count -f "$f") $(count -f "$f" --without wdba --without containment --without reverse)"
+  echo "$(count -f "$f") $(count -f "$f" --without wdba --without containment --without reverse --without merge)"
 done > "$out"
 /usr/bin/python3 - "$out" "$base" <<'PY'
 import statistics, sys

@@ -2,7 +2,8 @@
 # Median, mean and maximum per-formula translation time (µs, parse included)
 # over the 146 pattern formulas, from one run of translate_bench (the default
 # pipeline and, interleaved, the pipeline with direct simulation only: no
-# reverse simulation, obligation minimisation or containment rewriting), next
+# reverse simulation, obligation minimisation, containment rewriting or state
+# merging), next
 # to the CSV's Spot and ltl2ba medians.
 # Each formula's time is the median of 3 repetitions (the machines are shared).
 # Usage: bash tests/bench/translate_median.sh [build]

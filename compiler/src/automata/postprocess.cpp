@@ -256,4 +256,82 @@ BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states, std::
   return a;
 }
 
+std::optional<bool> languages_disjoint(const BuchiAutomaton& a, const BuchiAutomaton& b, std::uint64_t& work) {
+  const std::size_t nb = b.num_states();
+  if (a.num_states() * nb > (std::size_t{1} << 20)) return std::nullopt;
+  // The reachable product, states numbered as found; labels are not kept
+  // (only the graph and the acceptance of each side matter).
+  std::vector<std::uint32_t> id(a.num_states() * nb, kNone);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  BuchiAutomaton product;
+  const auto state = [&](std::uint32_t x, std::uint32_t y) {
+    std::uint32_t& k = id[x * nb + y];
+    if (k == kNone) {
+      k = static_cast<std::uint32_t>(pairs.size());
+      pairs.emplace_back(x, y);
+      product.edges.emplace_back();
+      product.accepting.push_back(false);
+    }
+    return k;
+  };
+  state(a.initial, b.initial);
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const auto [x, y] = pairs[k];
+    for (const BuchiEdge& e : a.edges[x])
+      for (const BuchiEdge& f : b.edges[y]) {
+        if (work == 0) return std::nullopt;
+        --work;
+        if (!e.label.pos.intersects(f.label.neg) && !e.label.neg.intersects(f.label.pos)) {
+          const std::uint32_t t = state(e.target, f.target);
+          product.edges[k].push_back({t, Cube{}});
+        }
+      }
+  }
+  std::uint32_t count = 0;
+  const auto scc = strongly_connected_components(product, count);
+  std::vector<char> cyclic(count, 0), accepting_a(count, 0), accepting_b(count, 0);
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    for (const BuchiEdge& e : product.edges[k])
+      if (scc[e.target] == scc[k]) cyclic[scc[k]] = 1;
+    if (a.accepting[pairs[k].first]) accepting_a[scc[k]] = 1;
+    if (b.accepting[pairs[k].second]) accepting_b[scc[k]] = 1;
+  }
+  for (std::uint32_t c = 0; c < count; ++c)
+    if (cyclic[c] && accepting_a[c] && accepting_b[c]) return false;
+  return true;
+}
+
+namespace {
+
+/// `a` with state q merged into state r (q ≠ r), pruned.
+BuchiAutomaton merged(const BuchiAutomaton& a, std::uint32_t q, std::uint32_t r) {
+  BuchiAutomaton m = a;
+  for (auto& out : m.edges)
+    for (BuchiEdge& e : out)
+      if (e.target == q) e.target = r;
+  for (const BuchiEdge& e : m.edges[q]) m.edges[r].push_back(e);  // targets already redirected
+  m.edges[q].clear();
+  if (m.accepting[q]) m.accepting[r] = true;
+  if (m.initial == q) m.initial = r;
+  return remove_useless_states(m);
+}
+
+}  // namespace
+
+BuchiAutomaton merge_states(const BuchiAutomaton& a, const BuchiAutomaton& negation, std::uint64_t max_work) {
+  BuchiAutomaton current = a;
+  std::uint64_t work = max_work;
+  for (std::uint32_t q = 0; q < current.num_states() && work > 0; ++q)
+    for (std::uint32_t r = 0; r < current.num_states() && work > 0; ++r) {
+      if (q == r) continue;
+      BuchiAutomaton candidate = merged(current, q, r);
+      if (languages_disjoint(candidate, negation, work).value_or(false)) {
+        current = std::move(candidate);
+        q = 0;  // the states are renumbered: start again (each merge removes one)
+        r = 0;
+      }
+    }
+  return current;
+}
+
 }  // namespace ltl2cbf::automata

@@ -730,6 +730,7 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
           inner.postprocess = false;
           inner.minimize_obligations = false;
           inner.containment = false;
+          inner.merge_states = false;
           Diagnostics ignored;
           const auto negation = translate(factory, factory.not_(formula), propositions, ignored, inner, at);
           exact = negation && wdba_equivalent(*w, *result, *negation).value_or(false);
@@ -746,9 +747,30 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
     if (g != f) {
       TranslateOptions inner = options;
       inner.containment = false;
+      inner.merge_states = false;  // merged below, once, whichever result is kept
       Diagnostics ignored;
       auto other = translate(factory, g, propositions, ignored, inner, at);
       if (other && other->num_states() < result->num_states()) result = std::move(other);
+    }
+  }
+  // Merging costs the negation's construction and a product per pair: on
+  // the patterns and random500, automata of up to three states gain nothing.
+  if (options.merge_states && result->num_states() >= 4 && result->num_states() <= 12) {
+    TranslateOptions inner;  // the negation's first construction, unreduced: exact and cheap
+    inner.postprocess = false;
+    inner.minimize_obligations = false;
+    inner.containment = false;
+    inner.merge_states = false;
+    // A negation far costlier than the formula is not worth a few states:
+    // its construction gets a small budget (milliseconds), and no merging
+    // happens when that runs out.
+    inner.max_states = std::min<std::size_t>(options.max_states, 5000);
+    inner.max_work = std::min<std::uint64_t>(options.max_work, 2'000'000);
+    Diagnostics ignored;
+    if (const auto negation = translate(factory, factory.not_(formula), propositions, ignored, inner, at)) {
+      BuchiAutomaton merged = merge_states(*result, *negation);
+      if (merged.num_states() < result->num_states())
+        result = options.postprocess ? reduce(merged, 1500, 1'000'000, false) : std::move(merged);
     }
   }
   return result;

@@ -52,9 +52,9 @@ Command add_translate(CLI::App& app) {
   cmd->add_option("--without", o->without,
                   "switch a reduction off (repeatable): simplify (formula rewriting), simulation (automaton "
                   "reduction), reverse (reverse-simulation quotients), wdba (obligation minimisation), "
-                  "containment (containment-based rewriting)")
+                  "containment (containment-based rewriting), merge (state merging checked against the negation)")
       ->type_name("REDUCTION")
-      ->check(CLI::IsMember({"simplify", "simulation", "reverse", "wdba", "containment"}));
+      ->check(CLI::IsMember({"simplify", "simulation", "reverse", "wdba", "containment", "merge"}));
   hoa->excludes(dot)->excludes(stats);
   dot->excludes(stats);
   return [o, cmd]() {
@@ -67,6 +67,7 @@ Command add_translate(CLI::App& app) {
       if (r == "reverse") options.reverse_simulation = false;
       if (r == "wdba") options.minimize_obligations = false;
       if (r == "containment") options.containment = false;
+      if (r == "merge") options.merge_states = false;
     }
     std::vector<Input> inputs;
     for (const auto& [kind, value] : o->inputs) {

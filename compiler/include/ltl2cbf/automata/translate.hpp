@@ -32,6 +32,11 @@ struct TranslateOptions {
   /// Also translate the formula rewritten by language-containment checks
   /// (containment.hpp) and keep the smaller automaton.
   bool containment = true;
+  /// Last, on automata of 4 to 12 states: merge_states() (postprocess.hpp)
+  /// against the unreduced automaton of the negation, which merges states
+  /// that no simulation relates when the language stays the same (then
+  /// reduced again with postprocess).
+  bool merge_states = true;
   /// Limit on generalized-automaton states; beyond it translation fails with
   /// an error instead of exhausting time or memory.
   std::size_t max_states = 200000;
