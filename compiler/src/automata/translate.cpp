@@ -715,6 +715,26 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
     BuchiAutomaton other = reduce(*result, 1500, 1'000'000, false, false);
     if (other.num_states() < result->num_states()) result = std::move(other);
   }
+  // The negation's first construction, unreduced (exact, and the cheapest
+  // automaton of it), for the obligation check and the merging: built at most
+  // once, within the limits of the first stage that asks for it.
+  std::optional<BuchiAutomaton> negation;
+  bool negation_built = false;
+  const auto unreduced_negation = [&](std::size_t max_states, std::uint64_t max_work) -> const BuchiAutomaton* {
+    if (!negation_built) {
+      negation_built = true;
+      TranslateOptions inner = options;
+      inner.postprocess = false;
+      inner.minimize_obligations = false;
+      inner.containment = false;
+      inner.merge_states = false;
+      inner.max_states = max_states;
+      inner.max_work = max_work;
+      Diagnostics ignored;
+      negation = translate(factory, factory.not_(formula), propositions, ignored, inner, at);
+    }
+    return negation ? &*negation : nullptr;
+  };
   if (options.minimize_obligations && result->num_states() > 2) {
     if (auto w = minimize_wdba(*result)) {
       BuchiAutomaton trimmed = remove_useless_states(*w);
@@ -723,17 +743,9 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
         // Eisinger & Klaedtke 2007). A syntactic obligation is one; any other
         // formula's result must agree with the automaton and its negation's.
         bool exact = ltl::syntactic_classes(f).obligation;
-        if (!exact) {
-          // Any automaton of the negation serves the check: the unreduced one
-          // of one construction is the cheapest.
-          TranslateOptions inner = options;
-          inner.postprocess = false;
-          inner.minimize_obligations = false;
-          inner.containment = false;
-          inner.merge_states = false;
-          Diagnostics ignored;
-          const auto negation = translate(factory, factory.not_(formula), propositions, ignored, inner, at);
-          exact = negation && wdba_equivalent(*w, *result, *negation).value_or(false);
+        if (!exact) {  // any automaton of the negation serves the check
+          const BuchiAutomaton* n = unreduced_negation(options.max_states, options.max_work);
+          exact = n && wdba_equivalent(*w, *result, *n).value_or(false);
         }
         if (exact) result = std::move(trimmed);
       }
@@ -756,19 +768,13 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
   // Merging costs the negation's construction and a product per pair: on
   // the patterns and random500, automata of up to three states gain nothing.
   if (options.merge_states && result->num_states() >= 4 && result->num_states() <= 12) {
-    TranslateOptions inner;  // the negation's first construction, unreduced: exact and cheap
-    inner.postprocess = false;
-    inner.minimize_obligations = false;
-    inner.containment = false;
-    inner.merge_states = false;
     // A negation far costlier than the formula is not worth a few states:
-    // its construction gets a small budget (milliseconds), and no merging
-    // happens when that runs out.
-    inner.max_states = std::min<std::size_t>(options.max_states, 5000);
-    inner.max_work = std::min<std::uint64_t>(options.max_work, 2'000'000);
-    Diagnostics ignored;
-    if (const auto negation = translate(factory, factory.not_(formula), propositions, ignored, inner, at)) {
-      BuchiAutomaton merged = merge_states(*result, *negation);
+    // unless the obligation check built it already, its construction gets a
+    // small budget (milliseconds), and no merging happens when that runs out.
+    const BuchiAutomaton* n = unreduced_negation(std::min<std::size_t>(options.max_states, 5000),
+                                                 std::min<std::uint64_t>(options.max_work, 2'000'000));
+    if (n) {
+      BuchiAutomaton merged = merge_states(*result, *n);
       if (merged.num_states() < result->num_states())
         result = options.postprocess ? reduce(merged, 1500, 1'000'000, false) : std::move(merged);
     }
