@@ -63,22 +63,30 @@ std::vector<std::uint32_t> strongly_connected_components(const BuchiAutomaton& a
                                                         std::uint32_t& component_count) {
   constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
   const std::size_t n = a.num_states();
-  std::vector<std::uint32_t> index(n, kNone), low(n, 0), component(n, kNone);
-  std::vector<std::uint32_t> stack;
-  std::vector<bool> on_stack(n, false);
+  // Tarjan's algorithm, iterative. index, low and the stack share one
+  // allocation (small automata are reduced many times per translation).
+  std::vector<std::uint32_t> component(n, kNone);
+  std::vector<std::uint32_t> scratch(3 * n);
+  std::uint32_t* const index = scratch.data();
+  std::uint32_t* const low = index + n;
+  std::uint32_t* const stack_base = low + n;
+  std::fill(index, low, kNone);
+  std::size_t stack_size = 0;
+  // A state is on the stack while it has an index and no component yet.
+  auto on_stack = [&](std::uint32_t t) { return component[t] == kNone; };
   struct Frame {
     std::uint32_t state;
     std::size_t next_edge;
   };
   std::vector<Frame> call;
+  call.reserve(std::min<std::size_t>(n, 64));
   std::uint32_t counter = 0;
   component_count = 0;
   for (std::uint32_t root = 0; root < n; ++root) {
     if (index[root] != kNone) continue;
     call.push_back({root, 0});
     index[root] = low[root] = counter++;
-    stack.push_back(root);
-    on_stack[root] = true;
+    stack_base[stack_size++] = root;
     while (!call.empty()) {
       Frame& f = call.back();
       const auto& out = a.edges[f.state];
@@ -86,10 +94,9 @@ std::vector<std::uint32_t> strongly_connected_components(const BuchiAutomaton& a
         const std::uint32_t t = out[f.next_edge++].target;
         if (index[t] == kNone) {
           index[t] = low[t] = counter++;
-          stack.push_back(t);
-          on_stack[t] = true;
+          stack_base[stack_size++] = t;
           call.push_back({t, 0});
-        } else if (on_stack[t]) {
+        } else if (on_stack(t)) {
           low[f.state] = std::min(low[f.state], index[t]);
         }
         continue;
@@ -100,9 +107,7 @@ std::vector<std::uint32_t> strongly_connected_components(const BuchiAutomaton& a
       if (low[s] == index[s]) {
         std::uint32_t t;
         do {
-          t = stack.back();
-          stack.pop_back();
-          on_stack[t] = false;
+          t = stack_base[--stack_size];
           component[t] = component_count;
         } while (t != s);
         ++component_count;

@@ -66,21 +66,28 @@ BuchiAutomaton remove_useless_states(const BuchiAutomaton& a) {
   const std::size_t n = a.num_states();
   std::uint32_t count = 0;
   const auto scc = strongly_connected_components(a, count);
-  std::vector<bool> accepting_scc(count, false), has_inner(count, false), has_acc(count, false);
-  std::vector<std::vector<std::uint32_t>> members(count);
+  // Per SCC: whether it has an accepting state and an inner edge (then it
+  // is useful itself), and whether it is useful (it or a successor is).
+  std::vector<char> has_acc(count, 0), has_inner(count, 0), useful(count, 0);
   for (std::uint32_t s = 0; s < n; ++s) {
-    members[scc[s]].push_back(s);
-    if (a.accepting[s]) has_acc[scc[s]] = true;
+    if (a.accepting[s]) has_acc[scc[s]] = 1;
     for (const BuchiEdge& e : a.edges[s])
-      if (scc[e.target] == scc[s]) has_inner[scc[s]] = true;
+      if (scc[e.target] == scc[s]) has_inner[scc[s]] = 1;
   }
-  // SCC ids are reverse topological: successors have smaller ids.
-  std::vector<bool> useful(count, false);
-  for (std::uint32_t c = 0; c < count; ++c) {
-    useful[c] = has_acc[c] && has_inner[c];
-    for (std::uint32_t s : members[c])
-      for (const BuchiEdge& e : a.edges[s])
-        if (scc[e.target] != c && useful[scc[e.target]]) useful[c] = true;
+  // SCC ids are reverse topological (successors have smaller ids): states
+  // in increasing SCC order see their successors' SCCs decided.
+  std::vector<std::uint32_t> by_scc(n);
+  {
+    std::vector<std::uint32_t> start(count + 1, 0);
+    for (std::uint32_t s = 0; s < n; ++s) ++start[scc[s] + 1];
+    for (std::uint32_t c = 0; c < count; ++c) start[c + 1] += start[c];
+    for (std::uint32_t s = 0; s < n; ++s) by_scc[start[scc[s]]++] = s;
+  }
+  for (std::uint32_t s : by_scc) {
+    const std::uint32_t c = scc[s];
+    if (has_acc[c] && has_inner[c]) useful[c] = 1;
+    for (const BuchiEdge& e : a.edges[s])
+      if (scc[e.target] != c && useful[scc[e.target]]) useful[c] = 1;
   }
   if (!useful[scc[a.initial]]) return empty_automaton(a.propositions);
   // Breadth-first renumbering of the useful states reachable from the initial one.

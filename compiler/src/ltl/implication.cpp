@@ -1,6 +1,7 @@
 #include "ltl2cbf/ltl/implication.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bitset>
 #include <unordered_map>
 #include <unordered_set>
@@ -25,6 +26,38 @@ bool collect_propositions(Formula f, std::vector<Formula>& out, std::unordered_s
   for (Formula c : f->children())
     if (!collect_propositions(c, out, seen)) return false;
   return true;
+}
+
+/// Propositions of a small formula, walked as a tree into a fixed buffer (no
+/// allocation: most implications asked are between small Boolean sides).
+struct SmallSupport {
+  std::array<Formula, kMaxTablePropositions> props{};
+  std::size_t count = 0;
+  std::size_t index(Formula p) const {
+    return static_cast<std::size_t>(std::find(props.begin(), props.begin() + count, p) - props.begin());
+  }
+  bool add(Formula f) {
+    if (f->op() == Op::Ap) {
+      if (index(f) < count) return true;
+      if (count == kMaxTablePropositions) return false;
+      props[count++] = f;
+      return true;
+    }
+    for (Formula c : f->children())
+      if (!add(c)) return false;
+    return true;
+  }
+};
+
+/// Proposition i's truth table: bit v is bit i of v.
+const TruthTable& proposition_table(std::size_t i) {
+  static const auto tables = [] {
+    std::array<TruthTable, kMaxTablePropositions> t;
+    for (std::size_t p = 0; p < kMaxTablePropositions; ++p)
+      for (std::size_t v = 0; v < t[p].size(); ++v) t[p][v] = (v >> p) & 1u;
+    return t;
+  }();
+  return tables[i];
 }
 
 /// A Boolean formula's truth table over `propositions` (bit v: its value when
@@ -63,7 +96,38 @@ TruthTable truth_table(Formula f, const std::vector<Formula>& propositions,
   return t;
 }
 
+/// The same table for a small formula, walked as a tree without memo.
+TruthTable small_truth_table(Formula f, const SmallSupport& support, const TruthTable& all) {
+  auto kid = [&](std::size_t i) { return small_truth_table(f->child(i), support, all); };
+  TruthTable t;
+  switch (f->op()) {
+    case Op::True: return all;
+    case Op::False: return t;
+    case Op::Ap: return proposition_table(support.index(f)) & all;
+    case Op::Not: return all & ~kid(0);
+    case Op::And:
+      t = all;
+      for (std::size_t i = 0; i < f->size(); ++i) t &= kid(i);
+      return t;
+    case Op::Or:
+      for (std::size_t i = 0; i < f->size(); ++i) t |= kid(i);
+      return t;
+    case Op::Xor: return kid(0) ^ kid(1);
+    case Op::Equiv: return all & ~(kid(0) ^ kid(1));
+    case Op::Implies: return all & (~kid(0) | kid(1));
+    default: return t;  // not Boolean: excluded by the caller
+  }
+}
+
+/// Formulas of at most this many tree nodes (both sides together) take the
+/// allocation-free path; larger ones are walked as DAGs.
+constexpr std::size_t kSmallTreeSize = 64;
+
 }  // namespace
+
+std::size_t SyntacticImplication::PairHash::operator()(const std::pair<Formula, Formula>& p) const {
+  return (std::size_t{p.first->id()} << 32) ^ p.second->id() ^ (std::size_t{p.second->id()} * 0x9e3779b97f4a7c15ull);
+}
 
 bool SyntacticImplication::operator()(Formula a, Formula b) {
   if (a == b || a->op() == Op::False || b->op() == Op::True) return true;
@@ -77,6 +141,13 @@ bool SyntacticImplication::operator()(Formula a, Formula b) {
 bool SyntacticImplication::compute(Formula a, Formula b) {
   auto& implies = *this;
   if (a->is_boolean() && b->is_boolean()) {
+    if (a->tree_size() + b->tree_size() <= kSmallTreeSize) {
+      SmallSupport support;
+      if (!support.add(a) || !support.add(b)) return false;
+      TruthTable all;
+      for (std::size_t v = 0; v < (std::size_t{1} << support.count); ++v) all.set(v);
+      return (small_truth_table(a, support, all) & ~small_truth_table(b, support, all)).none();
+    }
     std::vector<Formula> propositions;
     std::unordered_set<Formula> seen;
     if (!collect_propositions(a, propositions, seen) || !collect_propositions(b, propositions, seen)) return false;

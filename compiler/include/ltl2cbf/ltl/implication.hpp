@@ -4,7 +4,7 @@
 #pragma once
 
 #include <functional>
-#include <map>
+#include <unordered_map>
 #include <utility>
 
 #include "ltl2cbf/ltl/formula.hpp"
@@ -25,7 +25,10 @@ class SyntacticImplication {
  private:
   bool compute(Formula a, Formula b);
   static constexpr std::size_t kMaxSteps = 200000;
-  std::map<std::pair<Formula, Formula>, bool> memo_;
+  struct PairHash {
+    std::size_t operator()(const std::pair<Formula, Formula>& p) const;
+  };
+  std::unordered_map<std::pair<Formula, Formula>, bool, PairHash> memo_;
   std::size_t steps_ = 0;  ///< structural steps taken (past kMaxSteps nothing more is shown)
 };
 

@@ -23,6 +23,19 @@ class Bits {
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
 
   Bits() = default;
+  // Copies test for spilled words inline: nearly every set fits in w0_, and
+  // the vector's out-of-line copy was a measurable part of the translator.
+  Bits(const Bits& o) : w0_(o.w0_) {
+    if (!o.rest_.empty()) rest_ = o.rest_;
+  }
+  Bits(Bits&&) noexcept = default;
+  Bits& operator=(const Bits& o) {
+    w0_ = o.w0_;
+    if (!o.rest_.empty() || !rest_.empty()) rest_ = o.rest_;
+    return *this;
+  }
+  Bits& operator=(Bits&&) noexcept = default;
+  ~Bits() = default;
   /// The set whose members are the set bits of `word` (indices 0–63);
   /// implicit, as std::bitset's constructor from an integer.
   Bits(std::uint64_t word) : w0_(word) {}  // NOLINT(google-explicit-constructor)
