@@ -62,7 +62,9 @@ BuchiAutomaton quotient(const BuchiAutomaton& a, const std::vector<std::uint32_t
 
 }  // namespace
 
-BuchiAutomaton remove_useless_states(const BuchiAutomaton& a) {
+BuchiAutomaton remove_useless_states(const BuchiAutomaton& a) { return remove_useless_states(BuchiAutomaton(a)); }
+
+BuchiAutomaton remove_useless_states(BuchiAutomaton&& a) {
   const std::size_t n = a.num_states();
   std::uint32_t count = 0;
   const auto scc = strongly_connected_components(a, count);
@@ -89,7 +91,7 @@ BuchiAutomaton remove_useless_states(const BuchiAutomaton& a) {
     for (const BuchiEdge& e : a.edges[s])
       if (scc[e.target] != c && useful[scc[e.target]]) useful[c] = 1;
   }
-  if (!useful[scc[a.initial]]) return empty_automaton(a.propositions);
+  if (!useful[scc[a.initial]]) return empty_automaton(std::move(a.propositions));
   // Breadth-first renumbering of the useful states reachable from the initial one.
   std::vector<std::uint32_t> new_id(n, kNone);
   std::vector<std::uint32_t> order{a.initial};
@@ -101,14 +103,15 @@ BuchiAutomaton remove_useless_states(const BuchiAutomaton& a) {
         order.push_back(e.target);
       }
   BuchiAutomaton b;
-  b.propositions = a.propositions;
+  b.propositions = std::move(a.propositions);
   b.initial = 0;
   b.accepting.resize(order.size());
   b.edges.resize(order.size());
   for (std::size_t i = 0; i < order.size(); ++i) {
     b.accepting[i] = a.accepting[order[i]];
-    for (const BuchiEdge& e : a.edges[order[i]])
-      if (new_id[e.target] != kNone) b.edges[i].push_back({new_id[e.target], e.label});
+    auto& out = b.edges[i] = std::move(a.edges[order[i]]);
+    std::erase_if(out, [&](const BuchiEdge& e) { return new_id[e.target] == kNone; });
+    for (BuchiEdge& e : out) e.target = new_id[e.target];
   }
   return b;
 }
@@ -247,7 +250,7 @@ BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states, std::
       }
       out = std::move(kept);
     }
-    b = remove_useless_states(b);
+    b = remove_useless_states(std::move(b));
     if (reverse && b.num_states() > 1) b = remove_useless_states(quotient(b, representatives(reverse_simulation(b, work))));
     const bool same = b.num_states() == a.num_states() && b.num_edges() == a.num_edges();
     std::size_t edges_a = 0, edges_b = 0;
@@ -320,7 +323,7 @@ BuchiAutomaton merged(const BuchiAutomaton& a, std::uint32_t q, std::uint32_t r)
   m.edges[q].clear();
   if (m.accepting[q]) m.accepting[r] = true;
   if (m.initial == q) m.initial = r;
-  return remove_useless_states(m);
+  return remove_useless_states(std::move(m));
 }
 
 }  // namespace

@@ -11,6 +11,8 @@ namespace ltl2cbf::automata {
 /// (SCC pruning), and renumbers the rest in breadth-first order from the
 /// initial state. If nothing is accepted, returns empty_automaton().
 BuchiAutomaton remove_useless_states(const BuchiAutomaton& a);
+/// The same, reusing a temporary's edge lists (no copy of the kept edges).
+BuchiAutomaton remove_useless_states(BuchiAutomaton&& a);
 
 /// Direct simulation (Dill, Hu & Wong-Toi 1991; Etessami & Holzmann 2000):
 /// sim[p][q] when q directly simulates p. Labels are cubes, so the step
