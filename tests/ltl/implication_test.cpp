@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <random>
 
 #include "ltl2cbf/ltl/evaluate.hpp"
@@ -70,6 +71,50 @@ TEST(SyntacticImplication, XorChainsAreWalkedAsDags) {
   EXPECT_FALSE(implies(nnf, to_nnf(m, m.not_(chain))));  // over 8 propositions: not shown
   EXPECT_TRUE(implies(to_nnf(m, small), to_nnf(m, m.xor_(m.ap("p1"), m.ap("p2")))));  // p0 ^ p1 ^ p2 ^ p0 = p1 ^ p2
   EXPECT_EQ(simplify(m, chain)->op(), Op::Or);
+}
+
+// Boolean sides are decided exactly by truth tables up to eight propositions
+// (one word up to six, small trees walked without memo; larger ones over the
+// DAG): against every valuation.
+TEST(SyntacticImplication, BooleanSidesDecidedExactly) {
+  std::mt19937_64 rng(1618);
+  std::uniform_int_distribution<int> props_of(1, 8);
+  int holds = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const int n = props_of(rng);
+    const auto names = testing::prop_names(n);
+    FormulaFactory m;
+    // Random Boolean formulas: literals joined by and, or, xor, <->, ->.
+    std::function<Formula(int)> random_boolean = [&](int size) -> Formula {
+      if (size <= 1) {
+        const Formula p = m.ap(names[rng() % names.size()]);
+        return rng() % 2 ? p : m.not_(p);
+      }
+      const int left = 1 + static_cast<int>(rng() % static_cast<unsigned>(size - 1));
+      const Formula x = random_boolean(left), y = random_boolean(size - left);
+      switch (rng() % 5) {
+        case 0: return m.and_(x, y);
+        case 1: return m.or_(x, y);
+        case 2: return m.xor_(x, y);
+        case 3: return m.equiv(x, y);
+        default: return m.implies(x, y);
+      }
+    };
+    const Formula a = to_nnf(m, random_boolean(1 + static_cast<int>(rng() % 40)));
+    // b often a weakening of a, so that implications that hold are common.
+    Formula b = to_nnf(m, random_boolean(1 + static_cast<int>(rng() % 40)));
+    if (rng() % 2) b = to_nnf(m, m.or_(a, b));
+    if (!a->is_boolean() || !b->is_boolean()) continue;
+    bool truth = true;
+    for (std::uint64_t v = 0; v < (std::uint64_t{1} << n) && truth; ++v) {
+      const LassoWord w{{}, {Bits(v)}};
+      truth = !evaluate(a, w, names) || evaluate(b, w, names);
+    }
+    holds += truth;
+    SyntacticImplication implies;
+    ASSERT_EQ(implies(a, b), truth) << n << " propositions: " << to_string(a) << "  =>  " << to_string(b);
+  }
+  EXPECT_GT(holds, 1000);
 }
 
 TEST(RewriteByImplication, EachRule) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <bitset>
+#include <cstdint>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -30,8 +31,10 @@ bool collect_propositions(Formula f, std::vector<Formula>& out, std::unordered_s
 
 /// Propositions of a small formula, walked as a tree into a fixed buffer (no
 /// allocation: most implications asked are between small Boolean sides).
+/// At most six, so that a truth table is one 64-bit word.
 struct SmallSupport {
-  std::array<Formula, kMaxTablePropositions> props{};
+  static constexpr std::size_t kMax = 6;
+  std::array<Formula, kMax> props{};
   std::size_t count = 0;
   std::size_t index(Formula p) const {
     return static_cast<std::size_t>(std::find(props.begin(), props.begin() + count, p) - props.begin());
@@ -39,7 +42,7 @@ struct SmallSupport {
   bool add(Formula f) {
     if (f->op() == Op::Ap) {
       if (index(f) < count) return true;
-      if (count == kMaxTablePropositions) return false;
+      if (count == kMax) return false;
       props[count++] = f;
       return true;
     }
@@ -48,17 +51,6 @@ struct SmallSupport {
     return true;
   }
 };
-
-/// Proposition i's truth table: bit v is bit i of v.
-const TruthTable& proposition_table(std::size_t i) {
-  static const auto tables = [] {
-    std::array<TruthTable, kMaxTablePropositions> t;
-    for (std::size_t p = 0; p < kMaxTablePropositions; ++p)
-      for (std::size_t v = 0; v < t[p].size(); ++v) t[p][v] = (v >> p) & 1u;
-    return t;
-  }();
-  return tables[i];
-}
 
 /// A Boolean formula's truth table over `propositions` (bit v: its value when
 /// proposition i is bit i of v), node by node over the DAG.
@@ -96,26 +88,32 @@ TruthTable truth_table(Formula f, const std::vector<Formula>& propositions,
   return t;
 }
 
-/// The same table for a small formula, walked as a tree without memo.
-TruthTable small_truth_table(Formula f, const SmallSupport& support, const TruthTable& all) {
-  auto kid = [&](std::size_t i) { return small_truth_table(f->child(i), support, all); };
-  TruthTable t;
+/// The same table for a small formula over at most six propositions, walked
+/// as a tree without memo: bit v of the word is the value at valuation v
+/// (rows beyond 2^count repeat the first ones and are never read apart).
+std::uint64_t small_truth_table(Formula f, const SmallSupport& support) {
+  // Proposition i's column: bit v set when bit i of v is.
+  static constexpr std::uint64_t kColumns[SmallSupport::kMax] = {
+      0xAAAAAAAAAAAAAAAAull, 0xCCCCCCCCCCCCCCCCull, 0xF0F0F0F0F0F0F0F0ull,
+      0xFF00FF00FF00FF00ull, 0xFFFF0000FFFF0000ull, 0xFFFFFFFF00000000ull};
+  auto kid = [&](std::size_t i) { return small_truth_table(f->child(i), support); };
+  std::uint64_t t = 0;
   switch (f->op()) {
-    case Op::True: return all;
-    case Op::False: return t;
-    case Op::Ap: return proposition_table(support.index(f)) & all;
-    case Op::Not: return all & ~kid(0);
+    case Op::True: return ~std::uint64_t{0};
+    case Op::False: return 0;
+    case Op::Ap: return kColumns[support.index(f)];
+    case Op::Not: return ~kid(0);
     case Op::And:
-      t = all;
+      t = ~std::uint64_t{0};
       for (std::size_t i = 0; i < f->size(); ++i) t &= kid(i);
       return t;
     case Op::Or:
       for (std::size_t i = 0; i < f->size(); ++i) t |= kid(i);
       return t;
     case Op::Xor: return kid(0) ^ kid(1);
-    case Op::Equiv: return all & ~(kid(0) ^ kid(1));
-    case Op::Implies: return all & (~kid(0) | kid(1));
-    default: return t;  // not Boolean: excluded by the caller
+    case Op::Equiv: return ~(kid(0) ^ kid(1));
+    case Op::Implies: return ~kid(0) | kid(1);
+    default: return 0;  // not Boolean: excluded by the caller
   }
 }
 
@@ -143,10 +141,11 @@ bool SyntacticImplication::compute(Formula a, Formula b) {
   if (a->is_boolean() && b->is_boolean()) {
     if (a->tree_size() + b->tree_size() <= kSmallTreeSize) {
       SmallSupport support;
-      if (!support.add(a) || !support.add(b)) return false;
-      TruthTable all;
-      for (std::size_t v = 0; v < (std::size_t{1} << support.count); ++v) all.set(v);
-      return (small_truth_table(a, support, all) & ~small_truth_table(b, support, all)).none();
+      if (support.add(a) && support.add(b)) {
+        // Rows beyond 2^count are copies of the first ones (columns are
+        // periodic), so the whole word can be tested.
+        return (small_truth_table(a, support) & ~small_truth_table(b, support)) == 0;
+      }
     }
     std::vector<Formula> propositions;
     std::unordered_set<Formula> seen;
