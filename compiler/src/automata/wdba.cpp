@@ -83,6 +83,13 @@ class PairNumbering {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_;
 };
 
+/// The members of a set of states, in increasing order.
+std::vector<std::uint32_t> states_of(const Bits& set) {
+  std::vector<std::uint32_t> out;
+  set.for_each([&](std::size_t q) { out.push_back(static_cast<std::uint32_t>(q)); });
+  return out;
+}
+
 /// The target of deterministic, complete `w` from `s` on `letter`.
 std::uint32_t successor(const BuchiAutomaton& w, std::uint32_t s, const Letter& letter) {
   for (const BuchiEdge& e : w.edges[s])
@@ -177,25 +184,24 @@ std::optional<BuchiAutomaton> minimize_wdba(const BuchiAutomaton& a, const WdbaL
   const std::vector<Letter> letters = letters_over(vars);
   const std::size_t nl = letters.size();
 
-  // Powerset construction; the empty set is the rejecting sink.
-  std::vector<std::vector<std::uint32_t>> sets{{a.initial}};
-  std::map<std::vector<std::uint32_t>, std::uint32_t> index{{sets[0], 0}};
+  // Powerset construction; the empty set is the rejecting sink. Subsets as
+  // bit sets (one word for automata of up to 64 states), hashed.
+  std::vector<Bits> sets{Bits::single(a.initial)};
+  std::unordered_map<Bits, std::uint32_t, BitsHash> index{{sets[0], 0}};
   std::vector<std::uint32_t> next;  // next[s * nl + letter]
-  std::vector<std::uint32_t> succ;
   std::uint64_t work = limits.max_work;
   for (std::size_t s = 0; s < sets.size(); ++s) {
     std::uint64_t cost = 0;
-    for (std::uint32_t q : sets[s]) cost += a.edges[q].size() + 1;
+    sets[s].for_each([&](std::size_t q) { cost += a.edges[q].size() + 1; });
     cost *= nl;
     if (cost > work) return std::nullopt;
     work -= cost;
     for (std::size_t l = 0; l < nl; ++l) {
-      succ.clear();
-      for (std::uint32_t q : sets[s])
+      Bits succ;
+      sets[s].for_each([&](std::size_t q) {
         for (const BuchiEdge& e : a.edges[q])
-          if (e.label.contains(letters[l])) succ.push_back(e.target);
-      std::sort(succ.begin(), succ.end());
-      succ.erase(std::unique(succ.begin(), succ.end()), succ.end());
+          if (e.label.contains(letters[l])) succ.set(e.target);
+      });
       const auto it = index.find(succ);
       if (it != index.end()) {
         next.push_back(it->second);
@@ -204,7 +210,7 @@ std::optional<BuchiAutomaton> minimize_wdba(const BuchiAutomaton& a, const WdbaL
       if (sets.size() >= limits.max_subsets) return std::nullopt;
       next.push_back(static_cast<std::uint32_t>(sets.size()));
       index.emplace(succ, static_cast<std::uint32_t>(sets.size()));
-      sets.push_back(succ);
+      sets.push_back(std::move(succ));
     }
   }
   const std::size_t n = sets.size();
@@ -229,6 +235,9 @@ std::optional<BuchiAutomaton> minimize_wdba(const BuchiAutomaton& a, const WdbaL
   std::vector<std::vector<std::uint32_t>> members(count);
   LoopScratch scratch;
   std::vector<Letter> self_loop(1);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> parent;  // (state, letter) on the way back to an SCC's root
+  std::vector<std::uint32_t> queue;
+  std::vector<Letter> cycle;
   for (std::uint32_t s = 0; s < n; ++s) members[scc[s]].push_back(s);
   for (std::uint32_t c = 0; c < count; ++c) {
     for (std::uint32_t s : members[c])
@@ -243,9 +252,9 @@ std::optional<BuchiAutomaton> minimize_wdba(const BuchiAutomaton& a, const WdbaL
     }
     // A cycle of the SCC through its first state: breadth-first back to it.
     const std::uint32_t root = members[c][0];
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> parent(n, {~0U, 0});  // (state, letter)
-    std::vector<std::uint32_t> queue{root};
-    std::vector<Letter> cycle;
+    parent.assign(n, {~0U, 0});
+    queue.assign(1, root);
+    cycle.clear();
     for (std::size_t i = 0; i < queue.size() && cycle.empty(); ++i)
       for (std::size_t l = 0; l < nl; ++l) {
         const std::uint32_t t = step(queue[i], l);
@@ -261,7 +270,7 @@ std::optional<BuchiAutomaton> minimize_wdba(const BuchiAutomaton& a, const WdbaL
           queue.push_back(t);
         }
       }
-    const bool accepting = accepts_loop_from(a, sets[root], cycle, scratch);
+    const bool accepting = accepts_loop_from(a, states_of(sets[root]), cycle, scratch);
     // If the result is exact, every cycle of the SCC gets the same verdict
     // from a (a word reaching subset P accepts u^ω iff some state of P does).
     // The self-loops are cheap to try, and they refute most non-obligations
@@ -270,7 +279,7 @@ std::optional<BuchiAutomaton> minimize_wdba(const BuchiAutomaton& a, const WdbaL
       for (std::size_t l = 0; l < nl; ++l)
         if (step(s, l) == s) {
           self_loop[0] = letters[l];
-          if (accepts_loop_from(a, sets[s], self_loop, scratch) != accepting) return std::nullopt;
+          if (accepts_loop_from(a, states_of(sets[s]), self_loop, scratch) != accepting) return std::nullopt;
           break;
         }
     const std::uint32_t m = below[c];
