@@ -685,7 +685,8 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
     const bool try_orders = options.postprocess && order.size() >= 2 && order.size() <= 3;
     do {
       BuchiAutomaton ba = t.degeneralize(propositions, order);
-      BuchiAutomaton reduced = options.postprocess ? reduce(ba, 1500, 1'000'000, false) : remove_useless_states(std::move(ba));
+      BuchiAutomaton reduced =
+          options.postprocess ? reduce(ba, 1500, 1'000'000, false) : remove_useless_states(std::move(ba));
       // Ties go to the plain construction: its automata commit to an order of
       // the eventualities later (more freedom for the plan's lasso search).
       if (!result || reduced.num_states() < result->num_states() ||

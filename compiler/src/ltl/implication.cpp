@@ -52,6 +52,31 @@ struct SmallSupport {
   }
 };
 
+/// One node's truth table from its children's (`kid(i)`), a proposition's
+/// column (`column(p)`) and the table of every row (`all`): shared by the
+/// one-word tables and the wide ones.
+template <class Table, class Column, class Kid>
+Table node_table(Formula f, const Table& all, const Column& column, const Kid& kid) {
+  Table t{};
+  switch (f->op()) {
+    case Op::True: return all;
+    case Op::False: return t;
+    case Op::Ap: return column(f);
+    case Op::Not: return all & ~kid(0);
+    case Op::And:
+      t = all;
+      for (std::size_t i = 0; i < f->size(); ++i) t &= kid(i);
+      return t;
+    case Op::Or:
+      for (std::size_t i = 0; i < f->size(); ++i) t |= kid(i);
+      return t;
+    case Op::Xor: return kid(0) ^ kid(1);
+    case Op::Equiv: return all & ~(kid(0) ^ kid(1));
+    case Op::Implies: return all & (~kid(0) | kid(1));
+    default: return t;  // not Boolean: excluded by the caller
+  }
+}
+
 /// A Boolean formula's truth table over `propositions` (bit v: its value when
 /// proposition i is bit i of v), node by node over the DAG.
 TruthTable truth_table(Formula f, const std::vector<Formula>& propositions,
@@ -60,30 +85,15 @@ TruthTable truth_table(Formula f, const std::vector<Formula>& propositions,
   const std::size_t rows = std::size_t{1} << propositions.size();
   TruthTable all;
   for (std::size_t v = 0; v < rows; ++v) all.set(v);
-  auto kid = [&](std::size_t i) { return truth_table(f->child(i), propositions, memo); };
-  TruthTable t;
-  switch (f->op()) {
-    case Op::True: t = all; break;
-    case Op::False: break;
-    case Op::Ap: {
-      const auto i = static_cast<std::size_t>(std::find(propositions.begin(), propositions.end(), f) -
-                                              propositions.begin());
-      for (std::size_t v = 0; v < rows; ++v) t[v] = (v >> i) & 1u;
-      break;
-    }
-    case Op::Not: t = all & ~kid(0); break;
-    case Op::And:
-      t = all;
-      for (std::size_t i = 0; i < f->size(); ++i) t &= kid(i);
-      break;
-    case Op::Or:
-      for (std::size_t i = 0; i < f->size(); ++i) t |= kid(i);
-      break;
-    case Op::Xor: t = kid(0) ^ kid(1); break;
-    case Op::Equiv: t = all & ~(kid(0) ^ kid(1)); break;
-    case Op::Implies: t = all & (~kid(0) | kid(1)); break;
-    default: break;  // not Boolean: excluded by the caller
-  }
+  const auto column = [&](Formula p) {
+    const auto i = static_cast<std::size_t>(std::find(propositions.begin(), propositions.end(), p) -
+                                            propositions.begin());
+    TruthTable t;
+    for (std::size_t v = 0; v < rows; ++v) t[v] = (v >> i) & 1u;
+    return t;
+  };
+  const TruthTable t =
+      node_table(f, all, column, [&](std::size_t i) { return truth_table(f->child(i), propositions, memo); });
   memo.emplace(f, t);
   return t;
 }
@@ -96,25 +106,9 @@ std::uint64_t small_truth_table(Formula f, const SmallSupport& support) {
   static constexpr std::uint64_t kColumns[SmallSupport::kMax] = {
       0xAAAAAAAAAAAAAAAAull, 0xCCCCCCCCCCCCCCCCull, 0xF0F0F0F0F0F0F0F0ull,
       0xFF00FF00FF00FF00ull, 0xFFFF0000FFFF0000ull, 0xFFFFFFFF00000000ull};
-  auto kid = [&](std::size_t i) { return small_truth_table(f->child(i), support); };
-  std::uint64_t t = 0;
-  switch (f->op()) {
-    case Op::True: return ~std::uint64_t{0};
-    case Op::False: return 0;
-    case Op::Ap: return kColumns[support.index(f)];
-    case Op::Not: return ~kid(0);
-    case Op::And:
-      t = ~std::uint64_t{0};
-      for (std::size_t i = 0; i < f->size(); ++i) t &= kid(i);
-      return t;
-    case Op::Or:
-      for (std::size_t i = 0; i < f->size(); ++i) t |= kid(i);
-      return t;
-    case Op::Xor: return kid(0) ^ kid(1);
-    case Op::Equiv: return ~(kid(0) ^ kid(1));
-    case Op::Implies: return ~kid(0) | kid(1);
-    default: return 0;  // not Boolean: excluded by the caller
-  }
+  return node_table(
+      f, ~std::uint64_t{0}, [&](Formula p) { return kColumns[support.index(p)]; },
+      [&](std::size_t i) { return small_truth_table(f->child(i), support); });
 }
 
 /// Formulas of at most this many tree nodes (both sides together) take the
