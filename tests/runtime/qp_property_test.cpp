@@ -137,42 +137,46 @@ struct Tally {
   int problems = 0, wrong = 0, false_infeasible = 0, false_feasible = 0, other = 0;
 };
 
+// One solve of p by `qp` (set up for p's n), compared with the reference.
+void check_solve(IdentityQp<>& qp, const Problem& p, const std::optional<std::vector<Long>>& ref, bool warm,
+                 Tally& t, const char* what) {
+  ++t.problems;
+  const QpStatus s = qp.solve(p.A, p.b, p.f, p.umax, warm);
+  if (!ref) {
+    if (s == QpStatus::kSolved) {
+      ++t.false_feasible;
+      ADD_FAILURE() << what << ": solved an infeasible problem";
+    } else if (s != QpStatus::kInfeasible) {
+      ++t.other;
+    }
+    return;
+  }
+  if (s == QpStatus::kInfeasible) {
+    ++t.false_infeasible;
+    ADD_FAILURE() << what << ": called a feasible problem infeasible";
+    return;
+  }
+  if (s != QpStatus::kSolved) {
+    ++t.other;
+    ADD_FAILURE() << what << ": status " << static_cast<int>(s);
+    return;
+  }
+  Long err = 0, size = 1;
+  for (int j = 0; j < p.f.size(); ++j) {
+    err = std::max(err, std::fabs(static_cast<Long>(qp.solution()(j)) - (*ref)[j]));
+    size = std::max(size, std::fabs((*ref)[j]));
+  }
+  if (err > 1e-8L * size) {
+    ++t.wrong;
+    ADD_FAILURE() << what << ": error " << static_cast<double>(err) << " (size " << static_cast<double>(size) << ")";
+  }
+}
+
 // Solves p (cold, then warm from the cold solve's active set) and compares.
 void check(const Problem& p, const std::optional<std::vector<Long>>& ref, Tally& t, const char* what) {
   IdentityQp<> qp;
   qp.setup(static_cast<int>(p.f.size()), static_cast<int>(p.A.rows()));
-  for (bool warm : {false, true}) {
-    ++t.problems;
-    const QpStatus s = qp.solve(p.A, p.b, p.f, p.umax, warm);
-    if (!ref) {
-      if (s == QpStatus::kSolved) {
-        ++t.false_feasible;
-        ADD_FAILURE() << what << ": solved an infeasible problem";
-      } else if (s != QpStatus::kInfeasible) {
-        ++t.other;
-      }
-      continue;
-    }
-    if (s == QpStatus::kInfeasible) {
-      ++t.false_infeasible;
-      ADD_FAILURE() << what << ": called a feasible problem infeasible";
-      continue;
-    }
-    if (s != QpStatus::kSolved) {
-      ++t.other;
-      ADD_FAILURE() << what << ": status " << static_cast<int>(s);
-      continue;
-    }
-    Long err = 0, size = 1;
-    for (int j = 0; j < p.f.size(); ++j) {
-      err = std::max(err, std::fabs(static_cast<Long>(qp.solution()(j)) - (*ref)[j]));
-      size = std::max(size, std::fabs((*ref)[j]));
-    }
-    if (err > 1e-8L * size) {
-      ++t.wrong;
-      ADD_FAILURE() << what << ": error " << static_cast<double>(err) << " (size " << static_cast<double>(size) << ")";
-    }
-  }
+  for (bool warm : {false, true}) check_solve(qp, p, ref, warm, t, what);
 }
 
 Problem random_problem(std::mt19937_64& rng, bool infeasible) {
@@ -247,6 +251,21 @@ TEST(QpProperty, RandomProblemsAtEveryRowScale) {
   EXPECT_GT(infeasible, 800);
   std::printf("%d solves: %d feasible and %d infeasible problems, each unscaled and at 1e±6 and 1e±10, cold and warm\n",
               t.problems, feasible, infeasible);
+}
+
+// A control loop keeps one solver and hands it a new problem every step: the
+// row scales kept for one solve must not leak into the next (rows change), nor
+// must the previous active set (tried first when warm) change the answer.
+TEST(QpProperty, OneSolverAcrossChangingProblems) {
+  std::mt19937_64 rng(20261219);
+  IdentityQp<> solvers[3];  // for n = 2, 3, 4
+  for (int n = 2; n <= 4; ++n) solvers[n - 2].setup(n, 9);
+  Tally t;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Problem p = scaled(random_problem(rng, trial % 5 == 4), rng, 10.0);
+    check_solve(solvers[p.f.size() - 2], p, reference(p), trial % 3 != 0, t, "one solver, scaled 1e±10");
+  }
+  EXPECT_EQ(t.wrong + t.false_infeasible + t.false_feasible + t.other, 0);
 }
 
 TEST(QpProperty, TinyAndHugeRows) {

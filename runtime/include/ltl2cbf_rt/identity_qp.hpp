@@ -54,7 +54,9 @@ class IdentityQp {
         (MaxRows != Eigen::Dynamic && max_rows > MaxRows))
       return QpStatus::kInvalidInput;
     n_ = n;
-    scale_.resize(max_rows);
+    scale_.setConstant(max_rows, -1.0);
+    scaled_rows_.resize(max_rows);
+    scaled_count_ = 0;
     row_start_.resize(max_rows > 0 && max_nonzeros > 0 ? max_rows + 1 : 0);
     columns_.resize(max_rows > 0 && max_nonzeros > 0 ? max_nonzeros : 0);
     values_.resize(columns_.size());
@@ -65,6 +67,7 @@ class IdentityQp {
     z_.resize(n);
     r_.resize(n);
     lambda_.resize(n);
+    diagonal_inverse_.resize(n);
     active_.resize(n);
     warm_.resize(n);
     q_ = 0;
@@ -81,14 +84,16 @@ class IdentityQp {
                  const Eigen::Ref<const Eigen::VectorXd>& f, double umax, bool warm_start) {
     if (A.cols() != n_ || f.size() != n_ || b.size() != A.rows()) return QpStatus::kInvalidInput;
     const int m = static_cast<int>(A.rows());
-    if (std::isnan(umax) || !all_finite(f.data(), n_)) return QpStatus::kInvalidInput;
+    if (std::isnan(umax)) return QpStatus::kInvalidInput;
     const bool box = umax > 0 && std::isfinite(umax);
     const int total = m + (box ? 2 * n_ : 0);
     // Rows and their bounds are checked and scaled as the scans meet them
     // (every row is met before kSolved is returned: a non-finite b_i makes
     // its slack non-finite); 1/‖a‖ waits until a row is found violated.
+    // Only the rows whose scale the last solve computed are reset.
+    for (int k = 0; k < scaled_count_; ++k) scale_(scaled_rows_(k)) = -1.0;
+    scaled_count_ = 0;
     stored_rows_ = m <= scale_.size() ? m : 0;
-    for (int i = 0; i < stored_rows_; ++i) scale_(i) = -1.0;
     invalid_ = false;
     index_rows(A);
     // Keep the previous active set for the warm start.
@@ -97,8 +102,15 @@ class IdentityQp {
       for (int j = 0; j < q_; ++j)
         if (active_(j) < total) warm_(warm_count_++) = active_(j);
     int warm_next = 0;
-    // Unconstrained optimum, empty active set.
-    for (int i = 0; i < n_; ++i) u_(i) = -f(i);
+    // Unconstrained optimum, empty active set; f's finiteness checked on the
+    // way (x·0 is 0 for a finite x and NaN for ±inf or NaN, and a sum of
+    // zeros never overflows).
+    double zero = 0;
+    for (int i = 0; i < n_; ++i) {
+      u_(i) = -f(i);
+      zero += f(i) * 0.0;
+    }
+    if (zero != 0) return QpStatus::kInvalidInput;
     u_scale_ = -1;
     q_ = 0;
     iterations_ = 0;
@@ -148,7 +160,7 @@ class IdentityQp {
         for (int i = q_ - 1; i >= 0; --i) {
           double sum = d_(i);
           for (int j = i + 1; j < q_; ++j) sum -= R_(i, j) * r_(j);
-          r_(i) = sum / R_(i, i);
+          r_(i) = sum * diagonal_inverse_(i);
         }
         double t1 = kInfinity;
         int drop = -1;
@@ -214,12 +226,6 @@ class IdentityQp {
   static void scaled(const double* __restrict x, double a, double* __restrict out, int n) {
     for (int i = 0; i < n; ++i) out[i] = x[i] * a;
   }
-  // x·0 is 0 for a finite x and NaN for ±inf or NaN, and a sum of zeros never overflows.
-  static bool all_finite(const double* x, int n) {
-    double zero = 0;
-    for (int i = 0; i < n; ++i) zero += x[i] * 0.0;
-    return zero == 0;
-  }
 
   // A's non-zeros by row, when the capacity from setup() allows.
   void index_rows(const Eigen::Ref<const RowMatrix>& A) {
@@ -264,8 +270,16 @@ class IdentityQp {
     const double norm = row_norm(A, c);
     if (!std::isfinite(norm)) invalid_ = true;  // NaN or ±inf in the row
     const double inv = norm > 0 && std::isfinite(norm) ? 1 / norm : 0.0;
-    if (c < stored_rows_) scale_(c) = inv;
+    if (c < stored_rows_) remember_scale(c, inv);
     return inv;
+  }
+
+  // Called once per row and solve at most (only while scale_(c) is unknown),
+  // so the list cannot overflow; the guard keeps memory safe regardless.
+  void remember_scale(int c, double scale) const {
+    if (scaled_count_ == scaled_rows_.size()) return;
+    scale_(c) = scale;
+    scaled_rows_(scaled_count_++) = c;
   }
 
   // Constraint c: rows 0..m-1 of A u ≥ b, then u_k ≥ −umax (m + 2k) and
@@ -293,7 +307,7 @@ class IdentityQp {
         const double sq = dot(row, row, n_);
         if (sq > 1e-280 && sq < 1e280) {
           const double scale = 1 / std::sqrt(sq);
-          if (c < stored_rows_) scale_(c) = scale;
+          if (c < stored_rows_) remember_scale(c, scale);
           return raw * scale;
         }
       }
@@ -323,7 +337,10 @@ class IdentityQp {
     const double bound = c < b.size() ? (scale > 0 ? b(c) * scale : 0.0) : umax;
     if (u_scale_ < 0) {
       u_scale_ = 0;
-      for (int i = 0; i < n_; ++i) u_scale_ = std::max(u_scale_, std::abs(u_(i)));
+      for (int i = 0; i < n_; ++i) {
+        const double a = std::abs(u_(i));
+        u_scale_ = a > u_scale_ ? a : u_scale_;  // maxsd, not std::max's reference and branch
+      }
     }
     return 1e-12 * (1 + std::abs(bound) + u_scale_);
   }
@@ -377,9 +394,11 @@ class IdentityQp {
   bool add(int p, double lambda_p) {
     const double norm = std::sqrt(dot(z_.data(), z_.data(), n_));
     if (norm <= kEpsilon) return false;
-    for (int i = 0; i < n_; ++i) J_(i, q_) = z_(i) / norm;
+    const double inverse = 1 / norm;
+    for (int i = 0; i < n_; ++i) J_(i, q_) = z_(i) * inverse;
     for (int i = 0; i < q_; ++i) R_(i, q_) = d_(i);
     R_(q_, q_) = norm;
+    diagonal_inverse_(q_) = inverse;
     active_(q_) = p;
     lambda_(q_) = lambda_p;
     ++q_;
@@ -406,6 +425,7 @@ class IdentityQp {
       }
       rotate_j(j, j + 1, c, s);
     }
+    for (int j = k; j < q_; ++j) diagonal_inverse_(j) = 1 / R_(j, j);
   }
 
   int n_ = 0;
@@ -415,13 +435,16 @@ class IdentityQp {
   int warm_count_ = 0;
   Square J_, R_;
   Vector u_, d_, z_, r_, lambda_;
+  Vector diagonal_inverse_;  // 1 / R_(j, j): back substitution by multiplications
   IndexVector active_, warm_;
   // Sparse row index (empty unless setup() was given capacities).
   Eigen::Matrix<int, Eigen::Dynamic, 1> row_start_, columns_;
   Eigen::VectorXd values_;
   bool sparse_ = false;
   // Per-row scale factors and scaled bounds of the current solve.
-  mutable Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, MaxRows, 1> scale_;
+  mutable Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, MaxRows, 1> scale_;  // −1: not computed
+  mutable Eigen::Matrix<int, Eigen::Dynamic, 1, Eigen::ColMajor, MaxRows, 1> scaled_rows_;
+  mutable int scaled_count_ = 0;
   mutable bool invalid_ = false;  // a row met so far had NaN or ±inf
   int stored_rows_ = 0;
   mutable double u_scale_ = -1;  // ‖u‖∞ when known, −1 after u changed (tolerances need it rarely)
