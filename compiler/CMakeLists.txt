@@ -32,6 +32,7 @@ add_library(ltl2cbf_compiler STATIC
   src/plan/time_bounds.cpp
   src/plan/routes.cpp
   src/plan/plan_file.cpp
+  src/emit/plan_c.cpp
   src/emit/plan_cpp.cpp
   src/emit/plan_summary.cpp
   src/driver/driver.cpp

@@ -34,7 +34,7 @@ ltl2cbf_test(mission_tests
   mission/expression_test.cpp mission/resolve_test.cpp mission/limits_test.cpp mission/robotarium_test.cpp
   barrier/region_barrier_test.cpp
   barrier/proposition_barrier_test.cpp geometry/realizability_test.cpp geometry/route_test.cpp plan/routes_test.cpp
-  plan/build_plan_test.cpp plan/parts_test.cpp plan/plan_file_test.cpp emit/plan_cpp_test.cpp emit/plan_summary_test.cpp
+  plan/build_plan_test.cpp plan/parts_test.cpp plan/plan_file_test.cpp emit/plan_cpp_test.cpp emit/plan_c_test.cpp emit/plan_summary_test.cpp
   driver/driver_test.cpp)
 target_link_libraries(mission_tests PRIVATE generated_paper_firmware)
 ltl2cbf_test(sim_tests sim/plant_test.cpp sim/monitor_test.cpp sim/simulate_test.cpp sim/host_plan_test.cpp
@@ -67,22 +67,42 @@ target_link_options(runtime_no_malloc_tests PRIVATE -Wl,--wrap=malloc)
 
 # The firmware (examples/firmware) on an emulated Cortex-M4F, compared with
 # the same loop on the host.
-add_executable(firmware_host_reference firmware/host_reference.cpp)
+enable_language(C)
+add_executable(firmware_host_reference firmware/host_reference.cpp ${PROJECT_SOURCE_DIR}/examples/firmware/mission_loop.c
+  ${PROJECT_SOURCE_DIR}/generated/paper/ltl2cbf_paper.cpp)
 target_link_libraries(firmware_host_reference PRIVATE ltl2cbf::runtime)
 target_include_directories(firmware_host_reference PRIVATE ${PROJECT_SOURCE_DIR}/examples/firmware
   ${PROJECT_SOURCE_DIR}/generated/paper)
-set_target_properties(firmware_host_reference PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-target_compile_options(firmware_host_reference PRIVATE -fno-exceptions -fno-rtti -ffp-contract=off)
+set_target_properties(firmware_host_reference PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF
+  C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(firmware_host_reference PRIVATE -ffp-contract=off $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti>)
 target_compile_definitions(firmware_host_reference PRIVATE EIGEN_NO_MALLOC)
 add_test(NAME Firmware.QemuMatchesHost
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/firmware/run_firmware.sh ${PROJECT_SOURCE_DIR}
           ${PROJECT_BINARY_DIR}/firmware $<TARGET_FILE:firmware_host_reference>)
 set_tests_properties(Firmware.QemuMatchesHost PROPERTIES TIMEOUT 900)
 
+# The generated C interface (generated/paper/ltl2cbf_paper.h) used from C,
+# compiled as C99, on the host: its edge cases, then the firmware's C loop
+# (examples/firmware/mission_loop.c), compared by the C++ reference above.
+add_executable(firmware_c_loop_host firmware/c_loop_host.c ${PROJECT_SOURCE_DIR}/examples/firmware/mission_loop.c
+  ${PROJECT_SOURCE_DIR}/generated/paper/ltl2cbf_paper.cpp)
+target_link_libraries(firmware_c_loop_host PRIVATE ltl2cbf::runtime)
+target_include_directories(firmware_c_loop_host PRIVATE ${PROJECT_SOURCE_DIR}/examples/firmware
+  ${PROJECT_SOURCE_DIR}/generated/paper)
+set_target_properties(firmware_c_loop_host PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
+  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(firmware_c_loop_host PRIVATE -ffp-contract=off -Wall -Wextra -Werror
+  $<$<COMPILE_LANGUAGE:C>:-pedantic> $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti>)
+target_compile_definitions(firmware_c_loop_host PRIVATE EIGEN_NO_MALLOC)
+add_test(NAME Firmware.CInterfaceFromCMatchesCpp
+  COMMAND bash -c "\"$1\" > c_loop.out && \"$2\" c_loop.out" _ $<TARGET_FILE:firmware_c_loop_host>
+          $<TARGET_FILE:firmware_host_reference>)
+
 # The generated headers of every spec build with the firmware's flags and run.
 add_test(NAME Generated.EverySpecBuildsWithFirmwareFlags
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/emit/generated_builds.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:ltl2cbf>
-          ${PROJECT_BINARY_DIR}/generated_check ${CMAKE_CXX_COMPILER})
+          ${PROJECT_BINARY_DIR}/generated_check ${CMAKE_CXX_COMPILER} ${CMAKE_C_COMPILER})
 set_tests_properties(Generated.EverySpecBuildsWithFirmwareFlags PROPERTIES TIMEOUT 600)
 
 # Plans run in the Robotarium's own Python simulator (rps, MIT, a copy kept for

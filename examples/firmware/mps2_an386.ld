@@ -1,6 +1,6 @@
 /* QEMU mps2-an386 (Cortex-M4F): 4 MiB SSRAM at 0x00000000 holds the code
-   ("flash"), 4 MiB at 0x20000000 the data and a 7.5 KiB stack (the high-water mark is ~6.5 KiB: the executor,
-   with its collision and speed rows, lives on it). */
+   ("flash"), 4 MiB at 0x20000000 the data and a 2.5 KiB stack (the high-water mark is ~1.7 KiB: the executor,
+   ~5 KiB with its collision and speed rows, is in the C interface's static storage, in .bss). */
 MEMORY
 {
   FLASH (rx)  : ORIGIN = 0x00000000, LENGTH = 4M
@@ -33,7 +33,7 @@ SECTIONS
   .stack (NOLOAD) : {
     . = ALIGN(8);
     _stack_bottom = .;
-    . = . + 7680;
+    . = . + 2560;
     _stack_top = .;
   } > RAM
 }

@@ -1,5 +1,7 @@
 #include "ltl2cbf/emit/plan_cpp.hpp"
 
+#include "ltl2cbf/emit/plan_c.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
@@ -26,7 +28,10 @@ Compiled compile(const std::string& spec) { return testing::compile_spec(spec); 
 TEST(Generated, PaperIsUpToDate) {
   Compiled c = compile("paper.ltl");
   const std::string dir = std::string(LTL2CBF_SPECS) + "/../generated/paper/";
-  for (const auto& file : emit_cpp(*c.m.mission, *c.plan, "specs/paper.ltl"))
+  auto files = emit_cpp(*c.m.mission, *c.plan, "specs/paper.ltl");
+  for (auto& file : emit_c_interface(*c.m.mission, "specs/paper.ltl")) files.push_back(std::move(file));
+  ASSERT_EQ(files.size(), 4u);
+  for (const auto& file : files)
     EXPECT_EQ(testing::read_file(dir + file.name), file.text)
         << file.name << " is out of date: run build/ltl2cbf compile specs/paper.ltl -o generated/paper/plan.json "
                         "--emit-cpp generated/paper";

@@ -1,8 +1,10 @@
-// The firmware's closed loop (examples/firmware/mission_loop.hpp) on the
-// host. Prints the same summary; given the firmware's output, also checks
-// that the switching steps are the same and that every sampled control
-// agrees to within 1e-9 (the stated tolerance: both sides compute in IEEE
-// double; only the C libraries' pow/sqrt/hypot may differ in the last bits).
+// The firmware's closed loop on the host, in C++ over the runtime's Executor
+// directly (not through the C interface the firmware uses): the same loop as
+// examples/firmware/mission_loop.c, printed by its functions. Given the
+// firmware's output (or the host C program's, tests/firmware/c_loop_host.c),
+// also checks that the switching steps are the same and that every sampled
+// control agrees to within 1e-9 (the stated tolerance: both sides compute in
+// IEEE double; only the C libraries' pow/sqrt/hypot may differ in the last bits).
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -12,15 +14,64 @@
 #include <string>
 #include <vector>
 
-#include "mission_loop.hpp"
+#include "ltl2cbf_rt/executor.hpp"
+#include "mission_loop.h"
+#include "plan_data.hpp"
+
+namespace {
+
+using Plan = ltl2cbf::generated::paper::Plan;
+
+// As mission_run(), with the Executor in C++.
+template <class OnStep>
+mission_summary run_paper(std::uint32_t cycles, std::uint32_t max_steps, OnStep&& on_step) {
+  const Plan plan{};
+  ltl2cbf::rt::Executor<Plan> exec(plan);
+  double x[Plan::kStateDim], u[Plan::kStateDim];
+  for (std::size_t i = 0; i < Plan::kNumAgents; ++i) {
+    x[2 * i] = Plan::agent(i).x0;
+    x[2 * i + 1] = Plan::agent(i).y0;
+  }
+  const double dt = Plan::parameters().dt;
+  mission_summary s{};
+  s.checksum = 1469598103934665603ull;
+  while (exec.cycles_completed() < cycles && s.steps < max_steps) {
+    const auto status = exec.step(x, u);
+    if (status == ltl2cbf::rt::StepStatus::kSwitched) {
+      if (s.switches < MISSION_MAX_SWITCHES) s.switch_steps[s.switches] = s.steps;
+      ++s.switches;
+    } else if (status != ltl2cbf::rt::StepStatus::kTracking) {
+      ++s.bad_status;
+    }
+    for (std::size_t k = 0; k < Plan::kStateDim; ++k) {
+      const double q = u[k] * 1e9;
+      const std::int64_t rounded = static_cast<std::int64_t>(q < 0 ? q - 0.5 : q + 0.5);
+      x[k] += dt * u[k];
+      for (int b = 0; b < 8; ++b) {
+        s.checksum ^= static_cast<std::uint8_t>(static_cast<std::uint64_t>(rounded) >> (8 * b));
+        s.checksum *= 1099511628211ull;
+      }
+      s.control_sum += u[k] < 0 ? -u[k] : u[k];
+    }
+    on_step(s.steps, u);
+    ++s.steps;
+  }
+  s.cycles = static_cast<std::uint32_t>(exec.cycles_completed());
+  return s;
+}
+
+std::string summary_text;
+void append_line(const char* line) { summary_text += line; }
+
+}  // namespace
 
 int main(int argc, char** argv) {
   std::map<std::uint32_t, std::vector<double>> host_controls;
-  const firmware::Summary s = firmware::run_paper(2, 200000, [&](std::uint32_t step, const double* u) {
-    if (step % firmware::kControlSamplePeriod == 0) host_controls[step].assign(u, u + firmware::Plan::kStateDim);
+  const mission_summary s = run_paper(2, 200000, [&](std::uint32_t step, const double* u) {
+    if (step % MISSION_CONTROL_SAMPLE_PERIOD == 0) host_controls[step].assign(u, u + Plan::kStateDim);
   });
-  std::string summary;
-  firmware::print_summary(s, [&](const char* line) { summary += line; });
+  mission_print_summary(&s, append_line);
+  const std::string& summary = summary_text;
   std::fputs(summary.c_str(), stdout);
   if (argc < 2) return s.cycles == 2 ? 0 : 1;
   // Compare with the firmware's output.
@@ -38,7 +89,7 @@ int main(int argc, char** argv) {
         std::printf("firmware sampled step %u, the host did not reach it\n", step);
         return 1;
       }
-      for (std::size_t c = 0; c < firmware::Plan::kStateDim; ++c) {
+      for (std::size_t c = 0; c < Plan::kStateDim; ++c) {
         std::string hex;
         fields >> hex;
         const std::uint64_t bits = std::stoull(hex, nullptr, 16);

@@ -31,7 +31,7 @@ stack=$(awk '/^stack_high_water_bytes/ { print $2 }' "$build/firmware.out")
 echo "firmware matches the host run:"
 summary "$build/firmware.out" | sed 's/^/  /'
 echo "flash (text + data): $((text + data)) bytes"
-echo "RAM (data + bss, with its 7.5 KiB stack): $((data + bss)) bytes; stack high-water $stack bytes"
+echo "RAM (data + bss, with its 2.5 KiB stack): $((data + bss)) bytes; stack high-water $stack bytes"
 grep '^instructions_per_step' "$build/firmware.out" | sed 's/^/  /'
 # The budget a robot's microcontroller gives us (the runtime issue's):
 # 32 KiB of flash, 8 KiB of RAM including the stack.

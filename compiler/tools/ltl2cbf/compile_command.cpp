@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "ltl2cbf/automata/hoa.hpp"
+#include "ltl2cbf/emit/plan_c.hpp"
 #include "ltl2cbf/emit/plan_cpp.hpp"
 #include "ltl2cbf/plan/plan_file.hpp"
 
@@ -24,7 +25,9 @@ Command add_compile(CLI::App& app) {
   cmd->add_option("MISSION", o->input, "the mission file ('-' reads stdin)")->required();
   cmd->add_option("-o,--output", o->output, "write the plan as JSON to FILE (default: standard output)")
       ->type_name("FILE");
-  cmd->add_option("--emit-cpp", o->cpp_dir, "write plan_config.hpp and plan_data.hpp (C++17, for the runtime) into DIR")
+  cmd->add_option("--emit-cpp", o->cpp_dir,
+                  "write plan_config.hpp and plan_data.hpp (C++17, for the runtime) and a C interface, "
+                  "ltl2cbf_<mission>.h over ltl2cbf_<mission>.cpp, into DIR")
       ->type_name("DIR");
   cmd->add_option("--dot", o->dot, "write the Büchi automaton as Graphviz, the chosen lasso in bold")->type_name("FILE");
   add_compile_options(cmd, o->compile);
@@ -36,7 +39,9 @@ Command add_compile(CLI::App& app) {
       std::error_code ec;
       std::filesystem::create_directories(o->cpp_dir, ec);
       if (ec) return fail("cannot create directory '" + o->cpp_dir + "': " + ec.message());
-      for (const auto& file : emit::emit_cpp(*c.mission, *c.plan, o->input))
+      auto files = emit::emit_cpp(*c.mission, *c.plan, o->input);
+      for (auto& file : emit::emit_c_interface(*c.mission, o->input)) files.push_back(std::move(file));
+      for (const auto& file : files)
         if (!write_output((std::filesystem::path(o->cpp_dir) / file.name).string(), file.text)) return 1;
       // Fixed capacities hold every row dense: ~(16·N + 8·N) rows × (2·N + 3) columns.
       const std::size_t n = c.mission->agents.size();

@@ -1,0 +1,76 @@
+/* The C interface of the generated paper plan, used from C (compiled as C99)
+ * on the host: first the interface's edge cases, then the firmware's closed
+ * loop (examples/firmware/mission_loop.c), printed as the firmware prints it
+ * so that firmware_host_reference (the C++ Executor run directly) compares
+ * the two: the same steps, cycles and switching steps, controls to 1e-9.
+ * Failures of the edge cases go to stderr with exit status 1. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "ltl2cbf_paper.h"
+#include "mission_loop.h"
+
+static int failures = 0;
+#define CHECK(cond)                                                  \
+  do {                                                               \
+    if (!(cond)) {                                                   \
+      fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond); \
+      ++failures;                                                    \
+    }                                                                \
+  } while (0)
+
+static void write_line(const char *line) { fputs(line, stdout); }
+
+static void sample(uint32_t step, const double *u, void *context) {
+  (void)context;
+  if (step % MISSION_CONTROL_SAMPLE_PERIOD == 0) mission_print_controls(step, u, write_line);
+}
+
+int main(void) {
+  double x[LTL2CBF_PAPER_STATE_DIM], u[LTL2CBF_PAPER_STATE_DIM], pose[3];
+  unsigned char holds[LTL2CBF_PAPER_NUM_PROPOSITIONS];
+  size_t k;
+  mission_summary s;
+
+  /* Before init: refused, zero input. */
+  for (k = 0; k < LTL2CBF_PAPER_STATE_DIM; ++k) u[k] = 7.0;
+  for (k = 0; k < LTL2CBF_PAPER_NUM_AGENTS; ++k) {
+    CHECK(ltl2cbf_paper_start_pose(k, pose) == 0);
+    x[2 * k] = pose[0];
+    x[2 * k + 1] = pose[1];
+  }
+  CHECK(ltl2cbf_paper_step(x, u) == LTL2CBF_STEP_INVALID_INPUT);
+  for (k = 0; k < LTL2CBF_PAPER_STATE_DIM; ++k) CHECK(u[k] == 0.0);
+  CHECK(ltl2cbf_paper_qp_status() == LTL2CBF_QP_INVALID_INPUT);
+  CHECK(ltl2cbf_paper_start_pose(LTL2CBF_PAPER_NUM_AGENTS, pose) == -1);
+
+  /* Names and propositions: at the start, r1 and r2 are outside A, B and C,
+   * inside the link range, outside the obstacle. */
+  CHECK(ltl2cbf_paper_proposition_name(0) && strcmp(ltl2cbf_paper_proposition_name(0), "r1.A") == 0);
+  CHECK(ltl2cbf_paper_proposition_name(LTL2CBF_PAPER_NUM_PROPOSITIONS) == NULL);
+  CHECK(ltl2cbf_paper_propositions(x, holds) == 1);
+  for (k = 0; k < LTL2CBF_PAPER_NUM_PROPOSITIONS; ++k)
+    CHECK(holds[k] == (strcmp(ltl2cbf_paper_proposition_name(k), "link") == 0));
+
+  /* A non-finite state is refused with u = 0, and the controller goes on. */
+  ltl2cbf_paper_init();
+  x[0] = NAN;
+  CHECK(ltl2cbf_paper_step(x, u) == LTL2CBF_STEP_INVALID_INPUT);
+  for (k = 0; k < LTL2CBF_PAPER_STATE_DIM; ++k) CHECK(u[k] == 0.0);
+  CHECK(ltl2cbf_paper_start_pose(0, pose) == 0);
+  x[0] = pose[0];
+  CHECK(ltl2cbf_paper_step(x, u) == LTL2CBF_STEP_TRACKING);
+  CHECK(ltl2cbf_paper_qp_status() == LTL2CBF_QP_SOLVED);
+  CHECK(ltl2cbf_paper_problem() == 0);
+  CHECK(ltl2cbf_paper_time_in_problem() > 0);
+
+  /* The closed loop; init() inside restarts the controller. */
+  s = mission_run(2, 200000, sample, NULL);
+  mission_print_summary(&s, write_line);
+  CHECK(s.cycles == 2);
+  CHECK(s.bad_status == 0);
+  CHECK(ltl2cbf_paper_cycles_completed() == 2);
+  if (failures) fprintf(stderr, "%d checks failed\n", failures);
+  return failures ? 1 : 0;
+}
