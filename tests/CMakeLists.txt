@@ -65,18 +65,25 @@ ltl2cbf_runtime_test(runtime_tests
 ltl2cbf_runtime_test(runtime_no_malloc_tests runtime/no_malloc_test.cpp)
 target_link_options(runtime_no_malloc_tests PRIVATE -Wl,--wrap=malloc)
 
-# The firmware (examples/firmware) on an emulated Cortex-M4F, compared with
-# the same loop on the host.
+# The firmware's loop on the host: mission_loop.c (C99) and the generated C
+# interface over the runtime, with the firmware's flags (doubles computed the
+# same way: -ffp-contract=off).
 enable_language(C)
-add_executable(firmware_host_reference firmware/host_reference.cpp ${PROJECT_SOURCE_DIR}/examples/firmware/mission_loop.c
-  ${PROJECT_SOURCE_DIR}/generated/paper/ltl2cbf_paper.cpp)
-target_link_libraries(firmware_host_reference PRIVATE ltl2cbf::runtime)
-target_include_directories(firmware_host_reference PRIVATE ${PROJECT_SOURCE_DIR}/examples/firmware
-  ${PROJECT_SOURCE_DIR}/generated/paper)
-set_target_properties(firmware_host_reference PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF
-  C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
-target_compile_options(firmware_host_reference PRIVATE -ffp-contract=off $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti>)
-target_compile_definitions(firmware_host_reference PRIVATE EIGEN_NO_MALLOC)
+function(ltl2cbf_firmware_host name)
+  add_executable(${name} ${ARGN} ${PROJECT_SOURCE_DIR}/examples/firmware/mission_loop.c
+    ${PROJECT_SOURCE_DIR}/generated/paper/ltl2cbf_paper.cpp)
+  target_link_libraries(${name} PRIVATE ltl2cbf::runtime)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/examples/firmware ${PROJECT_SOURCE_DIR}/generated/paper)
+  set_target_properties(${name} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
+    CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+  target_compile_options(${name} PRIVATE -ffp-contract=off -Wall -Wextra -Werror
+    $<$<COMPILE_LANGUAGE:C>:-pedantic> $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti>)
+  target_compile_definitions(${name} PRIVATE EIGEN_NO_MALLOC)
+endfunction()
+
+# The firmware (examples/firmware) on an emulated Cortex-M4F, compared with
+# the same loop on the host, in C++ over the Executor directly.
+ltl2cbf_firmware_host(firmware_host_reference firmware/host_reference.cpp)
 add_test(NAME Firmware.QemuMatchesHost
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/firmware/run_firmware.sh ${PROJECT_SOURCE_DIR}
           ${PROJECT_BINARY_DIR}/firmware $<TARGET_FILE:firmware_host_reference>)
@@ -85,16 +92,7 @@ set_tests_properties(Firmware.QemuMatchesHost PROPERTIES TIMEOUT 900)
 # The generated C interface (generated/paper/ltl2cbf_paper.h) used from C,
 # compiled as C99, on the host: its edge cases, then the firmware's C loop
 # (examples/firmware/mission_loop.c), compared by the C++ reference above.
-add_executable(firmware_c_loop_host firmware/c_loop_host.c ${PROJECT_SOURCE_DIR}/examples/firmware/mission_loop.c
-  ${PROJECT_SOURCE_DIR}/generated/paper/ltl2cbf_paper.cpp)
-target_link_libraries(firmware_c_loop_host PRIVATE ltl2cbf::runtime)
-target_include_directories(firmware_c_loop_host PRIVATE ${PROJECT_SOURCE_DIR}/examples/firmware
-  ${PROJECT_SOURCE_DIR}/generated/paper)
-set_target_properties(firmware_c_loop_host PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
-  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-target_compile_options(firmware_c_loop_host PRIVATE -ffp-contract=off -Wall -Wextra -Werror
-  $<$<COMPILE_LANGUAGE:C>:-pedantic> $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti>)
-target_compile_definitions(firmware_c_loop_host PRIVATE EIGEN_NO_MALLOC)
+ltl2cbf_firmware_host(firmware_c_loop_host firmware/c_loop_host.c)
 add_test(NAME Firmware.CInterfaceFromCMatchesCpp
   COMMAND bash -c "\"$1\" > c_loop.out && \"$2\" c_loop.out" _ $<TARGET_FILE:firmware_c_loop_host>
           $<TARGET_FILE:firmware_host_reference>)
