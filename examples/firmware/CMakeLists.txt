@@ -13,15 +13,24 @@ project(ltl2cbf_firmware C CXX)
 find_path(EIGEN_INCLUDE Eigen/Core PATHS /usr/include/eigen3 NO_CMAKE_FIND_ROOT_PATH REQUIRED)
 get_filename_component(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 
-add_executable(ltl2cbf_firmware.elf main.c mission_loop.c ${ROOT}/generated/paper/ltl2cbf_paper.cpp)
-set_target_properties(ltl2cbf_firmware.elf PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
-  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-target_include_directories(ltl2cbf_firmware.elf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${ROOT}/runtime/include
-  ${ROOT}/generated/paper)
-target_include_directories(ltl2cbf_firmware.elf SYSTEM PRIVATE ${EIGEN_INCLUDE})
-target_compile_definitions(ltl2cbf_firmware.elf PRIVATE EIGEN_NO_MALLOC EIGEN_NO_DEBUG)
-target_compile_options(ltl2cbf_firmware.elf PRIVATE -Os -ffp-contract=off -ffunction-sections -fdata-sections
-  -Wall -Wextra $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti -fno-threadsafe-statics>)
-target_link_options(ltl2cbf_firmware.elf PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld -nostartfiles
-  --specs=nano.specs -Wl,--gc-sections -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/ltl2cbf_firmware.map)
-set_target_properties(ltl2cbf_firmware.elf PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld)
+# One program, two boards: QEMU's mps2-an386 (ltl2cbf_firmware.elf) and
+# netduinoplus2, an STM32F405 (ltl2cbf_firmware_netduinoplus2.elf); only the
+# memory map (the linker script) differs.
+function(ltl2cbf_firmware name linker_script)
+  add_executable(${name} main.c mission_loop.c ${ROOT}/generated/paper/ltl2cbf_paper.cpp)
+  set_target_properties(${name} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+    CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${ROOT}/runtime/include
+    ${ROOT}/generated/paper)
+  target_include_directories(${name} SYSTEM PRIVATE ${EIGEN_INCLUDE})
+  target_compile_definitions(${name} PRIVATE EIGEN_NO_MALLOC EIGEN_NO_DEBUG)
+  target_compile_options(${name} PRIVATE -Os -ffp-contract=off -ffunction-sections -fdata-sections
+    -Wall -Wextra $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti -fno-threadsafe-statics>)
+  target_link_options(${name} PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/${linker_script} -L${CMAKE_CURRENT_SOURCE_DIR}
+    -nostartfiles
+    --specs=nano.specs -Wl,--gc-sections -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/${name}.map)
+  set_target_properties(${name} PROPERTIES
+    LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${linker_script};${CMAKE_CURRENT_SOURCE_DIR}/sections.ld")
+endfunction()
+ltl2cbf_firmware(ltl2cbf_firmware.elf mps2_an386.ld)
+ltl2cbf_firmware(ltl2cbf_firmware_netduinoplus2.elf netduinoplus2.ld)
