@@ -268,6 +268,74 @@ TEST(QpProperty, OneSolverAcrossChangingProblems) {
   EXPECT_EQ(t.wrong + t.false_infeasible + t.false_feasible + t.other, 0);
 }
 
+// The float build (for single-precision FPUs) on the same random problems,
+// their data rounded to float and the reference computed on the rounded data:
+// answers within 1e-3 (relative to the solution's size) and no false verdict,
+// unscaled and with rows scaled by powers of two up to 2^±20. (Scales that
+// round differ: opposite rows, scaled apart and rounded to float, are rows
+// 1e-8 apart in angle, which meet far away: a problem single precision
+// cannot resolve, and the double test covers such scales.)
+TEST(QpProperty, SinglePrecision) {
+  using FloatQp = IdentityQp<Eigen::Dynamic, Eigen::Dynamic, float>;
+  using FloatMatrix = FloatQp::RowMatrix;
+  using FloatVector = FloatQp::ScalarVector;
+  std::mt19937_64 rng(20261219);
+  int problems = 0, wrong = 0, false_verdicts = 0, other = 0, feasible = 0;
+  Long worst = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    Problem p = random_problem(rng, trial % 4 == 3);
+    if (trial % 2) {  // rows scaled by 2^k, |k| ≤ 20: exact, so opposite rows stay opposite after rounding
+      std::uniform_int_distribution<int> k(-20, 20);
+      for (int i = 0; i < p.A.rows(); ++i) {
+        const double s = std::ldexp(1.0, k(rng));
+        p.A.row(i) *= s;
+        p.b(i) *= s;
+      }
+    }
+    // Round to float; the reference solves the rounded problem exactly.
+    const FloatMatrix A = p.A.cast<float>();
+    const FloatVector b = p.b.cast<float>(), f = p.f.cast<float>();
+    p.A = A.cast<double>();
+    p.b = b.cast<double>();
+    p.f = f.cast<double>();
+    p.umax = static_cast<float>(p.umax);
+    const auto ref = reference(p);
+    FloatQp qp;
+    qp.setup(static_cast<int>(f.size()), static_cast<int>(A.rows()));
+    for (bool warm : {false, true}) {
+      ++problems;
+      const QpStatus s = qp.solve(A, b, f, static_cast<float>(p.umax), warm);
+      if (s != QpStatus::kSolved && s != QpStatus::kInfeasible) {
+        ++other;
+        continue;
+      }
+      if ((s == QpStatus::kSolved) != ref.has_value()) {
+        ++false_verdicts;
+        ADD_FAILURE() << "trial " << trial << ": " << (ref ? "feasible called infeasible" : "infeasible solved");
+        continue;
+      }
+      if (!ref) continue;
+      ++feasible;
+      Long err = 0, size = 1;
+      for (int j = 0; j < f.size(); ++j) {
+        err = std::max(err, std::fabs(static_cast<Long>(qp.solution()(j)) - (*ref)[static_cast<std::size_t>(j)]));
+        size = std::max(size, std::fabs((*ref)[static_cast<std::size_t>(j)]));
+      }
+      worst = std::max(worst, err / size);
+      if (err > 1e-3L * size) {
+        ++wrong;
+        ADD_FAILURE() << "trial " << trial << ": error " << static_cast<double>(err);
+      }
+    }
+  }
+  EXPECT_EQ(wrong, 0);
+  EXPECT_EQ(false_verdicts, 0);
+  EXPECT_EQ(other, 0);
+  EXPECT_GT(feasible, 3000);
+  std::printf("float: %d solves, %d of them feasible; worst relative error %.3g\n", problems, feasible,
+              static_cast<double>(worst));
+}
+
 TEST(QpProperty, TinyAndHugeRows) {
   // One feasible row g·u ≥ 1e-3·‖g‖ with u_nom = 0: the answer is 1e-3 along g, whatever ‖g‖.
   for (double norm : {1e-300, 1e-12, 1e-7, 5e-8, 1e-3, 1.0, 1e8, 1e200, 1e300}) {

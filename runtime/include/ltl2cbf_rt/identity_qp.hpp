@@ -23,7 +23,9 @@
 // Memory: setup() sizes everything (allocating only when MaxN or MaxRows is
 // Dynamic); solve() never allocates. Capacities: n ≤ MaxN variables; any
 // number of general rows (the first max_rows given to setup() keep their
-// scale factors, the others recompute them when used). C++17, Eigen only,
+// scale factors, the others recompute them when used). Scalar: double (the
+// default) or float, for single-precision FPUs (QpThresholds gives each its
+// thresholds; the data are in that type). C++17, Eigen only,
 // no exceptions.
 #pragma once
 
@@ -36,13 +38,31 @@
 
 namespace ltl2cbf::rt {
 
-template <int MaxN = Eigen::Dynamic, int MaxRows = Eigen::Dynamic>
+/// The solver's thresholds per scalar type. double: a linear-dependence
+/// threshold of 1e-14 (about 45 ε) and a slack tolerance of 1e-12 (in the
+/// units of u, relative to 1 + |b̂| + ‖u‖∞); float: 1e-5 for both (about 84 ε:
+/// a dot product of a few terms rounds to a few ε, and single precision cannot
+/// resolve rows closer than that). kSquaresLow/High: the range in which a
+/// plain sum of squares neither overflows nor underflows.
+template <class Scalar>
+struct QpThresholds;
+template <>
+struct QpThresholds<double> {
+  static constexpr double kDependence = 1e-14, kTolerance = 1e-12, kSquaresLow = 1e-280, kSquaresHigh = 1e280;
+};
+template <>
+struct QpThresholds<float> {
+  static constexpr float kDependence = 1e-5f, kTolerance = 1e-5f, kSquaresLow = 1e-30f, kSquaresHigh = 1e30f;
+};
+
+template <int MaxN = Eigen::Dynamic, int MaxRows = Eigen::Dynamic, class Scalar = double>
 class IdentityQp {
  public:
-  using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, MaxN, 1>;
-  using Square = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, MaxN, MaxN>;
+  using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1, Eigen::ColMajor, MaxN, 1>;
+  using ScalarVector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+  using Square = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, MaxN, MaxN>;
   using IndexVector = Eigen::Matrix<int, Eigen::Dynamic, 1, Eigen::ColMajor, MaxN, 1>;
-  using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  using RowMatrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
   /// Sizes the workspace for `n` variables. The only call that may allocate
   /// (and only when MaxN is Dynamic). Returns kInvalidInput when n exceeds MaxN.
@@ -54,7 +74,7 @@ class IdentityQp {
         (MaxRows != Eigen::Dynamic && max_rows > MaxRows))
       return QpStatus::kInvalidInput;
     n_ = n;
-    scale_.setConstant(max_rows, -1.0);
+    scale_.setConstant(max_rows, Scalar(-1));
     scaled_rows_.resize(max_rows);
     scaled_count_ = 0;
     row_start_.resize(max_rows > 0 && max_nonzeros > 0 ? max_rows + 1 : 0);
@@ -80,8 +100,8 @@ class IdentityQp {
   /// active at the previous solve are tried first (the result is the same
   /// optimum; only the path changes). Preconditions: setup(n) was called
   /// with n = A.cols() = f.size(); b.size() = A.rows().
-  QpStatus solve(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const Eigen::VectorXd>& b,
-                 const Eigen::Ref<const Eigen::VectorXd>& f, double umax, bool warm_start) {
+  QpStatus solve(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b,
+                 const Eigen::Ref<const ScalarVector>& f, Scalar umax, bool warm_start) {
     if (A.cols() != n_ || f.size() != n_ || b.size() != A.rows()) return QpStatus::kInvalidInput;
     const int m = static_cast<int>(A.rows());
     if (std::isnan(umax)) return QpStatus::kInvalidInput;
@@ -91,7 +111,7 @@ class IdentityQp {
     // (every row is met before kSolved is returned: a non-finite b_i makes
     // its slack non-finite); 1/‖a‖ waits until a row is found violated.
     // Only the rows whose scale the last solve computed are reset.
-    for (int k = 0; k < scaled_count_; ++k) scale_(scaled_rows_(k)) = -1.0;
+    for (int k = 0; k < scaled_count_; ++k) scale_(scaled_rows_(k)) = Scalar(-1);
     scaled_count_ = 0;
     stored_rows_ = m <= scale_.size() ? m : 0;
     invalid_ = false;
@@ -105,10 +125,10 @@ class IdentityQp {
     // Unconstrained optimum, empty active set; f's finiteness checked on the
     // way (x·0 is 0 for a finite x and NaN for ±inf or NaN, and a sum of
     // zeros never overflows).
-    double zero = 0;
+    Scalar zero = 0;
     for (int i = 0; i < n_; ++i) {
       u_(i) = -f(i);
-      zero += f(i) * 0.0;
+      zero += f(i) * Scalar(0);
     }
     if (zero != 0) return QpStatus::kInvalidInput;
     u_scale_ = -1;
@@ -120,7 +140,7 @@ class IdentityQp {
       while (warm_next < warm_count_ && p < 0) {
         const int c = warm_(warm_next++);
         if (!is_active(c)) {
-          const double sl = slack(A, b, umax, c);
+          const Scalar sl = slack(A, b, umax, c);
           if (sl < 0 && sl < -tolerance(A, b, umax, c)) p = c;
         }
       }
@@ -128,9 +148,9 @@ class IdentityQp {
         // The most violated inactive row; when it is within its rounding
         // tolerance, the most violated of those beyond theirs (a second scan,
         // rare: the same choice as filtering by tolerance in one scan).
-        double worst = 0;
+        Scalar worst = 0;
         for (int c = 0; c < total; ++c) {
-          const double s = slack(A, b, umax, c);
+          const Scalar s = slack(A, b, umax, c);
           if (s < worst && !is_active(c)) {
             worst = s;
             p = c;
@@ -140,7 +160,7 @@ class IdentityQp {
           p = -1;
           worst = 0;
           for (int c = 0; c < total; ++c) {
-            const double s = slack(A, b, umax, c);
+            const Scalar s = slack(A, b, umax, c);
             if (s < worst && s < -tolerance(A, b, umax, c) && !is_active(c)) {
               worst = s;
               p = c;
@@ -150,29 +170,29 @@ class IdentityQp {
       }
       if (invalid_) return QpStatus::kInvalidInput;
       if (p < 0) return QpStatus::kSolved;
-      p_scale_ = p < m ? row_scale(A, p) : 1.0;  // once: project() and the step length use it
-      double lambda_p = 0;
+      p_scale_ = p < m ? row_scale(A, p) : Scalar(1);  // once: project() and the step length use it
+      Scalar lambda_p = 0;
       // Step 2: move towards satisfying p, dropping constraints as needed.
       for (;;) {
         if (++iterations_ > max_iterations_) return QpStatus::kIterationLimit;
         // Primal direction z = (I − Q₁Q₁ᵀ) n_p, dual direction r = R⁻¹ d₁, d₁ = Q₁ᵀ n_p.
         project(A, p);
         for (int i = q_ - 1; i >= 0; --i) {
-          double sum = d_(i);
+          Scalar sum = d_(i);
           for (int j = i + 1; j < q_; ++j) sum -= R_(i, j) * r_(j);
           r_(i) = sum * diagonal_inverse_(i);
         }
-        double t1 = kInfinity;
+        Scalar t1 = kInfinity;
         int drop = -1;
         for (int j = 0; j < q_; ++j)
           if (r_(j) > kEpsilon && lambda_(j) / r_(j) < t1) {
             t1 = lambda_(j) / r_(j);
             drop = j;
           }
-        const double zn = normal_dot(A, p, z_);
+        const Scalar zn = normal_dot(A, p, z_);
         // zn = ‖z‖² for a unit normal: a primal step exists unless n_p depends on the active normals.
-        const double t2 = zn > kEpsilon * kEpsilon ? -slack(A, b, umax, p) / zn : kInfinity;
-        const double t = t1 < t2 ? t1 : t2;
+        const Scalar t2 = zn > kEpsilon * kEpsilon ? -slack(A, b, umax, p) / zn : kInfinity;
+        const Scalar t = t1 < t2 ? t1 : t2;
         if (t == kInfinity) return QpStatus::kInfeasible;
         for (int j = 0; j < q_; ++j) lambda_(j) -= t * r_(j);
         lambda_p += t;
@@ -200,14 +220,16 @@ class IdentityQp {
   void set_max_iterations(int k) { max_iterations_ = k; }
 
  private:
-  static constexpr double kInfinity = std::numeric_limits<double>::infinity();
-  static constexpr double kEpsilon = 1e-14;
+  static constexpr Scalar kInfinity = std::numeric_limits<Scalar>::infinity();
+  static constexpr Scalar kEpsilon = QpThresholds<Scalar>::kDependence;
+  static constexpr Scalar kSquaresLow = QpThresholds<Scalar>::kSquaresLow;
+  static constexpr Scalar kSquaresHigh = QpThresholds<Scalar>::kSquaresHigh;
 
   // Plain loops for the short vectors of a control step: Eigen's dynamic-size
   // reductions peel for alignment, which costs more than the work at n = 4.
   // Four partial sums: the compiler pairs them into vector operations.
-  static double dot(const double* x, const double* y, int n) {
-    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+  static Scalar dot(const Scalar* x, const Scalar* y, int n) {
+    Scalar s0 = 0, s1 = 0, s2 = 0, s3 = 0;
     int i = 0;
     for (; i + 3 < n; i += 4) {
       s0 += x[i] * y[i];
@@ -220,10 +242,10 @@ class IdentityQp {
   }
   // y += a·x and out = x·a on distinct arrays (restrict lets the compiler use
   // vector operations without an overlap check).
-  static void axpy(double a, const double* __restrict x, double* __restrict y, int n) {
+  static void axpy(Scalar a, const Scalar* __restrict x, Scalar* __restrict y, int n) {
     for (int i = 0; i < n; ++i) y[i] += a * x[i];
   }
-  static void scaled(const double* __restrict x, double a, double* __restrict out, int n) {
+  static void scaled(const Scalar* __restrict x, Scalar a, Scalar* __restrict out, int n) {
     for (int i = 0; i < n; ++i) out[i] = x[i] * a;
   }
 
@@ -255,28 +277,28 @@ class IdentityQp {
 
   // ‖a_c‖ without overflow or underflow: the plain sum of squares when it is
   // safely in range, else rescaled by the largest entry.
-  static double row_norm(const Eigen::Ref<const RowMatrix>& A, int c) {
-    const double* row = A.row(c).data();
-    const double sq = dot(row, row, static_cast<int>(A.cols()));
-    if (sq > 1e-280 && sq < 1e280) return std::sqrt(sq);
-    if (!A.row(c).allFinite()) return std::numeric_limits<double>::quiet_NaN();
-    const double big = A.row(c).cwiseAbs().maxCoeff();
-    if (!(big > 0)) return 0.0;
+  static Scalar row_norm(const Eigen::Ref<const RowMatrix>& A, int c) {
+    const Scalar* row = A.row(c).data();
+    const Scalar sq = dot(row, row, static_cast<int>(A.cols()));
+    if (sq > kSquaresLow && sq < kSquaresHigh) return std::sqrt(sq);
+    if (!A.row(c).allFinite()) return std::numeric_limits<Scalar>::quiet_NaN();
+    const Scalar big = A.row(c).cwiseAbs().maxCoeff();
+    if (!(big > 0)) return Scalar(0);
     return big * (A.row(c) / big).norm();
   }
   // Row c's scale 1/‖a_c‖ (0 for a zero row), computed when first needed.
-  double row_scale(const Eigen::Ref<const RowMatrix>& A, int c) const {
+  Scalar row_scale(const Eigen::Ref<const RowMatrix>& A, int c) const {
     if (c < stored_rows_ && scale_(c) >= 0) return scale_(c);
-    const double norm = row_norm(A, c);
+    const Scalar norm = row_norm(A, c);
     if (!std::isfinite(norm)) invalid_ = true;  // NaN or ±inf in the row
-    const double inv = norm > 0 && std::isfinite(norm) ? 1 / norm : 0.0;
+    const Scalar inv = norm > 0 && std::isfinite(norm) ? 1 / norm : Scalar(0);
     if (c < stored_rows_) remember_scale(c, inv);
     return inv;
   }
 
   // Called once per row and solve at most (only while scale_(c) is unknown),
   // so the list cannot overflow; the guard keeps memory safe regardless.
-  void remember_scale(int c, double scale) const {
+  void remember_scale(int c, Scalar scale) const {
     if (scaled_count_ == scaled_rows_.size()) return;
     scale_(c) = scale;
     scaled_rows_(scaled_count_++) = c;
@@ -289,24 +311,24 @@ class IdentityQp {
   // dependent, which proves infeasibility.
   // Inlined into the scans (a call per row costs more than the row at n = 4);
   // the rare paths stay out of line.
-  EIGEN_STRONG_INLINE double slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const Eigen::VectorXd>& b,
-                                   double umax, int c) const {
+  EIGEN_STRONG_INLINE Scalar slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b,
+                                   Scalar umax, int c) const {
     const int m = static_cast<int>(A.rows());
     if (c < m) {
-      double sum = 0;
+      Scalar sum = 0;
       if (!sparse_) sum = dot(A.row(c).data(), u_.data(), n_);
       else
         for (int k = row_start_(c); k < row_start_(c + 1); ++k) sum += values_(k) * u_(columns_(k));
-      const double raw = sum - b(c);
+      const Scalar raw = sum - b(c);
       if (raw >= 0 && raw < kInfinity) return raw;  // the common case: satisfied
       if (raw < 0 && raw > -kInfinity) {
         // Violated, with its scale known (from an earlier scan of this solve)...
         if (c < stored_rows_ && scale_(c) > 0) return raw * scale_(c);
         // ... or its norm safely in range: 1/‖a‖ now, kept for the solve.
-        const double* row = A.row(c).data();
-        const double sq = dot(row, row, n_);
-        if (sq > 1e-280 && sq < 1e280) {
-          const double scale = 1 / std::sqrt(sq);
+        const Scalar* row = A.row(c).data();
+        const Scalar sq = dot(row, row, n_);
+        if (sq > kSquaresLow && sq < kSquaresHigh) {
+          const Scalar scale = 1 / std::sqrt(sq);
           if (c < stored_rows_) remember_scale(c, scale);
           return raw * scale;
         }
@@ -318,41 +340,41 @@ class IdentityQp {
   }
   // The rarer cases, out of the scan's loop: a violated row (scaled) and
   // non-finite data, or a finite row so large that its product overflows.
-  EIGEN_DONT_INLINE double violated_slack(const Eigen::Ref<const RowMatrix>& A,
-                                        const Eigen::Ref<const Eigen::VectorXd>& b, int c, double raw) const {
+  EIGEN_DONT_INLINE Scalar violated_slack(const Eigen::Ref<const RowMatrix>& A,
+                                        const Eigen::Ref<const ScalarVector>& b, int c, Scalar raw) const {
     if (!std::isfinite(raw)) {
       if (!std::isfinite(b(c))) invalid_ = true;
-      const double scale = row_scale(A, c);
-      if (invalid_) return 0.0;
+      const Scalar scale = row_scale(A, c);
+      if (invalid_) return Scalar(0);
       return (A.row(c) * scale).dot(u_) - b(c) * scale;
     }
-    const double scale = row_scale(A, c);
+    const Scalar scale = row_scale(A, c);
     return scale > 0 ? raw * scale : raw;
   }
 
   // Rounding in a normalised slack is about ε·(|b̂| + ‖u‖).
-  double tolerance(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const Eigen::VectorXd>& b, double umax,
+  Scalar tolerance(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b, Scalar umax,
                    int c) const {
-    const double scale = c < b.size() ? row_scale(A, c) : 1.0;
-    const double bound = c < b.size() ? (scale > 0 ? b(c) * scale : 0.0) : umax;
+    const Scalar scale = c < b.size() ? row_scale(A, c) : Scalar(1);
+    const Scalar bound = c < b.size() ? (scale > 0 ? b(c) * scale : Scalar(0)) : umax;
     if (u_scale_ < 0) {
       u_scale_ = 0;
       for (int i = 0; i < n_; ++i) {
-        const double a = std::abs(u_(i));
+        const Scalar a = std::abs(u_(i));
         u_scale_ = a > u_scale_ ? a : u_scale_;  // maxsd, not std::max's reference and branch
       }
     }
-    return 1e-12 * (1 + std::abs(bound) + u_scale_);
+    return QpThresholds<Scalar>::kTolerance * (1 + std::abs(bound) + u_scale_);
   }
   // The unit normal of constraint c (the chosen p, scaled by p_scale_) into `out`.
   void normal(const Eigen::Ref<const RowMatrix>& A, int c, Vector& out) const {
     const int m = static_cast<int>(A.rows());
     if (c < m) {
-      const double* row = A.row(c).data();
+      const Scalar* row = A.row(c).data();
       scaled(row, p_scale_, out.data(), n_);
     } else {
-      for (int i = 0; i < n_; ++i) out(i) = 0.0;
-      out((c - m) / 2) = (c - m) % 2 == 0 ? 1.0 : -1.0;
+      for (int i = 0; i < n_; ++i) out(i) = Scalar(0);
+      out((c - m) / 2) = (c - m) % 2 == 0 ? Scalar(1) : Scalar(-1);
     }
   }
   // d₁ = Q₁ᵀ n_p and z = n_p − Q₁ d₁ by classical Gram–Schmidt, repeated once
@@ -365,15 +387,15 @@ class IdentityQp {
     if (q_ == 0) return;
     for (int pass = 0; pass < 2; ++pass) {
       for (int j = 0; j < q_; ++j) {
-        const double* q = J_.col(j).data();
-        const double c = dot(q, z_.data(), n_);
+        const Scalar* q = J_.col(j).data();
+        const Scalar c = dot(q, z_.data(), n_);
         d_(j) = pass == 0 ? c : d_(j) + c;
         axpy(-c, q, z_.data(), n_);
       }
-      if (pass == 0 && dot(z_.data(), z_.data(), n_) >= 0.5) return;
+      if (pass == 0 && dot(z_.data(), z_.data(), n_) >= Scalar(0.5)) return;
     }
   }
-  double normal_dot(const Eigen::Ref<const RowMatrix>& A, int c, const Vector& v) const {
+  Scalar normal_dot(const Eigen::Ref<const RowMatrix>& A, int c, const Vector& v) const {
     const int m = static_cast<int>(A.rows());
     if (c < m) return dot(A.row(c).data(), v.data(), n_) * p_scale_;
     const int k = (c - m) / 2;
@@ -381,9 +403,9 @@ class IdentityQp {
   }
 
   // Rotate columns (i, j) of Q₁ by (c, s): Q' = Q·G, G = [[c, −s], [s, c]].
-  void rotate_j(int i, int j, double c, double s) {
+  void rotate_j(int i, int j, Scalar c, Scalar s) {
     for (int row = 0; row < n_; ++row) {
-      const double a = J_(row, i), bb = J_(row, j);
+      const Scalar a = J_(row, i), bb = J_(row, j);
       J_(row, i) = c * a + s * bb;
       J_(row, j) = -s * a + c * bb;
     }
@@ -391,10 +413,12 @@ class IdentityQp {
 
   // Adds constraint p: Q₁ gains z/‖z‖ (z from project()), R the column
   // [d₁; ‖z‖]. Fails on a normal dependent on the active ones.
-  bool add(int p, double lambda_p) {
-    const double norm = std::sqrt(dot(z_.data(), z_.data(), n_));
-    if (norm <= kEpsilon) return false;
-    const double inverse = 1 / norm;
+  bool add(int p, Scalar lambda_p) {
+    const Scalar norm = std::sqrt(dot(z_.data(), z_.data(), n_));
+    // q = n normals span the space: a further one depends on them whatever
+    // rounding left in z (and Q₁ has no column for it: memory stays safe).
+    if (norm <= kEpsilon || q_ == n_) return false;
+    const Scalar inverse = 1 / norm;
     for (int i = 0; i < n_; ++i) J_(i, q_) = z_(i) * inverse;
     for (int i = 0; i < q_; ++i) R_(i, q_) = d_(i);
     R_(q_, q_) = norm;
@@ -414,12 +438,12 @@ class IdentityQp {
     }
     --q_;
     for (int j = k; j < q_; ++j) {
-      const double a = R_(j, j), bb = R_(j + 1, j);
-      const double h = std::hypot(a, bb);
+      const Scalar a = R_(j, j), bb = R_(j + 1, j);
+      const Scalar h = std::hypot(a, bb);
       if (h == 0) continue;
-      const double c = a / h, s = bb / h;
+      const Scalar c = a / h, s = bb / h;
       for (int l = j; l < q_; ++l) {
-        const double x = R_(j, l), y = R_(j + 1, l);
+        const Scalar x = R_(j, l), y = R_(j + 1, l);
         R_(j, l) = c * x + s * y;
         R_(j + 1, l) = -s * x + c * y;
       }
@@ -439,16 +463,16 @@ class IdentityQp {
   IndexVector active_, warm_;
   // Sparse row index (empty unless setup() was given capacities).
   Eigen::Matrix<int, Eigen::Dynamic, 1> row_start_, columns_;
-  Eigen::VectorXd values_;
+  ScalarVector values_;
   bool sparse_ = false;
   // Per-row scale factors and scaled bounds of the current solve.
-  mutable Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, MaxRows, 1> scale_;  // −1: not computed
+  mutable Eigen::Matrix<Scalar, Eigen::Dynamic, 1, Eigen::ColMajor, MaxRows, 1> scale_;  // −1: not computed
   mutable Eigen::Matrix<int, Eigen::Dynamic, 1, Eigen::ColMajor, MaxRows, 1> scaled_rows_;
   mutable int scaled_count_ = 0;
   mutable bool invalid_ = false;  // a row met so far had NaN or ±inf
   int stored_rows_ = 0;
-  mutable double u_scale_ = -1;  // ‖u‖∞ when known, −1 after u changed (tolerances need it rarely)
-  double p_scale_ = 1;  // 1/‖a_p‖ of the constraint being added (1 for the box)
+  mutable Scalar u_scale_ = -1;  // ‖u‖∞ when known, −1 after u changed (tolerances need it rarely)
+  Scalar p_scale_ = 1;  // 1/‖a_p‖ of the constraint being added (1 for the box)
 };
 
 }  // namespace ltl2cbf::rt
