@@ -9,14 +9,6 @@
 namespace ltl2cbf::emit {
 namespace {
 
-// As plan_cpp.cpp's namespace name, so that the .cpp finds the Plan.
-std::string identifier(const std::string& name) {
-  std::string id;
-  for (char c : name) id += (std::isalnum(static_cast<unsigned char>(c)) ? c : '_');
-  if (id.empty() || std::isdigit(static_cast<unsigned char>(id[0]))) id = "m_" + id;
-  return id;
-}
-
 std::string upper(std::string s) {
   for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   return s;

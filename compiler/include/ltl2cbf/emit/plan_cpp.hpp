@@ -18,6 +18,11 @@ struct GeneratedFile {
   std::string text;
 };
 
+/// `name` made a C and C++ identifier (other characters become '_', a leading
+/// digit or an empty name gets "m_"): the generated namespace, the C
+/// interface's prefix and the barrier functions' names.
+std::string identifier(const std::string& name);
+
 /// The headers for `mission`'s plan, in namespace ltl2cbf::generated::<name>
 /// (the mission's name, made a C++ identifier). `source_name` is quoted in
 /// the banner.
