@@ -66,14 +66,19 @@ ltl2cbf_runtime_test(runtime_no_malloc_tests runtime/no_malloc_test.cpp)
 target_link_options(runtime_no_malloc_tests PRIVATE -Wl,--wrap=malloc)
 
 # The firmware's loop on the host: mission_loop.c (C99) and the generated C
-# interface over the runtime, with the firmware's flags (doubles computed the
-# same way: -ffp-contract=off).
+# interface over the runtime (generated/paper: double; generated/paper_float:
+# float), with the firmware's flags (the same arithmetic: -ffp-contract=off,
+# and for float no SIMD, which would sum in another order than the board).
 enable_language(C)
-function(ltl2cbf_firmware_host name)
+function(ltl2cbf_firmware_host name generated)
   add_executable(${name} ${ARGN} ${PROJECT_SOURCE_DIR}/examples/firmware/mission_loop.c
-    ${PROJECT_SOURCE_DIR}/generated/paper/ltl2cbf_paper.cpp)
+    ${PROJECT_SOURCE_DIR}/generated/${generated}/ltl2cbf_paper.cpp)
   target_link_libraries(${name} PRIVATE ltl2cbf::runtime)
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/examples/firmware ${PROJECT_SOURCE_DIR}/generated/paper)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/examples/firmware
+    ${PROJECT_SOURCE_DIR}/generated/${generated})
+  if(generated STREQUAL "paper_float")
+    target_compile_definitions(${name} PRIVATE EIGEN_DONT_VECTORIZE)
+  endif()
   set_target_properties(${name} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
     CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
   target_compile_options(${name} PRIVATE -ffp-contract=off -Wall -Wextra -Werror
@@ -83,25 +88,34 @@ endfunction()
 
 # The firmware (examples/firmware) on an emulated Cortex-M4F, compared with
 # the same loop on the host, in C++ over the Executor directly.
-ltl2cbf_firmware_host(firmware_host_reference firmware/host_reference.cpp)
+ltl2cbf_firmware_host(firmware_host_reference paper firmware/host_reference.cpp)
 add_test(NAME Firmware.QemuMatchesHost
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/firmware/run_firmware.sh ${PROJECT_SOURCE_DIR}
-          ${PROJECT_BINARY_DIR}/firmware $<TARGET_FILE:firmware_host_reference>)
+          ${PROJECT_BINARY_DIR}/firmware $<TARGET_FILE:firmware_host_reference>
+          $<TARGET_FILE:firmware_c_loop_host_float>)
 set_tests_properties(Firmware.QemuMatchesHost PROPERTIES TIMEOUT 900)
 
 # The generated C interface (generated/paper/ltl2cbf_paper.h) used from C,
 # compiled as C99, on the host: its edge cases, then the firmware's C loop
 # (examples/firmware/mission_loop.c), compared by the C++ reference above.
-ltl2cbf_firmware_host(firmware_c_loop_host firmware/c_loop_host.c)
+ltl2cbf_firmware_host(firmware_c_loop_host paper firmware/c_loop_host.c)
 add_test(NAME Firmware.CInterfaceFromCMatchesCpp
   COMMAND bash -c "\"$1\" > c_loop.out && \"$2\" c_loop.out" _ $<TARGET_FILE:firmware_c_loop_host>
           $<TARGET_FILE:firmware_host_reference>)
+# The same C program over the float interface (generated/paper_float): its edge
+# cases, then the loop, whose proposition trace must be the double run's and
+# keep every safety literal's sign (the boards' float runs are compared with
+# this program's output in Firmware.QemuMatchesHost).
+ltl2cbf_firmware_host(firmware_c_loop_host_float paper_float firmware/c_loop_host.c)
+add_test(NAME Firmware.FloatCInterfaceFromC
+  COMMAND bash -c "\"$1\" > c_loop_float.out && \"$2\" --float c_loop_float.out c_loop_float.out" _
+          $<TARGET_FILE:firmware_c_loop_host_float> $<TARGET_FILE:firmware_host_reference>)
 
 # The generated headers of every spec build with the firmware's flags and run.
 add_test(NAME Generated.EverySpecBuildsWithFirmwareFlags
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/emit/generated_builds.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:ltl2cbf>
           ${PROJECT_BINARY_DIR}/generated_check ${CMAKE_CXX_COMPILER} ${CMAKE_C_COMPILER})
-set_tests_properties(Generated.EverySpecBuildsWithFirmwareFlags PROPERTIES TIMEOUT 600)
+set_tests_properties(Generated.EverySpecBuildsWithFirmwareFlags PROPERTIES TIMEOUT 1200)
 
 # Plans run in the Robotarium's own Python simulator (rps, MIT, a copy kept for
 # tests beside the project: ../shared/vendor), the way its users run them:

@@ -1,6 +1,7 @@
-/* Bare-metal firmware in C for an Arm Cortex-M4F (QEMU's mps2-an386): runs
- * the paper's plan through its generated C interface
- * (generated/paper/ltl2cbf_paper.h) for two cycles, and prints through
+/* Bare-metal firmware in C for an Arm Cortex-M4F (QEMU's mps2-an386 and
+ * netduinoplus2): runs the paper's plan through its generated C interface
+ * (generated/paper/ltl2cbf_paper.h in double, generated/paper_float/ in
+ * single precision on the FPU) for two cycles, and prints through
  * semihosting the steps, the cycles, the switching steps and a checksum of the
  * controls, then its own measurements: the stack's high-water mark (the stack
  * is painted at reset) and the instructions per control step (SysTick under
@@ -54,19 +55,20 @@ static void ticks_poll(tick_counter *t) {
   t->last = now;
 }
 
-static void print_number(const char *label, uint64_t v) {
+static void print_number(const char *label, uint32_t v) {
   char buf[64];
   mission_format_line(buf, label, v);
   write_line(buf);
 }
 
-/* Every 500th step's controls, bit for bit, for the host to compare; printing
- * is not part of the step's count. */
-static void on_step(uint32_t step, const double *u, void *context) {
-  tick_counter *ticks = (tick_counter *)context;
-  ticks_poll(ticks);
+/* Only the control step is counted: the ticks start right before it and are
+ * read right after it. Every 500th step's controls are printed, bit for bit,
+ * for the host to compare. */
+static void before_step(void *context) { ticks_start((tick_counter *)context); }
+static void after_step(uint32_t step, const mission_real *x, const mission_real *u, void *context) {
+  (void)x;
+  ticks_poll((tick_counter *)context);
   if (step % MISSION_CONTROL_SAMPLE_PERIOD == 0) mission_print_controls(step, u, write_line);
-  ticks_start(ticks);
 }
 
 /* The vector table: initial stack pointer and reset handler. */
@@ -87,25 +89,37 @@ void reset_handler(void) {
 
 int main(void) {
   tick_counter calibration = {0, 0}, ticks = {0, 0};
-  uint32_t n = 200000;
-  uint64_t calibration_ticks;
-  mission_summary s;
+  uint32_t n = 200000, calibration_ticks, steps;
+  mission_real total;
+  static mission_summary s; /* 1 KiB: static storage, not the stack */
+  mission_hooks hooks;
   uint32_t *p;
   systick_start();
   /* Calibration: a loop of 2 instructions per iteration (subs, bne). */
   ticks_start(&calibration);
   __asm__ volatile("1: subs %0, %0, #1\n bne 1b" : "+r"(n));
   ticks_poll(&calibration);
-  calibration_ticks = calibration.total ? calibration.total : 1;
+  calibration_ticks = calibration.total ? (uint32_t)calibration.total : 1;
 
-  ticks_start(&ticks);
-  s = mission_run(2, 200000, on_step, &ticks);
+  hooks.before_step = before_step;
+  hooks.after_step = after_step;
+  hooks.context = &ticks;
+  mission_run(2, 200000, &hooks, &s);
   mission_print_summary(&s, write_line);
 
   p = &_stack_bottom;
   while (p < &_stack_top && *p == PAINT) ++p;
-  print_number("stack_high_water_bytes ", (uint64_t)((uintptr_t)&_stack_top - (uintptr_t)p));
-  print_number("instructions_per_step ", ticks.total * 400000 / calibration_ticks / (s.steps ? s.steps : 1));
+  write_line(LTL2CBF_PAPER_SINGLE_PRECISION ? "precision float\n" : "precision double\n");
+  print_number("stack_high_water_bytes ", (uint32_t)((uintptr_t)&_stack_top - (uintptr_t)p));
+  /* The mean in the mission's own arithmetic (a 64-bit integer division
+   * would link libgcc's routine, most of the board's integer code). The
+   * calibration loop ran 400000 instructions in calibration_ticks. */
+  steps = s.steps ? s.steps : 1;
+  total = (mission_real)(uint32_t)(ticks.total >> 16) * (mission_real)65536 +
+          (mission_real)(uint32_t)(ticks.total & 0xFFFFu);
+  print_number("instructions_per_step ",
+               (uint32_t)(total * ((mission_real)400000 / (mission_real)calibration_ticks) / (mission_real)steps +
+                          (mission_real)0.5));
   return s.cycles == 2 && s.bad_status == 0 ? 0 : 1;
 }
 

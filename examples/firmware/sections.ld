@@ -1,7 +1,8 @@
 /* The sections both boards share; each board's script gives its MEMORY and
-   includes this. The stack: 2.5 KiB (the high-water mark is ~1.7 KiB: the
-   executor, ~5 KiB with its collision and speed rows, is in the C
-   interface's static storage, in .bss). */
+   includes this. The stack: 2 KiB (the high-water mark is 1.2 KiB in double:
+   the executor, ~5 KiB with its collision and speed rows in double, 3 KiB in
+   float, is in the C interface's static storage, in .bss, and so is the
+   loop's summary). */
 ENTRY(reset_handler)
 SECTIONS
 {
@@ -29,7 +30,7 @@ SECTIONS
   .stack (NOLOAD) : {
     . = ALIGN(8);
     _stack_bottom = .;
-    . = . + 2560;
+    . = . + 2048;
     _stack_top = .;
   } > RAM
 }

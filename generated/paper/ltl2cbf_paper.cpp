@@ -12,6 +12,7 @@ namespace {
 
 using Plan = ltl2cbf::generated::paper::Plan;
 using Executor = ltl2cbf::rt::Executor<Plan>;
+using Real = ltl2cbf_paper_real;
 
 static_assert(static_cast<int>(ltl2cbf::rt::StepStatus::kInvalidInput) == LTL2CBF_STEP_INVALID_INPUT &&
                   static_cast<int>(ltl2cbf::rt::StepStatus::kSafetyRelaxed) == LTL2CBF_STEP_SAFETY_RELAXED &&
@@ -28,8 +29,8 @@ Executor* controller = nullptr;
 
 const char* const kPropositionNames[] = {"r1.A", "r2.B", "r1.C", "r2.C", "link", "r1.O", "r2.O"};
 
-ltl2cbf_step_status refused(double* out) {
-  for (std::size_t k = 0; k < Plan::kStateDim; ++k) out[k] = 0.0;
+ltl2cbf_step_status refused(Real* out) {
+  for (std::size_t k = 0; k < Plan::kStateDim; ++k) out[k] = 0;
   return LTL2CBF_STEP_INVALID_INPUT;
 }
 
@@ -42,24 +43,24 @@ void ltl2cbf_paper_init(void) {
   controller = new (storage) Executor(kPlan);
 }
 
-ltl2cbf_step_status ltl2cbf_paper_step(const double* x, double* u) {
+ltl2cbf_step_status ltl2cbf_paper_step(const Real* x, Real* u) {
   if (!controller) return refused(u);
   return static_cast<ltl2cbf_step_status>(controller->step(x, u));
 }
 
-ltl2cbf_step_status ltl2cbf_paper_step_poses(const double* poses, double* dxu) {
+ltl2cbf_step_status ltl2cbf_paper_step_poses(const Real* poses, Real* dxu) {
   if (!controller) return refused(dxu);
   return static_cast<ltl2cbf_step_status>(controller->step_unicycle(poses, dxu));
 }
 
 size_t ltl2cbf_paper_problem(void) { return controller ? controller->problem() : 0; }
 size_t ltl2cbf_paper_cycles_completed(void) { return controller ? controller->cycles_completed() : 0; }
-double ltl2cbf_paper_time_in_problem(void) { return controller ? controller->time_in_problem() : 0.0; }
+Real ltl2cbf_paper_time_in_problem(void) { return controller ? static_cast<Real>(controller->time_in_problem()) : 0; }
 ltl2cbf_qp_status ltl2cbf_paper_qp_status(void) {
   return controller ? static_cast<ltl2cbf_qp_status>(controller->qp_status()) : LTL2CBF_QP_INVALID_INPUT;
 }
 
-size_t ltl2cbf_paper_propositions(const double* x, unsigned char* holds) {
+size_t ltl2cbf_paper_propositions(const Real* x, unsigned char* holds) {
   size_t count = 0;
   for (std::size_t k = 0; k < Plan::kNumPropositions; ++k) {
     const bool h = Plan::value(k, x) >= 0;
@@ -73,13 +74,13 @@ const char* ltl2cbf_paper_proposition_name(size_t k) {
   return k < Plan::kNumPropositions ? kPropositionNames[k] : nullptr;
 }
 
-double ltl2cbf_paper_dt(void) { return Plan::parameters().dt; }
+Real ltl2cbf_paper_dt(void) { return static_cast<Real>(Plan::parameters().dt); }
 
-int ltl2cbf_paper_start_pose(size_t a, double* pose) {
+int ltl2cbf_paper_start_pose(size_t a, Real* pose) {
   if (a >= Plan::kNumAgents) return -1;
-  pose[0] = Plan::agent(a).x0;
-  pose[1] = Plan::agent(a).y0;
-  pose[2] = Plan::agent(a).heading;
+  pose[0] = static_cast<Real>(Plan::agent(a).x0);
+  pose[1] = static_cast<Real>(Plan::agent(a).y0);
+  pose[2] = static_cast<Real>(Plan::agent(a).heading);
   return 0;
 }
 

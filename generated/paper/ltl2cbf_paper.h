@@ -34,6 +34,10 @@ typedef enum ltl2cbf_qp_status {
 } ltl2cbf_qp_status;
 #endif
 
+/* Double precision (emit with --scalar float for FPUs without double). */
+typedef double ltl2cbf_paper_real;
+#define LTL2CBF_PAPER_SINGLE_PRECISION 0
+
 #define LTL2CBF_PAPER_NUM_AGENTS 2
 #define LTL2CBF_PAPER_STATE_DIM 4 /* stacked (x, y) per agent */
 #define LTL2CBF_PAPER_POSE_DIM 6 /* (x, y, heading) per agent */
@@ -46,29 +50,29 @@ void ltl2cbf_paper_init(void);
 /* One control period at the stacked controlled points x (STATE_DIM values, the
  * agents in the mission's order): switches problems whose goal holds, then writes
  * the input into u (STATE_DIM values; velocities of the controlled points). */
-ltl2cbf_step_status ltl2cbf_paper_step(const double *x, double *u);
+ltl2cbf_step_status ltl2cbf_paper_step(const ltl2cbf_paper_real *x, ltl2cbf_paper_real *u);
 
 /* One control period from poses (POSE_DIM values): writes (v, omega) per unicycle
  * agent and (u_x, u_y) per single integrator into dxu (STATE_DIM values). */
-ltl2cbf_step_status ltl2cbf_paper_step_poses(const double *poses, double *dxu);
+ltl2cbf_step_status ltl2cbf_paper_step_poses(const ltl2cbf_paper_real *poses, ltl2cbf_paper_real *dxu);
 
 /* The active problem (0 .. the plan's problem count - 1), the cycles completed,
  * seconds in the active problem and the last QP's outcome. */
 size_t ltl2cbf_paper_problem(void);
 size_t ltl2cbf_paper_cycles_completed(void);
-double ltl2cbf_paper_time_in_problem(void);
+ltl2cbf_paper_real ltl2cbf_paper_time_in_problem(void);
 ltl2cbf_qp_status ltl2cbf_paper_qp_status(void);
 
 /* Which propositions hold at x: holds[k] = 1 or 0 (NUM_PROPOSITIONS values, or
  * NULL); returns how many hold. proposition_name(k) is k's name as in the mission
  * ("r1.A", "link"), NULL for k out of range. */
-size_t ltl2cbf_paper_propositions(const double *x, unsigned char *holds);
+size_t ltl2cbf_paper_propositions(const ltl2cbf_paper_real *x, unsigned char *holds);
 const char *ltl2cbf_paper_proposition_name(size_t k);
 
 /* The control period (s) and agent a's start pose (x, y, heading) into pose[3];
  * start_pose returns 0, or -1 for a out of range. */
-double ltl2cbf_paper_dt(void);
-int ltl2cbf_paper_start_pose(size_t a, double *pose);
+ltl2cbf_paper_real ltl2cbf_paper_dt(void);
+int ltl2cbf_paper_start_pose(size_t a, ltl2cbf_paper_real *pose);
 
 #ifdef __cplusplus
 }

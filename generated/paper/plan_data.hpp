@@ -57,65 +57,80 @@ inline constexpr Problem kProblems[kNumProblems] = {
 // --- Barrier functions --------------------------------------------------------
 
 /// Region A: h = 1 - (p - c)' P (p - c).
-inline double h_A(const double* p) {
-  const double dx = p[0] - 0.9, dy = p[1] - 0.7;
-  return 1.0 - (11.11111111111111 * dx * dx + 44.44444444444444 * dy * dy);
+template <class T>
+inline T h_A(const T* p) {
+  const T dx = p[0] - T(0.9), dy = p[1] - T(0.7);
+  return T(1.0) - (T(11.11111111111111) * dx * dx + T(44.44444444444444) * dy * dy);
 }
-inline void grad_h_A(const double* p, double* g) {
-  const double dx = p[0] - 0.9, dy = p[1] - 0.7;
-  g[0] = -(22.22222222222222 * dx);
-  g[1] = -(88.88888888888889 * dy);
+template <class T>
+inline void grad_h_A(const T* p, T* g) {
+  const T dx = p[0] - T(0.9), dy = p[1] - T(0.7);
+  g[0] = -(T(22.22222222222222) * dx);
+  g[1] = -(T(88.88888888888889) * dy);
 }
-inline double margin_h_A(bool inside, const double*, double reach) { return inside ? 44.44444444444444 * reach * reach : 0.0; }
+template <class T>
+inline T margin_h_A(bool inside, const T*, T reach) { return inside ? T(44.44444444444444) * reach * reach : T(0.0); }
 
 /// Region B: h = 1 - (p - c)' P (p - c).
-inline double h_B(const double* p) {
-  const double dx = p[0] - 0.8, dy = p[1] + 0.7;
-  return 1.0 - (11.11111111111111 * dx * dx + 44.44444444444444 * dy * dy);
+template <class T>
+inline T h_B(const T* p) {
+  const T dx = p[0] - T(0.8), dy = p[1] + T(0.7);
+  return T(1.0) - (T(11.11111111111111) * dx * dx + T(44.44444444444444) * dy * dy);
 }
-inline void grad_h_B(const double* p, double* g) {
-  const double dx = p[0] - 0.8, dy = p[1] + 0.7;
-  g[0] = -(22.22222222222222 * dx);
-  g[1] = -(88.88888888888889 * dy);
+template <class T>
+inline void grad_h_B(const T* p, T* g) {
+  const T dx = p[0] - T(0.8), dy = p[1] + T(0.7);
+  g[0] = -(T(22.22222222222222) * dx);
+  g[1] = -(T(88.88888888888889) * dy);
 }
-inline double margin_h_B(bool inside, const double*, double reach) { return inside ? 44.44444444444444 * reach * reach : 0.0; }
+template <class T>
+inline T margin_h_B(bool inside, const T*, T reach) { return inside ? T(44.44444444444444) * reach * reach : T(0.0); }
 
 /// Region C: h = 1 - (p - c)' P (p - c).
-inline double h_C(const double* p) {
-  const double dx = p[0] + 1.0, dy = p[1] - 0.4;
-  return 1.0 - (6.249999999999999 * dx * dx + 24.999999999999996 * dy * dy);
+template <class T>
+inline T h_C(const T* p) {
+  const T dx = p[0] + T(1.0), dy = p[1] - T(0.4);
+  return T(1.0) - (T(6.249999999999999) * dx * dx + T(24.999999999999996) * dy * dy);
 }
-inline void grad_h_C(const double* p, double* g) {
-  const double dx = p[0] + 1.0, dy = p[1] - 0.4;
-  g[0] = -(12.499999999999998 * dx);
-  g[1] = -(49.99999999999999 * dy);
+template <class T>
+inline void grad_h_C(const T* p, T* g) {
+  const T dx = p[0] + T(1.0), dy = p[1] - T(0.4);
+  g[0] = -(T(12.499999999999998) * dx);
+  g[1] = -(T(49.99999999999999) * dy);
 }
-inline double margin_h_C(bool inside, const double*, double reach) { return inside ? 24.999999999999996 * reach * reach : 0.0; }
+template <class T>
+inline T margin_h_C(bool inside, const T*, T reach) { return inside ? T(24.999999999999996) * reach * reach : T(0.0); }
 
 /// Region O: h = 1 - (p - c)' P (p - c).
-inline double h_O(const double* p) {
-  const double dx = p[0] - 0.3, dy = p[1] - 0.0;
-  return 1.0 - (11.11111111111111 * dx * dx + 8.163265306122451 * dy * dy);
+template <class T>
+inline T h_O(const T* p) {
+  const T dx = p[0] - T(0.3), dy = p[1] - T(0.0);
+  return T(1.0) - (T(11.11111111111111) * dx * dx + T(8.163265306122451) * dy * dy);
 }
-inline void grad_h_O(const double* p, double* g) {
-  const double dx = p[0] - 0.3, dy = p[1] - 0.0;
-  g[0] = -(22.22222222222222 * dx);
-  g[1] = -(16.326530612244902 * dy);
+template <class T>
+inline void grad_h_O(const T* p, T* g) {
+  const T dx = p[0] - T(0.3), dy = p[1] - T(0.0);
+  g[0] = -(T(22.22222222222222) * dx);
+  g[1] = -(T(16.326530612244902) * dy);
 }
-inline double margin_h_O(bool inside, const double*, double reach) { return inside ? 11.11111111111111 * reach * reach : 0.0; }
+template <class T>
+inline T margin_h_O(bool inside, const T*, T reach) { return inside ? T(11.11111111111111) * reach * reach : T(0.0); }
 
 /// Constraint link, over the stacked state x.
-inline double h_link(const double* x) { return (((((x[2]) + (0.8)) * ((x[2]) + (0.8))) + (0.2)) - (((x[2]) - (x[0])) * ((x[2]) - (x[0])))) - (((x[3]) - (x[1])) * ((x[3]) - (x[1]))); }
-inline void grad_h_link(const double* x, double* g) {
+template <class T>
+inline T h_link(const T* x) { return (((((x[2]) + (T(0.8))) * ((x[2]) + (T(0.8)))) + (T(0.2))) - (((x[2]) - (x[0])) * ((x[2]) - (x[0])))) - (((x[3]) - (x[1])) * ((x[3]) - (x[1]))); }
+template <class T>
+inline void grad_h_link(const T* x, T* g) {
   (void)x;
-  g[0] = -(((2.0) * ((x[2]) - (x[0]))) * ((-1.0)));
-  g[1] = -(((2.0) * ((x[3]) - (x[1]))) * ((-1.0)));
-  g[2] = ((2.0) * ((x[2]) + (0.8))) - ((2.0) * ((x[2]) - (x[0])));
-  g[3] = -((2.0) * ((x[3]) - (x[1])));
+  g[0] = -(((T(2.0)) * ((x[2]) - (x[0]))) * (T(-1.0)));
+  g[1] = -(((T(2.0)) * ((x[3]) - (x[1]))) * (T(-1.0)));
+  g[2] = ((T(2.0)) * ((x[2]) + (T(0.8)))) - ((T(2.0)) * ((x[2]) - (x[0])));
+  g[3] = -((T(2.0)) * ((x[3]) - (x[1])));
 }
 
 /// h of proposition i at the stacked state x.
-inline double proposition_value(std::size_t i, const double* x) {
+template <class T>
+inline T proposition_value(std::size_t i, const T* x) {
   switch (i) {
     case 0: return h_A(x + 0);
     case 1: return h_B(x + 2);
@@ -124,13 +139,14 @@ inline double proposition_value(std::size_t i, const double* x) {
     case 4: return h_link(x);
     case 5: return h_O(x + 0);
     case 6: return h_O(x + 2);
-    default: return 0.0;
+    default: return T(0.0);
   }
 }
 
 /// ∇h of proposition i at x, into g[kStateDim].
-inline void proposition_gradient(std::size_t i, const double* x, double* g) {
-  for (std::size_t k = 0; k < kStateDim; ++k) g[k] = 0.0;
+template <class T>
+inline void proposition_gradient(std::size_t i, const T* x, T* g) {
+  for (std::size_t k = 0; k < kStateDim; ++k) g[k] = T(0.0);
   switch (i) {
     case 0: grad_h_A(x + 0, g + 0); return;
     case 1: grad_h_B(x + 2, g + 2); return;
@@ -144,20 +160,22 @@ inline void proposition_gradient(std::size_t i, const double* x, double* g) {
 }
 
 /// The sampled-data margin of proposition i's literal at x (region_barrier.hpp: sampled_margin).
-inline double proposition_margin(std::size_t i, bool inside, const double* x, double reach) {
+template <class T>
+inline T proposition_margin(std::size_t i, bool inside, const T* x, T reach) {
   switch (i) {
     case 0: return margin_h_A(inside, x + 0, reach);
     case 1: return margin_h_B(inside, x + 2, reach);
     case 2: return margin_h_C(inside, x + 0, reach);
     case 3: return margin_h_C(inside, x + 2, reach);
-    case 4: return 5.291502622129181 * reach * reach;  // ½·‖∇²h‖·agents
+    case 4: return T(5.291502622129181) * reach * reach;  // ½·‖∇²h‖·agents
     case 5: return margin_h_O(inside, x + 0, reach);
     case 6: return margin_h_O(inside, x + 2, reach);
-    default: return 0.0;
+    default: return T(0.0);
   }
 }
 
-/// Everything above as one type, the template argument of the runtime's Executor.
+/// Everything above as one type, the template argument of the runtime's Executor. The barrier
+/// functions take the executor's scalar (double, or float: rt::FloatExecutor); the tables are double.
 struct Plan {
   static constexpr std::size_t kNumAgents = ltl2cbf::generated::paper::kNumAgents;
   static constexpr std::size_t kStateDim = ltl2cbf::generated::paper::kStateDim;
@@ -167,6 +185,7 @@ struct Plan {
   static constexpr std::size_t kMaxGoals = ltl2cbf::generated::paper::kMaxGoals;
   static constexpr std::size_t kMaxSafe = ltl2cbf::generated::paper::kMaxSafe;
   static constexpr std::size_t kMaxStateDim = ltl2cbf::generated::paper::kStateDim;
+  static constexpr bool kHasUnicycles = false;
   static constexpr std::size_t state_dim() { return kStateDim; }
   static constexpr std::size_t num_agents() { return kNumAgents; }
   static constexpr std::size_t num_problems() { return kNumProblems; }
@@ -174,11 +193,14 @@ struct Plan {
   static bool is_region(std::size_t i) { return kPropositions[i].region >= 0; }
   static std::size_t agent_of(std::size_t i) { return static_cast<std::size_t>(kPropositions[i].agent); }
   static const Problem& problem(std::size_t j) { return kProblems[j]; }
-  static double value(std::size_t i, const double* x) { return proposition_value(i, x); }
-  static void gradient(std::size_t i, const double* x, double* g) { proposition_gradient(i, x, g); }
+  template <class T>
+  static T value(std::size_t i, const T* x) { return proposition_value(i, x); }
+  template <class T>
+  static void gradient(std::size_t i, const T* x, T* g) { proposition_gradient(i, x, g); }
   static double visit_level(std::size_t i) { return kPropositions[i].visit_level; }
   static double avoid_level(std::size_t i) { return kPropositions[i].avoid_level; }
-  static double sampled_margin(std::size_t i, bool inside, const double* x, double reach) {
+  template <class T>
+  static T sampled_margin(std::size_t i, bool inside, const T* x, T reach) {
     return proposition_margin(i, inside, x, reach);
   }
   static const ltl2cbf::rt::Parameters& parameters() { return kParameters; }

@@ -89,7 +89,7 @@ TEST(RegionBarrier, GeneratedCodeDefinesValueAndGradient) {
   for (const Region& r : shapes().regions) {
     std::ostringstream out;
     emit_cpp(out, r, "R");
-    EXPECT_NE(out.str().find("inline double h_R(const double* p)"), std::string::npos) << r.name;
+    EXPECT_NE(out.str().find("inline T h_R(const T* p)"), std::string::npos) << r.name;
     EXPECT_NE(out.str().find("inline void grad_h_R("), std::string::npos) << r.name;
   }
 }

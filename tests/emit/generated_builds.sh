@@ -3,7 +3,9 @@
 # with the runtime's Executor instantiated on the generated Plan, as C++17
 # with the firmware's flags (-fno-exceptions -fno-rtti -Werror); then its C
 # interface, used from a C99 program (-pedantic -Werror) over the emitted
-# implementation file.
+# implementation file. Both in double and in float (rt::FloatExecutor, and the
+# C interface emitted with --scalar float): every plan's barrier functions,
+# sampled-data margins and QP must work in single precision too.
 # Usage: generated_builds.sh SOURCE_DIR LTL2CBF_BINARY WORK_DIR CXX CC
 set -euo pipefail
 src=$1 bin=$2 work=$3 cxx=${4:-c++} cc=${5:-cc}
@@ -28,7 +30,16 @@ int main() {
   double x[gen::Plan::kStateDim] = {}, u[gen::Plan::kStateDim];
   for (std::size_t i = 0; i < gen::Plan::kNumAgents; ++i) { x[2 * i] = gen::Plan::agent(i).x0; x[2 * i + 1] = gen::Plan::agent(i).y0; }
   for (int k = 0; k < 100; ++k) { exec.step(x, u); for (std::size_t c = 0; c < gen::Plan::kStateDim; ++c) x[c] += 0.01 * u[c]; }
-  return exec.qp_status() == ltl2cbf::rt::QpStatus::kSolved ? 0 : 1;
+  if (exec.qp_status() != ltl2cbf::rt::QpStatus::kSolved) return 1;
+  // The same in single precision: no step refused, every QP solved.
+  ltl2cbf::rt::FloatExecutor<gen::Plan> single(plan);
+  float xf[gen::Plan::kStateDim] = {}, uf[gen::Plan::kStateDim];
+  for (std::size_t i = 0; i < gen::Plan::kNumAgents; ++i) { xf[2 * i] = float(gen::Plan::agent(i).x0); xf[2 * i + 1] = float(gen::Plan::agent(i).y0); }
+  for (int k = 0; k < 100; ++k) {
+    if (single.step(xf, uf) == ltl2cbf::rt::StepStatus::kInvalidInput) return 2;
+    for (std::size_t c = 0; c < gen::Plan::kStateDim; ++c) xf[c] += 0.01f * uf[c];
+  }
+  return single.qp_status() == ltl2cbf::rt::QpStatus::kSolved ? 0 : 3;
 }
 CPP
   "$cxx" -std=c++17 -O1 -fno-exceptions -fno-rtti -Wall -Wextra -Werror -I"$work/$name" -I"$src/runtime/include" \
@@ -36,11 +47,18 @@ CPP
   "$work/$name/check"
   id=$(basename "$(ls "$work/$name"/ltl2cbf_*.h)" .h)   # ltl2cbf_<mission as a C identifier>
   ID=$(echo "$id" | tr a-z A-Z)
-  cat > "$work/$name/check_c.c" <<C
+  for scalar in double float; do
+  dir="$work/$name"
+  if [ "$scalar" = float ]; then
+    dir="$work/$name/float"
+    "$bin" compile "$spec" -o /dev/null --emit-cpp "$dir" --scalar float
+    grep -q "typedef float ${id}_real;" "$dir/$id.h"
+  fi
+  cat > "$dir/check_c.c" <<C
 #include <stdio.h>
 #include "$id.h"
 int main(void) {
-  double x[${ID}_STATE_DIM], u[${ID}_STATE_DIM], pose[3];
+  ${id}_real x[${ID}_STATE_DIM], u[${ID}_STATE_DIM], pose[3];
   size_t a;
   int k;
   ${id}_init();
@@ -51,19 +69,20 @@ int main(void) {
   }
   for (k = 0; k < 100; ++k) {
     ${id}_step(x, u);
-    for (a = 0; a < ${ID}_STATE_DIM; ++a) x[a] += 0.01 * u[a];
+    for (a = 0; a < ${ID}_STATE_DIM; ++a) x[a] += (${id}_real)0.01 * u[a];
   }
   for (a = 0; a < ${ID}_NUM_PROPOSITIONS; ++a)
     if (!${id}_proposition_name(a)) return 1;
   return ${id}_qp_status() == LTL2CBF_QP_SOLVED ? 0 : 1;
 }
 C
-  "$cc" -std=c99 -pedantic -O1 -Wall -Wextra -Werror -I"$work/$name" -c "$work/$name/check_c.c" -o "$work/$name/check_c.o"
-  "$cxx" -std=c++17 -O1 -fno-exceptions -fno-rtti -Wall -Wextra -Werror -I"$work/$name" -I"$src/runtime/include" \
-    -isystem /usr/include/eigen3 -c "$work/$name/$id.cpp" -o "$work/$name/impl.o"
-  "$cxx" "$work/$name/check_c.o" "$work/$name/impl.o" -o "$work/$name/check_c"
-  "$work/$name/check_c"
+  "$cc" -std=c99 -pedantic -O1 -Wall -Wextra -Werror -I"$dir" -c "$dir/check_c.c" -o "$dir/check_c.o"
+  "$cxx" -std=c++17 -O1 -fno-exceptions -fno-rtti -Wall -Wextra -Werror -I"$dir" -I"$src/runtime/include" \
+    -isystem /usr/include/eigen3 -c "$dir/$id.cpp" -o "$dir/impl.o"
+  "$cxx" "$dir/check_c.o" "$dir/impl.o" -o "$dir/check_c"
+  "$dir/check_c" || { echo "$name: the C interface in $scalar failed" >&2; exit 1; }
+  done
   count=$((count + 1))
 done
-echo "$count generated plans built and ran 100 steps, from C++ and from C"
+echo "$count generated plans built and ran 100 steps, from C++ and from C, in double and in float"
 [ "$count" -ge 9 ]

@@ -24,19 +24,24 @@ using Compiled = testing::CompiledSpec;
 Compiled compile(const std::string& spec) { return testing::compile_spec(spec); }
 
 // generated/paper/ is what `ltl2cbf compile specs/paper.ltl -o generated/paper/plan.json
-// --emit-cpp generated/paper` writes today, byte for byte.
+// --emit-cpp generated/paper` writes today, byte for byte; generated/paper_float/ the same
+// with `--scalar float` (the firmware's single-precision build).
 TEST(Generated, PaperIsUpToDate) {
   Compiled c = compile("paper.ltl");
-  const std::string dir = std::string(LTL2CBF_SPECS) + "/../generated/paper/";
-  auto files = emit_cpp(*c.m.mission, *c.plan, "specs/paper.ltl");
-  for (auto& file : emit_c_interface(*c.m.mission, "specs/paper.ltl")) files.push_back(std::move(file));
-  ASSERT_EQ(files.size(), 4u);
-  for (const auto& file : files)
-    EXPECT_EQ(testing::read_file(dir + file.name), file.text)
-        << file.name << " is out of date: run build/ltl2cbf compile specs/paper.ltl -o generated/paper/plan.json "
-                        "--emit-cpp generated/paper";
-  EXPECT_EQ(testing::read_file(dir + "plan.json"), plan::write_plan_json(*c.m.mission, *c.plan))
-      << "plan.json is out of date";
+  for (const CScalar scalar : {CScalar::kDouble, CScalar::kFloat}) {
+    const bool single = scalar == CScalar::kFloat;
+    const std::string name = single ? "paper_float" : "paper";
+    const std::string dir = std::string(LTL2CBF_SPECS) + "/../generated/" + name + "/";
+    auto files = emit_cpp(*c.m.mission, *c.plan, "specs/paper.ltl");
+    for (auto& file : emit_c_interface(*c.m.mission, "specs/paper.ltl", scalar)) files.push_back(std::move(file));
+    ASSERT_EQ(files.size(), 4u);
+    for (const auto& file : files)
+      EXPECT_EQ(testing::read_file(dir + file.name), file.text)
+          << file.name << " is out of date: run build/ltl2cbf compile specs/paper.ltl -o generated/" << name
+          << "/plan.json --emit-cpp generated/" << name << (single ? " --scalar float" : "");
+    EXPECT_EQ(testing::read_file(dir + "plan.json"), plan::write_plan_json(*c.m.mission, *c.plan))
+        << "plan.json is out of date";
+  }
 }
 
 TEST(Generated, PaperFunctionsMatchTheMission) {
@@ -69,8 +74,8 @@ TEST(Generated, EveryShapeEmits) {
   Compiled c = compile("shapes.ltl");
   const auto files = emit_cpp(*c.m.mission, *c.plan, "specs/shapes.ltl");
   ASSERT_EQ(files.size(), 2u);
-  EXPECT_NE(files[1].text.find("inline double h_Tri_edge("), std::string::npos);
-  EXPECT_NE(files[1].text.find("inline double h_East(const double* p)"), std::string::npos);
+  EXPECT_NE(files[1].text.find("inline T h_Tri_edge("), std::string::npos);
+  EXPECT_NE(files[1].text.find("inline T h_East(const T* p)"), std::string::npos);
   EXPECT_EQ(files[1].text.find("- -"), std::string::npos);
 }
 

@@ -1,8 +1,10 @@
 /* The C interface of the generated paper plan, used from C (compiled as C99)
- * on the host: first the interface's edge cases, then the firmware's closed
- * loop (examples/firmware/mission_loop.c), printed as the firmware prints it
- * so that firmware_host_reference (the C++ Executor run directly) compares
- * the two: the same steps, cycles and switching steps, controls to 1e-9.
+ * on the host, in double (generated/paper) or float (generated/paper_float):
+ * first the interface's edge cases, then the firmware's closed loop
+ * (examples/firmware/mission_loop.c), printed as the firmware prints it so
+ * that firmware_host_reference compares: in double with the C++ Executor run
+ * directly (the same steps, cycles, switching steps and trace, controls to
+ * 1e-9); in float with the boards' float runs, line for line.
  * Failures of the edge cases go to stderr with exit status 1. */
 #include <math.h>
 #include <stdio.h>
@@ -22,13 +24,15 @@ static int failures = 0;
 
 static void write_line(const char *line) { fputs(line, stdout); }
 
-static void sample(uint32_t step, const double *u, void *context) {
+static void sample(uint32_t step, const mission_real *x, const mission_real *u, void *context) {
+  (void)x;
   (void)context;
   if (step % MISSION_CONTROL_SAMPLE_PERIOD == 0) mission_print_controls(step, u, write_line);
 }
 
 int main(void) {
-  double x[LTL2CBF_PAPER_STATE_DIM], u[LTL2CBF_PAPER_STATE_DIM], pose[3];
+  mission_real x[LTL2CBF_PAPER_STATE_DIM], u[LTL2CBF_PAPER_STATE_DIM], pose[3];
+  mission_hooks hooks;
   unsigned char holds[LTL2CBF_PAPER_NUM_PROPOSITIONS];
   size_t k;
   mission_summary s;
@@ -66,7 +70,10 @@ int main(void) {
   CHECK(ltl2cbf_paper_time_in_problem() > 0);
 
   /* The closed loop; init() inside restarts the controller. */
-  s = mission_run(2, 200000, sample, NULL);
+  hooks.before_step = NULL;
+  hooks.after_step = sample;
+  hooks.context = NULL;
+  mission_run(2, 200000, &hooks, &s);
   mission_print_summary(&s, write_line);
   CHECK(s.cycles == 2);
   CHECK(s.bad_status == 0);

@@ -1,46 +1,67 @@
 #!/usr/bin/env bash
 # Builds examples/firmware for the Cortex-M4F, runs it in QEMU on both boards
-# (mps2-an386 and netduinoplus2, an STM32F405) under a timeout, and compares
-# each board's summary with the host's run of the same loop: the same steps,
-# cycles, switching steps and controls. Prints each board's sizes and
-# measurements.
-# Usage: run_firmware.sh SOURCE_DIR BUILD_DIR HOST_REFERENCE_BINARY
+# (mps2-an386 and netduinoplus2, an STM32F405) under a timeout, in double
+# (software floating point) and in float (the FPU), and compares each run with
+# the host:
+#   double: the host's C++ run of the same loop: the same steps, cycles,
+#           switching steps and proposition trace, controls within 1e-9;
+#   float:  the same float C program on the host (HOST_FLOAT), line for line
+#           (switching steps, the bits of every control, the trace); its
+#           proposition trace is the double run's, and every safety literal
+#           keeps its sign at every step.
+# Then prints the firmware report: flash, RAM, stack high-water and
+# instructions per control step for each board and precision, and fails when
+# a build is over its flash or RAM budget.
+# Usage: run_firmware.sh SOURCE_DIR BUILD_DIR HOST_REFERENCE HOST_FLOAT
 set -euo pipefail
-src=$1 build=$2 host=$3
+src=$1 build=$2 host=$3 host_float=$4
 for tool in arm-none-eabi-g++ arm-none-eabi-gcc arm-none-eabi-size qemu-system-arm; do
   command -v "$tool" >/dev/null || { echo "missing $tool: run scripts/deps.sh" >&2; exit 1; }
 done
 cmake -S "$src/examples/firmware" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_TOOLCHAIN_FILE="$src/examples/firmware/arm-none-eabi.cmake" >/dev/null
 cmake --build "$build" >/dev/null
-summary() { grep -E '^(steps|cycles|switch|checksum|control_sum_e6) ' "$1"; }
-# board, program
-for run in "mps2-an386 ltl2cbf_firmware.elf" "netduinoplus2 ltl2cbf_firmware_netduinoplus2.elf"; do
-  read -r board program <<< "$run"
-  elf="$build/$program" out="$build/$board.out"
+"$host_float" > "$build/host_float.out"
+summary() { grep -E '^(steps|cycles|switch|checksum|control_sum_e3|trace_length) ' "$1"; }
+report=()
+# board, precision, program
+for run in "mps2-an386 double ltl2cbf_firmware.elf" "netduinoplus2 double ltl2cbf_firmware_netduinoplus2.elf" \
+           "mps2-an386 float ltl2cbf_firmware_float.elf" "netduinoplus2 float ltl2cbf_firmware_float_netduinoplus2.elf"; do
+  read -r board precision program <<< "$run"
+  elf="$build/$program" out="$build/$board.$precision.out"
   rm -f "$out"
   # Semihosting output goes to a file chardev (stdio is unreliable when it is not a terminal).
   timeout 600 qemu-system-arm -M "$board" -display none -serial none -monitor none \
     -chardev file,id=semihosting,path="$out" \
     -semihosting-config enable=on,target=native,chardev=semihosting \
-    -icount shift=0 -kernel "$elf" < /dev/null || { echo "$board: the firmware failed" >&2; cat "$out" >&2; exit 1; }
-  if ! "$host" "$out" > "$build/$board.host"; then
-    cat "$build/$board.host" >&2
-    echo "$board: firmware and host runs differ" >&2
+    -icount shift=0 -kernel "$elf" < /dev/null || { echo "$board ($precision): the firmware failed" >&2; cat "$out" >&2; exit 1; }
+  grep -qx "precision $precision" "$out" || { echo "$program does not report precision $precision" >&2; exit 1; }
+  if [ "$precision" = double ]; then compare=("$host" "$out"); else compare=("$host" --float "$out" "$build/host_float.out"); fi
+  if ! "${compare[@]}" > "$build/$board.$precision.host"; then
+    cat "$build/$board.$precision.host" >&2
+    echo "$board ($precision): firmware and host runs differ" >&2
     exit 1
   fi
   read -r text data bss _ < <(arm-none-eabi-size "$elf" | tail -1)
   stack=$(awk '/^stack_high_water_bytes/ { print $2 }' "$out")
-  echo "$board ($program): $(tail -1 "$build/$board.host")"
+  instructions=$(awk '/^instructions_per_step/ { print $2 }' "$out")
+  echo "$board, $precision ($program): $(tail -1 "$build/$board.$precision.host")"
   echo "firmware matches the host run:"
   summary "$out" | sed 's/^/  /'
-  echo "flash (text + data): $((text + data)) bytes"
-  echo "RAM (data + bss, with its 2.5 KiB stack): $((data + bss)) bytes; stack high-water $stack bytes"
-  grep '^instructions_per_step' "$out" | sed 's/^/  /'
-  # The budget a robot's microcontroller gives us (the runtime issue's):
-  # 32 KiB of flash, 8 KiB of RAM including the stack.
-  if [ $((text + data)) -gt 32768 ] || [ $((data + bss)) -gt 8192 ]; then
-    echo "$board: over budget: flash $((text + data)) bytes (max 32768), RAM $((data + bss)) bytes (max 8192)" >&2
+  report+=("$(printf '%-14s %-7s %12s %11s %10s %22s' "$board" "$precision" "$((text + data))" "$((data + bss))" \
+    "$stack" "$instructions")")
+  # The budgets (sizes are deterministic: asserted): 32 KiB of flash for
+  # double (the runtime issue's), 16 KiB for float (the firmware issue's), and
+  # 8 KiB of RAM including the stack for both. Instructions per step are
+  # reported, not asserted (issue 16's 5 000 for float is not reached yet).
+  flash_max=32768
+  if [ "$precision" = float ]; then flash_max=16384; fi
+  if [ $((text + data)) -gt $flash_max ] || [ $((data + bss)) -gt 8192 ]; then
+    echo "$board ($precision): over budget: flash $((text + data)) bytes (max $flash_max), RAM $((data + bss)) bytes (max 8192)" >&2
     exit 1
   fi
 done
+echo
+echo "firmware report (flash = text + data; RAM = data + bss, including the 2 KiB stack)"
+printf '%-14s %-7s %12s %11s %10s %22s\n' board scalar "flash (B)" "RAM (B)" "stack (B)" "instructions per step"
+printf '%s\n' "${report[@]}"

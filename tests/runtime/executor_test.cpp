@@ -136,11 +136,17 @@ struct NoMarginPlan {
 };
 TEST(PlanInterface, DetectsWhatAPlanLacks) {
   using namespace plan_interface;
-  static_assert(has<Paper, value_t>::value && has<Paper, margin_t>::value && has<Paper, problem_t>::value &&
+  using D = in<double>;
+  using F = in<float>;
+  static_assert(has<Paper, D::value_t>::value && has<Paper, D::margin_t>::value && has<Paper, problem_t>::value &&
                 has<Paper, tables_t>::value && has<Paper, levels_t>::value && has<Paper, sizes_t>::value);
-  static_assert(has<TeamPlan, margin_t>::value && has<TeamPlan, capacities_t>::value);
-  static_assert(has<NoMarginPlan, value_t>::value && has<NoMarginPlan, gradient_t>::value);
-  static_assert(!has<NoMarginPlan, margin_t>::value && !has<NoMarginPlan, levels_t>::value &&
+  // Generated plans are templates on the scalar: float too.
+  static_assert(has<Paper, F::value_t>::value && has<Paper, F::gradient_t>::value && has<Paper, F::margin_t>::value);
+  static_assert(has<TeamPlan, D::margin_t>::value && has<TeamPlan, capacities_t>::value);
+  // A plan written in double only offers no float barrier functions.
+  static_assert(!has<TeamPlan, F::value_t>::value && !has<TeamPlan, F::margin_t>::value);
+  static_assert(has<NoMarginPlan, D::value_t>::value && has<NoMarginPlan, D::gradient_t>::value);
+  static_assert(!has<NoMarginPlan, D::margin_t>::value && !has<NoMarginPlan, levels_t>::value &&
                 !has<NoMarginPlan, problem_t>::value);
   SUCCEED();
 }

@@ -79,5 +79,45 @@ TEST(IdentityQp, CapacityIsChecked) {
   EXPECT_EQ(qp.solve(A, b, f, 0, false), QpStatus::kInvalidInput);
 }
 
+// The executor solves over its inputs alone when the slack columns are zero:
+// fewer columns than setup()'s give the same optimum as zero columns, with
+// the missing variables 0, and a full solve afterwards is unaffected.
+TEST(IdentityQp, FewerColumnsSolveTheLeadingVariables) {
+  using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  IdentityQp<4> narrow, wide;
+  ASSERT_EQ(narrow.setup(4), QpStatus::kSolved);
+  ASSERT_EQ(wide.setup(4), QpStatus::kSolved);
+  Rows A4(2, 4);
+  A4 << 1, 2, 0, 0, -1, 1, 0, 0;  // u0 + 2u1 ≥ 1, u1 − u0 ≥ 0.5
+  Eigen::VectorXd b(2), f4(4);
+  b << 1, 0.5;
+  f4 << 0.3, -0.2, 0, 0;
+  const Rows A2 = A4.leftCols(2);
+  const Eigen::VectorXd f2 = f4.head(2);
+  for (bool warm : {false, true}) {
+    ASSERT_EQ(wide.solve(A4, b, f4, 0, warm), QpStatus::kSolved);
+    ASSERT_EQ(narrow.solve(A2, b, f2, 0, warm), QpStatus::kSolved);
+    EXPECT_NEAR(narrow.solution()(0), wide.solution()(0), 1e-14);
+    EXPECT_NEAR(narrow.solution()(1), wide.solution()(1), 1e-14);
+    EXPECT_EQ(narrow.solution()(2), 0.0);
+    EXPECT_EQ(narrow.solution()(3), 0.0);
+    EXPECT_EQ(narrow.active_count(), wide.active_count());
+  }
+  // Back to four variables, with a row on u3: the narrow solves left no trace.
+  A4(1, 3) = 1;  // u1 − u0 + u3 ≥ 2: u3 takes part
+  b(1) = 2;
+  IdentityQp<4> fresh;
+  ASSERT_EQ(fresh.setup(4), QpStatus::kSolved);
+  ASSERT_EQ(narrow.solve(A4, b, f4, 0, true), QpStatus::kSolved);
+  ASSERT_EQ(fresh.solve(A4, b, f4, 0, false), QpStatus::kSolved);
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(narrow.solution()(k), fresh.solution()(k), 1e-14) << k;
+  EXPECT_GT(std::abs(narrow.solution()(3)), 1e-3);
+  // And narrow again: the dropped variables read 0, not the last full solve's values.
+  ASSERT_EQ(narrow.solve(A2, b, f2, 0, true), QpStatus::kSolved);
+  EXPECT_EQ(narrow.solution()(3), 0.0);
+  // f must have A's columns.
+  EXPECT_EQ(narrow.solve(A2, b, f4, 0, false), QpStatus::kInvalidInput);
+}
+
 }  // namespace
 }  // namespace ltl2cbf::rt

@@ -158,8 +158,8 @@ double sampled_margin(const mission::Mission& m, std::size_t i, bool inside, std
 
 void emit_constraint_cpp(std::ostream& out, const mission::Constraint& c, std::size_t dim, const std::string& n) {
   out << "/// Constraint " << c.name << ", over the stacked state x.\n";
-  out << "inline double h_" << n << "(const double* x) { return " << c.h.to_cpp() << "; }\n";
-  out << "inline void grad_h_" << n << "(const double* x, double* g) {\n  (void)x;\n";
+  out << "template <class T>\ninline T h_" << n << "(const T* x) { return " << c.h.to_cpp() << "; }\n";
+  out << "template <class T>\ninline void grad_h_" << n << "(const T* x, T* g) {\n  (void)x;\n";
   for (std::size_t v = 0; v < dim; ++v) out << "  g[" << v << "] = " << c.h.derivative(static_cast<int>(v)).to_cpp() << ";\n";
   out << "}\n\n";
 }

@@ -349,13 +349,16 @@ double distance(const Region& r, Vec2 p) {
 }
 
 void emit_cpp(std::ostream& out, const Region& r, const std::string& n) {
-  const auto num = cpp_literal;
+  // Templates on the scalar T (double on hosts, float on single-precision
+  // FPUs): every constant is a T, so a float build never touches double.
+  const auto num = [](double v) { return "T(" + cpp_literal(v) + ")"; };
+  const auto minus = [&](double v) { return v < 0 ? " + " + num(-v) : " - " + num(v); };
+  const std::string tmpl = "template <class T>\n";
   switch (r.shape) {
     case Shape::Circle:
     case Shape::Ellipse: {
       const double a = r.P[0], b = 0.5 * (r.P[1] + r.P[2]), d = r.P[3];
-      const std::string delta =
-          "  const double dx = p[0]" + cpp_minus(r.center.x) + ", dy = p[1]" + cpp_minus(r.center.y) + ";\n";
+      const std::string delta = "  const T dx = p[0]" + minus(r.center.x) + ", dy = p[1]" + minus(r.center.y) + ";\n";
       const bool cross = b != 0;
       const std::string quadratic =
           num(a) + " * dx * dx + " + (cross ? num(2 * b) + " * dx * dy + " : "") + num(d) + " * dy * dy";
@@ -363,82 +366,82 @@ void emit_cpp(std::ostream& out, const Region& r, const std::string& n) {
         const double minor = minor_axis(r);
         out << "/// Region " << r.name << ": h = b (1 - sqrt((p - c)' P (p - c))), b = " << short_text(minor)
             << " m (1-Lipschitz).\n";
-        out << "inline double h_" << n << "(const double* p) {\n" << delta << "  return " << num(minor)
-            << " * (1.0 - std::sqrt(" << quadratic << "));\n}\n";
-        out << "inline void grad_h_" << n << "(const double* p, double* g) {\n" << delta
-            << "  const double q = std::sqrt(" << quadratic << ");\n"
-            << "  if (!(q > 0.0)) {\n    g[0] = g[1] = 0.0;\n    return;\n  }\n"
-            << "  const double k = " << num(-minor) << " / q;\n"
+        out << tmpl << "inline T h_" << n << "(const T* p) {\n" << delta << "  return " << num(minor)
+            << " * (T(1.0) - std::sqrt(" << quadratic << "));\n}\n";
+        out << tmpl << "inline void grad_h_" << n << "(const T* p, T* g) {\n" << delta
+            << "  const T q = std::sqrt(" << quadratic << ");\n"
+            << "  if (!(q > T(0.0))) {\n    g[0] = g[1] = T(0.0);\n    return;\n  }\n"
+            << "  const T k = " << num(-minor) << " / q;\n"
             << "  g[0] = k * (" << num(a) << " * dx" << (cross ? " + " + num(b) + " * dy" : "") << ");\n"
             << "  g[1] = k * (" << (cross ? num(b) + " * dx + " : "") << num(d) << " * dy);\n}\n";
-        out << "inline double margin_h_" << n << "(bool inside, const double* p, double reach) {\n"
-            << "  if (!inside || !(reach > 0.0)) return 0.0;\n"
-            << "  const double h = h_" << n << "(p);\n  if (h > reach) return 0.0;\n"
-            << "  const double q_min = 1.0 - (h + reach) / " << num(minor) << ";\n"
-            << "  if (!(q_min > 0.0)) return 2.0 * reach;\n"
-            << "  const double c = 0.5 * reach * reach / (" << num(minor) << " * q_min);\n"
-            << "  return c < 2.0 * reach ? c : 2.0 * reach;\n}\n\n";
+        out << tmpl << "inline T margin_h_" << n << "(bool inside, const T* p, T reach) {\n"
+            << "  if (!inside || !(reach > T(0.0))) return T(0.0);\n"
+            << "  const T h = h_" << n << "(p);\n  if (h > reach) return T(0.0);\n"
+            << "  const T q_min = T(1.0) - (h + reach) / " << num(minor) << ";\n"
+            << "  if (!(q_min > T(0.0))) return T(2.0) * reach;\n"
+            << "  const T c = T(0.5) * reach * reach / (" << num(minor) << " * q_min);\n"
+            << "  return c < T(2.0) * reach ? c : T(2.0) * reach;\n}\n\n";
         break;
       }
       out << "/// Region " << r.name << ": h = 1 - (p - c)' P (p - c).\n";
-      out << "inline double h_" << n << "(const double* p) {\n" << delta << "  return 1.0 - (" << num(a) << " * dx * dx + "
-          << (cross ? num(2 * b) + " * dx * dy + " : "") << num(d) << " * dy * dy);\n}\n";
-      out << "inline void grad_h_" << n << "(const double* p, double* g) {\n" << delta << "  g[0] = -(" << num(2 * a)
+      out << tmpl << "inline T h_" << n << "(const T* p) {\n" << delta << "  return T(1.0) - (" << num(a)
+          << " * dx * dx + " << (cross ? num(2 * b) + " * dx * dy + " : "") << num(d) << " * dy * dy);\n}\n";
+      out << tmpl << "inline void grad_h_" << n << "(const T* p, T* g) {\n" << delta << "  g[0] = -(" << num(2 * a)
           << " * dx" << (cross ? " + " + num(2 * b) + " * dy" : "") << ");\n"
           << "  g[1] = -(" << (cross ? num(2 * b) + " * dx + " : "") << num(2 * d) << " * dy);\n}\n";
-      out << "inline double margin_h_" << n << "(bool inside, const double*, double reach) { return inside ? "
-          << num(mission::eigenvalues(r.P).largest) << " * reach * reach : 0.0; }\n\n";
+      out << tmpl << "inline T margin_h_" << n << "(bool inside, const T*, T reach) { return inside ? "
+          << num(mission::eigenvalues(r.P).largest) << " * reach * reach : T(0.0); }\n\n";
       break;
     }
     case Shape::Box:
     case Shape::Polygon: {
       out << "/// Region " << r.name << ": h = the smallest signed distance to an edge (positive inside);\n"
           << "/// the gradient is the active edge's inward normal.\n";
-      out << "inline double h_" << n << "_edge(std::size_t e, const double* p) {\n  switch (e) {\n";
+      out << tmpl << "inline T h_" << n << "_edge(std::size_t e, const T* p) {\n  switch (e) {\n";
       for (std::size_t i = 0; i < r.vertices.size(); ++i) {
         const auto a = r.vertices[i], b = r.vertices[(i + 1) % r.vertices.size()];
         const double len = std::hypot(b.x - a.x, b.y - a.y);
         const double nx = -(b.y - a.y) / len, ny = (b.x - a.x) / len;  // inward normal (counter-clockwise)
-        out << "    case " << i << ": return " << num(nx) << " * (p[0]" << cpp_minus(a.x) << ") + " << num(ny)
-            << " * (p[1]" << cpp_minus(a.y) << ");\n";
+        out << "    case " << i << ": return " << num(nx) << " * (p[0]" << minus(a.x) << ") + " << num(ny)
+            << " * (p[1]" << minus(a.y) << ");\n";
       }
-      out << "    default: return 0.0;\n  }\n}\n";
-      out << "inline void grad_h_" << n << "_edge(std::size_t e, double* g) {\n  switch (e) {\n";
+      out << "    default: return T(0.0);\n  }\n}\n";
+      out << tmpl << "inline void grad_h_" << n << "_edge(std::size_t e, T* g) {\n  switch (e) {\n";
       for (std::size_t i = 0; i < r.vertices.size(); ++i) {
         const auto a = r.vertices[i], b = r.vertices[(i + 1) % r.vertices.size()];
         const double len = std::hypot(b.x - a.x, b.y - a.y);
         out << "    case " << i << ": g[0] = " << num(-(b.y - a.y) / len) << "; g[1] = " << num((b.x - a.x) / len)
             << "; return;\n";
       }
-      out << "    default: g[0] = g[1] = 0.0; return;\n  }\n}\n";
+      out << "    default: g[0] = g[1] = T(0.0); return;\n  }\n}\n";
       out << "inline constexpr std::size_t k" << n << "Edges = " << r.vertices.size() << ";\n";
-      out << "inline std::size_t active_edge_" << n << "(const double* p) {\n"
+      out << tmpl << "inline std::size_t active_edge_" << n << "(const T* p) {\n"
           << "  std::size_t best = 0;\n  for (std::size_t e = 1; e < k" << n << "Edges; ++e)\n"
           << "    if (h_" << n << "_edge(e, p) < h_" << n << "_edge(best, p)) best = e;\n  return best;\n}\n";
-      out << "inline double h_" << n << "(const double* p) { return h_" << n << "_edge(active_edge_" << n
+      out << tmpl << "inline T h_" << n << "(const T* p) { return h_" << n << "_edge(active_edge_" << n
           << "(p), p); }\n";
-      out << "inline void grad_h_" << n << "(const double* p, double* g) { grad_h_" << n << "_edge(active_edge_"
-          << n << "(p), g); }\n";
-      out << "inline double margin_h_" << n << "(bool inside, const double* p, double reach) {\n"
-          << "  if (!inside || !(reach > 0.0)) return 0.0;\n"
+      out << tmpl << "inline void grad_h_" << n << "(const T* p, T* g) { grad_h_" << n << "_edge(active_edge_" << n
+          << "(p), g); }\n";
+      out << tmpl << "inline T margin_h_" << n << "(bool inside, const T* p, T reach) {\n"
+          << "  if (!inside || !(reach > T(0.0))) return T(0.0);\n"
           << "  const std::size_t best = active_edge_" << n << "(p);\n"
-          << "  const double d_best = h_" << n << "_edge(best, p);\n  if (d_best > reach) return 0.0;\n"
-          << "  double n_best[2], n_e[2], c = 0.0;\n  grad_h_" << n << "_edge(best, n_best);\n"
+          << "  const T d_best = h_" << n << "_edge(best, p);\n  if (d_best > reach) return T(0.0);\n"
+          << "  T n_best[2], n_e[2], c = T(0.0);\n  grad_h_" << n << "_edge(best, n_best);\n"
           << "  for (std::size_t e = 0; e < k" << n << "Edges; ++e) {\n"
           << "    grad_h_" << n << "_edge(e, n_e);\n"
-          << "    const double jump = std::sqrt((n_e[0] - n_best[0]) * (n_e[0] - n_best[0]) + (n_e[1] - n_best[1]) * "
+          << "    const T jump = std::sqrt((n_e[0] - n_best[0]) * (n_e[0] - n_best[0]) + (n_e[1] - n_best[1]) * "
              "(n_e[1] - n_best[1]));\n"
-          << "    const double m = jump * reach - (h_" << n << "_edge(e, p) - d_best);\n    if (m > c) c = m;\n  }\n"
+          << "    const T m = jump * reach - (h_" << n << "_edge(e, p) - d_best);\n    if (m > c) c = m;\n  }\n"
           << "  return c;\n}\n\n";
       break;
     }
     case Shape::HalfPlane:
       out << "/// Region " << r.name << ": h = offset - n . p.\n";
-      out << "inline double h_" << n << "(const double* p) { return " << num(r.offset) << " - (" << num(r.normal.x)
+      out << tmpl << "inline T h_" << n << "(const T* p) { return " << num(r.offset) << " - (" << num(r.normal.x)
           << " * p[0] + " << num(r.normal.y) << " * p[1]); }\n";
-      out << "inline void grad_h_" << n << "(const double*, double* g) { g[0] = " << num(-r.normal.x)
+      out << tmpl << "inline void grad_h_" << n << "(const T*, T* g) { g[0] = " << num(-r.normal.x)
           << "; g[1] = " << num(-r.normal.y) << "; }\n";
-      out << "inline double margin_h_" << n << "(bool, const double*, double) { return 0.0; }\n\n";
+      out << tmpl << "inline T margin_h_" << n << "(bool, const T*, T) { return T(0.0); }\n\n";
       break;
   }
 }

@@ -146,7 +146,7 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
   for (const auto& c : m.constraints)
     barrier::emit_constraint_cpp(data, c, barrier::state_dim(m.agents.size()), identifier(c.name));
   data << "/// h of proposition i at the stacked state x.\n";
-  data << "inline double proposition_value(std::size_t i, const double* x) {\n  switch (i) {\n";
+  data << "template <class T>\ninline T proposition_value(std::size_t i, const T* x) {\n  switch (i) {\n";
   for (std::size_t i = 0; i < m.propositions.size(); ++i) {
     const auto& p = m.propositions[i];
     if (p.is_region())
@@ -156,10 +156,10 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
       data << "    case " << i << ": return h_" << identifier(m.constraints[static_cast<std::size_t>(p.constraint)].name)
            << "(x);\n";
   }
-  data << "    default: return 0.0;\n  }\n}\n\n";
+  data << "    default: return T(0.0);\n  }\n}\n\n";
   data << "/// ∇h of proposition i at x, into g[kStateDim].\n";
-  data << "inline void proposition_gradient(std::size_t i, const double* x, double* g) {\n"
-       << "  for (std::size_t k = 0; k < kStateDim; ++k) g[k] = 0.0;\n  switch (i) {\n";
+  data << "template <class T>\ninline void proposition_gradient(std::size_t i, const T* x, T* g) {\n"
+       << "  for (std::size_t k = 0; k < kStateDim; ++k) g[k] = T(0.0);\n  switch (i) {\n";
   for (std::size_t i = 0; i < m.propositions.size(); ++i) {
     const auto& p = m.propositions[i];
     if (p.is_region())
@@ -172,7 +172,7 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
   }
   data << "    default: return;\n  }\n}\n\n";
   data << "/// The sampled-data margin of proposition i's literal at x (region_barrier.hpp: sampled_margin).\n";
-  data << "inline double proposition_margin(std::size_t i, bool inside, const double* x, double reach) {\n"
+  data << "template <class T>\ninline T proposition_margin(std::size_t i, bool inside, const T* x, T reach) {\n"
        << "  switch (i) {\n";
   for (std::size_t i = 0; i < m.propositions.size(); ++i) {
     const auto& p = m.propositions[i];
@@ -182,11 +182,14 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
     } else {
       const auto curvature = barrier::constraint_curvature(m, m.constraints[static_cast<std::size_t>(p.constraint)]);
       const double k = std::isfinite(curvature.hessian) ? curvature.margin(1.0) : 0.0;
-      data << "    case " << i << ": return " << num(k) << " * reach * reach;  // ½·‖∇²h‖·agents\n";
+      data << "    case " << i << ": return T(" << num(k) << ") * reach * reach;  // ½·‖∇²h‖·agents\n";
     }
   }
-  data << "    default: return 0.0;\n  }\n}\n\n";
-  data << "/// Everything above as one type, the template argument of the runtime's Executor.\n";
+  data << "    default: return T(0.0);\n  }\n}\n\n";
+  data << "/// Everything above as one type, the template argument of the runtime's Executor. The barrier\n"
+          "/// functions take the executor's scalar (double, or float: rt::FloatExecutor); the tables are double.\n";
+  const bool has_unicycles = std::any_of(m.agents.begin(), m.agents.end(),
+                                         [](const auto& a) { return a.dynamics == mission::Dynamics::Unicycle; });
   data << "struct Plan {\n"
        << "  static constexpr std::size_t kNumAgents = " << ns << "::kNumAgents;\n"
        << "  static constexpr std::size_t kStateDim = " << ns << "::kStateDim;\n"
@@ -196,6 +199,7 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
        << "  static constexpr std::size_t kMaxGoals = " << ns << "::kMaxGoals;\n"
        << "  static constexpr std::size_t kMaxSafe = " << ns << "::kMaxSafe;\n"
        << "  static constexpr std::size_t kMaxStateDim = " << ns << "::kStateDim;\n"
+       << "  static constexpr bool kHasUnicycles = " << (has_unicycles ? "true" : "false") << ";\n"
        << "  static constexpr std::size_t state_dim() { return kStateDim; }\n"
        << "  static constexpr std::size_t num_agents() { return kNumAgents; }\n"
        << "  static constexpr std::size_t num_problems() { return kNumProblems; }\n"
@@ -203,11 +207,11 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
        << "  static bool is_region(std::size_t i) { return kPropositions[i].region >= 0; }\n"
        << "  static std::size_t agent_of(std::size_t i) { return static_cast<std::size_t>(kPropositions[i].agent); }\n"
        << "  static const Problem& problem(std::size_t j) { return kProblems[j]; }\n"
-       << "  static double value(std::size_t i, const double* x) { return proposition_value(i, x); }\n"
-       << "  static void gradient(std::size_t i, const double* x, double* g) { proposition_gradient(i, x, g); }\n"
+       << "  template <class T>\n  static T value(std::size_t i, const T* x) { return proposition_value(i, x); }\n"
+       << "  template <class T>\n  static void gradient(std::size_t i, const T* x, T* g) { proposition_gradient(i, x, g); }\n"
        << "  static double visit_level(std::size_t i) { return kPropositions[i].visit_level; }\n"
        << "  static double avoid_level(std::size_t i) { return kPropositions[i].avoid_level; }\n"
-       << "  static double sampled_margin(std::size_t i, bool inside, const double* x, double reach) {\n"
+       << "  template <class T>\n  static T sampled_margin(std::size_t i, bool inside, const T* x, T reach) {\n"
        << "    return proposition_margin(i, inside, x, reach);\n  }\n"
        << "  static const ltl2cbf::rt::Parameters& parameters() { return kParameters; }\n"
        << "  static const ltl2cbf::rt::Workspace& workspace() { return kWorkspace; }\n"

@@ -174,7 +174,7 @@ std::string Expression::to_string(std::span<const std::string> names) const {
 std::string Expression::to_cpp() const {
   auto paren = [](const Expression& e) { return "(" + e.to_cpp() + ")"; };
   switch (op) {
-    case Op::Constant: return value < 0 ? "(" + cpp_number(value) + ")" : cpp_number(value);
+    case Op::Constant: return "T(" + cpp_number(value) + ")";
     case Op::Variable: return "x[" + std::to_string(variable) + "]";
     case Op::Negate: return "-" + paren(args[0]);
     case Op::Add: return paren(args[0]) + " + " + paren(args[1]);

@@ -13,7 +13,7 @@ namespace ltl2cbf::cli {
 namespace {
 
 struct Options {
-  std::string input, output, cpp_dir, dot;
+  std::string input, output, cpp_dir, dot, scalar = "double";
   driver::CompileOptions compile;
 };
 
@@ -25,10 +25,15 @@ Command add_compile(CLI::App& app) {
   cmd->add_option("MISSION", o->input, "the mission file ('-' reads stdin)")->required();
   cmd->add_option("-o,--output", o->output, "write the plan as JSON to FILE (default: standard output)")
       ->type_name("FILE");
-  cmd->add_option("--emit-cpp", o->cpp_dir,
+  auto* emit_cpp = cmd->add_option("--emit-cpp", o->cpp_dir,
                   "write plan_config.hpp and plan_data.hpp (C++17, for the runtime) and a C interface, "
                   "ltl2cbf_<mission>.h over ltl2cbf_<mission>.cpp, into DIR")
       ->type_name("DIR");
+  cmd->add_option("--scalar", o->scalar,
+                  "the C interface's arithmetic: double (default) or float (single-precision FPUs, e.g. Cortex-M4F)")
+      ->check(CLI::IsMember({"double", "float"}))
+      ->needs(emit_cpp)
+      ->type_name("TYPE");
   cmd->add_option("--dot", o->dot, "write the Büchi automaton as Graphviz, the chosen lasso in bold")->type_name("FILE");
   add_compile_options(cmd, o->compile);
   return [o]() {
@@ -40,7 +45,8 @@ Command add_compile(CLI::App& app) {
       std::filesystem::create_directories(o->cpp_dir, ec);
       if (ec) return fail("cannot create directory '" + o->cpp_dir + "': " + ec.message());
       auto files = emit::emit_cpp(*c.mission, *c.plan, o->input);
-      for (auto& file : emit::emit_c_interface(*c.mission, o->input)) files.push_back(std::move(file));
+      for (auto& file : emit::emit_c_interface(*c.mission, o->input,
+                                                    o->scalar == "float" ? emit::CScalar::kFloat : emit::CScalar::kDouble)) files.push_back(std::move(file));
       for (const auto& file : files)
         if (!write_output((std::filesystem::path(o->cpp_dir) / file.name).string(), file.text)) return 1;
       // Fixed capacities hold every row dense: ~(16·N + 8·N) rows × (2·N + 3) columns.

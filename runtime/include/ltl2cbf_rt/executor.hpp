@@ -43,6 +43,8 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <cstddef>
+#include <limits>
+#include <type_traits>
 
 #include "ltl2cbf_rt/dense_rows.hpp"
 #include "ltl2cbf_rt/identity_qp.hpp"
@@ -77,9 +79,13 @@ struct ExecutorOptions {
 
 /// `Rows`: the QP's rows and solver (dense_rows.hpp's interface); DenseRows
 /// unless a host executor of a large team brings a sparse one.
-template <class Plan, template <int, int> class Rows = DenseRows>
+/// `Scalar`: the arithmetic of every step, double by default; float for
+/// single-precision FPUs (FloatExecutor below, with DenseRowsFloat). The
+/// plan's tables stay double and are converted once, at construction.
+template <class Plan, template <int, int> class Rows = DenseRows, class Scalar = double>
 class Executor {
-  static_assert(check_plan_interface<Plan>(), "");
+  static_assert(std::is_floating_point_v<Scalar>, "Scalar is float or double");
+  static_assert(check_plan_interface<Plan, Scalar>(), "");
   static constexpr int cap(std::size_t v) { return v == 0 ? Eigen::Dynamic : static_cast<int>(v); }
 
  public:
@@ -101,11 +107,11 @@ class Executor {
       kMaxN == Eigen::Dynamic
           ? Eigen::Dynamic
           : capacity_rows(kMaxN / 2, static_cast<int>(Plan::kMaxGoals), static_cast<int>(Plan::kMaxSafe));
-  using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, kRows, kVariables>;
-  using RowVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kRows, 1>;
-  using VarVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kVariables, 1>;
-  using StateVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxN, 1>;
-  using AgentVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxAgents, 1>;
+  using RowMatrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, kRows, kVariables>;
+  using RowVector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1, Eigen::ColMajor, kRows, 1>;
+  using VarVector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1, Eigen::ColMajor, kVariables, 1>;
+  using StateVector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxN, 1>;
+  using AgentVector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxAgents, 1>;
   using TagVector = Eigen::Matrix<unsigned short, Eigen::Dynamic, 3, Eigen::RowMajor, kRows, 3>;
 
   /// Precondition: `plan` outlives the executor; with fixed capacities,
@@ -139,23 +145,36 @@ class Executor {
     wobble_.resize(agents_);
     route_of_.resize(agents_);
     waypoint_.resize(agents_);
-    const double dt = plan.parameters().dt;
+    radius_.resize(agents_);
+    max_speed_.resize(agents_);
+    projection_.resize(agents_);
+    const auto& prm = plan.parameters();
+    const auto& ws = plan.workspace();
+    num_ = Numbers{Scalar(prm.gamma), Scalar(prm.rho), Scalar(prm.alpha), Scalar(prm.dt), Scalar(prm.collision_margin),
+                   Scalar(prm.waypoint_tolerance), {Scalar(ws.xmin), Scalar(ws.xmax), Scalar(ws.ymin), Scalar(ws.ymax)}};
+    const auto& lim = options_.unicycle;
+    wheels_ = Wheels{Scalar(lim.max_linear), Scalar(lim.wheel_radius), Scalar(lim.base_length)};
+    stall_time_ = Scalar(options_.stall_time);
+    const Scalar dt = num_.dt;
     for (int a = 0; a < agents_; ++a) {
       const auto& ag = plan.agent(static_cast<std::size_t>(a));
-      double v = ag.max_speed > 0 ? ag.max_speed : 0;
+      const Scalar l = Scalar(ag.projection_distance);
+      Scalar v = ag.max_speed > 0 ? Scalar(ag.max_speed) : Scalar(0), wobble = 0;
       if (ag.dynamics == Dynamics::kUnicycle) {
-        const double wheels = options_.unicycle.max_linear;  // the diamond's largest |u|
-        const double k = 0.5 * options_.unicycle.base_length / ag.projection_distance;
-        const double widest = wheels > wheels / k ? wheels : wheels / k;
+        const Scalar wheels = wheels_.max_linear;  // the diamond's largest |u|
+        const Scalar k = Scalar(0.5) * wheels_.base_length / l;
+        const Scalar widest = wheels > wheels / k ? wheels : wheels / k;
         v = v > 0 && v < widest ? v : widest;
         // |e| ≤ ½·|u|²·dt²/l on the exact arc; 0.55 also covers the
         // Robotarium's Euler step (the turn ω·dt stays below 1 rad).
-        wobble_(a) = 0.55 * v * v * dt * dt / ag.projection_distance;
-      } else {
-        wobble_(a) = 0;
+        wobble = Scalar(0.55) * v * v * dt * dt / l;
       }
-      speed_(a) = v;                     // 0: unbounded
-      reach_(a) = v * dt + wobble_(a);  // per-period displacement bound D
+      wobble_(a) = wobble;
+      speed_(a) = v;                 // 0: unbounded
+      reach_(a) = v * dt + wobble;  // per-period displacement bound D
+      radius_(a) = Scalar(ag.clearance_radius);
+      max_speed_(a) = ag.max_speed > 0 ? Scalar(ag.max_speed) : Scalar(0);
+      projection_(a) = ag.dynamics == Dynamics::kUnicycle ? l : Scalar(0);
     }
     reset();
   }
@@ -163,12 +182,12 @@ class Executor {
   /// Back to the first problem, as constructed.
   void reset() {
     for (int a = 0; a < agents_; ++a)
-      if (!(speed_(a) > 0)) reach_(a) = 2 * plan_.parameters().gamma * plan_.parameters().dt;
+      if (!(speed_(a) > 0)) reach_(a) = 2 * num_.gamma * num_.dt;
     problem_ = 0;
     cycles_ = 0;
-    time_in_problem_ = 0;
-    best_progress_ = -1e300;
-    last_progress_time_ = 0;
+    steps_in_problem_ = 0;
+    best_progress_ = -kHuge;
+    last_progress_step_ = 0;
     qp_status_ = QpStatus::kSolved;
     rows_ = 0;
     blocking_ = 0;
@@ -183,7 +202,7 @@ class Executor {
   /// for its unreached goals at its speed; in the paper's, zero (the
   /// minimum-energy QP). Unicycle agents stepped here get a heading-free
   /// speed set (the disc inside their wheel limits); step_unicycle uses the heading.
-  StepStatus step(const double* x, double* u, const double* u_nom = nullptr) {
+  StepStatus step(const Scalar* x, Scalar* u, const Scalar* u_nom = nullptr) {
     headings_known_ = false;
     return step_points(x, u, u_nom);
   }
@@ -192,33 +211,30 @@ class Executor {
   /// the controlled points are the near-identity projections, and `dxu`
   /// (2·num_agents) receives (v, ω) per unicycle — within the wheel limits,
   /// never scaled afterwards — and (u_x, u_y) per single integrator.
-  StepStatus step_unicycle(const double* poses, double* dxu) {
+  StepStatus step_unicycle(const Scalar* poses, Scalar* dxu) {
     for (int a = 0; a < agents_; ++a) {
-      const auto& ag = plan_.agent(static_cast<std::size_t>(a));
-      const double th = poses[3 * a + 2];
-      const double l = ag.dynamics == Dynamics::kUnicycle ? ag.projection_distance : 0.0;
+      const Scalar th = poses[3 * a + 2], l = projection_(a);
       headings_(a) = th;
       points_(2 * a) = poses[3 * a] + l * std::cos(th);
       points_(2 * a + 1) = poses[3 * a + 1] + l * std::sin(th);
     }
     headings_known_ = true;
     const StepStatus status = step_points(points_.data(), u_.data(), nullptr);
+    const Scalar max_wheel = wheels_.max_linear / wheels_.wheel_radius;
     for (int a = 0; a < agents_; ++a) {
-      const auto& ag = plan_.agent(static_cast<std::size_t>(a));
-      const double ux = u_(2 * a), uy = u_(2 * a + 1);
-      if (ag.dynamics != Dynamics::kUnicycle) {
+      const Scalar ux = u_(2 * a), uy = u_(2 * a + 1);
+      if (!(projection_(a) > 0)) {
         dxu[2 * a] = ux;
         dxu[2 * a + 1] = uy;
         continue;
       }
-      const double c = std::cos(headings_(a)), s = std::sin(headings_(a));
-      double v = c * ux + s * uy, w = (-s * ux + c * uy) / ag.projection_distance;
+      const Scalar c = std::cos(headings_(a)), s = std::sin(headings_(a));
+      Scalar v = c * ux + s * uy, w = (-s * ux + c * uy) / projection_(a);
       // The diamond rows keep the wheels within limits; this only removes rounding.
-      const auto& lim = options_.unicycle;
-      const double wheel = (std::abs(v) + std::abs(w) * 0.5 * lim.base_length) / lim.wheel_radius;
-      if (wheel > lim.max_wheel()) {
-        v *= lim.max_wheel() / wheel;
-        w *= lim.max_wheel() / wheel;
+      const Scalar wheel = (std::abs(v) + std::abs(w) * Scalar(0.5) * wheels_.base_length) / wheels_.wheel_radius;
+      if (wheel > max_wheel) {
+        v *= max_wheel / wheel;
+        w *= max_wheel / wheel;
       }
       dxu[2 * a] = v;
       dxu[2 * a + 1] = w;
@@ -231,7 +247,7 @@ class Executor {
   /// How many times the cycle was completed.
   std::size_t cycles_completed() const { return cycles_; }
   /// Seconds spent in the active problem (control periods × dt).
-  double time_in_problem() const { return time_in_problem_; }
+  Scalar time_in_problem() const { return static_cast<Scalar>(steps_in_problem_) * num_.dt; }
   QpStatus qp_status() const { return qp_status_; }
   /// Rows of the last QP and those active at its solution (what blocks the robots).
   int row_count() const { return rows_; }
@@ -249,44 +265,46 @@ class Executor {
 
   /// Progress of the active problem at x: Σ α ℓ_i over the composite row's
   /// goals plus Σ min(ℓ_k − v_k, 0) over the goals with their own rows.
-  double progress(const double* x) const {
+  Scalar progress(const Scalar* x) const {
     const auto& p = plan_.problem(problem_);
-    double sum = 0;
+    Scalar sum = 0;
     for (std::size_t i = 0; i < p.goal_count; ++i) {
       if (!has_row(p.goal[i])) continue;
-      const double l = literal(p.goal[i], x);
-      if (in_composite(p.goal[i])) sum += plan_.parameters().alpha * l;
-      else sum += l - target(p.goal[i]) < 0 ? l - target(p.goal[i]) : 0.0;
+      const Scalar l = literal(p.goal[i], x);
+      if (in_composite(p.goal[i])) sum += num_.alpha * l;
+      else sum += l - target(p.goal[i]) < 0 ? l - target(p.goal[i]) : Scalar(0);
     }
     // Agents on a route: minus the length still to go.
     for (int a = 0; a < agents_; ++a) {
       const Route* r = routing(a);
       if (!r || !r->required) continue;
-      double ahead = distance_to(x, a, r->points + 2 * waypoint_(a));
+      Scalar ahead = distance_to(x, a, r->points + 2 * waypoint_(a));
       for (int k = waypoint_(a) + 1; k < r->count; ++k) {
-        const double dx = r->points[2 * k] - r->points[2 * k - 2], dy = r->points[2 * k + 1] - r->points[2 * k - 1];
+        const Scalar dx = Scalar(r->points[2 * k]) - Scalar(r->points[2 * k - 2]),
+                     dy = Scalar(r->points[2 * k + 1]) - Scalar(r->points[2 * k - 1]);
         ahead += std::sqrt(dx * dx + dy * dy);
       }
-      sum -= plan_.parameters().alpha * ahead;
+      sum -= num_.alpha * ahead;
     }
     return sum;
   }
   /// ℓ of a literal: h for "true", avoid_level − h for "false".
   template <class L>
-  double literal(const L& l, const double* x) const {
-    const double h = plan_.value(l.proposition, x);
-    return l.sense > 0 ? h : plan_.avoid_level(l.proposition) - h;
+  Scalar literal(const L& l, const Scalar* x) const {
+    const Scalar h = plan_.value(l.proposition, x);
+    return l.sense > 0 ? h : Scalar(plan_.avoid_level(l.proposition)) - h;
   }
   /// The value of ℓ at which a goal literal counts as reached.
   template <class L>
-  double target(const L& l) const {
+  Scalar target(const L& l) const {
     // Problems only move forward, so the margin is not hysteresis: it is
     // what a visit means (visit_margin inside), as realizability assumed.
-    return l.sense < 0 ? 0.0 : plan_.visit_level(l.proposition);
+    return l.sense < 0 ? Scalar(0) : Scalar(plan_.visit_level(l.proposition));
   }
 
  private:
-  static double sign(double v) { return v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0); }
+  static constexpr Scalar kHuge = std::numeric_limits<Scalar>::max();
+  static Scalar sign(Scalar v) { return v > 0 ? Scalar(1) : (v < 0 ? Scalar(-1) : Scalar(0)); }
 
   int max_literals(bool goals) const {
     std::size_t most = 0;
@@ -316,8 +334,9 @@ class Executor {
     const Route* r = route(a);
     return r && waypoint_(a) < r->count ? r : nullptr;
   }
-  static double distance_to(const double* x, int a, const double* w) {
-    const double dx = w[0] - x[2 * a], dy = w[1] - x[2 * a + 1];
+  // w: a route's waypoint (the plan's table, double).
+  static Scalar distance_to(const Scalar* x, int a, const double* w) {
+    const Scalar dx = Scalar(w[0]) - x[2 * a], dy = Scalar(w[1]) - x[2 * a + 1];
     return std::sqrt(dx * dx + dy * dy);
   }
   void enter_problem() {
@@ -332,8 +351,8 @@ class Executor {
   // leg. A waypoint another body stands on counts as reached once the agent
   // is as close as the bodies allow: robots whose routes share a corner (a
   // passage) would otherwise wait for each other there forever.
-  void update_waypoints(const double* x) {
-    const double tol = plan_.parameters().waypoint_tolerance;
+  void update_waypoints(const Scalar* x) {
+    const Scalar tol = num_.waypoint_tolerance;
     for (int a = 0; a < agents_; ++a) {
       const Route* r = route(a);
       if (!r) continue;
@@ -341,21 +360,20 @@ class Executor {
       while (waypoint_(a) < r->count && (distance_to(x, a, r->points + 2 * waypoint_(a)) <= tol ||
                                          occupied(x, a, r->points + 2 * waypoint_(a), tol)))
         ++waypoint_(a);
-      if (waypoint_(a) != before) best_progress_ = -1e300;
+      if (waypoint_(a) != before) best_progress_ = -kHuge;
     }
   }
-  bool occupied(const double* x, int a, const double* w, double tol) const {
-    const double mine = distance_to(x, a, w);
+  bool occupied(const Scalar* x, int a, const double* w, Scalar tol) const {
+    const Scalar mine = distance_to(x, a, w);
     for (int b = 0; b < agents_; ++b) {
       if (b == a) continue;
-      const double gap = plan_.agent(static_cast<std::size_t>(a)).clearance_radius +
-                         plan_.agent(static_cast<std::size_t>(b)).clearance_radius + plan_.parameters().collision_margin;
+      const Scalar gap = radius_(a) + radius_(b) + num_.collision_margin;
       if (distance_to(x, b, w) < gap && mine <= gap + tol) return true;
     }
     return false;
   }
 
-  bool goal_reached(const double* x) const {
+  bool goal_reached(const Scalar* x) const {
     const auto& p = plan_.problem(problem_);
     for (std::size_t i = 0; i < p.goal_count; ++i)
       if (literal(p.goal[i], x) < target(p.goal[i])) return false;
@@ -368,17 +386,30 @@ class Executor {
       problem_ = plan_.first_cycle_problem();
       ++cycles_;
     }
-    time_in_problem_ = 0;
-    best_progress_ = -1e300;
-    last_progress_time_ = 0;
+    steps_in_problem_ = 0;
+    best_progress_ = -kHuge;
+    last_progress_step_ = 0;
     enter_problem();
   }
 
+  // v^ρ and v^(1/ρ) for v ≥ 0. The paper's ρ = ½ is a square root (one
+  // instruction on an FPU, where powf costs hundreds) and a square. ρ is read
+  // from the plan: generated plans' parameters are constexpr, so the compiler
+  // keeps only the branch taken (and no powf at all for ρ = ½).
+  Scalar power_rho(Scalar v) const {
+    if (plan_.parameters().rho == 0.5) return std::sqrt(v);
+    if (plan_.parameters().rho == 1.0) return v;
+    return std::pow(v, num_.rho);
+  }
+  Scalar power_inverse_rho(Scalar v) const {
+    if (plan_.parameters().rho == 0.5) return v * v;
+    if (plan_.parameters().rho == 1.0) return v;
+    return std::pow(v, 1 / num_.rho);
+  }
   // κ(ℓ) of the invariance rows.
-  double kappa(double l) const {
-    const auto& prm = plan_.parameters();
-    if (l < 0) return -prm.gamma * std::pow(-l, prm.rho);
-    const double rate = prm.gamma * std::pow(l, prm.rho), step = l / prm.dt;
+  Scalar kappa(Scalar l) const {
+    if (l < 0) return -num_.gamma * power_rho(-l);
+    const Scalar rate = num_.gamma * power_rho(l), step = l / num_.dt;
     return rate < step ? rate : step;
   }
 
@@ -395,8 +426,8 @@ class Executor {
     tags_(r, 2) = static_cast<unsigned short>(other);
     return r;
   }
-  void finish_row(int r, double bound) {
-    const double norm = A_.norm(r, n_);
+  void finish_row(int r, Scalar bound) {
+    const Scalar norm = A_.norm(r, n_);
     if (!(norm > 0)) {
       if (!(bound > 0)) return;  // 0 ≥ bound always holds: no row
       b_(r) = bound;
@@ -413,34 +444,34 @@ class Executor {
 
   // ∇ℓ into gradient_; returns Σ_a |∇_a ℓ|·e_a (the unicycle term).
   template <class L>
-  double literal_gradient(const L& l, const double* x, bool break_symmetry = false) {
+  Scalar literal_gradient(const L& l, const Scalar* x, bool break_symmetry = false) {
     plan_.gradient(l.proposition, x, gradient_.data());
     if (l.sense < 0) gradient_ = -gradient_;
     if (break_symmetry && !(gradient_.squaredNorm() > 0) && plan_.is_region(l.proposition)) {
       // An agent at the centre of a region it must leave: any direction works.
-      gradient_(2 * static_cast<int>(plan_.agent_of(l.proposition))) = 1.0;
+      gradient_(2 * static_cast<int>(plan_.agent_of(l.proposition))) = Scalar(1);
     }
-    double wobble = 0;
+    Scalar wobble = 0;
     for (int a = 0; a < agents_; ++a)
       if (wobble_(a) > 0) wobble += gradient_.template segment<2>(2 * a).norm() * wobble_(a);
     return wobble;
   }
-  double literal_reach(std::size_t proposition) const {
+  Scalar literal_reach(std::size_t proposition) const {
     if (plan_.is_region(proposition)) return reach_(static_cast<int>(plan_.agent_of(proposition)));
     return reach_.maxCoeff();
   }
 
-  void add_reach_rows(const double* x) {
+  void add_reach_rows(const Scalar* x) {
     const auto& p = plan_.problem(problem_);
-    const double alpha = plan_.parameters().alpha;
+    const Scalar alpha = num_.alpha, reach_rate = Scalar(p.reach_rate);
     int composite = -1;
-    double lowest = 1e300;
+    Scalar lowest = kHuge;
     for (std::size_t i = 0; i < p.goal_count; ++i) {
       if (!in_composite(p.goal[i]) || !has_row(p.goal[i])) continue;
       if (composite < 0 && (composite = begin_row(RowKind::kReach, 0, 0, 3)) < 0) return;
       literal_gradient(p.goal[i], x);
       A_.add_vector(composite, gradient_, alpha);
-      const double gap = literal(p.goal[i], x) - target(p.goal[i]);
+      const Scalar gap = literal(p.goal[i], x) - target(p.goal[i]);
       lowest = gap < lowest ? gap : lowest;
     }
     // Agents on a route: toward the next waypoint, in the same row (the team
@@ -450,52 +481,51 @@ class Executor {
       if (!route || !route->required) continue;
       if (composite < 0 && (composite = begin_row(RowKind::kReach, 0, 0, 3)) < 0) return;
       const double* w = route->points + 2 * waypoint_(a);
-      const double d = distance_to(x, a, w);  // > tol > 0: update_waypoints moved on otherwise
-      A_.add(composite, 2 * a, alpha * (w[0] - x[2 * a]) / d);
-      A_.add(composite, 2 * a + 1, alpha * (w[1] - x[2 * a + 1]) / d);
-      const double gap = plan_.parameters().waypoint_tolerance - d;
+      const Scalar d = distance_to(x, a, w);  // > tol > 0: update_waypoints moved on otherwise
+      A_.add(composite, 2 * a, alpha * (Scalar(w[0]) - x[2 * a]) / d);
+      A_.add(composite, 2 * a + 1, alpha * (Scalar(w[1]) - x[2 * a + 1]) / d);
+      const Scalar gap = num_.waypoint_tolerance - d;
       lowest = gap < lowest ? gap : lowest;
     }
-    if (composite >= 0) finish_row(composite, -p.reach_rate * sign(lowest));
-    const auto& prm = plan_.parameters();
+    if (composite >= 0) finish_row(composite, -reach_rate * sign(lowest));
     for (std::size_t i = 0; i < p.goal_count; ++i) {
       if (in_composite(p.goal[i]) || !has_row(p.goal[i])) continue;
       const int r = begin_row(RowKind::kGoal, static_cast<int>(i), 0, 3);
       if (r < 0) return;
       literal_gradient(p.goal[i], x, /*break_symmetry=*/true);
-      A_.add_vector(r, gradient_, 1.0);  // a fresh row
-      const double gap = literal(p.goal[i], x) - target(p.goal[i]);
-      double bound = gap < 0 ? prm.gamma * std::pow(-gap, prm.rho) : -kappa(gap);
-      if (gap < 0 && bound > p.reach_rate) bound = p.reach_rate;
+      A_.add_vector(r, gradient_, Scalar(1));  // a fresh row
+      const Scalar gap = literal(p.goal[i], x) - target(p.goal[i]);
+      Scalar bound = gap < 0 ? num_.gamma * power_rho(-gap) : -kappa(gap);
+      if (gap < 0 && bound > reach_rate) bound = reach_rate;
       finish_row(r, bound);
     }
   }
 
-  void add_invariance_rows(const double* x) {
+  void add_invariance_rows(const Scalar* x) {
     const auto& p = plan_.problem(problem_);
-    const double dt = plan_.parameters().dt;
+    const Scalar dt = num_.dt;
     for (std::size_t i = 0; i < p.safe_count; ++i) {
       const auto& l = p.safe[i];
       // Must-false regions keep a body out: the last to be relaxed.
       const int body = l.sense < 0 && plan_.is_region(l.proposition);
       const int r = begin_row(RowKind::kSafe, static_cast<int>(i), 0, body ? 1 : 2);
       if (r < 0) return;
-      const double wobble = literal_gradient(l, x);
-      A_.add_vector(r, gradient_, 1.0);  // a fresh row
-      const double c = plan_.sampled_margin(l.proposition, l.sense > 0, x, literal_reach(l.proposition));
+      const Scalar wobble = literal_gradient(l, x);
+      A_.add_vector(r, gradient_, Scalar(1));  // a fresh row
+      const Scalar c = plan_.sampled_margin(l.proposition, l.sense > 0, x, literal_reach(l.proposition));
       finish_row(r, -kappa(literal(l, x)) + (c + wobble) / dt);
     }
   }
 
-  void add_workspace_rows(const double* x) {
-    const auto& w = plan_.workspace();
-    const double dt = plan_.parameters().dt;
+  void add_workspace_rows(const Scalar* x) {
+    const Scalar* w = num_.workspace;  // xmin, xmax, ymin, ymax
+    const Scalar dt = num_.dt;
     for (int a = 0; a < agents_; ++a) {
-      const double R = plan_.agent(static_cast<std::size_t>(a)).clearance_radius;
+      const Scalar R = radius_(a);
       for (int side = 0; side < 4; ++side) {
         const int c = 2 * a + side / 2;
-        const double sgn = side % 2 == 0 ? 1.0 : -1.0;  // x − (min + R) ≥ 0, (max − R) − x ≥ 0
-        const double bound = side == 0 ? w.xmin + R : side == 1 ? w.xmax - R : side == 2 ? w.ymin + R : w.ymax - R;
+        const Scalar sgn = side % 2 == 0 ? Scalar(1) : Scalar(-1);  // x − (min + R) ≥ 0, (max − R) − x ≥ 0
+        const Scalar bound = sgn > 0 ? w[side] + R : w[side] - R;
         const int r = begin_row(RowKind::kWorkspace, a, side, 1);
         if (r < 0) return;
         A_.set(r, c, sgn);
@@ -507,19 +537,18 @@ class Executor {
   // Rows only for pairs whose row can bind this step: the approach speed
   // (at most V_i + V_j) exceeds min(γℓ^ρ, ℓ/dt) only for
   // ℓ < max((V/γ)^(1/ρ), V·dt); beyond, the row holds for every admissible u.
-  void add_collision_rows(const double* x) {
+  void add_collision_rows(const Scalar* x) {
     const auto& prm = plan_.parameters();
     if (!prm.collisions) return;
     for (int i = 0; i < agents_; ++i)
       for (int j = i + 1; j < agents_; ++j) {
-        const double dx = x[2 * i] - x[2 * j], dy = x[2 * i + 1] - x[2 * j + 1];
-        const double d = std::sqrt(dx * dx + dy * dy);
-        const double l = d - (plan_.agent(static_cast<std::size_t>(i)).clearance_radius +
-                              plan_.agent(static_cast<std::size_t>(j)).clearance_radius + prm.collision_margin);
-        const double V = speed_(i) + speed_(j);
+        const Scalar dx = x[2 * i] - x[2 * j], dy = x[2 * i + 1] - x[2 * j + 1];
+        const Scalar d = std::sqrt(dx * dx + dy * dy);
+        const Scalar l = d - (radius_(i) + radius_(j) + num_.collision_margin);
+        const Scalar V = speed_(i) + speed_(j);
         if (speed_(i) > 0 && speed_(j) > 0) {
-          const double finite = prm.rho > 0 ? std::pow(V / prm.gamma, 1 / prm.rho) : (V >= prm.gamma ? 1e300 : 0.0);
-          const double range = 2 * (finite > V * prm.dt ? finite : V * prm.dt) + reach_(i) + reach_(j);
+          const Scalar finite = num_.rho > 0 ? power_inverse_rho(V / num_.gamma) : (V >= num_.gamma ? kHuge : Scalar(0));
+          const Scalar range = 2 * (finite > V * num_.dt ? finite : V * num_.dt) + reach_(i) + reach_(j);
           if (l > range) continue;
         }
         if (collision_count_ >= max_collision_rows_) {
@@ -529,29 +558,38 @@ class Executor {
         const int r = begin_row(RowKind::kCollision, i, j, 1);
         if (r < 0) return;
         ++collision_count_;
-        const double nx = d > 0 ? dx / d : 1.0, ny = d > 0 ? dy / d : 0.0;
+        const Scalar nx = d > 0 ? dx / d : Scalar(1), ny = d > 0 ? dy / d : Scalar(0);
         A_.set(r, 2 * i, nx);
         A_.set(r, 2 * i + 1, ny);
         A_.set(r, 2 * j, -nx);
         A_.set(r, 2 * j + 1, -ny);
-        finish_row(r, -kappa(l) + (wobble_(i) + wobble_(j)) / prm.dt);  // ‖·‖ is convex: no curvature margin
+        finish_row(r, -kappa(l) + (wobble_(i) + wobble_(j)) / num_.dt);  // ‖·‖ is convex: no curvature margin
       }
   }
 
+  // cos and sin of q·fl(π/4) as double rounds them (the tiny values are the
+  // cosines of the doubles nearest π/2 and 3π/2): a table, no trigonometry.
+  static constexpr double kOctagonNormal[8][2] = {{1.0, 0.0},
+                                                  {0.7071067811865476, 0.7071067811865475},
+                                                  {6.123233995736766e-17, 1.0},
+                                                  {-0.7071067811865475, 0.7071067811865476},
+                                                  {-1.0, 1.2246467991473532e-16},
+                                                  {-0.7071067811865477, -0.7071067811865475},
+                                                  {-1.8369701987210297e-16, -1.0},
+                                                  {0.7071067811865474, -0.7071067811865477}};
   void add_speed_rows() {
-    constexpr double kCos8 = 0.92387953251128674;  // cos(π/8): the octagon's facets
+    constexpr Scalar kCos8 = Scalar(0.92387953251128674);  // cos(π/8): the octagon's facets
     for (int a = 0; a < agents_; ++a) {
       const auto& ag = plan_.agent(static_cast<std::size_t>(a));
-      double octagon = ag.max_speed > 0 ? ag.max_speed : 0;
-      if (ag.dynamics == Dynamics::kUnicycle) {
+      Scalar octagon = max_speed_(a);
+      if (has_unicycles<Plan>() && ag.dynamics == Dynamics::kUnicycle) {
         // |v| + |ω|·L/2 ≤ r·ω_max with v = u·e_θ, ω = u·e⊥/l: a diamond in
         // the robot's frame, exact; without the heading, the disc inside it.
-        const auto& lim = options_.unicycle;
-        const double w = lim.max_linear * (1 - 1e-9), k = 0.5 * lim.base_length / ag.projection_distance;
+        const Scalar w = wheels_.max_linear * (1 - Scalar(1e-9)), k = Scalar(0.5) * wheels_.base_length / projection_(a);
         if (headings_known_) {
-          const double c = std::cos(headings_(a)), s = std::sin(headings_(a));
+          const Scalar c = std::cos(headings_(a)), s = std::sin(headings_(a));
           for (int q = 0; q < 4; ++q) {
-            const double s1 = q & 1 ? -1.0 : 1.0, s2 = q & 2 ? -k : k;
+            const Scalar s1 = q & 1 ? Scalar(-1) : Scalar(1), s2 = q & 2 ? -k : k;
             const int r = begin_row(RowKind::kSpeed, a, q, 0);
             if (r < 0) return;
             A_.set(r, 2 * a, -(s1 * c - s2 * s));
@@ -560,24 +598,23 @@ class Executor {
           }
           if (octagon >= w) octagon = 0;
         } else {
-          const double disc = w / std::sqrt(1 + k * k);
+          const Scalar disc = w / std::sqrt(1 + k * k);
           octagon = octagon > 0 && octagon < disc ? octagon : disc;
         }
       }
       if (!(octagon > 0)) continue;
       for (int q = 0; q < 8; ++q) {
-        const double t = 0.78539816339744831 * q;
         const int r = begin_row(RowKind::kSpeed, a, 4 + q, 0);
         if (r < 0) return;
-        A_.set(r, 2 * a, -std::cos(t));
-        A_.set(r, 2 * a + 1, -std::sin(t));
+        A_.set(r, 2 * a, -Scalar(kOctagonNormal[q][0]));
+        A_.set(r, 2 * a + 1, -Scalar(kOctagonNormal[q][1]));
         finish_row(r, -octagon * kCos8);
       }
     }
   }
 
   // The default nominal input: toward each unreached goal at the agent's speed.
-  void default_nominal(const double* x) {
+  void default_nominal(const Scalar* x) {
     f_.setZero();
     if (plan_.parameters().formulation != Formulation::kDistance) return;
     const auto& p = plan_.problem(problem_);
@@ -586,20 +623,20 @@ class Executor {
       if (!plan_.is_region(l.proposition) || !has_row(l) || literal(l, x) >= target(l)) continue;
       literal_gradient(l, x, true);
       const int a = static_cast<int>(plan_.agent_of(l.proposition));
-      const double norm = gradient_.template segment<2>(2 * a).norm();
+      const Scalar norm = gradient_.template segment<2>(2 * a).norm();
       if (norm > 0) f_.template segment<2>(2 * a) += gradient_.template segment<2>(2 * a) / norm;
     }
     for (int a = 0; a < agents_; ++a) {
-      const double v = speed_(a) > 0 ? speed_(a) : plan_.parameters().gamma;
+      const Scalar v = speed_(a) > 0 ? speed_(a) : num_.gamma;
       if (const Route* r = routing(a)) {
         // Toward the next waypoint, without overshooting it in one period.
         const double* w = r->points + 2 * waypoint_(a);
-        const double d = distance_to(x, a, w), speed = d / plan_.parameters().dt < v ? d / plan_.parameters().dt : v;
-        f_(2 * a) = (w[0] - x[2 * a]) / d * speed;
-        f_(2 * a + 1) = (w[1] - x[2 * a + 1]) / d * speed;
+        const Scalar d = distance_to(x, a, w), speed = d / num_.dt < v ? d / num_.dt : v;
+        f_(2 * a) = (Scalar(w[0]) - x[2 * a]) / d * speed;
+        f_(2 * a + 1) = (Scalar(w[1]) - x[2 * a + 1]) / d * speed;
         continue;
       }
-      const double norm = f_.template segment<2>(2 * a).norm();
+      const Scalar norm = f_.template segment<2>(2 * a).norm();
       if (norm > 0) f_.template segment<2>(2 * a) *= v / norm;
     }
     keep_right(x);
@@ -611,26 +648,25 @@ class Executor {
   // body comes within a body's length ahead of it (Wang, Ames & Egerstedt,
   // "Safety barrier certificates for collisions-free multirobot systems",
   // IEEE T-RO 2017, perturb the nominal input for the same reason).
-  void keep_right(const double* x) {
+  void keep_right(const Scalar* x) {
     if (!plan_.parameters().collisions) return;
-    constexpr double kMaxTurn = 0.78539816339744831;
+    constexpr Scalar kMaxTurn = Scalar(0.78539816339744831);
     for (int a = 0; a < agents_; ++a) {
-      const double fx = f_(2 * a), fy = f_(2 * a + 1), speed = std::sqrt(fx * fx + fy * fy);
+      const Scalar fx = f_(2 * a), fy = f_(2 * a + 1), speed = std::sqrt(fx * fx + fy * fy);
       if (!(speed > 0)) continue;
-      double turn = 0;
+      Scalar turn = 0;
       for (int b = 0; b < agents_; ++b) {
         if (b == a) continue;
-        const double dx = x[2 * b] - x[2 * a], dy = x[2 * b + 1] - x[2 * a + 1];
+        const Scalar dx = x[2 * b] - x[2 * a], dy = x[2 * b + 1] - x[2 * a + 1];
         if (dx * fx + dy * fy <= 0) continue;  // behind
-        const double R = plan_.agent(static_cast<std::size_t>(a)).clearance_radius +
-                         plan_.agent(static_cast<std::size_t>(b)).clearance_radius + plan_.parameters().collision_margin;
-        const double range = 2 * R + 0.1, gap = std::sqrt(dx * dx + dy * dy) - R;
+        const Scalar R = radius_(a) + radius_(b) + num_.collision_margin;
+        const Scalar range = 2 * R + Scalar(0.1), gap = std::sqrt(dx * dx + dy * dy) - R;
         if (gap >= range) continue;
-        const double t = kMaxTurn * (1 - (gap > 0 ? gap : 0) / range);
+        const Scalar t = kMaxTurn * (1 - (gap > 0 ? gap : Scalar(0)) / range);
         turn = t > turn ? t : turn;
       }
       if (turn > 0) {
-        const double c = std::cos(turn), s = std::sin(turn);
+        const Scalar c = std::cos(turn), s = std::sin(turn);
         f_(2 * a) = c * fx + s * fy;  // clockwise
         f_(2 * a + 1) = -s * fx + c * fy;
       }
@@ -639,13 +675,15 @@ class Executor {
 
   QpStatus solve_with_slacks(int levels) {
     // Slack s_k relaxes every row of priority ≥ 4 − k by σ = w_k·s_k at cost ½s_k².
-    constexpr double kWeight[kSlacks] = {1e-3, 1e-5, 1e-7};
-    for (int r = 0; r < rows_; ++r)
-      for (int k = 0; k < kSlacks; ++k) A_.set(r, n_ + k, k < levels && level(r) == 3 - k ? kWeight[k] : 0.0);
-    return A_.solve(rows_, b_, f_, levels == 0);
+    constexpr Scalar kWeight[kSlacks] = {Scalar(1e-3), Scalar(1e-5), Scalar(1e-7)};
+    if (levels > 0)  // (begin_row cleared the slack columns: level 0 leaves them zero)
+      for (int r = 0; r < rows_; ++r)
+        for (int k = 0; k < kSlacks; ++k) A_.set(r, n_ + k, k < levels && level(r) == 3 - k ? kWeight[k] : Scalar(0));
+    // Without relaxation the slack columns are zero: the QP runs over the inputs alone.
+    return A_.solve(rows_, levels == 0 ? n_ : n_ + kSlacks, b_, f_, levels == 0);
   }
 
-  StepStatus step_points(const double* x, double* u, const double* u_nom) {
+  StepStatus step_points(const Scalar* x, Scalar* u, const Scalar* u_nom) {
     for (int c = 0; c < n_; ++c)
       if (!std::isfinite(x[c]) || (u_nom && !std::isfinite(u_nom[c]))) {
         for (int k = 0; k < n_; ++k) u[k] = 0;
@@ -657,7 +695,7 @@ class Executor {
       advance();
       status = StepStatus::kSwitched;
     }
-    time_in_problem_ += plan_.parameters().dt;
+    ++steps_in_problem_;
     update_waypoints(x);
     rows_ = 0;
     collision_count_ = 0;
@@ -695,19 +733,20 @@ class Executor {
     // heuristic; declare `speed` for the guarantee).
     for (int a = 0; a < agents_; ++a)
       if (!(speed_(a) > 0)) {
-        const double v = std::sqrt(u[2 * a] * u[2 * a] + u[2 * a + 1] * u[2 * a + 1]), g = plan_.parameters().gamma;
-        reach_(a) = 2 * (v > g ? v : g) * plan_.parameters().dt;
+        const Scalar v = std::sqrt(u[2 * a] * u[2 * a] + u[2 * a + 1] * u[2 * a + 1]), g = num_.gamma;
+        reach_(a) = 2 * (v > g ? v : g) * num_.dt;
       }
     if (levels >= 2) status = StepStatus::kSafetyRelaxed;
     else if (levels == 1 && status == StepStatus::kTracking) status = StepStatus::kReachRelaxed;
     // Progress: the composite barrier, which Theorem 1 makes rise, plus the
     // shortfall of the goals that have their own rows (each rises while short).
     const auto& p = plan_.problem(problem_);
-    const double now = progress(x);
-    if (now > best_progress_ + 1e-9) {
+    const Scalar now = progress(x);
+    if (now > best_progress_ + Scalar(1e-9)) {
       best_progress_ = now;
-      last_progress_time_ = time_in_problem_;
-    } else if (p.goal_count > 0 && time_in_problem_ - last_progress_time_ > options_.stall_time &&
+      last_progress_step_ = steps_in_problem_;
+    } else if (p.goal_count > 0 &&
+               static_cast<Scalar>(steps_in_problem_ - last_progress_step_) * num_.dt > stall_time_ &&
                status != StepStatus::kSwitched && status != StepStatus::kSafetyRelaxed) {
       status = StepStatus::kStalled;
     }
@@ -733,10 +772,27 @@ class Executor {
   bool collision_rows_dropped_ = false;
   std::size_t problem_ = 0;
   std::size_t cycles_ = 0;
-  double time_in_problem_ = 0;
-  double best_progress_ = -1e300;
-  double last_progress_time_ = 0;
+  // Control periods: counted, not summed in Scalar (a float sum of dt drifts).
+  unsigned long steps_in_problem_ = 0, last_progress_step_ = 0;
+  Scalar best_progress_ = -kHuge;
   QpStatus qp_status_ = QpStatus::kSolved;
+  // The plan's parameters and agents in Scalar, converted once.
+  struct Numbers {
+    Scalar gamma, rho, alpha, dt, collision_margin, waypoint_tolerance;
+    Scalar workspace[4];  // xmin, xmax, ymin, ymax
+  } num_{};
+  struct Wheels {
+    Scalar max_linear, wheel_radius, base_length;
+  } wheels_{};                       // options_.unicycle
+  Scalar stall_time_ = 0;            // options_.stall_time
+  AgentVector radius_, projection_;  // clearance radius; projection distance (0: single integrator)
+  AgentVector max_speed_;            // the declared speed bound (0: none)
 };
+
+/// The executor in single precision, for FPUs without double (Cortex-M4F):
+/// the same rows and QP in float. Needs a plan whose barrier functions are
+/// templates on the scalar (generated plans).
+template <class Plan>
+using FloatExecutor = Executor<Plan, DenseRowsFloat, float>;
 
 }  // namespace ltl2cbf::rt

@@ -73,7 +73,7 @@ class IdentityQp {
     if (n <= 0 || (MaxN != Eigen::Dynamic && n > MaxN) || max_rows < 0 || max_nonzeros < 0 ||
         (MaxRows != Eigen::Dynamic && max_rows > MaxRows))
       return QpStatus::kInvalidInput;
-    n_ = n;
+    n_ = capacity_ = n;
     scale_.setConstant(max_rows, Scalar(-1));
     scaled_rows_.resize(max_rows);
     scaled_count_ = 0;
@@ -95,14 +95,23 @@ class IdentityQp {
     return QpStatus::kSolved;
   }
 
-  /// Solves with `A` (m × n, row-major), `b` (m), `f` (n) and, when umax > 0
+  /// Solves with `A` (m × k, row-major, k ≤ the n of setup), `b` (m), `f` (k)
+  /// over the first k variables, the others held at 0 in solution() (a caller
+  /// whose last columns are zero solves in fewer dimensions). When umax > 0
   /// and finite, the box |u_k| ≤ umax. With `warm_start`, the constraints
   /// active at the previous solve are tried first (the result is the same
   /// optimum; only the path changes). Preconditions: setup(n) was called
   /// with n = A.cols() = f.size(); b.size() = A.rows().
   QpStatus solve(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b,
                  const Eigen::Ref<const ScalarVector>& f, Scalar umax, bool warm_start) {
-    if (A.cols() != n_ || f.size() != n_ || b.size() != A.rows()) return QpStatus::kInvalidInput;
+    if (A.cols() < 1 || A.cols() > capacity_ || f.size() != A.cols() || b.size() != A.rows())
+      return QpStatus::kInvalidInput;
+    if (A.cols() != n_) {
+      // Another dimension than the last solve's (its active rows still serve
+      // as the warm start: row indices do not depend on it).
+      n_ = static_cast<int>(A.cols());
+      for (int i = n_; i < capacity_; ++i) u_(i) = Scalar(0);
+    }
     const int m = static_cast<int>(A.rows());
     if (std::isnan(umax)) return QpStatus::kInvalidInput;
     const bool box = umax > 0 && std::isfinite(umax);
@@ -452,7 +461,8 @@ class IdentityQp {
     for (int j = k; j < q_; ++j) diagonal_inverse_(j) = 1 / R_(j, j);
   }
 
-  int n_ = 0;
+  int n_ = 0;         // variables of the current solve
+  int capacity_ = 0;  // variables of setup()
   int q_ = 0;
   int iterations_ = 0;
   int max_iterations_ = 10000;

@@ -94,15 +94,21 @@ struct UnicycleLimits {
 };
 
 // --- The interface the Executor reads --------------------------------------
+// The barrier functions are read in the executor's scalar type S (double, or
+// float on single-precision FPUs: generated plans make them templates on it);
+// the tables (parameters, agents, levels, problems) are double in every build.
 namespace plan_interface {
-template <class P>
-using value_t = decltype(double{std::declval<const P&>().value(std::size_t{}, static_cast<const double*>(nullptr))});
-template <class P>
-using gradient_t = decltype(std::declval<const P&>().gradient(std::size_t{}, static_cast<const double*>(nullptr),
-                                                               static_cast<double*>(nullptr)));
-template <class P>
-using margin_t = decltype(double{std::declval<const P&>().sampled_margin(
-    std::size_t{}, bool{}, static_cast<const double*>(nullptr), double{})});
+template <class S>
+struct in {
+  template <class P>
+  using value_t = decltype(S{std::declval<const P&>().value(std::size_t{}, static_cast<const S*>(nullptr))});
+  template <class P>
+  using gradient_t =
+      decltype(std::declval<const P&>().gradient(std::size_t{}, static_cast<const S*>(nullptr), static_cast<S*>(nullptr)));
+  template <class P>
+  using margin_t = decltype(S{std::declval<const P&>().sampled_margin(std::size_t{}, bool{},
+                                                                      static_cast<const S*>(nullptr), S{})});
+};
 template <class P>
 using levels_t = decltype(double{std::declval<const P&>().visit_level(std::size_t{})} +
                           double{std::declval<const P&>().avoid_level(std::size_t{})});
@@ -133,9 +139,23 @@ template <class P, template <class> class Op>
 struct has<P, Op, std::void_t<Op<P>>> : std::true_type {};
 }  // namespace plan_interface
 
-/// Fails to compile, naming what is missing, unless `Plan` offers what the
-/// Executor reads. Capacities of 0 mean "sized at construction" (host plans).
+/// Whether a plan may have unicycle agents: false only for plans that say so
+/// (generated plans' constexpr kHasUnicycles), so that a firmware build
+/// without unicycles links no trigonometry.
+template <class Plan, class = void>
+struct unicycles_declared : std::false_type {};
 template <class Plan>
+struct unicycles_declared<Plan, std::void_t<decltype(bool{Plan::kHasUnicycles})>> : std::true_type {};
+template <class Plan>
+constexpr bool has_unicycles() {
+  if constexpr (unicycles_declared<Plan>::value) return Plan::kHasUnicycles;
+  else return true;
+}
+
+/// Fails to compile, naming what is missing, unless `Plan` offers what the
+/// Executor reads in scalar type `S`. Capacities of 0 mean "sized at
+/// construction" (host plans).
+template <class Plan, class S = double>
 constexpr bool check_plan_interface() {
   using namespace plan_interface;
   static_assert(has<Plan, capacities_t>::value, "Plan needs static constexpr kMaxStateDim, kMaxGoals, kMaxSafe");
@@ -145,11 +165,13 @@ constexpr bool check_plan_interface() {
   static_assert(has<Plan, problem_t>::value,
                 "Plan needs problem(j) with goal_count, goal[] (rt::Literal), safe_count, safe[], time_bound, reach_rate, "
                 "route_count, routes (rt::Route)");
-  static_assert(has<Plan, value_t>::value, "Plan needs double value(std::size_t proposition, const double* x)");
-  static_assert(has<Plan, gradient_t>::value, "Plan needs gradient(std::size_t proposition, const double* x, double* g)");
+  static_assert(has<Plan, in<S>::template value_t>::value,
+                "Plan needs S value(std::size_t proposition, const S* x) for the executor's scalar S");
+  static_assert(has<Plan, in<S>::template gradient_t>::value,
+                "Plan needs gradient(std::size_t proposition, const S* x, S* g) for the executor's scalar S");
   static_assert(has<Plan, levels_t>::value, "Plan needs double visit_level(i) and avoid_level(i)");
-  static_assert(has<Plan, margin_t>::value,
-                "Plan needs double sampled_margin(std::size_t proposition, bool inside, const double* x, double reach)");
+  static_assert(has<Plan, in<S>::template margin_t>::value,
+                "Plan needs S sampled_margin(std::size_t proposition, bool inside, const S* x, S reach)");
   return true;
 }
 

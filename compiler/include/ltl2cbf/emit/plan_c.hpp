@@ -14,10 +14,16 @@
 
 namespace ltl2cbf::emit {
 
+/// The arithmetic behind the interface: its `ltl2cbf_<id>_real` type.
+enum class CScalar { kDouble, kFloat };
+
 /// `ltl2cbf_<id>.h` and `ltl2cbf_<id>.cpp`, id = the mission's name made a C
 /// identifier (as the C++ namespace). `source_name` is quoted in the banner.
 /// Every function is prefixed `ltl2cbf_<id>_`, every constant
 /// `LTL2CBF_<ID>_`; the status enums are shared by all missions' headers.
-std::vector<GeneratedFile> emit_c_interface(const mission::Mission& mission, const std::string& source_name);
+/// kFloat: states, inputs and times are float and the controller is
+/// rt::FloatExecutor (LTL2CBF_<ID>_SINGLE_PRECISION is 1).
+std::vector<GeneratedFile> emit_c_interface(const mission::Mission& mission, const std::string& source_name,
+                                            CScalar scalar = CScalar::kDouble);
 
 }  // namespace ltl2cbf::emit

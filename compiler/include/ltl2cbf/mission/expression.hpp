@@ -34,7 +34,8 @@ struct Expression {
   bool is_constant() const { return op == Op::Constant; }
   /// Infix text with `names[v]` for variable v ("r1.x").
   std::string to_string(std::span<const std::string> names) const;
-  /// C++ expression text over `x[v]`, numbers printed to round-trip exactly.
+  /// C++ expression text over `x[v]` of a scalar type named T (generated
+  /// templates), each number a T(...) that round-trips exactly in double.
   std::string to_cpp() const;
 };
 

@@ -27,6 +27,7 @@ class HostRows {
   static_assert(MaxRows == Eigen::Dynamic && MaxVars == Eigen::Dynamic, "host plans are sized at run time");
 
  public:
+  using Scalar = double;
   using RowVector = Eigen::VectorXd;
   using VarVector = Eigen::VectorXd;
 
@@ -91,8 +92,10 @@ class HostRows {
         if (!std::isfinite(e.second)) return false;
     return true;
   }
-  rt::QpStatus solve(int rows, const RowVector& b, const VarVector& f, bool warm) {
-    if (!sparse_) return dense_.solve(rows, b, f, warm);
+  /// `columns`: the leading columns in use (the others are zero); the sparse
+  /// solver skips zeros anyway and solves over all of them.
+  rt::QpStatus solve(int rows, int columns, const RowVector& b, const VarVector& f, bool warm) {
+    if (!sparse_) return dense_.solve(rows, columns, b, f, warm);
     rowptr_.assign(1, 0);
     colidx_.clear();
     values_.clear();
