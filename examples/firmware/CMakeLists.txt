@@ -1,11 +1,12 @@
 # The firmware example: a separate CMake project for arm-none-eabi. A C main
 # (main.c, mission_loop.c) over the generated C interface of the paper's plan
-# (generated/paper/ltl2cbf_paper.h), whose implementation file is the only C++.
+# (generated/paper/ltl2cbf_paper.h in double, generated/paper_float/ in float),
+# whose implementation file is the only C++.
 #   cmake -S examples/firmware -B build/firmware -G Ninja \
 #         -DCMAKE_TOOLCHAIN_FILE=examples/firmware/arm-none-eabi.cmake
 #   cmake --build build/firmware
 #   qemu-system-arm -M mps2-an386 -nographic -semihosting-config enable=on,target=native \
-#                   -icount shift=0 -kernel build/firmware/ltl2cbf_firmware.elf
+#                   -icount shift=0 -kernel build/firmware/ltl2cbf_firmware.elf   (or _float.elf)
 # (tests/firmware/run_firmware.sh does this and compares with the host.)
 cmake_minimum_required(VERSION 3.25)
 project(ltl2cbf_firmware C CXX)

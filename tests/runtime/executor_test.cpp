@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "plan_data.hpp"
@@ -21,17 +23,20 @@ struct ClosedLoop {
   double t = 0;
 };
 
+// Executor<Paper> or FloatExecutor<Paper>; the safety literals are evaluated
+// in double at the states the run reaches.
+template <class Exec = Executor<Paper>, class S = double>
 ClosedLoop simulate_paper(std::size_t cycles, double t_max) {
   const Paper plan{};
-  Executor<Paper> exec(plan);
-  double x[Paper::kStateDim];
+  Exec exec(plan);
+  S x[Paper::kStateDim];
   for (std::size_t i = 0; i < Paper::kNumAgents; ++i) {
     x[2 * i] = Paper::agent(i).x0;
     x[2 * i + 1] = Paper::agent(i).y0;
   }
-  const double dt = Paper::parameters().dt;
+  const S dt = static_cast<S>(Paper::parameters().dt);
   ClosedLoop run;
-  double u[Paper::kStateDim];
+  S u[Paper::kStateDim];
   while (exec.cycles_completed() < cycles && run.t < t_max) {
     const double before = exec.time_in_problem();
     const StepStatus s = exec.step(x, u);
@@ -39,10 +44,14 @@ ClosedLoop simulate_paper(std::size_t cycles, double t_max) {
     run.relaxed += s == StepStatus::kReachRelaxed;
     run.infeasible += s == StepStatus::kSafetyInfeasible;
     run.stalled += s == StepStatus::kStalled;
-    for (std::size_t k = 0; k < Paper::kStateDim; ++k) x[k] += dt * u[k];
-    run.t += dt;
-    run.min_link = std::min(run.min_link, Paper::value(4, x));                                   // link
-    run.max_in_obstacle = std::max({run.max_in_obstacle, Paper::value(5, x), Paper::value(6, x)});  // h_O(r1), h_O(r2)
+    double xd[Paper::kStateDim];
+    for (std::size_t k = 0; k < Paper::kStateDim; ++k) {
+      x[k] += dt * u[k];
+      xd[k] = x[k];
+    }
+    run.t += Paper::parameters().dt;
+    run.min_link = std::min(run.min_link, Paper::value(4, xd));                                    // link
+    run.max_in_obstacle = std::max({run.max_in_obstacle, Paper::value(5, xd), Paper::value(6, xd)});  // h_O(r1), h_O(r2)
   }
   run.cycles = exec.cycles_completed();
   return run;
@@ -65,6 +74,67 @@ TEST(Executor, PaperCompletesThreeCyclesSafely) {
   }
   std::printf("paper: 3 cycles in %.1f s simulated; min h_link %.3g; max h_O %.4f; relaxed steps %d\n", run.t,
               run.min_link, run.max_in_obstacle, run.relaxed);
+}
+
+// The same mission in single precision (the firmware's build): the cycles
+// complete, the safety literals hold at every step (in double), no step
+// needs relaxing, and the problems take as long as in double, to within 1 %.
+TEST(Executor, PaperInSinglePrecisionKeepsItsGuarantees) {
+  const ClosedLoop single = simulate_paper<FloatExecutor<Paper>, float>(3, 3000.0);
+  const ClosedLoop twin = simulate_paper(3, 3000.0);
+  EXPECT_EQ(single.cycles, 3u) << "after " << single.t << " s";
+  EXPECT_GE(single.min_link, 0.0) << "connectivity lost";
+  EXPECT_LT(single.max_in_obstacle, 0.0) << "a robot entered O";
+  EXPECT_EQ(single.infeasible + single.stalled + single.relaxed, 0);
+  ASSERT_EQ(single.problem_times.size(), twin.problem_times.size());
+  for (std::size_t j = 0; j < twin.problem_times.size(); ++j)
+    EXPECT_NEAR(single.problem_times[j], twin.problem_times[j], 0.01 * twin.problem_times[j]) << "problem " << j;
+}
+
+// A barrier function that is not finite where the robots are: the step is
+// refused (kInvalidInput, u = 0), in double and in float, and the next step
+// at a good state goes on.
+template <class T>
+T poisoned(T v, const T* x) {
+  return x[0] > T(0.5) ? std::numeric_limits<T>::quiet_NaN() : v;
+}
+struct PoisonedValuePlan : Paper {
+  template <class T>
+  static T value(std::size_t i, const T* x) {
+    return i == 4 ? poisoned(Paper::value(i, x), x) : Paper::value(i, x);
+  }
+};
+struct PoisonedGradientPlan : Paper {
+  template <class T>
+  static void gradient(std::size_t i, const T* x, T* g) {
+    Paper::gradient(i, x, g);
+    if (i == 4) g[1] = poisoned(g[1], x);
+  }
+};
+template <class Plan, class S>
+void expect_refused_where_poisoned() {
+  using Exec = std::conditional_t<std::is_same_v<S, float>, FloatExecutor<Plan>, Executor<Plan>>;
+  const Plan plan{};
+  Exec exec(plan);
+  S x[Paper::kStateDim], u[Paper::kStateDim];
+  for (std::size_t i = 0; i < Paper::kNumAgents; ++i) {
+    x[2 * i] = static_cast<S>(Paper::agent(i).x0);
+    x[2 * i + 1] = static_cast<S>(Paper::agent(i).y0);
+  }
+  EXPECT_EQ(exec.step(x, u), StepStatus::kTracking);
+  const S good = x[0];
+  x[0] = S(0.6);  // the poisoned side
+  for (auto& v : u) v = S(7);
+  EXPECT_EQ(exec.step(x, u), StepStatus::kInvalidInput);
+  for (S v : u) EXPECT_EQ(v, S(0));
+  x[0] = good;
+  EXPECT_EQ(exec.step(x, u), StepStatus::kTracking);
+}
+TEST(Executor, NonFiniteBarrierOrGradientRefusesTheStep) {
+  expect_refused_where_poisoned<PoisonedValuePlan, double>();
+  expect_refused_where_poisoned<PoisonedGradientPlan, double>();
+  expect_refused_where_poisoned<PoisonedValuePlan, float>();
+  expect_refused_where_poisoned<PoisonedGradientPlan, float>();
 }
 
 }  // namespace

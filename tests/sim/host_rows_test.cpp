@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "ltl2cbf/sim/host_plan.hpp"
 #include "ltl2cbf/sim/plant.hpp"
 #include "mission_fixtures.hpp"
@@ -51,7 +54,11 @@ TEST(HostRows, SmallTeamsKeepTheDenseRows) {
     EXPECT_DOUBLE_EQ(rows->norm(0, 80), 5.0);
     rows->divide(0, 80, 5.0);
     EXPECT_DOUBLE_EQ(rows->norm(0, 80), 1.0);
-    EXPECT_TRUE(rows->finite(1));
+    // The executor finds non-finite rows through their norms.
+    rows->set(0, 7, std::numeric_limits<double>::quiet_NaN());
+    EXPECT_FALSE(std::isfinite(rows->norm(0, 80)));
+    rows->set(0, 7, std::numeric_limits<double>::infinity());
+    EXPECT_FALSE(std::isfinite(rows->norm(0, 80)));
   }
 }
 

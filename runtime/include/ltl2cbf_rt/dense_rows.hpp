@@ -41,7 +41,6 @@ class BasicDenseRows {
   }
   Scalar norm(int r, int n) const { return A_.row(r).head(n).norm(); }
   void divide(int r, int n, Scalar d) { A_.row(r).head(n) /= d; }
-  bool finite(int rows) const { return A_.topRows(rows).allFinite(); }
   /// Solves over the first `columns` columns (the others, zero in every
   /// row, are 0 in the solution: fewer dimensions, less work).
   QpStatus solve(int rows, int columns, const RowVector& b, const VarVector& f, bool warm) {

@@ -426,8 +426,12 @@ class Executor {
     tags_(r, 2) = static_cast<unsigned short>(other);
     return r;
   }
+  // A non-finite coefficient makes the norm non-finite (so does a norm that
+  // overflows: a gradient beyond 1e154 in double, 1e19 in float, is no
+  // number to steer by either); the step then refuses (kInvalidInput).
   void finish_row(int r, Scalar bound) {
     const Scalar norm = A_.norm(r, n_);
+    if (!std::isfinite(norm) || !std::isfinite(bound)) nonfinite_ = true;
     if (!(norm > 0)) {
       if (!(bound > 0)) return;  // 0 ≥ bound always holds: no row
       b_(r) = bound;
@@ -435,6 +439,12 @@ class Executor {
       A_.divide(r, n_, norm);
       b_(r) = bound / norm;
     }
+    ++rows_;
+  }
+  // A row whose normal is a unit vector already (one ±1 entry): no norm to divide by.
+  void finish_unit_row(int r, Scalar bound) {
+    if (!std::isfinite(bound)) nonfinite_ = true;
+    b_(r) = bound;
     ++rows_;
   }
   int level(int r) const { return tags_(r, 0) >> 8; }
@@ -529,7 +539,7 @@ class Executor {
         const int r = begin_row(RowKind::kWorkspace, a, side, 1);
         if (r < 0) return;
         A_.set(r, c, sgn);
-        finish_row(r, -kappa(sgn * (x[c] - bound)) + wobble_(a) / dt);
+        finish_unit_row(r, -kappa(sgn * (x[c] - bound)) + wobble_(a) / dt);
       }
     }
   }
@@ -699,12 +709,13 @@ class Executor {
     update_waypoints(x);
     rows_ = 0;
     collision_count_ = 0;
+    nonfinite_ = false;
     add_reach_rows(x);
     add_invariance_rows(x);
     add_workspace_rows(x);
     add_collision_rows(x);
     add_speed_rows();
-    if (!A_.finite(rows_) || !b_.head(rows_).allFinite()) {
+    if (nonfinite_) {
       // A barrier function or its gradient is not finite here.
       for (int k = 0; k < n_; ++k) u[k] = 0;
       blocking_ = 0;
@@ -767,6 +778,7 @@ class Executor {
   using AgentIndex = Eigen::Matrix<int, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxAgents, 1>;
   AgentIndex route_of_, waypoint_;  // per agent: its route in the active problem (−1: none), the next waypoint
   bool headings_known_ = false;
+  bool nonfinite_ = false;  // a row of this step had a non-finite coefficient or bound
   int blocking_rows_[kMaxBlocking] = {};
   int blocking_ = 0;
   bool collision_rows_dropped_ = false;

@@ -85,13 +85,6 @@ class HostRows {
     for (auto& e : rows_[static_cast<std::size_t>(r)])
       if (e.first < n) e.second /= d;
   }
-  bool finite(int rows) const {
-    if (!sparse_) return dense_.finite(rows);
-    for (int r = 0; r < rows; ++r)
-      for (const auto& e : rows_[static_cast<std::size_t>(r)])
-        if (!std::isfinite(e.second)) return false;
-    return true;
-  }
   /// `columns`: the leading columns in use (the others are zero); the sparse
   /// solver skips zeros anyway and solves over all of them.
   rt::QpStatus solve(int rows, int columns, const RowVector& b, const VarVector& f, bool warm) {
