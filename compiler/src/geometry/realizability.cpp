@@ -25,8 +25,13 @@ using mission::Vec2;
 
 namespace {
 
+// An outline with a non-finite coordinate (a degenerate level set of a
+// hostile plan, e.g. a visit margin beyond the region) counts as empty: the
+// exact kernel cannot hold inf or NaN (GMP aborts the process).
 Polygon from_points(const std::vector<Vec2>& pts) {
   Polygon p;
+  for (Vec2 v : pts)
+    if (!std::isfinite(v.x) || !std::isfinite(v.y)) return Polygon();
   for (Vec2 v : pts) p.push_back(Point(v.x, v.y));
   if (p.size() >= 3 && p.is_clockwise_oriented()) p.reverse_orientation();
   return p;
