@@ -27,7 +27,7 @@ function(ltl2cbf_firmware name linker_script generated)
     ${ROOT}/generated/${generated})
   target_include_directories(${name} SYSTEM PRIVATE ${EIGEN_INCLUDE})
   target_compile_definitions(${name} PRIVATE EIGEN_NO_MALLOC EIGEN_NO_DEBUG)
-  target_compile_options(${name} PRIVATE -Os -ffp-contract=off -ffunction-sections -fdata-sections
+  target_compile_options(${name} PRIVATE -Os -fno-math-errno -ffp-contract=off -ffunction-sections -fdata-sections
     -Wall -Wextra $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti -fno-threadsafe-statics>)
   target_link_options(${name} PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/${linker_script} -L${CMAKE_CURRENT_SOURCE_DIR}
     -nostartfiles

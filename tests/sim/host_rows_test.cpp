@@ -47,7 +47,7 @@ TEST(HostRows, SmallTeamsKeepTheDenseRows) {
   EXPECT_TRUE(large.sparse());
   // The same row through both: entries merged, normalised alike.
   for (auto* rows : {&small, &large}) {
-    rows->clear_row(0);
+    rows->clear_rows(1);
     rows->add(0, 3, 1.0);
     rows->add(0, 3, 2.0);
     rows->set(0, 5, 4.0);

@@ -4,12 +4,15 @@
 // large teams use a sparse backend with the same interface
 // (ltl2cbf/sim/host_rows.hpp): rows are built through these calls only.
 //
-// Rows are written fresh (clear_row, then set/add); columns [0, n) are the
+// Rows are written into cleared rows (clear_rows, then set/add); columns [0, n) are the
 // inputs, [n, n + slacks) the relaxation slacks. `Scalar`: double, or float
 // for single-precision FPUs (DenseRowsFloat). C++17, Eigen only.
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
+#include <cstddef>
+#include <cstring>
 
 #include "ltl2cbf_rt/identity_qp.hpp"
 #include "ltl2cbf_rt/status.hpp"
@@ -31,16 +34,34 @@ class BasicDenseRows {
     else qp_.setup(vars, capacity);
     A_.resize(capacity, vars);
   }
-  void clear_row(int r) { A_.row(r).setZero(); }
+  /// Rows [0, count) to zero, every column: the executor clears the rows
+  /// its last step wrote once, before writing new ones (one fill, not one
+  /// per row).
+  void clear_rows(int count) {
+    // All bits zero is +0.0 in IEEE 754 float and double.
+    if (count > 0) std::memset(A_.data(), 0, sizeof(Scalar) * static_cast<std::size_t>(count * A_.cols()));
+  }
   void set(int r, int c, Scalar v) { A_(r, c) = v; }
   void add(int r, int c, Scalar v) { A_(r, c) += v; }
   /// Row r's first g.size() columns += scale · g.
   template <class V>
   void add_vector(int r, const V& g, Scalar scale) {
-    A_.row(r).head(g.size()) += scale * g.transpose();
+    Scalar* row = row_data(r);
+    for (Eigen::Index c = 0; c < g.size(); ++c) row[c] += scale * g(c);
   }
-  Scalar norm(int r, int n) const { return A_.row(r).head(n).norm(); }
-  void divide(int r, int n, Scalar d) { A_.row(r).head(n) /= d; }
+  /// ‖row r's first n columns‖ (a plain sum of squares: the executor's
+  /// coefficients are gradients of barrier functions, far from overflow;
+  /// an overflow gives inf, which the executor refuses).
+  Scalar norm(int r, int n) const {
+    const Scalar* row = A_.data() + static_cast<Eigen::Index>(r) * A_.cols();
+    Scalar sum = 0;
+    for (int c = 0; c < n; ++c) sum += row[c] * row[c];
+    return std::sqrt(sum);
+  }
+  void divide(int r, int n, Scalar d) {
+    Scalar* row = row_data(r);
+    for (int c = 0; c < n; ++c) row[c] /= d;
+  }
   /// Solves over the first `columns` columns (the others, zero in every
   /// row, are 0 in the solution: fewer dimensions, less work).
   QpStatus solve(int rows, int columns, const RowVector& b, const VarVector& f, bool warm) {
@@ -51,6 +72,9 @@ class BasicDenseRows {
   Scalar solution(int c) const { return qp_.solution()(c); }
 
  private:
+  // Row r's address: plain loops over it (Eigen's row blocks cost a call each in -Os builds).
+  Scalar* row_data(int r) { return A_.data() + static_cast<Eigen::Index>(r) * A_.cols(); }
+
   IdentityQp<MaxVars, MaxRows, Scalar> qp_;
   RowMatrix A_;
 };

@@ -46,6 +46,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "ltl2cbf_rt/attributes.hpp"
 #include "ltl2cbf_rt/dense_rows.hpp"
 #include "ltl2cbf_rt/identity_qp.hpp"
 #include "ltl2cbf_rt/plan_types.hpp"
@@ -117,7 +118,7 @@ class Executor {
   /// Precondition: `plan` outlives the executor; with fixed capacities,
   /// plan.state_dim() ≤ kMaxStateDim and problems within kMaxGoals/kMaxSafe.
   /// With capacities 0 (host plans) this is the only call that allocates.
-  explicit Executor(const Plan& plan, ExecutorOptions options = {}) : plan_(plan), options_(options) {
+  LTL2CBF_RT_COLD explicit Executor(const Plan& plan, ExecutorOptions options = {}) : plan_(plan), options_(options) {
     n_ = static_cast<int>(plan.state_dim());
     agents_ = static_cast<int>(plan.num_agents());
     const int goals = Plan::kMaxGoals == 0 ? max_literals(true) : static_cast<int>(Plan::kMaxGoals);
@@ -133,6 +134,7 @@ class Executor {
     } else {
       A_.setup(n_ + kSlacks, capacity_, 0);  // fixed capacities: no heap at all
     }
+    dirty_rows_ = capacity_;  // setup leaves the rows unset
     b_.resize(capacity_);
     tags_.resize(capacity_, 3);
     f_ = VarVector::Zero(n_ + kSlacks);
@@ -148,6 +150,10 @@ class Executor {
     radius_.resize(agents_);
     max_speed_.resize(agents_);
     projection_.resize(agents_);
+    goal_value_.resize(goals);
+    goal_level_.resize(goals);
+    safe_value_.resize(safe);
+    safe_avoid_.resize(safe);
     const auto& prm = plan.parameters();
     const auto& ws = plan.workspace();
     num_ = Numbers{Scalar(prm.gamma), Scalar(prm.rho), Scalar(prm.alpha), Scalar(prm.dt), Scalar(prm.collision_margin),
@@ -159,7 +165,8 @@ class Executor {
     for (int a = 0; a < agents_; ++a) {
       const auto& ag = plan.agent(static_cast<std::size_t>(a));
       const Scalar l = Scalar(ag.projection_distance);
-      Scalar v = ag.max_speed > 0 ? Scalar(ag.max_speed) : Scalar(0), wobble = 0;
+      const Scalar declared = Scalar(ag.max_speed);  // compared in Scalar: a float build links no double compare
+      Scalar v = declared > 0 ? declared : Scalar(0), wobble = 0;
       if (ag.dynamics == Dynamics::kUnicycle) {
         const Scalar wheels = wheels_.max_linear;  // the diamond's largest |u|
         const Scalar k = Scalar(0.5) * wheels_.base_length / l;
@@ -170,17 +177,18 @@ class Executor {
         wobble = Scalar(0.55) * v * v * dt * dt / l;
       }
       wobble_(a) = wobble;
+      wobbles_ = wobbles_ || wobble > 0;
       speed_(a) = v;                 // 0: unbounded
       reach_(a) = v * dt + wobble;  // per-period displacement bound D
       radius_(a) = Scalar(ag.clearance_radius);
-      max_speed_(a) = ag.max_speed > 0 ? Scalar(ag.max_speed) : Scalar(0);
+      max_speed_(a) = declared > 0 ? declared : Scalar(0);
       projection_(a) = ag.dynamics == Dynamics::kUnicycle ? l : Scalar(0);
     }
     reset();
   }
 
   /// Back to the first problem, as constructed.
-  void reset() {
+  LTL2CBF_RT_COLD void reset() {
     for (int a = 0; a < agents_; ++a)
       if (!(speed_(a) > 0)) reach_(a) = 2 * num_.gamma * num_.dt;
     problem_ = 0;
@@ -263,31 +271,6 @@ class Executor {
   /// (8 per agent for large teams); the closest pairs first is not guaranteed.
   bool collision_rows_dropped() const { return collision_rows_dropped_; }
 
-  /// Progress of the active problem at x: Σ α ℓ_i over the composite row's
-  /// goals plus Σ min(ℓ_k − v_k, 0) over the goals with their own rows.
-  Scalar progress(const Scalar* x) const {
-    const auto& p = plan_.problem(problem_);
-    Scalar sum = 0;
-    for (std::size_t i = 0; i < p.goal_count; ++i) {
-      if (!has_row(p.goal[i])) continue;
-      const Scalar l = literal(p.goal[i], x);
-      if (in_composite(p.goal[i])) sum += num_.alpha * l;
-      else sum += l - target(p.goal[i]) < 0 ? l - target(p.goal[i]) : Scalar(0);
-    }
-    // Agents on a route: minus the length still to go.
-    for (int a = 0; a < agents_; ++a) {
-      const Route* r = routing(a);
-      if (!r || !r->required) continue;
-      Scalar ahead = distance_to(x, a, r->points + 2 * waypoint_(a));
-      for (int k = waypoint_(a) + 1; k < r->count; ++k) {
-        const Scalar dx = Scalar(r->points[2 * k]) - Scalar(r->points[2 * k - 2]),
-                     dy = Scalar(r->points[2 * k + 1]) - Scalar(r->points[2 * k - 1]);
-        ahead += std::sqrt(dx * dx + dy * dy);
-      }
-      sum -= num_.alpha * ahead;
-    }
-    return sum;
-  }
   /// ℓ of a literal: h for "true", avoid_level − h for "false".
   template <class L>
   Scalar literal(const L& l, const Scalar* x) const {
@@ -306,7 +289,7 @@ class Executor {
   static constexpr Scalar kHuge = std::numeric_limits<Scalar>::max();
   static Scalar sign(Scalar v) { return v > 0 ? Scalar(1) : (v < 0 ? Scalar(-1) : Scalar(0)); }
 
-  int max_literals(bool goals) const {
+  LTL2CBF_RT_COLD int max_literals(bool goals) const {
     std::size_t most = 0;
     for (std::size_t j = 0; j < plan_.num_problems(); ++j) {
       const std::size_t k = goals ? plan_.problem(j).goal_count : plan_.problem(j).safe_count;
@@ -325,12 +308,13 @@ class Executor {
   template <class L>
   bool has_row(const L& l) const {
     if (l.implied) return false;
-    if (!plan_.is_region(l.proposition)) return true;
+    if (!routes_ || !plan_.is_region(l.proposition)) return true;
     const Route* r = routing(static_cast<int>(plan_.agent_of(l.proposition)));
     return !r || !r->required;
   }
   // The route agent a is following, while it has waypoints ahead.
   const Route* routing(int a) const {
+    if (!routes_) return nullptr;
     const Route* r = route(a);
     return r && waypoint_(a) < r->count ? r : nullptr;
   }
@@ -339,13 +323,21 @@ class Executor {
     const Scalar dx = Scalar(w[0]) - x[2 * a], dy = Scalar(w[1]) - x[2 * a + 1];
     return std::sqrt(dx * dx + dy * dy);
   }
-  void enter_problem() {
+  LTL2CBF_RT_COLD void enter_problem() {
     for (int a = 0; a < agents_; ++a) {
       route_of_(a) = -1;
       waypoint_(a) = 0;
     }
     const auto& p = plan_.problem(problem_);
     for (std::size_t k = 0; k < p.route_count; ++k) route_of_(p.routes[k].agent) = static_cast<int>(k);
+    routes_ = p.route_count > 0;
+    // The problem's levels in Scalar, converted once (not per step).
+    for (std::size_t i = 0; i < p.goal_count; ++i) {
+      const auto& l = p.goal[i];
+      goal_level_(i) = l.sense > 0 ? target(l) : Scalar(plan_.avoid_level(l.proposition));
+    }
+    for (std::size_t i = 0; i < p.safe_count; ++i) safe_avoid_(i) = Scalar(plan_.avoid_level(p.safe[i].proposition));
+    reach_rate_ = Scalar(p.reach_rate);
   }
   // Waypoints reached move each route on; progress restarts with the next
   // leg. A waypoint another body stands on counts as reached once the agent
@@ -353,7 +345,7 @@ class Executor {
   // passage) would otherwise wait for each other there forever.
   void update_waypoints(const Scalar* x) {
     const Scalar tol = num_.waypoint_tolerance;
-    for (int a = 0; a < agents_; ++a) {
+    for (int a = 0; a < agents_ && routes_; ++a) {
       const Route* r = route(a);
       if (!r) continue;
       const int before = waypoint_(a);
@@ -373,14 +365,56 @@ class Executor {
     return false;
   }
 
-  bool goal_reached(const Scalar* x) const {
+  // Progress of the active problem at x (its literals evaluated there): Σ α ℓ_i over the composite row's
+  // goals plus Σ min(ℓ_k − v_k, 0) over the goals with their own rows.
+  Scalar progress(const Scalar* x) const {
+    const auto& p = plan_.problem(problem_);
+    Scalar sum = 0;
+    for (std::size_t i = 0; i < p.goal_count; ++i) {
+      if (!has_row(p.goal[i])) continue;
+      const Scalar l = goal_value_(i), gap = goal_gap(i);
+      if (in_composite(p.goal[i])) sum += num_.alpha * l;
+      else sum += gap < 0 ? gap : Scalar(0);
+    }
+    // Agents on a route: minus the length still to go.
+    for (int a = 0; a < agents_; ++a) {
+      const Route* r = routing(a);
+      if (!r || !r->required) continue;
+      Scalar ahead = distance_to(x, a, r->points + 2 * waypoint_(a));
+      for (int k = waypoint_(a) + 1; k < r->count; ++k) {
+        const Scalar dx = Scalar(r->points[2 * k]) - Scalar(r->points[2 * k - 2]),
+                     dy = Scalar(r->points[2 * k + 1]) - Scalar(r->points[2 * k - 1]);
+        ahead += std::sqrt(dx * dx + dy * dy);
+      }
+      sum -= num_.alpha * ahead;
+    }
+    return sum;
+  }
+  // The active problem's literals at x, once per step (rows, the switch and
+  // progress all read them): ℓ per goal and safe literal.
+  void evaluate_literals(const Scalar* x) {
+    const auto& p = plan_.problem(problem_);
+    for (std::size_t i = 0; i < p.goal_count; ++i) goal_value_(i) = cached_literal(p.goal[i], goal_level_(i), x);
+    for (std::size_t i = 0; i < p.safe_count; ++i) safe_value_(i) = cached_literal(p.safe[i], safe_avoid_(i), x);
+  }
+  template <class L>
+  Scalar cached_literal(const L& l, Scalar avoid, const Scalar* x) const {
+    const Scalar h = plan_.value(l.proposition, x);
+    return l.sense > 0 ? h : avoid - h;
+  }
+  // ℓ − target of goal i at this step's x (target: the visit level for
+  // "true" goals, 0 for "false" ones).
+  Scalar goal_gap(std::size_t i) const {
+    return plan_.problem(problem_).goal[i].sense > 0 ? goal_value_(i) - goal_level_(i) : goal_value_(i);
+  }
+  bool goal_reached() const {
     const auto& p = plan_.problem(problem_);
     for (std::size_t i = 0; i < p.goal_count; ++i)
-      if (literal(p.goal[i], x) < target(p.goal[i])) return false;
+      if (goal_gap(i) < 0) return false;
     return true;
   }
 
-  void advance() {
+  LTL2CBF_RT_COLD void advance() {
     ++problem_;
     if (problem_ == plan_.num_problems()) {
       problem_ = plan_.first_cycle_problem();
@@ -407,7 +441,7 @@ class Executor {
     return std::pow(v, 1 / num_.rho);
   }
   // κ(ℓ) of the invariance rows.
-  Scalar kappa(Scalar l) const {
+  EIGEN_ALWAYS_INLINE Scalar kappa(Scalar l) const {
     if (l < 0) return -num_.gamma * power_rho(-l);
     const Scalar rate = num_.gamma * power_rho(l), step = l / num_.dt;
     return rate < step ? rate : step;
@@ -417,10 +451,10 @@ class Executor {
   // Each builder appends rows through begin_row/finish_row; a row's
   // coefficients and bound are normalised by its gradient's norm so that
   // relaxation slacks compare like with like (m/s).
-  int begin_row(RowKind kind, int index, int other, int level) {
+  EIGEN_ALWAYS_INLINE int begin_row(RowKind kind, int index, int other, int level) {
     if (rows_ >= capacity_) return -1;
     const int r = rows_;
-    A_.clear_row(r);
+    if (r >= dirty_rows_) dirty_rows_ = r + 1;  // (cleared before the next step's rows)
     tags_(r, 0) = static_cast<unsigned short>(static_cast<int>(kind) | (level << 8));
     tags_(r, 1) = static_cast<unsigned short>(index);
     tags_(r, 2) = static_cast<unsigned short>(other);
@@ -455,14 +489,16 @@ class Executor {
   // ∇ℓ into gradient_; returns Σ_a |∇_a ℓ|·e_a (the unicycle term).
   template <class L>
   Scalar literal_gradient(const L& l, const Scalar* x, bool break_symmetry = false) {
-    plan_.gradient(l.proposition, x, gradient_.data());
-    if (l.sense < 0) gradient_ = -gradient_;
+    Scalar* g = gradient_.data();
+    plan_.gradient(l.proposition, x, g);
+    if (l.sense < 0)
+      for (int c = 0; c < n_; ++c) g[c] = -g[c];
     if (break_symmetry && !(gradient_.squaredNorm() > 0) && plan_.is_region(l.proposition)) {
       // An agent at the centre of a region it must leave: any direction works.
       gradient_(2 * static_cast<int>(plan_.agent_of(l.proposition))) = Scalar(1);
     }
     Scalar wobble = 0;
-    for (int a = 0; a < agents_; ++a)
+    for (int a = 0; a < agents_ && wobbles_; ++a)
       if (wobble_(a) > 0) wobble += gradient_.template segment<2>(2 * a).norm() * wobble_(a);
     return wobble;
   }
@@ -473,7 +509,7 @@ class Executor {
 
   void add_reach_rows(const Scalar* x) {
     const auto& p = plan_.problem(problem_);
-    const Scalar alpha = num_.alpha, reach_rate = Scalar(p.reach_rate);
+    const Scalar alpha = num_.alpha, reach_rate = reach_rate_;
     int composite = -1;
     Scalar lowest = kHuge;
     for (std::size_t i = 0; i < p.goal_count; ++i) {
@@ -481,7 +517,7 @@ class Executor {
       if (composite < 0 && (composite = begin_row(RowKind::kReach, 0, 0, 3)) < 0) return;
       literal_gradient(p.goal[i], x);
       A_.add_vector(composite, gradient_, alpha);
-      const Scalar gap = literal(p.goal[i], x) - target(p.goal[i]);
+      const Scalar gap = goal_gap(i);
       lowest = gap < lowest ? gap : lowest;
     }
     // Agents on a route: toward the next waypoint, in the same row (the team
@@ -504,7 +540,7 @@ class Executor {
       if (r < 0) return;
       literal_gradient(p.goal[i], x, /*break_symmetry=*/true);
       A_.add_vector(r, gradient_, Scalar(1));  // a fresh row
-      const Scalar gap = literal(p.goal[i], x) - target(p.goal[i]);
+      const Scalar gap = goal_gap(i);
       Scalar bound = gap < 0 ? num_.gamma * power_rho(-gap) : -kappa(gap);
       if (gap < 0 && bound > reach_rate) bound = reach_rate;
       finish_row(r, bound);
@@ -523,7 +559,7 @@ class Executor {
       const Scalar wobble = literal_gradient(l, x);
       A_.add_vector(r, gradient_, Scalar(1));  // a fresh row
       const Scalar c = plan_.sampled_margin(l.proposition, l.sense > 0, x, literal_reach(l.proposition));
-      finish_row(r, -kappa(literal(l, x)) + (c + wobble) / dt);
+      finish_row(r, -kappa(safe_value_(i)) + (c + wobble) / dt);
     }
   }
 
@@ -531,15 +567,17 @@ class Executor {
     const Scalar* w = num_.workspace;  // xmin, xmax, ymin, ymax
     const Scalar dt = num_.dt;
     for (int a = 0; a < agents_; ++a) {
-      const Scalar R = radius_(a);
-      for (int side = 0; side < 4; ++side) {
-        const int c = 2 * a + side / 2;
-        const Scalar sgn = side % 2 == 0 ? Scalar(1) : Scalar(-1);  // x − (min + R) ≥ 0, (max − R) − x ≥ 0
-        const Scalar bound = sgn > 0 ? w[side] + R : w[side] - R;
-        const int r = begin_row(RowKind::kWorkspace, a, side, 1);
-        if (r < 0) return;
-        A_.set(r, c, sgn);
-        finish_unit_row(r, -kappa(sgn * (x[c] - bound)) + wobble_(a) / dt);
+      const Scalar R = radius_(a), wobble = wobble_(a) / dt;
+      for (int axis = 0; axis < 2; ++axis) {
+        const int c = 2 * a + axis;
+        // x − (min + R) ≥ 0 (side 2·axis), (max − R) − x ≥ 0 (side 2·axis + 1)
+        const Scalar gap[2] = {x[c] - (w[2 * axis] + R), (w[2 * axis + 1] - R) - x[c]};
+        for (int k = 0; k < 2; ++k) {
+          const int r = begin_row(RowKind::kWorkspace, a, 2 * axis + k, 1);
+          if (r < 0) return;
+          A_.set(r, c, k == 0 ? Scalar(1) : Scalar(-1));
+          finish_unit_row(r, -kappa(gap[k]) + wobble);
+        }
       }
     }
   }
@@ -578,15 +616,16 @@ class Executor {
   }
 
   // cos and sin of q·fl(π/4) as double rounds them (the tiny values are the
-  // cosines of the doubles nearest π/2 and 3π/2): a table, no trigonometry.
-  static constexpr double kOctagonNormal[8][2] = {{1.0, 0.0},
-                                                  {0.7071067811865476, 0.7071067811865475},
-                                                  {6.123233995736766e-17, 1.0},
-                                                  {-0.7071067811865475, 0.7071067811865476},
-                                                  {-1.0, 1.2246467991473532e-16},
-                                                  {-0.7071067811865477, -0.7071067811865475},
-                                                  {-1.8369701987210297e-16, -1.0},
-                                                  {0.7071067811865474, -0.7071067811865477}};
+  // cosines of the doubles nearest π/2 and 3π/2): a table in Scalar, no
+  // trigonometry and no conversion per step.
+  static constexpr Scalar kOctagonNormal[8][2] = {{Scalar(1.0), Scalar(0.0)},
+                                                  {Scalar(0.7071067811865476), Scalar(0.7071067811865475)},
+                                                  {Scalar(6.123233995736766e-17), Scalar(1.0)},
+                                                  {Scalar(-0.7071067811865475), Scalar(0.7071067811865476)},
+                                                  {Scalar(-1.0), Scalar(1.2246467991473532e-16)},
+                                                  {Scalar(-0.7071067811865477), Scalar(-0.7071067811865475)},
+                                                  {Scalar(-1.8369701987210297e-16), Scalar(-1.0)},
+                                                  {Scalar(0.7071067811865474), Scalar(-0.7071067811865477)}};
   void add_speed_rows() {
     constexpr Scalar kCos8 = Scalar(0.92387953251128674);  // cos(π/8): the octagon's facets
     for (int a = 0; a < agents_; ++a) {
@@ -616,8 +655,8 @@ class Executor {
       for (int q = 0; q < 8; ++q) {
         const int r = begin_row(RowKind::kSpeed, a, 4 + q, 0);
         if (r < 0) return;
-        A_.set(r, 2 * a, -Scalar(kOctagonNormal[q][0]));
-        A_.set(r, 2 * a + 1, -Scalar(kOctagonNormal[q][1]));
+        A_.set(r, 2 * a, -kOctagonNormal[q][0]);
+        A_.set(r, 2 * a + 1, -kOctagonNormal[q][1]);
         finish_row(r, -octagon * kCos8);
       }
     }
@@ -630,7 +669,7 @@ class Executor {
     const auto& p = plan_.problem(problem_);
     for (std::size_t i = 0; i < p.goal_count; ++i) {
       const auto& l = p.goal[i];
-      if (!plan_.is_region(l.proposition) || !has_row(l) || literal(l, x) >= target(l)) continue;
+      if (!plan_.is_region(l.proposition) || !has_row(l) || goal_gap(i) >= 0) continue;
       literal_gradient(l, x, true);
       const int a = static_cast<int>(plan_.agent_of(l.proposition));
       const Scalar norm = gradient_.template segment<2>(2 * a).norm();
@@ -686,7 +725,7 @@ class Executor {
   QpStatus solve_with_slacks(int levels) {
     // Slack s_k relaxes every row of priority ≥ 4 − k by σ = w_k·s_k at cost ½s_k².
     constexpr Scalar kWeight[kSlacks] = {Scalar(1e-3), Scalar(1e-5), Scalar(1e-7)};
-    if (levels > 0)  // (begin_row cleared the slack columns: level 0 leaves them zero)
+    if (levels > 0)  // (the slack columns start each step cleared; level 0 does not read them)
       for (int r = 0; r < rows_; ++r)
         for (int k = 0; k < kSlacks; ++k) A_.set(r, n_ + k, k < levels && level(r) == 3 - k ? kWeight[k] : Scalar(0));
     // Without relaxation the slack columns are zero: the QP runs over the inputs alone.
@@ -701,12 +740,16 @@ class Executor {
         return StepStatus::kInvalidInput;
       }
     StepStatus status = StepStatus::kTracking;
-    for (std::size_t k = 0; k < plan_.num_problems() && goal_reached(x); ++k) {
+    evaluate_literals(x);
+    for (std::size_t k = 0; k < plan_.num_problems() && goal_reached(); ++k) {
       advance();
+      evaluate_literals(x);
       status = StepStatus::kSwitched;
     }
     ++steps_in_problem_;
     update_waypoints(x);
+    A_.clear_rows(dirty_rows_);
+    dirty_rows_ = 0;
     rows_ = 0;
     collision_count_ = 0;
     nonfinite_ = false;
@@ -733,7 +776,7 @@ class Executor {
     while (qp_status_ != QpStatus::kSolved && levels < kSlacks) qp_status_ = solve_with_slacks(++levels);
     blocking_ = 0;
     for (int j = 0; j < A_.active_count() && blocking_ < kMaxBlocking; ++j)
-      if (A_.active(j) < rows_) blocking_rows_[blocking_++] = A_.active(j);
+      if (A_.active(j) < rows_) blocking_rows_[blocking_++] = static_cast<unsigned short>(A_.active(j));
     if (qp_status_ != QpStatus::kSolved) {
       for (int c = 0; c < n_; ++c) u[c] = 0;
       return StepStatus::kSafetyInfeasible;
@@ -769,6 +812,7 @@ class Executor {
   const Plan& plan_;
   ExecutorOptions options_;
   int n_ = 0, agents_ = 0, capacity_ = 0, rows_ = 0, max_collision_rows_ = 0, collision_count_ = 0;
+  int dirty_rows_ = 0;  // rows written since they were last cleared (begun, kept or not)
   Rows<kRows, kVariables> A_;  // the QP's rows and its solver
   RowVector b_;
   TagVector tags_;
@@ -777,9 +821,19 @@ class Executor {
   AgentVector headings_, speed_, reach_, wobble_;
   using AgentIndex = Eigen::Matrix<int, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxAgents, 1>;
   AgentIndex route_of_, waypoint_;  // per agent: its route in the active problem (−1: none), the next waypoint
+  // The active problem's literals: ℓ at this step's x, and in Scalar from
+  // enter_problem each goal's level (the visit level of a "true" goal, the
+  // avoid level of a "false" one) and each safe literal's avoid level.
+  using GoalVector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1, Eigen::ColMajor, cap(Plan::kMaxGoals), 1>;
+  using SafeVector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1, Eigen::ColMajor, cap(Plan::kMaxSafe), 1>;
+  GoalVector goal_value_, goal_level_;
+  SafeVector safe_value_, safe_avoid_;
+  Scalar reach_rate_ = 0;
+  bool routes_ = false;  // the active problem has routes
+  bool wobbles_ = false;  // some agent has a unicycle's wobble
   bool headings_known_ = false;
   bool nonfinite_ = false;  // a row of this step had a non-finite coefficient or bound
-  int blocking_rows_[kMaxBlocking] = {};
+  unsigned short blocking_rows_[kMaxBlocking] = {};
   int blocking_ = 0;
   bool collision_rows_dropped_ = false;
   std::size_t problem_ = 0;

@@ -33,7 +33,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
+#include "ltl2cbf_rt/attributes.hpp"
 #include "ltl2cbf_rt/status.hpp"
 
 namespace ltl2cbf::rt {
@@ -69,7 +71,7 @@ class IdentityQp {
   /// With `max_rows` and `max_nonzeros` (> 0), solve() also finds A's
   /// non-zeros once per call and evaluates constraints sparsely: large teams'
   /// CBF rows touch 2–4 of the n inputs.
-  QpStatus setup(int n, int max_rows = 0, int max_nonzeros = 0) {
+  LTL2CBF_RT_COLD QpStatus setup(int n, int max_rows = 0, int max_nonzeros = 0) {
     if (n <= 0 || (MaxN != Eigen::Dynamic && n > MaxN) || max_rows < 0 || max_nonzeros < 0 ||
         (MaxRows != Eigen::Dynamic && max_rows > MaxRows))
       return QpStatus::kInvalidInput;
@@ -158,24 +160,8 @@ class IdentityQp {
         // tolerance, the most violated of those beyond theirs (a second scan,
         // rare: the same choice as filtering by tolerance in one scan).
         Scalar worst = 0;
-        for (int c = 0; c < total; ++c) {
-          const Scalar s = slack(A, b, umax, c);
-          if (s < worst && !is_active(c)) {
-            worst = s;
-            p = c;
-          }
-        }
-        if (p >= 0 && !(worst < -tolerance(A, b, umax, p))) {
-          p = -1;
-          worst = 0;
-          for (int c = 0; c < total; ++c) {
-            const Scalar s = slack(A, b, umax, c);
-            if (s < worst && s < -tolerance(A, b, umax, c) && !is_active(c)) {
-              worst = s;
-              p = c;
-            }
-          }
-        }
+        p = most_violated(A, b, umax, total, false, worst);
+        if (p >= 0 && !(worst < -tolerance(A, b, umax, p))) p = most_violated(A, b, umax, total, true, worst);
       }
       if (invalid_) return QpStatus::kInvalidInput;
       if (p < 0) return QpStatus::kSolved;
@@ -236,19 +222,29 @@ class IdentityQp {
 
   // Plain loops for the short vectors of a control step: Eigen's dynamic-size
   // reductions peel for alignment, which costs more than the work at n = 4.
-  // Four partial sums: the compiler pairs them into vector operations.
-  static Scalar dot(const Scalar* x, const Scalar* y, int n) {
-    Scalar s0 = 0, s1 = 0, s2 = 0, s3 = 0;
-    int i = 0;
-    for (; i + 3 < n; i += 4) {
-      s0 += x[i] * y[i];
-      s1 += x[i + 1] * y[i + 1];
-      s2 += x[i + 2] * y[i + 2];
-      s3 += x[i + 3] * y[i + 3];
+  // double: four partial sums, which the compiler pairs into vector
+  // operations; float (single-precision FPUs such as the M4F's, without
+  // vector units): one running sum, the fewest instructions.
+  // (inline_dot in the scan's loop; dot elsewhere, one copy of the code.)
+  EIGEN_ALWAYS_INLINE static Scalar inline_dot(const Scalar* x, const Scalar* y, int n) {
+    if constexpr (std::is_same_v<Scalar, float>) {
+      Scalar sum = 0;
+      for (int i = 0; i < n; ++i) sum += x[i] * y[i];
+      return sum;
+    } else {
+      Scalar s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+      int i = 0;
+      for (; i + 3 < n; i += 4) {
+        s0 += x[i] * y[i];
+        s1 += x[i + 1] * y[i + 1];
+        s2 += x[i + 2] * y[i + 2];
+        s3 += x[i + 3] * y[i + 3];
+      }
+      for (; i < n; ++i) s0 += x[i] * y[i];
+      return (s0 + s2) + (s1 + s3);
     }
-    for (; i < n; ++i) s0 += x[i] * y[i];
-    return (s0 + s2) + (s1 + s3);
   }
+  EIGEN_DONT_INLINE static Scalar dot(const Scalar* x, const Scalar* y, int n) { return inline_dot(x, y, n); }
   // y += a·x and out = x·a on distinct arrays (restrict lets the compiler use
   // vector operations without an overlap check).
   static void axpy(Scalar a, const Scalar* __restrict x, Scalar* __restrict y, int n) {
@@ -256,6 +252,12 @@ class IdentityQp {
   }
   static void scaled(const Scalar* __restrict x, Scalar a, Scalar* __restrict out, int n) {
     for (int i = 0; i < n; ++i) out[i] = x[i] * a;
+  }
+
+  // Row c of A (row-major): an address, not an Eigen block (whose
+  // construction an -Os build calls out of line at every scan).
+  static const Scalar* row_data(const Eigen::Ref<const RowMatrix>& A, int c) {
+    return A.data() + static_cast<Eigen::Index>(c) * A.outerStride();
   }
 
   // A's non-zeros by row, when the capacity from setup() allows.
@@ -287,7 +289,7 @@ class IdentityQp {
   // ‖a_c‖ without overflow or underflow: the plain sum of squares when it is
   // safely in range, else rescaled by the largest entry.
   static Scalar row_norm(const Eigen::Ref<const RowMatrix>& A, int c) {
-    const Scalar* row = A.row(c).data();
+    const Scalar* row = row_data(A, c);
     const Scalar sq = dot(row, row, static_cast<int>(A.cols()));
     if (sq > kSquaresLow && sq < kSquaresHigh) return std::sqrt(sq);
     if (!A.row(c).allFinite()) return std::numeric_limits<Scalar>::quiet_NaN();
@@ -313,43 +315,92 @@ class IdentityQp {
     scaled_rows_(scaled_count_++) = c;
   }
 
+  // The most violated inactive constraint (−1: none) and its slack in
+  // `worst`; with `beyond_tolerance`, among those violated beyond their
+  // rounding tolerance only. The scan of every iteration: slack and dot
+  // inlined here alone.
+  EIGEN_DONT_INLINE int most_violated(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b,
+                                      Scalar umax, int total, bool beyond_tolerance, Scalar& worst) const {
+    int p = -1;
+    Scalar least = 0;  // a local: the reference would be reloaded at every row
+    const int m = static_cast<int>(A.rows());
+    int c = 0;
+    if (!sparse_) {
+      // Dense rows: the row pointer and sizes in registers (a satisfied row,
+      // raw ≥ 0, cannot be the most violated: it is skipped unscaled).
+      const Scalar* row = A.data();
+      const Scalar* bound = b.data();
+      const Scalar* u = u_.data();
+      const Eigen::Index stride = A.outerStride();
+      const int n = n_;
+      for (; c < m; ++c, row += stride) {
+        const Scalar raw = inline_dot(row, u, n) - bound[c];
+        if (raw >= 0 && raw < kInfinity) continue;
+        const Scalar s = scaled_slack(A, b, c, raw);
+        if (s < least && (!beyond_tolerance || s < -tolerance(A, b, umax, c)) && !is_active(c)) {
+          least = s;
+          p = c;
+        }
+      }
+    }
+    for (; c < total; ++c) {
+      const Scalar s = inline_slack(A, b, umax, c);
+      if (s < least && (!beyond_tolerance || s < -tolerance(A, b, umax, c)) && !is_active(c)) {
+        least = s;
+        p = c;
+      }
+    }
+    worst = least;
+    return p;
+  }
+
   // Constraint c: rows 0..m-1 of A u ≥ b, then u_k ≥ −umax (m + 2k) and
   // −u_k ≥ −umax (m + 2k + 1). The slack of its normalised form when it is
   // negative; a non-negative slack is returned unscaled (only its sign is
   // used). A zero row's negative slack stays −b: violated, it is refused as
   // dependent, which proves infeasibility.
-  // Inlined into the scans (a call per row costs more than the row at n = 4);
-  // the rare paths stay out of line.
-  EIGEN_STRONG_INLINE Scalar slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b,
-                                   Scalar umax, int c) const {
+  // Inlined into the scan (a call per row costs more than the row at n = 4):
+  // only the satisfied case, the common one; a violated row's scaling and
+  // the rare paths stay out of line. slack(): the same, called.
+  EIGEN_DONT_INLINE Scalar slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b,
+                                 Scalar umax, int c) const {
+    return inline_slack(A, b, umax, c);
+  }
+  EIGEN_ALWAYS_INLINE Scalar inline_slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b,
+                                          Scalar umax, int c) const {
     const int m = static_cast<int>(A.rows());
     if (c < m) {
       Scalar sum = 0;
-      if (!sparse_) sum = dot(A.row(c).data(), u_.data(), n_);
+      if (!sparse_) sum = inline_dot(row_data(A, c), u_.data(), n_);
       else
         for (int k = row_start_(c); k < row_start_(c + 1); ++k) sum += values_(k) * u_(columns_(k));
       const Scalar raw = sum - b(c);
-      if (raw >= 0 && raw < kInfinity) return raw;  // the common case: satisfied
-      if (raw < 0 && raw > -kInfinity) {
-        // Violated, with its scale known (from an earlier scan of this solve)...
-        if (c < stored_rows_ && scale_(c) > 0) return raw * scale_(c);
-        // ... or its norm safely in range: 1/‖a‖ now, kept for the solve.
-        const Scalar* row = A.row(c).data();
-        const Scalar sq = dot(row, row, n_);
-        if (sq > kSquaresLow && sq < kSquaresHigh) {
-          const Scalar scale = 1 / std::sqrt(sq);
-          if (c < stored_rows_) remember_scale(c, scale);
-          return raw * scale;
-        }
-      }
-      return violated_slack(A, b, c, raw);
+      if (raw >= 0 && raw < kInfinity) return raw;
+      return scaled_slack(A, b, c, raw);
     }
     const int k = (c - m) / 2;
     return (c - m) % 2 == 0 ? u_(k) + umax : umax - u_(k);
   }
-  // The rarer cases, out of the scan's loop: a violated row (scaled) and
-  // non-finite data, or a finite row so large that its product overflows.
-  EIGEN_DONT_INLINE Scalar violated_slack(const Eigen::Ref<const RowMatrix>& A,
+  // A violated row's slack, scaled: with its scale known (from an earlier
+  // scan of this solve) or its norm safely in range (1/‖a‖ now, kept for the
+  // solve); non-finite data and rows so large their product overflows below.
+  EIGEN_DONT_INLINE Scalar scaled_slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b,
+                                        int c, Scalar raw) const {
+    if (raw < 0 && raw > -kInfinity) {
+      if (c < stored_rows_ && scale_(c) > 0) return raw * scale_(c);
+      const Scalar* row = row_data(A, c);
+      const Scalar sq = dot(row, row, n_);
+      if (sq > kSquaresLow && sq < kSquaresHigh) {
+        const Scalar scale = 1 / std::sqrt(sq);
+        if (c < stored_rows_) remember_scale(c, scale);
+        return raw * scale;
+      }
+    }
+    return violated_slack(A, b, c, raw);
+  }
+  // The rarer cases: non-finite data, or a finite row so large that its
+  // product overflows.
+  LTL2CBF_RT_COLD EIGEN_DONT_INLINE Scalar violated_slack(const Eigen::Ref<const RowMatrix>& A,
                                         const Eigen::Ref<const ScalarVector>& b, int c, Scalar raw) const {
     if (!std::isfinite(raw)) {
       if (!std::isfinite(b(c))) invalid_ = true;
@@ -379,7 +430,7 @@ class IdentityQp {
   void normal(const Eigen::Ref<const RowMatrix>& A, int c, Vector& out) const {
     const int m = static_cast<int>(A.rows());
     if (c < m) {
-      const Scalar* row = A.row(c).data();
+      const Scalar* row = row_data(A, c);
       scaled(row, p_scale_, out.data(), n_);
     } else {
       for (int i = 0; i < n_; ++i) out(i) = Scalar(0);
@@ -406,7 +457,7 @@ class IdentityQp {
   }
   Scalar normal_dot(const Eigen::Ref<const RowMatrix>& A, int c, const Vector& v) const {
     const int m = static_cast<int>(A.rows());
-    if (c < m) return dot(A.row(c).data(), v.data(), n_) * p_scale_;
+    if (c < m) return dot(row_data(A, c), v.data(), n_) * p_scale_;
     const int k = (c - m) / 2;
     return (c - m) % 2 == 0 ? v(k) : -v(k);
   }

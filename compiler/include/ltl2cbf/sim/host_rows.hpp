@@ -43,9 +43,9 @@ class HostRows {
   }
   bool sparse() const { return sparse_; }
 
-  void clear_row(int r) {
-    if (!sparse_) return dense_.clear_row(r);
-    rows_[static_cast<std::size_t>(r)].clear();
+  void clear_rows(int count) {
+    if (!sparse_) return dense_.clear_rows(count);
+    for (int r = 0; r < count; ++r) rows_[static_cast<std::size_t>(r)].clear();
   }
   void set(int r, int c, double v) {
     if (!sparse_) return dense_.set(r, c, v);
