@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "ltl2cbf_rt/host/to_string.hpp"
 #include "runtime/qp_data.hpp"
 
@@ -65,6 +67,48 @@ TEST(IdentityQp, ProjectionOntoAHalfPlaneAndABox) {
   Eigen::VectorXd c(2);
   c << 1, 0;
   EXPECT_EQ(qp.solve(C, c, f, 0, false), QpStatus::kInfeasible);
+}
+
+// Per-variable bounds (the executor's workspace): the optimum clipped to
+// them, one side free with ±inf, crossed bounds infeasible, the active bound
+// reported as constraint m + 2k (lower) or m + 2k + 1 (upper), bad bounds refused.
+TEST(IdentityQp, PerVariableBounds) {
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  IdentityQp<3> qp;
+  ASSERT_EQ(qp.setup(2), QpStatus::kSolved);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> A(1, 2);
+  A << 1, 1;  // u0 + u1 ≥ −10: inactive
+  Eigen::VectorXd b(1), f(2);
+  b << -10;
+  f << -3, 2;  // unconstrained optimum (3, −2)
+  for (bool warm : {false, true}) {
+    const double lower[2] = {-1, -inf}, upper[2] = {1, inf};
+    ASSERT_EQ(qp.solve(A, b, f, lower, upper, warm), QpStatus::kSolved);
+    EXPECT_DOUBLE_EQ(qp.solution()(0), 1);   // clipped at its upper bound
+    EXPECT_DOUBLE_EQ(qp.solution()(1), -2);  // free below
+    ASSERT_EQ(qp.active_count(), 1);
+    EXPECT_EQ(qp.active(0), 1 + 2 * 0 + 1);
+  }
+  // A bound and a row together: u0 ≤ 1 and u0 + u1 ≥ 2 from f = 0: (1, 1).
+  b << 2;
+  f.setZero();
+  const double lower[2] = {-inf, -inf}, upper[2] = {1, inf};
+  ASSERT_EQ(qp.solve(A, b, f, lower, upper, false), QpStatus::kSolved);
+  EXPECT_NEAR(qp.solution()(0), 1, 1e-14);
+  EXPECT_NEAR(qp.solution()(1), 1, 1e-14);
+  // Crossed bounds: no point.
+  const double low[2] = {0.5, -inf}, high[2] = {0.25, inf};
+  EXPECT_EQ(qp.solve(A, b, f, low, high, false), QpStatus::kInfeasible);
+  // NaN, a lower bound of +inf or an upper one of −inf: not numbers to bound by.
+  for (const double bad_lower : {nan, inf}) {
+    const double l[2] = {0, bad_lower}, u[2] = {1, 1};
+    EXPECT_EQ(qp.solve(A, b, f, l, u, false), QpStatus::kInvalidInput) << bad_lower;
+  }
+  for (const double bad_upper : {nan, -inf}) {
+    const double l[2] = {0, 0}, u[2] = {bad_upper, 1};
+    EXPECT_EQ(qp.solve(A, b, f, l, u, false), QpStatus::kInvalidInput) << bad_upper;
+  }
+  EXPECT_EQ(qp.solve(A, b, f, nullptr, upper, false), QpStatus::kInvalidInput);
 }
 
 TEST(IdentityQp, CapacityIsChecked) {

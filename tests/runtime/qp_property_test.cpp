@@ -26,6 +26,9 @@ struct Problem {
   Matrix A;
   Vector b, f;
   double umax = 0;  // > 0: the box |u_k| ≤ umax
+  // Per-variable bounds lower ≤ u ≤ upper (±inf: that side free), in place
+  // of the box when not empty.
+  Vector lower, upper;
 };
 
 // Solves M y = r (k × k) by Gaussian elimination with partial pivoting;
@@ -83,6 +86,15 @@ std::optional<std::vector<Long>> reference(const Problem& p) {
         rows.push_back(r);
         bounds.push_back(-p.umax);
       }
+  for (int k = 0; k < p.lower.size(); ++k)
+    for (int s : {1, -1}) {
+      const double bound = s > 0 ? p.lower(k) : -p.upper(k);
+      if (std::isinf(bound)) continue;  // that side is free
+      std::vector<Long> r(n, 0);
+      r[k] = s;
+      rows.push_back(r);
+      bounds.push_back(bound);
+    }
   const int m = static_cast<int>(rows.size());
   std::vector<int> set;
   std::optional<std::vector<Long>> found;
@@ -141,7 +153,8 @@ struct Tally {
 void check_solve(IdentityQp<>& qp, const Problem& p, const std::optional<std::vector<Long>>& ref, bool warm,
                  Tally& t, const char* what) {
   ++t.problems;
-  const QpStatus s = qp.solve(p.A, p.b, p.f, p.umax, warm);
+  const QpStatus s = p.lower.size() ? qp.solve(p.A, p.b, p.f, p.lower.data(), p.upper.data(), warm)
+                                    : qp.solve(p.A, p.b, p.f, p.umax, warm);
   if (!ref) {
     if (s == QpStatus::kSolved) {
       ++t.false_feasible;
@@ -190,7 +203,19 @@ Problem random_problem(std::mt19937_64& rng, bool infeasible) {
   p.f.resize(n);
   Vector x0(n);
   for (int j = 0; j < n; ++j) x0(j) = g(rng);
-  if (unit(rng) < 0.3) p.umax = x0.cwiseAbs().maxCoeff() + margin(rng);  // x0 inside the box too
+  const double box = unit(rng);
+  if (box < 0.3) {
+    p.umax = x0.cwiseAbs().maxCoeff() + margin(rng);  // x0 inside the box too
+  } else if (box < 0.6) {
+    // Bounds around x0, some sides free (the executor's workspace bounds).
+    p.lower.resize(n);
+    p.upper.resize(n);
+    const double inf = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < n; ++j) {
+      p.lower(j) = unit(rng) < 0.2 ? -inf : x0(j) - margin(rng);
+      p.upper(j) = unit(rng) < 0.2 ? inf : x0(j) + margin(rng);
+    }
+  }
   for (int i = 0; i < m; ++i) {
     const double kind = unit(rng);
     if (i > 0 && kind < 0.1) {  // a duplicate
@@ -208,7 +233,11 @@ Problem random_problem(std::mt19937_64& rng, bool infeasible) {
       p.b(i) = p.A.row(i).dot(x0) - margin(rng);
     }
   }
-  if (infeasible) {  // a row that contradicts row 0 (or the box)
+  if (infeasible && p.lower.size() && unit(rng) < 0.3) {  // crossed bounds
+    const int j = static_cast<int>(unit(rng) * n);
+    if (std::isinf(p.lower(j))) p.lower(j) = x0(j);
+    p.upper(j) = p.lower(j) - margin(rng);
+  } else if (infeasible) {  // a row that contradicts row 0 (or the box)
     const int i = static_cast<int>(unit(rng) * m);
     if (p.A.row(i).norm() == 0) p.A.row(i) = Eigen::RowVectorXd::Unit(n, 0);
     p.A.conservativeResize(m + 1, n);
@@ -299,12 +328,16 @@ TEST(QpProperty, SinglePrecision) {
     p.b = b.cast<double>();
     p.f = f.cast<double>();
     p.umax = static_cast<float>(p.umax);
+    const Eigen::VectorXf lower = p.lower.cast<float>(), upper = p.upper.cast<float>();
+    p.lower = lower.cast<double>();
+    p.upper = upper.cast<double>();
     const auto ref = reference(p);
     FloatQp qp;
     qp.setup(static_cast<int>(f.size()), static_cast<int>(A.rows()));
     for (bool warm : {false, true}) {
       ++problems;
-      const QpStatus s = qp.solve(A, b, f, static_cast<float>(p.umax), warm);
+      const QpStatus s = lower.size() ? qp.solve(A, b, f, lower.data(), upper.data(), warm)
+                                      : qp.solve(A, b, f, static_cast<float>(p.umax), warm);
       if (s != QpStatus::kSolved && s != QpStatus::kInfeasible) {
         ++other;
         continue;

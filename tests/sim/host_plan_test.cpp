@@ -133,6 +133,39 @@ TEST(Executor, EachAgentHasItsOwnSpeed) {
   EXPECT_NEAR(std::hypot(u[4], u[5]), 1.0, 1e-9);
 }
 
+// The workspace is a bound on each input, not a row: pushed into the right
+// and bottom walls, the robot stops at κ(ℓ) of each, and what blocks it is
+// reported as the workspace's sides (1: x max, 2: y min); the QP's rows are
+// the others (the obstacle's invariance row and the speed octagon).
+TEST(Executor, TheWorkspaceIsABoundOnEachInput) {
+  HandMade h = hand_made(
+      "workspace [-1, 1] x [-1, 1]\nagent a single_integrator at (0.99, -0.99) speed 5\n"
+      "region O circle center (-0.5, 0.5) radius 0.1\n"
+      "spec: G !a.O\n");
+  ASSERT_TRUE(h.exec);
+  auto& exec = *h.exec;
+  double x[2] = {0.99, -0.99}, u[2];
+  const double u_nom[2] = {3, -3};  // into the corner
+  exec.step(x, u, u_nom);
+  const auto& prm = h.plan->parameters();
+  const double l = 0.01 - h.plan->agent(0).clearance_radius;  // the gap to both walls
+  const double kappa = std::min(prm.gamma * std::pow(l, prm.rho), l / prm.dt);
+  EXPECT_NEAR(u[0], kappa, 1e-9);
+  EXPECT_NEAR(u[1], -kappa, 1e-9);
+  EXPECT_EQ(exec.row_count(), 1 + 8);  // !a.O and the octagon
+  bool sides[4] = {false, false, false, false};
+  for (int k = 0; k < exec.blocking_count(); ++k) {
+    const rt::RowTag tag = exec.blocking(k);
+    if (tag.kind != rt::RowKind::kWorkspace) continue;
+    EXPECT_EQ(tag.index, 0);
+    sides[tag.other] = true;
+  }
+  EXPECT_FALSE(sides[0]);
+  EXPECT_TRUE(sides[1]);
+  EXPECT_TRUE(sides[2]);
+  EXPECT_FALSE(sides[3]);
+}
+
 TEST(Executor, ConflictingSafetyRecoversWithBodiesFirst) {
   // "out" (a.x ≤ −1) and the workspace (a.x ≥ −1) leave only a line; at
   // x = −1 + 1e-9 "out" asks to move left, the workspace forbids it. The

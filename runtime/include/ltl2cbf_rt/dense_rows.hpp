@@ -63,9 +63,15 @@ class BasicDenseRows {
     for (int c = 0; c < n; ++c) row[c] /= d;
   }
   /// Solves over the first `columns` columns (the others, zero in every
-  /// row, are 0 in the solution: fewer dimensions, less work).
-  QpStatus solve(int rows, int columns, const RowVector& b, const VarVector& f, bool warm) {
-    return qp_.solve(A_.topLeftCorner(rows, columns), b.head(rows), f.head(columns), Scalar(0), warm);
+  /// row, are 0 in the solution: fewer dimensions, less work), with
+  /// lower[k] ≤ u_k ≤ upper[k] when both are given (`columns` values each;
+  /// the constraints after the rows: rows + 2k and rows + 2k + 1).
+  QpStatus solve(int rows, int columns, const RowVector& b, const VarVector& f, const Scalar* lower,
+                 const Scalar* upper, bool warm) {
+    using Qp = IdentityQp<MaxVars, MaxRows, Scalar>;
+    const Eigen::Ref<const typename Qp::RowMatrix> A = A_.topLeftCorner(rows, columns);
+    const Eigen::Ref<const typename Qp::ScalarVector> bh = b.head(rows), fh = f.head(columns);
+    return lower && upper ? qp_.solve(A, bh, fh, lower, upper, warm) : qp_.solve(A, bh, fh, Scalar(0), warm);
   }
   int active_count() const { return qp_.active_count(); }
   int active(int j) const { return qp_.active(j); }

@@ -8,7 +8,8 @@
 //                                                                      toward its next waypoint w instead, plan/routes.hpp)
 //                  ∇ℓ_k(x)ᵀu ≥ min(γ|ℓ_k − v_k|^ρ, γ_j)               other goals, own rows (unbounded h)
 //     invariance   ∇ℓ_k(x)ᵀu ≥ −κ(ℓ_k) + (c_k + e_k)/dt                (19) for Σ_j, sampled-data tightened
-//     workspace    the body inside the workspace, as invariance rows
+//     workspace    the body inside the workspace, as invariance conditions on each input:
+//                  bounds lower_c ≤ u_c ≤ upper_c, no rows (rows only when relaxation needs them)
 //     collision    ‖p_i − p_j‖ − (R_i + R_j + margin) as invariance rows, for pairs that can bind
 //     speed        each agent's speed norm (an inscribed octagon); unicycles' wheel limits (exact, a diamond)
 //
@@ -46,7 +47,6 @@
 #include <limits>
 #include <type_traits>
 
-#include "ltl2cbf_rt/attributes.hpp"
 #include "ltl2cbf_rt/dense_rows.hpp"
 #include "ltl2cbf_rt/identity_qp.hpp"
 #include "ltl2cbf_rt/plan_types.hpp"
@@ -94,7 +94,9 @@ class Executor {
   static constexpr int kMaxAgents = kMaxN == Eigen::Dynamic ? Eigen::Dynamic : kMaxN / 2;
   static constexpr int kSlacks = 3;  // reach, safety, bodies
   static constexpr int kVariables = kMaxN == Eigen::Dynamic ? Eigen::Dynamic : kMaxN + kSlacks;
-  static constexpr int kSpeedRowsPerAgent = 12;  // octagon + diamond
+  // The octagon, and the diamond of a unicycle's wheel limits (plans that
+  // declare no unicycles need no room for it).
+  static constexpr int kSpeedRowsPerAgent = has_unicycles<Plan>() ? 12 : 8;
   /// Collision rows: every pair, at most 8 per agent for large teams.
   static constexpr int collision_capacity(int agents) {
     const int pairs = agents * (agents - 1) / 2;
@@ -118,7 +120,7 @@ class Executor {
   /// Precondition: `plan` outlives the executor; with fixed capacities,
   /// plan.state_dim() ≤ kMaxStateDim and problems within kMaxGoals/kMaxSafe.
   /// With capacities 0 (host plans) this is the only call that allocates.
-  LTL2CBF_RT_COLD explicit Executor(const Plan& plan, ExecutorOptions options = {}) : plan_(plan), options_(options) {
+  explicit Executor(const Plan& plan, ExecutorOptions options = {}) : plan_(plan), options_(options) {
     n_ = static_cast<int>(plan.state_dim());
     agents_ = static_cast<int>(plan.num_agents());
     const int goals = Plan::kMaxGoals == 0 ? max_literals(true) : static_cast<int>(Plan::kMaxGoals);
@@ -141,6 +143,8 @@ class Executor {
     points_.resize(n_);
     u_.resize(n_);
     gradient_.resize(n_);
+    lower_.resize(n_);
+    upper_.resize(n_);
     headings_.resize(agents_);
     speed_.resize(agents_);
     reach_.resize(agents_);
@@ -188,7 +192,7 @@ class Executor {
   }
 
   /// Back to the first problem, as constructed.
-  LTL2CBF_RT_COLD void reset() {
+  void reset() {
     for (int a = 0; a < agents_; ++a)
       if (!(speed_(a) > 0)) reach_(a) = 2 * num_.gamma * num_.dt;
     problem_ = 0;
@@ -258,9 +262,17 @@ class Executor {
   Scalar time_in_problem() const { return static_cast<Scalar>(steps_in_problem_) * num_.dt; }
   QpStatus qp_status() const { return qp_status_; }
   /// Rows of the last QP and those active at its solution (what blocks the robots).
+  /// (The workspace is bounds on the inputs, not rows, unless the step was relaxed.)
   int row_count() const { return rows_; }
   int blocking_count() const { return blocking_; }
-  RowTag blocking(int k) const { return tag(blocking_rows_[k]); }
+  RowTag blocking(int k) const {
+    const int c = blocking_rows_[k];
+    if (c < rows_) return tag(c);
+    // A workspace bound: u_v ≥ lower_v (rows_ + 2v), u_v ≤ upper_v (rows_ + 2v + 1).
+    const int v = (c - rows_) / 2;
+    return {RowKind::kWorkspace, static_cast<unsigned short>(v / 2),
+            static_cast<unsigned short>(2 * (v % 2) + (c - rows_) % 2)};
+  }
   /// The active problem's route of agent `a`, or nullptr; and the index of
   /// the waypoint it is heading for (route->count once it has arrived).
   const Route* route(int a) const {
@@ -289,7 +301,7 @@ class Executor {
   static constexpr Scalar kHuge = std::numeric_limits<Scalar>::max();
   static Scalar sign(Scalar v) { return v > 0 ? Scalar(1) : (v < 0 ? Scalar(-1) : Scalar(0)); }
 
-  LTL2CBF_RT_COLD int max_literals(bool goals) const {
+  int max_literals(bool goals) const {
     std::size_t most = 0;
     for (std::size_t j = 0; j < plan_.num_problems(); ++j) {
       const std::size_t k = goals ? plan_.problem(j).goal_count : plan_.problem(j).safe_count;
@@ -323,7 +335,7 @@ class Executor {
     const Scalar dx = Scalar(w[0]) - x[2 * a], dy = Scalar(w[1]) - x[2 * a + 1];
     return std::sqrt(dx * dx + dy * dy);
   }
-  LTL2CBF_RT_COLD void enter_problem() {
+  void enter_problem() {
     for (int a = 0; a < agents_; ++a) {
       route_of_(a) = -1;
       waypoint_(a) = 0;
@@ -377,7 +389,7 @@ class Executor {
       else sum += gap < 0 ? gap : Scalar(0);
     }
     // Agents on a route: minus the length still to go.
-    for (int a = 0; a < agents_; ++a) {
+    for (int a = 0; a < agents_ && routes_; ++a) {
       const Route* r = routing(a);
       if (!r || !r->required) continue;
       Scalar ahead = distance_to(x, a, r->points + 2 * waypoint_(a));
@@ -404,7 +416,7 @@ class Executor {
   }
   // ℓ − target of goal i at this step's x (target: the visit level for
   // "true" goals, 0 for "false" ones).
-  Scalar goal_gap(std::size_t i) const {
+  EIGEN_ALWAYS_INLINE Scalar goal_gap(std::size_t i) const {
     return plan_.problem(problem_).goal[i].sense > 0 ? goal_value_(i) - goal_level_(i) : goal_value_(i);
   }
   bool goal_reached() const {
@@ -414,7 +426,7 @@ class Executor {
     return true;
   }
 
-  LTL2CBF_RT_COLD void advance() {
+  void advance() {
     ++problem_;
     if (problem_ == plan_.num_problems()) {
       problem_ = plan_.first_cycle_problem();
@@ -522,7 +534,7 @@ class Executor {
     }
     // Agents on a route: toward the next waypoint, in the same row (the team
     // trades progress, as Theorem 1's sum allows).
-    for (int a = 0; a < agents_; ++a) {
+    for (int a = 0; a < agents_ && routes_; ++a) {
       const Route* route = routing(a);
       if (!route || !route->required) continue;
       if (composite < 0 && (composite = begin_row(RowKind::kReach, 0, 0, 3)) < 0) return;
@@ -563,23 +575,30 @@ class Executor {
     }
   }
 
-  void add_workspace_rows(const Scalar* x) {
+  // The workspace as bounds on each input (side 2·axis: x − (min + R) ≥ 0,
+  // side 2·axis + 1: (max − R) − x ≥ 0, each an invariance condition on one
+  // coordinate): −κ(ℓ_min) + e/dt ≤ u_c ≤ κ(ℓ_max) − e/dt.
+  void add_workspace_bounds(const Scalar* x) {
     const Scalar* w = num_.workspace;  // xmin, xmax, ymin, ymax
-    const Scalar dt = num_.dt;
     for (int a = 0; a < agents_; ++a) {
-      const Scalar R = radius_(a), wobble = wobble_(a) / dt;
+      const Scalar R = radius_(a), wobble = wobble_(a) / num_.dt;
       for (int axis = 0; axis < 2; ++axis) {
         const int c = 2 * a + axis;
-        // x − (min + R) ≥ 0 (side 2·axis), (max − R) − x ≥ 0 (side 2·axis + 1)
-        const Scalar gap[2] = {x[c] - (w[2 * axis] + R), (w[2 * axis + 1] - R) - x[c]};
-        for (int k = 0; k < 2; ++k) {
-          const int r = begin_row(RowKind::kWorkspace, a, 2 * axis + k, 1);
-          if (r < 0) return;
-          A_.set(r, c, k == 0 ? Scalar(1) : Scalar(-1));
-          finish_unit_row(r, -kappa(gap[k]) + wobble);
-        }
+        lower_(c) = -kappa(x[c] - (w[2 * axis] + R)) + wobble;
+        upper_(c) = kappa((w[2 * axis + 1] - R) - x[c]) - wobble;
+        if (!std::isfinite(lower_(c)) || !std::isfinite(upper_(c))) nonfinite_ = true;
       }
     }
+  }
+  // The same as rows, when the step is relaxed (bodies' rows, relaxed last).
+  void add_workspace_rows() {
+    for (int c = 0; c < n_; ++c)
+      for (int k = 0; k < 2; ++k) {
+        const int r = begin_row(RowKind::kWorkspace, c / 2, 2 * (c % 2) + k, 1);
+        if (r < 0) return;
+        A_.set(r, c, k == 0 ? Scalar(1) : Scalar(-1));
+        finish_unit_row(r, k == 0 ? lower_(c) : -upper_(c));
+      }
   }
 
   // Rows only for pairs whose row can bind this step: the approach speed
@@ -725,11 +744,13 @@ class Executor {
   QpStatus solve_with_slacks(int levels) {
     // Slack s_k relaxes every row of priority ≥ 4 − k by σ = w_k·s_k at cost ½s_k².
     constexpr Scalar kWeight[kSlacks] = {Scalar(1e-3), Scalar(1e-5), Scalar(1e-7)};
-    if (levels > 0)  // (the slack columns start each step cleared; level 0 does not read them)
-      for (int r = 0; r < rows_; ++r)
-        for (int k = 0; k < kSlacks; ++k) A_.set(r, n_ + k, k < levels && level(r) == 3 - k ? kWeight[k] : Scalar(0));
-    // Without relaxation the slack columns are zero: the QP runs over the inputs alone.
-    return A_.solve(rows_, levels == 0 ? n_ : n_ + kSlacks, b_, f_, levels == 0);
+    if (levels == 0) return A_.solve(rows_, n_, b_, f_, lower_.data(), upper_.data(), true);
+    // Relaxed: the workspace bounds become rows (before the slack columns are set), once.
+    if (levels == 1) add_workspace_rows();
+    // (The slack columns start each step cleared; level 0 does not read them.)
+    for (int r = 0; r < rows_; ++r)
+      for (int k = 0; k < kSlacks; ++k) A_.set(r, n_ + k, k < levels && level(r) == 3 - k ? kWeight[k] : Scalar(0));
+    return A_.solve(rows_, n_ + kSlacks, b_, f_, nullptr, nullptr, false);
   }
 
   StepStatus step_points(const Scalar* x, Scalar* u, const Scalar* u_nom) {
@@ -755,7 +776,7 @@ class Executor {
     nonfinite_ = false;
     add_reach_rows(x);
     add_invariance_rows(x);
-    add_workspace_rows(x);
+    add_workspace_bounds(x);
     add_collision_rows(x);
     add_speed_rows();
     if (nonfinite_) {
@@ -776,7 +797,8 @@ class Executor {
     while (qp_status_ != QpStatus::kSolved && levels < kSlacks) qp_status_ = solve_with_slacks(++levels);
     blocking_ = 0;
     for (int j = 0; j < A_.active_count() && blocking_ < kMaxBlocking; ++j)
-      if (A_.active(j) < rows_) blocking_rows_[blocking_++] = static_cast<unsigned short>(A_.active(j));
+      if (A_.active(j) < rows_ + (levels == 0 ? 2 * n_ : 0))  // rows, and the workspace bounds
+        blocking_rows_[blocking_++] = static_cast<unsigned short>(A_.active(j));
     if (qp_status_ != QpStatus::kSolved) {
       for (int c = 0; c < n_; ++c) u[c] = 0;
       return StepStatus::kSafetyInfeasible;
@@ -818,6 +840,7 @@ class Executor {
   TagVector tags_;
   VarVector f_;
   StateVector points_, u_, gradient_;
+  StateVector lower_, upper_;  // the workspace bounds on the inputs, this step
   AgentVector headings_, speed_, reach_, wobble_;
   using AgentIndex = Eigen::Matrix<int, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxAgents, 1>;
   AgentIndex route_of_, waypoint_;  // per agent: its route in the active problem (−1: none), the next waypoint

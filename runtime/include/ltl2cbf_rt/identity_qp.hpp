@@ -2,6 +2,7 @@
 // the form of every CBF-QP of the paper (minimise ‖u − u_nom‖²):
 //
 //   minimise ½‖u‖² + fᵀu   subject to   A u ≥ b,   −umax ≤ u_k ≤ umax (optional)
+//                                            or lower_k ≤ u_k ≤ upper_k (optional)
 //
 // Solved exactly by the dual active-set method of Goldfarb & Idnani ("A
 // numerically stable dual method for solving strictly convex quadratic
@@ -17,7 +18,9 @@
 // (a/‖a‖)ᵀu ≥ b/‖a‖ (norms computed without overflow or underflow), so
 // violations, step lengths, tolerances and the linear-dependence test are in
 // the units of u, whatever the row's magnitude (tested across 10^±10).
-// Non-finite data (NaN or ±inf in A, b or f, NaN for umax) is kInvalidInput;
+// Bounds cost no row: their slacks are differences, their normals ±e_k.
+// Non-finite data (NaN or ±inf in A, b or f, NaN for umax or a bound, a
+// lower bound of +inf or an upper one of −inf) is kInvalidInput;
 // a zero row is dropped when 0 ≥ b holds and proves infeasibility when not.
 //
 // Memory: setup() sizes everything (allocating only when MaxN or MaxRows is
@@ -35,7 +38,6 @@
 #include <limits>
 #include <type_traits>
 
-#include "ltl2cbf_rt/attributes.hpp"
 #include "ltl2cbf_rt/status.hpp"
 
 namespace ltl2cbf::rt {
@@ -71,7 +73,7 @@ class IdentityQp {
   /// With `max_rows` and `max_nonzeros` (> 0), solve() also finds A's
   /// non-zeros once per call and evaluates constraints sparsely: large teams'
   /// CBF rows touch 2–4 of the n inputs.
-  LTL2CBF_RT_COLD QpStatus setup(int n, int max_rows = 0, int max_nonzeros = 0) {
+  QpStatus setup(int n, int max_rows = 0, int max_nonzeros = 0) {
     if (n <= 0 || (MaxN != Eigen::Dynamic && n > MaxN) || max_rows < 0 || max_nonzeros < 0 ||
         (MaxRows != Eigen::Dynamic && max_rows > MaxRows))
       return QpStatus::kInvalidInput;
@@ -106,6 +108,39 @@ class IdentityQp {
   /// with n = A.cols() = f.size(); b.size() = A.rows().
   QpStatus solve(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b,
                  const Eigen::Ref<const ScalarVector>& f, Scalar umax, bool warm_start) {
+    if (std::isnan(umax)) return QpStatus::kInvalidInput;
+    lower_ = upper_ = nullptr;
+    return solve_bounded(A, b, f, umax, umax > 0 && std::isfinite(umax), warm_start);
+  }
+  /// The same with per-variable bounds lower[k] ≤ u_k ≤ upper[k] for the k =
+  /// A.cols() variables (−inf or +inf: that side unbounded), in place of the
+  /// symmetric box; the bounds are the constraints after A's rows (m + 2k:
+  /// the lower bound of u_k, m + 2k + 1 the upper one, as for the box).
+  /// Both arrays, k values each, stay valid during the call.
+  QpStatus solve(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b,
+                 const Eigen::Ref<const ScalarVector>& f, const Scalar* lower, const Scalar* upper, bool warm_start) {
+    if (!lower || !upper || A.cols() < 1 || A.cols() > capacity_) return QpStatus::kInvalidInput;
+    for (Eigen::Index k = 0; k < A.cols(); ++k)  // (false for NaN too)
+      if (!(lower[k] < kInfinity) || !(upper[k] > -kInfinity)) return QpStatus::kInvalidInput;
+    lower_ = lower;
+    upper_ = upper;
+    const QpStatus status = solve_bounded(A, b, f, Scalar(0), true, warm_start);
+    lower_ = upper_ = nullptr;
+    return status;
+  }
+
+  /// The optimum of the last solve (valid when it returned kSolved).
+  const Vector& solution() const { return u_; }
+  int active_count() const { return q_; }
+  /// The j-th active constraint (j < active_count()): rows of A first, then the box or bounds.
+  int active(int j) const { return active_(j); }
+  int iterations() const { return iterations_; }
+  void set_max_iterations(int k) { max_iterations_ = k; }
+
+ private:
+  // `box`: the constraints after A's rows, from umax (lower_ null) or lower_/upper_.
+  QpStatus solve_bounded(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b,
+                         const Eigen::Ref<const ScalarVector>& f, Scalar umax, bool box, bool warm_start) {
     if (A.cols() < 1 || A.cols() > capacity_ || f.size() != A.cols() || b.size() != A.rows())
       return QpStatus::kInvalidInput;
     if (A.cols() != n_) {
@@ -115,8 +150,6 @@ class IdentityQp {
       for (int i = n_; i < capacity_; ++i) u_(i) = Scalar(0);
     }
     const int m = static_cast<int>(A.rows());
-    if (std::isnan(umax)) return QpStatus::kInvalidInput;
-    const bool box = umax > 0 && std::isfinite(umax);
     const int total = m + (box ? 2 * n_ : 0);
     // Rows and their bounds are checked and scaled as the scans meet them
     // (every row is met before kSolved is returned: a non-finite b_i makes
@@ -206,15 +239,6 @@ class IdentityQp {
     }
   }
 
-  /// The optimum of the last solve (valid when it returned kSolved).
-  const Vector& solution() const { return u_; }
-  int active_count() const { return q_; }
-  /// The j-th active constraint (j < active_count()): rows of A first, then the box.
-  int active(int j) const { return active_(j); }
-  int iterations() const { return iterations_; }
-  void set_max_iterations(int k) { max_iterations_ = k; }
-
- private:
   static constexpr Scalar kInfinity = std::numeric_limits<Scalar>::infinity();
   static constexpr Scalar kEpsilon = QpThresholds<Scalar>::kDependence;
   static constexpr Scalar kSquaresLow = QpThresholds<Scalar>::kSquaresLow;
@@ -232,6 +256,8 @@ class IdentityQp {
       for (int i = 0; i < n; ++i) sum += x[i] * y[i];
       return sum;
     } else {
+      // n = 4 (two planar agents) in straight code, in the loop's order.
+      if (n == 4) return (x[0] * y[0] + x[2] * y[2]) + (x[1] * y[1] + x[3] * y[3]);
       Scalar s0 = 0, s1 = 0, s2 = 0, s3 = 0;
       int i = 0;
       for (; i + 3 < n; i += 4) {
@@ -244,7 +270,7 @@ class IdentityQp {
       return (s0 + s2) + (s1 + s3);
     }
   }
-  EIGEN_DONT_INLINE static Scalar dot(const Scalar* x, const Scalar* y, int n) { return inline_dot(x, y, n); }
+  static Scalar dot(const Scalar* x, const Scalar* y, int n) { return inline_dot(x, y, n); }
   // y += a·x and out = x·a on distinct arrays (restrict lets the compiler use
   // vector operations without an overlap check).
   static void axpy(Scalar a, const Scalar* __restrict x, Scalar* __restrict y, int n) {
@@ -319,7 +345,7 @@ class IdentityQp {
   // `worst`; with `beyond_tolerance`, among those violated beyond their
   // rounding tolerance only. The scan of every iteration: slack and dot
   // inlined here alone.
-  EIGEN_DONT_INLINE int most_violated(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b,
+  int most_violated(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b,
                                       Scalar umax, int total, bool beyond_tolerance, Scalar& worst) const {
     int p = -1;
     Scalar least = 0;  // a local: the reference would be reloaded at every row
@@ -355,14 +381,14 @@ class IdentityQp {
   }
 
   // Constraint c: rows 0..m-1 of A u ≥ b, then u_k ≥ −umax (m + 2k) and
-  // −u_k ≥ −umax (m + 2k + 1). The slack of its normalised form when it is
+  // −u_k ≥ −umax (m + 2k + 1), or u_k ≥ lower_k and −u_k ≥ −upper_k. The slack of its normalised form when it is
   // negative; a non-negative slack is returned unscaled (only its sign is
   // used). A zero row's negative slack stays −b: violated, it is refused as
   // dependent, which proves infeasibility.
   // Inlined into the scan (a call per row costs more than the row at n = 4):
   // only the satisfied case, the common one; a violated row's scaling and
   // the rare paths stay out of line. slack(): the same, called.
-  EIGEN_DONT_INLINE Scalar slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b,
+  Scalar slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b,
                                  Scalar umax, int c) const {
     return inline_slack(A, b, umax, c);
   }
@@ -379,13 +405,14 @@ class IdentityQp {
       return scaled_slack(A, b, c, raw);
     }
     const int k = (c - m) / 2;
+    if (lower_) return (c - m) % 2 == 0 ? u_(k) - lower_[k] : upper_[k] - u_(k);
     return (c - m) % 2 == 0 ? u_(k) + umax : umax - u_(k);
   }
   // A violated row's slack, scaled: with its scale known (from an earlier
   // scan of this solve) or its norm safely in range (1/‖a‖ now, kept for the
   // solve); non-finite data and rows so large their product overflows below.
-  EIGEN_DONT_INLINE Scalar scaled_slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b,
-                                        int c, Scalar raw) const {
+  Scalar scaled_slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b, int c,
+                      Scalar raw) const {
     if (raw < 0 && raw > -kInfinity) {
       if (c < stored_rows_ && scale_(c) > 0) return raw * scale_(c);
       const Scalar* row = row_data(A, c);
@@ -400,7 +427,7 @@ class IdentityQp {
   }
   // The rarer cases: non-finite data, or a finite row so large that its
   // product overflows.
-  LTL2CBF_RT_COLD EIGEN_DONT_INLINE Scalar violated_slack(const Eigen::Ref<const RowMatrix>& A,
+  EIGEN_DONT_INLINE Scalar violated_slack(const Eigen::Ref<const RowMatrix>& A,
                                         const Eigen::Ref<const ScalarVector>& b, int c, Scalar raw) const {
     if (!std::isfinite(raw)) {
       if (!std::isfinite(b(c))) invalid_ = true;
@@ -416,7 +443,9 @@ class IdentityQp {
   Scalar tolerance(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b, Scalar umax,
                    int c) const {
     const Scalar scale = c < b.size() ? row_scale(A, c) : Scalar(1);
-    const Scalar bound = c < b.size() ? (scale > 0 ? b(c) * scale : Scalar(0)) : umax;
+    Scalar bound = umax;
+    if (c < b.size()) bound = scale > 0 ? b(c) * scale : Scalar(0);
+    else if (lower_) bound = (c - b.size()) % 2 == 0 ? lower_[(c - b.size()) / 2] : upper_[(c - b.size()) / 2];
     if (u_scale_ < 0) {
       u_scale_ = 0;
       for (int i = 0; i < n_; ++i) {
@@ -534,6 +563,8 @@ class IdentityQp {
   int stored_rows_ = 0;
   mutable Scalar u_scale_ = -1;  // ‖u‖∞ when known, −1 after u changed (tolerances need it rarely)
   Scalar p_scale_ = 1;  // 1/‖a_p‖ of the constraint being added (1 for the box)
+  const Scalar* lower_ = nullptr;  // per-variable bounds of the current solve, or null
+  const Scalar* upper_ = nullptr;
 };
 
 }  // namespace ltl2cbf::rt

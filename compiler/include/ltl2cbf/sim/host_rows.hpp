@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -86,9 +87,13 @@ class HostRows {
       if (e.first < n) e.second /= d;
   }
   /// `columns`: the leading columns in use (the others are zero); the sparse
-  /// solver skips zeros anyway and solves over all of them.
-  rt::QpStatus solve(int rows, int columns, const RowVector& b, const VarVector& f, bool warm) {
-    if (!sparse_) return dense_.solve(rows, columns, b, f, warm);
+  /// solver skips zeros anyway and solves over all of them. `lower`, `upper`
+  /// (`columns` values, or null): bounds on the variables, constraints
+  /// rows + 2k and rows + 2k + 1 (dense_rows.hpp); the sparse solver gets them
+  /// as rows after A's, their active ones reported under those indices.
+  rt::QpStatus solve(int rows, int columns, const RowVector& b, const VarVector& f, const double* lower,
+                     const double* upper, bool warm) {
+    if (!sparse_) return dense_.solve(rows, columns, b, f, lower, upper, warm);
     rowptr_.assign(1, 0);
     colidx_.clear();
     values_.clear();
@@ -102,13 +107,27 @@ class HostRows {
         }
       rowptr_.push_back(static_cast<int>(colidx_.size()));
     }
-    const qp::CsrView A{rows, vars_, rowptr_.data(), colidx_.data(), values_.data()};
-    return qp_->solve(A, b.data(), f.data(), 0.0, warm);
+    bounds_b_.assign(b.data(), b.data() + rows);
+    bound_index_.clear();
+    for (int c = 0; lower && upper && c < columns; ++c)
+      for (int k = 0; k < 2; ++k) {
+        const double bound = k == 0 ? lower[c] : -upper[c];  // u_c ≥ lower, −u_c ≥ −upper
+        if (bound == -std::numeric_limits<double>::infinity()) continue;  // that side is unbounded
+        colidx_.push_back(c);
+        values_.push_back(k == 0 ? 1.0 : -1.0);
+        rowptr_.push_back(static_cast<int>(colidx_.size()));
+        bounds_b_.push_back(bound);
+        bound_index_.push_back(rows + 2 * c + k);
+      }
+    const int total = rows + static_cast<int>(bound_index_.size());
+    const qp::CsrView A{total, vars_, rowptr_.data(), colidx_.data(), values_.data()};
+    const rt::QpStatus status = qp_->solve(A, bounds_b_.data(), f.data(), 0.0, warm);
+    active_.clear();
+    for (const int r : qp_->active_rows()) active_.push_back(r < rows ? r : bound_index_[static_cast<std::size_t>(r - rows)]);
+    return status;
   }
-  int active_count() const {
-    return sparse_ ? static_cast<int>(qp_->active_rows().size()) : dense_.active_count();
-  }
-  int active(int j) const { return sparse_ ? qp_->active_rows()[static_cast<std::size_t>(j)] : dense_.active(j); }
+  int active_count() const { return sparse_ ? static_cast<int>(active_.size()) : dense_.active_count(); }
+  int active(int j) const { return sparse_ ? active_[static_cast<std::size_t>(j)] : dense_.active(j); }
   double solution(int c) const { return sparse_ ? qp_->solution()(c) : dense_.solution(c); }
 
  private:
@@ -118,6 +137,9 @@ class HostRows {
   std::vector<std::vector<std::pair<int, double>>> rows_;
   std::vector<int> rowptr_, colidx_;
   std::vector<double> values_;
+  std::vector<double> bounds_b_;   // b, then the bounds as rows' bounds
+  std::vector<int> bound_index_;   // each bound row's constraint index (rows + 2k + side)
+  std::vector<int> active_;        // active constraints of the last sparse solve
   std::unique_ptr<qp::SparseQp> qp_;
 };
 
