@@ -50,14 +50,20 @@ for run in "mps2-an386 double ltl2cbf_firmware.elf" "netduinoplus2 double ltl2cb
   summary "$out" | sed 's/^/  /'
   report+=("$(printf '%-14s %-7s %12s %11s %10s %22s' "$board" "$precision" "$((text + data))" "$((data + bss))" \
     "$stack" "$instructions")")
-  # The budgets (sizes are deterministic: asserted): 32 KiB of flash for
-  # double (the runtime issue's), 16 KiB for float (the firmware issue's), and
-  # 8 KiB of RAM including the stack for both. Instructions per step are
-  # reported, not asserted (issue 16's 5 000 for float is not reached yet).
-  flash_max=32768
-  if [ "$precision" = float ]; then flash_max=16384; fi
+  # The budgets, asserted: 32 KiB of flash for double (the runtime issue's),
+  # 16 KiB for float (the firmware issue's), and 8 KiB of RAM including the
+  # stack for both; for float, at most 5 000 instructions per control step
+  # (the firmware issue's). Sizes are deterministic, and so is the count:
+  # QEMU's -icount makes time a count of instructions (no timing).
+  flash_max=32768 instructions_max=
+  if [ "$precision" = float ]; then flash_max=16384 instructions_max=5000; fi
   if [ $((text + data)) -gt $flash_max ] || [ $((data + bss)) -gt 8192 ]; then
     echo "$board ($precision): over budget: flash $((text + data)) bytes (max $flash_max), RAM $((data + bss)) bytes (max 8192)" >&2
+    exit 1
+  fi
+  case $instructions in ''|*[!0-9]*) echo "$board ($precision): no instructions_per_step in the output" >&2; exit 1 ;; esac
+  if [ -n "$instructions_max" ] && [ "$instructions" -gt "$instructions_max" ]; then
+    echo "$board ($precision): $instructions instructions per control step (max $instructions_max)" >&2
     exit 1
   fi
 done
