@@ -249,7 +249,7 @@ class IdentityQp {
   // double: four partial sums, which the compiler pairs into vector
   // operations; float (single-precision FPUs such as the M4F's, without
   // vector units): one running sum, the fewest instructions.
-  // (inline_dot in the scan's loop; dot elsewhere, one copy of the code.)
+  // (inline_dot is forced into the scan's loop; dot leaves inlining to the compiler.)
   EIGEN_ALWAYS_INLINE static Scalar inline_dot(const Scalar* x, const Scalar* y, int n) {
     if constexpr (std::is_same_v<Scalar, float>) {
       Scalar sum = 0;
@@ -345,8 +345,8 @@ class IdentityQp {
   // `worst`; with `beyond_tolerance`, among those violated beyond their
   // rounding tolerance only. The scan of every iteration: slack and dot
   // inlined here alone.
-  int most_violated(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b,
-                                      Scalar umax, int total, bool beyond_tolerance, Scalar& worst) const {
+  int most_violated(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b, Scalar umax,
+                    int total, bool beyond_tolerance, Scalar& worst) const {
     int p = -1;
     Scalar least = 0;  // a local: the reference would be reloaded at every row
     const int m = static_cast<int>(A.rows());
@@ -381,15 +381,15 @@ class IdentityQp {
   }
 
   // Constraint c: rows 0..m-1 of A u ≥ b, then u_k ≥ −umax (m + 2k) and
-  // −u_k ≥ −umax (m + 2k + 1), or u_k ≥ lower_k and −u_k ≥ −upper_k. The slack of its normalised form when it is
-  // negative; a non-negative slack is returned unscaled (only its sign is
-  // used). A zero row's negative slack stays −b: violated, it is refused as
+  // −u_k ≥ −umax (m + 2k + 1), or u_k ≥ lower_k and −u_k ≥ −upper_k. The
+  // slack of its normalised form when it is negative; a non-negative slack
+  // is returned unscaled (only its sign is used). A zero row's negative slack stays −b: violated, it is refused as
   // dependent, which proves infeasibility.
   // Inlined into the scan (a call per row costs more than the row at n = 4):
   // only the satisfied case, the common one; a violated row's scaling and
   // the rare paths stay out of line. slack(): the same, called.
-  Scalar slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b,
-                                 Scalar umax, int c) const {
+  Scalar slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b, Scalar umax,
+               int c) const {
     return inline_slack(A, b, umax, c);
   }
   EIGEN_ALWAYS_INLINE Scalar inline_slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b,
