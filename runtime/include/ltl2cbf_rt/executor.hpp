@@ -286,8 +286,7 @@ class Executor {
   /// ℓ of a literal: h for "true", avoid_level − h for "false".
   template <class L>
   Scalar literal(const L& l, const Scalar* x) const {
-    const Scalar h = plan_.value(l.proposition, x);
-    return l.sense > 0 ? h : Scalar(plan_.avoid_level(l.proposition)) - h;
+    return cached_literal(l, Scalar(plan_.avoid_level(l.proposition)), x);
   }
   /// The value of ℓ at which a goal literal counts as reached.
   template <class L>
@@ -409,6 +408,7 @@ class Executor {
     for (std::size_t i = 0; i < p.goal_count; ++i) goal_value_(i) = cached_literal(p.goal[i], goal_level_(i), x);
     for (std::size_t i = 0; i < p.safe_count; ++i) safe_value_(i) = cached_literal(p.safe[i], safe_avoid_(i), x);
   }
+  // ℓ with the avoid level given (the active problem's, converted once).
   template <class L>
   Scalar cached_literal(const L& l, Scalar avoid, const Scalar* x) const {
     const Scalar h = plan_.value(l.proposition, x);
