@@ -14,10 +14,16 @@
 // method suits the CBF-QP: it starts from the nominal input and only ever adds
 // the few constraints that bind, and it proves infeasibility exactly.
 //
-// Decisions do not depend on how a row is scaled: every row is used as
-// (a/‖a‖)ᵀu ≥ b/‖a‖ (norms computed without overflow or underflow), so
-// violations, step lengths, tolerances and the linear-dependence test are in
-// the units of u, whatever the row's magnitude (tested across 10^±10).
+// Decisions do not depend on how a row is scaled: violations, tolerances,
+// the choice of the most violated row and the linear-dependence tests are
+// those of the normalised row (a/‖a‖)ᵀu ≥ b/‖a‖, in the units of u whatever
+// the row's magnitude (tested across 10^±10). They are made from ‖a‖²,
+// compared squared, without a root: a row whose ‖a‖² is safely in range is
+// used as given (the method is invariant to scaling a normal, up to
+// rounding: Q₁ stays orthonormal and R's columns carry the scales), others
+// are normalised without overflow or underflow. Neither 1/‖a‖ nor a branch on
+// the sign of a rounding error is on the step's path (measured: each cost a
+// tenth of a small solve's time).
 // Bounds cost no row: their slacks are differences, their normals ±e_k.
 // Non-finite data (NaN or ±inf in A, b or f, NaN for umax or a bound, a
 // lower bound of +inf or an upper one of −inf) is kInvalidInput;
@@ -26,7 +32,7 @@
 // Memory: setup() sizes everything (allocating only when MaxN or MaxRows is
 // Dynamic); solve() never allocates. Capacities: n ≤ MaxN variables; any
 // number of general rows (the first max_rows given to setup() keep their
-// scale factors, the others recompute them when used). Scalar: double (the
+// squared norms, the others recompute them when used). Scalar: double (the
 // default) or float, for single-precision FPUs (QpThresholds gives each its
 // thresholds; the data are in that type). C++17, Eigen only,
 // no exceptions.
@@ -46,17 +52,21 @@ namespace ltl2cbf::rt {
 /// threshold of 1e-14 (about 45 ε) and a slack tolerance of 1e-12 (in the
 /// units of u, relative to 1 + |b̂| + ‖u‖∞); float: 1e-5 for both (about 84 ε:
 /// a dot product of a few terms rounds to a few ε, and single precision cannot
-/// resolve rows closer than that). kSquaresLow/High: the range in which a
-/// plain sum of squares neither overflows nor underflows.
+/// resolve rows closer than that). kSquaresLow/High: the range of ‖a‖² in
+/// which a row is used as given (its plain sum of squares, and the squared
+/// tolerance tests, neither overflow nor underflow); kHuge: the largest slack
+/// those tests square.
 template <class Scalar>
 struct QpThresholds;
 template <>
 struct QpThresholds<double> {
-  static constexpr double kDependence = 1e-14, kTolerance = 1e-12, kSquaresLow = 1e-280, kSquaresHigh = 1e280;
+  static constexpr double kDependence = 1e-14, kTolerance = 1e-12, kSquaresLow = 1e-200, kSquaresHigh = 1e200,
+                          kHuge = 1e150;
 };
 template <>
 struct QpThresholds<float> {
-  static constexpr float kDependence = 1e-5f, kTolerance = 1e-5f, kSquaresLow = 1e-30f, kSquaresHigh = 1e30f;
+  static constexpr float kDependence = 1e-5f, kTolerance = 1e-5f, kSquaresLow = 1e-20f, kSquaresHigh = 1e20f,
+                         kHuge = 1e15f;
 };
 
 template <int MaxN = Eigen::Dynamic, int MaxRows = Eigen::Dynamic, class Scalar = double>
@@ -78,7 +88,7 @@ class IdentityQp {
         (MaxRows != Eigen::Dynamic && max_rows > MaxRows))
       return QpStatus::kInvalidInput;
     n_ = capacity_ = n;
-    scale_.setConstant(max_rows, Scalar(-1));
+    squared_norm_.setConstant(max_rows, Scalar(-1));
     scaled_rows_.resize(max_rows);
     scaled_count_ = 0;
     row_start_.resize(max_rows > 0 && max_nonzeros > 0 ? max_rows + 1 : 0);
@@ -91,6 +101,7 @@ class IdentityQp {
     z_.resize(n);
     r_.resize(n);
     lambda_.resize(n);
+    active_norm_.resize(n);
     diagonal_inverse_.resize(n);
     active_.resize(n);
     warm_.resize(n);
@@ -151,13 +162,13 @@ class IdentityQp {
     }
     const int m = static_cast<int>(A.rows());
     const int total = m + (box ? 2 * n_ : 0);
-    // Rows and their bounds are checked and scaled as the scans meet them
-    // (every row is met before kSolved is returned: a non-finite b_i makes
-    // its slack non-finite); 1/‖a‖ waits until a row is found violated.
-    // Only the rows whose scale the last solve computed are reset.
-    for (int k = 0; k < scaled_count_; ++k) scale_(scaled_rows_(k)) = Scalar(-1);
+    // Rows and their bounds are checked as the scans meet them (every row is
+    // met before kSolved is returned: a non-finite a_i or b_i makes its slack
+    // non-finite); ‖a‖² waits until a row may be violated. Only the rows
+    // whose ‖a‖² the last solve computed are reset.
+    for (int k = 0; k < scaled_count_; ++k) squared_norm_(scaled_rows_(k)) = Scalar(-1);
     scaled_count_ = 0;
-    stored_rows_ = m <= scale_.size() ? m : 0;
+    stored_rows_ = m <= squared_norm_.size() ? m : 0;
     invalid_ = false;
     index_rows(A);
     // Keep the previous active set for the warm start.
@@ -183,22 +194,13 @@ class IdentityQp {
       int p = -1;
       while (warm_next < warm_count_ && p < 0) {
         const int c = warm_(warm_next++);
-        if (!is_active(c)) {
-          const Scalar sl = slack(A, b, umax, c);
-          if (sl < 0 && sl < -tolerance(A, b, umax, c)) p = c;
-        }
+        Scalar key;
+        if (!is_active(c) && violated(A, b, umax, c, key)) p = c;
       }
-      if (p < 0) {
-        // The most violated inactive row; when it is within its rounding
-        // tolerance, the most violated of those beyond theirs (a second scan,
-        // rare: the same choice as filtering by tolerance in one scan).
-        Scalar worst = 0;
-        p = most_violated(A, b, umax, total, false, worst);
-        if (p >= 0 && !(worst < -tolerance(A, b, umax, p))) p = most_violated(A, b, umax, total, true, worst);
-      }
+      if (p < 0) p = most_violated(A, b, umax, total);
       if (invalid_) return QpStatus::kInvalidInput;
       if (p < 0) return QpStatus::kSolved;
-      p_scale_ = p < m ? row_scale(A, p) : Scalar(1);  // once: project() and the step length use it
+      choose_normal(A, p);
       Scalar lambda_p = 0;
       // Step 2: move towards satisfying p, dropping constraints as needed.
       for (;;) {
@@ -212,14 +214,16 @@ class IdentityQp {
         }
         Scalar t1 = kInfinity;
         int drop = -1;
+        // r̂_j = r_j·‖n_j‖/‖n_p‖: the coefficient of the unit normals.
+        const Scalar r_threshold = kEpsilon * p_norm_;
         for (int j = 0; j < q_; ++j)
-          if (r_(j) > kEpsilon && lambda_(j) / r_(j) < t1) {
+          if (r_(j) * active_norm_(j) > r_threshold && lambda_(j) / r_(j) < t1) {
             t1 = lambda_(j) / r_(j);
             drop = j;
           }
         const Scalar zn = normal_dot(A, p, z_);
-        // zn = ‖z‖² for a unit normal: a primal step exists unless n_p depends on the active normals.
-        const Scalar t2 = zn > kEpsilon * kEpsilon ? -slack(A, b, umax, p) / zn : kInfinity;
+        // zn = ‖z‖²: a primal step exists unless n_p depends on the active normals.
+        const Scalar t2 = zn > kEpsilon * kEpsilon * p_squared_norm_ ? -normal_slack(A, b, umax, p) / zn : kInfinity;
         const Scalar t = t1 < t2 ? t1 : t2;
         if (t == kInfinity) return QpStatus::kInfeasible;
         for (int j = 0; j < q_; ++j) lambda_(j) -= t * r_(j);
@@ -243,6 +247,8 @@ class IdentityQp {
   static constexpr Scalar kEpsilon = QpThresholds<Scalar>::kDependence;
   static constexpr Scalar kSquaresLow = QpThresholds<Scalar>::kSquaresLow;
   static constexpr Scalar kSquaresHigh = QpThresholds<Scalar>::kSquaresHigh;
+  static constexpr Scalar kTolerance = QpThresholds<Scalar>::kTolerance;
+  static constexpr Scalar kHuge = QpThresholds<Scalar>::kHuge;
 
   // Plain loops for the short vectors of a control step: Eigen's dynamic-size
   // reductions peel for alignment, which costs more than the work at n = 4.
@@ -312,140 +318,42 @@ class IdentityQp {
     return false;
   }
 
-  // ‖a_c‖ without overflow or underflow: the plain sum of squares when it is
-  // safely in range, else rescaled by the largest entry.
-  static Scalar row_norm(const Eigen::Ref<const RowMatrix>& A, int c) {
+  // ‖a_c‖² as given (a plain sum of squares), kept for the solve; 0 when it
+  // is not safely in [kSquaresLow, kSquaresHigh] (zero, tiny, huge and
+  // non-finite rows, whose decisions take the careful path).
+  Scalar squared_norm(const Eigen::Ref<const RowMatrix>& A, int c) const {
+    if (c < stored_rows_ && squared_norm_(c) >= 0) return squared_norm_(c);
     const Scalar* row = row_data(A, c);
-    const Scalar sq = dot(row, row, static_cast<int>(A.cols()));
-    if (sq > kSquaresLow && sq < kSquaresHigh) return std::sqrt(sq);
-    if (!A.row(c).allFinite()) return std::numeric_limits<Scalar>::quiet_NaN();
-    const Scalar big = A.row(c).cwiseAbs().maxCoeff();
-    if (!(big > 0)) return Scalar(0);
-    return big * (A.row(c) / big).norm();
+    Scalar sq = dot(row, row, n_);
+    if (!(sq > kSquaresLow && sq < kSquaresHigh)) sq = 0;
+    if (c < stored_rows_) remember_squared_norm(c, sq);
+    return sq;
   }
-  // Row c's scale 1/‖a_c‖ (0 for a zero row), computed when first needed.
-  Scalar row_scale(const Eigen::Ref<const RowMatrix>& A, int c) const {
-    if (c < stored_rows_ && scale_(c) >= 0) return scale_(c);
-    const Scalar norm = row_norm(A, c);
-    if (!std::isfinite(norm)) invalid_ = true;  // NaN or ±inf in the row
-    const Scalar inv = norm > 0 && std::isfinite(norm) ? 1 / norm : Scalar(0);
-    if (c < stored_rows_) remember_scale(c, inv);
-    return inv;
-  }
-
-  // Called once per row and solve at most (only while scale_(c) is unknown),
-  // so the list cannot overflow; the guard keeps memory safe regardless.
-  void remember_scale(int c, Scalar scale) const {
+  // Called once per row and solve at most (only while squared_norm_(c) is
+  // unknown), so the list cannot overflow; the guard keeps memory safe regardless.
+  void remember_squared_norm(int c, Scalar sq) const {
     if (scaled_count_ == scaled_rows_.size()) return;
-    scale_(c) = scale;
+    squared_norm_(c) = sq;
     scaled_rows_(scaled_count_++) = c;
   }
-
-  // The most violated inactive constraint (−1: none) and its slack in
-  // `worst`; with `beyond_tolerance`, among those violated beyond their
-  // rounding tolerance only. The scan of every iteration: slack and dot
-  // inlined here alone.
-  int most_violated(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b, Scalar umax,
-                    int total, bool beyond_tolerance, Scalar& worst) const {
-    int p = -1;
-    Scalar least = 0;  // a local: the reference would be reloaded at every row
-    const int m = static_cast<int>(A.rows());
-    int c = 0;
-    if (!sparse_) {
-      // Dense rows: the row pointer and sizes in registers (a satisfied row,
-      // raw ≥ 0, cannot be the most violated: it is skipped unscaled).
-      const Scalar* row = A.data();
-      const Scalar* bound = b.data();
-      const Scalar* u = u_.data();
-      const Eigen::Index stride = A.outerStride();
-      const int n = n_;
-      for (; c < m; ++c, row += stride) {
-        const Scalar raw = inline_dot(row, u, n) - bound[c];
-        if (raw >= 0 && raw < kInfinity) continue;
-        const Scalar s = scaled_slack(A, b, c, raw);
-        if (s < least && (!beyond_tolerance || s < -tolerance(A, b, umax, c)) && !is_active(c)) {
-          least = s;
-          p = c;
-        }
-      }
+  // Row c's scale 1/‖a_c‖ (0 for a zero row), without overflow or underflow:
+  // outside the plain sum's range, rescaled by the largest entry. A row with
+  // NaN or ±inf sets invalid_.
+  Scalar row_scale(const Eigen::Ref<const RowMatrix>& A, int c) const {
+    const Scalar sq = squared_norm(A, c);
+    if (sq > 0) return 1 / std::sqrt(sq);
+    if (!A.row(c).allFinite()) {
+      invalid_ = true;
+      return Scalar(0);
     }
-    for (; c < total; ++c) {
-      const Scalar s = inline_slack(A, b, umax, c);
-      if (s < least && (!beyond_tolerance || s < -tolerance(A, b, umax, c)) && !is_active(c)) {
-        least = s;
-        p = c;
-      }
-    }
-    worst = least;
-    return p;
+    const Scalar big = A.row(c).cwiseAbs().maxCoeff();
+    if (!(big > 0)) return Scalar(0);
+    const Scalar norm = big * (A.row(c) / big).norm();
+    return norm > 0 && norm < kInfinity ? 1 / norm : Scalar(0);
   }
 
-  // Constraint c: rows 0..m-1 of A u ≥ b, then u_k ≥ −umax (m + 2k) and
-  // −u_k ≥ −umax (m + 2k + 1), or u_k ≥ lower_k and −u_k ≥ −upper_k. The
-  // slack of its normalised form when it is negative; a non-negative slack
-  // is returned unscaled (only its sign is used). A zero row's negative slack stays −b: violated, it is refused as
-  // dependent, which proves infeasibility.
-  // Inlined into the scan (a call per row costs more than the row at n = 4):
-  // only the satisfied case, the common one; a violated row's scaling and
-  // the rare paths stay out of line. slack(): the same, called.
-  Scalar slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b, Scalar umax,
-               int c) const {
-    return inline_slack(A, b, umax, c);
-  }
-  EIGEN_ALWAYS_INLINE Scalar inline_slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b,
-                                          Scalar umax, int c) const {
-    const int m = static_cast<int>(A.rows());
-    if (c < m) {
-      Scalar sum = 0;
-      if (!sparse_) sum = inline_dot(row_data(A, c), u_.data(), n_);
-      else
-        for (int k = row_start_(c); k < row_start_(c + 1); ++k) sum += values_(k) * u_(columns_(k));
-      const Scalar raw = sum - b(c);
-      if (raw >= 0 && raw < kInfinity) return raw;
-      return scaled_slack(A, b, c, raw);
-    }
-    const int k = (c - m) / 2;
-    if (lower_) return (c - m) % 2 == 0 ? u_(k) - lower_[k] : upper_[k] - u_(k);
-    return (c - m) % 2 == 0 ? u_(k) + umax : umax - u_(k);
-  }
-  // A violated row's slack, scaled: with its scale known (from an earlier
-  // scan of this solve) or its norm safely in range (1/‖a‖ now, kept for the
-  // solve); non-finite data and rows so large their product overflows below.
-  Scalar scaled_slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b, int c,
-                      Scalar raw) const {
-    if (raw < 0 && raw > -kInfinity) {
-      if (c < stored_rows_ && scale_(c) > 0) return raw * scale_(c);
-      const Scalar* row = row_data(A, c);
-      const Scalar sq = dot(row, row, n_);
-      if (sq > kSquaresLow && sq < kSquaresHigh) {
-        const Scalar scale = 1 / std::sqrt(sq);
-        if (c < stored_rows_) remember_scale(c, scale);
-        return raw * scale;
-      }
-    }
-    return violated_slack(A, b, c, raw);
-  }
-  // The rarer cases: non-finite data, or a finite row so large that its
-  // product overflows.
-  EIGEN_DONT_INLINE Scalar violated_slack(const Eigen::Ref<const RowMatrix>& A,
-                                        const Eigen::Ref<const ScalarVector>& b, int c, Scalar raw) const {
-    if (!std::isfinite(raw)) {
-      if (!std::isfinite(b(c))) invalid_ = true;
-      const Scalar scale = row_scale(A, c);
-      if (invalid_) return Scalar(0);
-      return (A.row(c) * scale).dot(u_) - b(c) * scale;
-    }
-    const Scalar scale = row_scale(A, c);
-    return scale > 0 ? raw * scale : raw;
-  }
-
-  // Rounding in a normalised slack is about ε·(|b̂| + ‖u‖).
-  Scalar tolerance(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b, Scalar umax,
-                   int c) const {
-    const Scalar scale = c < b.size() ? row_scale(A, c) : Scalar(1);
-    Scalar bound = umax;
-    if (c < b.size()) bound = scale > 0 ? b(c) * scale : Scalar(0);
-    else if (lower_) bound = (c - b.size()) % 2 == 0 ? lower_[(c - b.size()) / 2] : upper_[(c - b.size()) / 2];
+  // ‖u‖∞, computed when a tolerance first needs it after u changed.
+  Scalar u_scale() const {
     if (u_scale_ < 0) {
       u_scale_ = 0;
       for (int i = 0; i < n_; ++i) {
@@ -453,9 +361,173 @@ class IdentityQp {
         u_scale_ = a > u_scale_ ? a : u_scale_;  // maxsd, not std::max's reference and branch
       }
     }
-    return QpThresholds<Scalar>::kTolerance * (1 + std::abs(bound) + u_scale_);
+    return u_scale_;
   }
-  // The unit normal of constraint c (the chosen p, scaled by p_scale_) into `out`.
+
+  // The most violated inactive constraint beyond its rounding tolerance
+  // (−1: none), by normalised slack. The scan of every iteration: one
+  // predictable branch per satisfied row (see row_violated), dot inlined here alone.
+  int most_violated(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b, Scalar umax,
+                    int total) const {
+    int p = -1;
+    Scalar best = -1;  // a local: the reference would be reloaded at every row
+    const int m = static_cast<int>(A.rows());
+    int c = 0;
+    if (!sparse_) {
+      // Dense rows: the row pointer and sizes in registers.
+      const Scalar* row = A.data();
+      const Scalar* bound = b.data();
+      const Scalar* u = u_.data();
+      const Eigen::Index stride = A.outerStride();
+      const int n = n_;
+      for (; c < m; ++c, row += stride) {
+        const Scalar raw = inline_dot(row, u, n) - bound[c];
+        if (raw + kTolerance * std::abs(bound[c]) >= 0 && raw < kInfinity) continue;
+        Scalar key;
+        if (row_violated(A, b, umax, c, raw, key) && key > best && !is_active(c)) {
+          best = key;
+          p = c;
+        }
+      }
+    }
+    for (; c < m; ++c) {
+      Scalar key;
+      if (violated(A, b, umax, c, key) && key > best && !is_active(c)) {
+        best = key;
+        p = c;
+      }
+    }
+    // The bounds: only a slack below −τ(1 + |bound|) (not an active side's,
+    // nor a free one's) is compared with its tolerance.
+    for (int k = 0; c < total; ++k)
+      for (int side = 0; side < 2; ++side, ++c) {
+        const Scalar bound = lower_ ? (side ? upper_[k] : lower_[k]) : (side ? umax : -umax);
+        const Scalar s = side ? bound - u_(k) : u_(k) - bound;
+        const Scalar margin = kTolerance * (1 + std::abs(bound));
+        if (s + margin >= 0) continue;
+        const Scalar key = s * s;
+        if (s < -(margin + kTolerance * u_scale()) && key > best && !is_active(c)) {
+          best = key;
+          p = c;
+        }
+      }
+    return p;
+  }
+
+  // Constraint c: rows 0..m-1 of A u ≥ b, then u_k ≥ −umax (m + 2k) and
+  // −u_k ≥ −umax (m + 2k + 1), or u_k ≥ lower_k and −u_k ≥ −upper_k.
+  // Whether it is violated beyond its rounding tolerance, and then in `key`
+  // its normalised slack squared (the larger, the more violated).
+  bool violated(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b, Scalar umax, int c,
+                Scalar& key) const {
+    const int m = static_cast<int>(A.rows());
+    if (c < m) return row_violated(A, b, umax, c, raw_slack(A, b, c), key);
+    const Scalar s = bound_slack(umax, m, c);
+    if (!(s < 0 && s < -tolerance(A, b, umax, c))) return false;
+    key = s * s;
+    return true;
+  }
+  // a_cᵀu − b_c.
+  Scalar raw_slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b, int c) const {
+    Scalar sum = 0;
+    if (!sparse_) sum = dot(row_data(A, c), u_.data(), n_);
+    else
+      for (int k = row_start_(c); k < row_start_(c + 1); ++k) sum += values_(k) * u_(columns_(k));
+    return sum - b(c);
+  }
+  Scalar bound_slack(Scalar umax, int m, int c) const {
+    const Scalar bound = bound_value(umax, m, c);
+    return (c - m) % 2 == 0 ? u_((c - m) / 2) - bound : bound - u_((c - m) / 2);
+  }
+  // The bound of constraint c ≥ m: lower_k (or −umax), then upper_k (or umax).
+  Scalar bound_value(Scalar umax, int m, int c) const {
+    const int k = (c - m) / 2;
+    if (lower_) return (c - m) % 2 == 0 ? lower_[k] : upper_[k];
+    return (c - m) % 2 == 0 ? -umax : umax;
+  }
+  // Row c, with raw = a_cᵀu − b_c: violated beyond the tolerance
+  // τ(1 + |b̂| + ‖u‖∞) of its normalised form (b̂ = b/‖a‖), that is
+  //   excess = −raw − τ|b| > τ‖a‖(1 + ‖u‖∞),
+  // compared squared (no root; a division only for a violated row). A row
+  // within τ|b| of its bound — every active one — is decided without ‖a‖,
+  // and the decision does not depend on the sign of a slack's rounding (a
+  // branch on it, unpredictable, costs more than the arithmetic). Data that
+  // would leave the squares' range, non-finite data and zero rows take
+  // careful_violated().
+  bool row_violated(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b, Scalar umax,
+                      int c, Scalar raw, Scalar& key) const {
+    const Scalar excess = -raw - kTolerance * std::abs(b(c));
+    if (excess <= 0 && excess > -kInfinity) return false;
+    if (excess > 0 && excess < kHuge && raw > -kHuge) {
+      const Scalar sq = squared_norm(A, c);
+      const Scalar t = kTolerance * (1 + u_scale());
+      const Scalar threshold = t * t * sq;
+      if (sq > 0 && threshold < kInfinity) {
+        if (!(excess * excess > threshold)) return false;
+        key = raw * raw / sq;
+        return true;
+      }
+    }
+    return careful_violated(A, b, umax, c, raw, key);
+  }
+  EIGEN_DONT_INLINE bool careful_violated(const Eigen::Ref<const RowMatrix>& A,
+                                          const Eigen::Ref<const ScalarVector>& b, Scalar umax, int c, Scalar raw,
+                                          Scalar& key) const {
+    const Scalar s = unit_row_slack(A, b, c, raw, row_scale(A, c));
+    if (invalid_ || !(s < 0 && s < -tolerance(A, b, umax, c))) return false;
+    key = s * s;
+    return true;
+  }
+  // The slack of row c's normalised form, from raw = a_cᵀu − b_c and scale =
+  // 1/‖a_c‖ (0 for a zero row: then raw, −b, stays; violated, it is refused
+  // as dependent, which proves infeasibility). When raw is not finite, the
+  // product is formed scaled; a non-finite b_c sets invalid_.
+  Scalar unit_row_slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b, int c,
+                        Scalar raw, Scalar scale) const {
+    if (raw > -kInfinity && raw < kInfinity) return scale > 0 ? raw * scale : raw;
+    if (!std::isfinite(b(c))) invalid_ = true;
+    if (invalid_ || !(scale > 0)) return Scalar(0);
+    return (A.row(c) * scale).dot(u_) - b(c) * scale;
+  }
+  // The slack of n_pᵀu ≥ p_scale_·b_p, the constraint being added (any sign).
+  Scalar normal_slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b, Scalar umax,
+                    int c) const {
+    const int m = static_cast<int>(A.rows());
+    if (c >= m) return bound_slack(umax, m, c);
+    return unit_row_slack(A, b, c, raw_slack(A, b, c), p_scale_);
+  }
+
+  // Rounding in a normalised slack is about ε·(|b̂| + ‖u‖).
+  Scalar tolerance(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b, Scalar umax,
+                   int c) const {
+    Scalar bound;
+    if (c < b.size()) {
+      const Scalar scale = row_scale(A, c);
+      bound = scale > 0 ? b(c) * scale : Scalar(0);
+    } else {
+      bound = bound_value(umax, static_cast<int>(b.size()), c);
+    }
+    return kTolerance * (1 + std::abs(bound) + u_scale());
+  }
+  // The normal n_p of the constraint p being added: its row as given when
+  // ‖a_p‖² is in (kSquaresLow, kSquaresHigh) (every product of the step
+  // stays in range; the step's decisions take ‖n_p‖ into account), else
+  // a_p/‖a_p‖ (0 for a zero row). Not dividing by ‖a_p‖ keeps a square root
+  // and a division off the step's critical path (u waits on z, not on the
+  // comparisons that use ‖n_p‖).
+  void choose_normal(const Eigen::Ref<const RowMatrix>& A, int p) {
+    p_scale_ = p_squared_norm_ = p_norm_ = Scalar(1);
+    if (p >= A.rows()) return;
+    const Scalar sq = squared_norm(A, p);
+    if (sq > 0) {
+      p_squared_norm_ = sq;
+      p_norm_ = std::sqrt(sq);
+      return;
+    }
+    p_scale_ = row_scale(A, p);
+    if (p_scale_ == 0) p_squared_norm_ = p_norm_ = Scalar(0);
+  }
+  // The normal n_p of constraint c (the chosen p) into `out`.
   void normal(const Eigen::Ref<const RowMatrix>& A, int c, Vector& out) const {
     const int m = static_cast<int>(A.rows());
     if (c < m) {
@@ -469,8 +541,8 @@ class IdentityQp {
   // d₁ = Q₁ᵀ n_p and z = n_p − Q₁ d₁ by classical Gram–Schmidt, repeated once
   // (CGS2, Giraud et al. 2005) unless the first pass kept ‖z‖ ≥ ‖n_p‖/√2:
   // then z is already orthogonal to Q₁ to rounding (Kahan's criterion, "twice
-  // is enough": Parlett, The Symmetric Eigenvalue Problem, §6.9). n_p is a
-  // unit vector (or zero).
+  // is enough": Parlett, The Symmetric Eigenvalue Problem, §6.9). n_p is a row as
+  // given or a unit vector (or zero).
   void project(const Eigen::Ref<const RowMatrix>& A, int p) {
     normal(A, p, z_);
     if (q_ == 0) return;
@@ -481,7 +553,7 @@ class IdentityQp {
         d_(j) = pass == 0 ? c : d_(j) + c;
         axpy(-c, q, z_.data(), n_);
       }
-      if (pass == 0 && dot(z_.data(), z_.data(), n_) >= Scalar(0.5)) return;
+      if (pass == 0 && dot(z_.data(), z_.data(), n_) >= Scalar(0.5) * p_squared_norm_) return;
     }
   }
   Scalar normal_dot(const Eigen::Ref<const RowMatrix>& A, int c, const Vector& v) const {
@@ -506,13 +578,14 @@ class IdentityQp {
     const Scalar norm = std::sqrt(dot(z_.data(), z_.data(), n_));
     // q = n normals span the space: a further one depends on them whatever
     // rounding left in z (and Q₁ has no column for it: memory stays safe).
-    if (norm <= kEpsilon || q_ == n_) return false;
+    if (norm <= kEpsilon * p_norm_ || q_ == n_) return false;
     const Scalar inverse = 1 / norm;
     for (int i = 0; i < n_; ++i) J_(i, q_) = z_(i) * inverse;
     for (int i = 0; i < q_; ++i) R_(i, q_) = d_(i);
     R_(q_, q_) = norm;
     diagonal_inverse_(q_) = inverse;
     active_(q_) = p;
+    active_norm_(q_) = p_norm_;
     lambda_(q_) = lambda_p;
     ++q_;
     return true;
@@ -522,6 +595,7 @@ class IdentityQp {
   void remove(int k) {
     for (int j = k; j + 1 < q_; ++j) {
       active_(j) = active_(j + 1);
+      active_norm_(j) = active_norm_(j + 1);
       lambda_(j) = lambda_(j + 1);
       for (int i = 0; i <= j + 1; ++i) R_(i, j) = R_(i, j + 1);
     }
@@ -549,20 +623,22 @@ class IdentityQp {
   int warm_count_ = 0;
   Square J_, R_;
   Vector u_, d_, z_, r_, lambda_;
+  Vector active_norm_;  // ‖n_j‖ of each active normal (the step's thresholds are relative to it)
   Vector diagonal_inverse_;  // 1 / R_(j, j): back substitution by multiplications
   IndexVector active_, warm_;
   // Sparse row index (empty unless setup() was given capacities).
   Eigen::Matrix<int, Eigen::Dynamic, 1> row_start_, columns_;
   ScalarVector values_;
   bool sparse_ = false;
-  // Per-row scale factors and scaled bounds of the current solve.
-  mutable Eigen::Matrix<Scalar, Eigen::Dynamic, 1, Eigen::ColMajor, MaxRows, 1> scale_;  // −1: not computed
+  // Per-row squared norms of the current solve, and the rows that have one.
+  mutable Eigen::Matrix<Scalar, Eigen::Dynamic, 1, Eigen::ColMajor, MaxRows, 1> squared_norm_;  // −1: not computed
   mutable Eigen::Matrix<int, Eigen::Dynamic, 1, Eigen::ColMajor, MaxRows, 1> scaled_rows_;
   mutable int scaled_count_ = 0;
   mutable bool invalid_ = false;  // a row met so far had NaN or ±inf
   int stored_rows_ = 0;
   mutable Scalar u_scale_ = -1;  // ‖u‖∞ when known, −1 after u changed (tolerances need it rarely)
-  Scalar p_scale_ = 1;  // 1/‖a_p‖ of the constraint being added (1 for the box)
+  // The constraint being added: n_p = p_scale_·a_p, ‖n_p‖² and ‖n_p‖ (all 1 for a bound).
+  Scalar p_scale_ = 1, p_squared_norm_ = 1, p_norm_ = 1;
   const Scalar* lower_ = nullptr;  // per-variable bounds of the current solve, or null
   const Scalar* upper_ = nullptr;
 };
