@@ -1,7 +1,7 @@
 #!/bin/sh
 # IdentityQp now against IdentityQp at a git revision, side by side in one run
 # on the shared S, M, L sequences (issue 17's "medians do not get worse").
-# Then the same warm solves interleaved (a median of per-round ratios) and,
+# Then the same warm and cold solves interleaved (a median of per-round ratios) and,
 # with valgrind, instructions per warm solve of each version on S, Sb and M
 # (callgrind: figures that do not depend on the machine's load).
 # Usage: tests/bench/qp_before_after.sh [REVISION]   (default 8a70091^, before the scale-invariance work)
@@ -46,11 +46,11 @@ cat > "$work/interleaved.cpp" <<'CPP'
 #include "ltl2cbf_rt/identity_qp.hpp"
 #include "identity_qp_old.hpp"
 #include "runtime/qp_data.hpp"
-template <class QP> double microseconds_per_solve(const ltl2cbf::testing::QpSequence& seq, QP& qp, double& sink) {
+template <class QP> double microseconds_per_solve(const ltl2cbf::testing::QpSequence& seq, QP& qp, bool warm, double& sink) {
   const auto t0 = std::chrono::steady_clock::now();
   for (int r = 0; r < 20; ++r)
     for (const auto& st : seq.steps) {
-      qp.solve(st.A, st.b, st.f, seq.box ? seq.umax : 0.0, true);
+      qp.solve(st.A, st.b, st.f, seq.box ? seq.umax : 0.0, warm);
       sink += qp.solution()(0);
     }
   return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() / (20.0 * seq.steps.size());
@@ -61,16 +61,18 @@ int main(int argc, char** argv) {
   ltl2cbf::rt_old::IdentityQp<> before;
   now.setup(seq.n, seq.m);
   before.setup(seq.n, seq.m);
-  std::vector<double> t_now, t_before, ratio;
-  double sink = 0;
-  for (int k = 0; k < 200; ++k) {
-    t_now.push_back(microseconds_per_solve(seq, now, sink));
-    t_before.push_back(microseconds_per_solve(seq, before, sink));
-    ratio.push_back(t_now.back() / t_before.back());
-  }
   const auto median = [](std::vector<double> v) { std::sort(v.begin(), v.end()); return v[v.size() / 2]; };
-  std::printf("%s warm, interleaved: %.3f us per solve now, %.3f before, median ratio %.2fx%s\n", argv[1], median(t_now),
-              median(t_before), median(ratio), sink == sink ? "" : " ");
+  for (const bool warm : {true, false}) {
+    std::vector<double> t_now, t_before, ratio;
+    double sink = 0;
+    for (int k = 0; k < 200; ++k) {
+      t_now.push_back(microseconds_per_solve(seq, now, warm, sink));
+      t_before.push_back(microseconds_per_solve(seq, before, warm, sink));
+      ratio.push_back(t_now.back() / t_before.back());
+    }
+    std::printf("%s %s, interleaved: %.3f us per solve now, %.3f before, median ratio %.2fx%s\n", argv[1],
+                warm ? "warm" : "cold", median(t_now), median(t_before), median(ratio), sink == sink ? "" : " ");
+  }
 }
 CPP
 g++ -std=c++17 -O3 -DNDEBUG -I"$root/runtime/include" -I"$root/tests" -I"$work" -I/usr/include/eigen3 \
