@@ -1,7 +1,8 @@
 #!/bin/sh
 # IdentityQp now against IdentityQp at a git revision, side by side in one run
 # on the shared S, M, L sequences (issue 17's "medians do not get worse").
-# Then the same warm and cold solves interleaved (a median of per-round ratios) and,
+# Then the same warm and cold solves interleaved (a median of per-round ratios,
+# in five processes) and,
 # with valgrind, instructions per warm solve of each version on S, Sb and M
 # (callgrind: figures that do not depend on the machine's load).
 # Usage: tests/bench/qp_before_after.sh [REVISION]   (default 8a70091^, before the scale-invariance work)
@@ -77,7 +78,15 @@ int main(int argc, char** argv) {
 CPP
 g++ -std=c++17 -O3 -DNDEBUG -I"$root/runtime/include" -I"$root/tests" -I"$work" -I/usr/include/eigen3 \
   -DLTL2CBF_TEST_DATA="\"$root/tests/data\"" "$work/interleaved.cpp" -o "$work/interleaved"
-for file in S.bin Sb.bin M.bin; do "$work/interleaved" "$file"; done
+# Five processes per file (a process's memory layout moves its ratio by a few
+# per cent), each line one process; then the median of the five ratios.
+for file in S.bin Sb.bin M.bin; do
+  for run in 1 2 3 4 5; do "$work/interleaved" "$file"; done | tee "$work/runs"
+  for mode in warm cold; do
+    grep " $mode," "$work/runs" | sed 's/.*median ratio \([0-9.]*\)x.*/\1/' | sort -n |
+      awk -v f="$file" -v m="$mode" '{ r[NR] = $1 } END { printf "%s %s: median of %d processes %.2fx (%.2fx to %.2fx)\n", f, m, NR, r[int((NR + 1) / 2)], r[1], r[NR] }'
+  done
+done
 command -v valgrind > /dev/null || exit 0
 cat > "$work/count.cpp" <<'CPP'
 #include <cstdio>

@@ -404,11 +404,18 @@ class IdentityQp {
       const Scalar* u = u_.data();
       const Eigen::Index stride = A.outerStride();
       const int n = n_;
+      Scalar zero = 0;  // raw·0 summed: 0 while every raw is finite
       for (; c < m; ++c, row += stride) {
         const Scalar raw = inline_dot(row, u, n) - bound[c];
-        if (raw + kTolerance * std::abs(bound[c]) >= 0 && raw < kInfinity) continue;
+        zero += raw * Scalar(0);
+        if (raw + kTolerance * std::abs(bound[c]) >= 0) continue;
         Scalar key;
         if (row_violated(A, b, umax, c, raw, key)) offer(c, key);
+      }
+      if (zero != 0) {  // a non-finite slack (skipped when +inf): the rows again, each checked
+        c = 0;
+        p = second = -1;
+        best = second_best = -1;
       }
     }
     for (; c < m; ++c) {
