@@ -22,8 +22,8 @@
 // used as given (the method is invariant to scaling a normal, up to
 // rounding: Q₁ stays orthonormal and R's columns carry the scales), others
 // are normalised without overflow or underflow. Neither 1/‖a‖ nor a branch on
-// the sign of a rounding error is on the step's path (measured: each cost a
-// tenth of a small solve's time).
+// the sign of a rounding error is on the step's path (measured on the shared
+// 2-robot sequence: each cost a twentieth to a tenth of a solve's time).
 // Bounds cost no row: their slacks are differences, their normals ±e_k.
 // Non-finite data (NaN or ±inf in A, b or f, NaN for umax or a bound, a
 // lower bound of +inf or an upper one of −inf) is kInvalidInput;
@@ -329,7 +329,7 @@ class IdentityQp {
   }
 
   // ‖a_c‖² as given (a plain sum of squares), kept for the solve; 0 when it
-  // is not safely in [kSquaresLow, kSquaresHigh] (zero, tiny, huge and
+  // is not safely in (kSquaresLow, kSquaresHigh) (zero, tiny, huge and
   // non-finite rows, whose decisions take the careful path).
   Scalar squared_norm(const Eigen::Ref<const RowMatrix>& A, int c) const {
     if (c < stored_rows_ && squared_norm_(c) >= 0) return squared_norm_(c);
