@@ -198,14 +198,11 @@ class IdentityQp {
       int p = -1;
       while (warm_next < warm_count_ && p < 0) {
         const int c = warm_(warm_next++);
-        Scalar key;
-        if (!is_active(c) && violated(A, b, umax, c, key)) p = c;
+        if (can_add(A, b, umax, c)) p = c;
       }
       if (p < 0 && runner_up_ >= 0) {
-        const int c = runner_up_;
+        if (can_add(A, b, umax, runner_up_)) p = runner_up_;
         runner_up_ = -1;
-        Scalar key;
-        if (!is_active(c) && violated(A, b, umax, c, key)) p = c;
       }
       if (p < 0) p = most_violated(A, b, umax, total);
       if (invalid_) return QpStatus::kInvalidInput;
@@ -440,6 +437,12 @@ class IdentityQp {
   // −u_k ≥ −umax (m + 2k + 1), or u_k ≥ lower_k and −u_k ≥ −upper_k.
   // Whether it is violated beyond its rounding tolerance, and then in `key`
   // its normalised slack squared (the larger, the more violated).
+  // A candidate of step 1 (warm or runner-up): inactive and violated.
+  bool can_add(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b, Scalar umax,
+               int c) const {
+    Scalar key;
+    return !is_active(c) && violated(A, b, umax, c, key);
+  }
   bool violated(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b, Scalar umax, int c,
                 Scalar& key) const {
     const int m = static_cast<int>(A.rows());
