@@ -25,6 +25,7 @@ add_library(ltl2cbf_compiler STATIC
   src/barrier/state_layout.cpp
   src/barrier/region_barrier.cpp
   src/barrier/proposition_barrier.cpp
+  src/geometry/openings.cpp
   src/geometry/realizability.cpp
   src/geometry/route.cpp
   src/plan/build_plan.cpp

@@ -147,7 +147,7 @@ endif()
 # with the built module first on the path; the rps examples skip with a
 # message when rps is absent.
 if(TARGET _ltl2cbf)
-  foreach(file test_module test_portable test_robotarium_examples)
+  foreach(file test_module test_portable test_robotarium_examples test_hostile)
     add_test(NAME Python.${file}
              COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/${file}.py
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)

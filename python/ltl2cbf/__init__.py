@@ -62,9 +62,18 @@ def compile(path_or_text, robotarium=False, name="mission.ltl", **parameters):
     return _ltl2cbf.compile(path_or_text, is_path, path_or_text if is_path else name, robotarium, overrides)
 
 
-def load(plan_json_path):
-    """Reads a plan file (ltl2cbf compile -o plan.json) and proves it again. Raises ltl2cbf.Error."""
-    return _ltl2cbf.load(os.fspath(plan_json_path))
+def load(path_or_text, name="plan.json"):
+    """Reads a plan: a plan file's path (ltl2cbf compile -o plan.json) or its
+    JSON text (what Plan.to_json() gives: a string starting with '{'), and
+    proves it again. Raises ltl2cbf.Error."""
+    if isinstance(path_or_text, os.PathLike):
+        path_or_text = os.fspath(path_or_text)
+    if isinstance(path_or_text, bytes):
+        path_or_text = path_or_text.decode("utf-8", errors="replace")
+    if not isinstance(path_or_text, str):
+        raise TypeError("load() takes a plan file's path or its JSON text, not %s" % type(path_or_text).__name__)
+    is_text = path_or_text.lstrip().startswith(("{", "["))
+    return _ltl2cbf.load(path_or_text, is_text, name)
 
 
 class Executor:

@@ -51,6 +51,7 @@ class PlanError(ValueError):
 MAX_LINEAR, WHEEL_RADIUS, BASE_LENGTH = 0.2, 0.016, 0.11
 MAX_WHEEL = MAX_LINEAR / WHEEL_RADIUS
 SLACK_WEIGHTS = (1e-3, 1e-5, 1e-7)  # reach rows, then safety literals, then bodies
+QP_TOLERANCE = 1e-12  # the runtime QP's feasibility tolerance in double (identity_qp.hpp, QpThresholds)
 COS_PI_8 = 0.92387953251128674
 QUARTER_PI = 0.78539816339744831
 
@@ -390,6 +391,13 @@ class PortableExecutor:
                 raise PlanError("at /mission/parameters/%s: out of range" % name)
         self.workspace = (float(m["workspace"]["x"][0]), float(m["workspace"]["x"][1]),
                           float(m["workspace"]["y"][0]), float(m["workspace"]["y"][1]))
+        # What the runtime keeps (workspace, gaps between bodies, safety literals) it keeps this far inside, so that
+        # neither the QP's tolerance nor rounding carries a body across (executor.hpp, as there).
+        inset = 4 * QP_TOLERANCE * (4 + max([1.0] + [abs(v) for v in self.workspace]))
+        xmin, xmax, ymin, ymax = self.workspace
+        self.kept_workspace = (xmin + inset, xmax - inset, ymin + inset, ymax - inset)
+        self.kept_collision_margin = self.collision_margin + inset
+        self.inset_rate = inset / self.dt if self.dt > 0 else 0.0
         self.agents = [_Agent(a, "/mission/agents/%d" % k) for k, a in enumerate(m["agents"])]
         self.agent_names = [a.name for a in self.agents]
         agent_index = {a.name: k for k, a in enumerate(self.agents)}
@@ -570,7 +578,7 @@ class PortableExecutor:
         for b in range(len(self.agents)):
             if b == a:
                 continue
-            gap = self.agents[a].clearance_radius + self.agents[b].clearance_radius + self.collision_margin
+            gap = self.agents[a].clearance_radius + self.agents[b].clearance_radius + self.kept_collision_margin
             if self._distance_to(x, b, w) < gap and mine <= gap + tol:
                 return True
         return False
@@ -613,14 +621,15 @@ class PortableExecutor:
         return total
 
     # --- Rows: (coefficients over u, bound, priority level) -------------------------------------------
-    def _finish(self, rows, a, bound, level):
+    def _finish(self, rows, a, bound, level, extra=0.0):
+        """Appends the row a·u ≥ bound normalised, its bound then raised by `extra`."""
         norm = math.sqrt(a @ a)
         if not norm > 0:
             if not bound > 0:
                 return  # 0 ≥ bound always holds
-            rows.append((a, bound, level))
+            rows.append((a, bound + extra, level))
         else:
-            rows.append((a / norm, bound / norm, level))
+            rows.append((a / norm, bound / norm + extra, level))
 
     def _reach_rows(self, x, rows):
         p = self.problems[self.problem]
@@ -662,10 +671,11 @@ class PortableExecutor:
             body = l.sense < 0 and self._is_region(l.proposition)
             g, wobble = self._literal_gradient(l, x)
             c = self._sampled_margin(l, x)
-            self._finish(rows, g, -self._kappa(self._literal(l, x)) + (c + wobble) / self.dt, 1 if body else 2)
+            self._finish(rows, g, -self._kappa(self._literal(l, x)) + (c + wobble) / self.dt, 1 if body else 2,
+                         self.inset_rate)
 
     def _workspace_rows(self, x, rows):
-        xmin, xmax, ymin, ymax = self.workspace
+        xmin, xmax, ymin, ymax = self.kept_workspace
         for a, ag in enumerate(self.agents):
             R = ag.clearance_radius
             for side, (c, sgn, bound) in enumerate(((2 * a, 1.0, xmin + R), (2 * a, -1.0, xmax - R),
@@ -682,7 +692,7 @@ class PortableExecutor:
             for j in range(i + 1, na):
                 dx, dy = x[2 * i] - x[2 * j], x[2 * i + 1] - x[2 * j + 1]
                 d = math.sqrt(dx * dx + dy * dy)
-                l = d - (self.agents[i].clearance_radius + self.agents[j].clearance_radius + self.collision_margin)
+                l = d - (self.agents[i].clearance_radius + self.agents[j].clearance_radius + self.kept_collision_margin)
                 V = self.speed[i] + self.speed[j]
                 if self.speed[i] > 0 and self.speed[j] > 0:
                     if self.rho > 0:
@@ -766,7 +776,7 @@ class PortableExecutor:
                 dx, dy = x[2 * b] - x[2 * a], x[2 * b + 1] - x[2 * a + 1]
                 if dx * fx + dy * fy <= 0:
                     continue
-                R = self.agents[a].clearance_radius + self.agents[b].clearance_radius + self.collision_margin
+                R = self.agents[a].clearance_radius + self.agents[b].clearance_radius + self.kept_collision_margin
                 span, gap = 2 * R + 0.1, math.sqrt(dx * dx + dy * dy) - R
                 if gap >= span:
                     continue
@@ -789,6 +799,8 @@ class PortableExecutor:
         (dxu 2×N, status): (v, ω) per unicycle within the wheel limits, (u_x, u_y)
         per single integrator."""
         p = self._columns(poses, 3, "poses").reshape(-1, 3)
+        if not np.all(np.isfinite(p)):  # (math.cos of an infinite heading raises)
+            return np.zeros((2, len(self.agents))), Status.INVALID_INPUT
         x = np.zeros(self.n)
         for a, ag in enumerate(self.agents):
             th = p[a, 2]

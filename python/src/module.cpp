@@ -8,7 +8,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -79,13 +81,24 @@ PlanPtr compile(const std::string& text_or_path, bool is_path, const std::string
   return finish(std::move(c));
 }
 
-PlanPtr load(const std::string& path) {
+PlanPtr load(const std::string& text_or_path, bool is_text, const std::string& name) {
   driver::Compilation c;
   {
     py::gil_scoped_release unlocked;
-    c = driver::load_plan_file(path);
+    c = is_text ? driver::load_plan_text(name, text_or_path) : driver::load_plan_file(text_or_path);
   }
   return finish(std::move(c));
+}
+
+/// pybind11 passes None for a shared_ptr argument as null.
+const PlanPtr& require_plan(const PlanPtr& plan, const char* who) {
+  if (!plan) throw py::type_error(std::string(who) + "() takes a Plan (from ltl2cbf.compile or ltl2cbf.load), not None");
+  return plan;
+}
+
+/// One home for the ranges (sim/simulate.hpp), as the CLI checks its options.
+void check(const std::optional<std::string>& problem) {
+  if (problem) throw py::value_error(*problem);
 }
 
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
@@ -181,7 +194,8 @@ py::dict parameters(const mission::Mission& m) {
 
 class Executor {
  public:
-  Executor(PlanPtr plan, double stall_time) : plan_(std::move(plan)), exec_(*plan_->host, options(stall_time)) {
+  Executor(PlanPtr plan, double stall_time)
+      : plan_(require_plan(plan, "Executor")), exec_(*plan_->host, options(stall_time)) {
     u_.resize(plan_->host->state_dim());
   }
   py::tuple step(const Array& points, const std::optional<Array>& u_nom) {
@@ -205,6 +219,7 @@ class Executor {
 
  private:
   static rt::ExecutorOptions options(double stall_time) {
+    check(sim::range_problem("stall_time", stall_time, sim::kStallTimeRange, "s"));
     rt::ExecutorOptions o;
     o.stall_time = stall_time;
     return o;
@@ -225,10 +240,13 @@ py::list letters_to_ints(const std::vector<Bits>& letters) {
 class Monitor {
  public:
   explicit Monitor(PlanPtr plan)
-      : plan_(std::move(plan)), plant_(plan_->mission()), watch_(plan_->mission(), *plan_->host, plan_->c.automata) {}
+      : plan_(require_plan(plan, "Monitor")),
+        plant_(plan_->mission()),
+        watch_(plan_->mission(), *plan_->host, plan_->c.automata) {}
   /// Poses 3×N (x, y, θ), or points 2×N when every agent is a single integrator.
   bool observe(double t, const Array& poses, std::size_t problem) {
     const std::size_t n = plan_->agents();
+    if (!std::isfinite(t)) throw py::value_error("t must be a finite time in seconds, not " + std::to_string(t));
     if (problem >= plan_->host->num_problems())
       throw py::value_error("problem " + std::to_string(problem) + " does not exist; the plan has " +
                             std::to_string(plan_->host->num_problems()));
@@ -267,12 +285,14 @@ class Monitor {
 };
 
 py::dict simulate(const PlanPtr& plan, std::size_t cycles, double max_time, double dt, int substeps, double stall_time) {
+  require_plan(plan, "simulate");
   sim::SimulationOptions o;
   o.cycles = cycles;
   o.max_time = max_time;
   o.dt = dt;
   o.substeps = substeps;
   o.executor.stall_time = stall_time;
+  check(sim::check_options(o));
   if (plan->c.input == driver::Compilation::Input::Mission) o.source = plan->c.source.get();
   sim::SimulationResult r;
   {
@@ -341,7 +361,7 @@ PYBIND11_MODULE(_ltl2cbf, m) {
   py::register_exception<CompileError>(m, "Error", PyExc_ValueError);
   m.def("compile", &compile, py::arg("text_or_path"), py::arg("is_path"), py::arg("name"), py::arg("robotarium"),
         py::arg("parameters"));
-  m.def("load", &load, py::arg("path"));
+  m.def("load", &load, py::arg("text_or_path"), py::arg("is_text"), py::arg("name"));
   py::class_<PlanHandle, PlanPtr>(m, "Plan")
       .def_property_readonly("name", [](const PlanHandle& p) { return p.mission().name; })
       .def_property_readonly("formula", [](const PlanHandle& p) { return p.mission().formula_text; })

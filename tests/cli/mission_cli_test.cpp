@@ -280,6 +280,15 @@ TEST(Cli, BadValuesAreUsageErrors) {
   EXPECT_EQ(run_in(root, "simulate paper.ltl --cycles 0x10").status, 1);
   EXPECT_EQ(run_in(root, "simulate paper.ltl --dt 0.01x").err.rfind("ltl2cbf: error: --dt: expected a number, not '0.01x'", 0),
             0u);
+  // NaN and infinities are numbers to strtod, and fail every comparison with a range's bounds.
+  for (const char* option : {"--dt", "--time"})
+    for (const char* value : {"nan", "-nan", "inf", "-inf", "NAN", "infinity"}) {
+      const Result r = run_in(root, std::string("simulate paper.ltl ") + option + " " + value);
+      EXPECT_EQ(r.status, 1) << option << " " << value;
+      EXPECT_EQ(r.err.rfind(std::string("ltl2cbf: error: ") + option + ": expected a finite number, not '" + value + "'", 0), 0u)
+          << r.err;
+      EXPECT_EQ(r.out, "") << option << " " << value;
+    }
 }
 
 TEST(Cli, OutputThatCannotBeWrittenIsAnError) {
@@ -375,3 +384,52 @@ TEST(SimulateCli, EverySpecOnTheRobotariumGolden) {
   }
   EXPECT_GE(cases, 11);
 }
+
+namespace {
+
+// Robots pushed against what they must keep — the workspace's sides and
+// corner, a half-plane they must stay in, a wall with the smallest avoidance
+// margin — keep it at every checked substep: the runtime keeps a margin that
+// neither rounding nor the QP's tolerance can cross, and the monitor checks
+// the exact sets (tests/data/boundary_missions).
+TEST(SimulateCli, BoundariesHoldExactlyWhereRobotsPushAgainstThem) {
+  const std::string dir = std::string(LTL2CBF_TEST_DATA) + "/boundary_missions";
+  int cases = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    for (const char* dt : {"0.01", "0.033", "0.1"}) {
+      const Result r = run_in(dir, "simulate " + name + " --dt " + dt);
+      EXPECT_EQ(r.status, 0) << name << " --dt " << dt << "\n" << r.out << r.err;
+      EXPECT_EQ(r.out.find("violation"), std::string::npos) << name << " --dt " << dt << "\n" << r.out;
+      EXPECT_NE(r.out.find("3 of 3 cycles completed"), std::string::npos) << name << " --dt " << dt;
+      EXPECT_NE(r.out.find(" 0 substeps with a body in a region it must avoid or outside the workspace, 0 with"),
+                std::string::npos)
+          << name << " --dt " << dt;
+    }
+    ++cases;
+  }
+  EXPECT_GE(cases, 3);
+}
+
+// An opening narrower than the body: the compiler says no route exists for
+// the body and names the opening (its two regions, the width available and
+// the width needed); the stall report does not suggest a setting in force.
+TEST(MissionCli, AClosedPassageIsNamed) {
+  const std::string dir = std::string(LTL2CBF_TEST_DATA);
+  const Result c = run_in(dir, "check narrow_opening.ltl");
+  EXPECT_EQ(c.status, 0) << c.err;
+  EXPECT_NE(c.err.find("warning: no route exists for r1's body to r1.Goal in problem R1 from (-1.2, 0): the opening "
+                       "between region WallLow and region WallHigh near (0.1, 0.6) is 0.3 m wide, and the body needs "
+                       "0.4 m"),
+            std::string::npos)
+      << c.err;
+  EXPECT_NE(c.err.find("note: region WallLow is declared here"), std::string::npos) << c.err;
+  EXPECT_NE(c.err.find("note: region WallHigh is declared here"), std::string::npos) << c.err;
+  const Result s = run_in(dir, "simulate narrow_opening.ltl --cycles 1");
+  EXPECT_EQ(s.status, 1);
+  EXPECT_NE(s.out.find("stalled"), std::string::npos) << s.out;
+  EXPECT_NE(s.out.find("the compiler found none for its body"), std::string::npos) << s.out;
+  EXPECT_EQ(s.out.find("param routes = 1"), std::string::npos) << s.out;  // routes are on already
+}
+
+}  // namespace

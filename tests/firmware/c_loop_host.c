@@ -69,6 +69,26 @@ int main(void) {
   CHECK(ltl2cbf_paper_problem() == 0);
   CHECK(ltl2cbf_paper_time_in_problem() > 0);
 
+  /* Poses: a non-finite x, y or heading gives dxu = 0, never NaN commands. */
+  {
+    mission_real poses[3 * LTL2CBF_PAPER_NUM_AGENTS], dxu[2 * LTL2CBF_PAPER_NUM_AGENTS];
+    const mission_real bad[3] = {NAN, INFINITY, -INFINITY};
+    size_t field, b;
+    for (field = 0; field < 3; ++field)
+      for (b = 0; b < 3; ++b) {
+        for (k = 0; k < LTL2CBF_PAPER_NUM_AGENTS; ++k) {
+          CHECK(ltl2cbf_paper_start_pose(k, pose) == 0);
+          poses[3 * k] = pose[0];
+          poses[3 * k + 1] = pose[1];
+          poses[3 * k + 2] = pose[2];
+        }
+        poses[3 * (LTL2CBF_PAPER_NUM_AGENTS - 1) + field] = bad[b];
+        for (k = 0; k < 2 * LTL2CBF_PAPER_NUM_AGENTS; ++k) dxu[k] = 7.0;
+        CHECK(ltl2cbf_paper_step_poses(poses, dxu) == LTL2CBF_STEP_INVALID_INPUT);
+        for (k = 0; k < 2 * LTL2CBF_PAPER_NUM_AGENTS; ++k) CHECK(dxu[k] == 0.0);
+      }
+  }
+
   /* The closed loop; init() inside restarts the controller. */
   hooks.before_step = NULL;
   hooks.after_step = sample;

@@ -84,3 +84,38 @@ TEST(MissionGrammar, SyntaxErrorsPointAtTheToken) {
 
 }  // namespace
 }  // namespace ltl2cbf::grammar
+
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Every word the resolver accepts — each clause of its clause tables
+// ({"name", Value::Kind::...}), each agent kind and shape (st.type == "..."),
+// each parameter (name == "...") — is a terminal of the reference grammar, so
+// that grammar/mission.ebnf cannot fall behind the language.
+TEST(MissionGrammar, TheReferenceGrammarHasEveryWordTheResolverAccepts) {
+  const std::string root = std::string(LTL2CBF_SPECS) + "/..";
+  const std::string resolver = read_text(root + "/compiler/src/mission/resolve.cpp");
+  const std::string ebnf = read_text(root + "/grammar/mission.ebnf");
+  ASSERT_FALSE(resolver.empty());
+  ASSERT_FALSE(ebnf.empty());
+  std::size_t words = 0;
+  for (const char* pattern : {"{\"", "st.type == \"", "name == \""}) {
+    for (std::size_t at = resolver.find(pattern); at != std::string::npos; at = resolver.find(pattern, at + 1)) {
+      const std::size_t begin = at + std::string(pattern).size(), end = resolver.find('"', begin);
+      const std::string word = resolver.substr(begin, end - begin);
+      if (pattern[0] == '{' && resolver.compare(end, 16, "\", Value::Kind::") != 0) continue;  // not a clause table
+      ++words;
+      EXPECT_NE(ebnf.find("\"" + word + "\""), std::string::npos)
+          << "the resolver accepts '" << word << "', which grammar/mission.ebnf does not name";
+    }
+  }
+  EXPECT_GE(words, 30u);  // clauses, kinds and parameters found at all
+}
+
+}  // namespace

@@ -223,3 +223,45 @@ TEST(PlanInterface, DetectsWhatAPlanLacks) {
 
 }  // namespace
 }  // namespace ltl2cbf::rt
+
+namespace ltl2cbf::rt {
+namespace {
+
+using testing::TeamPlan;
+
+// Every command path: a non-finite point or pose (x, y or heading, NaN or
+// ±inf, of any agent) gives zero commands and kInvalidInput, never NaN (a
+// NaN heading once turned the zero input into NaN wheel commands).
+template <template <int, int> class Rows, class Scalar>
+void expect_zero_commands_on_non_finite_input() {
+  const Scalar bad[3] = {std::numeric_limits<Scalar>::quiet_NaN(), std::numeric_limits<Scalar>::infinity(),
+                         -std::numeric_limits<Scalar>::infinity()};
+  for (Dynamics dynamics : {Dynamics::kSingleIntegrator, Dynamics::kUnicycle}) {
+    const TeamPlan plan({-1.0, 0.0, 1.0, 0.0}, {{1.0, 0.0, 0.1}, {-1.0, 0.0, 0.1}}, {0, 0, 0}, dynamics, 0.2, 0.033,
+                        {-1.6, 1.6, -1, 1});
+    Executor<TeamPlan, Rows, Scalar> exec(plan);
+    for (int field = 0; field < 6; ++field)
+      for (Scalar b : bad) {
+        Scalar poses[6] = {-1, 0, 0, 1, 0, Scalar(3.14159265)}, dxu[4] = {7, 7, 7, 7};
+        poses[field] = b;
+        EXPECT_EQ(exec.step_unicycle(poses, dxu), StepStatus::kInvalidInput) << field;
+        for (Scalar v : dxu) EXPECT_EQ(v, Scalar(0)) << "pose field " << field << " = " << b;
+        if (field % 3 == 2) continue;  // points have no heading
+        Scalar x[4] = {-1, 0, 1, 0}, u[4] = {7, 7, 7, 7};
+        x[field - field / 3] = b;
+        EXPECT_EQ(exec.step(x, u), StepStatus::kInvalidInput);
+        for (Scalar v : u) EXPECT_EQ(v, Scalar(0));
+        Scalar ok[4] = {-1, 0, 1, 0}, nominal[4] = {0, 0, 0, 0};
+        nominal[field - field / 3] = b;
+        EXPECT_EQ(exec.step(ok, u, nominal), StepStatus::kInvalidInput);
+        for (Scalar v : u) EXPECT_EQ(v, Scalar(0));
+      }
+  }
+}
+
+TEST(Executor, NonFiniteInputGivesZeroCommandsOnEveryPath) {
+  expect_zero_commands_on_non_finite_input<DenseRows, double>();  // (TeamPlan is double only)
+}
+
+}  // namespace
+}  // namespace ltl2cbf::rt

@@ -78,11 +78,12 @@ HandMade hand_made(const std::string& text) {
 }
 TEST(Executor, SpeedLimitsRelaxTheReachRowNotSafety) {
   // The paper's formulation: one robot far from its goal with a tight speed
-  // bound: Theorem 1's row asks for dh/dt ≥ γ = 1, but |∇h| = 600 and
-  // |u| ≤ 1e-4 give at most 0.06, so the row is relaxed; safety holds.
+  // bound (the smallest a mission accepts): Theorem 1's row asks for
+  // dh/dt ≥ γ = 1, but |∇h| = 600 and |u| ≤ 1e-3 give at most 0.6, so the
+  // row is relaxed; safety holds.
   HandMade h = hand_made(
       "workspace [-2, 2] x [-2, 2]\nparam formulation = paper\n"
-      "agent a single_integrator at (-1.5, 0) speed 0.0001\n"
+      "agent a single_integrator at (-1.5, 0) speed 0.001\n"
       "region G circle center (1.5, 0) radius 0.1\nregion O circle center (0, 1) radius 0.3\n"
       "spec: F a.G & G !a.O\n");
   ASSERT_TRUE(h.exec);
@@ -90,7 +91,7 @@ TEST(Executor, SpeedLimitsRelaxTheReachRowNotSafety) {
   double x[2] = {-1.5, 0}, u[2];
   const rt::StepStatus s = exec.step(x, u);
   EXPECT_EQ(s, rt::StepStatus::kReachRelaxed);
-  EXPECT_LE(std::hypot(u[0], u[1]), 1e-4 + 1e-15);  // the speed is a norm
+  EXPECT_LE(std::hypot(u[0], u[1]), 1e-3 + 1e-15);  // the speed is a norm
   EXPECT_GT(u[0], 0.0);  // still towards the goal
 }
 

@@ -205,6 +205,7 @@ Compilation load_plan_here(std::string name, std::string text) {
                                                  "' (was it edited?); compile the mission again");
     return c;
   }
+  if (!plan::check_derived_fields(*c.source, *c.mission, file->plan, c.diagnostics)) return c;
   c.plan = std::move(file->plan);
   std::optional<plan::PartAutomata> none;
   keep_automata(c, parts, none, true);  // the parts prove what the whole formula would

@@ -1,5 +1,6 @@
 #include "ltl2cbf/mission/expression.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -98,31 +99,95 @@ bool Expression::depends_on(int v) const {
   return false;
 }
 
-Expression Expression::derivative(int v) const {
-  if (!depends_on(v)) return constant(0);
-  switch (op) {
-    case Op::Constant: return constant(0);
-    case Op::Variable: return constant(1);
-    case Op::Negate: return unary(Op::Negate, args[0].derivative(v));
+std::size_t Expression::size() const {
+  std::size_t n = 1;
+  for (const Expression& a : args) n += a.size();
+  return n;
+}
+
+namespace {
+
+/// Nodes that a differentiation may still create; nullptr: no limit.
+struct NodeBudget {
+  std::size_t left = 0;
+  bool exceeded = false;
+  bool spend(std::size_t n) {
+    if (exceeded || n > left) return !(exceeded = true);
+    left -= n;
+    return true;
+  }
+};
+
+// The derivative rules, charging every node they create (copies of operands
+// included) to `budget`; once it is exceeded the result is meaningless and
+// the recursion stops creating nodes.
+Expression differentiate(const Expression& e, int v, NodeBudget* budget) {
+  if (!e.depends_on(v)) return Expression::constant(0);
+  auto afford = [&](std::size_t n) { return budget == nullptr || budget->spend(n); };
+  auto d = [&](const Expression& a) { return differentiate(a, v, budget); };
+  const auto& args = e.args;
+  switch (e.op) {
+    case Op::Constant: return Expression::constant(0);
+    case Op::Variable: return Expression::constant(1);
+    case Op::Negate:
+      if (!afford(1)) return Expression::constant(0);
+      return Expression::unary(Op::Negate, d(args[0]));
     case Op::Add:
-    case Op::Subtract: return binary(op, args[0].derivative(v), args[1].derivative(v));
+    case Op::Subtract:
+      if (!afford(1)) return Expression::constant(0);
+      return Expression::binary(e.op, d(args[0]), d(args[1]));
     case Op::Multiply:  // (ab)' = a'b + ab'
-      return binary(Op::Add, binary(Op::Multiply, args[0].derivative(v), args[1]),
-                    binary(Op::Multiply, args[0], args[1].derivative(v)));
+      if (!afford(3 + args[0].size() + args[1].size())) return Expression::constant(0);
+      return Expression::binary(Op::Add, Expression::binary(Op::Multiply, d(args[0]), args[1]),
+                                Expression::binary(Op::Multiply, args[0], d(args[1])));
     case Op::Divide:  // (a/b)' = (a'b - ab') / b²
-      return binary(Op::Divide,
-                    binary(Op::Subtract, binary(Op::Multiply, args[0].derivative(v), args[1]),
-                           binary(Op::Multiply, args[0], args[1].derivative(v))),
-                    binary(Op::Multiply, args[1], args[1]));
+      if (!afford(5 + args[0].size() + 3 * args[1].size())) return Expression::constant(0);
+      return Expression::binary(
+          Op::Divide,
+          Expression::binary(Op::Subtract, Expression::binary(Op::Multiply, d(args[0]), args[1]),
+                             Expression::binary(Op::Multiply, args[0], d(args[1]))),
+          Expression::binary(Op::Multiply, args[1], args[1]));
     case Op::Power: {  // (a^c)' = c·a^(c-1)·a'  (c constant)
+      if (!afford(6 + args[0].size())) return Expression::constant(0);
       const double c = args[1].value;
-      return binary(Op::Multiply, binary(Op::Multiply, constant(c), binary(Op::Power, args[0], constant(c - 1))),
-                    args[0].derivative(v));
+      return Expression::binary(
+          Op::Multiply,
+          Expression::binary(Op::Multiply, Expression::constant(c),
+                             Expression::binary(Op::Power, args[0], Expression::constant(c - 1))),
+          d(args[0]));
     }
     case Op::Sqrt:  // (√a)' = a' / (2√a)
-      return binary(Op::Divide, args[0].derivative(v), binary(Op::Multiply, constant(2), *this));
+      if (!afford(3 + e.size())) return Expression::constant(0);
+      return Expression::binary(Op::Divide, d(args[0]), Expression::binary(Op::Multiply, Expression::constant(2), e));
   }
-  return constant(0);
+  return Expression::constant(0);
+}
+
+/// The variables an expression mentions, in increasing order.
+void collect_variables(const Expression& e, std::vector<int>& out) {
+  if (e.op == Op::Variable) out.push_back(e.variable);
+  for (const Expression& a : e.args) collect_variables(a, out);
+}
+
+}  // namespace
+
+Expression Expression::derivative(int v) const { return differentiate(*this, v, nullptr); }
+
+bool Expression::derivatives_within(std::size_t limit) const {
+  std::vector<int> vars;
+  collect_variables(*this, vars);
+  std::sort(vars.begin(), vars.end());
+  vars.erase(std::unique(vars.begin(), vars.end()), vars.end());
+  NodeBudget budget{limit};
+  for (int v : vars) {
+    const Expression first = differentiate(*this, v, &budget);
+    for (int w : vars) {
+      if (budget.exceeded) return false;
+      differentiate(first, w, &budget);
+    }
+    if (budget.exceeded) return false;
+  }
+  return !budget.exceeded;
 }
 
 namespace {

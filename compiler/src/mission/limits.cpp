@@ -28,6 +28,12 @@ bool finite_with_gradient(const Expression& h, const std::vector<double>& x) {
   return true;
 }
 
+std::string too_large_to_differentiate() {
+  return "is too large to differentiate: its first and second derivatives would have more than " +
+         std::to_string(kMaxDerivativeNodes) +
+         " terms (the compiler bounds its curvature from them); write it with fewer products, quotients or roots";
+}
+
 double min_feature(const Workspace& w) { return kMinFeatureRatio * std::max(w.xmax - w.xmin, w.ymax - w.ymin); }
 
 std::optional<MissionProblem> check_mission(const Mission& m) {
@@ -37,8 +43,9 @@ std::optional<MissionProblem> check_mission(const Mission& m) {
   if (!(w.xmax - w.xmin >= kMinWorkspace && w.ymax - w.ymin >= kMinWorkspace))
     return MissionProblem{"workspace", "each side must be at least " + text(kMinWorkspace) + " m"};
   const Parameters& p = m.params;
-  if (!in(p.gamma, 1e-300, kMaxRate)) return MissionProblem{"parameters/gamma", "must be in (0, " + text(kMaxRate) + "]"};
-  if (!in(p.alpha, 1e-300, kMaxRate)) return MissionProblem{"parameters/alpha", "must be in (0, " + text(kMaxRate) + "]"};
+  const std::string rates = "must be in [" + text(kMinRate) + ", " + text(kMaxRate) + "]";
+  if (!in(p.gamma, kMinRate, kMaxRate)) return MissionProblem{"parameters/gamma", rates};
+  if (!in(p.alpha, kMinRate, kMaxRate)) return MissionProblem{"parameters/alpha", rates};
   if (!in(p.epsilon, 1e-300, kMaxEpsilon))
     return MissionProblem{"parameters/epsilon", "must be in (0, " + text(kMaxEpsilon) + "]"};
   if (!in(p.dt, kMinDt, kMaxDt)) return MissionProblem{"parameters/dt", "must be in [" + text(kMinDt) + ", " + text(kMaxDt) + "]"};
@@ -49,8 +56,8 @@ std::optional<MissionProblem> check_mission(const Mission& m) {
     const std::string at = "agents/" + std::to_string(i);
     if (!w.contains(a.start)) return MissionProblem{at + "/start", "the start is outside the workspace"};
     if (!coordinate(a.heading)) return MissionProblem{at + "/heading", "must be a finite angle"};
-    if (a.max_speed && !in(*a.max_speed, 1e-300, kMaxSpeed))
-      return MissionProblem{at + "/max_speed", "must be in (0, " + text(kMaxSpeed) + "] m/s"};
+    if (a.max_speed && !in(*a.max_speed, kMinSpeed, kMaxSpeed))
+      return MissionProblem{at + "/max_speed", "must be in [" + text(kMinSpeed) + ", " + text(kMaxSpeed) + "] m/s"};
     if (a.dynamics == Dynamics::Unicycle && !in(a.projection_distance, kMinProjection, kMaxProjection))
       return MissionProblem{at + "/projection_distance",
                             "must be in [" + text(kMinProjection) + ", " + text(kMaxProjection) + "] m"};
@@ -107,6 +114,8 @@ std::optional<MissionProblem> check_mission(const Mission& m) {
   }
   const std::vector<double> x0 = barrier::start_state(m);
   for (std::size_t i = 0; i < m.constraints.size(); ++i) {
+    if (!m.constraints[i].h.derivatives_within(kMaxDerivativeNodes))
+      return MissionProblem{"constraints/" + std::to_string(i), "the constraint " + too_large_to_differentiate()};
     if (!finite_with_gradient(m.constraints[i].h, x0))
       return MissionProblem{"constraints/" + std::to_string(i),
                             "the constraint or its gradient is not finite at the agents' start positions"};

@@ -267,9 +267,9 @@ class Resolver {
       else if (!(v >= lo && v <= hi))
         report(std::string(what) + " must be in [" + fmt(lo) + ", " + fmt(hi) + "], not " + fmt(v));
     };
-    if (name == "gamma") { in_range("gamma", 0, kMaxRate); m_.params.gamma = v; }
+    if (name == "gamma") { in_range("gamma", kMinRate, kMaxRate); m_.params.gamma = v; }
     else if (name == "epsilon") { in_range("epsilon", 0, kMaxEpsilon); m_.params.epsilon = v; }
-    else if (name == "alpha") { in_range("alpha", 0, kMaxRate); m_.params.alpha = v; }
+    else if (name == "alpha") { in_range("alpha", kMinRate, kMaxRate); m_.params.alpha = v; }
     else if (name == "dt") { in_range("dt", kMinDt, kMaxDt); m_.params.dt = v; }
     else if (name == "visit_margin") {
       if (!(v >= 0 && v <= kMaxMargin)) report("visit_margin must be in [0, " + fmt(kMaxMargin) + "] m, not " + fmt(v));
@@ -432,8 +432,9 @@ class Resolver {
     if (got.count("heading")) a.heading = number(got["heading"]);
     if (got.count("speed")) {
       a.max_speed = number(got["speed"]);
-      if (!(*a.max_speed > 0 && *a.max_speed <= kMaxSpeed))
-        error(got["speed"]->values[0].span, "the speed bound must be in (0, " + fmt(kMaxSpeed) + "] m/s");
+      if (!(*a.max_speed >= kMinSpeed && *a.max_speed <= kMaxSpeed))
+        error(got["speed"]->values[0].span, "the speed bound must be in [" + fmt(kMinSpeed) + ", " + fmt(kMaxSpeed) +
+                                                "] m/s, not " + fmt(*a.max_speed));
     }
     if (got.count("projection")) {
       a.projection_distance = number(got["projection"]);
@@ -644,6 +645,8 @@ class Resolver {
     c.name = st.name;
     c.h = std::move(*e);
     c.range = to_range(st.span);
+    if (!c.h.derivatives_within(kMaxDerivativeNodes))
+      return error(st.expression.span, "constraint '" + c.name + "' " + too_large_to_differentiate());
     // A constraint that is not finite where the robots start (a division by
     // zero, a root of a negative number) has no barrier function there.
     const std::vector<double> x0 = barrier::start_state(m_);

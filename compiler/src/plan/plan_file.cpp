@@ -521,7 +521,9 @@ class Reader {
 
 }  // namespace
 
-std::string write_plan_json(const Mission& m, const Plan& plan) {
+namespace {
+
+Json plan_json(const Mission& m, const Plan& plan) {
   Json mission = {{"name", m.name},
                   {"workspace", {{"x", pair(m.workspace.xmin, m.workspace.xmax)}, {"y", pair(m.workspace.ymin, m.workspace.ymax)}}},
                   {"parameters",
@@ -585,7 +587,53 @@ std::string write_plan_json(const Mission& m, const Plan& plan) {
   for (const auto& p : plan.prefix_problems) pp.push_back(problem_json(m, p));
   for (const auto& p : plan.cycle_problems) cp.push_back(problem_json(m, p));
   root["problems"] = {{"prefix", pp}, {"cycle", cp}};
-  return root.dump(2) + "\n";
+  return root;
+}
+
+bool numbers_agree(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max({1.0, std::abs(a), std::abs(b)}); }
+
+/// Every field of `expected` (what the writer makes of the plan read) is in
+/// `given` with the same value, numbers to rounding: the fields that are
+/// derived — time bounds, rates, levels, the problems' copies of the
+/// parameters, descriptions — are recomputed when a plan is read, so an edit
+/// to one is refused at its path instead of being silently ignored. Fields
+/// that `expected` lacks are allowed (a later writer may add some).
+void require_agreement(const Json& expected, const Json& given, const std::string& path) {
+  const Node at{given, path};
+  auto differs = [&] {
+    at.fail("expected " + expected.dump() + ", found " + given.dump() +
+            ": this field is derived from the rest of the plan and recomputed when it is read; "
+            "change what it is derived from (the mission) and compile again");
+  };
+  if (expected.is_number()) {
+    if (!given.is_number()) at.fail("expected a number, found " + Node::kind(given));
+    if (!numbers_agree(expected.get<double>(), given.get<double>())) differs();
+  } else if (expected.is_object()) {
+    for (auto it = expected.begin(); it != expected.end(); ++it) require_agreement(it.value(), at[it.key().c_str()].j, path + "/" + it.key());
+  } else if (expected.is_array()) {
+    at.size(expected.size(), expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) require_agreement(expected[i], given[i], path + "/" + std::to_string(i));
+  } else if (Node::kind(expected) != Node::kind(given)) {
+    at.fail("expected " + Node::kind(expected) + ", found " + Node::kind(given));
+  } else if (expected != given) {
+    differs();
+  }
+}
+
+}  // namespace
+
+std::string write_plan_json(const Mission& m, const Plan& plan) { return plan_json(m, plan).dump(2) + "\n"; }
+
+bool check_derived_fields(const SourceBuffer& source, const Mission& m, const Plan& plan, Diagnostics& d) {
+  try {
+    require_agreement(plan_json(m, plan), Json::parse(source.text()), "");
+    return true;
+  } catch (const BadPlan& e) {
+    d.file_error(&source, "at " + e.path + ": " + e.message);
+  } catch (const Json::exception& e) {  // read_plan_json read this text: not expected
+    d.file_error(&source, std::string("not a valid plan: ") + e.what());
+  }
+  return false;
 }
 
 std::optional<PlanFile> read_plan_json(const SourceBuffer& source, ltl::FormulaFactory& factory, Diagnostics& d) {

@@ -11,6 +11,7 @@
 #include "ltl2cbf/barrier/proposition_barrier.hpp"
 #include "ltl2cbf/barrier/region_barrier.hpp"
 #include "ltl2cbf/barrier/state_layout.hpp"
+#include "ltl2cbf/geometry/openings.hpp"
 #include "ltl2cbf/geometry/route.hpp"
 #include "ltl2cbf/plan/time_bounds.hpp"
 #include "ltl2cbf/support/number_text.hpp"
@@ -146,6 +147,7 @@ class RoutePlanner {
         continue;
       }
       const auto r = find_route(ag, pos[a], l, std::nullopt);
+      if (!r && !too_complex_ && explain_closed_passage(p, index, ag, pos[a], l)) continue;
       if (!r) {
         warn(m_.formula_range, "no route found for " + m_.agents[a].name + " to " + agent_goals_text(m_, p, ag) +
                                    " in problem R" + std::to_string(index + 1) + " from (" + short_text(pos[a].x, 3) +
@@ -332,6 +334,47 @@ class RoutePlanner {
       }
     return m_.formula_range;
   }
+  /// When no route exists even without clearance and an opening narrower
+  /// than the body closes the way, says so, naming the opening (a warning
+  /// with a note at each region that closes it); false if none was found.
+  bool explain_closed_passage(const ReachProblem& p, std::size_t index, int agent, Vec2 from, const AgentLiterals& l) {
+    std::vector<std::size_t> obstacles;
+    l.safe_neg.for_each([&](std::size_t slot) { obstacles.push_back(real_.region_of_slot(slot)); });
+    Vec2 aim = from;
+    if (l.goal_pos.any()) {
+      const auto outline = barrier::outline(m_.regions[real_.region_of_slot(l.goal_pos.members().front())], m_.workspace);
+      aim = Vec2{0, 0};
+      for (const Vec2 v : outline)
+        aim = Vec2{aim.x + v.x / static_cast<double>(outline.size()), aim.y + v.y / static_cast<double>(outline.size())};
+    }
+    const auto& ag = m_.agents[static_cast<std::size_t>(agent)];
+    const double body = 2 * ag.clearance_radius();
+    const auto opening = geometry::narrow_opening(m_, obstacles, body, from, aim);
+    if (!opening) return false;
+    auto name = [&](const geometry::Obstacle& o) {
+      static const char* kSides[] = {"the workspace's side x = ", "the workspace's side x = ", "the workspace's side y = ",
+                                     "the workspace's side y = "};
+      if (o.kind == geometry::Obstacle::Kind::Region) return "region " + m_.regions[o.index].name;
+      const auto& w = m_.workspace;
+      const double v[] = {w.xmin, w.xmax, w.ymin, w.ymax};
+      return kSides[o.index] + short_text(v[o.index], 4);
+    };
+    const std::string message =
+        "no route exists for " + ag.name + "'s body to " + agent_goals_text(m_, p, agent) + " in problem R" +
+        std::to_string(index + 1) + " from (" + short_text(from.x, 3) + ", " + short_text(from.y, 3) +
+        "): the opening between " + name(opening->first) + " and " + name(opening->second) + " near (" +
+        short_text(opening->at.x, 3) + ", " + short_text(opening->at.y, 3) + ") is " + short_text(opening->width, 3) +
+        " m wide, and the body needs " + short_text(body, 3) + " m (twice its clearance radius, " +
+        short_text(ag.clearance_radius(), 3) + " m; " + short_text(body + 2 * m_.params.route_clearance, 3) +
+        " m with param route_clearance); it heads straight for its goal and will stall there";
+    if (!said_.insert(message).second) return true;
+    diag_.warning(&source_, m_.formula_range, message);
+    for (const auto& o : {opening->first, opening->second})
+      if (o.kind == geometry::Obstacle::Kind::Region)
+        diag_.note(&source_, m_.regions[o.index].range, "region " + m_.regions[o.index].name + " is declared here");
+    return true;
+  }
+
   void warn(SourceRange at, const std::string& message) {
     if (said_.insert(message).second) diag_.warning(&source_, at, message);
   }

@@ -22,6 +22,23 @@ const char* to_string(StopReason reason) {
   return "?";
 }
 
+std::optional<std::string> range_problem(const char* name, double value, OptionRange range, const char* unit,
+                                         bool zero_is_default) {
+  if ((zero_is_default && value == 0) || (value >= range.min && value <= range.max)) return std::nullopt;
+  std::string text = std::string(name) + " must be in [" + short_text(range.min) + ", " + short_text(range.max) + "]";
+  if (*unit) text += std::string(" ") + unit;
+  if (zero_is_default) text += " (or 0 for the default)";
+  return text + ", not " + short_text(value);
+}
+
+std::optional<std::string> check_options(const SimulationOptions& o) {
+  if (auto p = range_problem("cycles", static_cast<double>(o.cycles), kCyclesRange, "")) return p;
+  if (auto p = range_problem("max_time", o.max_time, kMaxTimeRange, "s", true)) return p;
+  if (auto p = range_problem("dt", o.dt, kDtRange, "s", true)) return p;
+  if (auto p = range_problem("substeps", o.substeps, kSubstepsRange, "")) return p;
+  return range_problem("stall_time", o.executor.stall_time, kStallTimeRange, "s");
+}
+
 namespace {
 
 std::string where(const SourceBuffer* source, SourceRange range) {
@@ -107,7 +124,9 @@ std::string stall_report(const mission::Mission& m, const HostPlan& host, const 
       out += "; the straight way from " + m.agents[a].name + " to " + goal.name + " crosses region " + obstacle.name +
              (line.empty() ? "" : " (" + line.substr(2) + ")") +
              (exec.route(static_cast<int>(a)) ? " (it is on a route: see the plan's routes)"
-                                              : " and the plan has no route around it (param routes = 1 plans one)");
+              : m.params.plans_routes()
+                  ? " and the plan has no route around it (the compiler found none for its body: see its warning)"
+                  : " and the plan has no route around it (param routes = 1 plans one)");
     }
   }
   return out;

@@ -1,6 +1,7 @@
 // ltl2cbf simulate: run a mission's plan (or a plan file, as compiled) in closed loop and check the trace.
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -32,8 +33,9 @@ const CLI::Validator kWholeNumber(
 const CLI::Validator kNumber(
     [](std::string& s) {
       char* end = nullptr;
-      (void)std::strtod(s.c_str(), &end);
-      return !s.empty() && end == s.c_str() + s.size() ? std::string() : "expected a number, not '" + s + "'";
+      const double v = std::strtod(s.c_str(), &end);
+      if (s.empty() || end != s.c_str() + s.size()) return "expected a number, not '" + s + "'";
+      return std::isfinite(v) ? std::string() : "expected a finite number, not '" + s + "'";
     },
     "");
 
@@ -45,20 +47,20 @@ Command add_simulate(CLI::App& app) {
   cmd->add_option("--cycles", o->cycles, "stop after K completed cycles (default 3)")
       ->type_name("K")
       ->check(kWholeNumber)
-      ->check(CLI::Range(1, 100000));
+      ->check(CLI::Range(sim::kCyclesRange.min, sim::kCyclesRange.max));
   cmd->add_option("--time", o->time, "stop after T seconds (default: from the plan's time bounds)")
       ->type_name("T")
       ->check(kNumber)
-      ->check(CLI::Range(1e-3, 1e7));
+      ->check(CLI::Range(sim::kMaxTimeRange.min, sim::kMaxTimeRange.max));
   cmd->add_option("--dt", o->dt, "control period in seconds (default: the mission's dt)")
       ->type_name("DT")
       ->check(kNumber)
-      ->check(CLI::Range(1e-5, 10.0));
+      ->check(CLI::Range(sim::kDtRange.min, sim::kDtRange.max));
   add_compile_options(cmd, o->compile);
   cmd->add_option("--substeps", o->substeps, "plant steps per control period, each checked (default 10)")
       ->type_name("K")
       ->check(kWholeNumber)
-      ->check(CLI::Range(1, 1000));
+      ->check(CLI::Range(sim::kSubstepsRange.min, sim::kSubstepsRange.max));
   cmd->add_option("--csv", o->csv, "every step: time, poses, active problem, every h, QP status")->type_name("FILE");
   cmd->add_option("--figures", o->figures, "P_trajectories.{svg,png} (Fig. 1) and P_barriers.{svg,png} (Fig. 2)")
       ->type_name("P");
@@ -77,6 +79,7 @@ Command add_simulate(CLI::App& app) {
     options.max_time = o->time;
     options.dt = o->dt;
     options.substeps = o->substeps;
+    if (auto problem = sim::check_options(options)) return fail(*problem);
     if (c.input == driver::Compilation::Input::Mission) options.source = c.source.get();
     if (::isatty(STDOUT_FILENO)) {
       // A progress bar over the cycles asked for, redrawn in place.

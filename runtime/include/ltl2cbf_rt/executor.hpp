@@ -160,8 +160,20 @@ class Executor {
     safe_avoid_.resize(safe);
     const auto& prm = plan.parameters();
     const auto& ws = plan.workspace();
-    num_ = Numbers{Scalar(prm.gamma), Scalar(prm.rho), Scalar(prm.alpha), Scalar(prm.dt), Scalar(prm.collision_margin),
-                   Scalar(prm.waypoint_tolerance), {Scalar(ws.xmin), Scalar(ws.xmax), Scalar(ws.ymin), Scalar(ws.ymax)}};
+    // What the runtime keeps — the workspace, the gaps between bodies and
+    // every safety literal — it keeps `inset` inside, so that neither the QP's feasibility tolerance
+    // (τ(1 + |b| + ‖u‖∞) on a bound of u, at most τ·(dt + scale + reach) in
+    // position) nor rounding the position can carry a body across.
+    const Scalar scale = rounding_scale(Scalar(ws.xmin), Scalar(ws.xmax), Scalar(ws.ymin), Scalar(ws.ymax));
+    const Scalar inset = 4 * QpThresholds<Scalar>::kTolerance * (4 + scale);
+    num_ = Numbers{Scalar(prm.gamma),
+                   Scalar(prm.rho),
+                   Scalar(prm.alpha),
+                   Scalar(prm.dt),
+                   Scalar(prm.collision_margin) + inset,
+                   Scalar(prm.waypoint_tolerance),
+                   {Scalar(ws.xmin) + inset, Scalar(ws.xmax) - inset, Scalar(ws.ymin) + inset, Scalar(ws.ymax) - inset}};
+    inset_rate_ = inset / num_.dt;
     const auto& lim = options_.unicycle;
     wheels_ = Wheels{Scalar(lim.max_linear), Scalar(lim.wheel_radius), Scalar(lim.base_length)};
     stall_time_ = Scalar(options_.stall_time);
@@ -222,7 +234,8 @@ class Executor {
   /// One control period from poses (x, y, θ per agent, 3·num_agents values):
   /// the controlled points are the near-identity projections, and `dxu`
   /// (2·num_agents) receives (v, ω) per unicycle — within the wheel limits,
-  /// never scaled afterwards — and (u_x, u_y) per single integrator.
+  /// never scaled afterwards — and (u_x, u_y) per single integrator. A
+  /// non-finite pose gives dxu = 0 and kInvalidInput.
   StepStatus step_unicycle(const Scalar* poses, Scalar* dxu) {
     for (int a = 0; a < agents_; ++a) {
       const Scalar th = poses[3 * a + 2], l = projection_(a);
@@ -232,6 +245,11 @@ class Executor {
     }
     headings_known_ = true;
     const StepStatus status = step_points(points_.data(), u_.data(), nullptr);
+    if (status == StepStatus::kInvalidInput) {
+      // A non-finite heading would turn the zero input into NaN commands.
+      for (int k = 0; k < 2 * agents_; ++k) dxu[k] = 0;
+      return status;
+    }
     const Scalar max_wheel = wheels_.max_linear / wheels_.wheel_radius;
     for (int a = 0; a < agents_; ++a) {
       const Scalar ux = u_(2 * a), uy = u_(2 * a + 1);
@@ -572,6 +590,7 @@ class Executor {
       A_.add_vector(r, gradient_, Scalar(1));  // a fresh row
       const Scalar c = plan_.sampled_margin(l.proposition, l.sense > 0, x, literal_reach(l.proposition));
       finish_row(r, -kappa(safe_value_(i)) + (c + wobble) / dt);
+      b_(r) += inset_rate_;  // (normalised: the literal kept `inset` inside, in metres along its gradient)
     }
   }
 
@@ -865,6 +884,13 @@ class Executor {
   unsigned long steps_in_problem_ = 0, last_progress_step_ = 0;
   Scalar best_progress_ = -kHuge;
   QpStatus qp_status_ = QpStatus::kSolved;
+  // The largest coordinate magnitude of the workspace, at least 1 m (in
+  // Scalar: a float build links no double arithmetic).
+  static Scalar rounding_scale(Scalar x0, Scalar x1, Scalar y0, Scalar y1) {
+    Scalar s = 1;
+    for (const Scalar v : {x0, x1, y0, y1}) s = std::abs(v) > s ? std::abs(v) : s;
+    return s;
+  }
   // The plan's parameters and agents in Scalar, converted once.
   struct Numbers {
     Scalar gamma, rho, alpha, dt, collision_margin, waypoint_tolerance;
@@ -874,6 +900,7 @@ class Executor {
     Scalar max_linear, wheel_radius, base_length;
   } wheels_{};                       // options_.unicycle
   Scalar stall_time_ = 0;            // options_.stall_time
+  Scalar inset_rate_ = 0;            // the rounding inset per period, added to every normalised safety row
   AgentVector radius_, projection_;  // clearance radius; projection distance (0: single integrator)
   AgentVector max_speed_;            // the declared speed bound (0: none)
 };

@@ -18,9 +18,11 @@ inline constexpr double kMaxCoordinate = 1e6;     ///< |x|, |y| of anything, in 
 inline constexpr double kMinWorkspace = 1e-3;     ///< m, each side of the workspace
 inline constexpr double kMinFeatureRatio = 1e-6;  ///< radii, semi-axes, box sides, edges ≥ this × the workspace's size
 inline constexpr double kMinDt = 1e-5, kMaxDt = 10;
-inline constexpr double kMaxRate = 1e6;           ///< gamma, alpha
+inline constexpr double kMinRate = 1e-6, kMaxRate = 1e6;  ///< gamma, alpha
 inline constexpr double kMaxEpsilon = 1e3;
-inline constexpr double kMaxSpeed = 1e3;          ///< m/s
+/// m/s. Below a millimetre a second every time bound is past any mission's
+/// length and a simulated run is all control steps.
+inline constexpr double kMinSpeed = 1e-3, kMaxSpeed = 1e3;
 inline constexpr double kMaxRadius = 10;          ///< m, a body's radius and offset
 inline constexpr double kMaxMargin = 10;          ///< m, visit and collision margins
 inline constexpr double kMinProjection = 1e-4, kMaxProjection = 1;  ///< m, a unicycle's projection distance
@@ -36,6 +38,10 @@ struct Eigenvalues {
 Eigenvalues eigenvalues(const std::array<double, 4>& P);
 /// Whether `h` and its gradient are finite at `x`.
 bool finite_with_gradient(const Expression& h, const std::vector<double>& x);
+
+/// Why a constraint whose derivatives exceed kMaxDerivativeNodes is refused
+/// (one text for mission files and plan files).
+std::string too_large_to_differentiate();
 
 /// What is wrong with a mission, if anything: `where` is "parameters/gamma",
 /// "agents/0/start", "regions/2", "constraints/0" (a JSON path below /mission).

@@ -35,4 +35,15 @@ struct PlanFile {
 std::optional<PlanFile> read_plan_json(const SourceBuffer& source, ltl::FormulaFactory& factory,
                                        Diagnostics& diagnostics);
 
+/// Whether every field of the plan file `source` that is derived — time
+/// bounds, rates, levels, the problems' copies of the parameters, lengths,
+/// curvatures, descriptions — agrees (numbers to 1e-9, relative) with what
+/// write_plan_json makes of the plan read from it: derived fields are
+/// recomputed, not read, so an edit to one is refused at its JSON path
+/// instead of being silently ignored. Fields the writer does not write are
+/// allowed. The driver calls it once the plan is proven (an edit that breaks
+/// the proof is reported as such first).
+bool check_derived_fields(const SourceBuffer& source, const mission::Mission& mission, const Plan& plan,
+                          Diagnostics& diagnostics);
+
 }  // namespace ltl2cbf::plan

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,22 @@
 #include "ltl2cbf_rt/executor.hpp"
 
 namespace ltl2cbf::sim {
+
+/// The values a run option accepts, inclusive: one statement for the CLI's
+/// options and the Python module's arguments (checked by check_options).
+struct OptionRange {
+  double min, max;
+};
+inline constexpr OptionRange kCyclesRange{1, 100000};
+inline constexpr OptionRange kMaxTimeRange{1e-3, 1e7};  ///< s; 0 also, for the default
+inline constexpr OptionRange kDtRange{1e-5, 10};        ///< s; 0 also, for the mission's dt
+inline constexpr OptionRange kSubstepsRange{1, 1000};
+inline constexpr OptionRange kStallTimeRange{1e-3, 1e7};  ///< s, the executor's stall_time
+
+/// "NAME must be in [min, max] UNIT, not VALUE" when `value` is outside
+/// `range` (NaN always is), or nothing. `zero_is_default`: 0 is accepted too.
+std::optional<std::string> range_problem(const char* name, double value, OptionRange range, const char* unit,
+                                         bool zero_is_default = false);
 
 struct SimulationOptions {
   std::size_t cycles = 3;  ///< stop after this many completed cycles
@@ -96,6 +113,10 @@ struct SimulationResult {
   double first_pass_time = -1, first_pass_shortest = 0;
   bool ok() const { return violations.empty() && trace_in_automaton && lasso_satisfies; }
 };
+
+/// The first option of `options` outside its range, as range_problem says it
+/// (cycles, max_time, dt, substeps, executor.stall_time).
+std::optional<std::string> check_options(const SimulationOptions& options);
 
 /// Runs the plan from the mission's start until `options.cycles` cycles are
 /// completed or the time limit passes. `automata` are the formula's Büchi
