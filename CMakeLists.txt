@@ -7,7 +7,7 @@ option(LTL2CBF_BUILD_COMPILER "Build the mission compiler and the ltl2cbf CLI" O
 option(LTL2CBF_BUILD_TESTS "Build the GoogleTest suite and benchmarks" OFF)
 option(LTL2CBF_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LTL2CBF_FUZZ "Build the libFuzzer harnesses (clang), everything instrumented" OFF)
-option(LTL2CBF_BUILD_PYTHON "Build the Python module (pybind11; not with sanitizers)" ON)
+option(LTL2CBF_BUILD_PYTHON "Build the Python module (pybind11; with the sanitizers too, not for fuzzing)" ON)
 
 if(LTL2CBF_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -33,7 +33,7 @@ if(LTL2CBF_BUILD_COMPILER)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # simulation figures
   pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)   # the viewer's automaton layout (Graphviz)
-  if(LTL2CBF_BUILD_PYTHON AND NOT LTL2CBF_SANITIZE AND NOT LTL2CBF_FUZZ)
+  if(LTL2CBF_BUILD_PYTHON AND NOT LTL2CBF_FUZZ)
     # Debian's interpreter, the one python3-numpy and rps's packages are for
     # (a pyenv or venv python3 earlier on PATH would lack them).
     if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
@@ -46,7 +46,7 @@ if(LTL2CBF_BUILD_COMPILER)
   endif()
   add_subdirectory(grammar)
   add_subdirectory(compiler)
-  if(LTL2CBF_BUILD_PYTHON AND NOT LTL2CBF_SANITIZE AND NOT LTL2CBF_FUZZ)
+  if(LTL2CBF_BUILD_PYTHON AND NOT LTL2CBF_FUZZ)
     add_subdirectory(python)
   endif()
 endif()

@@ -126,7 +126,7 @@ set(LTL2CBF_RPS_DIR "${PROJECT_SOURCE_DIR}/../shared/vendor/robotarium_python_si
 if(NOT EXISTS "${LTL2CBF_RPS_DIR}/rps/robotarium.py")
   message(WARNING "the Robotarium simulator (rps) is not at ${LTL2CBF_RPS_DIR}: the Rps.* tests are not defined "
                   "and tests/python skips its rps examples (set LTL2CBF_RPS_DIR)")
-elseif(TARGET _ltl2cbf)
+elseif(TARGET _ltl2cbf AND NOT LTL2CBF_SANITIZE)  # (the sanitized module: Python.* below)
   # name, mission, cycles, the compile option
   foreach(run "paper_unicycles;6;" "reach_avoid;3;--robotarium" "sequencing;3;--robotarium"
               "mutual_exclusion;3;--robotarium" "prefix;3;--robotarium" "patrol;3;--robotarium"
@@ -146,13 +146,23 @@ endif()
 # The Python module and the portable executor (pytest, Debian's python3-pytest),
 # with the built module first on the path; the rps examples skip with a
 # message when rps is absent.
+# Under the sanitizers, the tests of the extension's entry points run with
+# the sanitized module in an interpreter that loads ASan first (LD_PRELOAD;
+# leaks off: the interpreter's own allocations live to its exit).
 if(TARGET _ltl2cbf)
-  foreach(file test_module test_portable test_robotarium_examples test_hostile)
+  set(python_tests test_module test_portable test_robotarium_examples test_hostile)
+  set(python_env "PYTHONPATH=${LTL2CBF_PYTHON_DIR};LTL2CBF_RPS_DIR=${LTL2CBF_RPS_DIR};MPLBACKEND=Agg")
+  if(LTL2CBF_SANITIZE)
+    set(python_tests test_module test_hostile)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE libasan
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND python_env "LD_PRELOAD=${libasan}" "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
+  foreach(file ${python_tests})
     add_test(NAME Python.${file}
              COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/${file}.py
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
-    set_tests_properties(Python.${file} PROPERTIES TIMEOUT 900
-      ENVIRONMENT "PYTHONPATH=${LTL2CBF_PYTHON_DIR};LTL2CBF_RPS_DIR=${LTL2CBF_RPS_DIR};MPLBACKEND=Agg")
+    set_tests_properties(Python.${file} PROPERTIES TIMEOUT 900 ENVIRONMENT "${python_env}")
   endforeach()
 endif()
 

@@ -32,6 +32,7 @@ for f in tests/diagnostics/*.formulas; do run "$(dirname "$f")" translate -F "$(
 for args in "check /dev/zero" "check /dev/urandom" "check specs" "inspect specs" "simulate /dev/null" \
             "simulate specs/paper.ltl --cycles -1" "simulate specs/paper.ltl --cycles 1e12" \
             "simulate specs/paper.ltl --cycles 2.5" "simulate specs/paper.ltl --dt 1e-9" "simulate specs/paper.ltl --dt 0" \
+            "simulate specs/paper.ltl --dt nan" "simulate specs/paper.ltl --dt inf" "simulate specs/paper.ltl --time nan" \
             "simulate specs/paper.ltl --dt 0.01x" "simulate specs/paper.ltl --time -1" "compile specs/paper.ltl -o /dev/full" \
             "translate -f X" "translate" "frobnicate" "check" "compile specs/paper.ltl --bogus"; do
   # shellcheck disable=SC2086

@@ -13,10 +13,10 @@ if ! command -v clang++ >/dev/null; then
   exit 0
 fi
 cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz --target fuzz_ltl fuzz_mission fuzz_plan fuzz_run
+cmake --build --preset fuzz --target fuzz_ltl fuzz_mission fuzz_plan fuzz_run fuzz_step
 mkdir -p build-fuzz/artifacts
 status=0
-for harness in ltl mission plan run; do
+for harness in ltl mission plan run step; do
   work=$(mktemp -d)
   cp -r "tests/fuzz/corpus/$harness/." "$work/"
   limits=(-timeout=60 -rss_limit_mb=2048 -max_len=16384 -artifact_prefix=build-fuzz/artifacts/)

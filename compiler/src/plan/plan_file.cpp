@@ -545,7 +545,7 @@ Json plan_json(const Mission& m, const Plan& plan) {
     if (a.max_speed) j["max_speed"] = *a.max_speed;
     j["radius"] = a.radius;
     if (a.dynamics == mission::Dynamics::Unicycle) j["body_offset"] = a.body_offset;
-    j["clearance_radius"] = a.clearance_radius();  // derived, not read back
+    j["clearance_radius"] = a.clearance_radius();  // derived: recomputed, and checked (check_derived_fields)
     agents.push_back(j);
   }
   mission["agents"] = agents;
@@ -562,7 +562,7 @@ Json plan_json(const Mission& m, const Plan& plan) {
       if (c.h.depends_on(static_cast<int>(v))) gradient[vars[v]] = c.h.derivative(static_cast<int>(v)).to_string(vars);
     Json entry = {{"name", c.name}, {"h", c.h.to_string(vars)}, {"expression", expression_json(c.h, vars)}, {"gradient", gradient}};
     // Derived, for executors that read plans without the compiler (python/ltl2cbf/portable.py);
-    // not read back: the reader recomputes it. No "hessian": no curvature margin (unbounded).
+    // recomputed when read, and checked against the file. No "hessian": no curvature margin (unbounded).
     const barrier::Curvature k = barrier::constraint_curvature(m, c);
     entry["curvature"] = {{"agents", k.agents}};
     if (std::isfinite(k.hessian)) entry["curvature"]["hessian"] = k.hessian;
