@@ -84,7 +84,7 @@ def test_portable_submission_in_rps(rps, tmp_path):
     check_run(g, poses, printed)
 
 
-def test_readme_shows_the_module_script_as_it_is():
+def test_the_python_docs_show_the_module_script_as_it_is():
     script = open(os.path.join(ROOT, "examples", "robotarium", "paper_module.py")).read()
     code = script.split('"""', 2)[2].strip()
-    assert code in open(os.path.join(ROOT, "README.md")).read()
+    assert code in open(os.path.join(ROOT, "docs", "python.md")).read()
