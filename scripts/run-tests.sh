@@ -1,17 +1,22 @@
 #!/usr/bin/env bash
-# The README's second command: install what is missing, build everything, run
-# the whole test suite (ctest), then the same suite under AddressSanitizer and
-# UndefinedBehaviorSanitizer (preset "asan"), then a short fuzzing run of each
-# libFuzzer harness (preset "fuzz", clang).
+# The README's second command: install what is missing, then over the presets
+# of CMakePresets.json build everything and run the whole test suite
+# ("release"), the same suite under AddressSanitizer and
+# UndefinedBehaviorSanitizer ("asan"), then a short fuzzing run of each
+# libFuzzer harness ("fuzz", clang). Each stage prints its time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/deps.sh
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DLTL2CBF_BUILD_TESTS=ON
-cmake --build build
-ctest --test-dir build --output-on-failure -j2
-echo "== sanitizers (build-asan) =="
-cmake --preset asan >/dev/null
-cmake --build --preset asan
-ctest --preset asan
-echo "== fuzzing (build-fuzz) =="
-bash tests/fuzz/run.sh "${LTL2CBF_FUZZ_SECONDS:-30}"
+stage() {  # NAME COMMAND...
+  local name=$1 start=$SECONDS
+  shift
+  echo "== $name =="
+  "$@"
+  echo "== $name: $((SECONDS - start)) s =="
+}
+stage "install" bash scripts/deps.sh
+stage "release: build" bash -c 'cmake --preset release >/dev/null && cmake --build --preset release'
+stage "release: tests" ctest --preset release
+stage "sanitizers: build (build-asan)" bash -c 'cmake --preset asan >/dev/null && cmake --build --preset asan'
+stage "sanitizers: tests" ctest --preset asan
+stage "fuzzing (build-fuzz)" bash tests/fuzz/run.sh "${LTL2CBF_FUZZ_SECONDS:-30}"
+echo "== all stages: $SECONDS s =="

@@ -5,10 +5,14 @@
 # in five processes) and,
 # with valgrind, instructions per warm solve of each version on S, Sb and M
 # (callgrind: figures that do not depend on the machine's load).
-# Usage: tests/bench/qp_before_after.sh [REVISION]   (default 8a70091^, before the scale-invariance work)
+# Usage: tests/bench/qp_before_after.sh REVISION   (a git revision: the solver to compare with, e.g. HEAD~1)
 set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
-rev=${1:-8a70091^}
+if [ $# -ne 1 ]; then
+  echo "usage: $0 REVISION   (the git revision whose identity_qp.hpp to compare with, e.g. HEAD~1)" >&2
+  exit 2
+fi
+rev=$1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 git -C "$root" show "$rev:runtime/include/ltl2cbf_rt/identity_qp.hpp" |
