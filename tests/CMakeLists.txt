@@ -154,9 +154,14 @@ if(TARGET _ltl2cbf)
   set(python_env "PYTHONPATH=${LTL2CBF_PYTHON_DIR};LTL2CBF_RPS_DIR=${LTL2CBF_RPS_DIR};MPLBACKEND=Agg")
   if(LTL2CBF_SANITIZE)
     set(python_tests test_module test_hostile)
+    # (libstdc++ too: the interpreter does not link it, and ASan must find
+    # the real __cxa_throw when it starts.)
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE libasan
                     OUTPUT_STRIP_TRAILING_WHITESPACE)
-    list(APPEND python_env "LD_PRELOAD=${libasan}" "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so OUTPUT_VARIABLE libstdcxx
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    get_filename_component(libstdcxx ${libstdcxx} REALPATH)
+    list(APPEND python_env "LD_PRELOAD=${libasan}:${libstdcxx}" "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   endif()
   foreach(file ${python_tests})
     add_test(NAME Python.${file}
