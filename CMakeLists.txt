@@ -18,6 +18,10 @@ if(LTL2CBF_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Warnings: stated once, on for every target of the project (libraries, the
+# CLI, the Python module, the grammar, the tests).
+add_compile_options(-Wall -Wextra)
+
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -62,7 +66,7 @@ install(DIRECTORY runtime/include/ltl2cbf_rt DESTINATION ${CMAKE_INSTALL_INCLUDE
 set(ltl2cbf_exported ltl2cbf_runtime)
 if(LTL2CBF_BUILD_COMPILER)
   install(DIRECTORY compiler/include/ltl2cbf grammar/include/ltl2cbf DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-          PATTERN figures EXCLUDE)  # the figures (Cairo) stay inside the CLI
+          PATTERN figures EXCLUDE PATTERN view EXCLUDE)  # the figures (Cairo) and the viewer stay inside the CLI
   install(TARGETS ltl2cbf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   list(APPEND ltl2cbf_exported ltl2cbf_grammar ltl2cbf_compiler ltl2cbf_qp ltl2cbf_sim)
 endif()

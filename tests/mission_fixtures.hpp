@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "ltl2cbf/driver.hpp"
-#include "ltl2cbf/mission/resolve.hpp"
+#include "ltl2cbf/resolve/resolve.hpp"
 #include "ltl2cbf/plan/plan.hpp"
 
 namespace ltl2cbf::testing {

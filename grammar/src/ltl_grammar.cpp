@@ -1,7 +1,7 @@
 // The one translation unit that instantiates the LTL grammar.
 #include "ltl2cbf/grammar/ltl_grammar.hpp"
 
-#include "ltl2cbf/grammar/ltl_grammar_def.hpp"
+#include "ltl_grammar_def.hpp"
 
 namespace ltl2cbf::grammar {
 

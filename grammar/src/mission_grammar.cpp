@@ -1,7 +1,7 @@
 // The one translation unit that instantiates the mission grammar.
 #include "ltl2cbf/grammar/mission_grammar.hpp"
 
-#include "ltl2cbf/grammar/mission_grammar_def.hpp"
+#include "mission_grammar_def.hpp"
 
 namespace ltl2cbf::grammar {
 

@@ -23,15 +23,10 @@ from ._ltl2cbf import Error, Plan
 __all__ = ["Error", "Plan", "Status", "Executor", "Monitor", "SimulationResult", "compile", "load", "simulate"]
 
 
-class Status(enum.IntEnum):
-    """What one control step did (the runtime's rt::StepStatus)."""
-    TRACKING = 0           # the QP was solved as stated
-    SWITCHED = 1           # the previous problem's goal was reached; the next one is active
-    REACH_RELAXED = 2      # the reach rows were relaxed (safety kept)
-    SAFETY_INFEASIBLE = 3  # no input satisfies even the relaxed rows; u = 0
-    STALLED = 4            # no progress for stall_time seconds
-    SAFETY_RELAXED = 5     # safety rows conflicted; least-violation recovery input
-    INVALID_INPUT = 6      # the state (or u_nom) is not finite; u = 0
+_STEP_STATUSES = _ltl2cbf.step_status_names()  # [(name, meaning)] in value order: the runtime's one list
+Status = enum.IntEnum("Status", [(name.upper(), value) for value, (name, _) in enumerate(_STEP_STATUSES)])
+Status.__doc__ = "What one control step did (the runtime's rt::StepStatus):\n" + "\n".join(
+    "%s = %d: %s" % (name.upper(), value, meaning) for value, (name, meaning) in enumerate(_STEP_STATUSES))
 
 
 def _parameter_text(name, value):

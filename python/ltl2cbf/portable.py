@@ -31,7 +31,7 @@ __all__ = ["PortableExecutor", "Status", "PlanError"]
 
 
 class Status:
-    """What one control step did (the same values as ltl2cbf.Status)."""
+    """What one control step did: the runtime's StepStatus (a test holds this copy to the runtime's one list)."""
     TRACKING = 0
     SWITCHED = 1
     REACH_RELAXED = 2
@@ -39,8 +39,6 @@ class Status:
     STALLED = 4
     SAFETY_RELAXED = 5
     INVALID_INPUT = 6
-    NAMES = ["tracking", "switched", "reach_relaxed", "safety_infeasible", "stalled", "safety_relaxed",
-             "invalid_input"]
 
 
 class PlanError(ValueError):

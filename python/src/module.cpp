@@ -24,6 +24,7 @@
 #include "ltl2cbf/sim/run_monitor.hpp"
 #include "ltl2cbf/sim/simulate.hpp"
 #include "ltl2cbf_rt/executor.hpp"
+#include "ltl2cbf_rt/host/to_string.hpp"
 
 namespace py = pybind11;
 using namespace ltl2cbf;
@@ -361,6 +362,11 @@ PYBIND11_MODULE(_ltl2cbf, m) {
   py::register_exception<CompileError>(m, "Error", PyExc_ValueError);
   m.def("compile", &compile, py::arg("text_or_path"), py::arg("is_path"), py::arg("name"), py::arg("robotarium"),
         py::arg("parameters"));
+  m.def("step_status_names", [] {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const auto& s : rt::kStepStatusNames) out.emplace_back(s.name, s.meaning);
+    return out;
+  }, "the runtime's step statuses, in value order: (name, meaning)");
   m.def("load", &load, py::arg("text_or_path"), py::arg("is_text"), py::arg("name"));
   py::class_<PlanHandle, PlanPtr>(m, "Plan")
       .def_property_readonly("name", [](const PlanHandle& p) { return p.mission().name; })

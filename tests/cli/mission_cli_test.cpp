@@ -14,6 +14,8 @@
 
 namespace {
 
+using ltl2cbf::testing::expect_golden;
+using ltl2cbf::testing::expect_golden_numbers;
 using ltl2cbf::testing::slurp;
 using Result = ltl2cbf::testing::CliResult;
 
@@ -30,7 +32,7 @@ TEST(MissionCli, GoldenDiagnostics) {
     std::filesystem::path golden = entry.path();
     golden.replace_extension(".expected");
     EXPECT_EQ(r.status, 1) << name;
-    EXPECT_EQ(r.err, slurp(golden.string())) << name;
+    expect_golden(r.err, golden.string(), name);
   }
   EXPECT_GE(cases, 15);
 }
@@ -70,11 +72,11 @@ TEST(MissionCli, BadPlanFilesGolden) {
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.path().extension() != ".json") continue;
     const std::string name = entry.path().filename().string();
-    const std::string expected = slurp((entry.path().parent_path() / (entry.path().stem().string() + ".expected")).string());
+    const std::string golden = (entry.path().parent_path() / (entry.path().stem().string() + ".expected")).string();
     for (const char* command : {"inspect ", "simulate "}) {
       const Result r = run_in(dir, command + name);
       EXPECT_EQ(r.status, 1) << command << name;
-      EXPECT_EQ(r.err, expected) << command << name;
+      expect_golden(r.err, golden, command + name);
       EXPECT_EQ(r.out, "") << command << name;
     }
     ++cases;
@@ -107,7 +109,7 @@ TEST(MissionCli, EverySpec) {
     if (std::filesystem::exists(golden)) {
       ++failing;
       EXPECT_EQ(r.status, 1) << name;
-      EXPECT_EQ(r.err, slurp(golden)) << name;
+      expect_golden(r.err, golden, name);
     } else {
       ++compiled;
       EXPECT_EQ(r.status, 0) << name << "\n" << r.err;
@@ -315,8 +317,7 @@ TEST(MissionCli, HostileMissionsGolden) {
     const std::string name = entry.path().filename().string();
     const Result r = run_in(dir, "check " + name);
     EXPECT_EQ(r.status, 1) << name;
-    EXPECT_EQ(r.err, slurp((entry.path().parent_path() / (entry.path().stem().string() + ".expected")).string()))
-        << name;
+    expect_golden(r.err, (entry.path().parent_path() / (entry.path().stem().string() + ".expected")).string(), name);
     ++cases;
   }
   EXPECT_GE(cases, 30);
@@ -364,7 +365,10 @@ TEST(SimulateCli, EverySpecOnTheRobotariumGolden) {
     ++cases;
     const std::string name = entry.path().stem().string();
     const Result r = run_in(specs, "simulate --robotarium " + name + ".ltl");
-    EXPECT_EQ(r.out + r.err, slurp(goldens + "/" + name + ".expected")) << name;
+    // Printed figures may move in their last digits between compilers and
+    // machines: the text is compared exactly, its numbers to 1e-3 relative
+    // (1e-6 absolute), as docs/runtime.md states.
+    expect_golden_numbers(r.out + r.err, goldens + "/" + name + ".expected", name, 1e-3, 1e-6);
     if (r.status == 0) {
       EXPECT_NE(r.out.find(" 0 frozen"), std::string::npos) << name;
       EXPECT_NE(r.out.find("actuators: 0 of"), std::string::npos) << name;

@@ -98,13 +98,12 @@ TEST(TranslateCli, GoldenDiagnostics) {
     const CliRun r = run("translate -F '" + entry.path().string() + "' --stats");
     std::filesystem::path golden = entry.path();
     golden.replace_extension(".expected");
-    const std::string expected = slurp(golden.string());
     // The golden files name the input by its file name only.
     std::string err = r.err;
     const std::string prefix = entry.path().parent_path().string() + "/";
     for (std::size_t at; (at = err.find(prefix)) != std::string::npos;) err.erase(at, prefix.size());
     EXPECT_EQ(r.status, 1) << name;
-    EXPECT_EQ(err, expected) << name;
+    ltl2cbf::testing::expect_golden(err, golden.string(), name);
   }
   EXPECT_GE(cases, 3);
 }

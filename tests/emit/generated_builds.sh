@@ -6,9 +6,13 @@
 # implementation file. Both in double and in float (rt::FloatExecutor, and the
 # C interface emitted with --scalar float): every plan's barrier functions,
 # sampled-data margins and QP must work in single precision too.
-# Usage: generated_builds.sh SOURCE_DIR LTL2CBF_BINARY WORK_DIR CXX CC
+# And the generated barrier functions against the host's: every proposition's
+# value, gradient and sampled-data margins at the same sample points
+# (sample_points.hpp), printed by the generated plan and by host_values, must
+# agree to 1e-9 (relative; 1e-12 absolute).
+# Usage: generated_builds.sh SOURCE_DIR LTL2CBF_BINARY WORK_DIR CXX CC HOST_VALUES
 set -euo pipefail
-src=$1 bin=$2 work=$3 cxx=${4:-c++} cc=${5:-cc}
+src=$1 bin=$2 work=$3 cxx=${4:-c++} cc=${5:-cc} host_values=$6
 mkdir -p "$work"
 count=0
 for spec in "$src"/specs/*.ltl; do
@@ -22,10 +26,17 @@ for spec in "$src"/specs/*.ltl; do
   "$bin" compile "$spec" -o /dev/null --emit-cpp "$work/$name"
   cat > "$work/$name/check.cpp" <<CPP
 #include "plan_data.hpp"
+#include "emit/sample_points.hpp"
 #include "ltl2cbf_rt/executor.hpp"
 namespace gen = ltl2cbf::generated::$name;
-int main() {
+int main(int argc, char**) {
   const gen::Plan plan{};
+  if (argc > 1) {  // the barrier values at the sample points, to compare with the host's
+    const auto w = plan.workspace();
+    ltl2cbf::testing::print_barrier_samples(plan, gen::Plan::kNumPropositions, gen::Plan::kStateDim, w.xmin, w.xmax,
+                                            w.ymin, w.ymax, stdout);
+    return 0;
+  }
   ltl2cbf::rt::Executor<gen::Plan> exec(plan);
   double x[gen::Plan::kStateDim] = {}, u[gen::Plan::kStateDim];
   for (std::size_t i = 0; i < gen::Plan::kNumAgents; ++i) { x[2 * i] = gen::Plan::agent(i).x0; x[2 * i + 1] = gen::Plan::agent(i).y0; }
@@ -43,8 +54,27 @@ int main() {
 }
 CPP
   "$cxx" -std=c++17 -O1 -fno-exceptions -fno-rtti -Wall -Wextra -Werror -I"$work/$name" -I"$src/runtime/include" \
-    -isystem /usr/include/eigen3 "$work/$name/check.cpp" -o "$work/$name/check"
+    -I"$src/tests" -isystem /usr/include/eigen3 "$work/$name/check.cpp" -o "$work/$name/check"
   "$work/$name/check"
+  "$work/$name/check" values > "$work/$name/generated_values.txt"
+  "$host_values" "$spec" > "$work/$name/host_values.txt"
+  /usr/bin/python3 - "$work/$name/generated_values.txt" "$work/$name/host_values.txt" "$name" <<'PY'
+import math, sys
+gen, host, name = open(sys.argv[1]).read().split("\n"), open(sys.argv[2]).read().split("\n"), sys.argv[3]
+assert len(gen) == len(host) and len(gen) > 1, "%s: %d generated lines, %d host lines" % (name, len(gen), len(host))
+worst = 0.0
+for g, h in zip(gen, host):
+    for a, b in zip(g.split(), h.split()):
+        x, y = float(a), float(b)
+        if math.isnan(x) and math.isnan(y) or x == y:
+            continue
+        err = abs(x - y) / max(1.0, abs(x), abs(y)) if math.isfinite(x) and math.isfinite(y) else math.inf
+        worst = max(worst, err)
+        if err > 1e-9:
+            sys.exit("%s: generated and host barrier values differ: %s | %s" % (name, g, h))
+print("%s: %d values of %d propositions agree with the host's (largest relative difference %.1e)"
+      % (name, sum(len(l.split()) - 2 for l in gen if l), len(set(l.split()[1] for l in gen if l)), worst))
+PY
   id=$(basename "$(ls "$work/$name"/ltl2cbf_*.h)" .h)   # ltl2cbf_<mission as a C identifier>
   ID=$(echo "$id" | tr a-z A-Z)
   for scalar in double float; do

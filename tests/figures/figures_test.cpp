@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <unistd.h>
 
-#include "ltl2cbf/figures/figures.hpp"
+#include "ltl2cbf/sim/simulate.hpp"
 #include "mission_fixtures.hpp"
 
 namespace ltl2cbf::figures {

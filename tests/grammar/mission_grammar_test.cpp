@@ -100,7 +100,7 @@ std::string read_text(const std::string& path) {
 // that grammar/mission.ebnf cannot fall behind the language.
 TEST(MissionGrammar, TheReferenceGrammarHasEveryWordTheResolverAccepts) {
   const std::string root = std::string(LTL2CBF_SPECS) + "/..";
-  const std::string resolver = read_text(root + "/compiler/src/mission/resolve.cpp");
+  const std::string resolver = read_text(root + "/compiler/src/resolve/resolve.cpp");
   const std::string ebnf = read_text(root + "/grammar/mission.ebnf");
   ASSERT_FALSE(resolver.empty());
   ASSERT_FALSE(ebnf.empty());

@@ -167,3 +167,10 @@ def test_a_hundred_robots_sparse_path_agrees_with_the_portable_executor():
         assert int(s1) == s2
         np.testing.assert_allclose(u1, u2, rtol=0, atol=1e-9)
         poses = poses + plan.dt * np.vstack([u1[0] * np.cos(poses[2]), u1[0] * np.sin(poses[2]), u1[1]])
+
+
+def test_portable_statuses_are_the_runtimes():
+    """portable.py is one file by design, so it keeps its own copy of the step statuses: exactly the runtime's."""
+    names = [n for n in vars(portable.Status) if n.isupper()]
+    assert {n: getattr(portable.Status, n) for n in names} == {s.name: int(s) for s in ltl2cbf.Status}
+    assert [name for name, _ in ltl2cbf._ltl2cbf.step_status_names()] == [s.name.lower() for s in ltl2cbf.Status]

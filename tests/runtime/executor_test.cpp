@@ -161,9 +161,10 @@ TEST(Executor, RobotsSwappingEndsNeverTouch) {
     for (; step < 4000 && !arrived; ++step) {
       const StepStatus s = exec.step_unicycle(poses, dxu);
       EXPECT_NE(s, StepStatus::kSafetyInfeasible);
-      if (dynamics == Dynamics::kUnicycle)
+      if (dynamics == Dynamics::kUnicycle) {
         for (int i = 0; i < 2; ++i)  // both wheels within 12.5 rad/s, as rps checks them (L = 0.11 m, r = 0.016 m)
           EXPECT_LE(std::abs(dxu[2 * i]) + 0.055 * std::abs(dxu[2 * i + 1]), 0.2 + 1e-12) << "step " << step;
+      }
       // Ten substeps per period, exact arcs (or straight lines).
       for (int k = 0; k < 10; ++k) {
         for (int i = 0; i < 2; ++i) {

@@ -29,8 +29,13 @@ void* operator new(std::size_t size) {
   if (!p) std::abort();
   return p;
 }
+// (new takes its memory from malloc itself, so free is its match; GCC cannot
+// see through __real_malloc.)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
 
 namespace ltl2cbf::rt {
 namespace {

@@ -26,7 +26,7 @@ class TeamPlan {
            double speed, double dt, rt::Workspace workspace)
       : goals_(goals), obstacle_(obstacle), workspace_(workspace) {
     const std::size_t n = goals.size();
-    params_ = {1.0, 0.5, 0.01, 1.0, dt, 0.02, 0.005, true, rt::Formulation::kDistance};
+    params_ = {1.0, 0.5, 0.01, 1.0, dt, 0.02, 0.005, true, rt::Formulation::kDistance, 0.0};
     const bool uni = dynamics == rt::Dynamics::kUnicycle;
     for (std::size_t i = 0; i < n; ++i) {
       const double radius = uni ? 0.0675 : 0.05, offset = uni ? 0.025 : 0.0, l = uni ? 0.05 : 0.0;

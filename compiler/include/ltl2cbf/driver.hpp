@@ -19,7 +19,7 @@
 #include "ltl2cbf/automata/translate.hpp"
 #include "ltl2cbf/ltl/formula.hpp"
 #include "ltl2cbf/mission/mission.hpp"
-#include "ltl2cbf/mission/resolve.hpp"
+#include "ltl2cbf/resolve/resolve.hpp"
 #include "ltl2cbf/plan/plan.hpp"
 #include "ltl2cbf/support/diagnostic.hpp"
 
@@ -32,7 +32,7 @@ struct CompileOptions {
   plan::PlanOptions planning;
   /// Plan for the Robotarium: mission::as_robotarium (GRITSbots at 0.033 s).
   bool robotarium = false;
-  /// Parameters set from outside the file (mission/resolve.hpp), e.g. {"dt", "0.033"}.
+  /// Parameters set from outside the file (resolve/resolve.hpp), e.g. {"dt", "0.033"}.
   mission::ParameterOverrides parameters;
 };
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <ostream>
 
-#include "ltl2cbf/mission/limits.hpp"
+#include "ltl2cbf/mission/eigenvalues.hpp"
 #include "ltl2cbf/support/number_text.hpp"
 
 namespace ltl2cbf::barrier {

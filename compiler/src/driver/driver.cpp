@@ -12,7 +12,7 @@
 #include "ltl2cbf/barrier/proposition_barrier.hpp"
 #include "ltl2cbf/geometry/realizability.hpp"
 #include "ltl2cbf/ltl/parse.hpp"
-#include "ltl2cbf/mission/resolve.hpp"
+#include "ltl2cbf/resolve/resolve.hpp"
 #include "ltl2cbf/plan/parts.hpp"
 #include "ltl2cbf/plan/plan_file.hpp"
 #include "ltl2cbf/support/large_stack.hpp"

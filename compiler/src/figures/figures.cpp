@@ -12,7 +12,7 @@
 
 namespace ltl2cbf::figures {
 
-using sim::SimulationResult;
+using run::RunResult;
 namespace {
 
 using mission::Region;
@@ -71,7 +71,7 @@ bool render(const std::string& base, int width, int height, const std::function<
 }
 
 // Fig. 1.
-void draw_trajectories(cairo_t* cr, const mission::Mission& m, const plan::Plan& plan, const SimulationResult& r,
+void draw_trajectories(cairo_t* cr, const mission::Mission& m, const plan::Plan& plan, const RunResult& r,
                        int width, int height) {
   const auto& w = m.workspace;
   const double margin = 40, legend = 120;
@@ -238,7 +238,7 @@ void draw_trajectories(cairo_t* cr, const mission::Mission& m, const plan::Plan&
     text(cr, width - legend + 30, y, role_keys[k].what, 11);
   }
   // A stall: a red cross where each robot with a goal of the blocked problem stopped.
-  if (r.stop_reason == sim::StopReason::kStalled && !r.samples.empty()) {
+  if (r.stop_reason == run::StopReason::kStalled && !r.samples.empty()) {
     const auto& last = r.samples.back();
     const auto& problem = plan.problem(last.problem);
     std::size_t at = 0;
@@ -263,7 +263,7 @@ void draw_trajectories(cairo_t* cr, const mission::Mission& m, const plan::Plan&
 }
 
 // Fig. 2.
-void draw_barriers(cairo_t* cr, const mission::Mission& m, const plan::Plan& plan, const SimulationResult& r, int width,
+void draw_barriers(cairo_t* cr, const mission::Mission& m, const plan::Plan& plan, const RunResult& r, int width,
                    int height) {
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
@@ -388,7 +388,7 @@ void draw_barriers(cairo_t* cr, const mission::Mission& m, const plan::Plan& pla
 
 }  // namespace
 
-std::vector<std::string> write_figures(const mission::Mission& m, const plan::Plan& plan, const SimulationResult& r,
+std::vector<std::string> write_figures(const mission::Mission& m, const plan::Plan& plan, const RunResult& r,
                                        const std::string& prefix, Diagnostics& diagnostics) {
   std::vector<std::string> files;
   const int w1 = 760, h1 = 500, w2 = 900, h2 = 620;

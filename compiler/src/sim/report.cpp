@@ -1,5 +1,7 @@
 #include "ltl2cbf/sim/report.hpp"
 
+#include "ltl2cbf_rt/host/to_string.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -7,19 +9,6 @@
 #include <sstream>
 
 namespace ltl2cbf::sim {
-
-const char* status_name(rt::StepStatus s) {
-  switch (s) {
-    case rt::StepStatus::kTracking: return "tracking";
-    case rt::StepStatus::kSwitched: return "switched";
-    case rt::StepStatus::kReachRelaxed: return "reach_relaxed";
-    case rt::StepStatus::kSafetyInfeasible: return "safety_infeasible";
-    case rt::StepStatus::kStalled: return "stalled";
-    case rt::StepStatus::kSafetyRelaxed: return "safety_relaxed";
-    case rt::StepStatus::kInvalidInput: return "invalid_input";
-  }
-  return "?";
-}
 
 std::string csv_text(const mission::Mission& m, const SimulationResult& r) {
   std::ostringstream out;
@@ -44,7 +33,7 @@ std::string csv_text(const mission::Mission& m, const SimulationResult& r) {
       std::snprintf(buf, sizeof buf, ",%.6g", v);
       out << buf;
     }
-    out << ',' << status_name(s.status) << '\n';
+    out << ',' << rt::to_string(s.status) << '\n';
   }
   return out.str();
 }
@@ -90,7 +79,7 @@ std::optional<std::vector<Sample>> read_csv(const mission::Mission& m, const Sou
       if (field + 1 == fields) {
         bool known = false;
         for (int k = 0; k <= static_cast<int>(rt::StepStatus::kInvalidInput); ++k)
-          if (value == status_name(static_cast<rt::StepStatus>(k))) s.status = static_cast<rt::StepStatus>(k), known = true;
+          if (value == rt::to_string(static_cast<rt::StepStatus>(k))) s.status = static_cast<rt::StepStatus>(k), known = true;
         if (!known) {
           d.error(&csv, range, "expected an executor status (tracking, switched, reach_relaxed, ...), found '" + value + "'");
           return std::nullopt;

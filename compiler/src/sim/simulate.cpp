@@ -12,15 +12,6 @@
 
 namespace ltl2cbf::sim {
 
-const char* to_string(StopReason reason) {
-  switch (reason) {
-    case StopReason::kCyclesCompleted: return "cycles_completed";
-    case StopReason::kTimeLimit: return "time_limit";
-    case StopReason::kStepLimit: return "step_limit";
-    case StopReason::kStalled: return "stalled";
-  }
-  return "?";
-}
 
 std::optional<std::string> range_problem(const char* name, double value, OptionRange range, const char* unit,
                                          bool zero_is_default) {

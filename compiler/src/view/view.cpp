@@ -3,6 +3,8 @@
 // translation unit.
 #include "ltl2cbf/view/view.hpp"
 
+#include "ltl2cbf_rt/host/to_string.hpp"
+
 #include <graphviz/cgraph.h>
 #include <graphviz/gvc.h>
 
@@ -15,7 +17,6 @@
 #include "ltl2cbf/automata/hoa.hpp"
 #include "ltl2cbf/barrier/region_barrier.hpp"
 #include "ltl2cbf/plan/time_bounds.hpp"
-#include "ltl2cbf/sim/report.hpp"
 #include "viewer_page.hpp"
 
 namespace ltl2cbf::view {
@@ -232,14 +233,14 @@ json page_data(const ViewInput& in) {
       poses.push_back(rounded(run[i].pose));
       problem.push_back(run[i].problem);
       h.push_back(rounded(run[i].h));
-      status.push_back(sim::status_name(run[i].status));
+      status.push_back(rt::to_string(run[i].status));
     }
     json events = json::array();
     for (std::size_t i = 0; i < run.size(); ++i) {
       const auto s = run[i].status;
       if (s == rt::StepStatus::kTracking || s == rt::StepStatus::kSwitched) continue;
       if (i > 0 && run[i - 1].status == s) continue;  // the first step of each episode
-      events.push_back({{"t", run[i].t}, {"status", sim::status_name(s)}, {"problem", run[i].problem}});
+      events.push_back({{"t", run[i].t}, {"status", rt::to_string(s)}, {"problem", run[i].problem}});
     }
     json switches = json::array();
     for (std::size_t i = 0; i < run.size(); ++i)
@@ -254,7 +255,7 @@ json page_data(const ViewInput& in) {
 
 }  // namespace
 
-bool check_run(const plan::Plan& plan, const std::vector<sim::Sample>& run, const std::string& run_name,
+bool check_run(const plan::Plan& plan, const std::vector<run::Sample>& run, const std::string& run_name,
                Diagnostics& diagnostics) {
   for (const auto& s : run)
     if (s.problem >= plan.num_problems()) {

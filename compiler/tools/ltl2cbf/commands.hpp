@@ -8,7 +8,7 @@
 
 #include "ltl2cbf/driver.hpp"
 
-namespace ltl2cbf::sim {
+namespace ltl2cbf::run {
 struct Sample;
 }
 
@@ -33,7 +33,7 @@ int fail(const std::string& message);
 
 /// The viewer page of a compilation (its mission `m`: compiled, or the plan
 /// file's), with `run` if not null. One home for what view and simulate --html show.
-std::string viewer_page(const driver::Compilation& c, const mission::Mission& m, const std::vector<sim::Sample>* run);
+std::string viewer_page(const driver::Compilation& c, const mission::Mission& m, const std::vector<run::Sample>* run);
 /// Registers `--robotarium` and `--param NAME=VALUE` (repeatable) into `options`.
 void add_compile_options(CLI::App* command, driver::CompileOptions& options);
 

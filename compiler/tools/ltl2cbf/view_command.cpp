@@ -23,7 +23,7 @@ Command add_view(CLI::App& app) {
   return [o]() {
     const driver::Compilation c = driver::open_file(o->input, o->compile);
     if (report(c.diagnostics) || !c.ok()) return 1;
-    std::optional<std::vector<sim::Sample>> run;
+    std::optional<std::vector<run::Sample>> run;
     std::unique_ptr<SourceBuffer> csv;
     if (!o->run.empty()) {
       Diagnostics d;
@@ -38,7 +38,7 @@ Command add_view(CLI::App& app) {
   };
 }
 
-std::string viewer_page(const driver::Compilation& c, const mission::Mission& m, const std::vector<sim::Sample>* run) {
+std::string viewer_page(const driver::Compilation& c, const mission::Mission& m, const std::vector<run::Sample>* run) {
   view::ViewInput in;
   in.mission = &m;
   in.plan = &*c.plan;

@@ -54,16 +54,6 @@
 
 namespace ltl2cbf::rt {
 
-enum class StepStatus : unsigned char {
-  kTracking = 0,           ///< the QP was solved as stated
-  kSwitched = 1,           ///< the previous problem's goal was reached; the next one is active
-  kReachRelaxed = 2,       ///< the reach rows were relaxed (safety kept)
-  kSafetyInfeasible = 3,   ///< no input satisfies even the relaxed rows (non-finite data); u = 0
-  kStalled = 4,            ///< no composite progress for stall_time
-  kSafetyRelaxed = 5,      ///< safety rows conflicted; least-violation recovery input
-  kInvalidInput = 6,       ///< the state is not finite; u = 0
-};
-
 /// What a QP row is, for stall reports: `index` is the literal's position in
 /// the problem's goal or safe list, or the agent; `other` the second agent of
 /// a collision row, the side of a workspace row.

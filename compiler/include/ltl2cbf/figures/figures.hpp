@@ -9,14 +9,14 @@
 
 #include "ltl2cbf/mission/mission.hpp"
 #include "ltl2cbf/plan/plan.hpp"
-#include "ltl2cbf/sim/simulate.hpp"
+#include "ltl2cbf/run/run.hpp"
 #include "ltl2cbf/support/diagnostic.hpp"
 
 namespace ltl2cbf::figures {
 
 /// Writes the four files; returns their paths, or an empty list and an error in `diagnostics`.
 std::vector<std::string> write_figures(const mission::Mission& mission, const plan::Plan& plan,
-                                       const sim::SimulationResult& result, const std::string& prefix,
+                                       const run::RunResult& result, const std::string& prefix,
                                        Diagnostics& diagnostics);
 
 }  // namespace ltl2cbf::figures

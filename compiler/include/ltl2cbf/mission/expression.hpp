@@ -15,7 +15,7 @@ namespace ltl2cbf::mission {
 /// Hessian, and symbolic derivatives of trees grow fast: a product of n
 /// factors has second derivatives of the order of n³ nodes, a nest of n roots
 /// or quotients too. Missions and plan files whose constraints need more are
-/// refused (mission/limits.hpp).
+/// refused (resolve/limits.hpp).
 inline constexpr std::size_t kMaxDerivativeNodes = 200000;
 
 /// An expression tree. Variables are numbered 2·agent + axis (axis 0 = x,

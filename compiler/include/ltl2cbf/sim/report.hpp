@@ -26,7 +26,5 @@ std::string csv_text(const mission::Mission& mission, const SimulationResult& re
 /// returned.
 std::optional<std::vector<Sample>> read_csv(const mission::Mission& mission, const SourceBuffer& csv,
                                             Diagnostics& diagnostics);
-/// The status's CSV name ("tracking", "stalled", ...).
-const char* status_name(rt::StepStatus status);
 
 }  // namespace ltl2cbf::sim

@@ -12,16 +12,14 @@
 
 #include "ltl2cbf/automata/buchi.hpp"
 #include "ltl2cbf/mission/mission.hpp"
+#include "ltl2cbf/run/run.hpp"
 #include "ltl2cbf/sim/host_plan.hpp"
 #include "ltl2cbf/sim/monitor.hpp"
 #include "ltl2cbf/sim/plant.hpp"
 
 namespace ltl2cbf::sim {
 
-struct Violation {
-  double t = 0;
-  std::string what;
-};
+using run::Violation;
 
 class RunMonitor {
  public:

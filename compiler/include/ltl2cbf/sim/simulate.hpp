@@ -15,6 +15,7 @@
 #include "ltl2cbf/ltl/formula.hpp"
 #include "ltl2cbf/mission/mission.hpp"
 #include "ltl2cbf/plan/plan.hpp"
+#include "ltl2cbf/run/run.hpp"
 #include "ltl2cbf/sim/plant.hpp"
 #include "ltl2cbf/sim/run_monitor.hpp"
 #include "ltl2cbf/support/diagnostic.hpp"
@@ -59,60 +60,13 @@ struct SimulationOptions {
   const SourceBuffer* source = nullptr;
 };
 
-struct Sample {
-  double t = 0;
-  std::vector<double> pose;  ///< x, y per agent (and θ for unicycles)
-  std::size_t problem = 0;
-  std::vector<double> h;     ///< every proposition's h at the controlled points
-  rt::StepStatus status = rt::StepStatus::kTracking;
-};
+// The run's types (run/run.hpp), under their simulator names.
+using run::ProblemRun;
+using run::Sample;
+using run::StopReason;
+using run::to_string;
+using SimulationResult = run::RunResult;
 
-struct ProblemRun {
-  std::size_t problem = 0;  ///< index into prefix then cycle problems
-  double start = 0, end = -1;  ///< end < 0: still running
-  double bound = 0;            ///< Theorem 1's bound (worst start)
-  bool relaxed = false;        ///< the reach row was relaxed at some step (input bounds): the bound does not apply
-};
-
-/// Why a simulation ended.
-enum class StopReason {
-  kCyclesCompleted,  ///< options.cycles cycles were completed
-  kTimeLimit,        ///< the time limit passed first
-  kStepLimit,        ///< options.max_steps control steps were taken first
-  kStalled,          ///< the robots made no progress for executor.stall_time + give_up_after_stall
-};
-const char* to_string(StopReason reason);
-
-struct SimulationResult {
-  StopReason stop_reason = StopReason::kTimeLimit;
-  std::vector<Sample> samples;
-  std::vector<ProblemRun> problems;
-  std::size_t cycles = 0;
-  double time = 0;
-  std::size_t steps = 0;
-  /// Per proposition: min and max of h over the run.
-  std::vector<double> min_h, max_h;
-  /// The trace: letters (bit i = proposition i) where they change, with times.
-  std::vector<Bits> trace;
-  std::vector<double> trace_times;
-  bool trace_in_automaton = true;  ///< every trace prefix can still be extended to a model
-  bool lasso_satisfies = false;    ///< prefix · (last completed cycle)^ω satisfies the formula
-  std::vector<Violation> violations;
-  int relaxed_steps = 0, stalled_steps = 0, infeasible_steps = 0;
-  int safety_relaxed_steps = 0;  ///< least-violation recovery steps
-  int frozen_steps = 0;          ///< steps whose input was forced to zero (infeasible or invalid)
-  int actuator_exceedances = 0;  ///< steps with a wheel command beyond the limits (the Robotarium's count)
-  /// The smallest gap between two bodies over the run, checked between
-  /// samples (m; +inf with one agent), and when it happened.
-  double min_body_gap = 1e300, min_body_gap_time = 0;
-  int body_overlap_steps = 0;    ///< substeps where a body overlapped a region it must avoid, or left the workspace
-  int collision_steps = 0;       ///< substeps where two bodies overlapped
-  std::string stall_report;      ///< who is blocked, where, by which rows (empty unless stalled)
-  /// The prefix and the first cycle: when they were done (s; < 0: not done)
-  /// and the sum of the problems' shortest-path times (plan::ReachProblem::shortest_time).
-  double first_pass_time = -1, first_pass_shortest = 0;
-  bool ok() const { return violations.empty() && trace_in_automaton && lasso_satisfies; }
-};
 
 /// The first option of `options` outside its range, as range_problem says it
 /// (cycles, max_time, dt, substeps, executor.stall_time).

@@ -13,7 +13,7 @@
 #include "ltl2cbf/automata/buchi.hpp"
 #include "ltl2cbf/mission/mission.hpp"
 #include "ltl2cbf/plan/plan.hpp"
-#include "ltl2cbf/sim/simulate.hpp"
+#include "ltl2cbf/run/run.hpp"
 #include "ltl2cbf/support/diagnostic.hpp"
 
 namespace ltl2cbf::view {
@@ -26,8 +26,8 @@ struct ViewInput {
   /// The lassos as planned (compiled missions); without them the edges that
   /// some run of the plan's letters can take are highlighted.
   const std::vector<plan::PlanSearch>* searches = nullptr;
-  /// A run (sim::simulate, or sim::read_csv of `simulate --csv`); may be null.
-  const std::vector<sim::Sample>* run = nullptr;
+  /// A run (sim::simulate's, or sim::read_csv of `simulate --csv`); may be null.
+  const std::vector<run::Sample>* run = nullptr;
   /// The mission text, for the line of each literal; may be null (plan files).
   const SourceBuffer* source = nullptr;
 };
@@ -45,7 +45,7 @@ std::string viewer_html(const ViewInput& input);
 
 /// Whether each sample's problem is one of the plan's; an error in
 /// `diagnostics` (naming `run_name`) otherwise.
-bool check_run(const plan::Plan& plan, const std::vector<sim::Sample>& run, const std::string& run_name,
+bool check_run(const plan::Plan& plan, const std::vector<run::Sample>& run, const std::string& run_name,
                Diagnostics& diagnostics);
 
 }  // namespace ltl2cbf::view

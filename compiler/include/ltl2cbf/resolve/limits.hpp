@@ -10,6 +10,7 @@
 #include <vector>
 #include <string>
 
+#include "ltl2cbf/mission/eigenvalues.hpp"
 #include "ltl2cbf/mission/mission.hpp"
 
 namespace ltl2cbf::mission {
@@ -30,12 +31,6 @@ inline constexpr double kMinProjection = 1e-4, kMaxProjection = 1;  ///< m, a un
 /// The smallest radius, semi-axis, box side or polygon edge in `workspace`.
 double min_feature(const Workspace& workspace);
 
-/// The eigenvalues of a symmetric 2×2 P (row-major), computed without forming
-/// the determinant, which overflows for large entries.
-struct Eigenvalues {
-  double smallest = 0, largest = 0;
-};
-Eigenvalues eigenvalues(const std::array<double, 4>& P);
 /// Whether `h` and its gradient are finite at `x`.
 bool finite_with_gradient(const Expression& h, const std::vector<double>& x);
 

@@ -1,4 +1,4 @@
-#include "ltl2cbf/mission/resolve.hpp"
+#include "ltl2cbf/resolve/resolve.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,7 @@
 #include "ltl2cbf/barrier/region_barrier.hpp"
 #include "ltl2cbf/barrier/state_layout.hpp"
 #include "ltl2cbf/grammar/mission_grammar.hpp"
-#include "ltl2cbf/mission/limits.hpp"
+#include "ltl2cbf/resolve/limits.hpp"
 #include "ltl2cbf/ltl/parse.hpp"
 #include "ltl2cbf/support/large_stack.hpp"
 

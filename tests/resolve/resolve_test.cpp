@@ -1,4 +1,4 @@
-#include "ltl2cbf/mission/resolve.hpp"
+#include "ltl2cbf/resolve/resolve.hpp"
 
 #include <gtest/gtest.h>
 

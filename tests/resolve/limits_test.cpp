@@ -1,4 +1,4 @@
-#include "ltl2cbf/mission/limits.hpp"
+#include "ltl2cbf/resolve/limits.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "ltl2cbf/mission/limits.hpp"
+#include "ltl2cbf/resolve/limits.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,11 +15,6 @@ bool in(double v, double lo, double hi) { return v >= lo && v <= hi; }
 std::string text(double v) { return short_text(v); }
 
 }  // namespace
-
-Eigenvalues eigenvalues(const std::array<double, 4>& P) {
-  const double mean = 0.5 * P[0] + 0.5 * P[3], half = std::hypot(0.5 * P[0] - 0.5 * P[3], P[1]);
-  return {mean - half, mean + half};
-}
 
 bool finite_with_gradient(const Expression& h, const std::vector<double>& x) {
   if (!std::isfinite(h.evaluate(x))) return false;

@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "ltl2cbf/grammar/ltl_grammar_def.hpp"
+#include "ltl_grammar_def.hpp"
 #include "ltl2cbf/grammar/mission_ast.hpp"
 
 namespace ltl2cbf::grammar::mission_x3 {
