@@ -50,25 +50,29 @@ if(LTL2CBF_BUILD_COMPILER)
   endif()
   add_subdirectory(grammar)
   add_subdirectory(compiler)
+  add_subdirectory(sim)
+  add_subdirectory(view)
+  add_subdirectory(tools)
   if(LTL2CBF_BUILD_PYTHON AND NOT LTL2CBF_FUZZ)
     add_subdirectory(python)
   endif()
 endif()
 
 # The package: `cmake --install build --prefix P` installs the CLI, the
-# runtime's headers, the compiler library (with the grammar and simulator
-# libraries it needs) and a package config, so that find_package(ltl2cbf)
-# gives ltl2cbf::runtime (header-only, Eigen only), ltl2cbf::compiler and
-# ltl2cbf::sim.
+# runtime's headers (and its host part's), the compiler library (with the
+# grammar) and the simulator (with the sparse QP), and a package config, so
+# that find_package(ltl2cbf) gives ltl2cbf::runtime (header-only, Eigen
+# only), ltl2cbf::compiler and ltl2cbf::sim.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY runtime/include/ltl2cbf_rt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 set(ltl2cbf_exported ltl2cbf_runtime)
 if(LTL2CBF_BUILD_COMPILER)
-  install(DIRECTORY compiler/include/ltl2cbf grammar/include/ltl2cbf DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-          PATTERN figures EXCLUDE PATTERN view EXCLUDE)  # the figures (Cairo) and the viewer stay inside the CLI
+  # The figures (Cairo) and the viewer (view/) stay inside the CLI: not installed.
+  install(DIRECTORY runtime/host/include/ltl2cbf_rt compiler/include/ltl2cbf grammar/include/ltl2cbf
+                    sim/include/ltl2cbf DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(TARGETS ltl2cbf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-  list(APPEND ltl2cbf_exported ltl2cbf_grammar ltl2cbf_compiler ltl2cbf_qp ltl2cbf_sim)
+  list(APPEND ltl2cbf_exported ltl2cbf_runtime_host ltl2cbf_grammar ltl2cbf_compiler ltl2cbf_sparse_qp ltl2cbf_sim)
 endif()
 install(TARGETS ${ltl2cbf_exported} EXPORT ltl2cbfTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

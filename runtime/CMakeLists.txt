@@ -9,3 +9,8 @@ target_include_directories(ltl2cbf_runtime INTERFACE
 set_target_properties(ltl2cbf_runtime PROPERTIES EXPORT_NAME runtime)
 target_compile_features(ltl2cbf_runtime INTERFACE cxx_std_17)
 target_link_libraries(ltl2cbf_runtime INTERFACE Eigen3::Eigen)
+
+# The host part (status names, the sparse rows backend and QP): hosts only.
+if(LTL2CBF_BUILD_COMPILER)
+  add_subdirectory(host)
+endif()

@@ -8,12 +8,12 @@ packages=(
   libboost-dev            # Boost.Spirit X3 (grammar/)
   libeigen3-dev           # runtime and numerics
   libcgal-dev libgmp-dev libmpfr-dev   # realizability (compiler/src/geometry)
-  libsuitesparse-dev      # the sparse control-step QP for large teams (compiler/src/qp, CHOLMOD)
-  libcairo2-dev           # simulation figures (compiler/src/figures/)
-  libgraphviz-dev         # the plan viewer's automaton layout (compiler/src/view/)
+  libsuitesparse-dev      # the sparse control-step QP for large teams (runtime/host, CHOLMOD)
+  libcairo2-dev           # simulation figures (view/src/figures/)
+  libgraphviz-dev         # the plan viewer's automaton layout (view/src/view/)
   chromium                # tests/view/: the viewer in a real (headless) browser
   nlohmann-json3-dev      # plan files (compiler/src/plan/plan_file.cpp)
-  libcli11-dev            # the command line (compiler/tools/ltl2cbf/)
+  libcli11-dev            # the command line (tools/ltl2cbf/)
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm  # examples/firmware
   libgtest-dev            # tests/
   libbenchmark-dev        # tests/bench/

@@ -42,18 +42,22 @@ ltl2cbf_test(sim_tests sim/plant_test.cpp sim/monitor_test.cpp sim/simulate_test
 ltl2cbf_test(figures_tests figures/figures_test.cpp)
 ltl2cbf_test(view_tests view/view_test.cpp)
 target_link_libraries(view_tests PRIVATE ltl2cbf::view nlohmann_json::nlohmann_json)
-ltl2cbf_test(qp_tests qp/sparse_qp_test.cpp)
-target_link_libraries(qp_tests PRIVATE ltl2cbf::qp)
+ltl2cbf_test(qp_tests runtime/sparse_qp_test.cpp)
+target_link_libraries(qp_tests PRIVATE ltl2cbf::sparse_qp)
 target_link_libraries(figures_tests PRIVATE ltl2cbf::figures PkgConfig::CAIRO)
 ltl2cbf_test(cli_tests cli/translate_cli_test.cpp cli/mission_cli_test.cpp)
 add_dependencies(cli_tests ltl2cbf)
 
-add_subdirectory(bench)
+# Benchmarks measure (docs/benchmarks.md); they are not built under the
+# sanitizers, whose timings would mean nothing.
+if(NOT LTL2CBF_SANITIZE)
+  add_subdirectory(bench)
+endif()
 
 # Runtime tests: C++17 with the firmware's flags, Eigen only.
 function(ltl2cbf_runtime_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE ltl2cbf::runtime GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ltl2cbf::runtime ltl2cbf::runtime_host GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated/paper)
   target_compile_definitions(${name} PRIVATE LTL2CBF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   set_target_properties(${name} PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
@@ -89,11 +93,13 @@ endfunction()
 # The firmware (examples/firmware) on an emulated Cortex-M4F, compared with
 # the same loop on the host, in C++ over the Executor directly.
 ltl2cbf_firmware_host(firmware_host_reference paper firmware/host_reference.cpp)
-add_test(NAME Firmware.QemuMatchesHost
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/firmware/run_firmware.sh ${PROJECT_SOURCE_DIR}
-          ${PROJECT_BINARY_DIR}/firmware $<TARGET_FILE:firmware_host_reference>
-          $<TARGET_FILE:firmware_c_loop_host_float>)
-set_tests_properties(Firmware.QemuMatchesHost PROPERTIES TIMEOUT 900)
+if(NOT LTL2CBF_SANITIZE)  # (the boards' builds are the same in both; the host programs are tested below)
+  add_test(NAME Firmware.QemuMatchesHost
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/firmware/run_firmware.sh ${PROJECT_SOURCE_DIR}
+            ${PROJECT_BINARY_DIR}/firmware $<TARGET_FILE:firmware_host_reference>
+            $<TARGET_FILE:firmware_c_loop_host_float>)
+  set_tests_properties(Firmware.QemuMatchesHost PROPERTIES TIMEOUT 900)
+endif()
 
 # The generated C interface (generated/paper/ltl2cbf_paper.h) used from C,
 # compiled as C99, on the host: its edge cases, then the firmware's C loop
@@ -116,9 +122,17 @@ add_test(NAME Firmware.FloatCInterfaceFromC
 add_executable(host_values emit/host_values.cpp)
 target_link_libraries(host_values PRIVATE ltl2cbf::compiler ltl2cbf::sim)
 target_include_directories(host_values PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# Under the sanitizers only the compiler and host_values are instrumented (the
+# generated programs are built as firmware would build them): three specs
+# that hold every region shape and a global constraint.
+set(generated_specs "")
+if(LTL2CBF_SANITIZE)
+  set(generated_specs paper shapes five_robots)
+endif()
 add_test(NAME Generated.EverySpecBuildsWithFirmwareFlags
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/emit/generated_builds.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:ltl2cbf>
-          ${PROJECT_BINARY_DIR}/generated_check ${CMAKE_CXX_COMPILER} ${CMAKE_C_COMPILER} $<TARGET_FILE:host_values>)
+          ${PROJECT_BINARY_DIR}/generated_check ${CMAKE_CXX_COMPILER} ${CMAKE_C_COMPILER} $<TARGET_FILE:host_values>
+          ${generated_specs})
 set_tests_properties(Generated.EverySpecBuildsWithFirmwareFlags PROPERTIES TIMEOUT 1200)
 
 # Plans run in the Robotarium's own Python simulator (rps, MIT, a copy kept for

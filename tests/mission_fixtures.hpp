@@ -9,6 +9,7 @@
 
 #include "ltl2cbf/driver.hpp"
 #include "ltl2cbf/resolve/resolve.hpp"
+#include "ltl2cbf/plan/build_plan.hpp"
 #include "ltl2cbf/plan/plan.hpp"
 
 namespace ltl2cbf::testing {

@@ -6,6 +6,7 @@
 
 #include "ltl2cbf/ltl/evaluate.hpp"
 #include "ltl2cbf/ltl/parse.hpp"
+#include "ltl2cbf/ltl/print.hpp"
 #include "ltl2cbf/ltl/simplify.hpp"
 #include "random_formula.hpp"
 

@@ -6,6 +6,7 @@
 
 #include "ltl2cbf/automata/translate.hpp"
 #include "ltl2cbf/ltl/parse.hpp"
+#include "ltl2cbf/ltl/print.hpp"
 
 namespace ltl2cbf::automata {
 namespace {

@@ -11,6 +11,7 @@
 
 #include "ltl2cbf/ltl/evaluate.hpp"
 #include "ltl2cbf/ltl/parse.hpp"
+#include "ltl2cbf/ltl/print.hpp"
 #include "ltl2cbf/ltl/simplify.hpp"
 #include "ltl_patterns.hpp"
 #include "random_formula.hpp"

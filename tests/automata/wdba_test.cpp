@@ -7,6 +7,7 @@
 #include "ltl2cbf/automata/translate.hpp"
 #include "ltl2cbf/ltl/evaluate.hpp"
 #include "ltl2cbf/ltl/parse.hpp"
+#include "ltl2cbf/ltl/print.hpp"
 #include "random_formula.hpp"
 
 namespace ltl2cbf {

@@ -10,7 +10,7 @@ target_include_directories(compile_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(compile_bench PRIVATE LTL2CBF_SPECS="${PROJECT_SOURCE_DIR}/specs")
 
 add_executable(qp_bench qp_bench.cpp)
-target_link_libraries(qp_bench PRIVATE ltl2cbf::runtime ltl2cbf::qp benchmark::benchmark)
+target_link_libraries(qp_bench PRIVATE ltl2cbf::sparse_qp benchmark::benchmark)
 target_include_directories(qp_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # XL.bin (27 MB) is read where the shared benchmark set is, never copied in.
 target_compile_definitions(qp_bench PRIVATE LTL2CBF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data"

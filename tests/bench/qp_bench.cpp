@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <chrono>
 
-#include "ltl2cbf/qp/sparse_qp.hpp"
+#include "ltl2cbf_rt/host/sparse_qp.hpp"
 #include "ltl2cbf_rt/identity_qp.hpp"
 #include "runtime/qp_data.hpp"
 
@@ -84,19 +84,19 @@ void sparse_sequence(benchmark::State& state, const std::string& file, bool warm
     state.SkipWithError(("missing " + path_of(file)).c_str());
     return;
   }
-  ltl2cbf::qp::SparseQp qp;
+  ltl2cbf::rt::host::SparseQp qp;
   const double umax = seq.box ? seq.umax : 0.0;
   std::size_t k = 0;
   double worst = 0, solves = 0, fallbacks = 0, iterations = 0;
   if (warm) {  // a persistent workspace has solved the previous step: the first, cold, solve is not timed
-    const ltl2cbf::qp::CsrView A{seq.m, seq.n, seq.rowptr.data(), seq.colidx.data(), seq.values[0].data()};
+    const ltl2cbf::rt::host::CsrView A{seq.m, seq.n, seq.rowptr.data(), seq.colidx.data(), seq.values[0].data()};
     qp.solve(A, seq.steps[0].b.data(), seq.steps[0].f.data(), umax, false);
     k = 1;
   }
   std::vector<double> times;
   for (auto _ : state) {
     const auto& st = seq.steps[k];
-    const ltl2cbf::qp::CsrView A{seq.m, seq.n, seq.rowptr.data(), seq.colidx.data(), seq.values[k].data()};
+    const ltl2cbf::rt::host::CsrView A{seq.m, seq.n, seq.rowptr.data(), seq.colidx.data(), seq.values[k].data()};
     const auto t0 = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(qp.solve(A, st.b.data(), st.f.data(), umax, warm));
     times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
@@ -107,7 +107,7 @@ void sparse_sequence(benchmark::State& state, const std::string& file, bool warm
     ++solves;
     k = (k + 1) % seq.steps.size();
     if (warm && k == 0) {  // the sequence starts again: its first step is a cold start, not timed
-      const ltl2cbf::qp::CsrView A0{seq.m, seq.n, seq.rowptr.data(), seq.colidx.data(), seq.values[0].data()};
+      const ltl2cbf::rt::host::CsrView A0{seq.m, seq.n, seq.rowptr.data(), seq.colidx.data(), seq.values[0].data()};
       qp.solve(A0, seq.steps[0].b.data(), seq.steps[0].f.data(), umax, false);
       k = 1;
     }

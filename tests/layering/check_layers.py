@@ -2,9 +2,11 @@
 """The layering test: every #include in the tree crosses module boundaries
 only the way docs/architecture.md draws them, and the modules form no cycle.
 
-A module is a folder: runtime (runtime/include/ltl2cbf_rt), grammar, each
-folder of compiler/include/ltl2cbf and compiler/src (the compiler's modules),
-the CLI (compiler/tools/ltl2cbf), the Python module (python/src). A file's
+A module is a folder: runtime (runtime/include/ltl2cbf_rt, the embeddable
+runtime), runtime_host (runtime/host: ltl2cbf_rt/host/), grammar, each folder
+of compiler/include/ltl2cbf and compiler/src (the compiler's modules), sim,
+figures and view (view/include/ltl2cbf/{figures,view}, view/src/...), the CLI
+(tools/ltl2cbf) and the Python module (python/src). A file's
 includes of another module must be among that module's allowed dependencies
 (ALLOWED, transitively closed). Exits 1 with each offending include as
 file:line: error: ..., or a cycle.
@@ -27,13 +29,13 @@ ALLOWED = {
     "resolve": ["barrier", "grammar"],
     "geometry": ["barrier", "automata"],
     "plan": ["geometry", "resolve"],
-    "emit": ["plan"],
+    "emit": ["plan", "runtime_host"],
     "driver": ["plan"],
-    "qp": ["runtime"],
+    "runtime_host": ["runtime"],  # host only: status names, the sparse rows and QP
     "run": ["runtime", "support"],
-    "sim": ["plan", "qp", "run"],
+    "sim": ["plan", "runtime_host", "run"],
     "figures": ["plan", "run"],
-    "view": ["driver", "run"],
+    "view": ["driver", "run", "runtime_host"],
     "tools": ["driver", "emit", "figures", "sim", "view"],
     "python": ["driver", "emit", "sim"],
 }
@@ -52,6 +54,8 @@ def closure(module, seen=None):
 
 def module_of_header(path):
     """The module an include path names, or None (system, Eigen, third party)."""
+    if path.startswith("ltl2cbf_rt/host/"):
+        return "runtime_host"
     if path.startswith("ltl2cbf_rt/"):
         return "runtime"
     m = re.match(r"ltl2cbf/([a-z_]+)/", path)
@@ -64,14 +68,14 @@ def module_of_header(path):
 
 def module_of_file(rel):
     parts = rel.split("/")
-    if parts[0] == "runtime":
-        return "runtime"
-    if parts[0] == "grammar":
-        return "grammar"
+    if parts[:2] == ["runtime", "host"]:
+        return "runtime_host"
+    if parts[0] in ("runtime", "grammar", "sim", "tools"):
+        return parts[0]
     if parts[:2] == ["python", "src"]:
         return "python"
-    if parts[:2] == ["compiler", "tools"]:
-        return "tools"
+    if parts[:3] == ["view", "include", "ltl2cbf"] or parts[:2] == ["view", "src"]:
+        return parts[3] if parts[1] == "include" else parts[2]
     if parts[:3] == ["compiler", "include", "ltl2cbf"]:
         return "driver" if parts[3] == "driver.hpp" else parts[3]
     if parts[:2] == ["compiler", "src"]:
@@ -83,7 +87,7 @@ def main():
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
     root = os.path.abspath(args[0] if args else os.path.join(os.path.dirname(__file__), "..", ".."))
     errors, edges = [], {}
-    for top in ("runtime", "grammar", "compiler", "python/src"):
+    for top in ("runtime", "grammar", "compiler", "sim", "view", "tools", "python/src"):
         for dirpath, _, files in os.walk(os.path.join(root, top)):
             for f in sorted(files):
                 if not f.endswith((".hpp", ".cpp", ".h", ".c")):

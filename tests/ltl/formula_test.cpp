@@ -1,4 +1,5 @@
 #include "ltl2cbf/ltl/formula.hpp"
+#include "ltl2cbf/ltl/print.hpp"
 
 #include <gtest/gtest.h>
 

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "ltl2cbf/grammar/ltl_grammar.hpp"
+#include "ltl2cbf/ltl/print.hpp"
 
 namespace ltl2cbf::ltl {
 namespace {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "ltl2cbf/ltl/parse.hpp"
+#include "ltl2cbf/ltl/print.hpp"
 
 namespace ltl2cbf::ltl {
 namespace {

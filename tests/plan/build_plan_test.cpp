@@ -1,3 +1,6 @@
+#include "ltl2cbf/plan/build_plan.hpp"
+
+#include "ltl2cbf/plan/check_plan.hpp"
 #include "ltl2cbf/plan/plan.hpp"
 
 #include <gtest/gtest.h>

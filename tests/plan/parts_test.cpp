@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "ltl2cbf/driver.hpp"
+#include "ltl2cbf/ltl/print.hpp"
 #include "ltl2cbf/plan/plan_file.hpp"
 #include "ltl2cbf/sim/simulate.hpp"
 #include "mission_fixtures.hpp"

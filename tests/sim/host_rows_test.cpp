@@ -1,4 +1,4 @@
-#include "ltl2cbf/sim/host_rows.hpp"
+#include "ltl2cbf_rt/host/host_rows.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,6 +10,8 @@
 #include "mission_fixtures.hpp"
 
 namespace ltl2cbf::sim {
+using rt::host::HostRows;
+using rt::host::kSparseFromAgents;
 namespace {
 
 // The sparse rows and SparseQp give the dense executor's inputs, step for

@@ -20,6 +20,7 @@
 #include "ltl2cbf/ltl/formula.hpp"
 #include "ltl2cbf/mission/mission.hpp"
 #include "ltl2cbf/resolve/resolve.hpp"
+#include "ltl2cbf/plan/build_plan.hpp"
 #include "ltl2cbf/plan/plan.hpp"
 #include "ltl2cbf/support/diagnostic.hpp"
 

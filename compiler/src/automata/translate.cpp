@@ -6,6 +6,8 @@
 #include <unordered_map>
 
 #include "ltl2cbf/automata/containment.hpp"
+#include "ltl2cbf/automata/degeneralize.hpp"
+#include "ltl2cbf/automata/gba.hpp"
 #include "ltl2cbf/automata/postprocess.hpp"
 #include "ltl2cbf/automata/wdba.hpp"
 #include "ltl2cbf/ltl/classes.hpp"
@@ -108,59 +110,6 @@ Terms sum(Terms a, const Terms& b, WorkBudget& budget, const Absorption& absorpt
   for (Term& t : a) t.next = absorption.canonical(t.next);
   remove_dominated(a, budget);
   return a;
-}
-
-/// Acceptance set k's letters on one edge, when only some of the label's
-/// letters fulfil eventuality k (a DNF within the label).
-struct PartialAcceptance {
-  int set;
-  std::vector<Cube> letters;
-  friend bool operator==(const PartialAcceptance&, const PartialAcceptance&) = default;
-};
-
-struct GbaEdge {
-  Cube label;
-  std::uint32_t target;
-  Bits acc;  ///< member k: every letter of the label is in acceptance set k
-  std::vector<PartialAcceptance> partial;  ///< sets that only some letters are in (sorted by set)
-  friend bool operator==(const GbaEdge&, const GbaEdge&) = default;
-
-  /// The letters of this edge in set k: all (full), some (a DNF) or none.
-  const std::vector<Cube>* letters_in(int k) const {
-    for (const auto& p : partial)
-      if (p.set == k) return &p.letters;
-    return nullptr;
-  }
-  bool full(int k) const { return acc.test(static_cast<std::size_t>(k)); }
-  bool any(int k) const { return full(k) || letters_in(k) != nullptr; }
-};
-
-/// Whether on edge e every letter in set k is also in set j.
-bool acceptance_implies(const GbaEdge& e, int k, int j) {
-  if (!e.any(k) || e.full(j)) return true;
-  if (!e.any(j)) return false;
-  const std::vector<Cube>& to = *e.letters_in(j);
-  if (e.full(k)) return implies(e.label, to);
-  for (const Cube& c : *e.letters_in(k))
-    if (!implies(c, to)) return false;
-  return true;
-}
-
-/// Whether on edge i's letters, edge j accepts at least what i accepts, set by set.
-bool acceptance_covers(const GbaEdge& j, const GbaEdge& i, std::size_t sets) {
-  for (std::size_t k = 0; k < sets; ++k) {
-    const int s = static_cast<int>(k);
-    if (!i.any(s) || j.full(s)) continue;
-    if (!j.any(s)) return false;
-    const std::vector<Cube>& to = *j.letters_in(s);
-    if (i.full(s)) {
-      if (!implies(i.label, to)) return false;
-    } else {
-      for (const Cube& c : *i.letters_in(s))
-        if (!implies(c, to)) return false;
-    }
-  }
-  return true;
 }
 
 class Translator {
@@ -482,129 +431,6 @@ class Translator {
     gba_edges_ = std::move(merged);
   }
 
-  // --- Degeneralization -------------------------------------------------------
-  /// State-based Büchi automaton: within each SCC only the acceptance sets that
-  /// some but not all of its inner edges carry are counted, so SCCs whose
-  /// edges all accept need one copy per state and non-accepting SCCs one
-  /// non-accepting copy (the classic counter construction otherwise).
-  BuchiAutomaton degeneralize(const std::vector<std::string>& propositions,
-                              const std::vector<int>& order) const {
-    const std::size_t n = gba_edges_.size();
-    // SCCs of the GBA.
-    BuchiAutomaton shape;
-    shape.accepting.assign(n, false);
-    shape.edges.resize(n);
-    for (std::size_t s = 0; s < n; ++s)
-      for (const GbaEdge& e : gba_edges_[s]) shape.edges[s].push_back({e.target, e.label});
-    std::uint32_t count = 0;
-    const auto scc = strongly_connected_components(shape, count);
-    const Bits all = Bits::first(acc_count_);
-    std::vector<Bits> some(count), every(count, all);
-    std::vector<bool> has_inner(count, false);
-    std::vector<std::vector<const GbaEdge*>> inner(count);
-    for (std::size_t s = 0; s < n; ++s)
-      for (const GbaEdge& e : gba_edges_[s])
-        if (scc[e.target] == scc[s]) {
-          has_inner[scc[s]] = true;
-          some[scc[s]] |= e.acc;
-          for (const auto& p : e.partial) some[scc[s]].set(static_cast<std::size_t>(p.set));
-          every[scc[s]] &= e.acc;
-          inner[scc[s]].push_back(&e);
-        }
-    // Per SCC: the ordered list of acceptance sets to count, or "rejecting".
-    // A set that holds on every inner letter carrying another counted set is
-    // implied by it there and need not be counted.
-    std::vector<std::vector<int>> levels(count);
-    std::vector<bool> rejecting(count, false);
-    for (std::uint32_t c = 0; c < count; ++c) {
-      if (!has_inner[c] || !all.subset_of(some[c])) {
-        rejecting[c] = true;
-        continue;
-      }
-      std::vector<int> candidates;
-      for (int k : order)
-        if (!every[c].test(static_cast<std::size_t>(k))) candidates.push_back(k);
-      for (std::size_t i = 0; i < candidates.size(); ++i) {
-        const int j = candidates[i];
-        bool implied = false;
-        for (std::size_t x = 0; x < candidates.size() && !implied; ++x) {
-          const int k = candidates[x];
-          if (k == j || k < 0) continue;
-          bool subset_of_j = true;
-          for (const GbaEdge* e : inner[c])
-            if (!acceptance_implies(*e, k, j)) {
-              subset_of_j = false;
-              break;
-            }
-          implied = subset_of_j;
-        }
-        if (implied) candidates[i] = -1;  // dropped; later sets cannot rely on it
-      }
-      for (int k : candidates)
-        if (k >= 0) levels[c].push_back(k);
-    }
-    BuchiAutomaton ba;
-    ba.propositions = propositions;
-    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> id_of;
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> todo;
-    auto state_for = [&](std::uint32_t q, std::uint32_t level) {
-      auto [it, inserted] = id_of.emplace(std::make_pair(q, level), static_cast<std::uint32_t>(todo.size()));
-      if (inserted) {
-        todo.emplace_back(q, level);
-        const std::uint32_t c = scc[q];
-        const bool acc = !rejecting[c] && level == levels[c].size();
-        ba.accepting.push_back(acc);
-        ba.edges.emplace_back();
-      }
-      return it->second;
-    };
-    // Entering an SCC (or staying in a rejecting one) starts its count at 0.
-    ba.initial = state_for(0, 0);
-    for (std::size_t i = 0; i < todo.size(); ++i) {
-      const auto [q, level] = todo[i];
-      const std::uint32_t c = scc[q];
-      for (const GbaEdge& e : gba_edges_[q]) {
-        if (scc[e.target] != c || rejecting[c]) {
-          const std::uint32_t t = state_for(e.target, 0);
-          ba.edges[i].push_back({t, e.label});
-          continue;
-        }
-        // The letters that fulfil the awaited set move on to the next one,
-        // and so on; the others stay at their level.
-        const auto& lv = levels[c];
-        std::vector<std::pair<std::vector<Cube>, std::uint32_t>> todo_letters{
-            {{e.label}, level == lv.size() ? 0 : level}};
-        auto emit = [&](const std::vector<Cube>& letters, std::uint32_t at) {
-          const std::uint32_t t = state_for(e.target, at);
-          for (const Cube& cube : simplify_dnf(letters)) ba.edges[i].push_back({t, cube});
-        };
-        while (!todo_letters.empty()) {
-          auto [letters, l] = std::move(todo_letters.back());
-          todo_letters.pop_back();
-          if (l == lv.size() || !e.any(lv[l])) {
-            emit(letters, l);
-            continue;
-          }
-          if (e.full(lv[l])) {
-            todo_letters.push_back({std::move(letters), l + 1});
-            continue;
-          }
-          const std::vector<Cube>& in = *e.letters_in(lv[l]);
-          std::vector<Cube> yes, no;
-          for (const Cube& x : letters) {
-            for (const Cube& y : in)
-              if ((x & y).satisfiable()) yes.push_back(x & y);
-            const auto rest = subtract(x, in);
-            no.insert(no.end(), rest.begin(), rest.end());
-          }
-          if (!no.empty()) emit(no, l);
-          if (!yes.empty()) todo_letters.push_back({std::move(yes), l + 1});
-        }
-      }
-    }
-    return ba;
-  }
-
  private:
   const TranslateOptions& options_;
   bool absorb_;
@@ -620,6 +446,8 @@ class Translator {
 
  public:
   std::size_t acceptance_sets() const { return acc_count_; }
+  /// The generalized automaton built (state 0 initial).
+  GeneralizedBuchi gba() const { return {gba_edges_, acc_count_}; }
   /// Whether some obligation was absorbed (else the construction is the plain one).
   bool absorbed_anything() const { return absorb_; }
 };
@@ -680,11 +508,12 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
     // The order in which the degeneralization counts acceptance sets changes
     // the result's size; with few sets every order is tried and the smallest
     // reduced automaton kept.
+    const GeneralizedBuchi gba = t.gba();
     std::vector<int> order(t.acceptance_sets());
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
     const bool try_orders = options.postprocess && order.size() >= 2 && order.size() <= 3;
     do {
-      BuchiAutomaton ba = t.degeneralize(propositions, order);
+      BuchiAutomaton ba = degeneralize(gba, propositions, order);
       BuchiAutomaton reduced =
           options.postprocess ? reduce(ba, 1500, 1'000'000, false) : remove_useless_states(std::move(ba));
       // Ties go to the plain construction: its automata commit to an order of

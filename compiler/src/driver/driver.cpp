@@ -11,6 +11,7 @@
 
 #include "ltl2cbf/barrier/proposition_barrier.hpp"
 #include "ltl2cbf/geometry/realizability.hpp"
+#include "ltl2cbf/plan/check_plan.hpp"
 #include "ltl2cbf/ltl/parse.hpp"
 #include "ltl2cbf/resolve/resolve.hpp"
 #include "ltl2cbf/plan/parts.hpp"

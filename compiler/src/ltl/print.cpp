@@ -1,9 +1,6 @@
-// Spot-compatible printing: unary operators stick to their operand (`GFa`,
-// `G!p`), binary operands that are themselves binary get parentheses, and
-// propositions that would not lex back as themselves are double-quoted.
-#include <string>
+#include "ltl2cbf/ltl/print.hpp"
 
-#include "ltl2cbf/ltl/formula.hpp"
+#include <string>
 
 namespace ltl2cbf::ltl {
 namespace {

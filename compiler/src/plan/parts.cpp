@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "ltl2cbf/geometry/realizability.hpp"
+#include "ltl2cbf/plan/check_plan.hpp"
 
 namespace ltl2cbf::plan {
 namespace {

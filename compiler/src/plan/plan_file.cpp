@@ -7,6 +7,7 @@
 #include "ltl2cbf/barrier/proposition_barrier.hpp"
 #include "ltl2cbf/barrier/state_layout.hpp"
 #include "ltl2cbf/ltl/parse.hpp"
+#include "ltl2cbf/ltl/print.hpp"
 #include "ltl2cbf/resolve/limits.hpp"
 #include "ltl2cbf/plan/routes.hpp"
 #include "ltl2cbf/plan/time_bounds.hpp"

@@ -2,7 +2,7 @@
 // row-major matrix, solved by IdentityQp. The default for every plan and the
 // only one on firmware (no heap with fixed capacities). Host executors of
 // large teams use a sparse backend with the same interface
-// (ltl2cbf/sim/host_rows.hpp): rows are built through these calls only.
+// (ltl2cbf_rt/host/host_rows.hpp): rows are built through these calls only.
 //
 // Rows are written into cleared rows (clear_rows, then set/add); columns [0, n) are the
 // inputs, [n, n + slacks) the relaxation slacks. `Scalar`: double, or float

@@ -145,11 +145,4 @@ class FormulaFactory {
 /// Atomic propositions of `f` in order of first occurrence (left to right).
 std::vector<Formula> atomic_propositions(Formula f);
 
-/// Spot-compatible text of a formula: `G(a -> F b)`, `"quoted ap"`, `p0 U (p1 R p2)`.
-/// Parsing the text back yields the same formula.
-std::string to_string(Formula f);
-
-/// Operator spelling used by to_string ("U", "&", "F", ...).
-std::string_view op_name(Op op);
-
 }  // namespace ltl2cbf::ltl

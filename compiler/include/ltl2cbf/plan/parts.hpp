@@ -13,6 +13,7 @@
 #include "ltl2cbf/automata/buchi.hpp"
 #include "ltl2cbf/ltl/formula.hpp"
 #include "ltl2cbf/mission/mission.hpp"
+#include "ltl2cbf/plan/build_plan.hpp"
 #include "ltl2cbf/plan/plan.hpp"
 #include "ltl2cbf/support/diagnostic.hpp"
 

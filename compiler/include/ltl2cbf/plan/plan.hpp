@@ -1,6 +1,6 @@
 // The plan: an accepting lasso of letters and its constrained reachability
-// problems R(Σ_j, Γ_j) (the paper's Definitions 3–5), checked against the
-// formula.
+// problems R(Σ_j, Γ_j) (the paper's Definitions 3–5). Built by build_plan.hpp,
+// checked against the formula by check_plan.hpp.
 #pragma once
 
 #include <cstddef>
@@ -108,50 +108,8 @@ enum class RegionRole { Goal, Avoid, Free };
 /// Per mission region.
 std::vector<RegionRole> region_roles(const mission::Mission& mission, const Plan& plan);
 
-/// What planning found besides the plan: the automaton the lasso runs in
-/// (the formula's, pruned of unrealizable edges) and the (source, target)
-/// pairs of its edges that the lasso takes. Not stored in plan files.
-struct PlanSearch {
-  automata::BuchiAutomaton automaton;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> lasso_edges;
-};
-
-struct PlanOptions {
-  int max_candidates = 64;  ///< lassos tried before giving up
-};
-
-struct PlanResult {
-  Plan plan;
-  /// One per automaton planned in: the formula's, or each independent part's (plan/parts.hpp).
-  std::vector<PlanSearch> searches;
-  bool in_parts = false;  ///< planned part by part (build_plan_in_parts), not over the whole formula
-};
-
-/// Prunes the edges of `automaton` (the formula's, over the mission's
-/// propositions) that the geometry cannot realize, searches accepting lassos by
-/// estimated travel from the initial letter, and returns the first whose
-/// every trace satisfies the formula (check_plan against `negated`, an
-/// automaton of ¬φ). On failure adds a diagnostic at the formula:
-/// unsatisfiable, unrealizable (naming the propositions), violated at the
-/// start (quoting the value), or no plan passed the check.
-std::optional<PlanResult> build_plan(const mission::Mission& mission, const automata::BuchiAutomaton& automaton,
-                                     const automata::BuchiAutomaton& negated, const SourceBuffer& source,
-                                     Diagnostics& diagnostics, const PlanOptions& options = {});
-/// The same with the mission's realizability tables built by the caller
-/// (shared when planning several parts of one mission).
-std::optional<PlanResult> build_plan(const mission::Mission& mission, const automata::BuchiAutomaton& automaton,
-                                     const automata::BuchiAutomaton& negated, const SourceBuffer& source,
-                                     Diagnostics& diagnostics, const PlanOptions& options,
-                                     geometry::Realizability& realizability);
-
-/// The plan automaton's language — every trace the plan can produce as the
-/// executor runs it (during problem j every instant satisfies Σ_j; it ends at
-/// the first instant Γ_j ∧ Σ_j holds), cycle repeated forever, stutters
-/// allowed — intersected with `negated` (an automaton of ¬φ over the same
-/// propositions); letters no realizable valuation has are left out. True when
-/// the intersection is empty and every problem can end (Γ_j ∧ Σ_j is
-/// realizable). False also when a letter names a proposition beyond the
-/// automaton's, or when the cycle is empty.
-bool check_plan(const Plan& plan, const automata::BuchiAutomaton& negated, geometry::Realizability& realizability);
+/// The same literals as a cube of the automata's alphabet, and back.
+automata::Cube to_cube(const Letter& letter);
+Letter to_letter(const automata::Cube& cube);
 
 }  // namespace ltl2cbf::plan

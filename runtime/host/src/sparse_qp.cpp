@@ -1,4 +1,4 @@
-#include "ltl2cbf/qp/sparse_qp.hpp"
+#include "ltl2cbf_rt/host/sparse_qp.hpp"
 
 #include <cholmod.h>
 
@@ -8,7 +8,7 @@
 
 #include "ltl2cbf_rt/identity_qp.hpp"
 
-namespace ltl2cbf::qp {
+namespace ltl2cbf::rt::host {
 namespace {
 
 // Active sets up to this size are factored densely (Eigen's LLT): below it
@@ -301,4 +301,4 @@ rt::QpStatus SparseQp::solve(const CsrView& A, const double* b, const double* f,
   return status;
 }
 
-}  // namespace ltl2cbf::qp
+}  // namespace ltl2cbf::rt::host

@@ -25,7 +25,7 @@
 
 #include "ltl2cbf_rt/status.hpp"
 
-namespace ltl2cbf::qp {
+namespace ltl2cbf::rt::host {
 
 /// A sparse matrix in compressed rows: row i's entries are
 /// colidx/values[rowptr[i] .. rowptr[i+1]).
@@ -70,4 +70,4 @@ class SparseQp {
   std::vector<int> active_rows_;
 };
 
-}  // namespace ltl2cbf::qp
+}  // namespace ltl2cbf::rt::host

@@ -11,7 +11,7 @@
 #include "ltl2cbf/barrier/state_layout.hpp"
 #include "ltl2cbf/mission/mission.hpp"
 #include "ltl2cbf/plan/plan.hpp"
-#include "ltl2cbf/sim/host_rows.hpp"
+#include "ltl2cbf_rt/host/host_rows.hpp"
 #include "ltl2cbf_rt/executor.hpp"
 #include "ltl2cbf_rt/expression_program.hpp"
 #include "ltl2cbf_rt/plan_types.hpp"
@@ -72,6 +72,6 @@ class HostPlan {
 
 /// The executor host runs use (simulate, the Python module): the runtime's,
 /// with dense rows for small teams and sparse ones for large (host_rows.hpp).
-using HostExecutor = rt::Executor<HostPlan, HostRows>;
+using HostExecutor = rt::Executor<HostPlan, rt::host::HostRows>;
 
 }  // namespace ltl2cbf::sim

@@ -12,6 +12,7 @@
 
 #include "ltl2cbf/automata/buchi.hpp"
 #include "ltl2cbf/mission/mission.hpp"
+#include "ltl2cbf/plan/build_plan.hpp"
 #include "ltl2cbf/plan/plan.hpp"
 #include "ltl2cbf/run/run.hpp"
 #include "ltl2cbf/support/diagnostic.hpp"

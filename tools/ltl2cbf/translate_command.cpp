@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "ltl2cbf/automata/hoa.hpp"
 #include "ltl2cbf/ltl/formula.hpp"
+#include "ltl2cbf/ltl/print.hpp"
 
 namespace ltl2cbf::cli {
 namespace {

@@ -1,4 +1,4 @@
-#include "ltl2cbf/qp/sparse_qp.hpp"
+#include "ltl2cbf_rt/host/sparse_qp.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include "ltl2cbf_rt/identity_qp.hpp"
 #include "runtime/qp_data.hpp"
 
-namespace ltl2cbf::qp {
+namespace ltl2cbf::rt::host {
 namespace {
 
 CsrView view(const testing::QpSequence& seq, std::size_t step) {
@@ -96,4 +96,4 @@ TEST(SparseQp, NonFiniteDataIsInvalidInput) {
 }
 
 }  // namespace
-}  // namespace ltl2cbf::qp
+}  // namespace ltl2cbf::rt::host

@@ -3,7 +3,7 @@
 // small teams keep the dense rows and IdentityQp (the firmware's, so host
 // runs match them); from kSparseFromAgents agents on, rows are kept sparse
 // (per-row entries, compressed into CSR for each solve) and solved by
-// qp::SparseQp (CHOLMOD). A dense matrix for 1000 robots would be 384 MB;
+// SparseQp (CHOLMOD). A dense matrix for 1000 robots would be 384 MB;
 // the sparse rows are ~25 non-zeros per agent.
 #pragma once
 
@@ -15,10 +15,10 @@
 #include <utility>
 #include <vector>
 
-#include "ltl2cbf/qp/sparse_qp.hpp"
+#include "ltl2cbf_rt/host/sparse_qp.hpp"
 #include "ltl2cbf_rt/dense_rows.hpp"
 
-namespace ltl2cbf::sim {
+namespace ltl2cbf::rt::host {
 
 /// Teams of at least this many agents get the sparse path.
 inline constexpr int kSparseFromAgents = 40;
@@ -40,7 +40,7 @@ class HostRows {
       return;
     }
     rows_.assign(static_cast<std::size_t>(capacity), {});
-    qp_ = std::make_unique<qp::SparseQp>();
+    qp_ = std::make_unique<SparseQp>();
   }
   bool sparse() const { return sparse_; }
 
@@ -120,7 +120,7 @@ class HostRows {
         bound_index_.push_back(rows + 2 * c + k);
       }
     const int total = rows + static_cast<int>(bound_index_.size());
-    const qp::CsrView A{total, vars_, rowptr_.data(), colidx_.data(), values_.data()};
+    const CsrView A{total, vars_, rowptr_.data(), colidx_.data(), values_.data()};
     const rt::QpStatus status = qp_->solve(A, bounds_b_.data(), f.data(), 0.0, warm);
     active_.clear();
     for (const int r : qp_->active_rows()) active_.push_back(r < rows ? r : bound_index_[static_cast<std::size_t>(r - rows)]);
@@ -140,7 +140,7 @@ class HostRows {
   std::vector<double> bounds_b_;   // b, then the bounds as rows' bounds
   std::vector<int> bound_index_;   // each bound row's constraint index (rows + 2k + side)
   std::vector<int> active_;        // active constraints of the last sparse solve
-  std::unique_ptr<qp::SparseQp> qp_;
+  std::unique_ptr<SparseQp> qp_;
 };
 
-}  // namespace ltl2cbf::sim
+}  // namespace ltl2cbf::rt::host
