@@ -7,6 +7,7 @@
 #include <cstddef>
 
 #include "ltl2cbf_rt/plan_types.hpp"
+#include "ltl2cbf_rt/region_barrier.hpp"
 #include "plan_config.hpp"
 
 namespace ltl2cbf::generated::paper {
@@ -58,63 +59,51 @@ inline constexpr Problem kProblems[kNumProblems] = {
 
 /// Region A: h = 1 - (p - c)' P (p - c).
 template <class T>
-inline T h_A(const T* p) {
-  const T dx = p[0] - T(0.9), dy = p[1] - T(0.7);
-  return T(1.0) - (T(11.11111111111111) * dx * dx + T(44.44444444444444) * dy * dy);
-}
+inline constexpr ltl2cbf::rt::EllipseRegion<T> kRegionA{T(0.9), T(0.7), T(11.11111111111111), T(0.0), T(0.0), T(44.44444444444444), T(0.15), T(44.44444444444444)};
 template <class T>
-inline void grad_h_A(const T* p, T* g) {
-  const T dx = p[0] - T(0.9), dy = p[1] - T(0.7);
-  g[0] = -(T(22.22222222222222) * dx);
-  g[1] = -(T(88.88888888888889) * dy);
-}
+inline T h_A(const T* p) { return ltl2cbf::rt::paper_ellipse_value(kRegionA<T>, p); }
 template <class T>
-inline T margin_h_A(bool inside, const T*, T reach) { return inside ? T(44.44444444444444) * reach * reach : T(0.0); }
+inline void grad_h_A(const T* p, T* g) { ltl2cbf::rt::paper_ellipse_gradient(kRegionA<T>, p, g); }
+template <class T>
+inline T margin_h_A(bool inside, const T* p, T reach) {
+  return ltl2cbf::rt::paper_ellipse_margin(kRegionA<T>, inside, p, reach);
+}
 
 /// Region B: h = 1 - (p - c)' P (p - c).
 template <class T>
-inline T h_B(const T* p) {
-  const T dx = p[0] - T(0.8), dy = p[1] + T(0.7);
-  return T(1.0) - (T(11.11111111111111) * dx * dx + T(44.44444444444444) * dy * dy);
-}
+inline constexpr ltl2cbf::rt::EllipseRegion<T> kRegionB{T(0.8), T(-0.7), T(11.11111111111111), T(0.0), T(0.0), T(44.44444444444444), T(0.15), T(44.44444444444444)};
 template <class T>
-inline void grad_h_B(const T* p, T* g) {
-  const T dx = p[0] - T(0.8), dy = p[1] + T(0.7);
-  g[0] = -(T(22.22222222222222) * dx);
-  g[1] = -(T(88.88888888888889) * dy);
-}
+inline T h_B(const T* p) { return ltl2cbf::rt::paper_ellipse_value(kRegionB<T>, p); }
 template <class T>
-inline T margin_h_B(bool inside, const T*, T reach) { return inside ? T(44.44444444444444) * reach * reach : T(0.0); }
+inline void grad_h_B(const T* p, T* g) { ltl2cbf::rt::paper_ellipse_gradient(kRegionB<T>, p, g); }
+template <class T>
+inline T margin_h_B(bool inside, const T* p, T reach) {
+  return ltl2cbf::rt::paper_ellipse_margin(kRegionB<T>, inside, p, reach);
+}
 
 /// Region C: h = 1 - (p - c)' P (p - c).
 template <class T>
-inline T h_C(const T* p) {
-  const T dx = p[0] + T(1.0), dy = p[1] - T(0.4);
-  return T(1.0) - (T(6.249999999999999) * dx * dx + T(24.999999999999996) * dy * dy);
-}
+inline constexpr ltl2cbf::rt::EllipseRegion<T> kRegionC{T(-1.0), T(0.4), T(6.249999999999999), T(0.0), T(0.0), T(24.999999999999996), T(0.2), T(24.999999999999996)};
 template <class T>
-inline void grad_h_C(const T* p, T* g) {
-  const T dx = p[0] + T(1.0), dy = p[1] - T(0.4);
-  g[0] = -(T(12.499999999999998) * dx);
-  g[1] = -(T(49.99999999999999) * dy);
-}
+inline T h_C(const T* p) { return ltl2cbf::rt::paper_ellipse_value(kRegionC<T>, p); }
 template <class T>
-inline T margin_h_C(bool inside, const T*, T reach) { return inside ? T(24.999999999999996) * reach * reach : T(0.0); }
+inline void grad_h_C(const T* p, T* g) { ltl2cbf::rt::paper_ellipse_gradient(kRegionC<T>, p, g); }
+template <class T>
+inline T margin_h_C(bool inside, const T* p, T reach) {
+  return ltl2cbf::rt::paper_ellipse_margin(kRegionC<T>, inside, p, reach);
+}
 
 /// Region O: h = 1 - (p - c)' P (p - c).
 template <class T>
-inline T h_O(const T* p) {
-  const T dx = p[0] - T(0.3), dy = p[1] - T(0.0);
-  return T(1.0) - (T(11.11111111111111) * dx * dx + T(8.163265306122451) * dy * dy);
-}
+inline constexpr ltl2cbf::rt::EllipseRegion<T> kRegionO{T(0.3), T(0.0), T(11.11111111111111), T(0.0), T(0.0), T(8.163265306122451), T(0.3), T(11.11111111111111)};
 template <class T>
-inline void grad_h_O(const T* p, T* g) {
-  const T dx = p[0] - T(0.3), dy = p[1] - T(0.0);
-  g[0] = -(T(22.22222222222222) * dx);
-  g[1] = -(T(16.326530612244902) * dy);
-}
+inline T h_O(const T* p) { return ltl2cbf::rt::paper_ellipse_value(kRegionO<T>, p); }
 template <class T>
-inline T margin_h_O(bool inside, const T*, T reach) { return inside ? T(11.11111111111111) * reach * reach : T(0.0); }
+inline void grad_h_O(const T* p, T* g) { ltl2cbf::rt::paper_ellipse_gradient(kRegionO<T>, p, g); }
+template <class T>
+inline T margin_h_O(bool inside, const T* p, T reach) {
+  return ltl2cbf::rt::paper_ellipse_margin(kRegionO<T>, inside, p, reach);
+}
 
 /// Constraint link, over the stacked state x.
 template <class T>

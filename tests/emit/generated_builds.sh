@@ -9,14 +9,20 @@
 # And the generated barrier functions against the host's: every proposition's
 # value, gradient and sampled-data margins at the same sample points
 # (sample_points.hpp), printed by the generated plan and by host_values, must
-# agree to 1e-9 (relative; 1e-12 absolute).
-# Usage: generated_builds.sh SOURCE_DIR LTL2CBF_BINARY WORK_DIR CXX CC HOST_VALUES
+# agree exactly: both are the runtime's one implementation
+# (ltl2cbf_rt/region_barrier.hpp) over the same numbers.
+# Usage: generated_builds.sh SOURCE_DIR LTL2CBF_BINARY WORK_DIR CXX CC HOST_VALUES [SPEC...]
+# With SPEC names (the sanitizer build: its compiler and host_values are the
+# sanitized programs, the generated code is not), only those specs.
 set -euo pipefail
 src=$1 bin=$2 work=$3 cxx=${4:-c++} cc=${5:-cc} host_values=$6
+shift 6
+only=("$@")
 mkdir -p "$work"
 count=0
 for spec in "$src"/specs/*.ltl; do
   name=$(basename "$spec" .ltl)
+  if [ ${#only[@]} -gt 0 ] && [[ ! " ${only[*]} " =~ " $name " ]]; then continue; fi
   "$bin" check "$spec" >/dev/null 2>&1 || continue   # the two failing specs
   agents=$(grep -c '^agent ' "$spec")
   if [ "$agents" -gt 16 ]; then   # fixed capacities grow as agents²: large teams run the host executor
@@ -70,7 +76,7 @@ for g, h in zip(gen, host):
             continue
         err = abs(x - y) / max(1.0, abs(x), abs(y)) if math.isfinite(x) and math.isfinite(y) else math.inf
         worst = max(worst, err)
-        if err > 1e-9:
+        if err > 0:
             sys.exit("%s: generated and host barrier values differ: %s | %s" % (name, g, h))
 print("%s: %d values of %d propositions agree with the host's (largest relative difference %.1e)"
       % (name, sum(len(l.split()) - 2 for l in gen if l), len(set(l.split()[1] for l in gen if l)), worst))
@@ -115,4 +121,4 @@ C
   count=$((count + 1))
 done
 echo "$count generated plans built and ran 100 steps, from C++ and from C, in double and in float"
-[ "$count" -ge 9 ]
+[ "$count" -ge $([ ${#only[@]} -gt 0 ] && echo ${#only[@]} || echo 9) ]

@@ -74,8 +74,12 @@ TEST(Generated, EveryShapeEmits) {
   Compiled c = compile("shapes.ltl");
   const auto files = emit_cpp(*c.m.mission, *c.plan, "specs/shapes.ltl");
   ASSERT_EQ(files.size(), 2u);
-  EXPECT_NE(files[1].text.find("inline T h_Tri_edge("), std::string::npos);
-  EXPECT_NE(files[1].text.find("inline T h_East(const T* p)"), std::string::npos);
+  // Data, and the runtime's one implementation over it (ltl2cbf_rt/region_barrier.hpp).
+  EXPECT_NE(files[1].text.find("inline constexpr ltl2cbf::rt::Vertex<T> kVerticesTri[] = {"), std::string::npos);
+  EXPECT_NE(files[1].text.find("return ltl2cbf::rt::polygon_value(kRegionTri<T>, p);"), std::string::npos);
+  EXPECT_NE(files[1].text.find("inline T h_East(const T* p) { return ltl2cbf::rt::half_plane_value(kRegionEast<T>, p); }"),
+            std::string::npos);
+  EXPECT_EQ(files[1].text.find("std::sqrt"), std::string::npos);  // no barrier maths written out as text
   EXPECT_EQ(files[1].text.find("- -"), std::string::npos);
 }
 

@@ -6,6 +6,7 @@
 #include <ostream>
 
 #include "ltl2cbf/mission/eigenvalues.hpp"
+#include "ltl2cbf_rt/region_barrier.hpp"
 #include "ltl2cbf/support/number_text.hpp"
 
 namespace ltl2cbf::barrier {
@@ -16,22 +17,19 @@ using Shape = Region::Shape;
 using mission::Formulation;
 
 bool is_ellipse(const Region& r) { return r.shape == Shape::Circle || r.shape == Shape::Ellipse; }
-/// ‖y‖_P = √(yᵀPy) for y = p − c.
-double ellipse_norm(const Region& r, Vec2 p) {
-  const double dx = p.x - r.center.x, dy = p.y - r.center.y;
-  return std::sqrt(std::max(0.0, dx * (r.P[0] * dx + r.P[1] * dy) + dy * (r.P[2] * dx + r.P[3] * dy)));
-}
 /// The smallest semi-axis b = 1/√λmax(P).
 double minor_axis(const Region& r) { return 1 / std::sqrt(mission::eigenvalues(r.P).largest); }
 
-/// Edge e's signed distance at p, positive on the inner (left) side of a
-/// counter-clockwise polygon, and its inward unit normal.
-double edge_margin(const Region& r, std::size_t e, Vec2 p, Vec2* normal = nullptr) {
-  const Vec2 a = r.vertices[e], b = r.vertices[(e + 1) % r.vertices.size()];
-  const double ex = b.x - a.x, ey = b.y - a.y, len = std::hypot(ex, ey);
-  if (normal) *normal = {-ey / len, ex / len};
-  return (ex * (p.y - a.y) - ey * (p.x - a.x)) / len;
+// The region as the runtime's data (ltl2cbf_rt/region_barrier.hpp), whose
+// functions are h, ∇h and the margins for the host and for generated plans.
+// `axes`: with minor and largest (not needed by the paper's h and ∇h).
+rt::EllipseRegion<double> ellipse_of(const Region& r, bool axes = true) {
+  const double largest = axes ? mission::eigenvalues(r.P).largest : 0;
+  return {r.center.x, r.center.y, r.P[0], r.P[1], r.P[2], r.P[3], axes ? 1 / std::sqrt(largest) : 0, largest};
 }
+rt::PolygonRegion<Vec2> polygon_of(const Region& r) { return {r.vertices.data(), r.vertices.size()}; }
+rt::HalfPlaneRegion<double> half_plane_of(const Region& r) { return {r.normal.x, r.normal.y, r.offset}; }
+bool distance_form(const Region& r) { return r.formulation == Formulation::Distance; }
 
 std::vector<Vec2> corners(const Workspace& w) {
   return {{w.xmin, w.ymin}, {w.xmax, w.ymin}, {w.xmax, w.ymax}, {w.xmin, w.ymax}};
@@ -81,55 +79,33 @@ double ternary_max(F f, double lo, double hi) {
 }  // namespace
 
 double value(const Region& r, Vec2 p) {
+  const double at[2] = {p.x, p.y};
   switch (r.shape) {
     case Shape::Circle:
-    case Shape::Ellipse: {
-      if (r.formulation == Formulation::Distance) return minor_axis(r) * (1 - ellipse_norm(r, p));
-      const double dx = p.x - r.center.x, dy = p.y - r.center.y;
-      return 1 - (dx * (r.P[0] * dx + r.P[1] * dy) + dy * (r.P[2] * dx + r.P[3] * dy));
-    }
+    case Shape::Ellipse:
+      return distance_form(r) ? rt::distance_ellipse_value(ellipse_of(r), at)
+                              : rt::paper_ellipse_value(ellipse_of(r, false), at);
     case Shape::Box:
-    case Shape::Polygon: {
-      double h = std::numeric_limits<double>::infinity();
-      for (std::size_t e = 0; e < r.vertices.size(); ++e) h = std::min(h, edge_margin(r, e, p));
-      return h;
-    }
-    case Shape::HalfPlane: return r.offset - (r.normal.x * p.x + r.normal.y * p.y);
+    case Shape::Polygon: return rt::polygon_value(polygon_of(r), at);
+    case Shape::HalfPlane: return rt::half_plane_value(half_plane_of(r), at);
   }
   return 0;
 }
 
 Vec2 gradient(const Region& r, Vec2 p) {
+  const double at[2] = {p.x, p.y};
+  double g[2] = {0, 0};
   switch (r.shape) {
     case Shape::Circle:
-    case Shape::Ellipse: {
-      const double dx = p.x - r.center.x, dy = p.y - r.center.y;
-      if (r.formulation == Formulation::Distance) {
-        // −b·Py/‖y‖_P; the cone's tip (the centre) gets 0.
-        const double q = ellipse_norm(r, p);
-        if (!(q > 0)) return {0, 0};
-        const double k = -minor_axis(r) / q;
-        return {k * (r.P[0] * dx + r.P[1] * dy), k * (r.P[2] * dx + r.P[3] * dy)};
-      }
-      return {-(2 * r.P[0] * dx + (r.P[1] + r.P[2]) * dy), -((r.P[1] + r.P[2]) * dx + 2 * r.P[3] * dy)};
-    }
+    case Shape::Ellipse:
+      if (distance_form(r)) rt::distance_ellipse_gradient(ellipse_of(r), at, g);
+      else rt::paper_ellipse_gradient(ellipse_of(r, false), at, g);
+      break;
     case Shape::Box:
-    case Shape::Polygon: {
-      double best = std::numeric_limits<double>::infinity();
-      Vec2 g{0, 0};
-      for (std::size_t e = 0; e < r.vertices.size(); ++e) {
-        Vec2 n;
-        const double h = edge_margin(r, e, p, &n);
-        if (h < best) {
-          best = h;
-          g = n;
-        }
-      }
-      return g;
-    }
-    case Shape::HalfPlane: return {-r.normal.x, -r.normal.y};
+    case Shape::Polygon: rt::polygon_gradient(polygon_of(r), at, g); break;
+    case Shape::HalfPlane: rt::half_plane_gradient(half_plane_of(r), at, g); break;
   }
-  return {0, 0};
+  return {g[0], g[1]};
 }
 
 Bounds bounds(const Region& r, const Workspace& w) {
@@ -247,9 +223,10 @@ std::optional<Region> level_set(const Region& r, double level) {
       const double pad = std::abs(level) + (x1 - x0) + (y1 - y0);
       std::vector<Vec2> poly{{x0 - pad, y0 - pad}, {x1 + pad, y0 - pad}, {x1 + pad, y1 + pad}, {x0 - pad, y1 + pad}};
       for (std::size_t e = 0; e < r.vertices.size() && poly.size() >= 3; ++e) {
-        Vec2 n;
-        const double m0 = edge_margin(r, e, {0, 0}, &n);  // margin_e(p) = n·p + m0 ≥ level
-        poly = clip(poly, {-n.x, -n.y}, m0 - level);
+        const double origin[2] = {0, 0};
+        double n[2];
+        const double m0 = rt::polygon_edge_margin(polygon_of(r), e, origin, n);  // margin_e(p) = n·p + m0 ≥ level
+        poly = clip(poly, {-n[0], -n[1]}, m0 - level);
       }
       // Drop repeated vertices (edges that vanished).
       std::vector<Vec2> clean;
@@ -269,30 +246,17 @@ std::optional<Region> level_set(const Region& r, double level) {
 }
 
 double sampled_margin(const Region& r, bool inside, Vec2 p, double reach) {
-  // −h is convex for every shape (and h affine for half-planes): the tangent
-  // bounds it from below, no margin.
-  if (!inside || r.shape == Shape::HalfPlane || !(reach > 0)) return 0;
-  if (is_ellipse(r)) {
-    if (r.formulation == Formulation::Paper) return mission::eigenvalues(r.P).largest * reach * reach;  // ½·‖2P‖·reach²
-    const double b = minor_axis(r), h = value(r, p);
-    if (h > reach) return 0;  // 1-Lipschitz: h stays positive
-    // ‖∇²h‖ ≤ 1/(b·q) and q ≥ q(p) − reach/b along the segment.
-    const double q_min = 1 - (h + reach) / b;
-    return q_min > 0 ? std::min(2 * reach, 0.5 * reach * reach / (b * q_min)) : 2 * reach;
+  const double at[2] = {p.x, p.y};
+  switch (r.shape) {
+    case Shape::Circle:
+    case Shape::Ellipse:
+      return distance_form(r) ? rt::distance_ellipse_margin(ellipse_of(r), inside, at, reach)
+                              : rt::paper_ellipse_margin(ellipse_of(r), inside, at, reach);
+    case Shape::Box:
+    case Shape::Polygon: return rt::polygon_margin(polygon_of(r), inside, at, reach);
+    case Shape::HalfPlane: return rt::half_plane_margin(half_plane_of(r), inside, at, reach);
   }
-  // Polygons: h(p+Δ) = min_e (d_e + n_e·Δ) ≥ d* + n*·Δ − max_e (|n_e − n*|·reach − (d_e − d*)).
-  std::vector<double> d(r.vertices.size());
-  std::vector<Vec2> n(r.vertices.size());
-  std::size_t best = 0;
-  for (std::size_t e = 0; e < r.vertices.size(); ++e) {
-    d[e] = edge_margin(r, e, p, &n[e]);
-    if (d[e] < d[best]) best = e;
-  }
-  if (d[best] > reach) return 0;
-  double c = 0;
-  for (std::size_t e = 0; e < d.size(); ++e)
-    c = std::max(c, std::hypot(n[e].x - n[best].x, n[e].y - n[best].y) * reach - (d[e] - d[best]));
-  return c;
+  return 0;
 }
 
 double min_gradient_norm(const Region& r) {
@@ -302,7 +266,8 @@ double min_gradient_norm(const Region& r) {
 }
 
 double distance_lower_bound(const Region& r, Vec2 p) {
-  if (is_ellipse(r)) return std::max(0.0, minor_axis(r) * (ellipse_norm(r, p) - 1));
+  const double at[2] = {p.x, p.y};
+  if (is_ellipse(r)) return std::max(0.0, minor_axis(r) * (rt::ellipse_norm(ellipse_of(r, false), at) - 1));
   return std::max(0.0, -value(r, p));
 }
 
@@ -349,101 +314,52 @@ double distance(const Region& r, Vec2 p) {
 }
 
 void emit_cpp(std::ostream& out, const Region& r, const std::string& n) {
-  // Templates on the scalar T (double on hosts, float on single-precision
-  // FPUs): every constant is a T, so a float build never touches double.
+  // Data in the scalar T (double on hosts, float on single-precision FPUs:
+  // every constant is a T, so a float build never touches double), and the
+  // runtime's functions over it: the host's h, ∇h and margins, specialised
+  // by the compiler on the constants.
   const auto num = [](double v) { return "T(" + cpp_literal(v) + ")"; };
-  const auto minus = [&](double v) { return v < 0 ? " + " + num(-v) : " - " + num(v); };
-  const std::string tmpl = "template <class T>\n";
+  const std::string tmpl = "template <class T>\n", data = "kRegion" + n + "<T>";
+  std::string kind;
   switch (r.shape) {
     case Shape::Circle:
     case Shape::Ellipse: {
-      const double a = r.P[0], b = 0.5 * (r.P[1] + r.P[2]), d = r.P[3];
-      const std::string delta = "  const T dx = p[0]" + minus(r.center.x) + ", dy = p[1]" + minus(r.center.y) + ";\n";
-      const bool cross = b != 0;
-      const std::string quadratic =
-          num(a) + " * dx * dx + " + (cross ? num(2 * b) + " * dx * dy + " : "") + num(d) + " * dy * dy";
-      if (r.formulation == Formulation::Distance) {
-        const double minor = minor_axis(r);
-        out << "/// Region " << r.name << ": h = b (1 - sqrt((p - c)' P (p - c))), b = " << short_text(minor)
-            << " m (1-Lipschitz).\n";
-        out << tmpl << "inline T h_" << n << "(const T* p) {\n" << delta << "  return " << num(minor)
-            << " * (T(1.0) - std::sqrt(" << quadratic << "));\n}\n";
-        out << tmpl << "inline void grad_h_" << n << "(const T* p, T* g) {\n" << delta
-            << "  const T q = std::sqrt(" << quadratic << ");\n"
-            << "  if (!(q > T(0.0))) {\n    g[0] = g[1] = T(0.0);\n    return;\n  }\n"
-            << "  const T k = " << num(-minor) << " / q;\n"
-            << "  g[0] = k * (" << num(a) << " * dx" << (cross ? " + " + num(b) + " * dy" : "") << ");\n"
-            << "  g[1] = k * (" << (cross ? num(b) + " * dx + " : "") << num(d) << " * dy);\n}\n";
-        out << tmpl << "inline T margin_h_" << n << "(bool inside, const T* p, T reach) {\n"
-            << "  if (!inside || !(reach > T(0.0))) return T(0.0);\n"
-            << "  const T h = h_" << n << "(p);\n  if (h > reach) return T(0.0);\n"
-            << "  const T q_min = T(1.0) - (h + reach) / " << num(minor) << ";\n"
-            << "  if (!(q_min > T(0.0))) return T(2.0) * reach;\n"
-            << "  const T c = T(0.5) * reach * reach / (" << num(minor) << " * q_min);\n"
-            << "  return c < T(2.0) * reach ? c : T(2.0) * reach;\n}\n\n";
-        break;
-      }
-      out << "/// Region " << r.name << ": h = 1 - (p - c)' P (p - c).\n";
-      out << tmpl << "inline T h_" << n << "(const T* p) {\n" << delta << "  return T(1.0) - (" << num(a)
-          << " * dx * dx + " << (cross ? num(2 * b) + " * dx * dy + " : "") << num(d) << " * dy * dy);\n}\n";
-      out << tmpl << "inline void grad_h_" << n << "(const T* p, T* g) {\n" << delta << "  g[0] = -(" << num(2 * a)
-          << " * dx" << (cross ? " + " + num(2 * b) + " * dy" : "") << ");\n"
-          << "  g[1] = -(" << (cross ? num(2 * b) + " * dx + " : "") << num(2 * d) << " * dy);\n}\n";
-      out << tmpl << "inline T margin_h_" << n << "(bool inside, const T*, T reach) { return inside ? "
-          << num(mission::eigenvalues(r.P).largest) << " * reach * reach : T(0.0); }\n\n";
+      const rt::EllipseRegion<double> e = ellipse_of(r);
+      kind = distance_form(r) ? "distance_ellipse" : "paper_ellipse";
+      out << "/// Region " << r.name << ": "
+          << (distance_form(r) ? "h = b (1 - sqrt((p - c)' P (p - c))), b = " + short_text(e.minor) + " m (1-Lipschitz)"
+                               : std::string("h = 1 - (p - c)' P (p - c)"))
+          << ".\n"
+          << tmpl << "inline constexpr ltl2cbf::rt::EllipseRegion<T> kRegion" << n << "{" << num(e.cx) << ", "
+          << num(e.cy) << ", " << num(e.p00) << ", " << num(e.p01) << ", " << num(e.p10) << ", " << num(e.p11) << ", "
+          << num(e.minor) << ", " << num(e.largest) << "};\n";
       break;
     }
     case Shape::Box:
     case Shape::Polygon: {
-      out << "/// Region " << r.name << ": h = the smallest signed distance to an edge (positive inside);\n"
-          << "/// the gradient is the active edge's inward normal.\n";
-      out << tmpl << "inline T h_" << n << "_edge(std::size_t e, const T* p) {\n  switch (e) {\n";
-      for (std::size_t i = 0; i < r.vertices.size(); ++i) {
-        const auto a = r.vertices[i], b = r.vertices[(i + 1) % r.vertices.size()];
-        const double len = std::hypot(b.x - a.x, b.y - a.y);
-        const double nx = -(b.y - a.y) / len, ny = (b.x - a.x) / len;  // inward normal (counter-clockwise)
-        out << "    case " << i << ": return " << num(nx) << " * (p[0]" << minus(a.x) << ") + " << num(ny)
-            << " * (p[1]" << minus(a.y) << ");\n";
-      }
-      out << "    default: return T(0.0);\n  }\n}\n";
-      out << tmpl << "inline void grad_h_" << n << "_edge(std::size_t e, T* g) {\n  switch (e) {\n";
-      for (std::size_t i = 0; i < r.vertices.size(); ++i) {
-        const auto a = r.vertices[i], b = r.vertices[(i + 1) % r.vertices.size()];
-        const double len = std::hypot(b.x - a.x, b.y - a.y);
-        out << "    case " << i << ": g[0] = " << num(-(b.y - a.y) / len) << "; g[1] = " << num((b.x - a.x) / len)
-            << "; return;\n";
-      }
-      out << "    default: g[0] = g[1] = T(0.0); return;\n  }\n}\n";
-      out << "inline constexpr std::size_t k" << n << "Edges = " << r.vertices.size() << ";\n";
-      out << tmpl << "inline std::size_t active_edge_" << n << "(const T* p) {\n"
-          << "  std::size_t best = 0;\n  for (std::size_t e = 1; e < k" << n << "Edges; ++e)\n"
-          << "    if (h_" << n << "_edge(e, p) < h_" << n << "_edge(best, p)) best = e;\n  return best;\n}\n";
-      out << tmpl << "inline T h_" << n << "(const T* p) { return h_" << n << "_edge(active_edge_" << n
-          << "(p), p); }\n";
-      out << tmpl << "inline void grad_h_" << n << "(const T* p, T* g) { grad_h_" << n << "_edge(active_edge_" << n
-          << "(p), g); }\n";
-      out << tmpl << "inline T margin_h_" << n << "(bool inside, const T* p, T reach) {\n"
-          << "  if (!inside || !(reach > T(0.0))) return T(0.0);\n"
-          << "  const std::size_t best = active_edge_" << n << "(p);\n"
-          << "  const T d_best = h_" << n << "_edge(best, p);\n  if (d_best > reach) return T(0.0);\n"
-          << "  T n_best[2], n_e[2], c = T(0.0);\n  grad_h_" << n << "_edge(best, n_best);\n"
-          << "  for (std::size_t e = 0; e < k" << n << "Edges; ++e) {\n"
-          << "    grad_h_" << n << "_edge(e, n_e);\n"
-          << "    const T jump = std::sqrt((n_e[0] - n_best[0]) * (n_e[0] - n_best[0]) + (n_e[1] - n_best[1]) * "
-             "(n_e[1] - n_best[1]));\n"
-          << "    const T m = jump * reach - (h_" << n << "_edge(e, p) - d_best);\n    if (m > c) c = m;\n  }\n"
-          << "  return c;\n}\n\n";
+      kind = "polygon";
+      out << "/// Region " << r.name << ": h = the smallest signed distance to an edge (positive inside).\n"
+          << tmpl << "inline constexpr ltl2cbf::rt::Vertex<T> kVertices" << n << "[] = {";
+      for (std::size_t i = 0; i < r.vertices.size(); ++i)
+        out << (i ? ", " : "") << "{" << num(r.vertices[i].x) << ", " << num(r.vertices[i].y) << "}";
+      out << "};\n"
+          << tmpl << "inline constexpr ltl2cbf::rt::PolygonRegion<ltl2cbf::rt::Vertex<T>> kRegion" << n << "{kVertices"
+          << n << "<T>, " << r.vertices.size() << "};\n";
       break;
     }
     case Shape::HalfPlane:
-      out << "/// Region " << r.name << ": h = offset - n . p.\n";
-      out << tmpl << "inline T h_" << n << "(const T* p) { return " << num(r.offset) << " - (" << num(r.normal.x)
-          << " * p[0] + " << num(r.normal.y) << " * p[1]); }\n";
-      out << tmpl << "inline void grad_h_" << n << "(const T*, T* g) { g[0] = " << num(-r.normal.x)
-          << "; g[1] = " << num(-r.normal.y) << "; }\n";
-      out << tmpl << "inline T margin_h_" << n << "(bool, const T*, T) { return T(0.0); }\n\n";
+      kind = "half_plane";
+      out << "/// Region " << r.name << ": h = offset - n . p.\n"
+          << tmpl << "inline constexpr ltl2cbf::rt::HalfPlaneRegion<T> kRegion" << n << "{" << num(r.normal.x) << ", "
+          << num(r.normal.y) << ", " << num(r.offset) << "};\n";
       break;
   }
+  out << tmpl << "inline T h_" << n << "(const T* p) { return ltl2cbf::rt::" << kind << "_value(" << data
+      << ", p); }\n"
+      << tmpl << "inline void grad_h_" << n << "(const T* p, T* g) { ltl2cbf::rt::" << kind << "_gradient(" << data
+      << ", p, g); }\n"
+      << tmpl << "inline T margin_h_" << n << "(bool inside, const T* p, T reach) {\n  return ltl2cbf::rt::" << kind
+      << "_margin(" << data << ", inside, p, reach);\n}\n\n";
 }
 
 }  // namespace ltl2cbf::barrier

@@ -79,7 +79,7 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
 
   std::ostringstream data;
   data << banner(source) << "// Tables and barrier functions of the plan (paper: Srinivasan, Coogan & Egerstedt, CDC 2018).\n"
-       << "#pragma once\n\n#include <cmath>\n#include <cstddef>\n\n#include \"ltl2cbf_rt/plan_types.hpp\"\n#include \"plan_config.hpp\"\n\n";
+       << "#pragma once\n\n#include <cmath>\n#include <cstddef>\n\n#include \"ltl2cbf_rt/plan_types.hpp\"\n#include \"ltl2cbf_rt/region_barrier.hpp\"\n#include \"plan_config.hpp\"\n\n";
   data << "namespace " << ns << " {\n\n";
   data << "// Formula: " << m.formula_text << "\n\n";
   const bool paper = m.params.formulation == mission::Formulation::Paper;

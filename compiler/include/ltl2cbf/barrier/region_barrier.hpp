@@ -1,7 +1,9 @@
-// Everything about a region's barrier function h_r in one place: its value
-// and gradient, its bounds on the workspace (Theorem 1 needs bounded goal
-// functions), the inner and outer polygons that realizability reasons with,
-// the outline figures draw, and the generated C++ the runtime runs.
+// Everything about a region's barrier function h_r in one place: its value,
+// gradient and sampled-data margin (computed by the runtime's
+// ltl2cbf_rt/region_barrier.hpp, the one implementation that host and
+// generated plans share), its bounds on the workspace (Theorem 1 needs bounded
+// goal functions), the inner and outer polygons that realizability reasons
+// with, the outline figures draw, and the generated code's data.
 //
 // h by shape (the region is {p : h(p) ≥ 0}):
 //   circle, ellipse   distance formulation (default): b·(1 − ‖p − c‖_P), ‖y‖_P = √(yᵀPy), b the smallest
@@ -85,10 +87,12 @@ double distance(const Region& region, Vec2 p);
 /// region grown by b·(s − 1) lies inside the ellipse scaled by s), −h otherwise.
 double distance_lower_bound(const Region& region, Vec2 p);
 
-/// The C++17 functions `double h_<id>(const double* p)` and
-/// `void grad_h_<id>(const double* p, double* g)` over one agent's point p,
-/// and `double margin_h_<id>(bool inside, const double* p, double reach)`
-/// (sampled_margin), numbers printed to round-trip exactly; `id` is a C++ identifier.
+/// The region as constexpr data in a scalar T (`kRegion<id><T>`, numbers
+/// printed to round-trip exactly) and the C++17 templates `T h_<id>(const T* p)`,
+/// `void grad_h_<id>(const T* p, T* g)` and `T margin_h_<id>(bool inside,
+/// const T* p, T reach)` over one agent's point p, which call the runtime's
+/// functions (ltl2cbf_rt/region_barrier.hpp) that value(), gradient() and
+/// sampled_margin() call on the host; `id` is a C++ identifier.
 void emit_cpp(std::ostream& out, const Region& region, const std::string& id);
 
 }  // namespace ltl2cbf::barrier
