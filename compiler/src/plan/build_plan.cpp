@@ -244,6 +244,150 @@ std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& ful
   return build_plan(m, full, negated, source, diag, options, real);
 }
 
+namespace {
+
+/// Constraints whose curvature has no bound on the workspace get no
+/// sampled-data margin: a warning at each.
+void warn_unbounded_curvature(const Mission& m, const SourceBuffer& source, Diagnostics& diag) {
+  for (const auto& c : m.constraints)
+    if (!std::isfinite(barrier::constraint_curvature(m, c).hessian))
+      diag.warning(&source, c.range,
+                   "the curvature of constraint '" + c.name +
+                       "' cannot be bounded on the workspace (a division or root whose argument can reach 0 there): "
+                       "its rows get no sampled-data margin, so sampling may dip it below 0 between samples");
+}
+
+/// The formula's automaton without the edges no realizable valuation
+/// satisfies, and the labels dropped.
+struct Pruned {
+  BuchiAutomaton automaton;
+  std::size_t pruned = 0, doubtful = 0;
+  std::vector<Cube> dropped;
+};
+
+Pruned prune_unrealizable(const Mission& m, const BuchiAutomaton& full, Realizability& real, NavigationBudget& budget) {
+  Pruned out{full, 0, 0, {}};
+  for (auto& edges : out.automaton.edges) {
+    std::vector<BuchiEdge> kept;
+    for (const BuchiEdge& e : edges) {
+      if (real.realizable(e.label)) kept.push_back(e);
+      else {
+        ++out.pruned;
+        out.dropped.push_back(e.label);
+      }
+    }
+    edges = std::move(kept);
+  }
+  out.automaton = automata::remove_useless_states(out.automaton);
+  // Labels whose coupled constraints no joint configuration was found for
+  // (plan/routes.hpp; a heuristic, not a proof): plan without them when the
+  // rest still has a run, and keep them otherwise.
+  BuchiAutomaton sure = out.automaton;
+  std::size_t doubtful = 0;
+  std::map<Cube, bool> holds;
+  for (auto& edges : sure.edges)
+    std::erase_if(edges, [&](const BuchiEdge& e) {
+      auto [it, fresh] = holds.emplace(e.label, true);
+      if (fresh) it->second = coupled_letter_holds(m, real, to_letter(e.label), budget);
+      doubtful += !it->second;
+      return !it->second;
+    });
+  if (doubtful) {
+    sure = automata::remove_useless_states(sure);
+    if (!sure.edges[sure.initial].empty()) {
+      out.automaton = std::move(sure);
+      out.doubtful = doubtful;
+    }
+  }
+  return out;
+}
+
+/// The error when no run survives pruning: at a goal region too small to
+/// visit, or at the formula with the smallest dropped label explained.
+void explain_no_realizable_run(const Mission& m, Realizability& real, std::vector<Cube> dropped,
+                               const SourceBuffer& source, Diagnostics& diag) {
+  for (std::size_t i = 0; i < m.propositions.size(); ++i) {
+    const auto& p = m.propositions[i];
+    if (!p.is_region()) continue;
+    bool needed = false;
+    for (const Cube& c : dropped) needed = needed || c.pos.test(i);
+    const int slot = real.slot_of(static_cast<std::size_t>(p.region));
+    if (!needed || real.visitable(p.agent, static_cast<std::size_t>(slot))) continue;
+    const auto& region = m.regions[static_cast<std::size_t>(p.region)];
+    const auto& agent = m.agents[static_cast<std::size_t>(p.agent)];
+    Diagnostic& d = diag.error(&source, region.range,
+                               "region '" + region.name + "' is too small for " + agent.name +
+                                   " to visit: no point of it lies " + short_text(m.params.visit_margin) +
+                                   " m inside (param visit_margin)");
+    d.notes.push_back(Diagnostic{Severity::Note, &source, m.formula_range,
+                                 "so the formula cannot be satisfied: it needs " + p.name, {}});
+    return;
+  }
+  Diagnostic& d =
+      diag.error(&source, m.formula_range, "unrealizable: the formula has runs, but none that the geometry allows");
+  if (dropped.empty()) return;
+  std::sort(dropped.begin(), dropped.end(),
+            [](const Cube& x, const Cube& y) { return x.variables().count() < y.variables().count(); });
+  d.notes.push_back(Diagnostic{Severity::Note, &source, m.formula_range, explain_unrealizable(m, real, dropped[0]), {}});
+  if (const auto k = real.coupled_conflict(dropped[0])) {
+    const auto& c = m.constraints[static_cast<std::size_t>(m.propositions[k->proposition].constraint)];
+    d.notes.push_back(Diagnostic{Severity::Note, &source, c.range, "constraint '" + c.name + "' is here", {}});
+  }
+}
+
+/// The initial letter (every proposition's value at the start), or nothing
+/// with an error at the formula when no first edge of `pruned` reads it.
+std::optional<Cube> initial_letter(const Mission& m, const BuchiAutomaton& pruned, const std::vector<double>& x0,
+                                   const SourceBuffer& source, Diagnostics& diag) {
+  Cube initial;
+  for (std::size_t i = 0; i < m.propositions.size(); ++i)
+    (barrier::proposition_holds(m, i, x0) ? initial.pos : initial.neg).set(i);
+  std::optional<Bits> conflict_everywhere;
+  for (const BuchiEdge& e : pruned.edges[pruned.initial]) {
+    if (e.label.contains(initial.pos)) return initial;
+    const Bits conflict = (e.label.pos & initial.neg) | (e.label.neg & initial.pos);
+    conflict_everywhere = conflict_everywhere ? *conflict_everywhere & conflict : conflict;
+  }
+  if (!conflict_everywhere || !conflict_everywhere->any()) {
+    diag.error(&source, m.formula_range, "the start positions satisfy no first step of the formula");
+    return std::nullopt;
+  }
+  const std::size_t i = conflict_everywhere->lowest();
+  const bool needs_true = initial.neg.test(i);
+  const auto& p = m.propositions[i];
+  const double h = barrier::proposition_value(m, i, x0);
+  const std::string what = p.is_region() ? m.agents[static_cast<std::size_t>(p.agent)].name + " starts " +
+                                               (needs_true ? "outside " : "inside ") +
+                                               m.regions[static_cast<std::size_t>(p.region)].name
+                                         : p.name + " is " + (needs_true ? "false" : "true");
+  diag.error(&source, m.formula_range,
+             "the formula requires " + literal_text(m, i, needs_true) + " at the start, but " + what + " (h = " +
+                 fmt(h) + ")");
+  return std::nullopt;
+}
+
+/// A candidate lasso's steps (between consecutive nodes; the first node read
+/// the initial letter), and the automaton edges it takes into `found`.
+std::pair<std::vector<Step>, std::vector<Step>> lasso_steps(const LassoSearch& search, const LassoSearch::Candidate& c,
+                                                            std::uint32_t initial_state, PlanSearch& found) {
+  std::vector<Step> prefix, cycle;
+  for (std::size_t i = 0; i + 1 < c.prefix.size(); ++i)
+    prefix.push_back({search.letter(c.prefix[i]), search.letter(c.prefix[i + 1]), search.state(c.prefix[i])});
+  std::uint32_t at = c.prefix.back();
+  for (std::uint32_t n : c.cycle) {
+    cycle.push_back({search.letter(at), search.letter(n), search.state(at)});
+    at = n;
+  }
+  found.lasso_edges = {{initial_state, search.state(c.prefix.front())}};
+  std::vector<std::uint32_t> path = c.prefix;
+  path.insert(path.end(), c.cycle.begin(), c.cycle.end());
+  for (std::size_t i = 0; i + 1 < path.size(); ++i)
+    found.lasso_edges.push_back({search.state(path[i]), search.state(path[i + 1])});
+  return {std::move(prefix), std::move(cycle)};
+}
+
+}  // namespace
+
 std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& full, const BuchiAutomaton& negated,
                                      const SourceBuffer& source, Diagnostics& diag, const PlanOptions& options,
                                      Realizability& real) {
@@ -252,121 +396,25 @@ std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& ful
     at_formula("unsatisfiable: the formula has no model, so no robot behaviour can satisfy it");
     return std::nullopt;
   }
-  for (const auto& c : m.constraints)
-    if (!std::isfinite(barrier::constraint_curvature(m, c).hessian))
-      diag.warning(&source, c.range,
-                   "the curvature of constraint '" + c.name +
-                       "' cannot be bounded on the workspace (a division or root whose argument can reach 0 there): "
-                       "its rows get no sampled-data margin, so sampling may dip it below 0 between samples");
+  warn_unbounded_curvature(m, source, diag);
   NavigationBudget budget;
-  // Prune the edges no realizable valuation satisfies.
-  BuchiAutomaton pruned = full;
-  std::size_t pruned_count = 0, doubtful_count = 0;
-  std::vector<Cube> dropped;
-  for (auto& out : pruned.edges) {
-    std::vector<BuchiEdge> kept;
-    for (const BuchiEdge& e : out) {
-      if (real.realizable(e.label)) kept.push_back(e);
-      else {
-        ++pruned_count;
-        dropped.push_back(e.label);
-      }
-    }
-    out = std::move(kept);
-  }
-  pruned = automata::remove_useless_states(pruned);
-  {
-    // Labels whose coupled constraints no joint configuration was found for
-    // (plan/routes.hpp; a heuristic, not a proof): plan without them when the
-    // rest still has a run, and keep them otherwise.
-    BuchiAutomaton sure = pruned;
-    std::size_t doubtful = 0;
-    std::map<Cube, bool> holds;
-    for (auto& out : sure.edges)
-      std::erase_if(out, [&](const BuchiEdge& e) {
-        auto [it, fresh] = holds.emplace(e.label, true);
-        if (fresh) it->second = coupled_letter_holds(m, real, to_letter(e.label), budget);
-        doubtful += !it->second;
-        return !it->second;
-      });
-    if (doubtful) {
-      sure = automata::remove_useless_states(sure);
-      if (!sure.edges[sure.initial].empty()) {
-        pruned = std::move(sure);
-        doubtful_count = doubtful;
-      }
-    }
-  }
+  Pruned pruned_result = prune_unrealizable(m, full, real, budget);
+  const BuchiAutomaton& pruned = pruned_result.automaton;
   if (pruned.edges[pruned.initial].empty()) {
-    // A goal too small for a visit is the region's fault: say so there.
-    for (std::size_t i = 0; i < m.propositions.size(); ++i) {
-      const auto& p = m.propositions[i];
-      if (!p.is_region()) continue;
-      bool needed = false;
-      for (const Cube& c : dropped) needed = needed || c.pos.test(i);
-      const int slot = real.slot_of(static_cast<std::size_t>(p.region));
-      if (!needed || real.visitable(p.agent, static_cast<std::size_t>(slot))) continue;
-      const auto& region = m.regions[static_cast<std::size_t>(p.region)];
-      const auto& agent = m.agents[static_cast<std::size_t>(p.agent)];
-      Diagnostic& d = diag.error(&source, region.range,
-                                 "region '" + region.name + "' is too small for " + agent.name +
-                                     " to visit: no point of it lies " + short_text(m.params.visit_margin) +
-                                     " m inside (param visit_margin)");
-      d.notes.push_back(Diagnostic{Severity::Note, &source, m.formula_range,
-                                   "so the formula cannot be satisfied: it needs " + p.name, {}});
-      return std::nullopt;
-    }
-    Diagnostic& d = at_formula("unrealizable: the formula has runs, but none that the geometry allows");
-    if (!dropped.empty()) {
-      // The smallest dropped label explains best.
-      std::sort(dropped.begin(), dropped.end(), [](const Cube& x, const Cube& y) {
-        return x.variables().count() < y.variables().count();
-      });
-      d.notes.push_back(Diagnostic{Severity::Note, &source, m.formula_range, explain_unrealizable(m, real, dropped[0]), {}});
-      if (const auto k = real.coupled_conflict(dropped[0])) {
-        const auto& c = m.constraints[static_cast<std::size_t>(m.propositions[k->proposition].constraint)];
-        d.notes.push_back(Diagnostic{Severity::Note, &source, c.range, "constraint '" + c.name + "' is here", {}});
-      }
-    }
+    explain_no_realizable_run(m, real, std::move(pruned_result.dropped), source, diag);
     return std::nullopt;
   }
-  // The initial letter: every proposition's value at the start.
   const std::vector<double> x0 = barrier::start_state(m);
-  Cube initial;
-  for (std::size_t i = 0; i < m.propositions.size(); ++i)
-    (barrier::proposition_holds(m, i, x0) ? initial.pos : initial.neg).set(i);
-  bool can_start = false;
-  std::optional<Bits> conflict_everywhere;
-  for (const BuchiEdge& e : pruned.edges[pruned.initial]) {
-    if (e.label.contains(initial.pos)) can_start = true;
-    const Bits conflict = (e.label.pos & initial.neg) | (e.label.neg & initial.pos);
-    conflict_everywhere = conflict_everywhere ? *conflict_everywhere & conflict : conflict;
-  }
-  if (!can_start) {
-    if (conflict_everywhere && conflict_everywhere->any()) {
-      const std::size_t i = conflict_everywhere->lowest();
-      const bool needs_true = initial.neg.test(i);
-      const auto& p = m.propositions[i];
-      const double h = barrier::proposition_value(m, i, x0);
-      std::string what = p.is_region() ? m.agents[static_cast<std::size_t>(p.agent)].name + " starts " +
-                                             (needs_true ? "outside " : "inside ") +
-                                             m.regions[static_cast<std::size_t>(p.region)].name
-                                       : p.name + " is " + (needs_true ? "false" : "true");
-      at_formula("the formula requires " + literal_text(m, i, needs_true) + " at the start, but " + what +
-                 " (h = " + fmt(h) + ")");
-    } else {
-      at_formula("the start positions satisfy no first step of the formula");
-    }
-    return std::nullopt;
-  }
-  LassoSearch search(pruned, m, real, initial);
+  const std::optional<Cube> initial = initial_letter(m, pruned, x0, source, diag);
+  if (!initial) return std::nullopt;
+  LassoSearch search(pruned, m, real, *initial);
   Plan plan;
   PlanSearch found;
   plan.automaton_states = full.num_states();
   plan.automaton_edges = full.num_edges();
-  plan.pruned_edges = pruned_count;
-  plan.doubtful_edges = doubtful_count;
-  plan.initial_letter = to_letter(initial);
+  plan.pruned_edges = pruned_result.pruned;
+  plan.doubtful_edges = pruned_result.doubtful;
+  plan.initial_letter = to_letter(*initial);
   int tried = 0;
   struct Fallback {
     PlanResult result;
@@ -375,23 +423,8 @@ std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& ful
   std::optional<Fallback> fallback;
   for (const auto& c : search.candidates()) {
     if (tried++ >= options.max_candidates) break;
-    // Steps between consecutive nodes; the first node read the initial letter.
-    std::vector<Step> prefix, cycle;
-    for (std::size_t i = 0; i + 1 < c.prefix.size(); ++i)
-      prefix.push_back({search.letter(c.prefix[i]), search.letter(c.prefix[i + 1]), search.state(c.prefix[i])});
-    std::uint32_t at = c.prefix.back();
-    for (std::uint32_t n : c.cycle) {
-      cycle.push_back({search.letter(at), search.letter(n), search.state(at)});
-      at = n;
-    }
+    const auto [prefix, cycle] = lasso_steps(search, c, pruned.initial, found);
     plan.cost = c.cost;
-    found.lasso_edges = {{pruned.initial, search.state(c.prefix.front())}};
-    {
-      std::vector<std::uint32_t> path = c.prefix;
-      path.insert(path.end(), c.cycle.begin(), c.cycle.end());
-      for (std::size_t i = 0; i + 1 < path.size(); ++i)
-        found.lasso_edges.push_back({search.state(path[i]), search.state(path[i + 1])});
-    }
     // Variants, simplest first: without empty steps, then with leave-before-
     // enter splits, then as found.
     std::vector<Step> short_prefix = prefix, short_cycle = cycle;
@@ -401,32 +434,30 @@ std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& ful
         {split_leave_enter(short_prefix, pruned), split_leave_enter(short_cycle, pruned)},
         {prefix, cycle},
         {split_leave_enter(prefix, pruned), split_leave_enter(cycle, pruned)}};
-    bool next_candidate = false;
     for (const auto& [p, cy] : variants) {
-      if (next_candidate) break;
       fill_plan(plan, p, cy, pruned);
-      if (check_plan(plan, negated, real)) {
-        found.automaton = pruned;
-        if (!bodies_clear_at_start(m, plan, x0, source, diag)) return std::nullopt;
-        Diagnostics route_diag;
-        Plan routed = plan;
-        const std::size_t unproven = add_routes(m, routed, real, source, route_diag, budget);
-        // Unrolling a cycle pass into the prefix keeps the word; check what is emitted.
-        if (routed.prefix.size() != plan.prefix.size() && !check_plan(routed, negated, real)) {
-          at_formula("internal error: the plan with its routes fails the plan check");
-          return std::nullopt;
-        }
-        if (unproven == 0) {
-          diag.append(route_diag);
-          return PlanResult{std::move(routed), {std::move(found)}};
-        }
-        // A coupled constraint may not hold where this lasso needs it: keep
-        // it in reserve and look for one without (the next candidate).
-        if (!fallback) fallback.emplace(Fallback{PlanResult{std::move(routed), {found}}, std::move(route_diag)});
-        next_candidate = true;
+      if (!check_plan(plan, negated, real)) {
+        ++plan.lassos_rejected;
         continue;
       }
-      ++plan.lassos_rejected;
+      found.automaton = pruned;
+      if (!bodies_clear_at_start(m, plan, x0, source, diag)) return std::nullopt;
+      Diagnostics route_diag;
+      Plan routed = plan;
+      const std::size_t unproven = add_routes(m, routed, real, source, route_diag, budget);
+      // Unrolling a cycle pass into the prefix keeps the word; check what is emitted.
+      if (routed.prefix.size() != plan.prefix.size() && !check_plan(routed, negated, real)) {
+        at_formula("internal error: the plan with its routes fails the plan check");
+        return std::nullopt;
+      }
+      if (unproven == 0) {
+        diag.append(route_diag);
+        return PlanResult{std::move(routed), {std::move(found)}};
+      }
+      // A coupled constraint may not hold where this lasso needs it: keep
+      // it in reserve and look for one without (the next candidate).
+      if (!fallback) fallback.emplace(Fallback{PlanResult{std::move(routed), {found}}, std::move(route_diag)});
+      break;
     }
   }
   if (fallback) {
