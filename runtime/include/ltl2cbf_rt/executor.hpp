@@ -467,181 +467,40 @@ class Executor {
     return rate < step ? rate : step;
   }
 
-  // --- Rows ----------------------------------------------------------------
+  // --- Rows (executor_rows.hpp) ----------------------------------------------
   // Each builder appends rows through begin_row/finish_row; a row's
   // coefficients and bound are normalised by its gradient's norm so that
   // relaxation slacks compare like with like (m/s).
-  EIGEN_ALWAYS_INLINE int begin_row(RowKind kind, int index, int other, int level) {
-    if (rows_ >= capacity_) return -1;
-    const int r = rows_;
-    if (r >= dirty_rows_) dirty_rows_ = r + 1;  // (cleared before the next step's rows)
-    tags_(r, 0) = static_cast<unsigned short>(static_cast<int>(kind) | (level << 8));
-    tags_(r, 1) = static_cast<unsigned short>(index);
-    tags_(r, 2) = static_cast<unsigned short>(other);
-    return r;
-  }
+  EIGEN_ALWAYS_INLINE int begin_row(RowKind kind, int index, int other, int level);
   // A non-finite coefficient makes the norm non-finite (so does a norm that
   // overflows: a gradient beyond 1e154 in double, 1e19 in float, is no
   // number to steer by either); the step then refuses (kInvalidInput).
-  void finish_row(int r, Scalar bound) {
-    const Scalar norm = A_.norm(r, n_);
-    if (!std::isfinite(norm) || !std::isfinite(bound)) nonfinite_ = true;
-    if (!(norm > 0)) {
-      if (!(bound > 0)) return;  // 0 ≥ bound always holds: no row
-      b_(r) = bound;
-    } else {
-      A_.divide(r, n_, norm);
-      b_(r) = bound / norm;
-    }
-    ++rows_;
-  }
+  void finish_row(int r, Scalar bound);
   // A row whose normal is a unit vector already (one ±1 entry): no norm to divide by.
-  void finish_unit_row(int r, Scalar bound) {
-    if (!std::isfinite(bound)) nonfinite_ = true;
-    b_(r) = bound;
-    ++rows_;
-  }
+  void finish_unit_row(int r, Scalar bound);
   int level(int r) const { return tags_(r, 0) >> 8; }
-  RowTag tag(int r) const {
-    return {static_cast<RowKind>(tags_(r, 0) & 0xff), tags_(r, 1), tags_(r, 2)};
-  }
+  RowTag tag(int r) const;
 
   // ∇ℓ into gradient_; returns Σ_a |∇_a ℓ|·e_a (the unicycle term).
   template <class L>
-  Scalar literal_gradient(const L& l, const Scalar* x, bool break_symmetry = false) {
-    Scalar* g = gradient_.data();
-    plan_.gradient(l.proposition, x, g);
-    if (l.sense < 0)
-      for (int c = 0; c < n_; ++c) g[c] = -g[c];
-    if (break_symmetry && !(gradient_.squaredNorm() > 0) && plan_.is_region(l.proposition)) {
-      // An agent at the centre of a region it must leave: any direction works.
-      gradient_(2 * static_cast<int>(plan_.agent_of(l.proposition))) = Scalar(1);
-    }
-    Scalar wobble = 0;
-    for (int a = 0; a < agents_ && wobbles_; ++a)
-      if (wobble_(a) > 0) wobble += gradient_.template segment<2>(2 * a).norm() * wobble_(a);
-    return wobble;
-  }
-  Scalar literal_reach(std::size_t proposition) const {
-    if (plan_.is_region(proposition)) return reach_(static_cast<int>(plan_.agent_of(proposition)));
-    return reach_.maxCoeff();
-  }
+  Scalar literal_gradient(const L& l, const Scalar* x, bool break_symmetry = false);
+  Scalar literal_reach(std::size_t proposition) const;
 
-  void add_reach_rows(const Scalar* x) {
-    const auto& p = plan_.problem(problem_);
-    const Scalar alpha = num_.alpha, reach_rate = reach_rate_;
-    int composite = -1;
-    Scalar lowest = kHuge;
-    for (std::size_t i = 0; i < p.goal_count; ++i) {
-      if (!in_composite(p.goal[i]) || !has_row(p.goal[i])) continue;
-      if (composite < 0 && (composite = begin_row(RowKind::kReach, 0, 0, 3)) < 0) return;
-      literal_gradient(p.goal[i], x);
-      A_.add_vector(composite, gradient_, alpha);
-      const Scalar gap = goal_gap(i);
-      lowest = gap < lowest ? gap : lowest;
-    }
-    // Agents on a route: toward the next waypoint, in the same row (the team
-    // trades progress, as Theorem 1's sum allows).
-    for (int a = 0; a < agents_ && routes_; ++a) {
-      const Route* route = routing(a);
-      if (!route || !route->required) continue;
-      if (composite < 0 && (composite = begin_row(RowKind::kReach, 0, 0, 3)) < 0) return;
-      const double* w = route->points + 2 * waypoint_(a);
-      const Scalar d = distance_to(x, a, w);  // > tol > 0: update_waypoints moved on otherwise
-      A_.add(composite, 2 * a, alpha * (Scalar(w[0]) - x[2 * a]) / d);
-      A_.add(composite, 2 * a + 1, alpha * (Scalar(w[1]) - x[2 * a + 1]) / d);
-      const Scalar gap = num_.waypoint_tolerance - d;
-      lowest = gap < lowest ? gap : lowest;
-    }
-    if (composite >= 0) finish_row(composite, -reach_rate * sign(lowest));
-    for (std::size_t i = 0; i < p.goal_count; ++i) {
-      if (in_composite(p.goal[i]) || !has_row(p.goal[i])) continue;
-      const int r = begin_row(RowKind::kGoal, static_cast<int>(i), 0, 3);
-      if (r < 0) return;
-      literal_gradient(p.goal[i], x, /*break_symmetry=*/true);
-      A_.add_vector(r, gradient_, Scalar(1));  // a fresh row
-      const Scalar gap = goal_gap(i);
-      Scalar bound = gap < 0 ? num_.gamma * power_rho(-gap) : -kappa(gap);
-      if (gap < 0 && bound > reach_rate) bound = reach_rate;
-      finish_row(r, bound);
-    }
-  }
+  void add_reach_rows(const Scalar* x);
 
-  void add_invariance_rows(const Scalar* x) {
-    const auto& p = plan_.problem(problem_);
-    const Scalar dt = num_.dt;
-    for (std::size_t i = 0; i < p.safe_count; ++i) {
-      const auto& l = p.safe[i];
-      // Must-false regions keep a body out: the last to be relaxed.
-      const int body = l.sense < 0 && plan_.is_region(l.proposition);
-      const int r = begin_row(RowKind::kSafe, static_cast<int>(i), 0, body ? 1 : 2);
-      if (r < 0) return;
-      const Scalar wobble = literal_gradient(l, x);
-      A_.add_vector(r, gradient_, Scalar(1));  // a fresh row
-      const Scalar c = plan_.sampled_margin(l.proposition, l.sense > 0, x, literal_reach(l.proposition));
-      finish_row(r, -kappa(safe_value_(i)) + (c + wobble) / dt);
-      b_(r) += inset_rate_;  // (normalised: the literal kept `inset` inside, in metres along its gradient)
-    }
-  }
+  void add_invariance_rows(const Scalar* x);
 
   // The workspace as bounds on each input (side 2·axis: x − (min + R) ≥ 0,
   // side 2·axis + 1: (max − R) − x ≥ 0, each an invariance condition on one
   // coordinate): −κ(ℓ_min) + e/dt ≤ u_c ≤ κ(ℓ_max) − e/dt.
-  void add_workspace_bounds(const Scalar* x) {
-    const Scalar* w = num_.workspace;  // xmin, xmax, ymin, ymax
-    for (int a = 0; a < agents_; ++a) {
-      const Scalar R = radius_(a), wobble = wobble_(a) / num_.dt;
-      for (int axis = 0; axis < 2; ++axis) {
-        const int c = 2 * a + axis;
-        lower_(c) = -kappa(x[c] - (w[2 * axis] + R)) + wobble;
-        upper_(c) = kappa((w[2 * axis + 1] - R) - x[c]) - wobble;
-        if (!std::isfinite(lower_(c)) || !std::isfinite(upper_(c))) nonfinite_ = true;
-      }
-    }
-  }
+  void add_workspace_bounds(const Scalar* x);
   // The same as rows, when the step is relaxed (bodies' rows, relaxed last).
-  void add_workspace_rows() {
-    for (int c = 0; c < n_; ++c)
-      for (int k = 0; k < 2; ++k) {
-        const int r = begin_row(RowKind::kWorkspace, c / 2, 2 * (c % 2) + k, 1);
-        if (r < 0) return;
-        A_.set(r, c, k == 0 ? Scalar(1) : Scalar(-1));
-        finish_unit_row(r, k == 0 ? lower_(c) : -upper_(c));
-      }
-  }
+  void add_workspace_rows();
 
   // Rows only for pairs whose row can bind this step: the approach speed
   // (at most V_i + V_j) exceeds min(γℓ^ρ, ℓ/dt) only for
   // ℓ < max((V/γ)^(1/ρ), V·dt); beyond, the row holds for every admissible u.
-  void add_collision_rows(const Scalar* x) {
-    const auto& prm = plan_.parameters();
-    if (!prm.collisions) return;
-    for (int i = 0; i < agents_; ++i)
-      for (int j = i + 1; j < agents_; ++j) {
-        const Scalar dx = x[2 * i] - x[2 * j], dy = x[2 * i + 1] - x[2 * j + 1];
-        const Scalar d = std::sqrt(dx * dx + dy * dy);
-        const Scalar l = d - (radius_(i) + radius_(j) + num_.collision_margin);
-        const Scalar V = speed_(i) + speed_(j);
-        if (speed_(i) > 0 && speed_(j) > 0) {
-          const Scalar finite = num_.rho > 0 ? power_inverse_rho(V / num_.gamma) : (V >= num_.gamma ? kHuge : Scalar(0));
-          const Scalar range = 2 * (finite > V * num_.dt ? finite : V * num_.dt) + reach_(i) + reach_(j);
-          if (l > range) continue;
-        }
-        if (collision_count_ >= max_collision_rows_) {
-          collision_rows_dropped_ = true;
-          return;
-        }
-        const int r = begin_row(RowKind::kCollision, i, j, 1);
-        if (r < 0) return;
-        ++collision_count_;
-        const Scalar nx = d > 0 ? dx / d : Scalar(1), ny = d > 0 ? dy / d : Scalar(0);
-        A_.set(r, 2 * i, nx);
-        A_.set(r, 2 * i + 1, ny);
-        A_.set(r, 2 * j, -nx);
-        A_.set(r, 2 * j + 1, -ny);
-        finish_row(r, -kappa(l) + (wobble_(i) + wobble_(j)) / num_.dt);  // ‖·‖ is convex: no curvature margin
-      }
-  }
+  void add_collision_rows(const Scalar* x);
 
   // cos and sin of q·fl(π/4) as double rounds them (the tiny values are the
   // cosines of the doubles nearest π/2 and 3π/2): a table in Scalar, no
@@ -654,70 +513,11 @@ class Executor {
                                                   {Scalar(-0.7071067811865477), Scalar(-0.7071067811865475)},
                                                   {Scalar(-1.8369701987210297e-16), Scalar(-1.0)},
                                                   {Scalar(0.7071067811865474), Scalar(-0.7071067811865477)}};
-  void add_speed_rows() {
-    constexpr Scalar kCos8 = Scalar(0.92387953251128674);  // cos(π/8): the octagon's facets
-    for (int a = 0; a < agents_; ++a) {
-      const auto& ag = plan_.agent(static_cast<std::size_t>(a));
-      Scalar octagon = max_speed_(a);
-      if (has_unicycles<Plan>() && ag.dynamics == Dynamics::kUnicycle) {
-        // |v| + |ω|·L/2 ≤ r·ω_max with v = u·e_θ, ω = u·e⊥/l: a diamond in
-        // the robot's frame, exact; without the heading, the disc inside it.
-        const Scalar w = wheels_.max_linear * (1 - Scalar(1e-9)), k = Scalar(0.5) * wheels_.base_length / projection_(a);
-        if (headings_known_) {
-          const Scalar c = std::cos(headings_(a)), s = std::sin(headings_(a));
-          for (int q = 0; q < 4; ++q) {
-            const Scalar s1 = q & 1 ? Scalar(-1) : Scalar(1), s2 = q & 2 ? -k : k;
-            const int r = begin_row(RowKind::kSpeed, a, q, 0);
-            if (r < 0) return;
-            A_.set(r, 2 * a, -(s1 * c - s2 * s));
-            A_.set(r, 2 * a + 1, -(s1 * s + s2 * c));
-            finish_row(r, -w);
-          }
-          if (octagon >= w) octagon = 0;
-        } else {
-          const Scalar disc = w / std::sqrt(1 + k * k);
-          octagon = octagon > 0 && octagon < disc ? octagon : disc;
-        }
-      }
-      if (!(octagon > 0)) continue;
-      for (int q = 0; q < 8; ++q) {
-        const int r = begin_row(RowKind::kSpeed, a, 4 + q, 0);
-        if (r < 0) return;
-        A_.set(r, 2 * a, -kOctagonNormal[q][0]);
-        A_.set(r, 2 * a + 1, -kOctagonNormal[q][1]);
-        finish_row(r, -octagon * kCos8);
-      }
-    }
-  }
+  void add_speed_rows();
 
+  // --- The nominal controller (executor_nominal.hpp) ------------------------
   // The default nominal input: toward each unreached goal at the agent's speed.
-  void default_nominal(const Scalar* x) {
-    f_.setZero();
-    if (plan_.parameters().formulation != Formulation::kDistance) return;
-    const auto& p = plan_.problem(problem_);
-    for (std::size_t i = 0; i < p.goal_count; ++i) {
-      const auto& l = p.goal[i];
-      if (!plan_.is_region(l.proposition) || !has_row(l) || goal_gap(i) >= 0) continue;
-      literal_gradient(l, x, true);
-      const int a = static_cast<int>(plan_.agent_of(l.proposition));
-      const Scalar norm = gradient_.template segment<2>(2 * a).norm();
-      if (norm > 0) f_.template segment<2>(2 * a) += gradient_.template segment<2>(2 * a) / norm;
-    }
-    for (int a = 0; a < agents_; ++a) {
-      const Scalar v = speed_(a) > 0 ? speed_(a) : num_.gamma;
-      if (const Route* r = routing(a)) {
-        // Toward the next waypoint, without overshooting it in one period.
-        const double* w = r->points + 2 * waypoint_(a);
-        const Scalar d = distance_to(x, a, w), speed = d / num_.dt < v ? d / num_.dt : v;
-        f_(2 * a) = (Scalar(w[0]) - x[2 * a]) / d * speed;
-        f_(2 * a + 1) = (Scalar(w[1]) - x[2 * a + 1]) / d * speed;
-        continue;
-      }
-      const Scalar norm = f_.template segment<2>(2 * a).norm();
-      if (norm > 0) f_.template segment<2>(2 * a) *= v / norm;
-    }
-    keep_right(x);
-  }
+  void default_nominal(const Scalar* x);
 
   // Robots heading for each other through a passage would stop face to face
   // (the symmetric deadlock of collision CBFs); a right-hand rule breaks the
@@ -725,30 +525,7 @@ class Executor {
   // body comes within a body's length ahead of it (Wang, Ames & Egerstedt,
   // "Safety barrier certificates for collisions-free multirobot systems",
   // IEEE T-RO 2017, perturb the nominal input for the same reason).
-  void keep_right(const Scalar* x) {
-    if (!plan_.parameters().collisions) return;
-    constexpr Scalar kMaxTurn = Scalar(0.78539816339744831);
-    for (int a = 0; a < agents_; ++a) {
-      const Scalar fx = f_(2 * a), fy = f_(2 * a + 1), speed = std::sqrt(fx * fx + fy * fy);
-      if (!(speed > 0)) continue;
-      Scalar turn = 0;
-      for (int b = 0; b < agents_; ++b) {
-        if (b == a) continue;
-        const Scalar dx = x[2 * b] - x[2 * a], dy = x[2 * b + 1] - x[2 * a + 1];
-        if (dx * fx + dy * fy <= 0) continue;  // behind
-        const Scalar R = radius_(a) + radius_(b) + num_.collision_margin;
-        const Scalar range = 2 * R + Scalar(0.1), gap = std::sqrt(dx * dx + dy * dy) - R;
-        if (gap >= range) continue;
-        const Scalar t = kMaxTurn * (1 - (gap > 0 ? gap : Scalar(0)) / range);
-        turn = t > turn ? t : turn;
-      }
-      if (turn > 0) {
-        const Scalar c = std::cos(turn), s = std::sin(turn);
-        f_(2 * a) = c * fx + s * fy;  // clockwise
-        f_(2 * a + 1) = -s * fx + c * fy;
-      }
-    }
-  }
+  void keep_right(const Scalar* x);
 
   QpStatus solve_with_slacks(int levels) {
     // Slack s_k relaxes every row of priority ≥ 4 − k by σ = w_k·s_k at cost ½s_k².
@@ -902,3 +679,7 @@ template <class Plan>
 using FloatExecutor = Executor<Plan, DenseRowsFloat, float>;
 
 }  // namespace ltl2cbf::rt
+
+// The row builders and the nominal controller, in files of their own.
+#include "ltl2cbf_rt/executor_nominal.hpp"
+#include "ltl2cbf_rt/executor_rows.hpp"

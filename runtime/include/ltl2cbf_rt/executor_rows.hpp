@@ -1,0 +1,228 @@
+// The executor's QP rows, one builder per kind (reach, invariance, workspace,
+// collision, speed), and the row bookkeeping they share: begin_row and
+// finish_row normalise each row by its gradient's norm and tag it for stall
+// reports.
+// Member functions of rt::Executor (executor.hpp), which includes this file
+// after the class: include executor.hpp, not this.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+
+#include "ltl2cbf_rt/executor.hpp"
+
+namespace ltl2cbf::rt {
+
+template <class Plan, template <int, int> class Rows, class Scalar>
+inline int Executor<Plan, Rows, Scalar>::begin_row(RowKind kind, int index, int other, int level) {
+  if (rows_ >= capacity_) return -1;
+  const int r = rows_;
+  if (r >= dirty_rows_) dirty_rows_ = r + 1;  // (cleared before the next step's rows)
+  tags_(r, 0) = static_cast<unsigned short>(static_cast<int>(kind) | (level << 8));
+  tags_(r, 1) = static_cast<unsigned short>(index);
+  tags_(r, 2) = static_cast<unsigned short>(other);
+  return r;
+}
+
+template <class Plan, template <int, int> class Rows, class Scalar>
+inline void Executor<Plan, Rows, Scalar>::finish_row(int r, Scalar bound) {
+  const Scalar norm = A_.norm(r, n_);
+  if (!std::isfinite(norm) || !std::isfinite(bound)) nonfinite_ = true;
+  if (!(norm > 0)) {
+    if (!(bound > 0)) return;  // 0 ≥ bound always holds: no row
+    b_(r) = bound;
+  } else {
+    A_.divide(r, n_, norm);
+    b_(r) = bound / norm;
+  }
+  ++rows_;
+}
+
+template <class Plan, template <int, int> class Rows, class Scalar>
+inline void Executor<Plan, Rows, Scalar>::finish_unit_row(int r, Scalar bound) {
+  if (!std::isfinite(bound)) nonfinite_ = true;
+  b_(r) = bound;
+  ++rows_;
+}
+
+template <class Plan, template <int, int> class Rows, class Scalar>
+inline RowTag Executor<Plan, Rows, Scalar>::tag(int r) const {
+  return {static_cast<RowKind>(tags_(r, 0) & 0xff), tags_(r, 1), tags_(r, 2)};
+}
+
+template <class Plan, template <int, int> class Rows, class Scalar>
+template <class L>
+inline Scalar Executor<Plan, Rows, Scalar>::literal_gradient(const L& l, const Scalar* x, bool break_symmetry) {
+  Scalar* g = gradient_.data();
+  plan_.gradient(l.proposition, x, g);
+  if (l.sense < 0)
+    for (int c = 0; c < n_; ++c) g[c] = -g[c];
+  if (break_symmetry && !(gradient_.squaredNorm() > 0) && plan_.is_region(l.proposition)) {
+    // An agent at the centre of a region it must leave: any direction works.
+    gradient_(2 * static_cast<int>(plan_.agent_of(l.proposition))) = Scalar(1);
+  }
+  Scalar wobble = 0;
+  for (int a = 0; a < agents_ && wobbles_; ++a)
+    if (wobble_(a) > 0) wobble += gradient_.template segment<2>(2 * a).norm() * wobble_(a);
+  return wobble;
+}
+
+template <class Plan, template <int, int> class Rows, class Scalar>
+inline Scalar Executor<Plan, Rows, Scalar>::literal_reach(std::size_t proposition) const {
+  if (plan_.is_region(proposition)) return reach_(static_cast<int>(plan_.agent_of(proposition)));
+  return reach_.maxCoeff();
+}
+
+template <class Plan, template <int, int> class Rows, class Scalar>
+inline void Executor<Plan, Rows, Scalar>::add_reach_rows(const Scalar* x) {
+  const auto& p = plan_.problem(problem_);
+  const Scalar alpha = num_.alpha, reach_rate = reach_rate_;
+  int composite = -1;
+  Scalar lowest = kHuge;
+  for (std::size_t i = 0; i < p.goal_count; ++i) {
+    if (!in_composite(p.goal[i]) || !has_row(p.goal[i])) continue;
+    if (composite < 0 && (composite = begin_row(RowKind::kReach, 0, 0, 3)) < 0) return;
+    literal_gradient(p.goal[i], x);
+    A_.add_vector(composite, gradient_, alpha);
+    const Scalar gap = goal_gap(i);
+    lowest = gap < lowest ? gap : lowest;
+  }
+  // Agents on a route: toward the next waypoint, in the same row (the team
+  // trades progress, as Theorem 1's sum allows).
+  for (int a = 0; a < agents_ && routes_; ++a) {
+    const Route* route = routing(a);
+    if (!route || !route->required) continue;
+    if (composite < 0 && (composite = begin_row(RowKind::kReach, 0, 0, 3)) < 0) return;
+    const double* w = route->points + 2 * waypoint_(a);
+    const Scalar d = distance_to(x, a, w);  // > tol > 0: update_waypoints moved on otherwise
+    A_.add(composite, 2 * a, alpha * (Scalar(w[0]) - x[2 * a]) / d);
+    A_.add(composite, 2 * a + 1, alpha * (Scalar(w[1]) - x[2 * a + 1]) / d);
+    const Scalar gap = num_.waypoint_tolerance - d;
+    lowest = gap < lowest ? gap : lowest;
+  }
+  if (composite >= 0) finish_row(composite, -reach_rate * sign(lowest));
+  for (std::size_t i = 0; i < p.goal_count; ++i) {
+    if (in_composite(p.goal[i]) || !has_row(p.goal[i])) continue;
+    const int r = begin_row(RowKind::kGoal, static_cast<int>(i), 0, 3);
+    if (r < 0) return;
+    literal_gradient(p.goal[i], x, /*break_symmetry=*/true);
+    A_.add_vector(r, gradient_, Scalar(1));  // a fresh row
+    const Scalar gap = goal_gap(i);
+    Scalar bound = gap < 0 ? num_.gamma * power_rho(-gap) : -kappa(gap);
+    if (gap < 0 && bound > reach_rate) bound = reach_rate;
+    finish_row(r, bound);
+  }
+}
+
+template <class Plan, template <int, int> class Rows, class Scalar>
+inline void Executor<Plan, Rows, Scalar>::add_invariance_rows(const Scalar* x) {
+  const auto& p = plan_.problem(problem_);
+  const Scalar dt = num_.dt;
+  for (std::size_t i = 0; i < p.safe_count; ++i) {
+    const auto& l = p.safe[i];
+    // Must-false regions keep a body out: the last to be relaxed.
+    const int body = l.sense < 0 && plan_.is_region(l.proposition);
+    const int r = begin_row(RowKind::kSafe, static_cast<int>(i), 0, body ? 1 : 2);
+    if (r < 0) return;
+    const Scalar wobble = literal_gradient(l, x);
+    A_.add_vector(r, gradient_, Scalar(1));  // a fresh row
+    const Scalar c = plan_.sampled_margin(l.proposition, l.sense > 0, x, literal_reach(l.proposition));
+    finish_row(r, -kappa(safe_value_(i)) + (c + wobble) / dt);
+    b_(r) += inset_rate_;  // (normalised: the literal kept `inset` inside, in metres along its gradient)
+  }
+}
+
+template <class Plan, template <int, int> class Rows, class Scalar>
+inline void Executor<Plan, Rows, Scalar>::add_workspace_bounds(const Scalar* x) {
+  const Scalar* w = num_.workspace;  // xmin, xmax, ymin, ymax
+  for (int a = 0; a < agents_; ++a) {
+    const Scalar R = radius_(a), wobble = wobble_(a) / num_.dt;
+    for (int axis = 0; axis < 2; ++axis) {
+      const int c = 2 * a + axis;
+      lower_(c) = -kappa(x[c] - (w[2 * axis] + R)) + wobble;
+      upper_(c) = kappa((w[2 * axis + 1] - R) - x[c]) - wobble;
+      if (!std::isfinite(lower_(c)) || !std::isfinite(upper_(c))) nonfinite_ = true;
+    }
+  }
+}
+
+template <class Plan, template <int, int> class Rows, class Scalar>
+inline void Executor<Plan, Rows, Scalar>::add_workspace_rows() {
+  for (int c = 0; c < n_; ++c)
+    for (int k = 0; k < 2; ++k) {
+      const int r = begin_row(RowKind::kWorkspace, c / 2, 2 * (c % 2) + k, 1);
+      if (r < 0) return;
+      A_.set(r, c, k == 0 ? Scalar(1) : Scalar(-1));
+      finish_unit_row(r, k == 0 ? lower_(c) : -upper_(c));
+    }
+}
+
+template <class Plan, template <int, int> class Rows, class Scalar>
+inline void Executor<Plan, Rows, Scalar>::add_collision_rows(const Scalar* x) {
+  const auto& prm = plan_.parameters();
+  if (!prm.collisions) return;
+  for (int i = 0; i < agents_; ++i)
+    for (int j = i + 1; j < agents_; ++j) {
+      const Scalar dx = x[2 * i] - x[2 * j], dy = x[2 * i + 1] - x[2 * j + 1];
+      const Scalar d = std::sqrt(dx * dx + dy * dy);
+      const Scalar l = d - (radius_(i) + radius_(j) + num_.collision_margin);
+      const Scalar V = speed_(i) + speed_(j);
+      if (speed_(i) > 0 && speed_(j) > 0) {
+        const Scalar finite = num_.rho > 0 ? power_inverse_rho(V / num_.gamma) : (V >= num_.gamma ? kHuge : Scalar(0));
+        const Scalar range = 2 * (finite > V * num_.dt ? finite : V * num_.dt) + reach_(i) + reach_(j);
+        if (l > range) continue;
+      }
+      if (collision_count_ >= max_collision_rows_) {
+        collision_rows_dropped_ = true;
+        return;
+      }
+      const int r = begin_row(RowKind::kCollision, i, j, 1);
+      if (r < 0) return;
+      ++collision_count_;
+      const Scalar nx = d > 0 ? dx / d : Scalar(1), ny = d > 0 ? dy / d : Scalar(0);
+      A_.set(r, 2 * i, nx);
+      A_.set(r, 2 * i + 1, ny);
+      A_.set(r, 2 * j, -nx);
+      A_.set(r, 2 * j + 1, -ny);
+      finish_row(r, -kappa(l) + (wobble_(i) + wobble_(j)) / num_.dt);  // ‖·‖ is convex: no curvature margin
+    }
+}
+
+template <class Plan, template <int, int> class Rows, class Scalar>
+inline void Executor<Plan, Rows, Scalar>::add_speed_rows() {
+  constexpr Scalar kCos8 = Scalar(0.92387953251128674);  // cos(π/8): the octagon's facets
+  for (int a = 0; a < agents_; ++a) {
+    const auto& ag = plan_.agent(static_cast<std::size_t>(a));
+    Scalar octagon = max_speed_(a);
+    if (has_unicycles<Plan>() && ag.dynamics == Dynamics::kUnicycle) {
+      // |v| + |ω|·L/2 ≤ r·ω_max with v = u·e_θ, ω = u·e⊥/l: a diamond in
+      // the robot's frame, exact; without the heading, the disc inside it.
+      const Scalar w = wheels_.max_linear * (1 - Scalar(1e-9)), k = Scalar(0.5) * wheels_.base_length / projection_(a);
+      if (headings_known_) {
+        const Scalar c = std::cos(headings_(a)), s = std::sin(headings_(a));
+        for (int q = 0; q < 4; ++q) {
+          const Scalar s1 = q & 1 ? Scalar(-1) : Scalar(1), s2 = q & 2 ? -k : k;
+          const int r = begin_row(RowKind::kSpeed, a, q, 0);
+          if (r < 0) return;
+          A_.set(r, 2 * a, -(s1 * c - s2 * s));
+          A_.set(r, 2 * a + 1, -(s1 * s + s2 * c));
+          finish_row(r, -w);
+        }
+        if (octagon >= w) octagon = 0;
+      } else {
+        const Scalar disc = w / std::sqrt(1 + k * k);
+        octagon = octagon > 0 && octagon < disc ? octagon : disc;
+      }
+    }
+    if (!(octagon > 0)) continue;
+    for (int q = 0; q < 8; ++q) {
+      const int r = begin_row(RowKind::kSpeed, a, 4 + q, 0);
+      if (r < 0) return;
+      A_.set(r, 2 * a, -kOctagonNormal[q][0]);
+      A_.set(r, 2 * a + 1, -kOctagonNormal[q][1]);
+      finish_row(r, -octagon * kCos8);
+    }
+  }
+}
+
+}  // namespace ltl2cbf::rt
