@@ -217,3 +217,11 @@ endif()
 # downwards, and the modules form no cycle.
 add_test(NAME Layering.IncludesFollowTheModules
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py ${PROJECT_SOURCE_DIR})
+
+# The sources follow .clang-format (once per suite: not under the sanitizers).
+find_program(LTL2CBF_CLANG_FORMAT clang-format)
+if(LTL2CBF_CLANG_FORMAT AND NOT LTL2CBF_SANITIZE)
+  add_test(NAME Format.SourcesFollowClangFormat
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh ${PROJECT_SOURCE_DIR})
+endif()
+

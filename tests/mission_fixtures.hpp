@@ -8,9 +8,9 @@
 #include <sstream>
 
 #include "ltl2cbf/driver.hpp"
-#include "ltl2cbf/resolve/resolve.hpp"
 #include "ltl2cbf/plan/build_plan.hpp"
 #include "ltl2cbf/plan/plan.hpp"
+#include "ltl2cbf/resolve/resolve.hpp"
 
 namespace ltl2cbf::testing {
 

@@ -25,8 +25,8 @@ inline ltl::Formula random_formula(ltl::FormulaFactory& m, std::mt19937_64& rng,
     static const Op unary[] = {Op::Not, Op::F, Op::G};
     return m.make(unary[pick(3)], {random_formula(m, rng, 1, props)});
   }
-  static const Op ops[] = {Op::Not, Op::F, Op::G, Op::And, Op::Or, Op::Xor, Op::Implies,
-                           Op::Equiv, Op::U, Op::R, Op::W, Op::M, Op::U, Op::R, Op::And, Op::Or};
+  static const Op ops[] = {Op::Not, Op::F, Op::G, Op::And, Op::Or, Op::Xor, Op::Implies, Op::Equiv,
+                           Op::U,   Op::R, Op::W, Op::M,   Op::U,  Op::R,   Op::And,     Op::Or};
   const Op op = ops[pick(16)];
   if (op == Op::Not || op == Op::F || op == Op::G) return m.make(op, {random_formula(m, rng, size - 1, props)});
   const int left = 1 + pick(size - 2);

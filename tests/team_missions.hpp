@@ -19,7 +19,8 @@ inline std::string sequencing_team(int n) {
   char line[256];
   for (int i = 0; i < n; ++i) {
     const double x = -2.7 + pitch * (i % cols + 0.5), y = -2.7 + pitch * (i / cols + 0.5);
-    std::snprintf(line, sizeof line, "agent r%d single_integrator at (%.3f, %.3f)\n", i, x - 0.3 * pitch, y - 0.3 * pitch);
+    std::snprintf(line, sizeof line, "agent r%d single_integrator at (%.3f, %.3f)\n", i, x - 0.3 * pitch,
+                  y - 0.3 * pitch);
     s += line;
     std::snprintf(line, sizeof line, "region A%d circle center (%.3f, %.3f) radius %.3f\n", i, x + 0.25 * pitch,
                   y - 0.25 * pitch, 0.12 * pitch);

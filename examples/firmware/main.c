@@ -21,21 +21,20 @@ void reset_handler(void);
 #define PAINT 0xC0FFEE11u
 
 /* Semihosting: SYS_WRITE0 (0x04) and SYS_EXIT (0x18). */
-static int semihost(int op, const void *arg) {
+static int semihost(int op, const void* arg) {
   register int r0 __asm__("r0") = op;
-  register const void *r1 __asm__("r1") = arg;
+  register const void* r1 __asm__("r1") = arg;
   __asm__ volatile("bkpt 0xAB" : "+r"(r0) : "r"(r1) : "memory");
   return r0;
 }
-static void write_line(const char *s) { semihost(0x04, s); }
+static void write_line(const char* s) { semihost(0x04, s); }
 static void exit_with(int ok) {
   /* ADP_Stopped_ApplicationExit (0x20026) ends QEMU with status 0; RunTimeErrorUnknown (0x20023) with 1. */
-  semihost(0x18, (const void *)(uintptr_t)(ok ? 0x20026u : 0x20023u));
-  for (;;) {
-  }
+  semihost(0x18, (const void*)(uintptr_t)(ok ? 0x20026u : 0x20023u));
+  for (;;) {}
 }
 
-static volatile uint32_t *const kSysTick = (volatile uint32_t *)0xE000E010;
+static volatile uint32_t* const kSysTick = (volatile uint32_t*)0xE000E010;
 static void systick_start(void) {
   kSysTick[1] = 0x00FFFFFF; /* reload */
   kSysTick[2] = 0;          /* current */
@@ -48,14 +47,14 @@ typedef struct tick_counter {
   uint64_t total;
   uint32_t last;
 } tick_counter;
-static void ticks_start(tick_counter *t) { t->last = systick_now(); }
-static void ticks_poll(tick_counter *t) {
+static void ticks_start(tick_counter* t) { t->last = systick_now(); }
+static void ticks_poll(tick_counter* t) {
   const uint32_t now = systick_now();
   t->total += (t->last - now) & 0x00FFFFFF;
   t->last = now;
 }
 
-static void print_number(const char *label, uint32_t v) {
+static void print_number(const char* label, uint32_t v) {
   char buf[64];
   mission_format_line(buf, label, v);
   write_line(buf);
@@ -64,15 +63,15 @@ static void print_number(const char *label, uint32_t v) {
 /* Only the control step is counted: the ticks start right before it and are
  * read right after it. Every 500th step's controls are printed, bit for bit,
  * for the host to compare. */
-static void before_step(void *context) { ticks_start((tick_counter *)context); }
-static void after_step(uint32_t step, const mission_real *x, const mission_real *u, void *context) {
+static void before_step(void* context) { ticks_start((tick_counter*)context); }
+static void after_step(uint32_t step, const mission_real* x, const mission_real* u, void* context) {
   (void)x;
-  ticks_poll((tick_counter *)context);
+  ticks_poll((tick_counter*)context);
   if (step % MISSION_CONTROL_SAMPLE_PERIOD == 0) mission_print_controls(step, u, write_line);
 }
 
 /* The vector table: initial stack pointer and reset handler. */
-__attribute__((section(".vectors"), used)) const void *const kVectors[2] = {&_stack_top, (const void *)&reset_handler};
+__attribute__((section(".vectors"), used)) const void* const kVectors[2] = {&_stack_top, (const void*)&reset_handler};
 
 void reset_handler(void) {
   uint32_t *src, *dst, *sp, *p;
@@ -82,7 +81,7 @@ void reset_handler(void) {
   __asm__ volatile("mov %0, sp" : "=r"(sp));
   for (p = &_stack_bottom; p < sp - 16; ++p) *p = PAINT;
   /* Enable the FPU (CP10, CP11) before any floating-point code runs. */
-  *(volatile uint32_t *)0xE000ED88 |= 0xFu << 20;
+  *(volatile uint32_t*)0xE000ED88 |= 0xFu << 20;
   __asm__ volatile("dsb\n isb");
   exit_with(main() == 0);
 }
@@ -93,7 +92,7 @@ int main(void) {
   mission_real total;
   static mission_summary s; /* 1 KiB: static storage, not the stack */
   mission_hooks hooks;
-  uint32_t *p;
+  uint32_t* p;
   systick_start();
   /* Calibration: a loop of 2 instructions per iteration (subs, bne). */
   ticks_start(&calibration);
@@ -124,20 +123,20 @@ int main(void) {
 }
 
 /* Nothing may allocate: these trap instead of pulling newlib's malloc. */
-void *malloc(size_t size) {
+void* malloc(size_t size) {
   (void)size;
   __builtin_trap();
 }
-void free(void *ptr) {
+void free(void* ptr) {
   (void)ptr;
   __builtin_trap();
 }
-void *calloc(size_t count, size_t size) {
+void* calloc(size_t count, size_t size) {
   (void)count;
   (void)size;
   __builtin_trap();
 }
-void *realloc(void *ptr, size_t size) {
+void* realloc(void* ptr, size_t size) {
   (void)ptr;
   (void)size;
   __builtin_trap();

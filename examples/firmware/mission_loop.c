@@ -3,8 +3,8 @@
 
 #include <string.h>
 
-static void checksum_bytes(uint64_t *checksum, const void *data, size_t size) {
-  const unsigned char *p = (const unsigned char *)data;
+static void checksum_bytes(uint64_t* checksum, const void* data, size_t size) {
+  const unsigned char* p = (const unsigned char*)data;
   size_t b;
   for (b = 0; b < size; ++b) {
     *checksum ^= p[b];
@@ -12,7 +12,7 @@ static void checksum_bytes(uint64_t *checksum, const void *data, size_t size) {
   }
 }
 
-static uint32_t holding(const mission_real *x) {
+static uint32_t holding(const mission_real* x) {
   unsigned char holds[LTL2CBF_PAPER_NUM_PROPOSITIONS];
   uint32_t mask = 0;
   size_t k;
@@ -22,7 +22,7 @@ static uint32_t holding(const mission_real *x) {
   return mask;
 }
 
-void mission_run(uint32_t cycles, uint32_t max_steps, const mission_hooks *hooks, mission_summary *s) {
+void mission_run(uint32_t cycles, uint32_t max_steps, const mission_hooks* hooks, mission_summary* s) {
   mission_real x[LTL2CBF_PAPER_STATE_DIM], u[LTL2CBF_PAPER_STATE_DIM];
   const mission_real dt = ltl2cbf_paper_dt();
   size_t a;
@@ -50,8 +50,8 @@ void mission_run(uint32_t cycles, uint32_t max_steps, const mission_hooks *hooks
     }
     holds = holding(x);
     if (s->trace_length == 0 || (s->trace_length <= MISSION_MAX_TRACE &&
-                                (s->trace_holds[s->trace_length - 1] != holds ||
-                                 s->trace_problem[s->trace_length - 1] != (uint32_t)ltl2cbf_paper_problem()))) {
+                                 (s->trace_holds[s->trace_length - 1] != holds ||
+                                  s->trace_problem[s->trace_length - 1] != (uint32_t)ltl2cbf_paper_problem()))) {
       if (s->trace_length < MISSION_MAX_TRACE) {
         s->trace_step[s->trace_length] = s->steps;
         s->trace_holds[s->trace_length] = holds;
@@ -69,11 +69,11 @@ void mission_run(uint32_t cycles, uint32_t max_steps, const mission_hooks *hooks
   s->cycles = (uint32_t)ltl2cbf_paper_cycles_completed();
 }
 
-static char *append(char *out, const char *text) {
+static char* append(char* out, const char* text) {
   while (*text) *out++ = *text++;
   return out;
 }
-static char *append_decimal(char *out, uint32_t v) {
+static char* append_decimal(char* out, uint32_t v) {
   char digits[24];
   int n = 0;
   do {
@@ -84,22 +84,22 @@ static char *append_decimal(char *out, uint32_t v) {
   return out;
 }
 static const char kHex[] = "0123456789abcdef";
-static char *append_hex(char *out, uint64_t v, int digits) {
+static char* append_hex(char* out, uint64_t v, int digits) {
   int b;
   for (b = digits - 1; b >= 0; --b) *out++ = kHex[(v >> (4 * b)) & 15];
   return out;
 }
 
-int mission_format_line(char *out, const char *label, uint32_t v) {
-  char *end = append_decimal(append(out, label), v);
+int mission_format_line(char* out, const char* label, uint32_t v) {
+  char* end = append_decimal(append(out, label), v);
   *end++ = '\n';
   *end = 0;
   return (int)(end - out);
 }
 
-void mission_print_controls(uint32_t step, const mission_real *u, mission_write_fn write) {
+void mission_print_controls(uint32_t step, const mission_real* u, mission_write_fn write) {
   char line[16 + 17 * LTL2CBF_PAPER_STATE_DIM];
-  char *p = append_decimal(append(line, "u "), step);
+  char* p = append_decimal(append(line, "u "), step);
   size_t c;
   for (c = 0; c < LTL2CBF_PAPER_STATE_DIM; ++c) {
     uint64_t bits = 0;
@@ -118,10 +118,10 @@ void mission_print_controls(uint32_t step, const mission_real *u, mission_write_
   write(line);
 }
 
-void mission_print_summary(const mission_summary *s, mission_write_fn write) {
+void mission_print_summary(const mission_summary* s, mission_write_fn write) {
   char line[96];
   uint32_t i;
-  char *p;
+  char* p;
   mission_format_line(line, "steps ", s->steps);
   write(line);
   mission_format_line(line, "cycles ", s->cycles);

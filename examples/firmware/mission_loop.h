@@ -37,30 +37,30 @@ typedef struct mission_summary {
   uint32_t trace_step[MISSION_MAX_TRACE], trace_holds[MISSION_MAX_TRACE], trace_problem[MISSION_MAX_TRACE];
 } mission_summary;
 
-typedef void (*mission_write_fn)(const char *line);
+typedef void (*mission_write_fn)(const char* line);
 /* Called right before and right after every control step (either may be
  * NULL): after_step gets the step's index, the state it started from and the
  * controls. Nothing else runs between the two, so they time the step alone. */
 typedef struct mission_hooks {
-  void (*before_step)(void *context);
-  void (*after_step)(uint32_t step, const mission_real *x, const mission_real *u, void *context);
-  void *context;
+  void (*before_step)(void* context);
+  void (*after_step)(uint32_t step, const mission_real* x, const mission_real* u, void* context);
+  void* context;
 } mission_hooks;
 
 /* Runs until `cycles` cycles are complete or `max_steps` steps, into *s (1 KiB:
  * the firmware keeps it in static storage, not on its 2 KiB stack). */
-void mission_run(uint32_t cycles, uint32_t max_steps, const mission_hooks *hooks, mission_summary *s);
+void mission_run(uint32_t cycles, uint32_t max_steps, const mission_hooks* hooks, mission_summary* s);
 
 /* "u STEP HEX HEX HEX HEX": a step's controls as the bits of each value (16
  * hex digits for double, 8 for float). */
-void mission_print_controls(uint32_t step, const mission_real *u, mission_write_fn write);
+void mission_print_controls(uint32_t step, const mission_real* u, mission_write_fn write);
 /* "steps N", "cycles N", "switch K at step N", "checksum HEX", "control_sum_e3 N",
  * "trace_length N", then "trace HOLDS at step N in problem P" per recorded
  * trace entry (HOLDS in hex). */
-void mission_print_summary(const mission_summary *s, mission_write_fn write);
+void mission_print_summary(const mission_summary* s, mission_write_fn write);
 /* label, then v in decimal, then a newline, into out (no printf on the board;
  * 32 bits, so that the board links no 64-bit division). */
-int mission_format_line(char *out, const char *label, uint32_t v);
+int mission_format_line(char* out, const char* label, uint32_t v);
 
 #ifdef __cplusplus
 }

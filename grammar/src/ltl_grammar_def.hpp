@@ -45,13 +45,11 @@ ParseState& state(Ctx const& ctx) {
 
 // --- Error messages ---------------------------------------------------------
 inline bool is_word_char(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
-         c == '.';
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '.';
 }
 
 inline Iterator skip_spaces(Iterator p, Iterator end) {
-  while (p != end && (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r' || *p == '\f' || *p == '\v'))
-    ++p;
+  while (p != end && (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r' || *p == '\f' || *p == '\v')) ++p;
   return p;
 }
 
@@ -88,14 +86,13 @@ inline std::string describe_token(Iterator p, Iterator end, Iterator& token_end)
   return std::string("byte 0x") + hex[c >> 4] + hex[c & 15];
 }
 
-
 /// Runs `rule` over the whole of `text` with `skipper`, turning every way of
 /// failing into `error`: a failed expectation ("expected X, found Y"), a
 /// semantic error, no match (`no_match(token)`) or trailing input
 /// (`trailing(token)`). Shared by the LTL and mission parsers.
 template <class Rule, class Skipper, class Attribute, class NoMatch, class Trailing>
-bool run_parser(std::string_view text, Rule const& rule, Skipper const& skipper, Attribute& out,
-                LtlSyntaxError& error, NoMatch&& no_match, Trailing&& trailing) {
+bool run_parser(std::string_view text, Rule const& rule, Skipper const& skipper, Attribute& out, LtlSyntaxError& error,
+                NoMatch&& no_match, Trailing&& trailing) {
   namespace x3 = boost::spirit::x3;
   const Iterator begin = text.data();
   const Iterator end = begin + text.size();
@@ -147,8 +144,7 @@ struct guard_parser : x3::unary_parser<Subject, guard_parser<Subject>> {
     ParseState& s = state(ctx);
     if (++s.guard_depth > kGuardLimit)
       throw SemanticError{first, first + (first != last ? 1 : 0),
-                          "formula is nested too deeply (the limit is " +
-                              std::to_string(kMaxLtlDepth) + " levels)"};
+                          "formula is nested too deeply (the limit is " + std::to_string(kMaxLtlDepth) + " levels)"};
     const bool ok = this->subject.parse(first, last, ctx, rctx, attr);
     --s.guard_depth;
     return ok;
@@ -197,8 +193,7 @@ namespace ltl2cbf::grammar::ltl_x3 {
 inline void check_depth(const LtlNode& n, Iterator base) {
   if (n.depth > kMaxLtlDepth)
     throw SemanticError{base + n.begin, base + n.end,
-                        "formula is nested too deeply (the limit is " +
-                            std::to_string(kMaxLtlDepth) + " levels)"};
+                        "formula is nested too deeply (the limit is " + std::to_string(kMaxLtlDepth) + " levels)"};
 }
 
 inline auto const assign = [](auto& ctx) { x3::_val(ctx) = std::move(x3::_attr(ctx)); };
@@ -348,14 +343,12 @@ auto const g_op = x3::lexeme[x3::lit('G') >> !ascii::digit] | x3::lit("[]");
 auto const x_op = x3::lexeme[x3::lit('X') >> !ascii::digit];
 auto const not_op = x3::lit('!') | x3::lit('~');
 
-auto const identifier =
-    x3::raw[x3::lexeme[(ascii::alpha | x3::lit('_')) >> *word_char]];
+auto const identifier = x3::raw[x3::lexeme[(ascii::alpha | x3::lit('_')) >> *word_char]];
 
 auto const formula_def = equiv_expr[assign];
 
-auto const equiv_expr_def = guard[or_expr[assign] >>
-                                  -((implies_op > equiv_expr)[make_binary<LtlOp::Implies>] |
-                                    (equiv_op > equiv_expr)[make_binary<LtlOp::Equiv>])];
+auto const equiv_expr_def = guard[or_expr[assign] >> -((implies_op > equiv_expr)[make_binary<LtlOp::Implies>] |
+                                                       (equiv_op > equiv_expr)[make_binary<LtlOp::Equiv>])];
 
 auto const or_expr_def = xor_expr[assign] >> *((or_op > xor_expr)[make_nary<LtlOp::Or>]);
 
@@ -364,15 +357,14 @@ auto const xor_expr_def = and_expr[assign] >> *((xor_op > and_expr)[make_binary<
 auto const and_expr_def = until_expr[assign] >> *((and_op > until_expr)[make_nary<LtlOp::And>]);
 
 auto const until_expr_def =
-    guard[unary_expr[assign] >> -((keyword("U") > until_expr)[make_binary<LtlOp::U>] |
-                                  (keyword("W") > until_expr)[make_binary<LtlOp::W>] |
-                                  ((keyword("R") | keyword("V")) > until_expr)[make_binary<LtlOp::R>] |
-                                  (keyword("M") > until_expr)[make_binary<LtlOp::M>])];
+    guard[unary_expr[assign] >>
+          -((keyword("U") > until_expr)[make_binary<LtlOp::U>] | (keyword("W") > until_expr)[make_binary<LtlOp::W>] |
+            ((keyword("R") | keyword("V")) > until_expr)[make_binary<LtlOp::R>] |
+            (keyword("M") > until_expr)[make_binary<LtlOp::M>])];
 
-auto const unary_expr_def = guard[(f_token > unary_expr)[make_unary<LtlOp::F>] |
-                                  (g_token > unary_expr)[make_unary<LtlOp::G>] |
-                                  (not_token > unary_expr)[make_unary<LtlOp::Not>] |
-                                  x3::raw[x_op][reject_next] | primary[assign]];
+auto const unary_expr_def =
+    guard[(f_token > unary_expr)[make_unary<LtlOp::F>] | (g_token > unary_expr)[make_unary<LtlOp::G>] |
+          (not_token > unary_expr)[make_unary<LtlOp::Not>] | x3::raw[x_op][reject_next] | primary[assign]];
 
 auto const quoted_def = x3::lexeme['"' >> *(x3::char_ - '"') > closing_quote];
 auto const rparen_def = x3::lit(')');
@@ -383,12 +375,11 @@ auto const true_token_def = x3::raw[keyword("true") | x3::lexeme[x3::lit('1') >>
 auto const false_token_def = x3::raw[keyword("false") | x3::lexeme[x3::lit('0') >> !word_char]];
 auto const closing_quote_def = x3::lit('"');
 
-auto const primary_def =
-    true_token[make_constant<LtlOp::True>] | false_token[make_constant<LtlOp::False>] |
-    x3::raw[quoted][make_quoted_ap] | identifier[make_ap] |
+auto const primary_def = true_token[make_constant<LtlOp::True>] | false_token[make_constant<LtlOp::False>] |
+                         x3::raw[quoted][make_quoted_ap] | identifier[make_ap] |
                          (x3::lit('(') > formula > rparen)[assign];
 
-BOOST_SPIRIT_DEFINE(formula, equiv_expr, or_expr, xor_expr, and_expr, until_expr, unary_expr, primary,
-                    quoted, rparen, closing_quote, true_token, false_token, f_token, g_token, not_token);
+BOOST_SPIRIT_DEFINE(formula, equiv_expr, or_expr, xor_expr, and_expr, until_expr, unary_expr, primary, quoted, rparen,
+                    closing_quote, true_token, false_token, f_token, g_token, not_token);
 
 }  // namespace ltl2cbf::grammar::ltl_x3

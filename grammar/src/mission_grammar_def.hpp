@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "ltl_grammar_def.hpp"
 #include "ltl2cbf/grammar/mission_ast.hpp"
+#include "ltl_grammar_def.hpp"
 
 namespace ltl2cbf::grammar::mission_x3 {
 
@@ -30,8 +30,7 @@ Span span_of(Ctx const& ctx, Range const& r) {
 inline void check_depth(const Expr& e, Iterator base) {
   if (e.depth > kMaxLtlDepth)
     throw SemanticError{base + e.span.begin, base + e.span.end,
-                        "expression is nested too deeply (the limit is " + std::to_string(kMaxLtlDepth) +
-                            " levels)"};
+                        "expression is nested too deeply (the limit is " + std::to_string(kMaxLtlDepth) + " levels)"};
 }
 
 // --- Semantic actions --------------------------------------------------------
@@ -71,10 +70,10 @@ inline auto const make_unary = [](auto& ctx) {
 // far from the cause; read with strtod, they become ±inf and the resolver
 // says "expected a finite number". inf and nan are read too, to be refused there.
 inline auto const real_sign = -(x3::lit('+') | x3::lit('-'));
-inline auto const real_syntax = x3::lexeme[
-    real_sign >> ((+ascii::digit >> -('.' >> *ascii::digit) | '.' >> +ascii::digit) >>
-                      -((x3::lit('e') | x3::lit('E')) >> real_sign >> +ascii::digit) |
-                  x3::no_case[x3::lit("infinity") | x3::lit("inf") | x3::lit("nan")])];
+inline auto const real_syntax =
+    x3::lexeme[real_sign >> ((+ascii::digit >> -('.' >> *ascii::digit) | '.' >> +ascii::digit) >>
+                                 -((x3::lit('e') | x3::lit('E')) >> real_sign >> +ascii::digit) |
+                             x3::no_case[x3::lit("infinity") | x3::lit("inf") | x3::lit("nan")])];
 
 inline double read_real(Iterator first, Iterator last) {
   const std::string text(first, last);
@@ -213,7 +212,8 @@ struct minus_class;
 struct interval_value_class;
 
 x3::rule<mission_class, MissionAst> const mission = "mission";
-x3::rule<statement_class, Statement> const statement = "statement (workspace, param, agent, region, constraint or spec)";
+x3::rule<statement_class, Statement> const statement =
+    "statement (workspace, param, agent, region, constraint or spec)";
 x3::rule<expr_class, Expr> const expr = "expression";
 x3::rule<term_class, Expr> const term = "expression";
 x3::rule<factor_class, Expr> const factor = "expression";
@@ -258,8 +258,7 @@ auto const term_def = factor[assign] >> *(('*' > factor)[make_binary<Expr::Kind:
                                           ('/' > factor)[make_binary<Expr::Kind::Divide>]);
 auto const factor_def = guard[(minus_tok > factor)[make_unary<Expr::Kind::Negate>] | power[assign]];
 auto const power_def = primary[assign] >> -(('^' > factor)[make_binary<Expr::Kind::Power>]);
-auto const primary_def = number_text[make_number] |
-                         (sqrt_kw >> ('(' > expr > ')'))[make_unary<Expr::Kind::Sqrt>] |
+auto const primary_def = number_text[make_number] | (sqrt_kw >> ('(' > expr > ')'))[make_unary<Expr::Kind::Sqrt>] |
                          coordinate[make_coordinate] | ident[make_name] | ('(' > expr > ')')[assign];
 
 auto const real = x3::rule<struct real_class>{"number"} = x3::lexeme[real_syntax >> !word_char];
@@ -269,13 +268,11 @@ auto const matrix = x3::lit('[') >> '[' > real > ',' > real > ']' > ',' > '[' > 
 auto const number_text_def = x3::raw[real];
 auto const value_def = x3::raw[matrix][make_value<Value::Kind::Matrix>] |
                        x3::raw[interval][make_value<Value::Kind::Interval>] |
-                       x3::raw[point][make_value<Value::Kind::Point>] |
-                       number_text[make_value<Value::Kind::Number>];
+                       x3::raw[point][make_value<Value::Kind::Point>] | number_text[make_value<Value::Kind::Number>];
 auto const interval_value_def = x3::raw[interval][make_value<Value::Kind::Interval>];
 auto const clause_def = key[set_clause_key] >> *(value[add_clause_value]);
 
-auto const spec_text_def =
-    x3::raw[x3::lexeme[+(~x3::char_("\r\n#")) % (x3::eol >> +x3::blank >> !x3::lit('#'))]];
+auto const spec_text_def = x3::raw[x3::lexeme[+(~x3::char_("\r\n#")) % (x3::eol >> +x3::blank >> !x3::lit('#'))]];
 
 inline auto const add_box_value = [](auto& ctx) {
   Statement& st = x3::_val(ctx);
@@ -291,16 +288,16 @@ inline auto const add_box_value = [](auto& ctx) {
 };
 auto const workspace_stmt_def = x3::raw[keyword("workspace")][begin_statement<Statement::Kind::Workspace>] >
                                 interval_value[add_box_value] > 'x' > interval_value[add_box_value];
-auto const param_stmt_def = x3::raw[keyword("param")][begin_statement<Statement::Kind::Param>] > ident[set_name] >
-                            '=' > expr[set_expression];
+auto const param_stmt_def =
+    x3::raw[keyword("param")][begin_statement<Statement::Kind::Param>] > ident[set_name] > '=' > expr[set_expression];
 auto const agent_stmt_def = x3::raw[keyword("agent")][begin_statement<Statement::Kind::Agent>] > ident[set_name] >
                             ident[set_type] > *(clause[add_clause]);
-auto const region_stmt_def = x3::raw[keyword("region")][begin_statement<Statement::Kind::Region>] >
-                             ident[set_name] > ident[set_type] > *(clause[add_clause]);
+auto const region_stmt_def = x3::raw[keyword("region")][begin_statement<Statement::Kind::Region>] > ident[set_name] >
+                             ident[set_type] > *(clause[add_clause]);
 auto const constraint_stmt_def = x3::raw[keyword("constraint")][begin_statement<Statement::Kind::Constraint>] >
                                  ident[set_name] > ':' > expr[set_expression] > ">=" > expr[subtract_rhs];
-auto const spec_stmt_def = x3::raw[keyword("spec")][begin_statement<Statement::Kind::Spec>] > ':' >
-                           spec_text[set_formula];
+auto const spec_stmt_def =
+    x3::raw[keyword("spec")][begin_statement<Statement::Kind::Spec>] > ':' > spec_text[set_formula];
 auto const statement_def = workspace_stmt[assign] | param_stmt[assign] | agent_stmt[assign] | region_stmt[assign] |
                            constraint_stmt[assign] | spec_stmt[assign];
 auto const mission_def = *(statement[add_statement]);

@@ -54,8 +54,9 @@ PlanPtr finish(driver::Compilation c) {
     throw CompileError(text);
   }
   if (!sim::HostPlan::fits(*c.mission, *c.plan))
-    throw CompileError("error: the plan does not fit the runtime (more than 65535 propositions, or a constraint "
-                       "longer than 256 instructions)");
+    throw CompileError(
+        "error: the plan does not fit the runtime (more than 65535 propositions, or a constraint "
+        "longer than 256 instructions)");
   auto h = std::make_shared<PlanHandle>();
   h->c = std::move(c);
   for (const auto& d : h->c.diagnostics.all())
@@ -93,7 +94,8 @@ PlanPtr load(const std::string& text_or_path, bool is_text, const std::string& n
 
 /// pybind11 passes None for a shared_ptr argument as null.
 const PlanPtr& require_plan(const PlanPtr& plan, const char* who) {
-  if (!plan) throw py::type_error(std::string(who) + "() takes a Plan (from ltl2cbf.compile or ltl2cbf.load), not None");
+  if (!plan)
+    throw py::type_error(std::string(who) + "() takes a Plan (from ltl2cbf.compile or ltl2cbf.load), not None");
   return plan;
 }
 
@@ -108,16 +110,17 @@ using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 std::vector<double> columns(const Array& a, py::ssize_t rows, std::size_t agents, const char* what) {
   if (a.ndim() != 2 || a.shape(0) != rows || a.shape(1) != static_cast<py::ssize_t>(agents))
     throw py::value_error(std::string(what) + " must be a " + std::to_string(rows) + "×" + std::to_string(agents) +
-                          " array (one column per agent, as rps's get_poses() gives), not of shape " +
-                          [&] {
+                          " array (one column per agent, as rps's get_poses() gives), not of shape " + [&] {
                             std::string s = "(";
-                            for (py::ssize_t k = 0; k < a.ndim(); ++k) s += (k ? ", " : "") + std::to_string(a.shape(k));
+                            for (py::ssize_t k = 0; k < a.ndim(); ++k)
+                              s += (k ? ", " : "") + std::to_string(a.shape(k));
                             return s + ")";
                           }());
   std::vector<double> out(static_cast<std::size_t>(rows) * agents);
   auto v = a.unchecked<2>();
   for (std::size_t i = 0; i < agents; ++i)
-    for (py::ssize_t r = 0; r < rows; ++r) out[static_cast<std::size_t>(rows) * i + static_cast<std::size_t>(r)] = v(r, static_cast<py::ssize_t>(i));
+    for (py::ssize_t r = 0; r < rows; ++r)
+      out[static_cast<std::size_t>(rows) * i + static_cast<std::size_t>(r)] = v(r, static_cast<py::ssize_t>(i));
   return out;
 }
 
@@ -125,7 +128,8 @@ py::array_t<double> to_columns(const double* stacked, py::ssize_t rows, std::siz
   py::array_t<double> out({rows, static_cast<py::ssize_t>(agents)});
   auto v = out.mutable_unchecked<2>();
   for (std::size_t i = 0; i < agents; ++i)
-    for (py::ssize_t r = 0; r < rows; ++r) v(r, static_cast<py::ssize_t>(i)) = stacked[static_cast<std::size_t>(rows) * i + static_cast<std::size_t>(r)];
+    for (py::ssize_t r = 0; r < rows; ++r)
+      v(r, static_cast<py::ssize_t>(i)) = stacked[static_cast<std::size_t>(rows) * i + static_cast<std::size_t>(r)];
   return out;
 }
 
@@ -158,8 +162,8 @@ py::list problems(const PlanHandle& p) {
     py::dict d;
     d["index"] = j;
     d["in_cycle"] = j >= host.first_cycle_problem();
-    d["goal"] = literals(p, pr.goal, pr.goal_count);   // Γ_j
-    d["safe"] = literals(p, pr.safe, pr.safe_count);   // Σ_j
+    d["goal"] = literals(p, pr.goal, pr.goal_count);  // Γ_j
+    d["safe"] = literals(p, pr.safe, pr.safe_count);  // Σ_j
     d["time_bound"] = pr.time_bound;
     d["reach_rate"] = pr.reach_rate;
     py::list routes;
@@ -285,7 +289,8 @@ class Monitor {
   sim::RunMonitor watch_;
 };
 
-py::dict simulate(const PlanPtr& plan, std::size_t cycles, double max_time, double dt, int substeps, double stall_time) {
+py::dict simulate(const PlanPtr& plan, std::size_t cycles, double max_time, double dt, int substeps,
+                  double stall_time) {
   require_plan(plan, "simulate");
   sim::SimulationOptions o;
   o.cycles = cycles;
@@ -301,7 +306,8 @@ py::dict simulate(const PlanPtr& plan, std::size_t cycles, double max_time, doub
     r = sim::simulate(plan->mission(), *plan->c.plan, plan->c.automata, o);
   }
   const std::size_t n = plan->agents(), k = r.samples.size(), np = plan->mission().propositions.size();
-  py::array_t<double> t(static_cast<py::ssize_t>(k)), poses({static_cast<py::ssize_t>(k), py::ssize_t{3}, static_cast<py::ssize_t>(n)}),
+  py::array_t<double> t(static_cast<py::ssize_t>(k)),
+      poses({static_cast<py::ssize_t>(k), py::ssize_t{3}, static_cast<py::ssize_t>(n)}),
       h({static_cast<py::ssize_t>(k), static_cast<py::ssize_t>(np)});
   py::array_t<long> problem(static_cast<py::ssize_t>(k)), status(static_cast<py::ssize_t>(k));
   auto tv = t.mutable_unchecked<1>();
@@ -362,11 +368,14 @@ PYBIND11_MODULE(_ltl2cbf, m) {
   py::register_exception<CompileError>(m, "Error", PyExc_ValueError);
   m.def("compile", &compile, py::arg("text_or_path"), py::arg("is_path"), py::arg("name"), py::arg("robotarium"),
         py::arg("parameters"));
-  m.def("step_status_names", [] {
-    std::vector<std::pair<std::string, std::string>> out;
-    for (const auto& s : rt::kStepStatusNames) out.emplace_back(s.name, s.meaning);
-    return out;
-  }, "the runtime's step statuses, in value order: (name, meaning)");
+  m.def(
+      "step_status_names",
+      [] {
+        std::vector<std::pair<std::string, std::string>> out;
+        for (const auto& s : rt::kStepStatusNames) out.emplace_back(s.name, s.meaning);
+        return out;
+      },
+      "the runtime's step statuses, in value order: (name, meaning)");
   m.def("load", &load, py::arg("text_or_path"), py::arg("is_text"), py::arg("name"));
   py::class_<PlanHandle, PlanPtr>(m, "Plan")
       .def_property_readonly("name", [](const PlanHandle& p) { return p.mission().name; })
@@ -380,25 +389,31 @@ PYBIND11_MODULE(_ltl2cbf, m) {
       .def_property_readonly("problems", &problems)
       .def_property_readonly("first_cycle_problem", [](const PlanHandle& p) { return p.host->first_cycle_problem(); })
       .def_property_readonly("warnings", [](const PlanHandle& p) { return p.warnings; })
-      .def_property_readonly("dynamics", [](const PlanHandle& p) {
-        std::vector<std::string> out;
-        for (const auto& a : p.mission().agents)
-          out.push_back(a.dynamics == mission::Dynamics::Unicycle ? "unicycle" : "single_integrator");
-        return out;
-      })
-      .def("value", [](const PlanHandle& p, const std::string& name, const Array& points) {
-        const auto x = columns(points, 2, p.agents(), "points");
-        return p.host->value(proposition_index(p, name), x.data());
-      }, py::arg("name"), py::arg("points"))
-      .def("initial_poses", [](const PlanHandle& p) {
-        std::vector<double> poses;
-        for (const auto& a : p.mission().agents) {
-          poses.push_back(a.start.x);
-          poses.push_back(a.start.y);
-          poses.push_back(a.dynamics == mission::Dynamics::Unicycle ? a.heading : 0.0);
-        }
-        return to_columns(poses.data(), 3, p.agents());
-      })
+      .def_property_readonly(
+          "dynamics",
+          [](const PlanHandle& p) {
+            std::vector<std::string> out;
+            for (const auto& a : p.mission().agents)
+              out.push_back(a.dynamics == mission::Dynamics::Unicycle ? "unicycle" : "single_integrator");
+            return out;
+          })
+      .def(
+          "value",
+          [](const PlanHandle& p, const std::string& name, const Array& points) {
+            const auto x = columns(points, 2, p.agents(), "points");
+            return p.host->value(proposition_index(p, name), x.data());
+          },
+          py::arg("name"), py::arg("points"))
+      .def("initial_poses",
+           [](const PlanHandle& p) {
+             std::vector<double> poses;
+             for (const auto& a : p.mission().agents) {
+               poses.push_back(a.start.x);
+               poses.push_back(a.start.y);
+               poses.push_back(a.dynamics == mission::Dynamics::Unicycle ? a.heading : 0.0);
+             }
+             return to_columns(poses.data(), 3, p.agents());
+           })
       .def("to_json", [](const PlanHandle& p) { return plan::write_plan_json(p.mission(), *p.c.plan); })
       .def("summary", [](const PlanHandle& p) {
         std::ostringstream out;

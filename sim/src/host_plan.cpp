@@ -14,8 +14,9 @@ namespace {
 std::vector<rt::Literal> literals(const plan::Letter& c, const plan::Letter* implied = nullptr) {
   std::vector<rt::Literal> out;
   for (const plan::Literal& l : c.literals())
-    out.push_back({static_cast<std::uint16_t>(l.proposition), static_cast<signed char>(l.positive ? 1 : -1),
-                   implied && (l.positive ? implied->requires_true(l.proposition) : implied->requires_false(l.proposition))});
+    out.push_back(
+        {static_cast<std::uint16_t>(l.proposition), static_cast<signed char>(l.positive ? 1 : -1),
+         implied && (l.positive ? implied->requires_true(l.proposition) : implied->requires_false(l.proposition))});
   return out;
 }
 
@@ -37,16 +38,22 @@ bool HostPlan::fits(const mission::Mission& m, const plan::Plan&) {
 }
 
 HostPlan::HostPlan(const mission::Mission& m, const plan::Plan& plan, double dt) : mission_(m) {
-  params_ = {m.params.gamma,        m.params.rho,         m.params.epsilon,
-             m.params.alpha,        dt,                   m.params.visit_margin,
-             m.params.collision_margin, m.params.collisions,
+  params_ = {m.params.gamma,
+             m.params.rho,
+             m.params.epsilon,
+             m.params.alpha,
+             dt,
+             m.params.visit_margin,
+             m.params.collision_margin,
+             m.params.collisions,
              m.params.formulation == mission::Formulation::Paper ? rt::Formulation::kPaper : rt::Formulation::kDistance,
              plan::waypoint_tolerance(m)};
   workspace_ = {m.workspace.xmin, m.workspace.xmax, m.workspace.ymin, m.workspace.ymax};
   for (const auto& a : m.agents)
-    agents_.push_back({a.dynamics == mission::Dynamics::Unicycle ? rt::Dynamics::kUnicycle : rt::Dynamics::kSingleIntegrator,
-                       a.start.x, a.start.y, a.heading, a.max_speed ? *a.max_speed : -1.0, a.projection_distance, a.radius,
-                       a.body_offset, a.clearance_radius()});
+    agents_.push_back(
+        {a.dynamics == mission::Dynamics::Unicycle ? rt::Dynamics::kUnicycle : rt::Dynamics::kSingleIntegrator,
+         a.start.x, a.start.y, a.heading, a.max_speed ? *a.max_speed : -1.0, a.projection_distance, a.radius,
+         a.body_offset, a.clearance_radius()});
   for (const auto* list : {&plan.prefix_problems, &plan.cycle_problems})
     for (const auto& p : *list) {
       literals_.push_back(literals(p.goal, &p.implied));

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 namespace ltl2cbf::sim {
@@ -62,8 +62,9 @@ std::optional<std::vector<Sample>> read_csv(const mission::Mission& m, const Sou
     line_start = end + 1;
     if (line == 0) {
       if (row != header) {
-        d.error(&csv, {at, at + row.size()}, "this is not a run of mission '" + m.name +
-                                                  "': expected the header of 'ltl2cbf simulate --csv' for it");
+        d.error(
+            &csv, {at, at + row.size()},
+            "this is not a run of mission '" + m.name + "': expected the header of 'ltl2cbf simulate --csv' for it");
         return std::nullopt;
       }
       continue;
@@ -79,9 +80,11 @@ std::optional<std::vector<Sample>> read_csv(const mission::Mission& m, const Sou
       if (field + 1 == fields) {
         bool known = false;
         for (int k = 0; k <= static_cast<int>(rt::StepStatus::kInvalidInput); ++k)
-          if (value == rt::to_string(static_cast<rt::StepStatus>(k))) s.status = static_cast<rt::StepStatus>(k), known = true;
+          if (value == rt::to_string(static_cast<rt::StepStatus>(k)))
+            s.status = static_cast<rt::StepStatus>(k), known = true;
         if (!known) {
-          d.error(&csv, range, "expected an executor status (tracking, switched, reach_relaxed, ...), found '" + value + "'");
+          d.error(&csv, range,
+                  "expected an executor status (tracking, switched, reach_relaxed, ...), found '" + value + "'");
           return std::nullopt;
         }
       } else if (field < fields) {
@@ -91,22 +94,26 @@ std::optional<std::vector<Sample>> read_csv(const mission::Mission& m, const Sou
           d.error(&csv, range, "expected a number, found '" + value + "'");
           return std::nullopt;
         }
-        if (field == 0) s.t = v;
-        else if (field <= pose_size) s.pose.push_back(v);
+        if (field == 0)
+          s.t = v;
+        else if (field <= pose_size)
+          s.pose.push_back(v);
         else if (field == pose_size + 1) {
           if (v < 1 || v > 1e9 || v != std::floor(v)) {
             d.error(&csv, range, "expected a problem number (1, 2, ...), found '" + value + "'");
             return std::nullopt;
           }
           s.problem = static_cast<std::size_t>(v) - 1;
-        } else s.h.push_back(v);
+        } else
+          s.h.push_back(v);
       }
       ++field;
       if (comma == std::string::npos) break;
       pos = comma + 1;
     }
     if (field != fields) {
-      d.error(&csv, {at, at + row.size()}, "expected " + std::to_string(fields) + " fields, found " + std::to_string(field));
+      d.error(&csv, {at, at + row.size()},
+              "expected " + std::to_string(fields) + " fields, found " + std::to_string(field));
       return std::nullopt;
     }
     out.push_back(std::move(s));
@@ -134,10 +141,11 @@ std::string report_text(const mission::Mission& m, const SimulationResult& r, co
                         pr.relaxed ? "; reach row relaxed, so it does not apply" : ""));
   }
   if (r.first_pass_time >= 0 && r.first_pass_shortest > 0)
-    add(std::snprintf(line, sizeof line,
-                      "navigation: the prefix and the first cycle took %.2f s; the robots' shortest paths at their speed "
-                      "limits take %.2f s (%.2fx)\n",
-                      r.first_pass_time, r.first_pass_shortest, r.first_pass_time / r.first_pass_shortest));
+    add(std::snprintf(
+        line, sizeof line,
+        "navigation: the prefix and the first cycle took %.2f s; the robots' shortest paths at their speed "
+        "limits take %.2f s (%.2fx)\n",
+        r.first_pass_time, r.first_pass_shortest, r.first_pass_time / r.first_pass_shortest));
   out += "barrier values over the run (min / max of h):\n";
   for (std::size_t i = 0; i < m.propositions.size(); ++i)
     add(std::snprintf(line, sizeof line, "  h_%-12s %10.4g / %-10.4g\n", m.propositions[i].name.c_str(), r.min_h[i],

@@ -86,7 +86,8 @@ void RunMonitor::observe(double now, const Plant& plant, std::size_t problem) {
       if (gap < 0) {
         collided = true;
         if (m.params.collisions && !reported_collision_)
-          violations_.push_back({now, "the bodies of " + m.agents[a].name + " and " + m.agents[b].name + " overlapped"});
+          violations_.push_back(
+              {now, "the bodies of " + m.agents[a].name + " and " + m.agents[b].name + " overlapped"});
         reported_collision_ = reported_collision_ || m.params.collisions;
       }
     }

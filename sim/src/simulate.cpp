@@ -6,12 +6,11 @@
 #include "ltl2cbf/support/number_text.hpp"
 
 #include "ltl2cbf/barrier/region_barrier.hpp"
-#include "ltl2cbf/sim/run_monitor.hpp"
 #include "ltl2cbf/ltl/evaluate.hpp"
 #include "ltl2cbf/sim/host_plan.hpp"
+#include "ltl2cbf/sim/run_monitor.hpp"
 
 namespace ltl2cbf::sim {
-
 
 std::optional<std::string> range_problem(const char* name, double value, OptionRange range, const char* unit,
                                          bool zero_is_default) {
@@ -38,8 +37,8 @@ std::string where(const SourceBuffer* source, SourceRange range) {
 }
 
 /// Who is blocked, where, in which problem, by which rows, from which mission lines.
-std::string stall_report(const mission::Mission& m, const HostPlan& host, const HostExecutor& exec,
-                         const Plant& plant, const SourceBuffer* source) {
+std::string stall_report(const mission::Mission& m, const HostPlan& host, const HostExecutor& exec, const Plant& plant,
+                         const SourceBuffer* source) {
   const auto& p = host.problem(exec.problem());
   std::string out = "problem R" + std::to_string(exec.problem() + 1) + ":";
   const double* x = plant.points().data();
@@ -48,8 +47,8 @@ std::string stall_report(const mission::Mission& m, const HostPlan& host, const 
     const double ell = exec.literal(l, x), target = exec.target(l);
     if (ell >= target) continue;
     const auto& prop = m.propositions[l.proposition];
-    out += " goal " + std::string(l.sense > 0 ? "" : "!") + prop.name + " not reached (" + short_text(ell, 4) +
-           " of " + short_text(target, 4) + ")";
+    out += " goal " + std::string(l.sense > 0 ? "" : "!") + prop.name + " not reached (" + short_text(ell, 4) + " of " +
+           short_text(target, 4) + ")";
     if (prop.is_region()) {
       const std::size_t a = static_cast<std::size_t>(prop.agent);
       out += ", " + m.agents[a].name + " at (" + short_text(x[2 * a], 4) + ", " + short_text(x[2 * a + 1], 4) + ")";
@@ -69,13 +68,20 @@ std::string stall_report(const mission::Mission& m, const HostPlan& host, const 
         const auto& l = t.kind == rt::RowKind::kGoal ? p.goal[t.index] : p.safe[t.index];
         const auto& prop = m.propositions[l.proposition];
         row += std::string(t.kind == rt::RowKind::kGoal ? " goal " : " keep ") + (l.sense > 0 ? "" : "!") + prop.name;
-        if (prop.is_region()) row += " (region " + m.regions[static_cast<std::size_t>(prop.region)].name +
-                                     where(source, m.regions[static_cast<std::size_t>(prop.region)].range) + ")";
-        else row += " (constraint " + prop.name + where(source, m.constraints[static_cast<std::size_t>(prop.constraint)].range) + ")";
+        if (prop.is_region())
+          row += " (region " + m.regions[static_cast<std::size_t>(prop.region)].name +
+                 where(source, m.regions[static_cast<std::size_t>(prop.region)].range) + ")";
+        else
+          row += " (constraint " + prop.name +
+                 where(source, m.constraints[static_cast<std::size_t>(prop.constraint)].range) + ")";
         break;
       }
       case rt::RowKind::kWorkspace:
-        row += " the workspace's " + std::string(t.other == 0 ? "left" : t.other == 1 ? "right" : t.other == 2 ? "bottom" : "top") +
+        row += " the workspace's " +
+               std::string(t.other == 0   ? "left"
+                           : t.other == 1 ? "right"
+                           : t.other == 2 ? "bottom"
+                                          : "top") +
                " edge for " + m.agents[t.index].name;
         break;
       case rt::RowKind::kCollision:
@@ -99,7 +105,8 @@ std::string stall_report(const mission::Mission& m, const HostPlan& host, const 
     const auto& goal = m.regions[static_cast<std::size_t>(prop.region)];
     mission::Vec2 aim{0, 0};
     const auto outline = barrier::outline(goal, m.workspace);
-    for (const auto& v : outline) aim = {aim.x + v.x / static_cast<double>(outline.size()), aim.y + v.y / static_cast<double>(outline.size())};
+    for (const auto& v : outline)
+      aim = {aim.x + v.x / static_cast<double>(outline.size()), aim.y + v.y / static_cast<double>(outline.size())};
     for (std::size_t k = 0; k < p.safe_count; ++k) {
       const auto& s = p.safe[k];
       const auto& sp = m.propositions[s.proposition];
@@ -125,8 +132,8 @@ std::string stall_report(const mission::Mission& m, const HostPlan& host, const 
 
 }  // namespace
 
-SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, const std::vector<automata::BuchiAutomaton>& automata,
-                          const SimulationOptions& options) {
+SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan,
+                          const std::vector<automata::BuchiAutomaton>& automata, const SimulationOptions& options) {
   SimulationResult r;
   const double dt = options.dt > 0 ? options.dt : m.params.dt;
   HostPlan host(m, plan, dt);
@@ -163,8 +170,8 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
   r.stop_reason = StopReason::kTimeLimit;
   while (exec.cycles_completed() < options.cycles && t < max_time && r.steps < options.max_steps) {
     const std::size_t cycles_before = exec.cycles_completed();
-    const rt::StepStatus status = unicycles ? exec.step_unicycle(plant.poses().data(), dxu.data())
-                                            : exec.step(plant.points().data(), dxu.data());
+    const rt::StepStatus status =
+        unicycles ? exec.step_unicycle(plant.poses().data(), dxu.data()) : exec.step(plant.points().data(), dxu.data());
     if (status == rt::StepStatus::kReachRelaxed || status == rt::StepStatus::kSafetyRelaxed)
       r.problems.back().relaxed = true;
     if (exec.problem() != last_problem || exec.cycles_completed() != cycles_before) {
@@ -175,7 +182,8 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
       // already hold).
       std::size_t starts = exec.cycles_completed() - cycles_before;
       if (!in_cycle && (exec.problem() >= host.first_cycle_problem() || starts > 0)) ++starts;
-      for (std::size_t k = 0; k < std::min<std::size_t>(starts, 2); ++k) cycle_start_trace.push_back(watch.trace().size() - 1);
+      for (std::size_t k = 0; k < std::min<std::size_t>(starts, 2); ++k)
+        cycle_start_trace.push_back(watch.trace().size() - 1);
       in_cycle = in_cycle || starts > 0 || exec.problem() >= host.first_cycle_problem();
       last_problem = exec.problem();
       r.problems.push_back({last_problem, t, -1, host.problem(last_problem).time_bound});
@@ -192,8 +200,8 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
       r.stop_reason = StopReason::kStalled;
       r.stall_report = stall_report(m, host, exec, plant, options.source);
       r.violations.push_back({t, "stalled: the composite progress has not risen for " +
-                                     short_text(options.give_up_after_stall + options.executor.stall_time) +
-                                     " s; " + r.stall_report});
+                                     short_text(options.give_up_after_stall + options.executor.stall_time) + " s; " +
+                                     r.stall_report});
       break;
     }
     Sample s;
@@ -222,7 +230,8 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan, con
   r.body_overlap_steps = watch.body_overlap_steps();
   r.collision_steps = watch.collision_steps();
   r.violations.insert(r.violations.begin(), watch.violations().begin(), watch.violations().end());
-  if (r.cycles >= options.cycles) r.stop_reason = StopReason::kCyclesCompleted;
+  if (r.cycles >= options.cycles)
+    r.stop_reason = StopReason::kCyclesCompleted;
   else if (r.stop_reason == StopReason::kTimeLimit && r.steps >= options.max_steps) {
     r.stop_reason = StopReason::kStepLimit;
     r.violations.push_back({t, "only " + std::to_string(r.cycles) + " of " + std::to_string(options.cycles) +

@@ -22,19 +22,22 @@ ltl::Formula parse(ltl::FormulaFactory& m, const std::string& text) {
 }
 
 TEST(Containment, EachRewriteWhereItsImplicationHolds) {
-  struct Case { const char* formula; const char* expected; };
+  struct Case {
+    const char* formula;
+    const char* expected;
+  };
   const Case cases[] = {
-      {"F a | G F a", "F a"},          // G F a ⇒ F a
-      {"G a & F a", "G a"},            // G a ⇒ F a
-      {"(G a) U (F a)", "F a"},        // a U b = b when a ⇒ b
-      {"(F a) W (G !a)", "1"},         // ¬b ⇒ a
-      {"(F b) U (G !a | F a)", "G !a | F a"},     // ¬b is unsatisfiable: it implies a ⇒ b too
+      {"F a | G F a", "F a"},                      // G F a ⇒ F a
+      {"G a & F a", "G a"},                        // G a ⇒ F a
+      {"(G a) U (F a)", "F a"},                    // a U b = b when a ⇒ b
+      {"(F a) W (G !a)", "1"},                     // ¬b ⇒ a
+      {"(F b) U (G !a | F a)", "G !a | F a"},      // ¬b is unsatisfiable: it implies a ⇒ b too
       {"(a & G b) U (G a)", "(a & G b) U (G a)"},  // neither a ⇒ b nor ¬b ⇒ a
 
-      {"(F a) R (G a)", "G a"},        // b ⇒ a
-      {"(G !a) M (G a)", "0"},         // b ⇒ ¬a
-      {"(F !a) R (G a)", "G a"},       // b ⇒ ¬a: G b
-      {"F a | G b", "F a | G b"},      // nothing implied
+      {"(F a) R (G a)", "G a"},    // b ⇒ a
+      {"(G !a) M (G a)", "0"},     // b ⇒ ¬a
+      {"(F !a) R (G a)", "G a"},   // b ⇒ ¬a: G b
+      {"F a | G b", "F a | G b"},  // nothing implied
   };
   for (const Case& c : cases) {
     ltl::FormulaFactory m;

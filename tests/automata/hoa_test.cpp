@@ -19,8 +19,10 @@ std::string hoa_of(const std::string& text, bool dot = false) {
   auto r = translate(m, p.formula, p.ap_names, d);
   std::ostringstream out;
   const PrintOptions options{ltl::to_string(p.formula), true};
-  if (dot) print_dot(out, *r, options);
-  else print_hoa(out, *r, options);
+  if (dot)
+    print_dot(out, *r, options);
+  else
+    print_hoa(out, *r, options);
   return out.str();
 }
 
@@ -108,7 +110,8 @@ HoaReadResult read_hoa(const std::string& text) {
         continue;
       }
       std::smatch m;
-      if (std::regex_match(line, m, std::regex(R"(States: (\d+))"))) states = std::stoul(m[1]);
+      if (std::regex_match(line, m, std::regex(R"(States: (\d+))")))
+        states = std::stoul(m[1]);
       else if (std::regex_match(line, m, std::regex(R"(Start: (\d+))"))) {
         r.automaton.initial = static_cast<std::uint32_t>(std::stoul(m[1]));
         start = true;

@@ -100,14 +100,14 @@ TEST(Postprocess, TransientStatesMarkedNonAcceptingMergeWithTheirTwin) {
   EXPECT_EQ(marked.num_states(), 3u);
   EXPECT_EQ(unmarked.num_states(), 2u);
   EXPECT_TRUE(has_transient_states(a));
-  EXPECT_TRUE(has_transient_states(marked));   // the translator reduces once more for those
+  EXPECT_TRUE(has_transient_states(marked));     // the translator reduces once more for those
   EXPECT_FALSE(has_transient_states(unmarked));  // 0 merged into the loop
   for (const BuchiAutomaton* r : {&marked, &unmarked}) {
-    EXPECT_TRUE(accepts(*r, {{1}, {1}}));       // b & !a forever
-    EXPECT_TRUE(accepts(*r, {{3}, {1}}));       // a & b, then b & !a forever
-    EXPECT_FALSE(accepts(*r, {{1}, {1, 3}}));   // a infinitely often
-    EXPECT_FALSE(accepts(*r, {{1}, {3}}));      // a from some point
-    EXPECT_FALSE(accepts(*r, {{0}, {1}}));      // no b first
+    EXPECT_TRUE(accepts(*r, {{1}, {1}}));      // b & !a forever
+    EXPECT_TRUE(accepts(*r, {{3}, {1}}));      // a & b, then b & !a forever
+    EXPECT_FALSE(accepts(*r, {{1}, {1, 3}}));  // a infinitely often
+    EXPECT_FALSE(accepts(*r, {{1}, {3}}));     // a from some point
+    EXPECT_FALSE(accepts(*r, {{0}, {1}}));     // no b first
   }
 }
 

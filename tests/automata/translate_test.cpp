@@ -142,9 +142,12 @@ TEST(TranslateSize, PatternTotalsStayBelowLtl2ba) {
 }
 
 TEST(Translate, KnownSmallAutomata) {
-  struct Case { const char* formula; std::size_t states; };
-  const Case cases[] = {{"G!p0", 1}, {"Fp0", 2}, {"GFp0", 2}, {"FGp0", 2}, {"p0 U p1", 2},
-                        {"1", 1}, {"0", 1}, {"GFp0 & GFp1", 3}};
+  struct Case {
+    const char* formula;
+    std::size_t states;
+  };
+  const Case cases[] = {{"G!p0", 1},    {"Fp0", 2}, {"GFp0", 2}, {"FGp0", 2},
+                        {"p0 U p1", 2}, {"1", 1},   {"0", 1},    {"GFp0 & GFp1", 3}};
   for (const Case& c : cases) {
     ltl::FormulaFactory m;
     SourceBuffer src("t", c.formula);

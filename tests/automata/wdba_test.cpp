@@ -36,13 +36,14 @@ Pair translate_both(ltl::FormulaFactory& m, const std::string& text) {
 }
 
 TEST(Wdba, ObligationsBecomeMinimalWeakDeterministicAutomata) {
-  struct Case { const char* formula; std::size_t states; };  // states with the rejecting sink
+  struct Case {
+    const char* formula;
+    std::size_t states;
+  };  // states with the rejecting sink
   const Case cases[] = {
-      {"F a | G b", 3},           // {start (accepting), waiting for a, done}
-      {"!F a W F a", 1},          // valid: one accepting state
-      {"a U b", 3},
-      {"G(a -> G b)", 3},
-      {"F a -> (!b U a)", 4},
+      {"F a | G b", 3},   // {start (accepting), waiting for a, done}
+      {"!F a W F a", 1},  // valid: one accepting state
+      {"a U b", 3},      {"G(a -> G b)", 3}, {"F a -> (!b U a)", 4},
   };
   for (const Case& c : cases) {
     ltl::FormulaFactory m;

@@ -32,7 +32,8 @@ TEST(RegionBarrier, GradientMatchesFiniteDifferences) {
       // Near a kink of a polygon the differences mix two edges: skip those.
       const Vec2 gx = gradient(r, {p.x + e, p.y}), gy = gradient(r, {p.x, p.y + e});
       const bool kinked = r.shape == Region::Shape::Box || r.shape == Region::Shape::Polygon;
-      if (kinked && (gx.x != g.x || gy.y != g.y || gradient(r, {p.x - e, p.y}).x != g.x || gradient(r, {p.x, p.y - e}).y != g.y))
+      if (kinked &&
+          (gx.x != g.x || gy.y != g.y || gradient(r, {p.x - e, p.y}).x != g.x || gradient(r, {p.x, p.y - e}).y != g.y))
         continue;
       EXPECT_NEAR(g.x, dx, 1e-5) << r.name;
       EXPECT_NEAR(g.y, dy, 1e-5) << r.name;
@@ -165,7 +166,8 @@ TEST(RegionBarrier, LevelSetsAreTheSuperLevelSets) {
     }
   // A level beyond the deepest point: nothing.
   for (const Region& r : both_formulations())
-    if (r.shape != Region::Shape::HalfPlane) EXPECT_FALSE(level_set(r, bounds(r, shapes().workspace).max + 1e-3)) << r.name;
+    if (r.shape != Region::Shape::HalfPlane)
+      EXPECT_FALSE(level_set(r, bounds(r, shapes().workspace).max + 1e-3)) << r.name;
 }
 
 TEST(RegionBarrier, SampledMarginBoundsEveryDisplacement) {
@@ -193,7 +195,7 @@ TEST(RegionBarrier, SampledMarginBoundsEveryDisplacement) {
           const double tangent = l0 + sign * (g.x * d.x + g.y * d.y) - c;
           if (stays_positive_claimed && l1 > 0) continue;
           EXPECT_GE(l1, tangent - 1e-9) << r.name << (inside ? " inside" : " outside") << " at (" << p.x << ", " << p.y
-                                         << ") reach " << reach;
+                                        << ") reach " << reach;
           near_edge += std::abs(l0) < reach;
         }
       }

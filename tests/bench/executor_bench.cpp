@@ -25,14 +25,16 @@ void team_step(benchmark::State& state) {
   std::vector<double> starts;
   std::vector<TeamPlan::Disc> goals;
   for (int i = 0; i < n; ++i) {
-    const double x = -0.5 * spacing * (side - 1) + spacing * (i % side), y = -0.5 * spacing * (side - 1) + spacing * (i / side);
+    const double x = -0.5 * spacing * (side - 1) + spacing * (i % side),
+                 y = -0.5 * spacing * (side - 1) + spacing * (i / side);
     starts.insert(starts.end(), {x, y});
     goals.push_back({-x, -y, 0.08});  // through the centre: everyone meets
   }
   const TeamPlan plan(starts, goals, {0, 0, 0}, Dynamics::kUnicycle, 0.2, 0.033, {-half, half, -half, half});
   Executor<TeamPlan> exec(plan);
   std::vector<double> poses, dxu(2 * n), initial;
-  for (int i = 0; i < n; ++i) poses.insert(poses.end(), {starts[2 * i], starts[2 * i + 1], std::atan2(-starts[2 * i + 1], -starts[2 * i])});
+  for (int i = 0; i < n; ++i)
+    poses.insert(poses.end(), {starts[2 * i], starts[2 * i + 1], std::atan2(-starts[2 * i + 1], -starts[2 * i])});
   initial = poses;
   int k = 0;
   long rows = 0, steps = 0;

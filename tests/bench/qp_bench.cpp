@@ -24,8 +24,10 @@ void solve_sequence(benchmark::State& state, const std::string& file, bool warm)
   IdentityQp<> qp;
   // The sparse row index pays off for the larger teams.
   // Row capacity keeps each row's scale factor for the solve.
-  if (seq.n >= 50) qp.setup(seq.n, seq.m, static_cast<int>(seq.colidx.size()));
-  else qp.setup(seq.n, seq.m);
+  if (seq.n >= 50)
+    qp.setup(seq.n, seq.m, static_cast<int>(seq.colidx.size()));
+  else
+    qp.setup(seq.n, seq.m);
   const double umax = seq.box ? seq.umax : 0.0;
   std::size_t k = 0;
   std::vector<double> times;
@@ -73,7 +75,8 @@ void dense_xl(benchmark::State& state, bool warm) {
 }
 
 std::string path_of(const std::string& file) {
-  return file == "XL.bin" ? std::string(LTL2CBF_SHARED_QP) + "/" + file : std::string(LTL2CBF_TEST_DATA) + "/qp/" + file;
+  return file == "XL.bin" ? std::string(LTL2CBF_SHARED_QP) + "/" + file
+                          : std::string(LTL2CBF_TEST_DATA) + "/qp/" + file;
 }
 
 /// The sparse solver (CHOLMOD) on the same sequences; also the worst error

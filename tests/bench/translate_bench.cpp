@@ -68,14 +68,13 @@ int main(int argc, char** argv) {
   no_obligations.reverse_simulation = false;
   no_obligations.merge_states = false;
   for (const Pattern& p : load()) {
-    benchmark::RegisterBenchmark(("BM_Translate/" + p.id).c_str(),
-                                 [text = p.formula](benchmark::State& s) { translate_one(s, text, {}); })
-        ->Unit(benchmark::kMicrosecond);
-    benchmark::RegisterBenchmark(("BM_TranslateDirectOnly/" + p.id).c_str(),
-                                 [text = p.formula, no_obligations](benchmark::State& s) {
-                                   translate_one(s, text, no_obligations);
-                                 })
-        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_Translate/" + p.id).c_str(), [text = p.formula](benchmark::State& s) {
+      translate_one(s, text, {});
+    })->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_TranslateDirectOnly/" + p.id).c_str(), [text = p.formula,
+                                                                              no_obligations](benchmark::State& s) {
+      translate_one(s, text, no_obligations);
+    })->Unit(benchmark::kMicrosecond);
   }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

@@ -4,13 +4,13 @@
 
 #include "cli/run_cli.hpp"
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace {
 
@@ -129,8 +129,8 @@ TEST(MissionCli, EmitCppAndDot) {
   const auto dir = std::filesystem::temp_directory_path() / ("ltl2cbf_emit_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   const std::string dot = (dir / "paper.dot").string();
-  const Result r = run_in(root, "compile specs/paper.ltl -o /dev/null --emit-cpp '" + (dir / "gen").string() +
-                                    "' --dot '" + dot + "'");
+  const Result r = run_in(
+      root, "compile specs/paper.ltl -o /dev/null --emit-cpp '" + (dir / "gen").string() + "' --dot '" + dot + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(slurp((dir / "gen" / "plan_data.hpp").string()), slurp(root + "/generated/paper/plan_data.hpp"));
   EXPECT_EQ(slurp((dir / "gen" / "plan_config.hpp").string()), slurp(root + "/generated/paper/plan_config.hpp"));
@@ -230,7 +230,8 @@ TEST(ViewCli, PlanFileWithRunAndBadRuns) {
   ASSERT_EQ(run_in(root, "simulate specs/prefix.ltl --cycles 1 --csv '" + other + "'").status, 0);
   const Result wrong = run_in(root, "view '" + plan + "' --run '" + other + "' -o '" + page + "'");
   EXPECT_EQ(wrong.status, 1);
-  EXPECT_NE(wrong.err.find(other + ":1:1: error: this is not a run of mission 'paper_unicycles'"), std::string::npos) << wrong.err;
+  EXPECT_NE(wrong.err.find(other + ":1:1: error: this is not a run of mission 'paper_unicycles'"), std::string::npos)
+      << wrong.err;
   EXPECT_NE(wrong.err.find("^"), std::string::npos);
   // A damaged line.
   {
@@ -266,28 +267,31 @@ TEST(Cli, HelpAndVersionForEveryCommand) {
 
 TEST(Cli, BadValuesAreUsageErrors) {
   const std::string root = std::string(LTL2CBF_SPECS);
-  for (const char* args : {"simulate paper.ltl --cycles -1", "simulate paper.ltl --cycles 2.5",
-                           "simulate paper.ltl --cycles 1e12", "simulate paper.ltl --dt 0",
-                           "simulate paper.ltl --dt 1e-9", "simulate paper.ltl --dt 0.01x",
-                           "simulate paper.ltl --time -5", "compile paper.ltl --bogus", "check",
-                           "check paper.ltl other.ltl", "translate -f a --dot --stats"}) {
+  for (const char* args :
+       {"simulate paper.ltl --cycles -1", "simulate paper.ltl --cycles 2.5", "simulate paper.ltl --cycles 1e12",
+        "simulate paper.ltl --dt 0", "simulate paper.ltl --dt 1e-9", "simulate paper.ltl --dt 0.01x",
+        "simulate paper.ltl --time -5", "compile paper.ltl --bogus", "check", "check paper.ltl other.ltl",
+        "translate -f a --dot --stats"}) {
     const Result r = run_in(root, args);
     EXPECT_EQ(r.status, 1) << args;
     EXPECT_EQ(r.err.rfind("ltl2cbf: error: ", 0), 0u) << args << ": " << r.err;
     EXPECT_EQ(r.out, "") << args;
   }
-  EXPECT_EQ(run_in(root, "simulate paper.ltl --cycles 1e3").err.rfind(
-                "ltl2cbf: error: --cycles: expected a whole number, not '1e3'", 0),
+  EXPECT_EQ(run_in(root, "simulate paper.ltl --cycles 1e3")
+                .err.rfind("ltl2cbf: error: --cycles: expected a whole number, not '1e3'", 0),
             0u);
   EXPECT_EQ(run_in(root, "simulate paper.ltl --cycles 0x10").status, 1);
-  EXPECT_EQ(run_in(root, "simulate paper.ltl --dt 0.01x").err.rfind("ltl2cbf: error: --dt: expected a number, not '0.01x'", 0),
+  EXPECT_EQ(run_in(root, "simulate paper.ltl --dt 0.01x")
+                .err.rfind("ltl2cbf: error: --dt: expected a number, not '0.01x'", 0),
             0u);
   // NaN and infinities are numbers to strtod, and fail every comparison with a range's bounds.
   for (const char* option : {"--dt", "--time"})
     for (const char* value : {"nan", "-nan", "inf", "-inf", "NAN", "infinity"}) {
       const Result r = run_in(root, std::string("simulate paper.ltl ") + option + " " + value);
       EXPECT_EQ(r.status, 1) << option << " " << value;
-      EXPECT_EQ(r.err.rfind(std::string("ltl2cbf: error: ") + option + ": expected a finite number, not '" + value + "'", 0), 0u)
+      EXPECT_EQ(
+          r.err.rfind(std::string("ltl2cbf: error: ") + option + ": expected a finite number, not '" + value + "'", 0),
+          0u)
           << r.err;
       EXPECT_EQ(r.out, "") << option << " " << value;
     }
@@ -295,9 +299,9 @@ TEST(Cli, BadValuesAreUsageErrors) {
 
 TEST(Cli, OutputThatCannotBeWrittenIsAnError) {
   const std::string root = std::string(LTL2CBF_SPECS);
-  for (const char* args : {"translate -f 'G F a' > /dev/full", "compile paper.ltl > /dev/full",
-                           "compile paper.ltl -o /dev/full", "check paper.ltl > /dev/full",
-                           "compile paper.ltl -o /nonexistent/dir/plan.json"}) {
+  for (const char* args :
+       {"translate -f 'G F a' > /dev/full", "compile paper.ltl > /dev/full", "compile paper.ltl -o /dev/full",
+        "check paper.ltl > /dev/full", "compile paper.ltl -o /nonexistent/dir/plan.json"}) {
     const int status = std::system(("cd '" + root + "' && '" + LTL2CBF_BINARY + "' " + args + " 2>/dev/null").c_str());
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << args;
   }
@@ -339,8 +343,8 @@ TEST(MissionCli, OddButValidMissionsCompile) {
 
 TEST(MissionCli, DevicesDirectoriesAndFifosAreRefused) {
   const std::string root = std::string(LTL2CBF_SPECS);
-  for (const char* args : {"check /dev/zero", "check /dev/urandom", "check .", "compile /dev/null/x",
-                           "inspect /dev/zero", "simulate ."}) {
+  for (const char* args :
+       {"check /dev/zero", "check /dev/urandom", "check .", "compile /dev/null/x", "inspect /dev/zero", "simulate ."}) {
     const Result r = run_in(root, args);
     EXPECT_EQ(r.status, 1) << args;
     EXPECT_NE(r.err.find("error: "), std::string::npos) << args;
@@ -372,8 +376,9 @@ TEST(SimulateCli, EverySpecOnTheRobotariumGolden) {
     if (r.status == 0) {
       EXPECT_NE(r.out.find(" 0 frozen"), std::string::npos) << name;
       EXPECT_NE(r.out.find("actuators: 0 of"), std::string::npos) << name;
-      EXPECT_NE(r.out.find(": 0 substeps with a body in a region it must avoid or outside the workspace, 0 with bodies"),
-                std::string::npos)
+      EXPECT_NE(
+          r.out.find(": 0 substeps with a body in a region it must avoid or outside the workspace, 0 with bodies"),
+          std::string::npos)
           << name;
       EXPECT_EQ(r.out.find("violation"), std::string::npos) << name;
     } else if (r.out.find("cycles completed") != std::string::npos) {

@@ -60,9 +60,9 @@ inline NumberedText numbered_text(const std::string& text) {
   NumberedText out;
   for (std::size_t i = 0; i < text.size();) {
     const char c = text[i];
-    const bool starts = std::isdigit(static_cast<unsigned char>(c)) ||
-                        ((c == '-' || c == '.') && i + 1 < text.size() &&
-                         std::isdigit(static_cast<unsigned char>(text[i + 1])));
+    const bool starts =
+        std::isdigit(static_cast<unsigned char>(c)) ||
+        ((c == '-' || c == '.') && i + 1 < text.size() && std::isdigit(static_cast<unsigned char>(text[i + 1])));
     const bool inside_word = i > 0 && (std::isalpha(static_cast<unsigned char>(text[i - 1])) || text[i - 1] == '_');
     if (starts && !inside_word) {
       char* end = nullptr;
@@ -98,7 +98,8 @@ inline void expect_golden_numbers(const std::string& actual, const std::string& 
   for (std::size_t k = 0; k < a.numbers.size(); ++k) {
     const double x = a.numbers[k], y = e.numbers[k];
     EXPECT_LE(std::abs(x - y), std::max(absolute, relative * std::max(std::abs(x), std::abs(y))))
-        << what << ": number " << k << " of the report is " << x << ", the golden's " << y << "\n" << actual;
+        << what << ": number " << k << " of the report is " << x << ", the golden's " << y << "\n"
+        << actual;
   }
 }
 
@@ -109,8 +110,8 @@ inline CliResult run_cli(const std::string& dir, const std::string& args, const 
   std::filesystem::create_directories(tmp);
   const std::string in = (tmp / "in").string(), out = (tmp / "out").string(), err = (tmp / "err").string();
   std::ofstream(in, std::ios::binary) << stdin_text;
-  const std::string cmd = "cd '" + dir + "' && '" + LTL2CBF_BINARY + "' " + args + " <'" + in + "' >'" + out +
-                          "' 2>'" + err + "'";
+  const std::string cmd =
+      "cd '" + dir + "' && '" + LTL2CBF_BINARY + "' " + args + " <'" + in + "' >'" + out + "' 2>'" + err + "'";
   const int raw = std::system(cmd.c_str());
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
 }

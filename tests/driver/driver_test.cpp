@@ -26,13 +26,13 @@ TEST(Driver, CompilesThePaperFromAFile) {
   EXPECT_EQ(c.plan->cycle_problems.size(), 2u);
   ASSERT_EQ(c.searches.size(), 1u);
   EXPECT_FALSE(c.searches[0].lasso_edges.empty());
-  EXPECT_EQ(c.proposition_names(),
-            (std::vector<std::string>{"r1.A", "r2.B", "r1.C", "r2.C", "link", "r1.O", "r2.O"}));
+  EXPECT_EQ(c.proposition_names(), (std::vector<std::string>{"r1.A", "r2.B", "r1.C", "r2.C", "link", "r1.O", "r2.O"}));
 }
 
 TEST(Driver, ErrorsAreDiagnosticsWithTheSource) {
-  const Compilation c = compile_mission_text("bad.ltl", "workspace [0, 1] x [0, 1]\nagent r single_integrator at (0.5, 0.5)\n"
-                                                        "spec: G F r.Nowhere\n");
+  const Compilation c = compile_mission_text("bad.ltl",
+                                             "workspace [0, 1] x [0, 1]\nagent r single_integrator at (0.5, 0.5)\n"
+                                             "spec: G F r.Nowhere\n");
   EXPECT_FALSE(c.ok());
   const std::string text = format_diagnostics(c.diagnostics);
   EXPECT_EQ(text.rfind("bad.ltl:3:11: error: unknown atomic proposition 'r.Nowhere'", 0), 0u) << text;

@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   }
   const mission::Mission& m = *c.mission;
   const sim::HostPlan host(m, *c.plan, m.params.dt);
-  testing::print_barrier_samples(host, m.propositions.size(), 2 * m.agents.size(), m.workspace.xmin,
-                                 m.workspace.xmax, m.workspace.ymin, m.workspace.ymax, stdout);
+  testing::print_barrier_samples(host, m.propositions.size(), 2 * m.agents.size(), m.workspace.xmin, m.workspace.xmax,
+                                 m.workspace.ymin, m.workspace.ymax, stdout);
   return std::fflush(stdout) == 0 ? 0 : 1;
 }

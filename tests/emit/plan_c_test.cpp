@@ -12,7 +12,8 @@ namespace {
 
 TEST(CInterface, NamesFollowTheMissionAsACIdentifier) {
   // A file stem that is no C identifier: the same mangling as the C++ namespace.
-  const auto c = testing::compile_mission_text("2-robots.ltl", testing::read_file(std::string(LTL2CBF_SPECS) + "/paper.ltl"));
+  const auto c =
+      testing::compile_mission_text("2-robots.ltl", testing::read_file(std::string(LTL2CBF_SPECS) + "/paper.ltl"));
   ASSERT_TRUE(c.m.mission);
   const auto files = emit_c_interface(*c.m.mission, "specs/2-robots.ltl");
   ASSERT_EQ(files.size(), 2u);

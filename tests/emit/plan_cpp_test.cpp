@@ -59,7 +59,8 @@ TEST(Generated, PaperFunctionsMatchTheMission) {
         std::vector<double> xp = x, xm = x;
         xp[static_cast<std::size_t>(k)] += 1e-6;
         xm[static_cast<std::size_t>(k)] -= 1e-6;
-        EXPECT_NEAR(g[k], (barrier::proposition_value(m, i, xp) - barrier::proposition_value(m, i, xm)) / 2e-6, 1e-5) << "proposition " << i << " d/dx" << k;
+        EXPECT_NEAR(g[k], (barrier::proposition_value(m, i, xp) - barrier::proposition_value(m, i, xm)) / 2e-6, 1e-5)
+            << "proposition " << i << " d/dx" << k;
       }
     }
   }
@@ -77,8 +78,9 @@ TEST(Generated, EveryShapeEmits) {
   // Data, and the runtime's one implementation over it (ltl2cbf_rt/region_barrier.hpp).
   EXPECT_NE(files[1].text.find("inline constexpr ltl2cbf::rt::Vertex<T> kVerticesTri[] = {"), std::string::npos);
   EXPECT_NE(files[1].text.find("return ltl2cbf::rt::polygon_value(kRegionTri<T>, p);"), std::string::npos);
-  EXPECT_NE(files[1].text.find("inline T h_East(const T* p) { return ltl2cbf::rt::half_plane_value(kRegionEast<T>, p); }"),
-            std::string::npos);
+  EXPECT_NE(
+      files[1].text.find("inline T h_East(const T* p) { return ltl2cbf::rt::half_plane_value(kRegionEast<T>, p); }"),
+      std::string::npos);
   EXPECT_EQ(files[1].text.find("std::sqrt"), std::string::npos);  // no barrier maths written out as text
   EXPECT_EQ(files[1].text.find("- -"), std::string::npos);
 }

@@ -4,8 +4,8 @@
 
 #include <cairo.h>
 
-#include <filesystem>
 #include <unistd.h>
+#include <filesystem>
 
 #include "ltl2cbf/sim/simulate.hpp"
 #include "mission_fixtures.hpp"
@@ -13,9 +13,9 @@
 namespace ltl2cbf::figures {
 namespace {
 
+using sim::simulate;
 using sim::SimulationOptions;
 using sim::SimulationResult;
-using sim::simulate;
 
 TEST(Figures, WritesSvgAndPngForBothFigures) {
   testing::CompiledSpec c = testing::compile_spec("paper.ltl");
@@ -30,8 +30,10 @@ TEST(Figures, WritesSvgAndPngForBothFigures) {
   for (const auto& f : files) {
     const std::string text = testing::read_file(f);
     ASSERT_GT(text.size(), 1000u) << f;
-    if (f.ends_with(".png")) EXPECT_EQ(text.substr(1, 3), "PNG") << f;
-    else EXPECT_NE(text.find("<svg"), std::string::npos) << f;
+    if (f.ends_with(".png"))
+      EXPECT_EQ(text.substr(1, 3), "PNG") << f;
+    else
+      EXPECT_NE(text.find("<svg"), std::string::npos) << f;
   }
   // The trajectories figure names every region and agent.
   const std::string svg = testing::read_file(files[0]);
@@ -78,4 +80,3 @@ TEST(Figures, GoalsAndObstaclesHaveTheirColours) {
 
 }  // namespace
 }  // namespace ltl2cbf::figures
-

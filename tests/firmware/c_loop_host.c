@@ -14,17 +14,17 @@
 #include "mission_loop.h"
 
 static int failures = 0;
-#define CHECK(cond)                                                  \
-  do {                                                               \
-    if (!(cond)) {                                                   \
+#define CHECK(cond)                                                            \
+  do {                                                                         \
+    if (!(cond)) {                                                             \
       fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond); \
-      ++failures;                                                    \
-    }                                                                \
+      ++failures;                                                              \
+    }                                                                          \
   } while (0)
 
-static void write_line(const char *line) { fputs(line, stdout); }
+static void write_line(const char* line) { fputs(line, stdout); }
 
-static void sample(uint32_t step, const mission_real *x, const mission_real *u, void *context) {
+static void sample(uint32_t step, const mission_real* x, const mission_real* u, void* context) {
   (void)x;
   (void)context;
   if (step % MISSION_CONTROL_SAMPLE_PERIOD == 0) mission_print_controls(step, u, write_line);

@@ -164,8 +164,8 @@ int compare_float(const std::vector<std::string>& board, const std::vector<std::
       }
     }
   }
-  std::printf("float: board and host agree on all %zu lines; %zu trace entries as in double; safety kept\n",
-              a.size(), trace.size());
+  std::printf("float: board and host agree on all %zu lines; %zu trace entries as in double; safety kept\n", a.size(),
+              trace.size());
   return 0;
 }
 

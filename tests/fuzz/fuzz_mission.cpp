@@ -8,7 +8,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace ltl2cbf;
-  driver::Compilation c = driver::compile_mission_text("fuzz.ltl", std::string(reinterpret_cast<const char*>(data), size));
+  driver::Compilation c =
+      driver::compile_mission_text("fuzz.ltl", std::string(reinterpret_cast<const char*>(data), size));
   if (!c.ok() && !c.diagnostics.has_errors()) __builtin_trap();
   (void)format_diagnostics(c.diagnostics);
   if (c.ok()) {

@@ -28,24 +28,26 @@ TEST(Realizability, CurvedRegionsAreApproximatedSoundly) {
   // Two circles 2e-5 apart: their circumscribed polygons overlap, their
   // inscribed ones do not, and "in both" must not be claimed. "In P and
   // outside Q" must be: the circumscribed Q removes only a sliver of P.
-  auto m = testing::load_mission_text("t.ltl",
-                                      "workspace [-3, 3] x [-3, 3]\nparam visit_margin = 0\nagent a single_integrator at (0, 0)\n"
-                                      "region P circle center (-1, 0) radius 0.99999\n"
-                                      "region Q circle center (1, 0) radius 0.99999\n"
-                                      "region S box x [-0.5, 0.5] y [-0.5, 0.5]\n"
-                                      "region T box x [0, 2] y [0, 2]\n"
-                                      "spec: F a.P & F a.Q & F a.S & F a.T\n");
+  auto m = testing::load_mission_text(
+      "t.ltl",
+      "workspace [-3, 3] x [-3, 3]\nparam visit_margin = 0\nagent a single_integrator at (0, 0)\n"
+      "region P circle center (-1, 0) radius 0.99999\n"
+      "region Q circle center (1, 0) radius 0.99999\n"
+      "region S box x [-0.5, 0.5] y [-0.5, 0.5]\n"
+      "region T box x [0, 2] y [0, 2]\n"
+      "spec: F a.P & F a.Q & F a.S & F a.T\n");
   ASSERT_TRUE(m.mission) << m.errors;
   Realizability real(*m.mission);
   EXPECT_FALSE(real.realizable(0, 1 | 2, 0));
-  EXPECT_TRUE(real.realizable(0, 4 | 8, 0));   // boxes overlap in [0, 0.5]²
+  EXPECT_TRUE(real.realizable(0, 4 | 8, 0));  // boxes overlap in [0, 0.5]²
   EXPECT_TRUE(real.realizable(0, 1, 2));
-  EXPECT_TRUE(real.realizable(0, 4, 8));       // S minus T is non-empty
+  EXPECT_TRUE(real.realizable(0, 4, 8));  // S minus T is non-empty
   // Polygons touching along an edge only: regularized intersection is empty.
-  auto n = testing::load_mission_text("t.ltl",
-                                      "workspace [-3, 3] x [-3, 3]\nparam visit_margin = 0\nagent a single_integrator at (0, 0)\n"
-                                      "region L box x [-1, 0] y [0, 1]\nregion R box x [0, 1] y [0, 1]\n"
-                                      "spec: F a.L & F a.R\n");
+  auto n = testing::load_mission_text(
+      "t.ltl",
+      "workspace [-3, 3] x [-3, 3]\nparam visit_margin = 0\nagent a single_integrator at (0, 0)\n"
+      "region L box x [-1, 0] y [0, 1]\nregion R box x [0, 1] y [0, 1]\n"
+      "spec: F a.L & F a.R\n");
   ASSERT_TRUE(n.mission) << n.errors;
   Realizability r2(*n.mission);
   EXPECT_FALSE(r2.realizable(0, 1 | 2, 0));
@@ -67,8 +69,8 @@ TEST(Realizability, VisitMarginsAndBodies) {
   const std::uint64_t tiny = 1, G = 2, O = 4;
   EXPECT_FALSE(real.realizable(0, tiny, 0));  // 1.5 cm of radius, 2 cm of margin
   EXPECT_FALSE(real.visitable(0, 0));
-  EXPECT_TRUE(real.realizable(0, G, O));      // a point fits 2 cm inside G and ε from O
-  EXPECT_FALSE(real.realizable(1, G, O));     // a GRITSbot's body (9.25 cm around its point) does not
+  EXPECT_TRUE(real.realizable(0, G, O));   // a point fits 2 cm inside G and ε from O
+  EXPECT_FALSE(real.realizable(1, G, O));  // a GRITSbot's body (9.25 cm around its point) does not
   EXPECT_TRUE(real.realizable(1, G, 0));
 }
 

@@ -18,7 +18,7 @@ Rings square(Vec2 c, double half) {
 TEST(Route, ContainsAndClosestPointRespectHoles) {
   const Rings free = room_with_pillar();
   EXPECT_TRUE(contains(free, {-1.5, 0}));
-  EXPECT_FALSE(contains(free, {0, 0}));  // in the pillar
+  EXPECT_FALSE(contains(free, {0, 0}));   // in the pillar
   EXPECT_TRUE(contains(free, {0.5, 0}));  // on its edge: the set is closed
   EXPECT_FALSE(contains(free, {3, 0}));
   const Vec2 q = closest_point(free, {0.1, 0.0});
@@ -30,7 +30,7 @@ TEST(Route, SegmentsThroughTheHoleAreNotInside) {
   const Rings free = room_with_pillar();
   EXPECT_FALSE(segment_inside(free, {-1, 0}, {1, 0}));
   EXPECT_TRUE(segment_inside(free, {-1, 0.7}, {1, 0.7}));
-  EXPECT_TRUE(segment_inside(free, {-0.5, 0.5}, {0.5, 0.5}));   // along the pillar's edge
+  EXPECT_TRUE(segment_inside(free, {-0.5, 0.5}, {0.5, 0.5}));    // along the pillar's edge
   EXPECT_FALSE(segment_inside(free, {-0.5, -0.5}, {0.5, 0.5}));  // its diagonal: only the ends touch
 }
 

@@ -46,8 +46,7 @@ TEST(MissionGrammar, PaperSpec) {
   EXPECT_EQ(link.expression.kind, Expr::Kind::Subtract);  // lhs - 0
   const Statement& spec = ast.statements.back();
   EXPECT_EQ(spec.kind, Statement::Kind::Spec);
-  EXPECT_EQ(text_of(text, spec.formula),
-            "G(F((r1.A & r2.B) & F(r1.C & r2.C)))\n      & G(link & !r1.O & !r2.O)");
+  EXPECT_EQ(text_of(text, spec.formula), "G(F((r1.A & r2.B) & F(r1.C & r2.C)))\n      & G(link & !r1.O & !r2.O)");
 }
 
 TEST(MissionGrammar, ExpressionPrecedence) {
@@ -60,7 +59,7 @@ TEST(MissionGrammar, ExpressionPrecedence) {
   ASSERT_EQ(sum.kind, Expr::Kind::Add);
   const Expr& product = sum.children[0];
   ASSERT_EQ(product.kind, Expr::Kind::Multiply);
-  EXPECT_EQ(product.children[0].kind, Expr::Kind::Negate);          // -(a.x^2)
+  EXPECT_EQ(product.children[0].kind, Expr::Kind::Negate);  // -(a.x^2)
   EXPECT_EQ(product.children[0].children[0].kind, Expr::Kind::Power);
   EXPECT_EQ(product.children[0].children[0].children[0].kind, Expr::Kind::Coordinate);
   EXPECT_EQ(product.children[0].children[0].children[0].name, "a");
@@ -79,7 +78,7 @@ TEST(MissionGrammar, SyntaxErrorsPointAtTheToken) {
   EXPECT_NE(error.message.find("expected a statement"), std::string::npos);
   EXPECT_FALSE(parse_mission("constraint c: (a.x + >= 0", ast, error));
   EXPECT_NE(error.message.find("expected expression"), std::string::npos);
-  EXPECT_FALSE(parse_mission(std::string(100000, '(') , ast, error));
+  EXPECT_FALSE(parse_mission(std::string(100000, '('), ast, error));
 }
 
 }  // namespace

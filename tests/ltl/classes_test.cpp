@@ -16,7 +16,10 @@ ltl::SyntacticClasses of(ltl::FormulaFactory& m, const char* text) {
 }
 
 TEST(SyntacticClasses, HierarchyOfTheUsualForms) {
-  struct Case { const char* formula; bool safety, guarantee, obligation; };
+  struct Case {
+    const char* formula;
+    bool safety, guarantee, obligation;
+  };
   const Case cases[] = {
       {"a & !b", true, true, true},
       {"G a", true, false, true},

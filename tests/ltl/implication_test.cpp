@@ -23,21 +23,25 @@ Formula parse(FormulaFactory& m, const std::string& text) {
 }
 
 TEST(SyntacticImplication, ShownAndNotShown) {
-  struct Case { const char* a; const char* b; bool shown; };
+  struct Case {
+    const char* a;
+    const char* b;
+    bool shown;
+  };
   const Case cases[] = {
-      {"a & b", "a | c", true},           // truth tables
+      {"a & b", "a | c", true},  // truth tables
       {"a", "(a | b) & (a | !b)", true},
       {"a", "b", false},
       {"a | b", "a", false},
-      {"a", "F a", true},                 // b's operator
-      {"G a", "a", true},                 // a's operator
+      {"a", "F a", true},  // b's operator
+      {"G a", "a", true},  // a's operator
       {"F a", "a", false},
-      {"a U b", "F b", true},             // b eventual: what a guarantees some time
+      {"a U b", "F b", true},  // b eventual: what a guarantees some time
       {"a M b", "F a", true},
-      {"a M b", "a", false},              // a only holds later
+      {"a M b", "a", false},  // a only holds later
       {"a M b", "b", true},
-      {"a U b", "(a | c) U (b | c)", true},   // monotone in both operands
-      {"G a", "a W b", true},             // G b₁ ⇒ b₁ W b₂
+      {"a U b", "(a | c) U (b | c)", true},  // monotone in both operands
+      {"G a", "a W b", true},                // G b₁ ⇒ b₁ W b₂
       {"G b", "a R b", true},
       {"a & b", "a M b", true},
       {"G (a & b)", "G a", true},
@@ -69,7 +73,7 @@ TEST(SyntacticImplication, XorChainsAreWalkedAsDags) {
   for (int i = 1; i < 4; ++i) small = m.xor_(small, m.ap("p" + std::to_string(i % 3)));
   SyntacticImplication implies;
   const Formula nnf = to_nnf(m, chain);
-  EXPECT_FALSE(implies(nnf, to_nnf(m, m.not_(chain))));  // over 8 propositions: not shown
+  EXPECT_FALSE(implies(nnf, to_nnf(m, m.not_(chain))));                               // over 8 propositions: not shown
   EXPECT_TRUE(implies(to_nnf(m, small), to_nnf(m, m.xor_(m.ap("p1"), m.ap("p2")))));  // p0 ^ p1 ^ p2 ^ p0 = p1 ^ p2
   EXPECT_EQ(simplify(m, chain)->op(), Op::Or);
 }
@@ -119,21 +123,19 @@ TEST(SyntacticImplication, BooleanSidesDecidedExactly) {
 }
 
 TEST(RewriteByImplication, EachRule) {
-  struct Case { const char* formula; const char* expected; };
+  struct Case {
+    const char* formula;
+    const char* expected;
+  };
   const Case cases[] = {
-      {"(a | b) M a", "a"},                 // b ⇒ a
-      {"a R (a & b)", "a & b"},
-      {"(a & b) U a", "a"},                 // a ⇒ b
-      {"a W (a | b)", "a | b"},
-      {"(!a | b) U a", "F a"},              // ¬b ⇒ a
-      {"(!a | b) W a", "1"},
-      {"!a R (a & b)", "G (a & b)"},        // b ⇒ ¬a
-      {"!a M (a & b)", "0"},
-      {"F a | a", "F a"},                   // a ⇒ F a
-      {"G a & a", "G a"},
-      {"(a U b) U F b", "F b"},
-      {"F b U b", "F b"},                   // F b ⇒ a
-      {"G a R F a", "G F a"},               // a ⇒ G b
+      {"(a | b) M a", "a"},                                     // b ⇒ a
+      {"a R (a & b)", "a & b"}, {"(a & b) U a", "a"},           // a ⇒ b
+      {"a W (a | b)", "a | b"}, {"(!a | b) U a", "F a"},        // ¬b ⇒ a
+      {"(!a | b) W a", "1"},    {"!a R (a & b)", "G (a & b)"},  // b ⇒ ¬a
+      {"!a M (a & b)", "0"},    {"F a | a", "F a"},             // a ⇒ F a
+      {"G a & a", "G a"},       {"(a U b) U F b", "F b"},
+      {"F b U b", "F b"},      // F b ⇒ a
+      {"G a R F a", "G F a"},  // a ⇒ G b
   };
   for (const Case& c : cases) {
     FormulaFactory m;

@@ -33,9 +33,9 @@ void expect_same(const std::string& a, const std::string& b) {
 }
 
 TEST(Parse, SpotPrintedFormulas) {
-  for (const char* text : {"GFp0", "G!p0", "F(p0 & !p1)", "p0 W p1", "p1 M p0", "\"quoted ap\"",
-                           "Fp0 -> (!p1 U p0)", "G(p0 -> G!p1)", "!p0 W (p0 W (!p0 W (p0 W G!p0)))",
-                           "GF(r1.A & r2.B & F(r1.C & r2.C)) & G(link & !r1.O & !r2.O)"}) {
+  for (const char* text :
+       {"GFp0", "G!p0", "F(p0 & !p1)", "p0 W p1", "p1 M p0", "\"quoted ap\"", "Fp0 -> (!p1 U p0)", "G(p0 -> G!p1)",
+        "!p0 W (p0 W (!p0 W (p0 W G!p0)))", "GF(r1.A & r2.B & F(r1.C & r2.C)) & G(link & !r1.O & !r2.O)"}) {
     FormulaFactory m;
     Parsed p = parse(m, text);
     ASSERT_TRUE(p.f) << text << "\n" << p.errors;
@@ -111,8 +111,10 @@ TEST(Parse, OccurrencesCarryTheirSourceRanges) {
   auto r = parse_formula(m, src, d);
   ASSERT_TRUE(r);
   ASSERT_EQ(r.occurrences.size(), 3u);
-  EXPECT_EQ(src.text().substr(r.occurrences[0].range.begin, r.occurrences[0].range.end - r.occurrences[0].range.begin), "\"a b\"");
-  EXPECT_EQ(src.text().substr(r.occurrences[1].range.begin, r.occurrences[1].range.end - r.occurrences[1].range.begin), "r1.A");
+  EXPECT_EQ(src.text().substr(r.occurrences[0].range.begin, r.occurrences[0].range.end - r.occurrences[0].range.begin),
+            "\"a b\"");
+  EXPECT_EQ(src.text().substr(r.occurrences[1].range.begin, r.occurrences[1].range.end - r.occurrences[1].range.begin),
+            "r1.A");
   EXPECT_EQ(r.occurrences[2].range.begin, 22u);
 }
 
@@ -136,9 +138,10 @@ TEST(ParseErrors, NextIsRejectedWithTheReason) {
                "<formula>:1:8: error: the next operator 'X' is not supported: ltl2cbf takes next-free "
                "LTL, because the traces of continuous-time systems are stutter-invariant (Srinivasan et "
                "al. 2018, Section II-B)\nG(a -> X b)\n       ^\n");
-  expect_error("Xa", "<formula>:1:1: error: the next operator 'X' is not supported: ltl2cbf takes next-free "
-                     "LTL, because the traces of continuous-time systems are stutter-invariant (Srinivasan et "
-                     "al. 2018, Section II-B)\nXa\n^\n");
+  expect_error("Xa",
+               "<formula>:1:1: error: the next operator 'X' is not supported: ltl2cbf takes next-free "
+               "LTL, because the traces of continuous-time systems are stutter-invariant (Srinivasan et "
+               "al. 2018, Section II-B)\nXa\n^\n");
 }
 
 TEST(ParseErrors, Truncated) {
@@ -149,19 +152,21 @@ TEST(ParseErrors, Truncated) {
 }
 
 TEST(ParseErrors, UnknownOperatorsAndGarbage) {
-  expect_error("a % b", "<formula>:1:3: error: unexpected '%' after a complete formula; expected an "
-                        "operator\na % b\n  ^\n");
-  expect_error("a b", "<formula>:1:3: error: unexpected 'b' after a complete formula; expected an "
-                      "operator\na b\n  ^\n");
+  expect_error("a % b",
+               "<formula>:1:3: error: unexpected '%' after a complete formula; expected an "
+               "operator\na % b\n  ^\n");
+  expect_error("a b",
+               "<formula>:1:3: error: unexpected 'b' after a complete formula; expected an "
+               "operator\na b\n  ^\n");
   expect_error("a U U b", "<formula>:1:5: error: expected formula, found 'U'\na U U b\n    ^\n");
   expect_error("a & xor", "<formula>:1:5: error: expected formula, found 'xor'\na & xor\n    ^~~\n");
-  expect_error("a <= b", "<formula>:1:3: error: unexpected '<' after a complete formula; expected an "
-                         "operator\na <= b\n  ^\n");
+  expect_error("a <= b",
+               "<formula>:1:3: error: unexpected '<' after a complete formula; expected an "
+               "operator\na <= b\n  ^\n");
 }
 
 TEST(ParseErrors, BinaryBytesAndUtf8) {
-  expect_error(std::string("a & \x01", 5),
-               "<formula>:1:5: error: expected formula, found byte 0x01\na & ?\n    ^\n");
+  expect_error(std::string("a & \x01", 5), "<formula>:1:5: error: expected formula, found byte 0x01\na & ?\n    ^\n");
   expect_error("a & \xff", "<formula>:1:5: error: expected formula, found byte 0xff\na & ?\n    ^\n");
   // Columns count characters: 'é' is one column.
   expect_error("\"é\" & )", "<formula>:1:7: error: expected formula, found ')'\n\"é\" & )\n      ^\n");
@@ -229,17 +234,20 @@ namespace {
 // input either parses (and then prints back to the same formula) or gives
 // exactly one diagnostic with a position inside the input.
 TEST(ParseFuzz, RandomInputsParseOrFailCleanly) {
-  static const char* tokens[] = {"a", "b", "r1.A", "F", "G", "X", "U", "W", "R", "M", "V", "!", "~", "&", "|",
-                                 "->", "<->", "xor", "(", ")", "\"q r\"", "1", "0", "true", " ", "[]", "<>",
-                                 "&&", "^", "GF", "F1", "\"", "\x01", "\xc3\xa9", "\xff", "<", "-", "/\\"};
+  static const char* tokens[] = {"a",       "b",  "r1.A", "F",        "G",    "X",  "U",   "W",   "R", "M",
+                                 "V",       "!",  "~",    "&",        "|",    "->", "<->", "xor", "(", ")",
+                                 "\"q r\"", "1",  "0",    "true",     " ",    "[]", "<>",  "&&",  "^", "GF",
+                                 "F1",      "\"", "\x01", "\xc3\xa9", "\xff", "<",  "-",   "/\\"};
   std::mt19937_64 rng(4242);
   int parsed = 0;
   for (int i = 0; i < 20000; ++i) {
     std::string text;
     const int n = static_cast<int>(rng() % 12);
     for (int k = 0; k < n; ++k) {
-      if (rng() % 10 == 0) text += static_cast<char>(rng() % 256);
-      else text += tokens[rng() % (sizeof tokens / sizeof *tokens)];
+      if (rng() % 10 == 0)
+        text += static_cast<char>(rng() % 256);
+      else
+        text += tokens[rng() % (sizeof tokens / sizeof *tokens)];
     }
     FormulaFactory m;
     SourceBuffer src("<fuzz>", text);

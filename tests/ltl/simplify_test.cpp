@@ -22,7 +22,9 @@ void expect_simplifies(const std::string& from, const std::string& to) {
 bool is_nnf(Formula f) {
   switch (f->op()) {
     case Op::Not: return f->child(0)->op() == Op::Ap;
-    case Op::Xor: case Op::Implies: case Op::Equiv: return false;
+    case Op::Xor:
+    case Op::Implies:
+    case Op::Equiv: return false;
     default:
       for (Formula c : f->children())
         if (!is_nnf(c)) return false;

@@ -16,8 +16,7 @@ Expression bin(Op op, Expression a, Expression b) { return Expression::binary(op
 
 TEST(Expression, DerivativesMatchFiniteDifferences) {
   // The paper's connectivity constraint plus a sqrt and a quotient.
-  const Expression link = bin(Op::Subtract,
-                              bin(Op::Add, bin(Op::Power, bin(Op::Add, v(2), c(0.8)), c(2)), c(0.2)),
+  const Expression link = bin(Op::Subtract, bin(Op::Add, bin(Op::Power, bin(Op::Add, v(2), c(0.8)), c(2)), c(0.2)),
                               bin(Op::Add, bin(Op::Power, bin(Op::Subtract, v(2), v(0)), c(2)),
                                   bin(Op::Power, bin(Op::Subtract, v(3), v(1)), c(2))));
   const Expression odd = bin(Op::Divide, Expression::unary(Op::Sqrt, bin(Op::Add, bin(Op::Multiply, v(0), v(0)), c(1))),

@@ -38,7 +38,8 @@ TEST(BuildPlan, PaperSectionVI) {
   EXPECT_EQ(plan->cycle_problems[1].goal, gamma1);
   EXPECT_EQ(plan->cycle_problems[1].safe, sigma);
   // The paper's a_1: link true, everything else false.
-  EXPECT_EQ(plan->initial_letter, (Cube{bits(mm, {"link"}), bits(mm, {"r1.A", "r2.B", "r1.C", "r2.C", "r1.O", "r2.O"})}));
+  EXPECT_EQ(plan->initial_letter,
+            (Cube{bits(mm, {"link"}), bits(mm, {"r1.A", "r2.B", "r1.C", "r2.C", "r1.O", "r2.O"})}));
   EXPECT_EQ(plan->lassos_rejected, 0);
   EXPECT_GT(plan->pruned_edges, 0u);  // labels with r1 in A and C at once, say
 }

@@ -99,7 +99,8 @@ TEST(PlanFile, BadFilesNameThePathAndWhatWasExpected) {
       {good.substr(0, good.size() / 2), "plan.json:"},
       {good.substr(0, good.size() / 2), "error: cannot read plan 'plan.json': invalid JSON"},
       {"[1, 2]", "plan.json: error: at /: expected a plan object, found an array"},
-      {edit("\"version\": 4", "\"version\": 1"), "at /version: schema version 1 is not supported (this ltl2cbf reads version 4)"},
+      {edit("\"version\": 4", "\"version\": 1"),
+       "at /version: schema version 1 is not supported (this ltl2cbf reads version 4)"},
       {edit("\"schema\": \"ltl2cbf-plan\"", "\"schema\": \"other\""), "at /schema: expected \"ltl2cbf-plan\""},
       {edit("\"gamma\": 1.0,\n      \"rho\"", "\"gamma\": \"fast\",\n      \"rho\""),
        "at /mission/parameters/gamma: expected a number, found a string"},
@@ -131,7 +132,9 @@ TEST(PlanFile, BadFilesNameThePathAndWhatWasExpected) {
   const auto end = text.find("\n    ]\n  }\n}", second);
   text.erase(second - 1, end - second + 1);  // drop ",\n      {...}"
   EXPECT_FALSE(read(text, errors));
-  EXPECT_NE(errors.find("at /problems/cycle: expected 2 problem(s), one per letter of /lasso/cycle, found 1"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("at /problems/cycle: expected 2 problem(s), one per letter of /lasso/cycle, found 1"),
+            std::string::npos)
+      << errors;
 }
 
 // Routes are read back as written and checked like the rest.
@@ -157,11 +160,14 @@ TEST(PlanFile, RoutesRoundTripAndBadRoutesAreRefused) {
       {edit("\"agent\": \"r1\",\n            \"required\"", "\"agent\": \"r9\",\n            \"required\""),
        "/routes/0/agent: unknown agent 'r9'"},
       {edit("\"required\": true", "\"required\": 1"), "/routes/0/required: expected a boolean, found a number"},
-      {edit("\"waypoints\": [\n              [\n                -0.14999999999999997", "\"waypoints\": [\n              [\n                -9"),
+      {edit("\"waypoints\": [\n              [\n                -0.14999999999999997",
+            "\"waypoints\": [\n              [\n                -9"),
        "/routes/0/waypoints/0: a waypoint outside the workspace"},
-      {edit("\"waypoints\": [\n              [", "\"waypoints\": [], \"x\": [\n              ["), "/routes/0/waypoints: expected 1 to 65535 elements, found 0"},
+      {edit("\"waypoints\": [\n              [", "\"waypoints\": [], \"x\": [\n              ["),
+       "/routes/0/waypoints: expected 1 to 65535 elements, found 0"},
       {edit("\"implied\": false", "\"implied\": \"no\""), "/implied: expected a boolean, found a string"},
-      {edit("\"shortest_time\": ", "\"shortest_time\": -"), "/shortest_time: expected a non-negative number of seconds"},
+      {edit("\"shortest_time\": ", "\"shortest_time\": -"),
+       "/shortest_time: expected a non-negative number of seconds"},
   };
   for (const auto& [text, expected] : cases) {
     std::string e;

@@ -40,8 +40,10 @@ std::size_t expect_legs_clear(const mission::Mission& m, const Plan& plan, const
             const auto& prop = m.propositions[l.proposition];
             if (!prop.is_region() || prop.agent != static_cast<int>(r.agent)) continue;
             const auto& region = m.regions[static_cast<std::size_t>(prop.region)];
-            if (l.positive) EXPECT_GE(barrier::value(region, q), -1e-9) << spec << " R" << j + 1;
-            else EXPECT_GE(barrier::distance(region, q), R - 1e-9) << spec << " R" << j + 1 << " " << region.name;
+            if (l.positive)
+              EXPECT_GE(barrier::value(region, q), -1e-9) << spec << " R" << j + 1;
+            else
+              EXPECT_GE(barrier::distance(region, q), R - 1e-9) << spec << " R" << j + 1 << " " << region.name;
           }
         }
         at = w;
@@ -52,8 +54,8 @@ std::size_t expect_legs_clear(const mission::Mission& m, const Plan& plan, const
 }
 
 TEST(Routes, LegsKeepTheBodyWhereSigmaWantsIt) {
-  for (const char* spec : {"patrol.ltl", "wall_opening.ltl", "box_behind_obstacle.ltl", "reach_avoid.ltl",
-                           "shapes.ltl", "paper_unicycles.ltl"}) {
+  for (const char* spec : {"patrol.ltl", "wall_opening.ltl", "box_behind_obstacle.ltl", "reach_avoid.ltl", "shapes.ltl",
+                           "paper_unicycles.ltl"}) {
     auto c = testing::compile_spec(spec);
     ASSERT_TRUE(c.plan) << spec;
     const std::size_t routes = expect_legs_clear(*c.m.mission, *c.plan, spec);
@@ -152,23 +154,26 @@ TEST(Routes, CoupledConstraintsAreRefutedOrGivenAConfiguration) {
   ASSERT_TRUE(m.mission) << m.errors;
   geometry::Realizability real(*m.mission);
   automata::Cube both;
-  for (std::size_t i = 0; i < m.mission->propositions.size(); ++i) both.pos |= std::uint64_t{1} << i;  // r1.A, r2.B, close
+  for (std::size_t i = 0; i < m.mission->propositions.size(); ++i)
+    both.pos |= std::uint64_t{1} << i;  // r1.A, r2.B, close
   const auto conflict = real.coupled_conflict(both);
   ASSERT_TRUE(conflict);
   EXPECT_EQ(m.mission->propositions[conflict->proposition].name, "close");
   EXPECT_LT(conflict->hi, 0);
   EXPECT_FALSE(real.realizable(both));
   // Feasible: the follower moves to make room for the leader's goal.
-  auto f = testing::load_mission_text("t.ltl",
-                                      "workspace [-2, 2] x [-1, 1]\n"
-                                      "agent a single_integrator at (-1.5, 0)\nagent b single_integrator at (-1.5, 0.5)\n"
-                                      "region G circle center (1.5, 0) radius 0.2\n"
-                                      "constraint near: 1 - (a.x - b.x)^2 - (a.y - b.y)^2 >= 0\n"
-                                      "spec: F a.G & G near\n");
+  auto f =
+      testing::load_mission_text("t.ltl",
+                                 "workspace [-2, 2] x [-1, 1]\n"
+                                 "agent a single_integrator at (-1.5, 0)\nagent b single_integrator at (-1.5, 0.5)\n"
+                                 "region G circle center (1.5, 0) radius 0.2\n"
+                                 "constraint near: 1 - (a.x - b.x)^2 - (a.y - b.y)^2 >= 0\n"
+                                 "spec: F a.G & G near\n");
   ASSERT_TRUE(f.mission) << f.errors;
   const auto& mm = *f.mission;
   Letter visit, keep;
-  for (std::uint32_t i = 0; i < mm.propositions.size(); ++i) (mm.propositions[i].is_region() ? visit : keep).pos.push_back(i);
+  for (std::uint32_t i = 0; i < mm.propositions.size(); ++i)
+    (mm.propositions[i].is_region() ? visit : keep).pos.push_back(i);
   const std::vector<Vec2> preferred{{1.5, 0}, {-1.5, 0.5}};
   const auto q = joint_configuration(mm, visit, keep, preferred, {0.025, 0.05, 1e-2});
   ASSERT_TRUE(q);
@@ -177,12 +182,13 @@ TEST(Routes, CoupledConstraintsAreRefutedOrGivenAConfiguration) {
   EXPECT_GE(mm.constraints[0].h.evaluate(x), 1e-2 - 1e-9);
   EXPECT_GT((*q)[1].x, 0.3);  // b came along, a metre behind
   // Impossible even for the iteration: far apart with a 0.1 m link.
-  auto g = testing::load_mission_text("t.ltl",
-                                      "workspace [-2, 2] x [-1, 1]\n"
-                                      "agent a single_integrator at (-1.5, 0)\nagent b single_integrator at (-1.4, 0)\n"
-                                      "region G circle center (1.5, 0) radius 0.2\nregion H circle center (-1.5, 0) radius 0.2\n"
-                                      "constraint near: 0.01 - (a.x - b.x)^2 - (a.y - b.y)^2 >= 0\n"
-                                      "spec: F (a.G & b.H) & G near\n");
+  auto g = testing::load_mission_text(
+      "t.ltl",
+      "workspace [-2, 2] x [-1, 1]\n"
+      "agent a single_integrator at (-1.5, 0)\nagent b single_integrator at (-1.4, 0)\n"
+      "region G circle center (1.5, 0) radius 0.2\nregion H circle center (-1.5, 0) radius 0.2\n"
+      "constraint near: 0.01 - (a.x - b.x)^2 - (a.y - b.y)^2 >= 0\n"
+      "spec: F (a.G & b.H) & G near\n");
   ASSERT_TRUE(g.mission) << g.errors;
   Letter all;
   for (std::uint32_t i = 0; i < g.mission->propositions.size(); ++i) all.pos.push_back(i);

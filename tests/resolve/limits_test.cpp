@@ -44,18 +44,21 @@ TEST(CheckMission, NamesWhatIsWrong) {
   for (std::size_t r = 0; r < good.regions.size(); ++r) {
     m = good;
     Region& g = m.regions[r];
-    if (g.shape == Region::Shape::Ellipse || g.shape == Region::Shape::Circle) g.P = {1e300, 0, 0, 1e300};
-    else if (g.shape == Region::Shape::HalfPlane) g.normal = {nan, 0};
-    else std::swap(g.vertices[0], g.vertices[1]);  // winds the wrong way at a vertex
+    if (g.shape == Region::Shape::Ellipse || g.shape == Region::Shape::Circle)
+      g.P = {1e300, 0, 0, 1e300};
+    else if (g.shape == Region::Shape::HalfPlane)
+      g.normal = {nan, 0};
+    else
+      std::swap(g.vertices[0], g.vertices[1]);  // winds the wrong way at a vertex
     EXPECT_EQ(where(m).rfind("regions/" + std::to_string(r), 0), 0u) << g.name << ": " << where(m);
   }
   auto paper = testing::load_spec("paper.ltl");
   ASSERT_TRUE(paper.mission);
   m = *paper.mission;
   ASSERT_FALSE(m.constraints.empty());
-  m.constraints[0].h = Expression::binary(Expression::Op::Divide, Expression::constant(1),
-                                          Expression::binary(Expression::Op::Subtract, Expression::variable_of(0),
-                                                             Expression::variable_of(0)));
+  m.constraints[0].h = Expression::binary(
+      Expression::Op::Divide, Expression::constant(1),
+      Expression::binary(Expression::Op::Subtract, Expression::variable_of(0), Expression::variable_of(0)));
   EXPECT_EQ(where(m).rfind("constraints/0", 0), 0u) << where(m);
 }
 

@@ -76,9 +76,10 @@ TEST(Resolve, NonConvexPolygonIsAnError) {
 }
 
 TEST(Resolve, ParameterChecks) {
-  auto m = testing::load_mission_text("t.ltl",
-                                      "workspace [-2, 2] x [-2, 2]\nagent a single_integrator at (0, 0)\n"
-                                      "param rho = 1\nparam gamma = -1\nregion C circle center (0,0) radius 1\nspec: F a.C\n");
+  auto m = testing::load_mission_text(
+      "t.ltl",
+      "workspace [-2, 2] x [-2, 2]\nagent a single_integrator at (0, 0)\n"
+      "param rho = 1\nparam gamma = -1\nregion C circle center (0,0) radius 1\nspec: F a.C\n");
   EXPECT_FALSE(m.mission);
   EXPECT_NE(m.errors.find("rho must be in [0, 1), not 1"), std::string::npos) << m.errors;
   EXPECT_NE(m.errors.find("gamma must be positive, not -1"), std::string::npos) << m.errors;
@@ -95,20 +96,78 @@ namespace {
 // Robustness: random mission-token soup and random bytes never crash the
 // parser or the resolver; every failure is a diagnostic inside the input.
 TEST(ResolveFuzz, RandomMissionsParseOrFailCleanly) {
-  static const char* tokens[] = {"workspace", "[-1, 1] x [-1, 1]", "agent", "r1", "r2", "single_integrator",
-                                 "unicycle", "at", "(0, 0)", "(0.5, -0.5)", "region", "A", "B", "circle", "ellipse",
-                                 "box", "polygon", "halfplane", "center", "radius", "0.2", "axes", "(0.3, 0.1)",
-                                 "matrix", "[[1, 0], [0, 2]]", "x", "y", "[0, 1]", "vertices", "(1, 1)", "normal",
-                                 "offset", "constraint", "c", ":", "r1.x", "+", "-", "*", "/", "^", "sqrt(", ")",
-                                 ">=", "0", "param", "gamma", "=", "spec", "spec:", "G F r1.A", "& !r2.B", "\n",
-                                 "\n  ", "#", "\xff", "(", "1e308", "-1e308", "nan", "heading", "speed", "2"};
+  static const char* tokens[] = {"workspace",
+                                 "[-1, 1] x [-1, 1]",
+                                 "agent",
+                                 "r1",
+                                 "r2",
+                                 "single_integrator",
+                                 "unicycle",
+                                 "at",
+                                 "(0, 0)",
+                                 "(0.5, -0.5)",
+                                 "region",
+                                 "A",
+                                 "B",
+                                 "circle",
+                                 "ellipse",
+                                 "box",
+                                 "polygon",
+                                 "halfplane",
+                                 "center",
+                                 "radius",
+                                 "0.2",
+                                 "axes",
+                                 "(0.3, 0.1)",
+                                 "matrix",
+                                 "[[1, 0], [0, 2]]",
+                                 "x",
+                                 "y",
+                                 "[0, 1]",
+                                 "vertices",
+                                 "(1, 1)",
+                                 "normal",
+                                 "offset",
+                                 "constraint",
+                                 "c",
+                                 ":",
+                                 "r1.x",
+                                 "+",
+                                 "-",
+                                 "*",
+                                 "/",
+                                 "^",
+                                 "sqrt(",
+                                 ")",
+                                 ">=",
+                                 "0",
+                                 "param",
+                                 "gamma",
+                                 "=",
+                                 "spec",
+                                 "spec:",
+                                 "G F r1.A",
+                                 "& !r2.B",
+                                 "\n",
+                                 "\n  ",
+                                 "#",
+                                 "\xff",
+                                 "(",
+                                 "1e308",
+                                 "-1e308",
+                                 "nan",
+                                 "heading",
+                                 "speed",
+                                 "2"};
   std::mt19937_64 rng(99);
   for (int i = 0; i < 4000; ++i) {
     std::string text;
     const int n = static_cast<int>(rng() % 40);
     for (int k = 0; k < n; ++k) {
-      if (rng() % 20 == 0) text += static_cast<char>(rng() % 256);
-      else text += tokens[rng() % (sizeof tokens / sizeof *tokens)];
+      if (rng() % 20 == 0)
+        text += static_cast<char>(rng() % 256);
+      else
+        text += tokens[rng() % (sizeof tokens / sizeof *tokens)];
       text += ' ';
     }
     ltl::FormulaFactory f;
@@ -133,20 +192,23 @@ TEST(ResolveFuzz, StructuredMissionsWithRandomNumbers) {
   int planned = 0, rejected = 0;
   for (int i = 0; i < 300; ++i) {
     char text[1024];
-    std::snprintf(text, sizeof text,
-                  "workspace [-2, 2] x [-2, 2]\nagent a single_integrator at (%g, %g)\n"
-                  "region A circle center (%g, %g) radius %g\nregion B ellipse center (%g, %g) axes (%g, %g) rotation %g\n"
-                  "region P polygon vertices (%g, %g) (%g, %g) (%g, %g)\nspec: G F a.A & G F a.B & G !a.P\n",
-                  pos(rng), pos(rng), centre(rng), centre(rng), size(rng), centre(rng), centre(rng), size(rng),
-                  size(rng), pos(rng), pos(rng), pos(rng), pos(rng), pos(rng), pos(rng), pos(rng));
+    std::snprintf(
+        text, sizeof text,
+        "workspace [-2, 2] x [-2, 2]\nagent a single_integrator at (%g, %g)\n"
+        "region A circle center (%g, %g) radius %g\nregion B ellipse center (%g, %g) axes (%g, %g) rotation %g\n"
+        "region P polygon vertices (%g, %g) (%g, %g) (%g, %g)\nspec: G F a.A & G F a.B & G !a.P\n",
+        pos(rng), pos(rng), centre(rng), centre(rng), size(rng), centre(rng), centre(rng), size(rng), size(rng),
+        pos(rng), pos(rng), pos(rng), pos(rng), pos(rng), pos(rng), pos(rng));
     const driver::Compilation c = driver::compile_mission_text("random.ltl", text);
     if (!c.mission) {
       ASSERT_TRUE(c.diagnostics.has_errors());
       ++rejected;
       continue;
     }
-    if (c.plan) ++planned;
-    else ASSERT_TRUE(c.diagnostics.has_errors()) << text;
+    if (c.plan)
+      ++planned;
+    else
+      ASSERT_TRUE(c.diagnostics.has_errors()) << text;
   }
   EXPECT_GT(planned, 10);  // both outcomes occur
   EXPECT_GT(rejected, 10);

@@ -50,8 +50,9 @@ ClosedLoop simulate_paper(std::size_t cycles, double t_max) {
       xd[k] = x[k];
     }
     run.t += Paper::parameters().dt;
-    run.min_link = std::min(run.min_link, Paper::value(4, xd));                                    // link
-    run.max_in_obstacle = std::max({run.max_in_obstacle, Paper::value(5, xd), Paper::value(6, xd)});  // h_O(r1), h_O(r2)
+    run.min_link = std::min(run.min_link, Paper::value(4, xd));  // link
+    run.max_in_obstacle =
+        std::max({run.max_in_obstacle, Paper::value(5, xd), Paper::value(6, xd)});  // h_O(r1), h_O(r2)
   }
   run.cycles = exec.cycles_completed();
   return run;

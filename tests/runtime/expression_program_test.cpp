@@ -41,12 +41,12 @@ TEST(ExpressionProgram, RejectsMalformedOrOversizedPrograms) {
   ExpressionProgram<2, 2> q;
   q.push(OpCode::kConstant, 1);
   q.push(OpCode::kConstant, 2);
-  EXPECT_FALSE(q.valid());                       // two values left
-  EXPECT_FALSE(q.push(OpCode::kAdd));            // no room for a third instruction
+  EXPECT_FALSE(q.valid());             // two values left
+  EXPECT_FALSE(q.push(OpCode::kAdd));  // no room for a third instruction
   ExpressionProgram<8, 2> r;
   r.push(OpCode::kConstant, 1);
   r.push(OpCode::kConstant, 2);
-  EXPECT_FALSE(r.push(OpCode::kConstant, 3));    // stack of 2 exceeded
+  EXPECT_FALSE(r.push(OpCode::kConstant, 3));  // stack of 2 exceeded
 }
 
 }  // namespace

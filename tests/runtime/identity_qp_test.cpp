@@ -18,7 +18,8 @@ void check_sequence(const char* file) {
   for (int mode = 0; mode < 4; ++mode) {
     const bool warm = mode % 2 == 1, sparse = mode >= 2;
     IdentityQp<> qp;
-    ASSERT_EQ(sparse ? qp.setup(seq.n, seq.m, static_cast<int>(seq.colidx.size())) : qp.setup(seq.n), QpStatus::kSolved);
+    ASSERT_EQ(sparse ? qp.setup(seq.n, seq.m, static_cast<int>(seq.colidx.size())) : qp.setup(seq.n),
+              QpStatus::kSolved);
     double worst = 0;
     for (std::size_t k = 0; k < seq.steps.size(); ++k) {
       const auto& st = seq.steps[k];

@@ -50,7 +50,8 @@ TEST(NoMalloc, SolveAllocatesNothingAfterSetup) {
     const long before = g_mallocs.load();
     Eigen::internal::set_is_malloc_allowed(false);
     for (const auto& st : seq.steps)
-      for (bool warm : {false, true}) solved += qp.solve(st.A, st.b, st.f, seq.box ? seq.umax : 0.0, warm) == QpStatus::kSolved;
+      for (bool warm : {false, true})
+        solved += qp.solve(st.A, st.b, st.f, seq.box ? seq.umax : 0.0, warm) == QpStatus::kSolved;
     Eigen::internal::set_is_malloc_allowed(true);
     EXPECT_EQ(g_mallocs.load() - before, 0) << file;
     EXPECT_EQ(solved, 200) << file;

@@ -21,7 +21,7 @@ struct QpSequence {
   bool box = false;
   double umax = 0;
   std::vector<QpStep> steps;
-  std::vector<int> rowptr, colidx;  ///< CSR pattern of A
+  std::vector<int> rowptr, colidx;          ///< CSR pattern of A
   std::vector<std::vector<double>> values;  ///< per step, CSR values
 };
 
@@ -58,7 +58,8 @@ inline QpSequence load_qp_sequence(const std::string& path, bool dense = true) {
     st.f.resize(s.n);
     st.xref.resize(s.n);
     if (!read(vals.data(), vals.size() * 8) || !read(st.b.data(), static_cast<std::size_t>(s.m) * 8) ||
-        !read(st.f.data(), static_cast<std::size_t>(s.n) * 8) || !read(st.xref.data(), static_cast<std::size_t>(s.n) * 8))
+        !read(st.f.data(), static_cast<std::size_t>(s.n) * 8) ||
+        !read(st.xref.data(), static_cast<std::size_t>(s.n) * 8))
       return QpSequence{};
     if (dense) st.A = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>::Zero(s.m, s.n);
     for (int i = 0; i < s.m && dense; ++i)

@@ -150,8 +150,8 @@ struct Tally {
 };
 
 // One solve of p by `qp` (set up for p's n), compared with the reference.
-void check_solve(IdentityQp<>& qp, const Problem& p, const std::optional<std::vector<Long>>& ref, bool warm,
-                 Tally& t, const char* what) {
+void check_solve(IdentityQp<>& qp, const Problem& p, const std::optional<std::vector<Long>>& ref, bool warm, Tally& t,
+                 const char* what) {
   ++t.problems;
   const QpStatus s = p.lower.size() ? qp.solve(p.A, p.b, p.f, p.lower.data(), p.upper.data(), warm)
                                     : qp.solve(p.A, p.b, p.f, p.umax, warm);

@@ -26,7 +26,8 @@ TEST(SparseQp, SharedSequencesMatchTheirExactSolutions) {
         ASSERT_EQ(qp.solve(view(seq, k), st.b.data(), st.f.data(), seq.box ? seq.umax : 0.0, warm),
                   rt::QpStatus::kSolved)
             << file << " step " << k;
-        EXPECT_LE((qp.solution() - st.xref).lpNorm<Eigen::Infinity>(), 1e-9) << file << " step " << k << " warm " << warm;
+        EXPECT_LE((qp.solution() - st.xref).lpNorm<Eigen::Infinity>(), 1e-9)
+            << file << " step " << k << " warm " << warm;
       }
     }
   }
@@ -68,7 +69,8 @@ TEST(SparseQp, RandomSparseProblemsAgreeWithTheDualMethod) {
     ASSERT_EQ(s1, s2) << "trial " << trial;
     if (s1 == rt::QpStatus::kSolved) {
       ++solved;
-      EXPECT_LE((sparse.solution() - reference.solution()).lpNorm<Eigen::Infinity>(), 1e-8 * (1 + reference.solution().lpNorm<Eigen::Infinity>()))
+      EXPECT_LE((sparse.solution() - reference.solution()).lpNorm<Eigen::Infinity>(),
+                1e-8 * (1 + reference.solution().lpNorm<Eigen::Infinity>()))
           << "trial " << trial;
     } else {
       ++infeasible;

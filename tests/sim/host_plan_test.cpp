@@ -92,7 +92,7 @@ TEST(Executor, SpeedLimitsRelaxTheReachRowNotSafety) {
   const rt::StepStatus s = exec.step(x, u);
   EXPECT_EQ(s, rt::StepStatus::kReachRelaxed);
   EXPECT_LE(std::hypot(u[0], u[1]), 1e-3 + 1e-15);  // the speed is a norm
-  EXPECT_GT(u[0], 0.0);  // still towards the goal
+  EXPECT_GT(u[0], 0.0);                             // still towards the goal
 }
 
 TEST(Executor, DistanceFormulationMovesAtTheRobotsSpeed) {

@@ -15,8 +15,8 @@ TEST(TraceMonitor, FollowsTheAutomatonAndStopsWhenNoRunRemains) {
   const std::vector<automata::BuchiAutomaton> one{*t.automaton};
   TraceMonitor m(one);
   ASSERT_EQ(t.propositions, (std::vector<std::string>{"b", "a"}));  // bit 0 is b, bit 1 is a
-  EXPECT_TRUE(m.read(0b00));  // neither
-  EXPECT_TRUE(m.read(0b10));  // a
+  EXPECT_TRUE(m.read(0b00));                                        // neither
+  EXPECT_TRUE(m.read(0b10));                                        // a
   EXPECT_TRUE(m.alive());
   EXPECT_FALSE(m.read(0b01));  // b: G !b is violated
   EXPECT_FALSE(m.read(0b00));  // and stays so

@@ -32,7 +32,8 @@ TEST(RunMonitor, ReplayedSamplesGiveSimulatesTrace) {
   EXPECT_TRUE(watch.trace_in_automaton());
   EXPECT_GE(watch.min_h()[4], 0.0);
   EXPECT_GT(watch.min_body_gap(), 0.0);
-  EXPECT_EQ(watch.trace(), std::vector<Bits>(r.trace.begin(), r.trace.begin() + static_cast<std::ptrdiff_t>(watch.trace().size())));
+  EXPECT_EQ(watch.trace(),
+            std::vector<Bits>(r.trace.begin(), r.trace.begin() + static_cast<std::ptrdiff_t>(watch.trace().size())));
 }
 
 TEST(RunMonitor, ReportsAnObstacleEnteredABodyOutsideAndAnImpossibleTrace) {

@@ -151,11 +151,22 @@ TEST(Simulate, HundredRobotsCoverEveryCell) {
 }
 
 TEST(Simulate, EverySpecCompletesOrReportsAStall) {
-  const std::vector<std::string> complete = {
-      "paper.ltl",        "paper_unicycles.ltl", "prefix.ltl",          "reach_avoid.ltl",       "shapes.ltl",
-      "mutual_exclusion.ltl", "sequencing.ltl",  "five_robots.ltl",     "patrol.ltl",            "wall_opening.ltl",
-      "obstacle_beside_route.ltl", "pickup_delivery.ltl", "box_behind_obstacle.ltl", "patrol8.ltl",
-      "swarm100.ltl",     "coverage100.ltl"};
+  const std::vector<std::string> complete = {"paper.ltl",
+                                             "paper_unicycles.ltl",
+                                             "prefix.ltl",
+                                             "reach_avoid.ltl",
+                                             "shapes.ltl",
+                                             "mutual_exclusion.ltl",
+                                             "sequencing.ltl",
+                                             "five_robots.ltl",
+                                             "patrol.ltl",
+                                             "wall_opening.ltl",
+                                             "obstacle_beside_route.ltl",
+                                             "pickup_delivery.ltl",
+                                             "box_behind_obstacle.ltl",
+                                             "patrol8.ltl",
+                                             "swarm100.ltl",
+                                             "coverage100.ltl"};
   const std::vector<std::string> stall = {};
   for (const auto& spec : complete) {
     Compiled c = compile(spec);

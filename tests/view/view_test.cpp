@@ -98,12 +98,16 @@ TEST(Viewer, BadRunsAreRefusedWithTheirPlace) {
     return format_diagnostics(d);
   };
   const std::string header = "t,r1.x,r1.y,r2.x,r2.y,problem,h_r1.A,h_r2.B,h_r1.C,h_r2.C,h_link,h_r1.O,h_r2.O,status\n";
-  EXPECT_NE(refused("t,a.x,a.y,problem,status\n0,0,0,1,tracking\n").find("run.csv:1:1: error: this is not a run of mission 'paper'"),
+  EXPECT_NE(refused("t,a.x,a.y,problem,status\n0,0,0,1,tracking\n")
+                .find("run.csv:1:1: error: this is not a run of mission 'paper'"),
             std::string::npos);
-  EXPECT_NE(refused(header + "0.01,1,2,3,4,1,0,0,0,0,0,0,x,tracking\n").find("run.csv:2:28: error: expected a number, found 'x'"),
+  EXPECT_NE(refused(header + "0.01,1,2,3,4,1,0,0,0,0,0,0,x,tracking\n")
+                .find("run.csv:2:28: error: expected a number, found 'x'"),
             std::string::npos);
-  EXPECT_NE(refused(header + "0.01,1,2,3,4,1,0,0,0,0,0,0,0,dancing\n").find("expected an executor status"), std::string::npos);
-  EXPECT_NE(refused(header + "0.01,1,2,3,4,0,0,0,0,0,0,0,0,tracking\n").find("expected a problem number"), std::string::npos);
+  EXPECT_NE(refused(header + "0.01,1,2,3,4,1,0,0,0,0,0,0,0,dancing\n").find("expected an executor status"),
+            std::string::npos);
+  EXPECT_NE(refused(header + "0.01,1,2,3,4,0,0,0,0,0,0,0,0,tracking\n").find("expected a problem number"),
+            std::string::npos);
   EXPECT_NE(refused(header + "0.01,1,2\n").find("expected 14 fields, found 3"), std::string::npos);
   EXPECT_NE(refused(header).find("the run has no steps"), std::string::npos);
   // A problem the plan does not have.

@@ -13,8 +13,10 @@ Command add_check(CLI::App& app) {
     const driver::Compilation c = driver::compile_mission_file(*path);
     if (report(c.diagnostics) || !c.ok()) return 1;
     std::cout << *path << ": ok: ";
-    if (c.automata.size() == 1) std::cout << c.plan->automaton_states << "-state automaton";
-    else std::cout << c.automata.size() << " independent parts (" << c.plan->automaton_states << " automaton states)";
+    if (c.automata.size() == 1)
+      std::cout << c.plan->automaton_states << "-state automaton";
+    else
+      std::cout << c.automata.size() << " independent parts (" << c.plan->automaton_states << " automaton states)";
     std::cout << ", a plan of " << c.plan->prefix_problems.size() << " + " << c.plan->cycle_problems.size()
               << " problems (cycle)\n";
     return 0;

@@ -20,8 +20,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("ltl2cbf ") + LTL2CBF_VERSION);
   app.require_subcommand(1, 1);
   app.fallthrough(false);
-  const Command commands[] = {add_translate(app), add_check(app), add_compile(app), add_inspect(app),
-                              add_simulate(app),  add_view(app)};
+  const Command commands[] = {add_translate(app), add_check(app),    add_compile(app),
+                              add_inspect(app),   add_simulate(app), add_view(app)};
   if (argc == 1) {
     std::cerr << app.help() << "\nltl2cbf: error: no command given\n";
     return 1;

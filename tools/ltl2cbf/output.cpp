@@ -60,7 +60,7 @@ void add_compile_options(CLI::App* cmd, driver::CompileOptions& options) {
           [](std::string& s) {
             const auto eq = s.find('=');
             return eq == std::string::npos || eq == 0 || eq + 1 == s.size() ? "expected NAME=VALUE, not '" + s + "'"
-                                                                             : std::string();
+                                                                            : std::string();
           },
           ""));
 }

@@ -73,7 +73,8 @@ Command add_simulate(CLI::App& app) {
       return fail("--robotarium and --param change the mission: give it the mission file, not a compiled plan");
     const mission::Mission& m = *c.mission;
     if (!sim::HostPlan::fits(m, *c.plan))
-      return fail("the mission exceeds the simulator's capacities (65535 propositions; 256 instructions per constraint)");
+      return fail(
+          "the mission exceeds the simulator's capacities (65535 propositions; 256 instructions per constraint)");
     sim::SimulationOptions options;
     options.cycles = static_cast<std::size_t>(o->cycles);
     options.max_time = o->time;
@@ -85,8 +86,8 @@ Command add_simulate(CLI::App& app) {
       // A progress bar over the cycles asked for, redrawn in place.
       const std::size_t goal = options.cycles;
       options.progress = [goal](double t, std::size_t cycles) {
-        const int width = 30,
-                  done = static_cast<int>(width * static_cast<double>(std::min(cycles, goal)) / static_cast<double>(goal));
+        const int width = 30, done = static_cast<int>(width * static_cast<double>(std::min(cycles, goal)) /
+                                                      static_cast<double>(goal));
         std::printf("\r[%.*s%*s] %zu/%zu cycles, t = %.0f s", done, "##############################", width - done, "",
                     cycles, goal, t);
         std::fflush(stdout);

@@ -37,13 +37,21 @@ struct Options {
 Command add_translate(CLI::App& app) {
   auto* cmd = app.add_subcommand("translate", "translate next-free LTL formulas into Büchi automata");
   auto o = std::make_shared<Options>();
-  cmd->add_option_function<std::string>("-f,--formula", [o](const std::string& v) { o->inputs.push_back({'f', v}); },
-                                        "translate FORMULA (Spot's LTL syntax, without X)")
+  cmd->add_option_function<std::string>(
+         "-f,--formula",
+         [o](const std::string& v) {
+           o->inputs.push_back({'f', v});
+         },
+         "translate FORMULA (Spot's LTL syntax, without X)")
       ->type_name("FORMULA")
       ->trigger_on_parse()
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  cmd->add_option_function<std::string>("-F,--file", [o](const std::string& v) { o->inputs.push_back({'F', v}); },
-                                        "translate each non-empty line of FILE ('-' reads stdin)")
+  cmd->add_option_function<std::string>(
+         "-F,--file",
+         [o](const std::string& v) {
+           o->inputs.push_back({'F', v});
+         },
+         "translate each non-empty line of FILE ('-' reads stdin)")
       ->type_name("FILE")
       ->trigger_on_parse()
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
@@ -93,11 +101,13 @@ Command add_translate(CLI::App& app) {
         const driver::Translation t = driver::translate_formula(*in.source, line, diagnostics, options);
         if (t.automaton) {
           const automata::PrintOptions print{ltl::to_string(t.formula), true, {}};
-          if (o->dot) automata::print_dot(out, *t.automaton, print);
+          if (o->dot)
+            automata::print_dot(out, *t.automaton, print);
           else if (o->stats)
             out << t.automaton->num_states() << ',' << t.automaton->num_edges() << ','
                 << static_cast<long long>(t.microseconds + 0.5) << '\n';
-          else automata::print_hoa(out, *t.automaton, print);
+          else
+            automata::print_hoa(out, *t.automaton, print);
         }
         if (diagnostics.has_errors()) {
           // What was translated before comes first, as the formulas were given.

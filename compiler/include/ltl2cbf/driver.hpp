@@ -19,9 +19,9 @@
 #include "ltl2cbf/automata/translate.hpp"
 #include "ltl2cbf/ltl/formula.hpp"
 #include "ltl2cbf/mission/mission.hpp"
-#include "ltl2cbf/resolve/resolve.hpp"
 #include "ltl2cbf/plan/build_plan.hpp"
 #include "ltl2cbf/plan/plan.hpp"
+#include "ltl2cbf/resolve/resolve.hpp"
 #include "ltl2cbf/support/diagnostic.hpp"
 
 namespace ltl2cbf::driver {
@@ -87,7 +87,7 @@ struct Translation {
   ltl::Formula formula = nullptr;
   std::vector<std::string> propositions;
   std::optional<automata::BuchiAutomaton> automaton;  ///< empty on error (diagnostics say why)
-  double microseconds = 0;                             ///< translation time, parse excluded
+  double microseconds = 0;                            ///< translation time, parse excluded
 };
 /// Parses `range` of `source` as a formula and translates it; errors go to
 /// `diagnostics`, located in `source`.

@@ -18,8 +18,7 @@ std::size_t BuchiAutomaton::num_edges() const {
   return count;
 }
 
-std::vector<std::pair<std::uint32_t, std::vector<Cube>>> BuchiAutomaton::merged_edges(
-    std::uint32_t state) const {
+std::vector<std::pair<std::uint32_t, std::vector<Cube>>> BuchiAutomaton::merged_edges(std::uint32_t state) const {
   std::map<std::uint32_t, std::vector<Cube>> by_target;
   for (const BuchiEdge& e : edges[state]) by_target[e.target].push_back(e.label);
   std::vector<std::pair<std::uint32_t, std::vector<Cube>>> out;
@@ -59,8 +58,7 @@ BuchiAutomaton empty_automaton(std::vector<std::string> propositions) {
   return a;
 }
 
-std::vector<std::uint32_t> strongly_connected_components(const BuchiAutomaton& a,
-                                                        std::uint32_t& component_count) {
+std::vector<std::uint32_t> strongly_connected_components(const BuchiAutomaton& a, std::uint32_t& component_count) {
   constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
   const std::size_t n = a.num_states();
   // Tarjan's algorithm, iterative. index, low and the stack share one

@@ -61,8 +61,7 @@ class Simplifier {
 }  // namespace
 
 ltl::Formula simplify_by_containment(ltl::FormulaFactory& factory, ltl::Formula f,
-                                     const std::vector<std::string>& propositions,
-                                     const ContainmentOptions& options) {
+                                     const std::vector<std::string>& propositions, const ContainmentOptions& options) {
   Simplifier s(factory, propositions, options);
   return ltl::simplify(factory, s.rewrite(f));
 }

@@ -11,8 +11,8 @@ namespace {
 // cofactors to `pool` and removes them on return, so that one buffer (kept
 // per thread) serves every level and every call: a vector per level was the
 // translator's largest allocation count.
-std::optional<bool> implies_in_pool(const Cube& c, const Cube* given, std::vector<Cube>& pool,
-                                    std::size_t begin, std::size_t end, std::uint64_t& work) {
+std::optional<bool> implies_in_pool(const Cube& c, const Cube* given, std::vector<Cube>& pool, std::size_t begin,
+                                    std::size_t end, std::uint64_t& work) {
   if (work < end - begin + 1) {
     work = 0;
     return std::nullopt;
@@ -118,12 +118,11 @@ std::vector<Cube> subtract(const Cube& c, const std::vector<Cube>& cover) {
   return simplify_dnf(std::move(pieces));
 }
 
-
 namespace {
 
 template <class Lit>
-std::string render(std::span<const Cube> dnf, const char* and_sep, const char* or_sep,
-                   const char* true_text, const char* false_text, Lit&& literal) {
+std::string render(std::span<const Cube> dnf, const char* and_sep, const char* or_sep, const char* true_text,
+                   const char* false_text, Lit&& literal) {
   if (dnf.empty()) return false_text;
   std::string out;
   for (std::size_t k = 0; k < dnf.size(); ++k) {

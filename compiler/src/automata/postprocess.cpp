@@ -224,10 +224,9 @@ BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states, std::
       std::sort(out.begin(), out.end(), [](const BuchiEdge& x, const BuchiEdge& y) {
         return x.target != y.target ? x.target < y.target : x.label < y.label;
       });
-      out.erase(std::unique(out.begin(), out.end(),
-                            [](const BuchiEdge& x, const BuchiEdge& y) {
-                              return x.target == y.target && x.label == y.label;
-                            }),
+      out.erase(std::unique(
+                    out.begin(), out.end(),
+                    [](const BuchiEdge& x, const BuchiEdge& y) { return x.target == y.target && x.label == y.label; }),
                 out.end());
       // Letters of an edge that a sibling edge into a strictly simulating
       // target also reads are removed from its label; an edge whose label a
@@ -251,7 +250,8 @@ BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states, std::
       out = std::move(kept);
     }
     b = remove_useless_states(std::move(b));
-    if (reverse && b.num_states() > 1) b = remove_useless_states(quotient(b, representatives(reverse_simulation(b, work))));
+    if (reverse && b.num_states() > 1)
+      b = remove_useless_states(quotient(b, representatives(reverse_simulation(b, work))));
     const bool same = b.num_states() == a.num_states() && b.num_edges() == a.num_edges();
     std::size_t edges_a = 0, edges_b = 0;
     for (const auto& o : a.edges) edges_a += o.size();

@@ -131,7 +131,12 @@ class Translator {
       todo.pop_back();
       if (!seen.emplace(g, true).second) continue;
       switch (g->op()) {
-        case Op::U: case Op::R: case Op::W: case Op::M: case Op::F: case Op::G:
+        case Op::U:
+        case Op::R:
+        case Op::W:
+        case Op::M:
+        case Op::F:
+        case Op::G:
           state_index_.emplace(g, states_.size());
           states_.push_back(g);
           break;
@@ -141,8 +146,7 @@ class Translator {
             return false;
           }
           break;
-        default:
-          break;
+        default: break;
       }
       for (Formula c : g->children()) todo.push_back(c);
     }
@@ -159,8 +163,10 @@ class Translator {
       if (states_[i]->op() != Op::G) continue;
       const Formula psi = states_[i]->child(0);
       std::vector<Formula> conjuncts;
-      if (psi->op() == Op::And) conjuncts.assign(psi->children().begin(), psi->children().end());
-      else conjuncts.push_back(psi);
+      if (psi->op() == Op::And)
+        conjuncts.assign(psi->children().begin(), psi->children().end());
+      else
+        conjuncts.push_back(psi);
       for (Formula c : conjuncts)
         if (auto it = state_index_.find(c); it != state_index_.end() && it->second != i && absorbable(c))
           absorption_.absorbs[i].set(it->second);
@@ -196,7 +202,12 @@ class Translator {
         Formula h = todo.back();
         todo.pop_back();
         switch (h->op()) {
-          case Op::U: case Op::R: case Op::W: case Op::M: case Op::F: case Op::G: return false;
+          case Op::U:
+          case Op::R:
+          case Op::W:
+          case Op::M:
+          case Op::F:
+          case Op::G: return false;
           default: break;
         }
         for (Formula c : h->children()) todo.push_back(c);
@@ -245,7 +256,8 @@ class Translator {
           r = product(r, delta(f->child(0)), budget_, ab);
         break;
       case Op::M:
-        r = sum(product(delta(f->child(0)), delta(f->child(1)), budget_, ab), product(delta(f->child(1)), self(), budget_, ab), budget_, ab);
+        r = sum(product(delta(f->child(0)), delta(f->child(1)), budget_, ab),
+                product(delta(f->child(1)), self(), budget_, ab), budget_, ab);
         break;
       default: break;  // not in NNF: excluded by the caller
     }
@@ -286,7 +298,8 @@ class Translator {
       }
       if (all) edge.acc.set(k);
       // Without absorption, Gastin & Oddoux's edge-wise acceptance as published.
-      else if (!letters.empty() && absorb_) edge.partial.push_back({static_cast<int>(k), std::move(letters)});
+      else if (!letters.empty() && absorb_)
+        edge.partial.push_back({static_cast<int>(k), std::move(letters)});
     }
   }
 
@@ -522,7 +535,7 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
           (!absorb && reduced.num_states() == result->num_states() && !from_plain))
         result = std::move(reduced), from_plain = !absorb;
     } while (try_orders && std::next_permutation(order.begin(), order.end()));
-    if (plain) break;  // nothing absorbed: this was the plain construction already
+    if (plain) break;                 // nothing absorbed: this was the plain construction already
     if (!options.postprocess) break;  // unreduced: the first construction will do
   }
   if (!result) {

@@ -28,10 +28,11 @@ std::vector<Letter> letters_over(const std::vector<std::size_t>& vars) {
 /// target: the largest ranges with one target become one cube each (the
 /// leaves of a decision tree on the highest variable first), linear in the
 /// letters where a DNF of their minterms would be quadratic to simplify.
-void shannon_cover(const std::vector<std::uint32_t>& targets, const std::vector<std::size_t>& vars,
-                   std::size_t begin, std::size_t end, std::size_t depth, const Cube& prefix,
+void shannon_cover(const std::vector<std::uint32_t>& targets, const std::vector<std::size_t>& vars, std::size_t begin,
+                   std::size_t end, std::size_t depth, const Cube& prefix,
                    std::map<std::uint32_t, std::vector<Cube>>& out) {
-  if (std::all_of(targets.begin() + static_cast<std::ptrdiff_t>(begin), targets.begin() + static_cast<std::ptrdiff_t>(end),
+  if (std::all_of(targets.begin() + static_cast<std::ptrdiff_t>(begin),
+                  targets.begin() + static_cast<std::ptrdiff_t>(end),
                   [&](std::uint32_t t) { return t == targets[begin]; })) {
     out[targets[begin]].push_back(prefix);
     return;
@@ -243,8 +244,10 @@ std::optional<BuchiAutomaton> minimize_wdba(const BuchiAutomaton& a, const WdbaL
     for (std::uint32_t s : members[c])
       for (std::size_t l = 0; l < nl; ++l) {
         const std::uint32_t d = scc[step(s, l)];
-        if (d == c) cyclic[c] = true;
-        else below[c] = std::min(below[c], colour[d]);
+        if (d == c)
+          cyclic[c] = true;
+        else
+          below[c] = std::min(below[c], colour[d]);
       }
     if (!cyclic[c]) {
       colour[c] = below[c];

@@ -67,7 +67,8 @@ namespace {
 
 namespace bi = boost::numeric::interval_lib;
 using Interval =
-    boost::numeric::interval<double, bi::policies<bi::save_state<bi::rounded_transc_std<double>>, bi::checking_base<double>>>;
+    boost::numeric::interval<double,
+                             bi::policies<bi::save_state<bi::rounded_transc_std<double>>, bi::checking_base<double>>>;
 
 /// An enclosure of e over the box `box` (one interval per variable).
 Interval enclose(const mission::Expression& e, const std::vector<Interval>& box) {
@@ -107,7 +108,8 @@ Interval enclose(const mission::Expression& e, const std::vector<Interval>& box)
 
 }  // namespace
 
-Range constraint_range(const mission::Constraint& c, const std::vector<std::pair<mission::Vec2, mission::Vec2>>& boxes) {
+Range constraint_range(const mission::Constraint& c,
+                       const std::vector<std::pair<mission::Vec2, mission::Vec2>>& boxes) {
   std::vector<Interval> box;
   for (const auto& [lo, hi] : boxes) {
     box.emplace_back(lo.x, hi.x);
@@ -151,7 +153,8 @@ Curvature constraint_curvature(const mission::Mission& m, const mission::Constra
 
 double sampled_margin(const mission::Mission& m, std::size_t i, bool inside, std::span<const double> x, double reach) {
   const mission::Proposition& p = m.propositions[i];
-  if (!p.is_region()) return constraint_curvature(m, m.constraints[static_cast<std::size_t>(p.constraint)]).margin(reach);
+  if (!p.is_region())
+    return constraint_curvature(m, m.constraints[static_cast<std::size_t>(p.constraint)]).margin(reach);
   const std::size_t o = agent_offset(static_cast<std::size_t>(p.agent));
   return barrier::sampled_margin(m.regions[static_cast<std::size_t>(p.region)], inside, {x[o], x[o + 1]}, reach);
 }
@@ -160,7 +163,8 @@ void emit_constraint_cpp(std::ostream& out, const mission::Constraint& c, std::s
   out << "/// Constraint " << c.name << ", over the stacked state x.\n";
   out << "template <class T>\ninline T h_" << n << "(const T* x) { return " << c.h.to_cpp() << "; }\n";
   out << "template <class T>\ninline void grad_h_" << n << "(const T* x, T* g) {\n  (void)x;\n";
-  for (std::size_t v = 0; v < dim; ++v) out << "  g[" << v << "] = " << c.h.derivative(static_cast<int>(v)).to_cpp() << ";\n";
+  for (std::size_t v = 0; v < dim; ++v)
+    out << "  g[" << v << "] = " << c.h.derivative(static_cast<int>(v)).to_cpp() << ";\n";
   out << "}\n\n";
 }
 

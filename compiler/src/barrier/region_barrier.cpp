@@ -6,8 +6,8 @@
 #include <ostream>
 
 #include "ltl2cbf/mission/eigenvalues.hpp"
-#include "ltl2cbf_rt/region_barrier.hpp"
 #include "ltl2cbf/support/number_text.hpp"
+#include "ltl2cbf_rt/region_barrier.hpp"
 
 namespace ltl2cbf::barrier {
 namespace {
@@ -70,8 +70,10 @@ template <class F>
 double ternary_max(F f, double lo, double hi) {
   for (int k = 0; k < 200 && hi - lo > 1e-15 * (std::abs(lo) + std::abs(hi) + 1e-300); ++k) {
     const double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
-    if (f(m1) < f(m2)) lo = m1;
-    else hi = m2;
+    if (f(m1) < f(m2))
+      lo = m1;
+    else
+      hi = m2;
   }
   return std::max({f(lo), f(hi), f(0.5 * (lo + hi))});
 }
@@ -98,8 +100,10 @@ Vec2 gradient(const Region& r, Vec2 p) {
   switch (r.shape) {
     case Shape::Circle:
     case Shape::Ellipse:
-      if (distance_form(r)) rt::distance_ellipse_gradient(ellipse_of(r), at, g);
-      else rt::paper_ellipse_gradient(ellipse_of(r, false), at, g);
+      if (distance_form(r))
+        rt::distance_ellipse_gradient(ellipse_of(r), at, g);
+      else
+        rt::paper_ellipse_gradient(ellipse_of(r, false), at, g);
       break;
     case Shape::Box:
     case Shape::Polygon: rt::polygon_gradient(polygon_of(r), at, g); break;
@@ -126,9 +130,7 @@ Bounds bounds(const Region& r, const Workspace& w) {
     }
     case Shape::Polygon: {
       // max_x max_y min_e margin_e: a partial maximum of a concave function is concave.
-      auto best_y = [&](double x) {
-        return ternary_max([&](double y) { return value(r, {x, y}); }, w.ymin, w.ymax);
-      };
+      auto best_y = [&](double x) { return ternary_max([&](double y) { return value(r, {x, y}); }, w.ymin, w.ymax); };
       const double found = ternary_max(best_y, w.xmin, w.xmax);
       b.max = found + 1e-9 * std::max(w.xmax - w.xmin, w.ymax - w.ymin);
       break;
@@ -207,7 +209,8 @@ std::optional<Region> level_set(const Region& r, double level) {
     case Shape::Ellipse: {
       // Distance: q ≤ 1 − L/b; paper: q² ≤ 1 − L. P scales by 1/s².
       const double s2 = r.formulation == Formulation::Distance ? std::pow(1 - level / minor_axis(r), 2) : 1 - level;
-      if (!(s2 > 0) || (r.formulation == Formulation::Distance && !(1 - level / minor_axis(r) > 0))) return std::nullopt;
+      if (!(s2 > 0) || (r.formulation == Formulation::Distance && !(1 - level / minor_axis(r) > 0)))
+        return std::nullopt;
       for (double& v : out.P) v /= s2;
       const double s = std::sqrt(s2);
       out.radius *= s;
@@ -219,7 +222,8 @@ std::optional<Region> level_set(const Region& r, double level) {
       // Each edge's line moved `level` along its inward normal: the
       // intersection of the moved half-planes, clipped from a bounding box.
       double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-      for (Vec2 v : r.vertices) x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
+      for (Vec2 v : r.vertices)
+        x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
       const double pad = std::abs(level) + (x1 - x0) + (y1 - y0);
       std::vector<Vec2> poly{{x0 - pad, y0 - pad}, {x1 + pad, y0 - pad}, {x1 + pad, y1 + pad}, {x0 - pad, y1 + pad}};
       for (std::size_t e = 0; e < r.vertices.size() && poly.size() >= 3; ++e) {
@@ -292,8 +296,10 @@ double distance(const Region& r, Vec2 p) {
       double lo = 2 * kPi * (best - 1) / kScan, hi = 2 * kPi * (best + 1) / kScan;
       for (int k = 0; k < 100; ++k) {
         const double m1 = lo + (hi - lo) * 0.381966, m2 = hi - (hi - lo) * 0.381966;
-        if (dist(m1) < dist(m2)) hi = m2;
-        else lo = m1;
+        if (dist(m1) < dist(m2))
+          hi = m2;
+        else
+          lo = m1;
       }
       return std::min(dist(0.5 * (lo + hi)), dist(2 * kPi * best / kScan));
     }
@@ -354,8 +360,7 @@ void emit_cpp(std::ostream& out, const Region& r, const std::string& n) {
           << num(r.normal.y) << ", " << num(r.offset) << "};\n";
       break;
   }
-  out << tmpl << "inline T h_" << n << "(const T* p) { return ltl2cbf::rt::" << kind << "_value(" << data
-      << ", p); }\n"
+  out << tmpl << "inline T h_" << n << "(const T* p) { return ltl2cbf::rt::" << kind << "_value(" << data << ", p); }\n"
       << tmpl << "inline void grad_h_" << n << "(const T* p, T* g) { ltl2cbf::rt::" << kind << "_gradient(" << data
       << ", p, g); }\n"
       << tmpl << "inline T margin_h_" << n << "(bool inside, const T* p, T reach) {\n  return ltl2cbf::rt::" << kind

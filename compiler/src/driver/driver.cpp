@@ -11,11 +11,11 @@
 
 #include "ltl2cbf/barrier/proposition_barrier.hpp"
 #include "ltl2cbf/geometry/realizability.hpp"
-#include "ltl2cbf/plan/check_plan.hpp"
 #include "ltl2cbf/ltl/parse.hpp"
-#include "ltl2cbf/resolve/resolve.hpp"
+#include "ltl2cbf/plan/check_plan.hpp"
 #include "ltl2cbf/plan/parts.hpp"
 #include "ltl2cbf/plan/plan_file.hpp"
+#include "ltl2cbf/resolve/resolve.hpp"
 #include "ltl2cbf/support/large_stack.hpp"
 
 namespace ltl2cbf::driver {
@@ -27,8 +27,7 @@ namespace {
 /// 64 states (its product automaton can be exponential in the parts, and a
 /// lasso search over a large one costs more than lockstep parts gain): into
 /// `whole`, else left empty; not tried when `whole` is null. False on error.
-bool translate_parts(Compilation& c, std::vector<plan::PartAutomata>& parts,
-                     std::optional<plan::PartAutomata>* whole) {
+bool translate_parts(Compilation& c, std::vector<plan::PartAutomata>& parts, std::optional<plan::PartAutomata>* whole) {
   const SourceSite at{c.input == Compilation::Input::Mission ? c.source.get() : nullptr, c.mission->formula_range};
   const auto names = c.proposition_names();
   for (const plan::FormulaPart& part : plan::independent_parts(*c.factory, *c.mission)) {
@@ -44,8 +43,9 @@ bool translate_parts(Compilation& c, std::vector<plan::PartAutomata>& parts,
     small.max_work = 2'000'000;
     Diagnostics ignored;  // too large is expected here: the parts stand in for it
     auto positive = automata::translate(*c.factory, c.mission->formula, names, ignored, small, at);
-    auto negated = positive ? automata::translate(*c.factory, c.factory->not_(c.mission->formula), names, ignored, small, at)
-                            : std::nullopt;
+    auto negated = positive
+                       ? automata::translate(*c.factory, c.factory->not_(c.mission->formula), names, ignored, small, at)
+                       : std::nullopt;
     constexpr std::size_t kMaxWholeStates = 64;
     if (positive && negated && positive->num_states() <= kMaxWholeStates)
       *whole = plan::PartAutomata{std::move(*positive), std::move(*negated)};
@@ -195,7 +195,8 @@ Compilation load_plan_here(std::string name, std::string text) {
   for (std::uint32_t i = 0; i < c.mission->propositions.size(); ++i)
     (barrier::proposition_holds(*c.mission, i, x0) ? start.pos : start.neg).push_back(i);
   if (!(start == file->plan.initial_letter)) {
-    c.diagnostics.file_error(c.source.get(), "the plan's initial letter is not what holds at the agents' start positions");
+    c.diagnostics.file_error(c.source.get(),
+                             "the plan's initial letter is not what holds at the agents' start positions");
     return c;
   }
   bool proven = true;
@@ -248,9 +249,8 @@ void translate_here(Translation& t, const SourceBuffer& source, SourceRange rang
 Translation translate_formula(const SourceBuffer& source, SourceRange range, Diagnostics& diagnostics,
                               const automata::TranslateOptions& options) {
   Translation t;
-  run_for_input(range.end > range.begin ? range.end - range.begin : 0, [&] {
-    translate_here(t, source, range, diagnostics, options);
-  });
+  run_for_input(range.end > range.begin ? range.end - range.begin : 0,
+                [&] { translate_here(t, source, range, diagnostics, options); });
   return t;
 }
 

@@ -35,9 +35,10 @@ void literals(std::ostream& out, const plan::Letter& c, std::size_t capacity, co
   out << "{";
   std::size_t written = 0;
   for (const plan::Literal& l : c.literals()) {
-    const bool skip = implied && (l.positive ? implied->requires_true(l.proposition) : implied->requires_false(l.proposition));
-    out << (written++ ? ", " : "") << "{" << l.proposition << ", " << (l.positive ? "1" : "-1") << (skip ? ", true" : "")
-        << "}";
+    const bool skip =
+        implied && (l.positive ? implied->requires_true(l.proposition) : implied->requires_false(l.proposition));
+    out << (written++ ? ", " : "") << "{" << l.proposition << ", " << (l.positive ? "1" : "-1")
+        << (skip ? ", true" : "") << "}";
   }
   for (; written < std::max<std::size_t>(capacity, 1); ++written) out << (written ? ", " : "") << "{0, 0}";
   out << "}";
@@ -63,10 +64,12 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
   }
 
   std::ostringstream config;
-  config << banner(source) << "// Sizes of the plan, for fixed-capacity runtime types.\n#pragma once\n\n#include <cstddef>\n\n";
+  config << banner(source)
+         << "// Sizes of the plan, for fixed-capacity runtime types.\n#pragma once\n\n#include <cstddef>\n\n";
   config << "namespace " << ns << " {\n\n";
   config << "inline constexpr std::size_t kNumAgents = " << m.agents.size() << ";\n";
-  config << "inline constexpr std::size_t kStateDim = " << barrier::state_dim(m.agents.size()) << ";  // stacked (x, y) per agent\n";
+  config << "inline constexpr std::size_t kStateDim = " << barrier::state_dim(m.agents.size())
+         << ";  // stacked (x, y) per agent\n";
   config << "inline constexpr std::size_t kNumRegions = " << m.regions.size() << ";\n";
   config << "inline constexpr std::size_t kNumConstraints = " << m.constraints.size() << ";\n";
   config << "inline constexpr std::size_t kNumPropositions = " << m.propositions.size() << ";\n";
@@ -78,8 +81,10 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
   config << "}  // namespace " << ns << "\n";
 
   std::ostringstream data;
-  data << banner(source) << "// Tables and barrier functions of the plan (paper: Srinivasan, Coogan & Egerstedt, CDC 2018).\n"
-       << "#pragma once\n\n#include <cmath>\n#include <cstddef>\n\n#include \"ltl2cbf_rt/plan_types.hpp\"\n#include \"ltl2cbf_rt/region_barrier.hpp\"\n#include \"plan_config.hpp\"\n\n";
+  data << banner(source)
+       << "// Tables and barrier functions of the plan (paper: Srinivasan, Coogan & Egerstedt, CDC 2018).\n"
+       << "#pragma once\n\n#include <cmath>\n#include <cstddef>\n\n#include \"ltl2cbf_rt/plan_types.hpp\"\n#include "
+          "\"ltl2cbf_rt/region_barrier.hpp\"\n#include \"plan_config.hpp\"\n\n";
   data << "namespace " << ns << " {\n\n";
   data << "// Formula: " << m.formula_text << "\n\n";
   const bool paper = m.params.formulation == mission::Formulation::Paper;
@@ -87,17 +92,18 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
   data << "inline constexpr ltl2cbf::rt::Parameters kParameters = {/*gamma=*/" << num(m.params.gamma) << ", /*rho=*/"
        << num(m.params.rho) << ", /*epsilon=*/" << num(m.params.epsilon) << ", /*alpha=*/" << num(m.params.alpha)
        << ", /*dt=*/" << num(m.params.dt) << ",\n    /*visit_margin=*/" << num(m.params.visit_margin)
-       << ", /*collision_margin=*/" << num(m.params.collision_margin)
-       << ", /*collisions=*/" << (m.params.collisions ? "true" : "false") << ", Formulation::"
-       << (paper ? "kPaper" : "kDistance") << ", /*waypoint_tolerance=*/" << num(plan::waypoint_tolerance(m)) << "};\n\n";
+       << ", /*collision_margin=*/" << num(m.params.collision_margin) << ", /*collisions=*/"
+       << (m.params.collisions ? "true" : "false") << ", Formulation::" << (paper ? "kPaper" : "kDistance")
+       << ", /*waypoint_tolerance=*/" << num(plan::waypoint_tolerance(m)) << "};\n\n";
   data << "inline constexpr ltl2cbf::rt::Workspace kWorkspace = {" << num(m.workspace.xmin) << ", "
        << num(m.workspace.xmax) << ", " << num(m.workspace.ymin) << ", " << num(m.workspace.ymax) << "};\n\n";
   data << "/// dynamics, start (x, y, heading), max_speed (< 0: none), projection distance, body radius and offset,\n"
           "/// clearance radius (the body around the controlled point).\n";
   data << "inline constexpr ltl2cbf::rt::Agent kAgents[kNumAgents] = {\n";
   for (const auto& a : m.agents)
-    data << "    {" << (a.dynamics == mission::Dynamics::Unicycle ? "Dynamics::kUnicycle" : "Dynamics::kSingleIntegrator")
-         << ", " << num(a.start.x) << ", " << num(a.start.y) << ", " << num(a.heading) << ", "
+    data << "    {"
+         << (a.dynamics == mission::Dynamics::Unicycle ? "Dynamics::kUnicycle" : "Dynamics::kSingleIntegrator") << ", "
+         << num(a.start.x) << ", " << num(a.start.y) << ", " << num(a.heading) << ", "
          << num(a.max_speed ? *a.max_speed : -1.0) << ", " << num(a.projection_distance) << ", " << num(a.radius)
          << ", " << num(a.body_offset) << ", " << num(a.clearance_radius()) << "},  // " << a.name << "\n";
   data << "};\n\n";
@@ -153,8 +159,8 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
       data << "    case " << i << ": return h_" << identifier(m.regions[static_cast<std::size_t>(p.region)].name)
            << "(x + " << barrier::agent_offset(static_cast<std::size_t>(p.agent)) << ");\n";
     else
-      data << "    case " << i << ": return h_" << identifier(m.constraints[static_cast<std::size_t>(p.constraint)].name)
-           << "(x);\n";
+      data << "    case " << i << ": return h_"
+           << identifier(m.constraints[static_cast<std::size_t>(p.constraint)].name) << "(x);\n";
   }
   data << "    default: return T(0.0);\n  }\n}\n\n";
   data << "/// ∇h of proposition i at x, into g[kStateDim].\n";
@@ -208,7 +214,8 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
        << "  static std::size_t agent_of(std::size_t i) { return static_cast<std::size_t>(kPropositions[i].agent); }\n"
        << "  static const Problem& problem(std::size_t j) { return kProblems[j]; }\n"
        << "  template <class T>\n  static T value(std::size_t i, const T* x) { return proposition_value(i, x); }\n"
-       << "  template <class T>\n  static void gradient(std::size_t i, const T* x, T* g) { proposition_gradient(i, x, g); }\n"
+       << "  template <class T>\n  static void gradient(std::size_t i, const T* x, T* g) { proposition_gradient(i, x, "
+          "g); }\n"
        << "  static double visit_level(std::size_t i) { return kPropositions[i].visit_level; }\n"
        << "  static double avoid_level(std::size_t i) { return kPropositions[i].avoid_level; }\n"
        << "  template <class T>\n  static T sampled_margin(std::size_t i, bool inside, const T* x, T reach) {\n"

@@ -69,13 +69,14 @@ void write_plan_summary(std::ostream& out, const mission::Mission& m, const plan
     if (!p.implied.empty())
       out << "    implied: " << functions_text(m, p.implied) << " (the other goals imply them: no rows)\n";
     for (const auto& r : p.routes) {
-      out << "    route " << m.agents[r.agent].name << ": (" << short_text(r.start.x, 3) << ", " << short_text(r.start.y, 3)
-          << ")";
+      out << "    route " << m.agents[r.agent].name << ": (" << short_text(r.start.x, 3) << ", "
+          << short_text(r.start.y, 3) << ")";
       for (const auto& w : r.waypoints) out << " -> (" << short_text(w.x, 3) << ", " << short_text(w.y, 3) << ")";
       out << ", " << short_text(r.length(), 3) << " m"
-          << (r.required ? (bounds.rate > 0 ? ", within " + short_text(r.length() / bounds.rate, 3) + " s at the reach rate"
-                                            : std::string())
-                         : std::string(", to make room (nominal input only)"))
+          << (r.required
+                  ? (bounds.rate > 0 ? ", within " + short_text(r.length() / bounds.rate, 3) + " s at the reach rate"
+                                     : std::string())
+                  : std::string(", to make room (nominal input only)"))
           << "\n";
     }
   }

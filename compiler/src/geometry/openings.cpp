@@ -45,7 +45,10 @@ Closest between_outlines(const std::vector<Vec2>& p, const std::vector<Vec2>& q)
 Closest to_side(const std::vector<Vec2>& p, std::size_t side, const mission::Workspace& w) {
   Closest best;
   for (const Vec2 v : p) {
-    const Vec2 s = side == 0 ? Vec2{w.xmin, v.y} : side == 1 ? Vec2{w.xmax, v.y} : side == 2 ? Vec2{v.x, w.ymin} : Vec2{v.x, w.ymax};
+    const Vec2 s = side == 0   ? Vec2{w.xmin, v.y}
+                   : side == 1 ? Vec2{w.xmax, v.y}
+                   : side == 2 ? Vec2{v.x, w.ymin}
+                               : Vec2{v.x, w.ymax};
     const double d = distance(v, s);
     if (d < best.distance) best = {d, v, s};
   }

@@ -4,15 +4,15 @@
 #include <CGAL/Boolean_set_operations_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
-#include <CGAL/Polygon_with_holes_2.h>
 #include <CGAL/Polygon_set_2.h>
+#include <CGAL/Polygon_with_holes_2.h>
 
 #include <cmath>
 #include <optional>
 
+#include <vector>
 #include "ltl2cbf/barrier/proposition_barrier.hpp"
 #include "ltl2cbf/barrier/region_barrier.hpp"
-#include <vector>
 
 namespace ltl2cbf::geometry {
 
@@ -81,8 +81,8 @@ Realizability::Realizability(const mission::Mission& m, int segments) : impl_(st
   for (const auto& agent : m.agents) {
     const double R = agent.clearance_radius();
     if (w.xmin + R < w.xmax - R && w.ymin + R < w.ymax - R)
-      impl_->workspace.push_back(
-          from_points({{w.xmin + R, w.ymin + R}, {w.xmax - R, w.ymin + R}, {w.xmax - R, w.ymax - R}, {w.xmin + R, w.ymax - R}}));
+      impl_->workspace.push_back(from_points(
+          {{w.xmin + R, w.ymin + R}, {w.xmax - R, w.ymin + R}, {w.xmax - R, w.ymax - R}, {w.xmin + R, w.ymax - R}}));
     else
       impl_->workspace.push_back(Polygon());
     impl_->outer.emplace_back(used_regions_.size());
@@ -136,7 +136,8 @@ std::optional<Vec2> Realizability::witness(int agent, const Bits& inside, const 
   const std::vector<std::size_t> in = inside.members(), out = outside.members();
   for (int i = 0; i <= kGrid; ++i)
     for (int j = 0; j <= kGrid; ++j) {
-      const Vec2 p{w.xmin + R + (w.xmax - w.xmin - 2 * R) * i / kGrid, w.ymin + R + (w.ymax - w.ymin - 2 * R) * j / kGrid};
+      const Vec2 p{w.xmin + R + (w.xmax - w.xmin - 2 * R) * i / kGrid,
+                   w.ymin + R + (w.ymax - w.ymin - 2 * R) * j / kGrid};
       double margin = 1e300;
       for (std::size_t k : in) {
         const Region& r = mission_.regions[used_regions_[k]];
@@ -162,9 +163,11 @@ std::vector<std::vector<Vec2>> Realizability::polygons(int agent, const Bits& vi
   const double R = ag.clearance_radius() + extra;
   std::vector<std::vector<Vec2>> rings;
   if (!(w.xmin + R < w.xmax - R && w.ymin + R < w.ymax - R)) return rings;
-  PolygonSet set(from_points({{w.xmin + R, w.ymin + R}, {w.xmax - R, w.ymin + R}, {w.xmax - R, w.ymax - R}, {w.xmin + R, w.ymax - R}}));
+  PolygonSet set(from_points(
+      {{w.xmin + R, w.ymin + R}, {w.xmax - R, w.ymin + R}, {w.xmax - R, w.ymax - R}, {w.xmin + R, w.ymax - R}}));
   const Bits any = visit | stay | outside;
-  for (std::size_t k = any.lowest(); k != Bits::npos && k < used_regions_.size() && !set.is_empty(); k = any.next(k + 1)) {
+  for (std::size_t k = any.lowest(); k != Bits::npos && k < used_regions_.size() && !set.is_empty();
+       k = any.next(k + 1)) {
     const Region& region = mission_.regions[used_regions_[k]];
     const bool in_visit = visit.test(k), in_stay = stay.test(k);
     if (in_visit || in_stay) {
@@ -205,7 +208,8 @@ std::pair<Bits, Bits> Realizability::agent_literals(const automata::Cube& c, int
     literals.for_each([&](std::size_t i) {
       if (i >= mission_.propositions.size()) return;
       const auto& p = mission_.propositions[i];
-      if (p.is_region() && p.agent == agent) slots.set(static_cast<std::size_t>(slot_[static_cast<std::size_t>(p.region)]));
+      if (p.is_region() && p.agent == agent)
+        slots.set(static_cast<std::size_t>(slot_[static_cast<std::size_t>(p.region)]));
     });
   };
   add(c.pos, inside);

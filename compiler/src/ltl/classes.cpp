@@ -17,9 +17,7 @@ SyntacticClasses classes(Formula f, std::unordered_map<Formula, SyntacticClasses
     return true;
   };
   switch (f->op()) {
-    case Op::Not:
-      out = {kids[0].guarantee, kids[0].safety, kids[0].obligation};
-      break;
+    case Op::Not: out = {kids[0].guarantee, kids[0].safety, kids[0].obligation}; break;
     case Op::And:
     case Op::Or:
       out = {all(&SyntacticClasses::safety), all(&SyntacticClasses::guarantee), all(&SyntacticClasses::obligation)};
@@ -48,8 +46,7 @@ SyntacticClasses classes(Formula f, std::unordered_map<Formula, SyntacticClasses
       out.safety = false;
       out.obligation = out.guarantee;
       break;
-    default:
-      break;
+    default: break;
   }
   memo.emplace(f, out);
   return out;

@@ -24,7 +24,11 @@ class Evaluator {
           for (std::size_t i = 0; i < n_; ++i) v[i] = letter(i).test(it->second);
         break;
       }
-      case Op::Not: { const auto& a = values(f->child(0)); for (std::size_t i = 0; i < n_; ++i) v[i] = !a[i]; break; }
+      case Op::Not: {
+        const auto& a = values(f->child(0));
+        for (std::size_t i = 0; i < n_; ++i) v[i] = !a[i];
+        break;
+      }
       case Op::And:
       case Op::Or: {
         const bool conj = f->op() == Op::And;
@@ -35,7 +39,9 @@ class Evaluator {
         }
         break;
       }
-      case Op::Xor: case Op::Implies: case Op::Equiv: {
+      case Op::Xor:
+      case Op::Implies:
+      case Op::Equiv: {
         const auto a = values(f->child(0));
         const auto& b = values(f->child(1));
         for (std::size_t i = 0; i < n_; ++i)
@@ -44,10 +50,26 @@ class Evaluator {
       }
       case Op::F: v = fixpoint(values(f->child(0)), std::vector<bool>(n_, true), false, true); break;
       case Op::G: v = fixpoint(std::vector<bool>(n_, false), values(f->child(0)), true, false); break;
-      case Op::U: { const auto a = values(f->child(0)); v = fixpoint(values(f->child(1)), a, false, true); break; }
-      case Op::W: { const auto a = values(f->child(0)); v = fixpoint(values(f->child(1)), a, true, true); break; }
-      case Op::R: { const auto a = values(f->child(0)); v = fixpoint(a, values(f->child(1)), true, false); break; }
-      case Op::M: { const auto a = values(f->child(0)); v = fixpoint(a, values(f->child(1)), false, false); break; }
+      case Op::U: {
+        const auto a = values(f->child(0));
+        v = fixpoint(values(f->child(1)), a, false, true);
+        break;
+      }
+      case Op::W: {
+        const auto a = values(f->child(0));
+        v = fixpoint(values(f->child(1)), a, true, true);
+        break;
+      }
+      case Op::R: {
+        const auto a = values(f->child(0));
+        v = fixpoint(a, values(f->child(1)), true, false);
+        break;
+      }
+      case Op::M: {
+        const auto a = values(f->child(0));
+        v = fixpoint(a, values(f->child(1)), false, false);
+        break;
+      }
     }
     return memo_.emplace(f, std::move(v)).first->second;
   }
@@ -68,8 +90,7 @@ class Evaluator {
     for (bool changed = true; changed;) {
       changed = false;
       for (std::size_t k = n_; k-- > 0;) {
-        const bool nv = until_form ? (now[k] || (keep[k] && v[next(k)]))
-                                   : (keep[k] && (now[k] || v[next(k)]));
+        const bool nv = until_form ? (now[k] || (keep[k] && v[next(k)])) : (keep[k] && (now[k] || v[next(k)]));
         if (nv != v[k]) {
           v[k] = nv;
           changed = true;

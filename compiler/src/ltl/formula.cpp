@@ -8,15 +8,11 @@
 namespace ltl2cbf::ltl {
 namespace {
 
-std::size_t mix(std::size_t h, std::size_t v) {
-  return h ^ (v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2));
-}
+std::size_t mix(std::size_t h, std::size_t v) { return h ^ (v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2)); }
 
 std::size_t saturating_add(std::size_t a, std::size_t b) {
-  return a > std::numeric_limits<std::size_t>::max() - b ? std::numeric_limits<std::size_t>::max()
-                                                         : a + b;
+  return a > std::numeric_limits<std::size_t>::max() - b ? std::numeric_limits<std::size_t>::max() : a + b;
 }
-
 
 }  // namespace
 
@@ -56,11 +52,8 @@ Formula FormulaFactory::unique(Op op, std::vector<Formula> children, std::string
   n.depth_ = depth + 1;
   switch (op) {
     case Op::True:
-    case Op::False:
-      n.eventual_ = n.universal_ = true;
-      break;
-    case Op::Ap:
-      break;
+    case Op::False: n.eventual_ = n.universal_ = true; break;
+    case Op::Ap: break;
     case Op::Not:
     case Op::Xor:
     case Op::Implies:

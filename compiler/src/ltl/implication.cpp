@@ -8,7 +8,6 @@
 #include <unordered_set>
 #include <vector>
 
-
 namespace ltl2cbf::ltl {
 namespace {
 
@@ -86,8 +85,8 @@ TruthTable truth_table(Formula f, const std::vector<Formula>& propositions,
   TruthTable all;
   for (std::size_t v = 0; v < rows; ++v) all.set(v);
   const auto column = [&](Formula p) {
-    const auto i = static_cast<std::size_t>(std::find(propositions.begin(), propositions.end(), p) -
-                                            propositions.begin());
+    const auto i =
+        static_cast<std::size_t>(std::find(propositions.begin(), propositions.end(), p) - propositions.begin());
     TruthTable t;
     for (std::size_t v = 0; v < rows; ++v) t[v] = (v >> i) & 1u;
     return t;
@@ -103,9 +102,9 @@ TruthTable truth_table(Formula f, const std::vector<Formula>& propositions,
 /// (rows beyond 2^count repeat the first ones and are never read apart).
 std::uint64_t small_truth_table(Formula f, const SmallSupport& support) {
   // Proposition i's column: bit v set when bit i of v is.
-  static constexpr std::uint64_t kColumns[SmallSupport::kMax] = {
-      0xAAAAAAAAAAAAAAAAull, 0xCCCCCCCCCCCCCCCCull, 0xF0F0F0F0F0F0F0F0ull,
-      0xFF00FF00FF00FF00ull, 0xFFFF0000FFFF0000ull, 0xFFFFFFFF00000000ull};
+  static constexpr std::uint64_t kColumns[SmallSupport::kMax] = {0xAAAAAAAAAAAAAAAAull, 0xCCCCCCCCCCCCCCCCull,
+                                                                 0xF0F0F0F0F0F0F0F0ull, 0xFF00FF00FF00FF00ull,
+                                                                 0xFFFF0000FFFF0000ull, 0xFFFFFFFF00000000ull};
   return node_table(
       f, ~std::uint64_t{0}, [&](Formula p) { return kColumns[support.index(p)]; },
       [&](std::size_t i) { return small_truth_table(f->child(i), support); });
@@ -153,20 +152,27 @@ bool SyntacticImplication::compute(Formula a, Formula b) {
   const auto& as = a->children();
   const auto& bs = b->children();
   // Operands of ∧ and ∨ first: a ⇒ b₁ ∨ b₂ when a ⇒ one of them, and so on.
-  if (b->op() == Op::And)
-    return std::all_of(bs.begin(), bs.end(), [&](Formula c) { return implies(a, c); });
-  if (a->op() == Op::Or)
-    return std::all_of(as.begin(), as.end(), [&](Formula c) { return implies(c, b); });
+  if (b->op() == Op::And) return std::all_of(bs.begin(), bs.end(), [&](Formula c) { return implies(a, c); });
+  if (a->op() == Op::Or) return std::all_of(as.begin(), as.end(), [&](Formula c) { return implies(c, b); });
   if (b->op() == Op::Or && std::any_of(bs.begin(), bs.end(), [&](Formula c) { return implies(a, c); })) return true;
   if (a->op() == Op::And && std::any_of(as.begin(), as.end(), [&](Formula c) { return implies(c, b); })) return true;
   // a's own temporal operator: what it guarantees now (G a₁ and a₁ R a₂
   // give a₁ or a₂ at once, a₁ M a₂ gives a₂), and for an eventual b, what it
   // guarantees some time (F a₁, a₁ U a₂, a₁ M a₂).
   switch (a->op()) {
-    case Op::G: if (implies(as[0], b)) return true; break;
-    case Op::R: if (implies(as[1], b)) return true; break;
-    case Op::M: if (implies(as[1], b)) return true; break;
-    case Op::U: case Op::W: if (implies(as[0], b) && implies(as[1], b)) return true; break;
+    case Op::G:
+      if (implies(as[0], b)) return true;
+      break;
+    case Op::R:
+      if (implies(as[1], b)) return true;
+      break;
+    case Op::M:
+      if (implies(as[1], b)) return true;
+      break;
+    case Op::U:
+    case Op::W:
+      if (implies(as[0], b) && implies(as[1], b)) return true;
+      break;
     default: break;
   }
   if (b->is_eventual()) {
@@ -236,8 +242,7 @@ Formula rewrite_by_implication(FormulaFactory& m, Formula f, const std::function
       if (f->op() == Op::R && implies(a, m.G(b))) return m.G(b);
       return f;
     }
-    default:
-      return f;
+    default: return f;
   }
 }
 

@@ -35,13 +35,34 @@ struct Builder {
         for (const LtlNode& c : n.children) operands.push_back(build(c));
         return n.op == LtlOp::And ? factory.and_(std::move(operands)) : factory.or_(std::move(operands));
       }
-      case LtlOp::Xor: { Formula a = kid(0); return factory.xor_(a, kid(1)); }
-      case LtlOp::Implies: { Formula a = kid(0); return factory.implies(a, kid(1)); }
-      case LtlOp::Equiv: { Formula a = kid(0); return factory.equiv(a, kid(1)); }
-      case LtlOp::U: { Formula a = kid(0); return factory.U(a, kid(1)); }
-      case LtlOp::R: { Formula a = kid(0); return factory.R(a, kid(1)); }
-      case LtlOp::W: { Formula a = kid(0); return factory.W(a, kid(1)); }
-      case LtlOp::M: { Formula a = kid(0); return factory.M(a, kid(1)); }
+      case LtlOp::Xor: {
+        Formula a = kid(0);
+        return factory.xor_(a, kid(1));
+      }
+      case LtlOp::Implies: {
+        Formula a = kid(0);
+        return factory.implies(a, kid(1));
+      }
+      case LtlOp::Equiv: {
+        Formula a = kid(0);
+        return factory.equiv(a, kid(1));
+      }
+      case LtlOp::U: {
+        Formula a = kid(0);
+        return factory.U(a, kid(1));
+      }
+      case LtlOp::R: {
+        Formula a = kid(0);
+        return factory.R(a, kid(1));
+      }
+      case LtlOp::W: {
+        Formula a = kid(0);
+        return factory.W(a, kid(1));
+      }
+      case LtlOp::M: {
+        Formula a = kid(0);
+        return factory.M(a, kid(1));
+      }
       case LtlOp::F: return factory.F(kid(0));
       case LtlOp::G: return factory.G(kid(0));
     }
@@ -81,8 +102,7 @@ ParsedFormula parse_formula(FormulaFactory& factory, const SourceBuffer& source,
   return result;
 }
 
-ParsedFormula parse_formula(FormulaFactory& factory, const SourceBuffer& source,
-                            Diagnostics& diagnostics) {
+ParsedFormula parse_formula(FormulaFactory& factory, const SourceBuffer& source, Diagnostics& diagnostics) {
   return parse_formula(factory, source, {0, source.text().size()}, diagnostics);
 }
 

@@ -6,8 +6,8 @@ namespace ltl2cbf::ltl {
 namespace {
 
 bool is_keyword(std::string_view s) {
-  return s == "true" || s == "false" || s == "xor" || s == "U" || s == "W" || s == "R" ||
-         s == "V" || s == "M" || s == "F" || s == "G" || s == "X";
+  return s == "true" || s == "false" || s == "xor" || s == "U" || s == "W" || s == "R" || s == "V" || s == "M" ||
+         s == "F" || s == "G" || s == "X";
 }
 
 bool is_alpha(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
@@ -18,8 +18,7 @@ bool needs_quotes(const std::string& name) {
   for (char c : name)
     if (!is_alpha(c) && !is_digit(c) && c != '.') return true;
   // A word starting with F, G or X lexes as that operator unless a digit follows.
-  if ((name[0] == 'F' || name[0] == 'G' || name[0] == 'X') && (name.size() < 2 || !is_digit(name[1])))
-    return true;
+  if ((name[0] == 'F' || name[0] == 'G' || name[0] == 'X') && (name.size() < 2 || !is_digit(name[1]))) return true;
   return false;
 }
 
@@ -30,10 +29,8 @@ bool is_atomic_for_print(Formula f) {
     case Op::Ap:
     case Op::Not:
     case Op::F:
-    case Op::G:
-      return true;
-    default:
-      return false;
+    case Op::G: return true;
+    default: return false;
   }
 }
 

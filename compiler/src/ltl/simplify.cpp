@@ -44,12 +44,27 @@ class Nnf {
         Formula b = kid(1, false), nb = kid(1, true);
         return equiv ? m.or_(m.and_(a, b), m.and_(na, nb)) : m.or_(m.and_(a, nb), m.and_(na, b));
       }
-      case Op::Implies:
-        return n ? m.and_(kid(0, false), kid(1, true)) : m.or_(kid(0, true), kid(1, false));
-      case Op::U: { Formula a = kid(0, n); Formula b = kid(1, n); return n ? m.R(a, b) : m.U(a, b); }
-      case Op::R: { Formula a = kid(0, n); Formula b = kid(1, n); return n ? m.U(a, b) : m.R(a, b); }
-      case Op::W: { Formula a = kid(0, n); Formula b = kid(1, n); return n ? m.M(a, b) : m.W(a, b); }
-      case Op::M: { Formula a = kid(0, n); Formula b = kid(1, n); return n ? m.W(a, b) : m.M(a, b); }
+      case Op::Implies: return n ? m.and_(kid(0, false), kid(1, true)) : m.or_(kid(0, true), kid(1, false));
+      case Op::U: {
+        Formula a = kid(0, n);
+        Formula b = kid(1, n);
+        return n ? m.R(a, b) : m.U(a, b);
+      }
+      case Op::R: {
+        Formula a = kid(0, n);
+        Formula b = kid(1, n);
+        return n ? m.U(a, b) : m.R(a, b);
+      }
+      case Op::W: {
+        Formula a = kid(0, n);
+        Formula b = kid(1, n);
+        return n ? m.M(a, b) : m.W(a, b);
+      }
+      case Op::M: {
+        Formula a = kid(0, n);
+        Formula b = kid(1, n);
+        return n ? m.W(a, b) : m.M(a, b);
+      }
       case Op::F: return n ? m.G(kid(0, true)) : m.F(kid(0, false));
       case Op::G: return n ? m.F(kid(0, true)) : m.G(kid(0, false));
     }
@@ -122,7 +137,7 @@ class Simplifier {
         if (suspendable(f->child(0))) return m_.or_(f->child(1), m_.and_(f->child(0), m_.F(f->child(1))));
         return f;
       case Op::W:
-        if (suspendable(f->child(0))) return m_.or_(f->child(0), f->child(1));  // ξ W b = ξ | b
+        if (suspendable(f->child(0))) return m_.or_(f->child(0), f->child(1));          // ξ W b = ξ | b
         if (f->child(1)->is_eventual()) return m_.or_(f->child(1), m_.G(f->child(0)));  // a W e = e | G a
         return f;
       case Op::R:
@@ -131,14 +146,12 @@ class Simplifier {
         if (suspendable(f->child(0))) return m_.or_(m_.G(f->child(1)), m_.and_(f->child(0), f->child(1)));
         return f;
       case Op::M:
-        if (suspendable(f->child(0))) return m_.and_(f->child(0), f->child(1));  // ξ M b = ξ & b
+        if (suspendable(f->child(0))) return m_.and_(f->child(0), f->child(1));           // ξ M b = ξ & b
         if (f->child(1)->is_universal()) return m_.and_(f->child(1), m_.F(f->child(0)));  // a M u = u & F a
         return f;
       case Op::And:
-      case Op::Or:
-        return rewrite_nary(f);
-      default:
-        return f;
+      case Op::Or: return rewrite_nary(f);
+      default: return f;
     }
   }
 
@@ -215,18 +228,14 @@ class Simplifier {
     if (x != b->op()) return nullptr;
     if (conj) {
       if (x == Op::G) return m_.G(m_.and_(a->child(0), b->child(0)));
-      if (x == Op::U && a->child(1) == b->child(1))
-        return m_.U(m_.and_(a->child(0), b->child(0)), a->child(1));
-      if (x == Op::R && a->child(0) == b->child(0))
-        return m_.R(a->child(0), m_.and_(a->child(1), b->child(1)));
+      if (x == Op::U && a->child(1) == b->child(1)) return m_.U(m_.and_(a->child(0), b->child(0)), a->child(1));
+      if (x == Op::R && a->child(0) == b->child(0)) return m_.R(a->child(0), m_.and_(a->child(1), b->child(1)));
       if (x == Op::F && a->child(0)->op() == Op::G && b->child(0)->op() == Op::G)
         return m_.F(m_.G(m_.and_(a->child(0)->child(0), b->child(0)->child(0))));
     } else {
       if (x == Op::F) return m_.F(m_.or_(a->child(0), b->child(0)));
-      if (x == Op::U && a->child(0) == b->child(0))
-        return m_.U(a->child(0), m_.or_(a->child(1), b->child(1)));
-      if (x == Op::R && a->child(1) == b->child(1))
-        return m_.R(m_.or_(a->child(0), b->child(0)), a->child(1));
+      if (x == Op::U && a->child(0) == b->child(0)) return m_.U(a->child(0), m_.or_(a->child(1), b->child(1)));
+      if (x == Op::R && a->child(1) == b->child(1)) return m_.R(m_.or_(a->child(0), b->child(0)), a->child(1));
       if (x == Op::G && a->child(0)->op() == Op::F && b->child(0)->op() == Op::F)
         return m_.G(m_.F(m_.or_(a->child(0)->child(0), b->child(0)->child(0))));
     }

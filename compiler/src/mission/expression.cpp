@@ -41,7 +41,9 @@ Expression Expression::binary(Op op, Expression a, Expression b) {
       case Op::Add: return constant(a.value + b.value);
       case Op::Subtract: return constant(a.value - b.value);
       case Op::Multiply: return constant(a.value * b.value);
-      case Op::Divide: if (b.value != 0) return constant(a.value / b.value); break;
+      case Op::Divide:
+        if (b.value != 0) return constant(a.value / b.value);
+        break;
       case Op::Power: return constant(std::pow(a.value, b.value));
       default: break;
     }
@@ -142,19 +144,17 @@ Expression differentiate(const Expression& e, int v, NodeBudget* budget) {
                                 Expression::binary(Op::Multiply, args[0], d(args[1])));
     case Op::Divide:  // (a/b)' = (a'b - ab') / b²
       if (!afford(5 + args[0].size() + 3 * args[1].size())) return Expression::constant(0);
-      return Expression::binary(
-          Op::Divide,
-          Expression::binary(Op::Subtract, Expression::binary(Op::Multiply, d(args[0]), args[1]),
-                             Expression::binary(Op::Multiply, args[0], d(args[1]))),
-          Expression::binary(Op::Multiply, args[1], args[1]));
+      return Expression::binary(Op::Divide,
+                                Expression::binary(Op::Subtract, Expression::binary(Op::Multiply, d(args[0]), args[1]),
+                                                   Expression::binary(Op::Multiply, args[0], d(args[1]))),
+                                Expression::binary(Op::Multiply, args[1], args[1]));
     case Op::Power: {  // (a^c)' = c·a^(c-1)·a'  (c constant)
       if (!afford(6 + args[0].size())) return Expression::constant(0);
       const double c = args[1].value;
-      return Expression::binary(
-          Op::Multiply,
-          Expression::binary(Op::Multiply, Expression::constant(c),
-                             Expression::binary(Op::Power, args[0], Expression::constant(c - 1))),
-          d(args[0]));
+      return Expression::binary(Op::Multiply,
+                                Expression::binary(Op::Multiply, Expression::constant(c),
+                                                   Expression::binary(Op::Power, args[0], Expression::constant(c - 1))),
+                                d(args[0]));
     }
     case Op::Sqrt:  // (√a)' = a' / (2√a)
       if (!afford(3 + e.size())) return Expression::constant(0);
@@ -194,8 +194,10 @@ namespace {
 
 int precedence(Op op) {
   switch (op) {
-    case Op::Add: case Op::Subtract: return 1;
-    case Op::Multiply: case Op::Divide: return 2;
+    case Op::Add:
+    case Op::Subtract: return 1;
+    case Op::Multiply:
+    case Op::Divide: return 2;
     case Op::Negate: return 3;
     case Op::Power: return 4;
     default: return 5;
@@ -224,7 +226,9 @@ std::string Expression::to_string(std::span<const std::string> names) const {
   };
   switch (op) {
     case Op::Constant: return value < 0 ? "(" + number_text(value) + ")" : number_text(value);
-    case Op::Variable: return static_cast<std::size_t>(variable) < names.size() ? names[static_cast<std::size_t>(variable)] : "x" + std::to_string(variable);
+    case Op::Variable:
+      return static_cast<std::size_t>(variable) < names.size() ? names[static_cast<std::size_t>(variable)]
+                                                               : "x" + std::to_string(variable);
     case Op::Negate: return "-" + sub(args[0], 4);
     case Op::Add: return sub(args[0], 1) + " + " + sub(args[1], 2);
     case Op::Subtract: return sub(args[0], 1) + " - " + sub(args[1], 2);

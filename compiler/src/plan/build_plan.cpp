@@ -4,16 +4,16 @@
 #include <bit>
 #include <cmath>
 #include <iterator>
-#include <optional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <queue>
 #include <set>
 
 #include "ltl2cbf/automata/postprocess.hpp"
 #include "ltl2cbf/barrier/proposition_barrier.hpp"
-#include "ltl2cbf/plan/lasso_search.hpp"
 #include "ltl2cbf/plan/check_plan.hpp"
+#include "ltl2cbf/plan/lasso_search.hpp"
 #include "ltl2cbf/plan/plan.hpp"
 #include "ltl2cbf/plan/routes.hpp"
 #include "ltl2cbf/support/number_text.hpp"
@@ -22,8 +22,8 @@ namespace ltl2cbf::plan {
 namespace {
 
 using automata::BuchiAutomaton;
-using automata::Cube;
 using automata::BuchiEdge;
+using automata::Cube;
 using geometry::Realizability;
 using mission::Mission;
 using mission::Vec2;
@@ -96,8 +96,7 @@ std::string explain_unrealizable(const Mission& m, Realizability& real, const Cu
     best_in.for_each([&](std::size_t k) { in.push_back(m.regions[real.region_of_slot(k)].name); });
     best_out.for_each([&](std::size_t k) { out.push_back(m.regions[real.region_of_slot(k)].name); });
     const std::string& agent = m.agents[a].name;
-    if (out.empty())
-      return agent + " would have to be in " + join(in, " and ") + " at once, but they do not intersect";
+    if (out.empty()) return agent + " would have to be in " + join(in, " and ") + " at once, but they do not intersect";
     if (in.empty()) return agent + " would have to be outside " + join(out, " and ") + ", which cover the workspace";
     return agent + " would have to be in " + join(in, " and ") + " but outside " + join(out, " and ") +
            ", and no point of the workspace is";
@@ -215,8 +214,8 @@ namespace {
 /// The first problem's regions to avoid must hold with the body: a start
 /// whose body is already within a region it must avoid (its point outside)
 /// could only begin by violating it.
-bool bodies_clear_at_start(const Mission& m, const Plan& plan, const std::vector<double>& x0, const SourceBuffer& source,
-                           Diagnostics& diag) {
+bool bodies_clear_at_start(const Mission& m, const Plan& plan, const std::vector<double>& x0,
+                           const SourceBuffer& source, Diagnostics& diag) {
   if (plan.num_problems() == 0) return true;
   for (const Literal& l : plan.problem(0).safe.literals()) {
     const auto& p = m.propositions[l.proposition];
@@ -225,11 +224,11 @@ bool bodies_clear_at_start(const Mission& m, const Plan& plan, const std::vector
     if (gap >= 0) continue;
     const auto& agent = m.agents[static_cast<std::size_t>(p.agent)];
     const auto& region = m.regions[static_cast<std::size_t>(p.region)];
-    Diagnostic& d = diag.error(&source, agent.range,
-                               "agent '" + agent.name + "' starts too close to region '" + region.name +
-                                   "', which it must avoid from the start: its body (" +
-                                   short_text(agent.clearance_radius()) + " m around its point) and ε = " +
-                                   short_text(m.params.epsilon) + " must stay out");
+    Diagnostic& d =
+        diag.error(&source, agent.range,
+                   "agent '" + agent.name + "' starts too close to region '" + region.name +
+                       "', which it must avoid from the start: its body (" + short_text(agent.clearance_radius()) +
+                       " m around its point) and ε = " + short_text(m.params.epsilon) + " must stay out");
     d.notes.push_back(Diagnostic{Severity::Note, &source, region.range, "region '" + region.name + "' is here", {}});
     return false;
   }
@@ -270,7 +269,8 @@ Pruned prune_unrealizable(const Mission& m, const BuchiAutomaton& full, Realizab
   for (auto& edges : out.automaton.edges) {
     std::vector<BuchiEdge> kept;
     for (const BuchiEdge& e : edges) {
-      if (real.realizable(e.label)) kept.push_back(e);
+      if (real.realizable(e.label))
+        kept.push_back(e);
       else {
         ++out.pruned;
         out.dropped.push_back(e.label);
@@ -315,12 +315,12 @@ void explain_no_realizable_run(const Mission& m, Realizability& real, std::vecto
     if (!needed || real.visitable(p.agent, static_cast<std::size_t>(slot))) continue;
     const auto& region = m.regions[static_cast<std::size_t>(p.region)];
     const auto& agent = m.agents[static_cast<std::size_t>(p.agent)];
-    Diagnostic& d = diag.error(&source, region.range,
-                               "region '" + region.name + "' is too small for " + agent.name +
-                                   " to visit: no point of it lies " + short_text(m.params.visit_margin) +
-                                   " m inside (param visit_margin)");
-    d.notes.push_back(Diagnostic{Severity::Note, &source, m.formula_range,
-                                 "so the formula cannot be satisfied: it needs " + p.name, {}});
+    Diagnostic& d =
+        diag.error(&source, region.range,
+                   "region '" + region.name + "' is too small for " + agent.name + " to visit: no point of it lies " +
+                       short_text(m.params.visit_margin) + " m inside (param visit_margin)");
+    d.notes.push_back(Diagnostic{
+        Severity::Note, &source, m.formula_range, "so the formula cannot be satisfied: it needs " + p.name, {}});
     return;
   }
   Diagnostic& d =
@@ -328,7 +328,8 @@ void explain_no_realizable_run(const Mission& m, Realizability& real, std::vecto
   if (dropped.empty()) return;
   std::sort(dropped.begin(), dropped.end(),
             [](const Cube& x, const Cube& y) { return x.variables().count() < y.variables().count(); });
-  d.notes.push_back(Diagnostic{Severity::Note, &source, m.formula_range, explain_unrealizable(m, real, dropped[0]), {}});
+  d.notes.push_back(
+      Diagnostic{Severity::Note, &source, m.formula_range, explain_unrealizable(m, real, dropped[0]), {}});
   if (const auto k = real.coupled_conflict(dropped[0])) {
     const auto& c = m.constraints[static_cast<std::size_t>(m.propositions[k->proposition].constraint)];
     d.notes.push_back(Diagnostic{Severity::Note, &source, c.range, "constraint '" + c.name + "' is here", {}});
@@ -361,8 +362,8 @@ std::optional<Cube> initial_letter(const Mission& m, const BuchiAutomaton& prune
                                                m.regions[static_cast<std::size_t>(p.region)].name
                                          : p.name + " is " + (needs_true ? "false" : "true");
   diag.error(&source, m.formula_range,
-             "the formula requires " + literal_text(m, i, needs_true) + " at the start, but " + what + " (h = " +
-                 fmt(h) + ")");
+             "the formula requires " + literal_text(m, i, needs_true) + " at the start, but " + what +
+                 " (h = " + fmt(h) + ")");
   return std::nullopt;
 }
 
@@ -391,7 +392,9 @@ std::pair<std::vector<Step>, std::vector<Step>> lasso_steps(const LassoSearch& s
 std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& full, const BuchiAutomaton& negated,
                                      const SourceBuffer& source, Diagnostics& diag, const PlanOptions& options,
                                      Realizability& real) {
-  auto at_formula = [&](std::string message) -> Diagnostic& { return diag.error(&source, m.formula_range, std::move(message)); };
+  auto at_formula = [&](std::string message) -> Diagnostic& {
+    return diag.error(&source, m.formula_range, std::move(message));
+  };
   if (full.edges[full.initial].empty()) {
     at_formula("unsatisfiable: the formula has no model, so no robot behaviour can satisfy it");
     return std::nullopt;

@@ -96,8 +96,10 @@ ReachProblem merge(const std::vector<ReachProblem>& ps) {
 std::vector<FormulaPart> independent_parts(ltl::FormulaFactory& factory, const mission::Mission& m) {
   const Formula f = m.formula;
   std::vector<Formula> conjuncts;
-  if (f->op() == Op::And) conjuncts.assign(f->children().begin(), f->children().end());
-  else conjuncts.push_back(f);
+  if (f->op() == Op::And)
+    conjuncts.assign(f->children().begin(), f->children().end());
+  else
+    conjuncts.push_back(f);
   std::vector<FormulaPart> whole{{f, {}}};
   for (std::size_t a = 0; a < m.agents.size(); ++a) whole[0].agents.push_back(a);
   if (conjuncts.size() < 2) return whole;
@@ -186,8 +188,10 @@ Plan compose_plans(const std::vector<Plan>& plans, const std::vector<Bits>& prop
   phase(false, out.prefix_problems, out.prefix);
   phase(true, out.cycle_problems, out.cycle);
   // The first problem starts from the whole start letter, as build_plan's do.
-  if (!out.prefix_problems.empty()) out.prefix_problems.front().from = out.initial_letter;
-  else if (!out.cycle_problems.empty()) out.cycle_problems.front().from = out.initial_letter;
+  if (!out.prefix_problems.empty())
+    out.prefix_problems.front().from = out.initial_letter;
+  else if (!out.cycle_problems.empty())
+    out.cycle_problems.front().from = out.initial_letter;
   return out;
 }
 

@@ -26,8 +26,10 @@ std::vector<Literal> Letter::literals() const {
   std::vector<Literal> out;
   std::size_t a = 0, b = 0;
   while (a < pos.size() || b < neg.size()) {
-    if (b == neg.size() || (a < pos.size() && pos[a] <= neg[b])) out.push_back({pos[a++], true});
-    else out.push_back({neg[b++], false});
+    if (b == neg.size() || (a < pos.size() && pos[a] <= neg[b]))
+      out.push_back({pos[a++], true});
+    else
+      out.push_back({neg[b++], false});
   }
   return out;
 }

@@ -8,9 +8,9 @@
 #include "ltl2cbf/barrier/state_layout.hpp"
 #include "ltl2cbf/ltl/parse.hpp"
 #include "ltl2cbf/ltl/print.hpp"
-#include "ltl2cbf/resolve/limits.hpp"
 #include "ltl2cbf/plan/routes.hpp"
 #include "ltl2cbf/plan/time_bounds.hpp"
+#include "ltl2cbf/resolve/limits.hpp"
 
 namespace ltl2cbf::plan {
 namespace {
@@ -42,10 +42,9 @@ Json expression_json(const Expr& e, const std::vector<std::string>& coordinates)
     case Expr::Op::Variable: return coordinates.at(static_cast<std::size_t>(e.variable));
     default: break;
   }
-  static const std::map<Expr::Op, const char*> ops{{Expr::Op::Negate, "neg"}, {Expr::Op::Add, "+"},
-                                                   {Expr::Op::Subtract, "-"}, {Expr::Op::Multiply, "*"},
-                                                   {Expr::Op::Divide, "/"},   {Expr::Op::Power, "^"},
-                                                   {Expr::Op::Sqrt, "sqrt"}};
+  static const std::map<Expr::Op, const char*> ops{
+      {Expr::Op::Negate, "neg"}, {Expr::Op::Add, "+"},   {Expr::Op::Subtract, "-"}, {Expr::Op::Multiply, "*"},
+      {Expr::Op::Divide, "/"},   {Expr::Op::Power, "^"}, {Expr::Op::Sqrt, "sqrt"}};
   Json out = Json::array({ops.at(e.op)});
   for (const Expr& a : e.args) out.push_back(expression_json(a, coordinates));
   return out;
@@ -64,8 +63,10 @@ Json function_json(const Mission& m, Literal l, bool goal) {
   // ℓ as used in the QP: h for "true", avoid_level − h for "false" (the body
   // and Remark 2's ε); a goal counts once ℓ reaches its target.
   f["h"] = l.positive ? h_name : "avoid_level - " + h_name;
-  if (l.positive) f["visit_level"] = barrier::visit_level(m, l.proposition);
-  else f["avoid_level"] = barrier::avoid_level(m, l.proposition);
+  if (l.positive)
+    f["visit_level"] = barrier::visit_level(m, l.proposition);
+  else
+    f["avoid_level"] = barrier::avoid_level(m, l.proposition);
   if (goal && p.is_region()) {
     const GoalBound b = goal_bound(m, l);
     f["bound"] = b.max;
@@ -78,7 +79,8 @@ Json functions_json(const Mission& m, const Letter& l, bool goal, const Letter* 
   Json out = Json::array();
   for (const Literal& x : l.literals()) {
     Json f = function_json(m, x, goal);
-    if (implied) f["implied"] = x.positive ? implied->requires_true(x.proposition) : implied->requires_false(x.proposition);
+    if (implied)
+      f["implied"] = x.positive ? implied->requires_true(x.proposition) : implied->requires_false(x.proposition);
     out.push_back(std::move(f));
   }
   return out;
@@ -124,8 +126,9 @@ Json region_json(const Region& r) {
       j["center"] = pair(r.center.x, r.center.y);
       if (r.shape == Region::Shape::Circle) j["radius"] = r.radius;
       j["P"] = Json::array({pair(r.P[0], r.P[1]), pair(r.P[2], r.P[3])});
-      j["h"] = r.formulation == mission::Formulation::Paper ? "1 - (p - center)' P (p - center)"
-                                                             : "b (1 - sqrt((p - center)' P (p - center))), b = 1/sqrt(max eigenvalue of P)";
+      j["h"] = r.formulation == mission::Formulation::Paper
+                   ? "1 - (p - center)' P (p - center)"
+                   : "b (1 - sqrt((p - center)' P (p - center))), b = 1/sqrt(max eigenvalue of P)";
       break;
     case Region::Shape::Box:
     case Region::Shape::Polygon: {
@@ -175,10 +178,11 @@ struct Node {
   std::size_t size(std::size_t min = 0, std::size_t max = SIZE_MAX) const {
     if (!j.is_array()) fail("expected an array, found " + kind(j));
     if (j.size() < min || j.size() > max)
-      fail(min == max     ? "expected " + std::to_string(min) + " elements, found " + std::to_string(j.size())
-           : max == SIZE_MAX ? "expected at least " + std::to_string(min) + " element(s), found " + std::to_string(j.size())
-                           : "expected " + std::to_string(min) + " to " + std::to_string(max) + " elements, found " +
-                                 std::to_string(j.size()));
+      fail(min == max ? "expected " + std::to_string(min) + " elements, found " + std::to_string(j.size())
+           : max == SIZE_MAX
+               ? "expected at least " + std::to_string(min) + " element(s), found " + std::to_string(j.size())
+               : "expected " + std::to_string(min) + " to " + std::to_string(max) + " elements, found " +
+                     std::to_string(j.size()));
     return j.size();
   }
   double number() const {
@@ -247,9 +251,12 @@ class Reader {
     m.params.alpha = p["alpha"].positive();
     m.params.dt = p["dt"].positive();
     const std::string formulation = p["formulation"].string();
-    if (formulation == "paper") m.params.formulation = mission::Formulation::Paper;
-    else if (formulation == "distance") m.params.formulation = mission::Formulation::Distance;
-    else p["formulation"].fail("expected \"distance\" or \"paper\", found \"" + formulation + "\"");
+    if (formulation == "paper")
+      m.params.formulation = mission::Formulation::Paper;
+    else if (formulation == "distance")
+      m.params.formulation = mission::Formulation::Distance;
+    else
+      p["formulation"].fail("expected \"distance\" or \"paper\", found \"" + formulation + "\"");
     m.params.visit_margin = p["visit_margin"].number();
     m.params.collision_margin = p["collision_margin"].number();
     const Node collisions = p["collisions"];
@@ -267,9 +274,12 @@ class Reader {
       mission::Agent ag;
       ag.name = a["name"].string();
       const std::string dyn = a["dynamics"].string();
-      if (dyn == "single_integrator") ag.dynamics = mission::Dynamics::SingleIntegrator;
-      else if (dyn == "unicycle") ag.dynamics = mission::Dynamics::Unicycle;
-      else a["dynamics"].fail("expected \"single_integrator\" or \"unicycle\", found \"" + dyn + "\"");
+      if (dyn == "single_integrator")
+        ag.dynamics = mission::Dynamics::SingleIntegrator;
+      else if (dyn == "unicycle")
+        ag.dynamics = mission::Dynamics::Unicycle;
+      else
+        a["dynamics"].fail("expected \"single_integrator\" or \"unicycle\", found \"" + dyn + "\"");
       ag.start = a["start"].point();
       if (ag.dynamics == mission::Dynamics::Unicycle) {
         ag.heading = a["heading"].number();
@@ -278,7 +288,8 @@ class Reader {
       if (a.has("max_speed")) ag.max_speed = a["max_speed"].positive();
       ag.radius = a["radius"].number();
       if (ag.dynamics == mission::Dynamics::Unicycle) ag.body_offset = a["body_offset"].number();
-      if (!agent_index_.emplace(ag.name, m.agents.size()).second) a["name"].fail("agent '" + ag.name + "' is listed twice");
+      if (!agent_index_.emplace(ag.name, m.agents.size()).second)
+        a["name"].fail("agent '" + ag.name + "' is listed twice");
       m.agents.push_back(std::move(ag));
     }
     const Node regions = n["regions"];
@@ -298,7 +309,8 @@ class Reader {
       con.name = c["name"].string();
       con.h = read_expression(c["expression"], 0);
       con.variable_names = coordinates_;
-      if (!constraint_index_.emplace(con.name, i).second) c["name"].fail("constraint '" + con.name + "' is listed twice");
+      if (!constraint_index_.emplace(con.name, i).second)
+        c["name"].fail("constraint '" + con.name + "' is listed twice");
       m.constraints.push_back(std::move(con));
     }
   }
@@ -352,8 +364,8 @@ class Reader {
     const std::size_t k = n.size(2, 3);
     const std::string op = n.at(0).string();
     static const std::map<std::string, std::pair<Expr::Op, std::size_t>> ops{
-        {"neg", {Expr::Op::Negate, 1}},    {"sqrt", {Expr::Op::Sqrt, 1}},   {"+", {Expr::Op::Add, 2}},
-        {"-", {Expr::Op::Subtract, 2}},    {"*", {Expr::Op::Multiply, 2}}, {"/", {Expr::Op::Divide, 2}},
+        {"neg", {Expr::Op::Negate, 1}}, {"sqrt", {Expr::Op::Sqrt, 1}},  {"+", {Expr::Op::Add, 2}},
+        {"-", {Expr::Op::Subtract, 2}}, {"*", {Expr::Op::Multiply, 2}}, {"/", {Expr::Op::Divide, 2}},
         {"^", {Expr::Op::Power, 2}}};
     auto it = ops.find(op);
     if (it == ops.end()) n.at(0).fail("unknown operator \"" + op + "\"; expected + - * / ^ neg sqrt");
@@ -409,8 +421,7 @@ class Reader {
     std::vector<Literal> lits;
     for (const char* part : {"true", "false"}) {
       const Node list = n[part];
-      for (std::size_t i = 0, k = list.size(); i < k; ++i)
-        lits.push_back({proposition(list.at(i), m), part[0] == 't'});
+      for (std::size_t i = 0, k = list.size(); i < k; ++i) lits.push_back({proposition(list.at(i), m), part[0] == 't'});
     }
     return checked_letter(n, lits);
   }
@@ -420,7 +431,8 @@ class Reader {
     for (std::size_t i = 0, k = n.size(); i < k; ++i) {
       const Node f = n.at(i);
       const std::string sense = f["sense"].string();
-      if (sense != "true" && sense != "false") f["sense"].fail("expected \"true\" or \"false\", found \"" + sense + "\"");
+      if (sense != "true" && sense != "false")
+        f["sense"].fail("expected \"true\" or \"false\", found \"" + sense + "\"");
       lits.push_back({proposition(f["proposition"], m), sense == "true"});
     }
     return checked_letter(n, lits);
@@ -448,7 +460,8 @@ class Reader {
     p.pruned_edges = a["pruned_edges"].count();
     p.doubtful_edges = a["doubtful_edges"].count();
     p.initial_letter = read_letter(r["initial_letter"], m);
-    if (p.initial_letter.size() != m.propositions.size()) r["initial_letter"].fail("expected every proposition's value");
+    if (p.initial_letter.size() != m.propositions.size())
+      r["initial_letter"].fail("expected every proposition's value");
     const Node lasso = r["lasso"];
     const Node prefix = lasso["prefix"], cycle = lasso["cycle"];
     for (std::size_t i = 0, k = prefix.size(1); i < k; ++i) p.prefix.push_back(read_letter(prefix.at(i), m));
@@ -481,7 +494,8 @@ class Reader {
     for (std::size_t i = 0, k = goal.size(); i < k; ++i) {
       const Node f = goal.at(i)["implied"];
       if (!f.j.is_boolean()) f.fail("expected a boolean, found " + Node::kind(f.j));
-      if (f.j.get<bool>()) implied.push_back({proposition(goal.at(i)["proposition"], m), goal.at(i)["sense"].string() == "true"});
+      if (f.j.get<bool>())
+        implied.push_back({proposition(goal.at(i)["proposition"], m), goal.at(i)["sense"].string() == "true"});
     }
     p.implied = Letter::of(implied);
     p.shortest_time = n["shortest_time"].number();
@@ -502,7 +516,8 @@ class Reader {
       route.start = inside(r["start"], m);
       const Node points = r["waypoints"];
       // The runtime counts waypoints in 16 bits.
-      for (std::size_t w = 0, kw = points.size(1, 65535); w < kw; ++w) route.waypoints.push_back(inside(points.at(w), m));
+      for (std::size_t w = 0, kw = points.size(1, 65535); w < kw; ++w)
+        route.waypoints.push_back(inside(points.at(w), m));
       p.routes.push_back(std::move(route));
     }
     return p;
@@ -525,15 +540,21 @@ class Reader {
 namespace {
 
 Json plan_json(const Mission& m, const Plan& plan) {
-  Json mission = {{"name", m.name},
-                  {"workspace", {{"x", pair(m.workspace.xmin, m.workspace.xmax)}, {"y", pair(m.workspace.ymin, m.workspace.ymax)}}},
-                  {"parameters",
-                   {{"gamma", m.params.gamma}, {"rho", m.params.rho}, {"epsilon", m.params.epsilon},
-                    {"alpha", m.params.alpha}, {"dt", m.params.dt},
-                    {"formulation", m.params.formulation == mission::Formulation::Paper ? "paper" : "distance"},
-                    {"visit_margin", m.params.visit_margin}, {"collision_margin", m.params.collision_margin},
-                    {"collisions", m.params.collisions}, {"routes", m.params.plans_routes()},
-                    {"route_clearance", m.params.route_clearance}}}};
+  Json mission = {
+      {"name", m.name},
+      {"workspace", {{"x", pair(m.workspace.xmin, m.workspace.xmax)}, {"y", pair(m.workspace.ymin, m.workspace.ymax)}}},
+      {"parameters",
+       {{"gamma", m.params.gamma},
+        {"rho", m.params.rho},
+        {"epsilon", m.params.epsilon},
+        {"alpha", m.params.alpha},
+        {"dt", m.params.dt},
+        {"formulation", m.params.formulation == mission::Formulation::Paper ? "paper" : "distance"},
+        {"visit_margin", m.params.visit_margin},
+        {"collision_margin", m.params.collision_margin},
+        {"collisions", m.params.collisions},
+        {"routes", m.params.plans_routes()},
+        {"route_clearance", m.params.route_clearance}}}};
   Json agents = Json::array();
   for (const auto& a : m.agents) {
     Json j = {{"name", a.name},
@@ -561,7 +582,10 @@ Json plan_json(const Mission& m, const Plan& plan) {
     Json gradient = Json::object();
     for (std::size_t v = 0; v < vars.size(); ++v)
       if (c.h.depends_on(static_cast<int>(v))) gradient[vars[v]] = c.h.derivative(static_cast<int>(v)).to_string(vars);
-    Json entry = {{"name", c.name}, {"h", c.h.to_string(vars)}, {"expression", expression_json(c.h, vars)}, {"gradient", gradient}};
+    Json entry = {{"name", c.name},
+                  {"h", c.h.to_string(vars)},
+                  {"expression", expression_json(c.h, vars)},
+                  {"gradient", gradient}};
     // Derived, for executors that read plans without the compiler (python/ltl2cbf/portable.py);
     // recomputed when read, and checked against the file. No "hessian": no curvature margin (unbounded).
     const barrier::Curvature k = barrier::constraint_curvature(m, c);
@@ -575,8 +599,10 @@ Json plan_json(const Mission& m, const Plan& plan) {
   Json props = Json::array();
   for (const auto& p : m.propositions) props.push_back(p.name);
   root["propositions"] = props;
-  root["automaton"] = {{"states", plan.automaton_states}, {"edges", plan.automaton_edges}, {"pruned_edges", plan.pruned_edges},
-                        {"doubtful_edges", plan.doubtful_edges}};
+  root["automaton"] = {{"states", plan.automaton_states},
+                       {"edges", plan.automaton_edges},
+                       {"pruned_edges", plan.pruned_edges},
+                       {"doubtful_edges", plan.doubtful_edges}};
   root["initial_letter"] = letter_json(m, plan.initial_letter);
   Json prefix = Json::array(), cycle = Json::array();
   for (const auto& l : plan.prefix) prefix.push_back(letter_json(m, l));
@@ -610,10 +636,12 @@ void require_agreement(const Json& expected, const Json& given, const std::strin
     if (!given.is_number()) at.fail("expected a number, found " + Node::kind(given));
     if (!numbers_agree(expected.get<double>(), given.get<double>())) differs();
   } else if (expected.is_object()) {
-    for (auto it = expected.begin(); it != expected.end(); ++it) require_agreement(it.value(), at[it.key().c_str()].j, path + "/" + it.key());
+    for (auto it = expected.begin(); it != expected.end(); ++it)
+      require_agreement(it.value(), at[it.key().c_str()].j, path + "/" + it.key());
   } else if (expected.is_array()) {
     at.size(expected.size(), expected.size());
-    for (std::size_t i = 0; i < expected.size(); ++i) require_agreement(expected[i], given[i], path + "/" + std::to_string(i));
+    for (std::size_t i = 0; i < expected.size(); ++i)
+      require_agreement(expected[i], given[i], path + "/" + std::to_string(i));
   } else if (Node::kind(expected) != Node::kind(given)) {
     at.fail("expected " + Node::kind(expected) + ", found " + Node::kind(given));
   } else if (expected != given) {
@@ -642,8 +670,10 @@ std::optional<PlanFile> read_plan_json(const SourceBuffer& source, ltl::FormulaF
   // but a bound keeps hostile files cheap.
   std::size_t depth = 0, max_depth = 0;
   for (char c : source.text()) {
-    if (c == '[' || c == '{') max_depth = std::max(max_depth, ++depth);
-    else if ((c == ']' || c == '}') && depth > 0) --depth;
+    if (c == '[' || c == '{')
+      max_depth = std::max(max_depth, ++depth);
+    else if ((c == ']' || c == '}') && depth > 0)
+      --depth;
   }
   if (max_depth > 64) {
     d.file_error(&source, "the plan file nests " + std::to_string(max_depth) + " levels deep; a plan has at most 64");
@@ -654,7 +684,7 @@ std::optional<PlanFile> read_plan_json(const SourceBuffer& source, ltl::FormulaF
     root = Json::parse(source.text());
   } catch (const Json::out_of_range& e) {  // a number beyond double's range
     d.file_error(&source, "cannot read plan '" + source.name() + "': a number is out of range: " +
-                                 std::string(e.what()).substr(std::string(e.what()).find(']') + 2));
+                              std::string(e.what()).substr(std::string(e.what()).find(']') + 2));
     return std::nullopt;
   } catch (const Json::parse_error& e) {
     const std::size_t at = e.byte > 0 ? std::min(e.byte - 1, source.text().size()) : 0;
@@ -663,7 +693,8 @@ std::optional<PlanFile> read_plan_json(const SourceBuffer& source, ltl::FormulaF
       message = message.substr(k + 35);
     else if (auto k2 = message.find("]: "); k2 != std::string::npos)
       message = message.substr(k2 + 3);
-    d.error(&source, {at, std::min(at + 1, source.text().size())}, "cannot read plan '" + source.name() + "': invalid JSON: " + message);
+    d.error(&source, {at, std::min(at + 1, source.text().size())},
+            "cannot read plan '" + source.name() + "': invalid JSON: " + message);
     return std::nullopt;
   }
   try {

@@ -1,12 +1,12 @@
 #include "ltl2cbf/plan/routes.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
-#include <tuple>
-#include <cmath>
 #include <set>
 #include <string>
+#include <tuple>
 
 #include "ltl2cbf/barrier/proposition_barrier.hpp"
 #include "ltl2cbf/barrier/region_barrier.hpp"
@@ -51,7 +51,8 @@ AgentLiterals literals_of(const Mission& m, Realizability& real, const ReachProb
     for (const Literal& l : letter.literals()) {
       const auto& prop = m.propositions[l.proposition];
       if (!prop.is_region() || prop.agent != agent) continue;
-      if (goal && (l.positive ? p.implied.requires_true(l.proposition) : p.implied.requires_false(l.proposition))) continue;
+      if (goal && (l.positive ? p.implied.requires_true(l.proposition) : p.implied.requires_false(l.proposition)))
+        continue;
       const int slot = real.slot_of(static_cast<std::size_t>(prop.region));
       if (slot < 0) continue;
       (goal ? (l.positive ? out.goal_pos : out.goal_neg) : (l.positive ? out.safe_pos : out.safe_neg))
@@ -159,8 +160,7 @@ class RoutePlanner {
         continue;
       }
       if (r->empty()) continue;  // already there
-      if (r->size() > 1 || !l.smooth_goals)
-        p.routes.push_back({static_cast<std::uint32_t>(a), true, pos[a], *r});
+      if (r->size() > 1 || !l.smooth_goals) p.routes.push_back({static_cast<std::uint32_t>(a), true, pos[a], *r});
       pos[a] = r->back();
     }
     drop_routes_that_break_constraints(p, before);
@@ -168,8 +168,8 @@ class RoutePlanner {
       // With the routes' margins, else at the runtime's own levels (tight).
       const std::vector<Vec2> inside = witnesses(m_, real_, p.to, pos);
       std::optional<std::vector<Vec2>> q;
-      for (const ConfigurationMargins margins :
-           {ConfigurationMargins{tol, m_.params.route_clearance, 1e-2}, ConfigurationMargins{0, 0, barrier::kConstraintVisitLevel}})
+      for (const ConfigurationMargins margins : {ConfigurationMargins{tol, m_.params.route_clearance, 1e-2},
+                                                 ConfigurationMargins{0, 0, barrier::kConstraintVisitLevel}})
         for (const std::vector<Vec2>* from : {static_cast<const std::vector<Vec2>*>(nullptr), &inside})
           if (!q) q = joint_configuration(m_, p.goal, p.safe, pos, margins, from, &budget_.sqp_iterations);
       if (!q && (m_.agents.size() > budget_.max_agents || budget_.sqp_iterations <= 0)) {
@@ -203,7 +203,7 @@ class RoutePlanner {
     std::sort(p.routes.begin(), p.routes.end(), [](const Route& x, const Route& y) { return x.agent < y.agent; });
   }
 
- std::size_t unproven() const { return unproven_.size(); }
+  std::size_t unproven() const { return unproven_.size(); }
 
  private:
   // The sets and routes, memoised: the cycle is planned twice (and its first
@@ -251,10 +251,11 @@ class RoutePlanner {
         square_target = square(*to, 0.25 * tol);
       }
       const double depth = std::max(clearance, tol * scale);
-      const Rings& target = to ? square_target : polygons(agent, l.goal_pos, l.safe_pos, l.safe_neg | l.goal_neg, depth);
+      const Rings& target =
+          to ? square_target : polygons(agent, l.goal_pos, l.safe_pos, l.safe_neg | l.goal_neg, depth);
       if (target.empty()) continue;
-      const auto what = std::make_tuple(l.goal_pos, l.goal_neg, l.safe_pos, l.safe_neg, clearance,
-                                        to ? to->x : -1e300, to ? to->y : depth);
+      const auto what = std::make_tuple(l.goal_pos, l.goal_neg, l.safe_pos, l.safe_neg, clearance, to ? to->x : -1e300,
+                                        to ? to->y : depth);
       if (auto r = route(agent, start, free, target, what)) return r;
     }
     return std::nullopt;
@@ -265,7 +266,8 @@ class RoutePlanner {
   std::pair<double, Vec2> shortest_time(int agent, Vec2 start, const AgentLiterals& l) {
     const Rings& free = polygons(agent, {}, l.safe_pos, l.safe_neg, 0);
     const Rings& target = polygons(agent, l.goal_pos, l.safe_pos, l.safe_neg | l.goal_neg, 0);
-    const auto r = route(agent, start, free, target, std::make_tuple(l.goal_pos, l.goal_neg, l.safe_pos, l.safe_neg, 0.0, 0.0, -1.0));
+    const auto r = route(agent, start, free, target,
+                         std::make_tuple(l.goal_pos, l.goal_neg, l.safe_pos, l.safe_neg, 0.0, 0.0, -1.0));
     if (!r) return {0.0, start};
     const auto& a = m_.agents[static_cast<std::size_t>(agent)];
     const double wheels = rt::UnicycleLimits{}.max_linear;  // a GRITSbot's fastest straight line
@@ -342,18 +344,20 @@ class RoutePlanner {
     l.safe_neg.for_each([&](std::size_t slot) { obstacles.push_back(real_.region_of_slot(slot)); });
     Vec2 aim = from;
     if (l.goal_pos.any()) {
-      const auto outline = barrier::outline(m_.regions[real_.region_of_slot(l.goal_pos.members().front())], m_.workspace);
+      const auto outline =
+          barrier::outline(m_.regions[real_.region_of_slot(l.goal_pos.members().front())], m_.workspace);
       aim = Vec2{0, 0};
       for (const Vec2 v : outline)
-        aim = Vec2{aim.x + v.x / static_cast<double>(outline.size()), aim.y + v.y / static_cast<double>(outline.size())};
+        aim =
+            Vec2{aim.x + v.x / static_cast<double>(outline.size()), aim.y + v.y / static_cast<double>(outline.size())};
     }
     const auto& ag = m_.agents[static_cast<std::size_t>(agent)];
     const double body = 2 * ag.clearance_radius();
     const auto opening = geometry::narrow_opening(m_, obstacles, body, from, aim);
     if (!opening) return false;
     auto name = [&](const geometry::Obstacle& o) {
-      static const char* kSides[] = {"the workspace's side x = ", "the workspace's side x = ", "the workspace's side y = ",
-                                     "the workspace's side y = "};
+      static const char* kSides[] = {"the workspace's side x = ", "the workspace's side x = ",
+                                     "the workspace's side y = ", "the workspace's side y = "};
       if (o.kind == geometry::Obstacle::Kind::Region) return "region " + m_.regions[o.index].name;
       const auto& w = m_.workspace;
       const double v[] = {w.xmin, w.xmax, w.ymin, w.ymax};
@@ -386,7 +390,7 @@ class RoutePlanner {
   NavigationBudget& budget_;
   std::set<std::string> said_;
   std::set<std::size_t> unproven_;  // problem indices
-  bool too_complex_ = false;         // a free space had more corners than the route budget
+  bool too_complex_ = false;        // a free space had more corners than the route budget
   std::map<std::tuple<int, Bits, Bits, Bits, double>, Rings> polygons_;
   std::map<std::tuple<int, double, double, std::tuple<Bits, Bits, Bits, Bits, double, double, double>>,
            std::optional<std::vector<Vec2>>>
@@ -422,7 +426,8 @@ std::size_t add_routes(const Mission& m, Plan& plan, Realizability& real, const 
   if (routes && !same_positions(entry, after_first, waypoint_tolerance(m))) {
     // The first pass starts elsewhere: give it its own routes, as prefix.
     bool differ = false;
-    for (std::size_t j = 0; j < first_pass.size(); ++j) differ = differ || first_pass[j].routes != plan.cycle_problems[j].routes;
+    for (std::size_t j = 0; j < first_pass.size(); ++j)
+      differ = differ || first_pass[j].routes != plan.cycle_problems[j].routes;
     if (differ) {
       plan.prefix.insert(plan.prefix.end(), plan.cycle.begin(), plan.cycle.end());
       plan.prefix_problems.insert(plan.prefix_problems.end(), first_pass.begin(), first_pass.end());
@@ -467,9 +472,9 @@ std::optional<std::vector<Vec2>> joint_configuration(const Mission& m, const Let
   }
   // Rows g(q) + ∇g·Δ ≥ 0, each from a function with its gradient.
   struct RowFn {
-    int agent;          // region rows: the agent; −1: over the whole state
+    int agent;  // region rows: the agent; −1: over the whole state
     const Region* region = nullptr;
-    double level = 0;   // region rows: sign·(h − level) ≥ 0
+    double level = 0;  // region rows: sign·(h − level) ≥ 0
     double sign = 1;
     const mission::Constraint* constraint = nullptr;
     std::vector<std::pair<int, mission::Expression>> derivatives;

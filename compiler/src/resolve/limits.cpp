@@ -19,7 +19,8 @@ std::string text(double v) { return short_text(v); }
 bool finite_with_gradient(const Expression& h, const std::vector<double>& x) {
   if (!std::isfinite(h.evaluate(x))) return false;
   for (std::size_t v = 0; v < x.size(); ++v)
-    if (h.depends_on(static_cast<int>(v)) && !std::isfinite(h.derivative(static_cast<int>(v)).evaluate(x))) return false;
+    if (h.depends_on(static_cast<int>(v)) && !std::isfinite(h.derivative(static_cast<int>(v)).evaluate(x)))
+      return false;
   return true;
 }
 
@@ -43,7 +44,8 @@ std::optional<MissionProblem> check_mission(const Mission& m) {
   if (!in(p.alpha, kMinRate, kMaxRate)) return MissionProblem{"parameters/alpha", rates};
   if (!in(p.epsilon, 1e-300, kMaxEpsilon))
     return MissionProblem{"parameters/epsilon", "must be in (0, " + text(kMaxEpsilon) + "]"};
-  if (!in(p.dt, kMinDt, kMaxDt)) return MissionProblem{"parameters/dt", "must be in [" + text(kMinDt) + ", " + text(kMaxDt) + "]"};
+  if (!in(p.dt, kMinDt, kMaxDt))
+    return MissionProblem{"parameters/dt", "must be in [" + text(kMinDt) + ", " + text(kMaxDt) + "]"};
   if (!(p.rho >= 0 && p.rho < 1)) return MissionProblem{"parameters/rho", "must be in [0, 1)"};
   const double small = min_feature(w);
   for (std::size_t i = 0; i < m.agents.size(); ++i) {
@@ -63,14 +65,16 @@ std::optional<MissionProblem> check_mission(const Mission& m) {
     switch (r.shape) {
       case Region::Shape::Circle:
       case Region::Shape::Ellipse: {
-        if (!(coordinate(r.center.x) && coordinate(r.center.y))) return MissionProblem{at + "/center", "must be finite"};
+        if (!(coordinate(r.center.x) && coordinate(r.center.y)))
+          return MissionProblem{at + "/center", "must be finite"};
         for (double v : r.P)
           if (!std::isfinite(v)) return MissionProblem{at + "/P", "must be finite"};
         if (r.P[1] != r.P[2]) return MissionProblem{at + "/P", "must be symmetric"};
         const Eigenvalues e = eigenvalues(r.P);
         if (!(e.smallest > 0)) return MissionProblem{at + "/P", "must be positive definite"};
         if (!(1 / std::sqrt(e.largest) >= small))
-          return MissionProblem{at + "/P", "its smallest semi-axis is below " + text(small) + " (1e-6 of the workspace)"};
+          return MissionProblem{at + "/P",
+                                "its smallest semi-axis is below " + text(small) + " (1e-6 of the workspace)"};
         break;
       }
       case Region::Shape::Box:
@@ -90,7 +94,8 @@ std::optional<MissionProblem> check_mission(const Mission& m) {
       case Region::Shape::HalfPlane:
         if (!(coordinate(r.normal.x) && coordinate(r.normal.y) && coordinate(r.offset)))
           return MissionProblem{at, "the normal and offset must be finite"};
-        if (std::abs(std::hypot(r.normal.x, r.normal.y) - 1) > 1e-9) return MissionProblem{at + "/normal", "must be a unit vector"};
+        if (std::abs(std::hypot(r.normal.x, r.normal.y) - 1) > 1e-9)
+          return MissionProblem{at + "/normal", "must be a unit vector"};
         if (!(barrier::bounds(r, w).max > 0)) return MissionProblem{at, "the half-plane does not meet the workspace"};
         continue;
     }
@@ -102,7 +107,8 @@ std::optional<MissionProblem> check_mission(const Mission& m) {
       x0 = r.center.x - hx, x1 = r.center.x + hx, y0 = r.center.y - hy, y1 = r.center.y + hy;
     } else {
       x0 = x1 = r.vertices[0].x, y0 = y1 = r.vertices[0].y;
-      for (const Vec2 q : r.vertices) x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
+      for (const Vec2 q : r.vertices)
+        x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
     }
     if (!(x0 >= w.xmin && x1 <= w.xmax && y0 >= w.ymin && y1 <= w.ymax))
       return MissionProblem{at, "the region extends outside the workspace"};

@@ -11,8 +11,8 @@
 #include "ltl2cbf/barrier/region_barrier.hpp"
 #include "ltl2cbf/barrier/state_layout.hpp"
 #include "ltl2cbf/grammar/mission_grammar.hpp"
-#include "ltl2cbf/resolve/limits.hpp"
 #include "ltl2cbf/ltl/parse.hpp"
+#include "ltl2cbf/resolve/limits.hpp"
 #include "ltl2cbf/support/large_stack.hpp"
 
 namespace ltl2cbf::mission {
@@ -90,10 +90,11 @@ class Resolver {
     }
     for (const Statement& st : ast.statements)
       if (st.kind == Statement::Kind::Constraint) constraint(st);
-    if (m_.agents.empty() && !diag_.has_errors())
-      diag_.error(&src_, {0, 0}, "the mission declares no agent");
-    if (!spec) diag_.error(&src_, {0, 0}, "the mission has no 'spec' statement");
-    else if (!diag_.has_errors()) formula(*spec);
+    if (m_.agents.empty() && !diag_.has_errors()) diag_.error(&src_, {0, 0}, "the mission declares no agent");
+    if (!spec)
+      diag_.error(&src_, {0, 0}, "the mission has no 'spec' statement");
+    else if (!diag_.has_errors())
+      formula(*spec);
     if (diag_.has_errors()) return std::nullopt;
     // The net behind the located checks above: nothing unchecked reaches geometry.
     if (auto problem = check_mission(m_)) {
@@ -255,36 +256,49 @@ class Resolver {
     if (word == "distance" || word == "paper")
       m_.params.formulation = word == "paper" ? Formulation::Paper : Formulation::Distance;
     else
-      report("formulation must be 'distance' (barrier functions in metres, the default) or 'paper' "
-             "(the paper's quadratic ellipses)");
+      report(
+          "formulation must be 'distance' (barrier functions in metres, the default) or 'paper' "
+          "(the paper's quadratic ellipses)");
   }
 
   template <class Report>
   void set_number(const std::string& name, double v, Report report) {
     params_[name] = v;
     auto in_range = [&](const char* what, double lo, double hi) {
-      if (!(v > 0)) report(std::string(what) + " must be positive, not " + fmt(v));
+      if (!(v > 0))
+        report(std::string(what) + " must be positive, not " + fmt(v));
       else if (!(v >= lo && v <= hi))
         report(std::string(what) + " must be in [" + fmt(lo) + ", " + fmt(hi) + "], not " + fmt(v));
     };
-    if (name == "gamma") { in_range("gamma", kMinRate, kMaxRate); m_.params.gamma = v; }
-    else if (name == "epsilon") { in_range("epsilon", 0, kMaxEpsilon); m_.params.epsilon = v; }
-    else if (name == "alpha") { in_range("alpha", kMinRate, kMaxRate); m_.params.alpha = v; }
-    else if (name == "dt") { in_range("dt", kMinDt, kMaxDt); m_.params.dt = v; }
-    else if (name == "visit_margin") {
+    if (name == "gamma") {
+      in_range("gamma", kMinRate, kMaxRate);
+      m_.params.gamma = v;
+    } else if (name == "epsilon") {
+      in_range("epsilon", 0, kMaxEpsilon);
+      m_.params.epsilon = v;
+    } else if (name == "alpha") {
+      in_range("alpha", kMinRate, kMaxRate);
+      m_.params.alpha = v;
+    } else if (name == "dt") {
+      in_range("dt", kMinDt, kMaxDt);
+      m_.params.dt = v;
+    } else if (name == "visit_margin") {
       if (!(v >= 0 && v <= kMaxMargin)) report("visit_margin must be in [0, " + fmt(kMaxMargin) + "] m, not " + fmt(v));
       m_.params.visit_margin = v;
     } else if (name == "collision_margin") {
-      if (!(v >= 0 && v <= kMaxMargin)) report("collision_margin must be in [0, " + fmt(kMaxMargin) + "] m, not " + fmt(v));
+      if (!(v >= 0 && v <= kMaxMargin))
+        report("collision_margin must be in [0, " + fmt(kMaxMargin) + "] m, not " + fmt(v));
       m_.params.collision_margin = v;
     } else if (name == "collisions") {
       if (v != 0 && v != 1) report("collisions must be 1 (avoid collisions, the default) or 0 (off), not " + fmt(v));
       m_.params.collisions = v == 1;
     } else if (name == "routes") {
-      if (v != 0 && v != 1) report("routes must be 1 (plan routes, the default) or 0 (head straight for goals), not " + fmt(v));
+      if (v != 0 && v != 1)
+        report("routes must be 1 (plan routes, the default) or 0 (head straight for goals), not " + fmt(v));
       m_.params.routes = v == 1;
     } else if (name == "route_clearance") {
-      if (!(v >= 0 && v <= kMaxMargin)) report("route_clearance must be in [0, " + fmt(kMaxMargin) + "] m, not " + fmt(v));
+      if (!(v >= 0 && v <= kMaxMargin))
+        report("route_clearance must be in [0, " + fmt(kMaxMargin) + "] m, not " + fmt(v));
       m_.params.route_clearance = v;
     } else if (name == "rho") {
       if (!(v >= 0 && v < 1)) report("rho must be in [0, 1), not " + fmt(v));
@@ -298,11 +312,12 @@ class Resolver {
     for (const auto& value : v)
       for (double x : value.numbers)
         if (!(std::abs(x) <= kMaxCoordinate))
-          return error(value.span, "workspace bounds must be finite numbers within ±" + fmt(kMaxCoordinate) +
-                                       " m, not " + fmt(x));
+          return error(value.span,
+                       "workspace bounds must be finite numbers within ±" + fmt(kMaxCoordinate) + " m, not " + fmt(x));
     if (!(m_.workspace.xmin < m_.workspace.xmax) || !(m_.workspace.ymin < m_.workspace.ymax))
       return error(st.clauses[0].span, "the workspace is empty: each interval needs min < max");
-    if (!(m_.workspace.xmax - m_.workspace.xmin >= kMinWorkspace && m_.workspace.ymax - m_.workspace.ymin >= kMinWorkspace))
+    if (!(m_.workspace.xmax - m_.workspace.xmin >= kMinWorkspace &&
+          m_.workspace.ymax - m_.workspace.ymin >= kMinWorkspace))
       return error(st.clauses[0].span, "each side of the workspace must be at least " + fmt(kMinWorkspace) + " m");
     workspace_ok_ = true;
   }
@@ -416,17 +431,24 @@ class Resolver {
     Agent a;
     a.name = st.name;
     a.range = to_range(st.span);
-    if (st.type == "single_integrator") a.dynamics = Dynamics::SingleIntegrator;
-    else if (st.type == "unicycle") a.dynamics = Dynamics::Unicycle;
+    if (st.type == "single_integrator")
+      a.dynamics = Dynamics::SingleIntegrator;
+    else if (st.type == "unicycle")
+      a.dynamics = Dynamics::Unicycle;
     else {
       error(st.type_span, "unknown dynamics '" + st.type + "'; expected single_integrator or unicycle");
       return;
     }
-    auto got = a.dynamics == Dynamics::Unicycle
-                   ? clauses(st, {{"at", Value::Kind::Point}, {"heading", Value::Kind::Number},
-                                  {"speed", Value::Kind::Number}, {"projection", Value::Kind::Number},
-                                  {"radius", Value::Kind::Number}, {"body_offset", Value::Kind::Number}})
-                   : clauses(st, {{"at", Value::Kind::Point}, {"speed", Value::Kind::Number}, {"radius", Value::Kind::Number}});
+    auto got =
+        a.dynamics == Dynamics::Unicycle
+            ? clauses(st, {{"at", Value::Kind::Point},
+                           {"heading", Value::Kind::Number},
+                           {"speed", Value::Kind::Number},
+                           {"projection", Value::Kind::Number},
+                           {"radius", Value::Kind::Number},
+                           {"body_offset", Value::Kind::Number}})
+            : clauses(st,
+                      {{"at", Value::Kind::Point}, {"speed", Value::Kind::Number}, {"radius", Value::Kind::Number}});
     if (!require(st, got, "at")) return;
     a.start = point(got["at"]->values[0]);
     if (got.count("heading")) a.heading = number(got["heading"]);
@@ -449,7 +471,8 @@ class Resolver {
     if (got.count("radius")) {
       a.radius = number(got["radius"]);
       if (!(a.radius >= 0 && a.radius <= kMaxRadius))
-        error(got["radius"]->values[0].span, "the radius must be in [0, " + fmt(kMaxRadius) + "] m, not " + fmt(a.radius));
+        error(got["radius"]->values[0].span,
+              "the radius must be in [0, " + fmt(kMaxRadius) + "] m, not " + fmt(a.radius));
     }
     if (got.count("body_offset")) {
       a.body_offset = number(got["body_offset"]);
@@ -470,8 +493,8 @@ class Resolver {
       }
     }
     if (have_workspace && !m_.workspace.contains(a.start))
-      error(got["at"]->values[0].span, "agent '" + a.name + "' starts at (" + fmt(a.start.x) + ", " +
-                                           fmt(a.start.y) + "), outside the workspace " + workspace_text());
+      error(got["at"]->values[0].span, "agent '" + a.name + "' starts at (" + fmt(a.start.x) + ", " + fmt(a.start.y) +
+                                           "), outside the workspace " + workspace_text());
     agent_index_[a.name] = static_cast<int>(m_.agents.size());
     m_.agents.push_back(std::move(a));
   }
@@ -498,15 +521,19 @@ class Resolver {
         return error(got["radius"]->values[0].span, "the radius " + fmt(r.radius) + " is below the smallest size, " +
                                                         fmt(min_feature()) + " (1e-6 of the workspace)");
       r.P = {1 / (r.radius * r.radius), 0, 0, 1 / (r.radius * r.radius)};
-      bx0 = r.center.x - r.radius, bx1 = r.center.x + r.radius, by0 = r.center.y - r.radius, by1 = r.center.y + r.radius;
+      bx0 = r.center.x - r.radius, bx1 = r.center.x + r.radius, by0 = r.center.y - r.radius,
+      by1 = r.center.y + r.radius;
     } else if (st.type == "ellipse") {
-      auto got = clauses(st, {{"center", Value::Kind::Point}, {"axes", Value::Kind::Point},
-                              {"rotation", Value::Kind::Number}, {"matrix", Value::Kind::Matrix}});
+      auto got = clauses(st, {{"center", Value::Kind::Point},
+                              {"axes", Value::Kind::Point},
+                              {"rotation", Value::Kind::Number},
+                              {"matrix", Value::Kind::Matrix}});
       if (!require(st, got, "center")) return;
       r.shape = Region::Shape::Ellipse;
       r.center = point(got["center"]->values[0]);
       if (got.count("axes") == got.count("matrix")) {
-        return error(st.span, "ellipse '" + r.name + "' needs either 'axes (a, b)' or 'matrix [[p11, p12], [p21, p22]]'");
+        return error(st.span,
+                     "ellipse '" + r.name + "' needs either 'axes (a, b)' or 'matrix [[p11, p12], [p21, p22]]'");
       }
       if (got.count("axes")) {
         const Value& ax = got["axes"]->values[0];
@@ -549,7 +576,8 @@ class Resolver {
       r.shape = Region::Shape::Box;
       const auto& xs = got["x"]->values[0].numbers;
       const auto& ys = got["y"]->values[0].numbers;
-      if (!(xs[0] < xs[1]) || !(ys[0] < ys[1])) return error(st.span, "box '" + r.name + "' is empty: each interval needs min < max");
+      if (!(xs[0] < xs[1]) || !(ys[0] < ys[1]))
+        return error(st.span, "box '" + r.name + "' is empty: each interval needs min < max");
       if (!(std::min(xs[1] - xs[0], ys[1] - ys[0]) >= min_feature()))
         return error(st.span, "box '" + r.name + "' is thinner than the smallest size, " + fmt(min_feature()));
       r.vertices = {{xs[0], ys[0]}, {xs[1], ys[0]}, {xs[1], ys[1]}, {xs[0], ys[1]}};
@@ -593,12 +621,14 @@ class Resolver {
       m_.regions.push_back(std::move(r));
       return;
     } else {
-      return error(st.type_span, "unknown shape '" + st.type + "'; expected circle, ellipse, box, polygon or halfplane");
+      return error(st.type_span,
+                   "unknown shape '" + st.type + "'; expected circle, ellipse, box, polygon or halfplane");
     }
     const Workspace& w = m_.workspace;
     if (have_workspace && (bx0 < w.xmin || bx1 > w.xmax || by0 < w.ymin || by1 > w.ymax))
       error(st.span, "region '" + r.name + "' extends outside the workspace " + workspace_text() +
-                         " (its bounding box is [" + fmt(bx0) + ", " + fmt(bx1) + "] x [" + fmt(by0) + ", " + fmt(by1) + "])");
+                         " (its bounding box is [" + fmt(bx0) + ", " + fmt(bx1) + "] x [" + fmt(by0) + ", " + fmt(by1) +
+                         "])");
     region_index_[r.name] = static_cast<int>(m_.regions.size());
     r.formulation = m_.params.formulation;
     m_.regions.push_back(std::move(r));
@@ -626,13 +656,15 @@ class Resolver {
       const double cross = (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x);
       const double dot = (b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y);
       if (!(sign * cross > 0))
-        return {false, (i + 1) % n, cross == 0 ? "has collinear vertices here; a convex polygon turns at every vertex"
-                                               : "is not convex: it turns the other way at this vertex"};
+        return {false, (i + 1) % n,
+                cross == 0 ? "has collinear vertices here; a convex polygon turns at every vertex"
+                           : "is not convex: it turns the other way at this vertex"};
       turning += std::atan2(sign * cross, dot);
     }
     if (std::abs(turning - 2 * kPi) > 1e-6)
-      return {false, 0, "winds around " + fmt(std::round(turning / (2 * kPi))) +
-                            " times (a star or a doubly wound outline); a convex polygon winds once"};
+      return {false, 0,
+              "winds around " + fmt(std::round(turning / (2 * kPi))) +
+                  " times (a star or a doubly wound outline); a convex polygon winds once"};
     if (area < 0) std::reverse(v.begin(), v.end());
     return {};
   }
@@ -651,8 +683,10 @@ class Resolver {
     // zero, a root of a negative number) has no barrier function there.
     const std::vector<double> x0 = barrier::start_state(m_);
     if (!finite_with_gradient(c.h, x0))
-      return error(st.expression.span, "constraint '" + c.name + "' or its gradient is not finite at the agents' start "
-                                       "positions (" + fmt(c.h.evaluate(x0)) + "): a barrier function must be smooth there");
+      return error(st.expression.span, "constraint '" + c.name +
+                                           "' or its gradient is not finite at the agents' start "
+                                           "positions (" +
+                                           fmt(c.h.evaluate(x0)) + "): a barrier function must be smooth there");
     constraint_index_[c.name] = static_cast<int>(m_.constraints.size());
     m_.constraints.push_back(std::move(c));
   }
@@ -688,7 +722,8 @@ class Resolver {
       }
       if (p.region < 0 && p.constraint < 0) {
         if (!reported.insert(occ.name).second) continue;
-        if (dot != std::string::npos && (broken_.count(occ.name.substr(0, dot)) || broken_.count(occ.name.substr(dot + 1))))
+        if (dot != std::string::npos &&
+            (broken_.count(occ.name.substr(0, dot)) || broken_.count(occ.name.substr(dot + 1))))
           continue;  // an agent or region whose declaration failed: reported there
         if (dot == std::string::npos && broken_.count(occ.name)) continue;
         diag_.error(&src_, occ.range, "unknown atomic proposition '" + occ.name + "'");
@@ -722,17 +757,17 @@ class Resolver {
 
 }  // namespace
 
-std::optional<Mission> parse_mission(ltl::FormulaFactory& factory, const SourceBuffer& source,
-                                     Diagnostics& diagnostics, const ParameterOverrides& overrides) {
+std::optional<Mission> parse_mission(ltl::FormulaFactory& factory, const SourceBuffer& source, Diagnostics& diagnostics,
+                                     const ParameterOverrides& overrides) {
   std::optional<Mission> result;
   run_for_input(source.text().size(), [&] { result = Resolver(factory, source, diagnostics, overrides).run(); });
   return result;
 }
 
 const std::vector<std::string>& known_parameters() {
-  static const std::vector<std::string> names{"gamma", "rho", "epsilon", "alpha", "dt", "formulation",
-                                              "visit_margin", "collision_margin", "collisions", "routes",
-                                              "route_clearance"};
+  static const std::vector<std::string> names{"gamma",      "rho",         "epsilon",        "alpha",
+                                              "dt",         "formulation", "visit_margin",   "collision_margin",
+                                              "collisions", "routes",      "route_clearance"};
   return names;
 }
 

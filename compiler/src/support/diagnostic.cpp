@@ -72,8 +72,7 @@ DisplayLine make_display_line(std::string_view line) {
 
 }  // namespace
 
-SourceBuffer::SourceBuffer(std::string name, std::string text)
-    : name_(std::move(name)), text_(std::move(text)) {
+SourceBuffer::SourceBuffer(std::string name, std::string text) : name_(std::move(name)), text_(std::move(text)) {
   line_starts_.push_back(0);
   for (std::size_t i = 0; i < text_.size(); ++i)
     if (text_[i] == '\n') line_starts_.push_back(i + 1);
@@ -147,15 +146,15 @@ void format_diagnostic(std::ostream& out, const Diagnostic& d) {
   if (d.source == nullptr) {
     out << "ltl2cbf: " << severity_name(d.severity) << ": " << d.message << '\n';
   } else if (d.whole_file) {
-    out << (d.source->name() == "-" ? std::string("<stdin>") : d.source->name()) << ": "
-        << severity_name(d.severity) << ": " << d.message << '\n';
+    out << (d.source->name() == "-" ? std::string("<stdin>") : d.source->name()) << ": " << severity_name(d.severity)
+        << ": " << d.message << '\n';
   } else {
     const SourceBuffer& src = *d.source;
     const std::size_t begin = std::min(d.range.begin, src.text().size());
     const SourcePosition pos = src.position(begin);
     const std::string& name = src.name() == "-" ? std::string("<stdin>") : src.name();
-    out << name << ':' << pos.line << ':' << pos.column << ": " << severity_name(d.severity)
-        << ": " << d.message << '\n';
+    out << name << ':' << pos.line << ':' << pos.column << ": " << severity_name(d.severity) << ": " << d.message
+        << '\n';
     const std::string_view line = src.line_text(begin);
     const std::size_t line_begin = src.line_start(begin);
     const DisplayLine shown = make_display_line(line);
@@ -177,8 +176,7 @@ void format_diagnostics(std::ostream& out, const Diagnostics& diagnostics) {
   std::vector<const Diagnostic*> sorted;
   for (const Diagnostic& d : diagnostics.all()) sorted.push_back(&d);
   std::stable_sort(sorted.begin(), sorted.end(), [](const Diagnostic* a, const Diagnostic* b) {
-    if ((a->severity == Severity::Error) != (b->severity == Severity::Error))
-      return a->severity == Severity::Error;
+    if ((a->severity == Severity::Error) != (b->severity == Severity::Error)) return a->severity == Severity::Error;
     if (a->source != b->source) return false;
     return a->range.begin < b->range.begin;
   });

@@ -24,8 +24,8 @@ struct SparseQp::Impl {
   int n = 0, rows = 0;
   std::vector<int> rowptr, colidx;
   std::vector<double> values, b;
-  std::vector<int> active, next;        // W (row indices), sorted
-  std::vector<int> position;            // row → its place in W, or −1
+  std::vector<int> active, next;            // W (row indices), sorted
+  std::vector<int> position;                // row → its place in W, or −1
   std::vector<std::vector<int>> by_column;  // per variable: positions in W of the rows that touch it
   Eigen::VectorXd lambda, residual;
   Eigen::MatrixXd gram;
@@ -97,7 +97,8 @@ struct SparseQp::Impl {
     std::vector<int> order(static_cast<std::size_t>(k));
     for (int i = 0; i < k; ++i) order[static_cast<std::size_t>(i)] = i;
     const auto& t = ldlt.transpositionsP();
-    for (int i = 0; i < k; ++i) std::swap(order[static_cast<std::size_t>(i)], order[static_cast<std::size_t>(t.coeff(i))]);
+    for (int i = 0; i < k; ++i)
+      std::swap(order[static_cast<std::size_t>(i)], order[static_cast<std::size_t>(t.coeff(i))]);
     const Eigen::VectorXd d = ldlt.vectorD();
     for (int i = k - 1; i >= 0; --i)
       if (!(d(i) > 1e-12)) return order[static_cast<std::size_t>(i)];
@@ -135,7 +136,8 @@ struct SparseQp::Impl {
       // Not positive definite at pivot `minor` (in CHOLMOD's order): that row depends on earlier ones.
       result = L->Perm ? static_cast<const int*>(L->Perm)[L->minor] : static_cast<int>(L->minor);
     } else if (L && cm.status == CHOLMOD_OK && cholmod_rcond(L, &cm) > 1e-12) {
-      cholmod_dense* B = cholmod_allocate_dense(static_cast<std::size_t>(k), 1, static_cast<std::size_t>(k), CHOLMOD_REAL, &cm);
+      cholmod_dense* B =
+          cholmod_allocate_dense(static_cast<std::size_t>(k), 1, static_cast<std::size_t>(k), CHOLMOD_REAL, &cm);
       if (B) {
         std::copy(rhs.data(), rhs.data() + k, static_cast<double*>(B->x));
         cholmod_dense* X = cholmod_solve(CHOLMOD_A, L, B, &cm);
@@ -186,7 +188,7 @@ rt::QpStatus SparseQp::solve(const CsrView& A, const double* b, const double* f,
     }
     if (!(norm > 0)) {
       if (b[i] > 0) return rt::QpStatus::kInfeasible;  // 0 ≥ b fails
-      s.b.push_back(-1e300);  // keeps row numbering: a row that always holds
+      s.b.push_back(-1e300);                           // keeps row numbering: a row that always holds
       s.rowptr.push_back(static_cast<int>(s.colidx.size()));
       continue;
     }
@@ -234,12 +236,14 @@ rt::QpStatus SparseQp::solve(const CsrView& A, const double* b, const double* f,
     for (std::size_t p = 0; p < s.active.size(); ++p) {
       const int i = s.active[p];
       for (int e = s.rowptr[static_cast<std::size_t>(i)]; e < s.rowptr[static_cast<std::size_t>(i) + 1]; ++e)
-        u_(s.colidx[static_cast<std::size_t>(e)]) += s.lambda(static_cast<Eigen::Index>(p)) * s.values[static_cast<std::size_t>(e)];
+        u_(s.colidx[static_cast<std::size_t>(e)]) +=
+            s.lambda(static_cast<Eigen::Index>(p)) * s.values[static_cast<std::size_t>(e)];
     }
     // Tolerances in the units of u (rows are unit vectors).
     const double tol_p = 1e-10 * (bscale + u_.lpNorm<Eigen::Infinity>());
     const double tol_d = 1e-12 * (1 + (s.lambda.size() ? s.lambda.lpNorm<Eigen::Infinity>() : 0.0));
-    for (std::size_t p = 0; p < s.active.size(); ++p) s.position[static_cast<std::size_t>(s.active[p])] = static_cast<int>(p);
+    for (std::size_t p = 0; p < s.active.size(); ++p)
+      s.position[static_cast<std::size_t>(s.active[p])] = static_cast<int>(p);
     s.next.clear();
     bool optimal = true;
     for (int i = 0; i < s.rows; ++i) {

@@ -30,8 +30,10 @@ class BasicDenseRows {
   /// `vars` columns, `capacity` rows; `nonzeros` > 0 lets the QP index A's
   /// non-zeros (host-sized teams). The only call that allocates (with Dynamic sizes).
   void setup(int vars, int capacity, int nonzeros) {
-    if (nonzeros > 0) qp_.setup(vars, capacity, nonzeros);
-    else qp_.setup(vars, capacity);
+    if (nonzeros > 0)
+      qp_.setup(vars, capacity, nonzeros);
+    else
+      qp_.setup(vars, capacity);
     A_.resize(capacity, vars);
   }
   /// Rows [0, count) to zero, every column: the executor clears the rows

@@ -4,8 +4,9 @@
 //
 //   minimise ½‖u − u_nom‖²  subject to rows built by one function per kind:
 //     reach        Σ_i α ∇ℓ_i(x)ᵀu ≥ γ_j · sign(min_i (ℓ_i − v_i))   composite row, Theorem 1 (goals of Γ_j in regions;
-//                                                                      an agent on a route contributes ℓ = tol − |p − w|
-//                                                                      toward its next waypoint w instead, plan/routes.hpp)
+//                                                                      an agent on a route contributes ℓ = tol − |p −
+//                                                                      w| toward its next waypoint w instead,
+//                                                                      plan/routes.hpp)
 //                  ∇ℓ_k(x)ᵀu ≥ min(γ|ℓ_k − v_k|^ρ, γ_j)               other goals, own rows (unbounded h)
 //     invariance   ∇ℓ_k(x)ᵀu ≥ −κ(ℓ_k) + (c_k + e_k)/dt                (19) for Σ_j, sampled-data tightened
 //     workspace    the body inside the workspace, as invariance conditions on each input:
@@ -64,8 +65,8 @@ struct RowTag {
 };
 
 struct ExecutorOptions {
-  double stall_time = 10.0;     ///< s without progress before kStalled
-  UnicycleLimits unicycle;      ///< GRITSbot
+  double stall_time = 10.0;  ///< s without progress before kStalled
+  UnicycleLimits unicycle;   ///< GRITSbot
 };
 
 /// `Rows`: the QP's rows and solver (dense_rows.hpp's interface); DenseRows
@@ -96,10 +97,9 @@ class Executor {
   static constexpr int capacity_rows(int agents, int goals, int safe) {
     return 1 + goals + safe + (4 + kSpeedRowsPerAgent) * agents + collision_capacity(agents);
   }
-  static constexpr int kRows =
-      kMaxN == Eigen::Dynamic
-          ? Eigen::Dynamic
-          : capacity_rows(kMaxN / 2, static_cast<int>(Plan::kMaxGoals), static_cast<int>(Plan::kMaxSafe));
+  static constexpr int kRows = kMaxN == Eigen::Dynamic ? Eigen::Dynamic
+                                                       : capacity_rows(kMaxN / 2, static_cast<int>(Plan::kMaxGoals),
+                                                                       static_cast<int>(Plan::kMaxSafe));
   using RowMatrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, kRows, kVariables>;
   using RowVector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1, Eigen::ColMajor, kRows, 1>;
   using VarVector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1, Eigen::ColMajor, kVariables, 1>;
@@ -156,13 +156,14 @@ class Executor {
     // position) nor rounding the position can carry a body across.
     const Scalar scale = rounding_scale(Scalar(ws.xmin), Scalar(ws.xmax), Scalar(ws.ymin), Scalar(ws.ymax));
     const Scalar inset = 4 * QpThresholds<Scalar>::kTolerance * (4 + scale);
-    num_ = Numbers{Scalar(prm.gamma),
-                   Scalar(prm.rho),
-                   Scalar(prm.alpha),
-                   Scalar(prm.dt),
-                   Scalar(prm.collision_margin) + inset,
-                   Scalar(prm.waypoint_tolerance),
-                   {Scalar(ws.xmin) + inset, Scalar(ws.xmax) - inset, Scalar(ws.ymin) + inset, Scalar(ws.ymax) - inset}};
+    num_ =
+        Numbers{Scalar(prm.gamma),
+                Scalar(prm.rho),
+                Scalar(prm.alpha),
+                Scalar(prm.dt),
+                Scalar(prm.collision_margin) + inset,
+                Scalar(prm.waypoint_tolerance),
+                {Scalar(ws.xmin) + inset, Scalar(ws.xmax) - inset, Scalar(ws.ymin) + inset, Scalar(ws.ymax) - inset}};
     inset_rate_ = inset / num_.dt;
     const auto& lim = options_.unicycle;
     wheels_ = Wheels{Scalar(lim.max_linear), Scalar(lim.wheel_radius), Scalar(lim.base_length)};
@@ -184,7 +185,7 @@ class Executor {
       }
       wobble_(a) = wobble;
       wobbles_ = wobbles_ || wobble > 0;
-      speed_(a) = v;                 // 0: unbounded
+      speed_(a) = v;                // 0: unbounded
       reach_(a) = v * dt + wobble;  // per-period displacement bound D
       radius_(a) = Scalar(ag.clearance_radius);
       max_speed_(a) = declared > 0 ? declared : Scalar(0);
@@ -283,9 +284,7 @@ class Executor {
   }
   /// The active problem's route of agent `a`, or nullptr; and the index of
   /// the waypoint it is heading for (route->count once it has arrived).
-  const Route* route(int a) const {
-    return route_of_(a) < 0 ? nullptr : &plan_.problem(problem_).routes[route_of_(a)];
-  }
+  const Route* route(int a) const { return route_of_(a) < 0 ? nullptr : &plan_.problem(problem_).routes[route_of_(a)]; }
   int waypoint(int a) const { return waypoint_(a); }
   /// Whether a step had more pairs in range than the collision-row capacity
   /// (8 per agent for large teams); the closest pairs first is not guaranteed.
@@ -392,8 +391,10 @@ class Executor {
     for (std::size_t i = 0; i < p.goal_count; ++i) {
       if (!has_row(p.goal[i])) continue;
       const Scalar l = goal_value_(i), gap = goal_gap(i);
-      if (in_composite(p.goal[i])) sum += num_.alpha * l;
-      else sum += gap < 0 ? gap : Scalar(0);
+      if (in_composite(p.goal[i]))
+        sum += num_.alpha * l;
+      else
+        sum += gap < 0 ? gap : Scalar(0);
     }
     // Agents on a route: minus the length still to go.
     for (int a = 0; a < agents_ && routes_; ++a) {
@@ -598,8 +599,10 @@ class Executor {
         const Scalar v = std::sqrt(u[2 * a] * u[2 * a] + u[2 * a + 1] * u[2 * a + 1]), g = num_.gamma;
         reach_(a) = 2 * (v > g ? v : g) * num_.dt;
       }
-    if (levels >= 2) status = StepStatus::kSafetyRelaxed;
-    else if (levels == 1 && status == StepStatus::kTracking) status = StepStatus::kReachRelaxed;
+    if (levels >= 2)
+      status = StepStatus::kSafetyRelaxed;
+    else if (levels == 1 && status == StepStatus::kTracking)
+      status = StepStatus::kReachRelaxed;
     // Progress: the composite barrier, which Theorem 1 makes rise, plus the
     // shortfall of the goals that have their own rows (each rises while short).
     const auto& p = plan_.problem(problem_);
@@ -620,7 +623,7 @@ class Executor {
   const Plan& plan_;
   ExecutorOptions options_;
   int n_ = 0, agents_ = 0, capacity_ = 0, rows_ = 0, max_collision_rows_ = 0, collision_count_ = 0;
-  int dirty_rows_ = 0;  // rows written since they were last cleared (begun, kept or not)
+  int dirty_rows_ = 0;         // rows written since they were last cleared (begun, kept or not)
   Rows<kRows, kVariables> A_;  // the QP's rows and its solver
   RowVector b_;
   TagVector tags_;
@@ -638,7 +641,7 @@ class Executor {
   GoalVector goal_value_, goal_level_;
   SafeVector safe_value_, safe_avoid_;
   Scalar reach_rate_ = 0;
-  bool routes_ = false;  // the active problem has routes
+  bool routes_ = false;   // the active problem has routes
   bool wobbles_ = false;  // some agent has a unicycle's wobble
   bool headings_known_ = false;
   bool nonfinite_ = false;  // a row of this step had a non-finite coefficient or bound

@@ -21,7 +21,10 @@ class ExpressionProgram {
     double value;
   };
 
-  void clear() { size_ = 0; depth_ = max_depth_ = 0; }
+  void clear() {
+    size_ = 0;
+    depth_ = max_depth_ = 0;
+  }
   /// Appends an instruction; false (and the program unusable) when a
   /// capacity would be exceeded or an operator lacks operands.
   bool push(OpCode op, double value = 0, int variable = 0) {

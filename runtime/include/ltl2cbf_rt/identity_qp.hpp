@@ -455,7 +455,8 @@ class IdentityQp {
   // a_cᵀu − b_c.
   Scalar raw_slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b, int c) const {
     Scalar sum = 0;
-    if (!sparse_) sum = dot(row_data(A, c), u_.data(), n_);
+    if (!sparse_)
+      sum = dot(row_data(A, c), u_.data(), n_);
     else
       for (int k = row_start_(c); k < row_start_(c + 1); ++k) sum += values_(k) * u_(columns_(k));
     return sum - b(c);
@@ -479,8 +480,8 @@ class IdentityQp {
   // branch on it, unpredictable, costs more than the arithmetic). Data that
   // would leave the squares' range, non-finite data and zero rows take
   // careful_violated().
-  bool row_violated(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b, Scalar umax,
-                      int c, Scalar raw, Scalar& key) const {
+  bool row_violated(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b, Scalar umax, int c,
+                    Scalar raw, Scalar& key) const {
     const Scalar excess = -raw - kTolerance * std::abs(b(c));
     if (excess <= 0 && excess > -kInfinity) return false;
     if (excess > 0 && excess < kHuge && raw > -kHuge) {
@@ -495,9 +496,8 @@ class IdentityQp {
     }
     return careful_violated(A, b, umax, c, raw, key);
   }
-  EIGEN_DONT_INLINE bool careful_violated(const Eigen::Ref<const RowMatrix>& A,
-                                          const Eigen::Ref<const ScalarVector>& b, Scalar umax, int c, Scalar raw,
-                                          Scalar& key) const {
+  EIGEN_DONT_INLINE bool careful_violated(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b,
+                                          Scalar umax, int c, Scalar raw, Scalar& key) const {
     const Scalar s = unit_row_slack(A, b, c, raw, row_scale(A, c));
     if (invalid_ || !(s < 0 && s < -tolerance(A, b, umax, c))) return false;
     key = s * s;
@@ -516,7 +516,7 @@ class IdentityQp {
   }
   // The slack of n_pᵀu ≥ p_scale_·b_p, the constraint being added (any sign).
   Scalar normal_slack(const Eigen::Ref<const RowMatrix>& A, const Eigen::Ref<const ScalarVector>& b, Scalar umax,
-                    int c) const {
+                      int c) const {
     const int m = static_cast<int>(A.rows());
     if (c >= m) return bound_slack(umax, m, c);
     return unit_row_slack(A, b, c, raw_slack(A, b, c), p_scale_);
@@ -648,7 +648,7 @@ class IdentityQp {
   int warm_count_ = 0;
   Square J_, R_;
   Vector u_, d_, z_, r_, lambda_;
-  Vector active_norm_;  // ‖n_j‖ of each active normal (the step's thresholds are relative to it)
+  Vector active_norm_;       // ‖n_j‖ of each active normal (the step's thresholds are relative to it)
   Vector diagonal_inverse_;  // 1 / R_(j, j): back substitution by multiplications
   IndexVector active_, warm_;
   // Sparse row index (empty unless setup() was given capacities).
@@ -659,7 +659,7 @@ class IdentityQp {
   mutable Eigen::Matrix<Scalar, Eigen::Dynamic, 1, Eigen::ColMajor, MaxRows, 1> squared_norm_;  // −1: not computed
   mutable Eigen::Matrix<int, Eigen::Dynamic, 1, Eigen::ColMajor, MaxRows, 1> scaled_rows_;
   mutable int scaled_count_ = 0;
-  mutable int runner_up_ = -1;  // the last scan's second most violated constraint (−1: none)
+  mutable int runner_up_ = -1;    // the last scan's second most violated constraint (−1: none)
   mutable bool invalid_ = false;  // a row met so far had NaN or ±inf
   int stored_rows_ = 0;
   mutable Scalar u_scale_ = -1;  // ‖u‖∞ when known, −1 after u changed (tolerances need it rarely)

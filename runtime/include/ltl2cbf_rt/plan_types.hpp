@@ -103,11 +103,11 @@ struct in {
   template <class P>
   using value_t = decltype(S{std::declval<const P&>().value(std::size_t{}, static_cast<const S*>(nullptr))});
   template <class P>
-  using gradient_t =
-      decltype(std::declval<const P&>().gradient(std::size_t{}, static_cast<const S*>(nullptr), static_cast<S*>(nullptr)));
+  using gradient_t = decltype(std::declval<const P&>().gradient(std::size_t{}, static_cast<const S*>(nullptr),
+                                                                static_cast<S*>(nullptr)));
   template <class P>
-  using margin_t = decltype(S{std::declval<const P&>().sampled_margin(std::size_t{}, bool{},
-                                                                      static_cast<const S*>(nullptr), S{})});
+  using margin_t = decltype(S{
+      std::declval<const P&>().sampled_margin(std::size_t{}, bool{}, static_cast<const S*>(nullptr), S{})});
 };
 template <class P>
 using levels_t = decltype(double{std::declval<const P&>().visit_level(std::size_t{})} +
@@ -148,8 +148,10 @@ template <class Plan>
 struct unicycles_declared<Plan, std::void_t<decltype(bool{Plan::kHasUnicycles})>> : std::true_type {};
 template <class Plan>
 constexpr bool has_unicycles() {
-  if constexpr (unicycles_declared<Plan>::value) return Plan::kHasUnicycles;
-  else return true;
+  if constexpr (unicycles_declared<Plan>::value)
+    return Plan::kHasUnicycles;
+  else
+    return true;
 }
 
 /// Fails to compile, naming what is missing, unless `Plan` offers what the
@@ -159,12 +161,15 @@ template <class Plan, class S = double>
 constexpr bool check_plan_interface() {
   using namespace plan_interface;
   static_assert(has<Plan, capacities_t>::value, "Plan needs static constexpr kMaxStateDim, kMaxGoals, kMaxSafe");
-  static_assert(has<Plan, sizes_t>::value, "Plan needs state_dim(), num_agents(), num_problems(), first_cycle_problem()");
-  static_assert(has<Plan, tables_t>::value,
-                "Plan needs parameters() (rt::Parameters), workspace(), agent(i) (rt::Agent), agent_of(i), is_region(i)");
-  static_assert(has<Plan, problem_t>::value,
-                "Plan needs problem(j) with goal_count, goal[] (rt::Literal), safe_count, safe[], time_bound, reach_rate, "
-                "route_count, routes (rt::Route)");
+  static_assert(has<Plan, sizes_t>::value,
+                "Plan needs state_dim(), num_agents(), num_problems(), first_cycle_problem()");
+  static_assert(
+      has<Plan, tables_t>::value,
+      "Plan needs parameters() (rt::Parameters), workspace(), agent(i) (rt::Agent), agent_of(i), is_region(i)");
+  static_assert(
+      has<Plan, problem_t>::value,
+      "Plan needs problem(j) with goal_count, goal[] (rt::Literal), safe_count, safe[], time_bound, reach_rate, "
+      "route_count, routes (rt::Route)");
   static_assert(has<Plan, in<S>::template value_t>::value,
                 "Plan needs S value(std::size_t proposition, const S* x) for the executor's scalar S");
   static_assert(has<Plan, in<S>::template gradient_t>::value,

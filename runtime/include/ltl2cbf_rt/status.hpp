@@ -15,13 +15,13 @@ enum class QpStatus : unsigned char {
 /// interface's LTL2CBF_STEP_*, the Python module's Status) are written once,
 /// in ltl2cbf_rt/host/to_string.hpp.
 enum class StepStatus : unsigned char {
-  kTracking = 0,           ///< the QP was solved as stated
-  kSwitched = 1,           ///< the previous problem's goal was reached; the next one is active
-  kReachRelaxed = 2,       ///< the reach rows were relaxed (safety kept)
-  kSafetyInfeasible = 3,   ///< no input satisfies even the relaxed rows (non-finite data); u = 0
-  kStalled = 4,            ///< no composite progress for stall_time
-  kSafetyRelaxed = 5,      ///< safety rows conflicted; least-violation recovery input
-  kInvalidInput = 6,       ///< the state is not finite; u = 0
+  kTracking = 0,          ///< the QP was solved as stated
+  kSwitched = 1,          ///< the previous problem's goal was reached; the next one is active
+  kReachRelaxed = 2,      ///< the reach rows were relaxed (safety kept)
+  kSafetyInfeasible = 3,  ///< no input satisfies even the relaxed rows (non-finite data); u = 0
+  kStalled = 4,           ///< no composite progress for stall_time
+  kSafetyRelaxed = 5,     ///< safety rows conflicted; least-violation recovery input
+  kInvalidInput = 6,      ///< the state is not finite; u = 0
 };
 inline constexpr int kStepStatusCount = 7;
 

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   std::vector<double> x, u(plan.state_dim());
   for (const auto& a : c.mission->agents) x.insert(x.end(), {a.start.x, a.start.y});
   const auto status = exec.step(x.data(), u.data());
-  std::printf("compile_and_run: %s, %zu problems, first step status %d\n", c.mission->name.c_str(),
-              plan.num_problems(), static_cast<int>(status));
+  std::printf("compile_and_run: %s, %zu problems, first step status %d\n", c.mission->name.c_str(), plan.num_problems(),
+              static_cast<int>(status));
   return 0;
 }

@@ -24,7 +24,7 @@ struct Rgb {
   double r, g, b;
 };
 // Matplotlib's tab10, for agents and goal functions.
-const Rgb kPalette[] = {{0.122, 0.467, 0.706}, {1.0, 0.498, 0.055}, {0.173, 0.627, 0.173}, {0.839, 0.153, 0.157},
+const Rgb kPalette[] = {{0.122, 0.467, 0.706}, {1.0, 0.498, 0.055},   {0.173, 0.627, 0.173}, {0.839, 0.153, 0.157},
                         {0.580, 0.404, 0.741}, {0.549, 0.337, 0.294}, {0.890, 0.467, 0.761}, {0.498, 0.498, 0.498},
                         {0.737, 0.741, 0.133}, {0.090, 0.745, 0.812}};
 Rgb color(std::size_t i) { return kPalette[i % 10]; }
@@ -71,8 +71,8 @@ bool render(const std::string& base, int width, int height, const std::function<
 }
 
 // Fig. 1.
-void draw_trajectories(cairo_t* cr, const mission::Mission& m, const plan::Plan& plan, const RunResult& r,
-                       int width, int height) {
+void draw_trajectories(cairo_t* cr, const mission::Mission& m, const plan::Plan& plan, const RunResult& r, int width,
+                       int height) {
   const auto& w = m.workspace;
   const double margin = 40, legend = 120;
   const double sx = (width - 2 * margin - legend) / (w.xmax - w.xmin), sy = (height - 2 * margin) / (w.ymax - w.ymin);
@@ -194,8 +194,10 @@ void draw_trajectories(cairo_t* cr, const mission::Mission& m, const plan::Plan&
     bool first = true;
     for (std::size_t k = 0; k < r.samples.size(); k += std::max<std::size_t>(1, r.samples.size() / 4000)) {
       const auto& p = r.samples[k].pose;
-      if (first) cairo_move_to(cr, X(p[offset]), Y(p[offset + 1]));
-      else cairo_line_to(cr, X(p[offset]), Y(p[offset + 1]));
+      if (first)
+        cairo_move_to(cr, X(p[offset]), Y(p[offset + 1]));
+      else
+        cairo_line_to(cr, X(p[offset]), Y(p[offset + 1]));
       first = false;
     }
     if (!r.samples.empty()) {
@@ -335,29 +337,32 @@ void draw_barriers(cairo_t* cr, const mission::Mission& m, const plan::Plan& pla
   double hhi = 1.2;
   for (const auto& smp : r.samples)
     for (std::size_t g : goals) hhi = std::max(hhi, smp.h[g]);
-  draw_panel(top, hlo, hhi, "goal functions and constraints h(x(t)) (signed log scale; constraints dashed)", [&](auto Y) {
-    for (std::size_t g = 0; g < goals.size(); ++g) {
-      const Rgb c = color(g);
-      const bool constraint = !m.propositions[goals[g]].is_region();
-      cairo_set_source_rgb(cr, c.r, c.g, c.b);
-      cairo_set_line_width(cr, constraint ? 2.0 : 1.4);
-      const double dash[] = {6, 3};
-      cairo_set_dash(cr, dash, constraint ? 2 : 0, 0);
-      for (std::size_t k = 0; k < r.samples.size(); k += step) {
-        const double x = T(r.samples[k].t), y = Y(r.samples[k].h[goals[g]]);
-        if (k == 0) cairo_move_to(cr, x, y);
-        else cairo_line_to(cr, x, y);
-      }
-      cairo_stroke(cr);
-      const double ly = top + 14 + 18 * static_cast<double>(g);
-      cairo_move_to(cr, width - right + 10, ly - 4);
-      cairo_line_to(cr, width - right + 30, ly - 4);
-      cairo_stroke(cr);
-      cairo_set_dash(cr, nullptr, 0, 0);
-      cairo_set_source_rgb(cr, 0, 0, 0);
-      text(cr, width - right + 36, ly, "h " + m.propositions[goals[g]].name, 11);
-    }
-  });
+  draw_panel(top, hlo, hhi, "goal functions and constraints h(x(t)) (signed log scale; constraints dashed)",
+             [&](auto Y) {
+               for (std::size_t g = 0; g < goals.size(); ++g) {
+                 const Rgb c = color(g);
+                 const bool constraint = !m.propositions[goals[g]].is_region();
+                 cairo_set_source_rgb(cr, c.r, c.g, c.b);
+                 cairo_set_line_width(cr, constraint ? 2.0 : 1.4);
+                 const double dash[] = {6, 3};
+                 cairo_set_dash(cr, dash, constraint ? 2 : 0, 0);
+                 for (std::size_t k = 0; k < r.samples.size(); k += step) {
+                   const double x = T(r.samples[k].t), y = Y(r.samples[k].h[goals[g]]);
+                   if (k == 0)
+                     cairo_move_to(cr, x, y);
+                   else
+                     cairo_line_to(cr, x, y);
+                 }
+                 cairo_stroke(cr);
+                 const double ly = top + 14 + 18 * static_cast<double>(g);
+                 cairo_move_to(cr, width - right + 10, ly - 4);
+                 cairo_line_to(cr, width - right + 30, ly - 4);
+                 cairo_stroke(cr);
+                 cairo_set_dash(cr, nullptr, 0, 0);
+                 cairo_set_source_rgb(cr, 0, 0, 0);
+                 text(cr, width - right + 36, ly, "h " + m.propositions[goals[g]].name, 11);
+               }
+             });
   // Bottom: composite progress Σα·h over the active problem's goals.
   double lo = 0, hi = 0;
   std::vector<double> progress(r.samples.size(), 0);
@@ -365,20 +370,22 @@ void draw_barriers(cairo_t* cr, const mission::Mission& m, const plan::Plan& pla
     const auto& p = plan.problem(r.samples[k].problem);
     double sum = 0;
     for (const plan::Literal& l : p.goal.literals())
-      sum += m.params.alpha * (l.positive ? r.samples[k].h[l.proposition] : -r.samples[k].h[l.proposition] - m.params.epsilon);
+      sum += m.params.alpha *
+             (l.positive ? r.samples[k].h[l.proposition] : -r.samples[k].h[l.proposition] - m.params.epsilon);
     progress[k] = sum;
     lo = std::min(lo, sum);
     hi = std::max(hi, sum);
   }
   draw_panel(top + panel + gap, std::min(lo, -1.0), std::max(hi, 0.5),
-             "composite progress: sum of alpha * h over the active goals (signed log scale)",
-             [&](auto Y) {
+             "composite progress: sum of alpha * h over the active goals (signed log scale)", [&](auto Y) {
                cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
                cairo_set_line_width(cr, 1.4);
                for (std::size_t k = 0; k < r.samples.size(); k += step) {
                  const double x = T(r.samples[k].t), y = Y(progress[k]);
-                 if (k == 0 || r.samples[k].problem != r.samples[k - step].problem) cairo_move_to(cr, x, y);
-                 else cairo_line_to(cr, x, y);
+                 if (k == 0 || r.samples[k].problem != r.samples[k - step].problem)
+                   cairo_move_to(cr, x, y);
+                 else
+                   cairo_line_to(cr, x, y);
                }
                cairo_stroke(cr);
              });
@@ -392,9 +399,13 @@ std::vector<std::string> write_figures(const mission::Mission& m, const plan::Pl
                                        const std::string& prefix, Diagnostics& diagnostics) {
   std::vector<std::string> files;
   const int w1 = 760, h1 = 500, w2 = 900, h2 = 620;
-  if (!render(prefix + "_trajectories", w1, h1, [&](cairo_t* cr) { draw_trajectories(cr, m, plan, r, w1, h1); }, files, diagnostics))
+  if (!render(
+          prefix + "_trajectories", w1, h1, [&](cairo_t* cr) { draw_trajectories(cr, m, plan, r, w1, h1); }, files,
+          diagnostics))
     return {};
-  if (!render(prefix + "_barriers", w2, h2, [&](cairo_t* cr) { draw_barriers(cr, m, plan, r, w2, h2); }, files, diagnostics))
+  if (!render(
+          prefix + "_barriers", w2, h2, [&](cairo_t* cr) { draw_barriers(cr, m, plan, r, w2, h2); }, files,
+          diagnostics))
     return {};
   return files;
 }

@@ -123,15 +123,16 @@ json page_data(const ViewInput& in) {
   const mission::Mission& m = *in.mission;
   const plan::Plan& plan = *in.plan;
   json d;
-  d["mission"] = {{"name", m.name},
-                  {"formula", m.formula_text},
-                  {"formula_line", in.source && m.formula_range.end > m.formula_range.begin
-                                       ? in.source->position(m.formula_range.begin).line
-                                       : 0},
-                  {"workspace", {m.workspace.xmin, m.workspace.xmax, m.workspace.ymin, m.workspace.ymax}}};
+  d["mission"] = {
+      {"name", m.name},
+      {"formula", m.formula_text},
+      {"formula_line",
+       in.source && m.formula_range.end > m.formula_range.begin ? in.source->position(m.formula_range.begin).line : 0},
+      {"workspace", {m.workspace.xmin, m.workspace.xmax, m.workspace.ymin, m.workspace.ymax}}};
   const auto roles = plan::region_roles(m, plan);
   std::vector<std::string> role;
-  for (auto r : roles) role.push_back(r == plan::RegionRole::Goal ? "goal" : r == plan::RegionRole::Avoid ? "avoid" : "free");
+  for (auto r : roles)
+    role.push_back(r == plan::RegionRole::Goal ? "goal" : r == plan::RegionRole::Avoid ? "avoid" : "free");
   json regions = json::array();
   for (std::size_t r = 0; r < m.regions.size(); ++r)
     regions.push_back({{"name", m.regions[r].name},
@@ -176,8 +177,9 @@ json page_data(const ViewInput& in) {
   for (std::size_t k = 0; k < in.automata->size(); ++k) {
     const auto& a = (*in.automata)[k];
     automata::PrintOptions options;
-    options.name = in.automata->size() == 1 ? m.formula_text
-                                            : "part " + std::to_string(k + 1) + " of " + std::to_string(in.automata->size());
+    options.name = in.automata->size() == 1
+                       ? m.formula_text
+                       : "part " + std::to_string(k + 1) + " of " + std::to_string(in.automata->size());
     const bool planned = in.searches && k < in.searches->size();
     options.highlight = planned ? (*in.searches)[k].lasso_edges : edges_of_word(a, plan);
     const auto& drawn = planned ? (*in.searches)[k].automaton : a;
@@ -198,7 +200,8 @@ json page_data(const ViewInput& in) {
       for (std::uint32_t i : plan.problem(j).to.pos) to.pos.set(i);
       for (std::uint32_t i : plan.problem(j).to.neg) to.neg.set(i);
       json exact = json::array(), implied = json::array();
-      const std::set<std::pair<std::uint32_t, std::uint32_t>> distinct(options.highlight.begin(), options.highlight.end());
+      const std::set<std::pair<std::uint32_t, std::uint32_t>> distinct(options.highlight.begin(),
+                                                                       options.highlight.end());
       for (const auto& [s, t] : distinct) {
         if (s >= drawn.num_states()) continue;
         bool same = false, reads = false;
@@ -207,8 +210,10 @@ json page_data(const ViewInput& in) {
             same = same || e.label == to;
             reads = reads || to.implies(e.label);
           }
-        if (same) exact.push_back({s, t});
-        else if (reads) implied.push_back({s, t});
+        if (same)
+          exact.push_back({s, t});
+        else if (reads)
+          implied.push_back({s, t});
       }
       per_problem.push_back(exact.empty() ? implied : exact);
     }
@@ -244,9 +249,17 @@ json page_data(const ViewInput& in) {
     }
     json switches = json::array();
     for (std::size_t i = 0; i < run.size(); ++i)
-      if (i == 0 || run[i].problem != run[i - 1].problem) switches.push_back({{"t", run[i].t}, {"problem", run[i].problem}});
-    d["run"] = {{"t", t}, {"poses", poses}, {"problem", problem}, {"h", h}, {"status", status},
-                {"events", events}, {"switches", switches}, {"steps", run.size()}, {"end", run.back().t}};
+      if (i == 0 || run[i].problem != run[i - 1].problem)
+        switches.push_back({{"t", run[i].t}, {"problem", run[i].problem}});
+    d["run"] = {{"t", t},
+                {"poses", poses},
+                {"problem", problem},
+                {"h", h},
+                {"status", status},
+                {"events", events},
+                {"switches", switches},
+                {"steps", run.size()},
+                {"end", run.back().t}};
   } else {
     d["run"] = nullptr;
   }
@@ -259,8 +272,9 @@ bool check_run(const plan::Plan& plan, const std::vector<run::Sample>& run, cons
                Diagnostics& diagnostics) {
   for (const auto& s : run)
     if (s.problem >= plan.num_problems()) {
-      diagnostics.error(nullptr, {}, run_name + ": the run names problem " + std::to_string(s.problem + 1) +
-                                         ", but the plan has " + std::to_string(plan.num_problems()));
+      diagnostics.error(nullptr, {},
+                        run_name + ": the run names problem " + std::to_string(s.problem + 1) + ", but the plan has " +
+                            std::to_string(plan.num_problems()));
       return false;
     }
   return true;
@@ -281,7 +295,8 @@ std::string viewer_html(const ViewInput& in) {
   }
   std::string title = in.mission->name;
   std::string escaped;
-  for (char ch : title) escaped += ch == '<' ? std::string("&lt;") : ch == '&' ? std::string("&amp;") : std::string(1, ch);
+  for (char ch : title)
+    escaped += ch == '<' ? std::string("&lt;") : ch == '&' ? std::string("&amp;") : std::string(1, ch);
   std::string page = kViewerPage;
   auto put = [&](const std::string& key, const std::string& value) {
     const auto at = page.find(key);

@@ -47,8 +47,7 @@ BuchiAutomaton empty_automaton(std::vector<std::string> propositions);
 /// Strongly connected components (Tarjan, iterative). Component ids are
 /// returned per state; ids are in reverse topological order (an edge never
 /// goes from a lower id to a higher one).
-std::vector<std::uint32_t> strongly_connected_components(const BuchiAutomaton& a,
-                                                        std::uint32_t& component_count);
+std::vector<std::uint32_t> strongly_connected_components(const BuchiAutomaton& a, std::uint32_t& component_count);
 
 /// Ultimately periodic words, shared with the LTL evaluator.
 using LassoWord = ltl::LassoWord;

@@ -24,7 +24,7 @@ struct PartialAcceptance {
 struct GbaEdge {
   Cube label;
   std::uint32_t target;
-  Bits acc;  ///< member k: every letter of the label is in acceptance set k
+  Bits acc;                                ///< member k: every letter of the label is in acceptance set k
   std::vector<PartialAcceptance> partial;  ///< sets that only some letters are in (sorted by set)
   friend bool operator==(const GbaEdge&, const GbaEdge&) = default;
 

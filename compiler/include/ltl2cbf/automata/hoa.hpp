@@ -11,7 +11,7 @@
 namespace ltl2cbf::automata {
 
 struct PrintOptions {
-  std::string name;  ///< `name:` header (HOA) / graph label (DOT); usually the formula
+  std::string name;               ///< `name:` header (HOA) / graph label (DOT); usually the formula
   bool stutter_invariant = true;  ///< true for automata of next-free formulas
   /// DOT: (source, target) pairs drawn bold and colored (a lasso, say).
   std::vector<std::pair<std::uint32_t, std::uint32_t>> highlight;

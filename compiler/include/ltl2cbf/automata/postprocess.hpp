@@ -76,7 +76,6 @@ std::optional<bool> languages_disjoint(const BuchiAutomaton& a, const BuchiAutom
 /// what no simulation relates, e.g. the initial state of G F !b | F !a into
 /// the state waiting for !a (postponed branching: the G F part can be
 /// entered later, its language being suffix-closed), 5 states → 3.
-BuchiAutomaton merge_states(const BuchiAutomaton& a, const BuchiAutomaton& negation,
-                            std::uint64_t max_work = 100'000);
+BuchiAutomaton merge_states(const BuchiAutomaton& a, const BuchiAutomaton& negation, std::uint64_t max_work = 100'000);
 
 }  // namespace ltl2cbf::automata

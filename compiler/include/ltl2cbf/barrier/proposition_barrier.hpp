@@ -58,7 +58,8 @@ Curvature constraint_curvature(const mission::Mission& mission, const mission::C
 struct Range {
   double lo = 0, hi = 0;
 };
-Range constraint_range(const mission::Constraint& constraint, const std::vector<std::pair<mission::Vec2, mission::Vec2>>& boxes);
+Range constraint_range(const mission::Constraint& constraint,
+                       const std::vector<std::pair<mission::Vec2, mission::Vec2>>& boxes);
 
 /// The sampled-data margin of proposition i's literal at x (region_barrier.hpp).
 double sampled_margin(const mission::Mission& mission, std::size_t i, bool inside, std::span<const double> x,

@@ -13,10 +13,10 @@
 
 #include <cstdint>
 #include <map>
-#include <unordered_map>
 #include <memory>
 #include <optional>
 #include <tuple>
+#include <unordered_map>
 #include <vector>
 
 #include "ltl2cbf/automata/cube.hpp"
@@ -54,8 +54,8 @@ class Realizability {
   /// counter-clockwise and holes clockwise, so the set lies to the left of
   /// every edge; curved regions at `segments` sides, inscribed where the set
   /// must be inside and circumscribed where outside (sound for the set).
-  std::vector<std::vector<mission::Vec2>> polygons(int agent, const Bits& visit, const Bits& stay,
-                                                   const Bits& outside, double extra, int segments = 24) const;
+  std::vector<std::vector<mission::Vec2>> polygons(int agent, const Bits& visit, const Bits& stay, const Bits& outside,
+                                                   double extra, int segments = 24) const;
 
   /// Whether cube `c` over the mission's propositions (member i is
   /// mission.propositions[i]) admits a realizable full valuation: each agent's

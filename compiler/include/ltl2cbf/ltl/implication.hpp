@@ -42,8 +42,7 @@ class SyntacticImplication {
 /// is never larger than `f`. `negation` gives a formula's negation in
 /// negation normal form (to_nnf of its negation; callers that rewrite many
 /// nodes pass a memoised one).
-Formula rewrite_by_implication(FormulaFactory& factory, Formula f,
-                               const std::function<bool(Formula, Formula)>& implies,
+Formula rewrite_by_implication(FormulaFactory& factory, Formula f, const std::function<bool(Formula, Formula)>& implies,
                                const std::function<Formula(Formula)>& negation);
 
 }  // namespace ltl2cbf::ltl

@@ -16,8 +16,8 @@ struct ApOccurrence {
 };
 
 struct ParsedFormula {
-  Formula formula = nullptr;            ///< null when the text has an error
-  std::vector<std::string> ap_names;    ///< distinct, in order of first occurrence
+  Formula formula = nullptr;              ///< null when the text has an error
+  std::vector<std::string> ap_names;      ///< distinct, in order of first occurrence
   std::vector<ApOccurrence> occurrences;  ///< every written proposition, in order
   explicit operator bool() const { return formula != nullptr; }
 };
@@ -28,7 +28,6 @@ struct ParsedFormula {
 ParsedFormula parse_formula(FormulaFactory& factory, const SourceBuffer& source, SourceRange range,
                             Diagnostics& diagnostics);
 /// The whole buffer.
-ParsedFormula parse_formula(FormulaFactory& factory, const SourceBuffer& source,
-                            Diagnostics& diagnostics);
+ParsedFormula parse_formula(FormulaFactory& factory, const SourceBuffer& source, Diagnostics& diagnostics);
 
 }  // namespace ltl2cbf::ltl

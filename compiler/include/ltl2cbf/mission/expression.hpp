@@ -23,8 +23,8 @@ inline constexpr std::size_t kMaxDerivativeNodes = 200000;
 struct Expression {
   enum class Op : std::uint8_t { Constant, Variable, Negate, Add, Subtract, Multiply, Divide, Power, Sqrt };
   Op op = Op::Constant;
-  double value = 0;   ///< Constant
-  int variable = 0;   ///< Variable
+  double value = 0;  ///< Constant
+  int variable = 0;  ///< Variable
   std::vector<Expression> args;
 
   static Expression constant(double v);

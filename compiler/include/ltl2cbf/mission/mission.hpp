@@ -95,15 +95,15 @@ struct Parameters {
   /// the distance formulation, off in the paper's (its QP as published).
   std::optional<bool> routes;
   bool plans_routes() const { return routes.value_or(formulation == Formulation::Distance); }
-  double route_clearance = 0.05;    ///< m: routes keep this much more than the body from what they avoid
+  double route_clearance = 0.05;  ///< m: routes keep this much more than the body from what they avoid
 };
 
 /// What an atomic proposition of the formula means.
 struct Proposition {
-  std::string name;       ///< as written: "r1.A" or "link"
-  int agent = -1;         ///< agent-in-region: the agent's index
-  int region = -1;        ///< and the region's; -1 for a global constraint
-  int constraint = -1;    ///< global constraint index, or -1
+  std::string name;     ///< as written: "r1.A" or "link"
+  int agent = -1;       ///< agent-in-region: the agent's index
+  int region = -1;      ///< and the region's; -1 for a global constraint
+  int constraint = -1;  ///< global constraint index, or -1
   bool is_region() const { return region >= 0; }
 };
 

@@ -86,13 +86,13 @@ struct Plan {
   /// edges set aside because no joint configuration was found for their coupled
   /// constraints (plan/routes.hpp; not proven unrealizable)
   std::size_t doubtful_edges = 0;
-  Letter initial_letter;         ///< the full valuation at the start positions
+  Letter initial_letter;  ///< the full valuation at the start positions
   /// The lasso's letters: the word is prefix · cycle^ω. prefix[0] is the
   /// initial letter; the cycle ends with the prefix's last letter (its entry).
   std::vector<Letter> prefix, cycle;
   std::vector<ReachProblem> prefix_problems, cycle_problems;
-  double cost = 0;            ///< estimated travel (m) of the prefix and one cycle
-  int lassos_rejected = 0;    ///< candidate lassos that failed the plan check
+  double cost = 0;          ///< estimated travel (m) of the prefix and one cycle
+  int lassos_rejected = 0;  ///< candidate lassos that failed the plan check
 
   std::size_t num_problems() const { return prefix_problems.size() + cycle_problems.size(); }
   /// Problem j of prefix then cycle. Precondition: j < num_problems().

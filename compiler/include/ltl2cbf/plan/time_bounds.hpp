@@ -8,11 +8,11 @@
 namespace ltl2cbf::plan {
 
 struct TimeBounds {
-  double rate = 0;       ///< γ_j, the composite row's rate (reach_rate)
+  double rate = 0;  ///< γ_j, the composite row's rate (reach_rate)
   /// (Σα_i M_i − Σα_i min h_i) / γ_j over the composite goals (regions to
   /// enter); at least each region-to-leave goal's own bound.
   double composite = 0;
-  double invariance = 0; ///< Σ's rows start satisfied (the previous step ended inside Σ): 0
+  double invariance = 0;  ///< Σ's rows start satisfied (the previous step ended inside Σ): 0
 };
 
 /// The composite reach row's rate γ_j. Paper formulation: the mission's γ.
@@ -31,8 +31,8 @@ TimeBounds worst_case_bounds(const mission::Mission& mission, const ReachProblem
 /// avoid_level − h for "false") over the workspace, and its worst value there. Region
 /// propositions only.
 struct GoalBound {
-  double max = 0;    ///< M
-  double worst = 0;  ///< min of ℓ over the workspace
+  double max = 0;         ///< M
+  double worst = 0;       ///< min of ℓ over the workspace
   double time_alone = 0;  ///< Proposition 1: |worst|^(1−ρ) / (γ(1−ρ)), 0 when worst ≥ 0
 };
 GoalBound goal_bound(const mission::Mission& mission, Literal literal);

@@ -7,8 +7,8 @@
 
 #include <array>
 #include <optional>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "ltl2cbf/mission/eigenvalues.hpp"
 #include "ltl2cbf/mission/mission.hpp"
@@ -24,8 +24,8 @@ inline constexpr double kMaxEpsilon = 1e3;
 /// m/s. Below a millimetre a second every time bound is past any mission's
 /// length and a simulated run is all control steps.
 inline constexpr double kMinSpeed = 1e-3, kMaxSpeed = 1e3;
-inline constexpr double kMaxRadius = 10;          ///< m, a body's radius and offset
-inline constexpr double kMaxMargin = 10;          ///< m, visit and collision margins
+inline constexpr double kMaxRadius = 10;                            ///< m, a body's radius and offset
+inline constexpr double kMaxMargin = 10;                            ///< m, visit and collision margins
 inline constexpr double kMinProjection = 1e-4, kMaxProjection = 1;  ///< m, a unicycle's projection distance
 
 /// The smallest radius, semi-axis, box side or polygon edge in `workspace`.

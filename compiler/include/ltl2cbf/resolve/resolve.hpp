@@ -24,8 +24,8 @@ using ParameterOverrides = std::map<std::string, std::string>;
 /// definite, regions and start positions outside the workspace, and names that
 /// would not read back as propositions. Returns nothing when there is an
 /// error. The formula is built in `factory`.
-std::optional<Mission> parse_mission(ltl::FormulaFactory& factory, const SourceBuffer& source,
-                                     Diagnostics& diagnostics, const ParameterOverrides& overrides = {});
+std::optional<Mission> parse_mission(ltl::FormulaFactory& factory, const SourceBuffer& source, Diagnostics& diagnostics,
+                                     const ParameterOverrides& overrides = {});
 
 /// The parameters the compiler reads (others a file declares are names for its expressions).
 const std::vector<std::string>& known_parameters();

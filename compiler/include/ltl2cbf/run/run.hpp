@@ -23,12 +23,12 @@ struct Sample {
   double t = 0;
   std::vector<double> pose;  ///< x, y per agent (and θ for unicycles)
   std::size_t problem = 0;
-  std::vector<double> h;     ///< every proposition's h at the controlled points
+  std::vector<double> h;  ///< every proposition's h at the controlled points
   rt::StepStatus status = rt::StepStatus::kTracking;
 };
 
 struct ProblemRun {
-  std::size_t problem = 0;  ///< index into prefix then cycle problems
+  std::size_t problem = 0;     ///< index into prefix then cycle problems
   double start = 0, end = -1;  ///< end < 0: still running
   double bound = 0;            ///< Theorem 1's bound (worst start)
   bool relaxed = false;        ///< the reach row was relaxed at some step (input bounds): the bound does not apply
@@ -66,9 +66,9 @@ struct RunResult {
   /// The smallest gap between two bodies over the run, checked between
   /// samples (m; +inf with one agent), and when it happened.
   double min_body_gap = 1e300, min_body_gap_time = 0;
-  int body_overlap_steps = 0;    ///< substeps where a body overlapped a region it must avoid, or left the workspace
-  int collision_steps = 0;       ///< substeps where two bodies overlapped
-  std::string stall_report;      ///< who is blocked, where, by which rows (empty unless stalled)
+  int body_overlap_steps = 0;  ///< substeps where a body overlapped a region it must avoid, or left the workspace
+  int collision_steps = 0;     ///< substeps where two bodies overlapped
+  std::string stall_report;    ///< who is blocked, where, by which rows (empty unless stalled)
   /// The prefix and the first cycle: when they were done (s; < 0: not done)
   /// and the sum of the problems' shortest-path times (plan::ReachProblem::shortest_time).
   double first_pass_time = -1, first_pass_shortest = 0;

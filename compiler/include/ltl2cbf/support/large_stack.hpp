@@ -23,8 +23,10 @@ void run_with_large_stack(const std::function<void()>& f, std::size_t bytes = kL
 
 /// run_with_large_stack for inputs longer than kSmallInputBytes, else f() in place.
 inline void run_for_input(std::size_t input_bytes, const std::function<void()>& f) {
-  if (input_bytes <= kSmallInputBytes) f();
-  else run_with_large_stack(f);
+  if (input_bytes <= kSmallInputBytes)
+    f();
+  else
+    run_with_large_stack(f);
 }
 
 }  // namespace ltl2cbf

@@ -10,7 +10,21 @@
 namespace ltl2cbf::grammar {
 
 enum class LtlOp : std::uint8_t {
-  False, True, Ap, Not, And, Or, Xor, Implies, Equiv, U, R, W, M, F, G,
+  False,
+  True,
+  Ap,
+  Not,
+  And,
+  Or,
+  Xor,
+  Implies,
+  Equiv,
+  U,
+  R,
+  W,
+  M,
+  F,
+  G,
 };
 
 /// One node. And/Or are n-ary (a chain `a & b & c` is one node, so long

@@ -20,9 +20,9 @@ struct Span {
 struct Expr {
   enum class Kind : std::uint8_t { Number, Name, Coordinate, Negate, Add, Subtract, Multiply, Divide, Power, Sqrt };
   Kind kind = Kind::Number;
-  double value = 0;         ///< Number
-  std::string name;         ///< Name: a parameter; Coordinate: the agent
-  char coordinate = 'x';    ///< Coordinate: 'x' or 'y'
+  double value = 0;       ///< Number
+  std::string name;       ///< Name: a parameter; Coordinate: the agent
+  char coordinate = 'x';  ///< Coordinate: 'x' or 'y'
   std::vector<Expr> children;
   Span span;
   std::size_t depth = 1;

@@ -11,9 +11,9 @@
 #include "ltl2cbf/barrier/state_layout.hpp"
 #include "ltl2cbf/mission/mission.hpp"
 #include "ltl2cbf/plan/plan.hpp"
-#include "ltl2cbf_rt/host/host_rows.hpp"
 #include "ltl2cbf_rt/executor.hpp"
 #include "ltl2cbf_rt/expression_program.hpp"
+#include "ltl2cbf_rt/host/host_rows.hpp"
 #include "ltl2cbf_rt/plan_types.hpp"
 
 namespace ltl2cbf::sim {
@@ -55,7 +55,7 @@ class HostPlan {
   const mission::Mission& mission_;
   std::vector<rt::Agent> agents_;
   std::vector<Problem> problems_;
-  std::vector<std::vector<rt::Literal>> literals_;  // storage behind problems_
+  std::vector<std::vector<rt::Literal>> literals_;              // storage behind problems_
   std::vector<std::vector<std::vector<double>>> route_points_;  // [problem][route] x, y, ...
   std::vector<std::vector<rt::Route>> routes_;                  // [problem]
   std::size_t first_cycle_ = 0;

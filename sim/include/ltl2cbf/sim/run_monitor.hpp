@@ -25,7 +25,8 @@ class RunMonitor {
  public:
   /// `mission`, `plan` and `automata` (the formula's, over mission.propositions:
   /// driver::Compilation::automata) outlive the monitor.
-  RunMonitor(const mission::Mission& mission, const HostPlan& plan, const std::vector<automata::BuchiAutomaton>& automata);
+  RunMonitor(const mission::Mission& mission, const HostPlan& plan,
+             const std::vector<automata::BuchiAutomaton>& automata);
 
   /// Reads the agents as `plant` has them at time `t`, while problem `problem` is active.
   void observe(double t, const Plant& plant, std::size_t problem);

@@ -67,7 +67,6 @@ using run::StopReason;
 using run::to_string;
 using SimulationResult = run::RunResult;
 
-
 /// The first option of `options` outside its range, as range_problem says it
 /// (cycles, max_time, dt, substeps, executor.stall_time).
 std::optional<std::string> check_options(const SimulationOptions& options);

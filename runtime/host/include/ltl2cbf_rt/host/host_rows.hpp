@@ -15,8 +15,8 @@
 #include <utility>
 #include <vector>
 
-#include "ltl2cbf_rt/host/sparse_qp.hpp"
 #include "ltl2cbf_rt/dense_rows.hpp"
+#include "ltl2cbf_rt/host/sparse_qp.hpp"
 
 namespace ltl2cbf::rt::host {
 
@@ -111,7 +111,7 @@ class HostRows {
     bound_index_.clear();
     for (int c = 0; lower && upper && c < columns; ++c)
       for (int k = 0; k < 2; ++k) {
-        const double bound = k == 0 ? lower[c] : -upper[c];  // u_c ≥ lower, −u_c ≥ −upper
+        const double bound = k == 0 ? lower[c] : -upper[c];               // u_c ≥ lower, −u_c ≥ −upper
         if (bound == -std::numeric_limits<double>::infinity()) continue;  // that side is unbounded
         colidx_.push_back(c);
         values_.push_back(k == 0 ? 1.0 : -1.0);
@@ -123,7 +123,8 @@ class HostRows {
     const CsrView A{total, vars_, rowptr_.data(), colidx_.data(), values_.data()};
     const rt::QpStatus status = qp_->solve(A, bounds_b_.data(), f.data(), 0.0, warm);
     active_.clear();
-    for (const int r : qp_->active_rows()) active_.push_back(r < rows ? r : bound_index_[static_cast<std::size_t>(r - rows)]);
+    for (const int r : qp_->active_rows())
+      active_.push_back(r < rows ? r : bound_index_[static_cast<std::size_t>(r - rows)]);
     return status;
   }
   int active_count() const { return sparse_ ? static_cast<int>(active_.size()) : dense_.active_count(); }
@@ -137,9 +138,9 @@ class HostRows {
   std::vector<std::vector<std::pair<int, double>>> rows_;
   std::vector<int> rowptr_, colidx_;
   std::vector<double> values_;
-  std::vector<double> bounds_b_;   // b, then the bounds as rows' bounds
-  std::vector<int> bound_index_;   // each bound row's constraint index (rows + 2k + side)
-  std::vector<int> active_;        // active constraints of the last sparse solve
+  std::vector<double> bounds_b_;  // b, then the bounds as rows' bounds
+  std::vector<int> bound_index_;  // each bound row's constraint index (rows + 2k + side)
+  std::vector<int> active_;       // active constraints of the last sparse solve
   std::unique_ptr<SparseQp> qp_;
 };
 

@@ -42,7 +42,7 @@ struct SparseQpStats {
   /// Why: 1 the active rows' Gram matrix could not be factored, 2 the
   /// active set stopped changing short of optimal, 3 the iteration limit.
   int fallback_reason = 0;
-  int active = 0;          ///< rows active at the solution (box rows included)
+  int active = 0;  ///< rows active at the solution (box rows included)
 };
 
 class SparseQp {
