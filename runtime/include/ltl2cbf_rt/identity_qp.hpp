@@ -193,8 +193,8 @@ class IdentityQp {
     for (;;) {
       // Step 1: a violated constraint p: warm candidates first, then the last
       // scan's runner-up if it is still violated (a cold start meets its
-      // violated rows in one scan, not one scan per row: M's cold solves
-      // take 0.6× the time), then the most violated.
+      // violated rows in one scan, not one scan per row; docs/benchmarks.md
+      // has the cold-solve figures), then the most violated.
       int p = -1;
       while (warm_next < warm_count_ && p < 0) {
         const int c = warm_(warm_next++);

@@ -104,7 +104,7 @@ json literals(const ViewInput& in, const plan::Letter& letter) {
 }
 
 /// Drawing precision: 0.1 mm and 1e-4 in h are below a pixel (the page would
-/// otherwise carry 17 digits per number: 3× its size).
+/// otherwise carry 17 digits per number).
 double rounded(double v) { return std::isfinite(v) ? std::round(v * 1e4) / 1e4 : v; }  // non-finite: null
 
 json rounded(const std::vector<double>& v) {
