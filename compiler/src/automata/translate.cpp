@@ -484,18 +484,16 @@ std::optional<bool> satisfiable(ltl::FormulaFactory& factory, ltl::Formula formu
   return t.gba_nonempty();
 }
 
-std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formula formula,
-                                        const std::vector<std::string>& propositions, Diagnostics& diagnostics,
-                                        const TranslateOptions& options, SourceSite at) {
+namespace {
+
+/// The two constructions, the smaller result kept: with absorbed obligations
+/// (linear on G F conjunctions, where the plain one is exponential) and
+/// without (smaller on some formulas, where the pending obligations the
+/// absorbed construction forgets let the degeneralization count less). Each
+/// has the whole work budget; nothing, with `error` set, only when both fail.
+std::optional<BuchiAutomaton> smallest_construction(Formula f, const std::vector<std::string>& propositions,
+                                                    const TranslateOptions& options, std::string& error) {
   std::optional<BuchiAutomaton> result;
-  const Formula f = options.simplify_formula ? ltl::simplify(factory, formula) : ltl::to_nnf(factory, formula);
-  if (f == factory.ff()) return empty_automaton(propositions);
-  // Two constructions, the smaller result kept: with absorbed obligations
-  // (linear on G F conjunctions, where the plain one is exponential) and
-  // without (smaller on some formulas, where the pending obligations the
-  // absorbed construction forgets let the degeneralization count less).
-  // Each has the whole work budget; an error only when both fail.
-  std::string error;
   std::uint64_t first_work = 0;
   bool from_plain = false;
   for (bool absorb : {true, false}) {
@@ -538,10 +536,16 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
     if (plain) break;                 // nothing absorbed: this was the plain construction already
     if (!options.postprocess) break;  // unreduced: the first construction will do
   }
-  if (!result) {
-    diagnostics.error(at, error);
-    return result;
-  }
+  return result;
+}
+
+/// The reductions after the construction, each kept only when it makes the
+/// automaton smaller: reverse simulation, simulation without transient
+/// marks, WDBA minimisation of obligations, the containment rewrite and
+/// state merging (the last three against the negation's automaton).
+void reduce_further(ltl::FormulaFactory& factory, Formula formula, Formula f,
+                    const std::vector<std::string>& propositions, const TranslateOptions& options, SourceSite at,
+                    std::optional<BuchiAutomaton>& result) {
   // Reverse simulation once, on the smallest candidate (it costs as much as
   // the direct one); when it merges states, direct simulation again.
   if (options.postprocess && options.reverse_simulation && result->num_states() > 1) {
@@ -622,6 +626,22 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
         result = options.postprocess ? reduce(merged, 1500, 1'000'000, false) : std::move(merged);
     }
   }
+}
+
+}  // namespace
+
+std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formula formula,
+                                        const std::vector<std::string>& propositions, Diagnostics& diagnostics,
+                                        const TranslateOptions& options, SourceSite at) {
+  const Formula f = options.simplify_formula ? ltl::simplify(factory, formula) : ltl::to_nnf(factory, formula);
+  if (f == factory.ff()) return empty_automaton(propositions);
+  std::string error;
+  std::optional<BuchiAutomaton> result = smallest_construction(f, propositions, options, error);
+  if (!result) {
+    diagnostics.error(at, error);
+    return result;
+  }
+  reduce_further(factory, formula, f, propositions, options, at, result);
   return result;
 }
 
