@@ -130,6 +130,63 @@ std::string stall_report(const mission::Mission& m, const HostPlan& host, const 
   return out;
 }
 
+/// The default time limit: the plan's time bounds for the cycles asked,
+/// with slack (the bounds hold without input limits), and a floor for
+/// speed-limited robots whose reach rows get relaxed.
+double default_max_time(const HostPlan& host, std::size_t cycles) {
+  double prefix = 0, cycle = 0;
+  for (std::size_t j = 0; j < host.num_problems(); ++j)
+    (j < host.first_cycle_problem() ? prefix : cycle) += host.problem(j).time_bound;
+  return std::max(1.5 * (prefix + static_cast<double>(cycles) * cycle), 300.0 * static_cast<double>(cycles + 1));
+}
+
+void count_status(rt::StepStatus status, SimulationResult& r) {
+  r.relaxed_steps += status == rt::StepStatus::kReachRelaxed;
+  r.safety_relaxed_steps += status == rt::StepStatus::kSafetyRelaxed;
+  r.stalled_steps += status == rt::StepStatus::kStalled;
+  r.infeasible_steps += status == rt::StepStatus::kSafetyInfeasible;
+  r.frozen_steps += status == rt::StepStatus::kSafetyInfeasible || status == rt::StepStatus::kInvalidInput;
+}
+
+/// After the run: why it stopped, Theorem 1's bounds, and the observed trace
+/// (with its last cycle repeated) against the formula, as violations.
+void check_run(const mission::Mission& m, const SimulationOptions& options, double dt, double t,
+               const std::vector<std::size_t>& cycle_start_trace, SimulationResult& r) {
+  if (r.cycles >= options.cycles)
+    r.stop_reason = StopReason::kCyclesCompleted;
+  else if (r.stop_reason == StopReason::kTimeLimit && r.steps >= options.max_steps) {
+    r.stop_reason = StopReason::kStepLimit;
+    r.violations.push_back({t, "only " + std::to_string(r.cycles) + " of " + std::to_string(options.cycles) +
+                                   " cycles were completed within the step limit (" +
+                                   std::to_string(options.max_steps) + " steps)"});
+  }
+  if (r.stop_reason == StopReason::kTimeLimit)
+    r.violations.push_back({t, "only " + std::to_string(r.cycles) + " of " + std::to_string(options.cycles) +
+                                   " cycles were completed by the time limit"});
+  // Theorem 1's bound holds when the QP was solved as stated throughout.
+  for (const auto& pr : r.problems)
+    if (pr.end >= 0 && !pr.relaxed && pr.end - pr.start > pr.bound + dt + 1e-9)  // switches happen on samples
+      r.violations.push_back({pr.end, "problem R" + std::to_string(pr.problem + 1) + " took " +
+                                          std::to_string(pr.end - pr.start) + " s, over its bound"});
+  // The observed behaviour as a lasso: the trace up to the last completed
+  // cycle's start, then that cycle's letters forever.
+  if (r.cycles >= 1 && cycle_start_trace.size() < 2)
+    r.violations.push_back({t, "no complete cycle was observed in the trace"});
+  if (r.cycles >= 1 && cycle_start_trace.size() >= 2) {
+    const std::size_t a = cycle_start_trace[cycle_start_trace.size() - 2], b = cycle_start_trace.back();
+    ltl::LassoWord w;
+    w.prefix.assign(r.trace.begin(), r.trace.begin() + static_cast<std::ptrdiff_t>(a));
+    w.cycle.assign(r.trace.begin() + static_cast<std::ptrdiff_t>(a), r.trace.begin() + static_cast<std::ptrdiff_t>(b));
+    // A cycle during which no proposition changed: its one letter, forever.
+    if (w.cycle.empty()) w.cycle.push_back(r.trace[a]);
+    std::vector<std::string> names;
+    for (const auto& prop : m.propositions) names.push_back(prop.name);
+    r.lasso_satisfies = ltl::evaluate(m.formula, w, names);
+    if (!r.lasso_satisfies)
+      r.violations.push_back({t, "the observed trace, with its last cycle repeated, does not satisfy the formula"});
+  }
+}
+
 }  // namespace
 
 SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan,
@@ -142,16 +199,7 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan,
   bool unicycles = false;
   for (const auto& a : m.agents) unicycles = unicycles || a.dynamics == mission::Dynamics::Unicycle;
   std::vector<double> dxu(host.state_dim());
-  double max_time = options.max_time;
-  if (max_time <= 0) {
-    double prefix = 0, cycle = 0;
-    for (std::size_t j = 0; j < host.num_problems(); ++j)
-      (j < host.first_cycle_problem() ? prefix : cycle) += host.problem(j).time_bound;
-    // The bounds hold without input limits; allow slack, and a floor for
-    // speed-limited robots whose reach rows get relaxed.
-    max_time = std::max(1.5 * (prefix + static_cast<double>(options.cycles) * cycle),
-                        300.0 * static_cast<double>(options.cycles + 1));
-  }
+  const double max_time = options.max_time > 0 ? options.max_time : default_max_time(host, options.cycles);
   const int substeps = std::max(1, options.substeps);
   std::vector<std::size_t> cycle_start_trace;  // trace index when each cycle begins
   std::size_t last_problem = exec.problem();
@@ -188,11 +236,7 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan,
       last_problem = exec.problem();
       r.problems.push_back({last_problem, t, -1, host.problem(last_problem).time_bound});
     }
-    r.relaxed_steps += status == rt::StepStatus::kReachRelaxed;
-    r.safety_relaxed_steps += status == rt::StepStatus::kSafetyRelaxed;
-    r.stalled_steps += status == rt::StepStatus::kStalled;
-    r.infeasible_steps += status == rt::StepStatus::kSafetyInfeasible;
-    r.frozen_steps += status == rt::StepStatus::kSafetyInfeasible || status == rt::StepStatus::kInvalidInput;
+    count_status(status, r);
     r.actuator_exceedances += !plant.within_limits(dxu.data());
     stalled_for = status == rt::StepStatus::kStalled ? stalled_for + dt : 0;
     if (stalled_for > options.give_up_after_stall) {
@@ -230,39 +274,7 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan,
   r.body_overlap_steps = watch.body_overlap_steps();
   r.collision_steps = watch.collision_steps();
   r.violations.insert(r.violations.begin(), watch.violations().begin(), watch.violations().end());
-  if (r.cycles >= options.cycles)
-    r.stop_reason = StopReason::kCyclesCompleted;
-  else if (r.stop_reason == StopReason::kTimeLimit && r.steps >= options.max_steps) {
-    r.stop_reason = StopReason::kStepLimit;
-    r.violations.push_back({t, "only " + std::to_string(r.cycles) + " of " + std::to_string(options.cycles) +
-                                   " cycles were completed within the step limit (" +
-                                   std::to_string(options.max_steps) + " steps)"});
-  }
-  if (r.stop_reason == StopReason::kTimeLimit)
-    r.violations.push_back({t, "only " + std::to_string(r.cycles) + " of " + std::to_string(options.cycles) +
-                                   " cycles were completed by the time limit"});
-  // Theorem 1's bound holds when the QP was solved as stated throughout.
-  for (const auto& pr : r.problems)
-    if (pr.end >= 0 && !pr.relaxed && pr.end - pr.start > pr.bound + dt + 1e-9)  // switches happen on samples
-      r.violations.push_back({pr.end, "problem R" + std::to_string(pr.problem + 1) + " took " +
-                                          std::to_string(pr.end - pr.start) + " s, over its bound"});
-  // The observed behaviour as a lasso: the trace up to the last completed
-  // cycle's start, then that cycle's letters forever.
-  if (r.cycles >= 1 && cycle_start_trace.size() < 2)
-    r.violations.push_back({t, "no complete cycle was observed in the trace"});
-  if (r.cycles >= 1 && cycle_start_trace.size() >= 2) {
-    const std::size_t a = cycle_start_trace[cycle_start_trace.size() - 2], b = cycle_start_trace.back();
-    ltl::LassoWord w;
-    w.prefix.assign(r.trace.begin(), r.trace.begin() + static_cast<std::ptrdiff_t>(a));
-    w.cycle.assign(r.trace.begin() + static_cast<std::ptrdiff_t>(a), r.trace.begin() + static_cast<std::ptrdiff_t>(b));
-    // A cycle during which no proposition changed: its one letter, forever.
-    if (w.cycle.empty()) w.cycle.push_back(r.trace[a]);
-    std::vector<std::string> names;
-    for (const auto& prop : m.propositions) names.push_back(prop.name);
-    r.lasso_satisfies = ltl::evaluate(m.formula, w, names);
-    if (!r.lasso_satisfies)
-      r.violations.push_back({t, "the observed trace, with its last cycle repeated, does not satisfy the formula"});
-  }
+  check_run(m, options, dt, t, cycle_start_trace, r);
   return r;
 }
 
