@@ -70,21 +70,31 @@ bool render(const std::string& base, int width, int height, const std::function<
   return true;
 }
 
-// Fig. 1.
-void draw_trajectories(cairo_t* cr, const mission::Mission& m, const plan::Plan& plan, const RunResult& r, int width,
-                       int height) {
-  const auto& w = m.workspace;
-  const double margin = 40, legend = 120;
-  const double sx = (width - 2 * margin - legend) / (w.xmax - w.xmin), sy = (height - 2 * margin) / (w.ymax - w.ymin);
-  const double s = std::min(sx, sy);
-  auto X = [&](double x) { return margin + (x - w.xmin) * s; };
-  auto Y = [&](double y) { return margin + (w.ymax - y) * s; };
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  // Regions by role: goals filled green, regions kept out hatched red, the
-  // others outlined grey; labels placed clear of the start and end marks.
-  const auto roles = plan::region_roles(m, plan);
-  std::vector<Vec2> marks;  // start and end marks, in pixels
+/// Fig. 1's coordinates: metres to pixels, with the legend's column at the right.
+struct Frame {
+  mission::Workspace w;
+  double margin = 40, legend = 120, s = 1;
+  int width = 0, height = 0;
+  double X(double x) const { return margin + (x - w.xmin) * s; }
+  double Y(double y) const { return margin + (w.ymax - y) * s; }
+};
+
+Frame trajectory_frame(const mission::Mission& m, int width, int height) {
+  Frame f;
+  f.w = m.workspace;
+  f.width = width;
+  f.height = height;
+  const double sx = (width - 2 * f.margin - f.legend) / (f.w.xmax - f.w.xmin),
+               sy = (height - 2 * f.margin) / (f.w.ymax - f.w.ymin);
+  f.s = std::min(sx, sy);
+  return f;
+}
+
+/// Each agent's start and end, in pixels: labels keep clear of them.
+std::vector<Vec2> start_and_end_marks(const mission::Mission& m, const RunResult& r, const Frame& f) {
+  const auto X = [&](double x) { return f.X(x); };
+  const auto Y = [&](double y) { return f.Y(y); };
+  std::vector<Vec2> marks;
   {
     std::size_t at = 0;
     for (const auto& agent : m.agents) {
@@ -95,6 +105,18 @@ void draw_trajectories(cairo_t* cr, const mission::Mission& m, const plan::Plan&
       at += agent.dynamics == mission::Dynamics::Unicycle ? 3 : 2;
     }
   }
+  return marks;
+}
+
+/// Regions by role: goals filled green, regions kept out hatched red, the
+/// others outlined grey; labels placed clear of the start and end marks.
+void draw_regions(cairo_t* cr, const mission::Mission& m, const plan::Plan& plan, const RunResult& r, const Frame& f) {
+  const auto X = [&](double x) { return f.X(x); };
+  const auto Y = [&](double y) { return f.Y(y); };
+  const auto& w = f.w;
+  const int width = f.width, height = f.height;
+  const auto roles = plan::region_roles(m, plan);
+  const std::vector<Vec2> marks = start_and_end_marks(m, r, f);
   std::vector<Vec2> placed;
   for (std::size_t i = 0; i < m.regions.size(); ++i) {
     const auto pts = barrier::outline(m.regions[i], w);
@@ -160,14 +182,26 @@ void draw_trajectories(cairo_t* cr, const mission::Mission& m, const plan::Plan&
     cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
     text(cr, at.x, at.y, m.regions[i].name, 14, true);
   }
-  // Workspace frame and ticks.
+}
+
+/// The workspace frame and its ticks.
+void draw_frame(cairo_t* cr, const Frame& f) {
+  const auto X = [&](double x) { return f.X(x); };
+  const auto Y = [&](double y) { return f.Y(y); };
+  const auto& w = f.w;
+  const double s = f.s;
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_set_line_width(cr, 1.5);
   cairo_rectangle(cr, X(w.xmin), Y(w.ymax), (w.xmax - w.xmin) * s, (w.ymax - w.ymin) * s);
   cairo_stroke(cr);
   for (double x : {w.xmin, 0.5 * (w.xmin + w.xmax), w.xmax}) text(cr, X(x), Y(w.ymin) + 18, fmt(x), 11, true);
   for (double y : {w.ymin, 0.5 * (w.ymin + w.ymax), w.ymax}) text(cr, X(w.xmin) - 34, Y(y) + 4, fmt(y), 11);
-  // The plan's routes: dashed, in the agent's colour, waypoints dotted.
+}
+
+/// The plan's routes: dashed, in the agent's colour, waypoints dotted.
+void draw_routes(cairo_t* cr, const plan::Plan& plan, const Frame& f) {
+  const auto X = [&](double x) { return f.X(x); };
+  const auto Y = [&](double y) { return f.Y(y); };
   for (std::size_t j = 0; j < plan.num_problems(); ++j)
     for (const auto& route : plan.problem(j).routes) {
       const Rgb c = color(route.agent);
@@ -184,7 +218,14 @@ void draw_trajectories(cairo_t* cr, const mission::Mission& m, const plan::Plan&
         cairo_fill(cr);
       }
     }
-  // Trajectories, start (circle) and end (square) marks.
+}
+
+/// Trajectories, start (circle) and end (square) marks, and each agent's legend line.
+void draw_runs(cairo_t* cr, const mission::Mission& m, const RunResult& r, const Frame& f) {
+  const auto X = [&](double x) { return f.X(x); };
+  const auto Y = [&](double y) { return f.Y(y); };
+  const double margin = f.margin, legend = f.legend;
+  const int width = f.width;
   std::size_t offset = 0;
   for (std::size_t a = 0; a < m.agents.size(); ++a) {
     const std::size_t stride = m.agents[a].dynamics == mission::Dynamics::Unicycle ? 3 : 2;
@@ -222,6 +263,12 @@ void draw_trajectories(cairo_t* cr, const mission::Mission& m, const plan::Plan&
     text(cr, lx + 30, ly, m.agents[a].name, 13);
     offset += stride;
   }
+}
+
+/// The legend's keys: marks, routes and the regions' roles.
+void draw_keys(cairo_t* cr, const mission::Mission& m, const Frame& f) {
+  const double margin = f.margin, legend = f.legend;
+  const int width = f.width;
   cairo_set_source_rgb(cr, 0, 0, 0);
   const double ly = margin + 30 + 22 * static_cast<double>(m.agents.size());
   text(cr, width - legend + 10, ly, "o start, [] end", 11);
@@ -239,7 +286,12 @@ void draw_trajectories(cairo_t* cr, const mission::Mission& m, const plan::Plan&
     cairo_set_source_rgb(cr, 0, 0, 0);
     text(cr, width - legend + 30, y, role_keys[k].what, 11);
   }
-  // A stall: a red cross where each robot with a goal of the blocked problem stopped.
+}
+
+/// A stall: a red cross where each robot with a goal of the blocked problem stopped.
+void draw_stall(cairo_t* cr, const mission::Mission& m, const plan::Plan& plan, const RunResult& r, const Frame& f) {
+  const auto X = [&](double x) { return f.X(x); };
+  const auto Y = [&](double y) { return f.Y(y); };
   if (r.stop_reason == run::StopReason::kStalled && !r.samples.empty()) {
     const auto& last = r.samples.back();
     const auto& problem = plan.problem(last.problem);
@@ -262,6 +314,20 @@ void draw_trajectories(cairo_t* cr, const mission::Mission& m, const plan::Plan&
       at += m.agents[a].dynamics == mission::Dynamics::Unicycle ? 3 : 2;
     }
   }
+}
+
+// Fig. 1.
+void draw_trajectories(cairo_t* cr, const mission::Mission& m, const plan::Plan& plan, const RunResult& r, int width,
+                       int height) {
+  const Frame f = trajectory_frame(m, width, height);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  draw_regions(cr, m, plan, r, f);
+  draw_frame(cr, f);
+  draw_routes(cr, plan, f);
+  draw_runs(cr, m, r, f);
+  draw_keys(cr, m, f);
+  draw_stall(cr, m, plan, r, f);
 }
 
 // Fig. 2.
