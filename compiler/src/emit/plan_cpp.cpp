@@ -53,16 +53,31 @@ std::string identifier(const std::string& name) {
   return id;
 }
 
-std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, const std::string& source) {
-  const std::string ns = "ltl2cbf::generated::" + identifier(m.name);
-  std::vector<plan::ReachProblem> problems = plan.prefix_problems;
-  problems.insert(problems.end(), plan.cycle_problems.begin(), plan.cycle_problems.end());
-  std::size_t max_goals = 0, max_safe = 0;
-  for (const auto& p : problems) {
-    max_goals = std::max(max_goals, p.goal.size());
-    max_safe = std::max(max_safe, p.safe.size());
-  }
+namespace {
 
+/// The plan's problems in execution order (prefix, then cycle) and the
+/// largest goal and safe lists among them.
+struct Problems {
+  std::vector<plan::ReachProblem> all;
+  std::size_t max_goals = 0, max_safe = 0;
+};
+
+Problems problems_of(const plan::Plan& plan) {
+  Problems out;
+  out.all = plan.prefix_problems;
+  out.all.insert(out.all.end(), plan.cycle_problems.begin(), plan.cycle_problems.end());
+  for (const auto& p : out.all) {
+    out.max_goals = std::max(out.max_goals, p.goal.size());
+    out.max_safe = std::max(out.max_safe, p.safe.size());
+  }
+  return out;
+}
+
+/// plan_config.hpp: the sizes, for fixed-capacity runtime types.
+std::string config_header(const Mission& m, const plan::Plan& plan, const Problems& ps, const std::string& ns,
+                          const std::string& source) {
+  const auto& problems = ps.all;
+  const std::size_t max_goals = ps.max_goals, max_safe = ps.max_safe;
   std::ostringstream config;
   config << banner(source)
          << "// Sizes of the plan, for fixed-capacity runtime types.\n#pragma once\n\n#include <cstddef>\n\n";
@@ -80,6 +95,171 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
   config << "inline constexpr std::size_t kMaxSafe = " << std::max<std::size_t>(max_safe, 1) << ";\n\n";
   config << "}  // namespace " << ns << "\n";
 
+  return config.str();
+}
+
+/// Parameters, workspace, agents and propositions.
+void emit_tables(std::ostream& out, const Mission& m) {
+  const bool paper = m.params.formulation == mission::Formulation::Paper;
+  out << "using ltl2cbf::rt::Dynamics;\nusing ltl2cbf::rt::Formulation;\n\n";
+  out << "inline constexpr ltl2cbf::rt::Parameters kParameters = {/*gamma=*/" << num(m.params.gamma) << ", /*rho=*/"
+      << num(m.params.rho) << ", /*epsilon=*/" << num(m.params.epsilon) << ", /*alpha=*/" << num(m.params.alpha)
+      << ", /*dt=*/" << num(m.params.dt) << ",\n    /*visit_margin=*/" << num(m.params.visit_margin)
+      << ", /*collision_margin=*/" << num(m.params.collision_margin) << ", /*collisions=*/"
+      << (m.params.collisions ? "true" : "false") << ", Formulation::" << (paper ? "kPaper" : "kDistance")
+      << ", /*waypoint_tolerance=*/" << num(plan::waypoint_tolerance(m)) << "};\n\n";
+  out << "inline constexpr ltl2cbf::rt::Workspace kWorkspace = {" << num(m.workspace.xmin) << ", "
+      << num(m.workspace.xmax) << ", " << num(m.workspace.ymin) << ", " << num(m.workspace.ymax) << "};\n\n";
+  out << "/// dynamics, start (x, y, heading), max_speed (< 0: none), projection distance, body radius and offset,\n"
+         "/// clearance radius (the body around the controlled point).\n";
+  out << "inline constexpr ltl2cbf::rt::Agent kAgents[kNumAgents] = {\n";
+  for (const auto& a : m.agents)
+    out << "    {"
+        << (a.dynamics == mission::Dynamics::Unicycle ? "Dynamics::kUnicycle" : "Dynamics::kSingleIntegrator") << ", "
+        << num(a.start.x) << ", " << num(a.start.y) << ", " << num(a.heading) << ", "
+        << num(a.max_speed ? *a.max_speed : -1.0) << ", " << num(a.projection_distance) << ", " << num(a.radius) << ", "
+        << num(a.body_offset) << ", " << num(a.clearance_radius()) << "},  // " << a.name << "\n";
+  out << "};\n\n";
+  out << "/// Proposition i is `agent in region` (constraint < 0) or a global constraint (agent, region < 0).\n";
+  out << "struct Proposition {\n  int agent, region, constraint;\n  double visit_level, avoid_level;\n};\n";
+  out << "inline constexpr Proposition kPropositions[kNumPropositions] = {\n";
+  for (std::size_t i = 0; i < m.propositions.size(); ++i) {
+    const auto& p = m.propositions[i];
+    out << "    {" << p.agent << ", " << p.region << ", " << p.constraint << ", " << num(barrier::visit_level(m, i))
+        << ", " << num(barrier::avoid_level(m, i)) << "},  // " << p.name << "\n";
+  }
+  out << "};\n\n";
+}
+
+/// The routes' waypoints, per problem.
+void emit_routes(std::ostream& out, const Mission& m, const Problems& ps) {
+  const auto& problems = ps.all;
+  out << "/// Routes (plan/routes.hpp): per problem, the waypoints (x, y) an agent follows first.\n";
+  for (std::size_t j = 0; j < problems.size(); ++j) {
+    const auto& p = problems[j];
+    for (std::size_t k = 0; k < p.routes.size(); ++k) {
+      out << "inline constexpr double kRoute" << j << "_" << k << "[] = {";
+      for (std::size_t w = 0; w < p.routes[k].waypoints.size(); ++w)
+        out << (w ? ", " : "") << num(p.routes[k].waypoints[w].x) << ", " << num(p.routes[k].waypoints[w].y);
+      out << "};  // " << m.agents[p.routes[k].agent].name << "\n";
+    }
+    if (p.routes.empty()) continue;
+    out << "inline constexpr ltl2cbf::rt::Route kRoutes" << j << "[] = {";
+    for (std::size_t k = 0; k < p.routes.size(); ++k)
+      out << (k ? ", " : "") << "{" << p.routes[k].agent << ", " << (p.routes[k].required ? "true" : "false") << ", "
+          << p.routes[k].waypoints.size() << ", kRoute" << j << "_" << k << "}";
+    out << "};\n";
+  }
+}
+
+/// R_j = (Σ_j, Γ_j) with their bounds.
+void emit_problems(std::ostream& out, const Mission& m, const Problems& ps) {
+  const auto& problems = ps.all;
+  const std::size_t max_goals = ps.max_goals, max_safe = ps.max_safe;
+  out << "\n/// R_j = (Σ_j, Γ_j), literals {proposition, sense[, implied]}, Theorem 1's time bound (s), the reach\n"
+         "/// row's rate and the routes.\n";
+  out << "using Problem = ltl2cbf::rt::Problem<kMaxGoals, kMaxSafe>;\n";
+  out << "inline constexpr Problem kProblems[kNumProblems] = {\n";
+  for (std::size_t j = 0; j < problems.size(); ++j) {
+    const auto& p = problems[j];
+    out << "    {" << p.goal.size() << ", ";
+    literals(out, p.goal, std::max<std::size_t>(max_goals, 1), &p.implied);
+    out << ", " << p.safe.size() << ", ";
+    literals(out, p.safe, std::max<std::size_t>(max_safe, 1));
+    const auto b = plan::worst_case_bounds(m, p);
+    out << ", " << num(b.composite) << ", " << num(b.rate) << ", " << p.routes.size() << ", "
+        << (p.routes.empty() ? "nullptr" : "kRoutes" + std::to_string(j)) << "},\n";
+  }
+  out << "};\n\n";
+}
+
+/// Each proposition's value, gradient and margin by index, over the regions'
+/// and constraints' functions.
+void emit_dispatch(std::ostream& out, const Mission& m) {
+  out << "/// h of proposition i at the stacked state x.\n";
+  out << "template <class T>\ninline T proposition_value(std::size_t i, const T* x) {\n  switch (i) {\n";
+  for (std::size_t i = 0; i < m.propositions.size(); ++i) {
+    const auto& p = m.propositions[i];
+    if (p.is_region())
+      out << "    case " << i << ": return h_" << identifier(m.regions[static_cast<std::size_t>(p.region)].name)
+          << "(x + " << barrier::agent_offset(static_cast<std::size_t>(p.agent)) << ");\n";
+    else
+      out << "    case " << i << ": return h_" << identifier(m.constraints[static_cast<std::size_t>(p.constraint)].name)
+          << "(x);\n";
+  }
+  out << "    default: return T(0.0);\n  }\n}\n\n";
+  out << "/// ∇h of proposition i at x, into g[kStateDim].\n";
+  out << "template <class T>\ninline void proposition_gradient(std::size_t i, const T* x, T* g) {\n"
+      << "  for (std::size_t k = 0; k < kStateDim; ++k) g[k] = T(0.0);\n  switch (i) {\n";
+  for (std::size_t i = 0; i < m.propositions.size(); ++i) {
+    const auto& p = m.propositions[i];
+    if (p.is_region())
+      out << "    case " << i << ": grad_h_" << identifier(m.regions[static_cast<std::size_t>(p.region)].name)
+          << "(x + " << barrier::agent_offset(static_cast<std::size_t>(p.agent)) << ", g + "
+          << barrier::agent_offset(static_cast<std::size_t>(p.agent)) << "); return;\n";
+    else
+      out << "    case " << i << ": grad_h_" << identifier(m.constraints[static_cast<std::size_t>(p.constraint)].name)
+          << "(x, g); return;\n";
+  }
+  out << "    default: return;\n  }\n}\n\n";
+  out << "/// The sampled-data margin of proposition i's literal at x (region_barrier.hpp: sampled_margin).\n";
+  out << "template <class T>\ninline T proposition_margin(std::size_t i, bool inside, const T* x, T reach) {\n"
+      << "  switch (i) {\n";
+  for (std::size_t i = 0; i < m.propositions.size(); ++i) {
+    const auto& p = m.propositions[i];
+    if (p.is_region()) {
+      out << "    case " << i << ": return margin_h_" << identifier(m.regions[static_cast<std::size_t>(p.region)].name)
+          << "(inside, x + " << barrier::agent_offset(static_cast<std::size_t>(p.agent)) << ", reach);\n";
+    } else {
+      const auto curvature = barrier::constraint_curvature(m, m.constraints[static_cast<std::size_t>(p.constraint)]);
+      const double k = std::isfinite(curvature.hessian) ? curvature.margin(1.0) : 0.0;
+      out << "    case " << i << ": return T(" << num(k) << ") * reach * reach;  // ½·‖∇²h‖·agents\n";
+    }
+  }
+  out << "    default: return T(0.0);\n  }\n}\n\n";
+}
+
+/// The Plan type the Executor takes.
+void emit_plan_type(std::ostream& out, const Mission& m, const std::string& ns) {
+  out << "/// Everything above as one type, the template argument of the runtime's Executor. The barrier\n"
+         "/// functions take the executor's scalar (double, or float: rt::FloatExecutor); the tables are double.\n";
+  const bool has_unicycles = std::any_of(m.agents.begin(), m.agents.end(),
+                                         [](const auto& a) { return a.dynamics == mission::Dynamics::Unicycle; });
+  out << "struct Plan {\n"
+      << "  static constexpr std::size_t kNumAgents = " << ns << "::kNumAgents;\n"
+      << "  static constexpr std::size_t kStateDim = " << ns << "::kStateDim;\n"
+      << "  static constexpr std::size_t kNumPropositions = " << ns << "::kNumPropositions;\n"
+      << "  static constexpr std::size_t kNumProblems = " << ns << "::kNumProblems;\n"
+      << "  static constexpr std::size_t kFirstCycleProblem = " << ns << "::kFirstCycleProblem;\n"
+      << "  static constexpr std::size_t kMaxGoals = " << ns << "::kMaxGoals;\n"
+      << "  static constexpr std::size_t kMaxSafe = " << ns << "::kMaxSafe;\n"
+      << "  static constexpr std::size_t kMaxStateDim = " << ns << "::kStateDim;\n"
+      << "  static constexpr bool kHasUnicycles = " << (has_unicycles ? "true" : "false") << ";\n"
+      << "  static constexpr std::size_t state_dim() { return kStateDim; }\n"
+      << "  static constexpr std::size_t num_agents() { return kNumAgents; }\n"
+      << "  static constexpr std::size_t num_problems() { return kNumProblems; }\n"
+      << "  static constexpr std::size_t first_cycle_problem() { return kFirstCycleProblem; }\n"
+      << "  static bool is_region(std::size_t i) { return kPropositions[i].region >= 0; }\n"
+      << "  static std::size_t agent_of(std::size_t i) { return static_cast<std::size_t>(kPropositions[i].agent); }\n"
+      << "  static const Problem& problem(std::size_t j) { return kProblems[j]; }\n"
+      << "  template <class T>\n  static T value(std::size_t i, const T* x) { return proposition_value(i, x); }\n"
+      << "  template <class T>\n  static void gradient(std::size_t i, const T* x, T* g) { proposition_gradient(i, x, "
+         "g); }\n"
+      << "  static double visit_level(std::size_t i) { return kPropositions[i].visit_level; }\n"
+      << "  static double avoid_level(std::size_t i) { return kPropositions[i].avoid_level; }\n"
+      << "  template <class T>\n  static T sampled_margin(std::size_t i, bool inside, const T* x, T reach) {\n"
+      << "    return proposition_margin(i, inside, x, reach);\n  }\n"
+      << "  static const ltl2cbf::rt::Parameters& parameters() { return kParameters; }\n"
+      << "  static const ltl2cbf::rt::Workspace& workspace() { return kWorkspace; }\n"
+      << "  static const ltl2cbf::rt::Agent& agent(std::size_t i) { return kAgents[i]; }\n"
+      << "};\n\n";
+}
+
+}  // namespace
+
+std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, const std::string& source) {
+  const std::string ns = "ltl2cbf::generated::" + identifier(m.name);
+  const Problems ps = problems_of(plan);
   std::ostringstream data;
   data << banner(source)
        << "// Tables and barrier functions of the plan (paper: Srinivasan, Coogan & Egerstedt, CDC 2018).\n"
@@ -87,145 +267,17 @@ std::vector<GeneratedFile> emit_cpp(const Mission& m, const plan::Plan& plan, co
           "\"ltl2cbf_rt/region_barrier.hpp\"\n#include \"plan_config.hpp\"\n\n";
   data << "namespace " << ns << " {\n\n";
   data << "// Formula: " << m.formula_text << "\n\n";
-  const bool paper = m.params.formulation == mission::Formulation::Paper;
-  data << "using ltl2cbf::rt::Dynamics;\nusing ltl2cbf::rt::Formulation;\n\n";
-  data << "inline constexpr ltl2cbf::rt::Parameters kParameters = {/*gamma=*/" << num(m.params.gamma) << ", /*rho=*/"
-       << num(m.params.rho) << ", /*epsilon=*/" << num(m.params.epsilon) << ", /*alpha=*/" << num(m.params.alpha)
-       << ", /*dt=*/" << num(m.params.dt) << ",\n    /*visit_margin=*/" << num(m.params.visit_margin)
-       << ", /*collision_margin=*/" << num(m.params.collision_margin) << ", /*collisions=*/"
-       << (m.params.collisions ? "true" : "false") << ", Formulation::" << (paper ? "kPaper" : "kDistance")
-       << ", /*waypoint_tolerance=*/" << num(plan::waypoint_tolerance(m)) << "};\n\n";
-  data << "inline constexpr ltl2cbf::rt::Workspace kWorkspace = {" << num(m.workspace.xmin) << ", "
-       << num(m.workspace.xmax) << ", " << num(m.workspace.ymin) << ", " << num(m.workspace.ymax) << "};\n\n";
-  data << "/// dynamics, start (x, y, heading), max_speed (< 0: none), projection distance, body radius and offset,\n"
-          "/// clearance radius (the body around the controlled point).\n";
-  data << "inline constexpr ltl2cbf::rt::Agent kAgents[kNumAgents] = {\n";
-  for (const auto& a : m.agents)
-    data << "    {"
-         << (a.dynamics == mission::Dynamics::Unicycle ? "Dynamics::kUnicycle" : "Dynamics::kSingleIntegrator") << ", "
-         << num(a.start.x) << ", " << num(a.start.y) << ", " << num(a.heading) << ", "
-         << num(a.max_speed ? *a.max_speed : -1.0) << ", " << num(a.projection_distance) << ", " << num(a.radius)
-         << ", " << num(a.body_offset) << ", " << num(a.clearance_radius()) << "},  // " << a.name << "\n";
-  data << "};\n\n";
-  data << "/// Proposition i is `agent in region` (constraint < 0) or a global constraint (agent, region < 0).\n";
-  data << "struct Proposition {\n  int agent, region, constraint;\n  double visit_level, avoid_level;\n};\n";
-  data << "inline constexpr Proposition kPropositions[kNumPropositions] = {\n";
-  for (std::size_t i = 0; i < m.propositions.size(); ++i) {
-    const auto& p = m.propositions[i];
-    data << "    {" << p.agent << ", " << p.region << ", " << p.constraint << ", " << num(barrier::visit_level(m, i))
-         << ", " << num(barrier::avoid_level(m, i)) << "},  // " << p.name << "\n";
-  }
-  data << "};\n\n";
-  data << "/// Routes (plan/routes.hpp): per problem, the waypoints (x, y) an agent follows first.\n";
-  for (std::size_t j = 0; j < problems.size(); ++j) {
-    const auto& p = problems[j];
-    for (std::size_t k = 0; k < p.routes.size(); ++k) {
-      data << "inline constexpr double kRoute" << j << "_" << k << "[] = {";
-      for (std::size_t w = 0; w < p.routes[k].waypoints.size(); ++w)
-        data << (w ? ", " : "") << num(p.routes[k].waypoints[w].x) << ", " << num(p.routes[k].waypoints[w].y);
-      data << "};  // " << m.agents[p.routes[k].agent].name << "\n";
-    }
-    if (p.routes.empty()) continue;
-    data << "inline constexpr ltl2cbf::rt::Route kRoutes" << j << "[] = {";
-    for (std::size_t k = 0; k < p.routes.size(); ++k)
-      data << (k ? ", " : "") << "{" << p.routes[k].agent << ", " << (p.routes[k].required ? "true" : "false") << ", "
-           << p.routes[k].waypoints.size() << ", kRoute" << j << "_" << k << "}";
-    data << "};\n";
-  }
-  data << "\n/// R_j = (Σ_j, Γ_j), literals {proposition, sense[, implied]}, Theorem 1's time bound (s), the reach\n"
-          "/// row's rate and the routes.\n";
-  data << "using Problem = ltl2cbf::rt::Problem<kMaxGoals, kMaxSafe>;\n";
-  data << "inline constexpr Problem kProblems[kNumProblems] = {\n";
-  for (std::size_t j = 0; j < problems.size(); ++j) {
-    const auto& p = problems[j];
-    data << "    {" << p.goal.size() << ", ";
-    literals(data, p.goal, std::max<std::size_t>(max_goals, 1), &p.implied);
-    data << ", " << p.safe.size() << ", ";
-    literals(data, p.safe, std::max<std::size_t>(max_safe, 1));
-    const auto b = plan::worst_case_bounds(m, p);
-    data << ", " << num(b.composite) << ", " << num(b.rate) << ", " << p.routes.size() << ", "
-         << (p.routes.empty() ? "nullptr" : "kRoutes" + std::to_string(j)) << "},\n";
-  }
-  data << "};\n\n";
+  emit_tables(data, m);
+  emit_routes(data, m, ps);
+  emit_problems(data, m, ps);
   data << "// --- Barrier functions --------------------------------------------------------\n\n";
   for (const auto& r : m.regions) barrier::emit_cpp(data, r, identifier(r.name));
   for (const auto& c : m.constraints)
     barrier::emit_constraint_cpp(data, c, barrier::state_dim(m.agents.size()), identifier(c.name));
-  data << "/// h of proposition i at the stacked state x.\n";
-  data << "template <class T>\ninline T proposition_value(std::size_t i, const T* x) {\n  switch (i) {\n";
-  for (std::size_t i = 0; i < m.propositions.size(); ++i) {
-    const auto& p = m.propositions[i];
-    if (p.is_region())
-      data << "    case " << i << ": return h_" << identifier(m.regions[static_cast<std::size_t>(p.region)].name)
-           << "(x + " << barrier::agent_offset(static_cast<std::size_t>(p.agent)) << ");\n";
-    else
-      data << "    case " << i << ": return h_"
-           << identifier(m.constraints[static_cast<std::size_t>(p.constraint)].name) << "(x);\n";
-  }
-  data << "    default: return T(0.0);\n  }\n}\n\n";
-  data << "/// ∇h of proposition i at x, into g[kStateDim].\n";
-  data << "template <class T>\ninline void proposition_gradient(std::size_t i, const T* x, T* g) {\n"
-       << "  for (std::size_t k = 0; k < kStateDim; ++k) g[k] = T(0.0);\n  switch (i) {\n";
-  for (std::size_t i = 0; i < m.propositions.size(); ++i) {
-    const auto& p = m.propositions[i];
-    if (p.is_region())
-      data << "    case " << i << ": grad_h_" << identifier(m.regions[static_cast<std::size_t>(p.region)].name)
-           << "(x + " << barrier::agent_offset(static_cast<std::size_t>(p.agent)) << ", g + "
-           << barrier::agent_offset(static_cast<std::size_t>(p.agent)) << "); return;\n";
-    else
-      data << "    case " << i << ": grad_h_" << identifier(m.constraints[static_cast<std::size_t>(p.constraint)].name)
-           << "(x, g); return;\n";
-  }
-  data << "    default: return;\n  }\n}\n\n";
-  data << "/// The sampled-data margin of proposition i's literal at x (region_barrier.hpp: sampled_margin).\n";
-  data << "template <class T>\ninline T proposition_margin(std::size_t i, bool inside, const T* x, T reach) {\n"
-       << "  switch (i) {\n";
-  for (std::size_t i = 0; i < m.propositions.size(); ++i) {
-    const auto& p = m.propositions[i];
-    if (p.is_region()) {
-      data << "    case " << i << ": return margin_h_" << identifier(m.regions[static_cast<std::size_t>(p.region)].name)
-           << "(inside, x + " << barrier::agent_offset(static_cast<std::size_t>(p.agent)) << ", reach);\n";
-    } else {
-      const auto curvature = barrier::constraint_curvature(m, m.constraints[static_cast<std::size_t>(p.constraint)]);
-      const double k = std::isfinite(curvature.hessian) ? curvature.margin(1.0) : 0.0;
-      data << "    case " << i << ": return T(" << num(k) << ") * reach * reach;  // ½·‖∇²h‖·agents\n";
-    }
-  }
-  data << "    default: return T(0.0);\n  }\n}\n\n";
-  data << "/// Everything above as one type, the template argument of the runtime's Executor. The barrier\n"
-          "/// functions take the executor's scalar (double, or float: rt::FloatExecutor); the tables are double.\n";
-  const bool has_unicycles = std::any_of(m.agents.begin(), m.agents.end(),
-                                         [](const auto& a) { return a.dynamics == mission::Dynamics::Unicycle; });
-  data << "struct Plan {\n"
-       << "  static constexpr std::size_t kNumAgents = " << ns << "::kNumAgents;\n"
-       << "  static constexpr std::size_t kStateDim = " << ns << "::kStateDim;\n"
-       << "  static constexpr std::size_t kNumPropositions = " << ns << "::kNumPropositions;\n"
-       << "  static constexpr std::size_t kNumProblems = " << ns << "::kNumProblems;\n"
-       << "  static constexpr std::size_t kFirstCycleProblem = " << ns << "::kFirstCycleProblem;\n"
-       << "  static constexpr std::size_t kMaxGoals = " << ns << "::kMaxGoals;\n"
-       << "  static constexpr std::size_t kMaxSafe = " << ns << "::kMaxSafe;\n"
-       << "  static constexpr std::size_t kMaxStateDim = " << ns << "::kStateDim;\n"
-       << "  static constexpr bool kHasUnicycles = " << (has_unicycles ? "true" : "false") << ";\n"
-       << "  static constexpr std::size_t state_dim() { return kStateDim; }\n"
-       << "  static constexpr std::size_t num_agents() { return kNumAgents; }\n"
-       << "  static constexpr std::size_t num_problems() { return kNumProblems; }\n"
-       << "  static constexpr std::size_t first_cycle_problem() { return kFirstCycleProblem; }\n"
-       << "  static bool is_region(std::size_t i) { return kPropositions[i].region >= 0; }\n"
-       << "  static std::size_t agent_of(std::size_t i) { return static_cast<std::size_t>(kPropositions[i].agent); }\n"
-       << "  static const Problem& problem(std::size_t j) { return kProblems[j]; }\n"
-       << "  template <class T>\n  static T value(std::size_t i, const T* x) { return proposition_value(i, x); }\n"
-       << "  template <class T>\n  static void gradient(std::size_t i, const T* x, T* g) { proposition_gradient(i, x, "
-          "g); }\n"
-       << "  static double visit_level(std::size_t i) { return kPropositions[i].visit_level; }\n"
-       << "  static double avoid_level(std::size_t i) { return kPropositions[i].avoid_level; }\n"
-       << "  template <class T>\n  static T sampled_margin(std::size_t i, bool inside, const T* x, T reach) {\n"
-       << "    return proposition_margin(i, inside, x, reach);\n  }\n"
-       << "  static const ltl2cbf::rt::Parameters& parameters() { return kParameters; }\n"
-       << "  static const ltl2cbf::rt::Workspace& workspace() { return kWorkspace; }\n"
-       << "  static const ltl2cbf::rt::Agent& agent(std::size_t i) { return kAgents[i]; }\n"
-       << "};\n\n";
+  emit_dispatch(data, m);
+  emit_plan_type(data, m, ns);
   data << "}  // namespace " << ns << "\n";
-  return {{"plan_config.hpp", config.str()}, {"plan_data.hpp", data.str()}};
+  return {{"plan_config.hpp", config_header(m, plan, ps, ns, source)}, {"plan_data.hpp", data.str()}};
 }
 
 }  // namespace ltl2cbf::emit
