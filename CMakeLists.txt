@@ -21,6 +21,9 @@ endif()
 # Warnings: stated once, on for every target of the project (libraries, the
 # CLI, the Python module, the grammar, the tests).
 add_compile_options(-Wall -Wextra)
+# GCC 12 reports impossible overlaps in std::string's inlined copies at -O2
+# (GCC bug 105651, a false positive in libstdc++'s code, not ours).
+add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

@@ -18,7 +18,7 @@ std::string hoa_of(const std::string& text, bool dot = false) {
   auto p = ltl::parse_formula(m, src, d);
   auto r = translate(m, p.formula, p.ap_names, d);
   std::ostringstream out;
-  const PrintOptions options{ltl::to_string(p.formula), true};
+  const PrintOptions options{ltl::to_string(p.formula), true, {}};
   if (dot)
     print_dot(out, *r, options);
   else
@@ -172,7 +172,7 @@ TEST(Hoa, PrintedAutomataReadBackToTheSameLanguage) {
     auto t = translate(m, f, props, d);
     ASSERT_TRUE(t);
     std::ostringstream out;
-    print_hoa(out, *t, {ltl::to_string(f), true});
+    print_hoa(out, *t, {ltl::to_string(f), true, {}});
     const HoaReadResult back = read_hoa(out.str());
     ASSERT_EQ(back.error, "") << out.str();
     EXPECT_EQ(back.automaton.propositions, props);

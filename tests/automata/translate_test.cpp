@@ -188,7 +188,9 @@ TEST(Translate, GFConjunctionsStayLinear) {
       for (int i = 0; i < n; ++i) turns.cycle.push_back(Bits::single(static_cast<std::size_t>(i)));
       EXPECT_TRUE(automata::accepts(*r, turns)) << form;
       turns.cycle.pop_back();  // p(n-1) never again
-      if (n > 1) EXPECT_FALSE(automata::accepts(*r, turns)) << form;
+      if (n > 1) {
+        EXPECT_FALSE(automata::accepts(*r, turns)) << form;
+      }
       std::mt19937_64 rng(static_cast<unsigned>(n));
       for (int k = 0; k < 200; ++k) {
         const auto w = testing::random_word(rng, n);

@@ -80,8 +80,9 @@ TEST(RegionBarrier, InnerInsideOuterContains) {
   const auto& m = shapes();
   for (const Region& r : m.regions) {
     for (Vec2 p : inner_polygon(r, m.workspace, 48)) EXPECT_GE(value(r, p), -1e-9) << r.name;
-    if (r.shape == Region::Shape::Ellipse || r.shape == Region::Shape::Circle)
+    if (r.shape == Region::Shape::Ellipse || r.shape == Region::Shape::Circle) {
       for (Vec2 p : outer_polygon(r, m.workspace, 48)) EXPECT_LT(value(r, p), 0) << r.name;
+    }
     EXPECT_GE(outline(r, m.workspace).size(), 3u) << r.name;
   }
 }
@@ -139,7 +140,9 @@ TEST(RegionBarrier, DistanceFormulationIsOneLipschitzWithTheSameZeroSet) {
       EXPECT_LE(std::abs(value(r, p) - value(r, q)), std::hypot(p.x - q.x, p.y - q.y) * (1 + 1e-12)) << r.name;
       EXPECT_EQ(value(r, p) >= 0, value(paper, p) >= 0) << r.name;
       // |h| is at most the distance to the edge: outside, −h ≤ distance().
-      if (value(r, p) < 0) EXPECT_LE(-value(r, p), distance(r, p) + 1e-9) << r.name;
+      if (value(r, p) < 0) {
+        EXPECT_LE(-value(r, p), distance(r, p) + 1e-9) << r.name;
+      }
     }
   }
 }
@@ -159,15 +162,19 @@ TEST(RegionBarrier, LevelSetsAreTheSuperLevelSets) {
         if (std::abs(h - level) < 1e-9) continue;  // on the edge: either side is fine
         EXPECT_EQ(value(*shifted, p) >= 0, h >= level) << r.name << " depth " << depth;
         // The level's meaning: h ≥ level ⇒ at least depth inside; h ≤ level (< 0) ⇒ at least −depth outside.
-        if (depth > 0 && h >= level && r.shape != Region::Shape::HalfPlane)
+        if (depth > 0 && h >= level && r.shape != Region::Shape::HalfPlane) {
           EXPECT_GE(distance_to_edge(r, p), depth - 1e-3) << r.name;
-        if (depth < 0 && h <= level) EXPECT_GE(distance(r, p), -depth - 1e-9) << r.name;
+        }
+        if (depth < 0 && h <= level) {
+          EXPECT_GE(distance(r, p), -depth - 1e-9) << r.name;
+        }
       }
     }
   // A level beyond the deepest point: nothing.
   for (const Region& r : both_formulations())
-    if (r.shape != Region::Shape::HalfPlane)
+    if (r.shape != Region::Shape::HalfPlane) {
       EXPECT_FALSE(level_set(r, bounds(r, shapes().workspace).max + 1e-3)) << r.name;
+    }
 }
 
 TEST(RegionBarrier, SampledMarginBoundsEveryDisplacement) {

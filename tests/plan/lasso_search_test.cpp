@@ -60,7 +60,9 @@ TEST(LassoSearch, CandidatesAreAcceptingLassosCheapestFirst) {
     bool accepting = false;
     for (std::uint32_t n : c.cycle) accepting = accepting || s.a->accepting[s.search->state(n)];
     EXPECT_TRUE(accepting) << "candidate " << k;
-    if (k > 0) EXPECT_LE(candidates[k - 1].cost, c.cost);
+    if (k > 0) {
+      EXPECT_LE(candidates[k - 1].cost, c.cost);
+    }
   }
 }
 

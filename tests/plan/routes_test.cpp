@@ -59,7 +59,9 @@ TEST(Routes, LegsKeepTheBodyWhereSigmaWantsIt) {
     auto c = testing::compile_spec(spec);
     ASSERT_TRUE(c.plan) << spec;
     const std::size_t routes = expect_legs_clear(*c.m.mission, *c.plan, spec);
-    if (std::string(spec) != "shapes.ltl" && std::string(spec) != "reach_avoid.ltl") EXPECT_GT(routes, 0u) << spec;
+    if (std::string(spec) != "shapes.ltl" && std::string(spec) != "reach_avoid.ltl") {
+      EXPECT_GT(routes, 0u) << spec;
+    }
   }
 }
 

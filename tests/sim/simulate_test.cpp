@@ -22,7 +22,9 @@ TEST(Simulate, PaperThreeCycles) {
   EXPECT_TRUE(r.trace_in_automaton);
   EXPECT_TRUE(r.lasso_satisfies);
   for (const auto& p : r.problems)
-    if (p.end >= 0) EXPECT_LE(p.end - p.start, p.bound + 0.01) << "problem R" << p.problem + 1;
+    if (p.end >= 0) {
+      EXPECT_LE(p.end - p.start, p.bound + 0.01) << "problem R" << p.problem + 1;
+    }
   EXPECT_EQ(r.samples.size(), r.steps);
 }
 

@@ -68,7 +68,9 @@ TEST(Bits, AlgebraMatchesStdSet) {
     EXPECT_EQ(a.intersects(b), !i.empty());
     EXPECT_EQ(a.subset_of(b), d.empty());
     EXPECT_EQ(a == b, x == y);
-    if (a == b) EXPECT_EQ(a.hash(), b.hash());
+    if (a == b) {
+      EXPECT_EQ(a.hash(), b.hash());
+    }
     // The order is that of binary numbers: compare from the highest member down.
     std::vector<std::size_t> hx(x.rbegin(), x.rend()), hy(y.rbegin(), y.rend());
     bool expected_less = false;

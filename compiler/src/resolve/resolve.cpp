@@ -504,131 +504,169 @@ class Resolver {
            fmt(m_.workspace.ymax) + "]";
   }
 
+  /// A region's bounding box, for the workspace check.
+  struct BoundingBox {
+    double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+  };
+  bool reject(grammar::Span at, std::string message) {
+    error(at, std::move(message));
+    return false;
+  }
+
+  // One function per shape: the clauses into r and its bounding box; false
+  // (with the error reported) when the declaration is wrong.
+  bool circle_region(const Statement& st, Region& r, BoundingBox& box) {
+    double &bx0 = box.x0, &bx1 = box.x1, &by0 = box.y0, &by1 = box.y1;
+    auto got = clauses(st, {{"center", Value::Kind::Point}, {"radius", Value::Kind::Number}});
+    if (!require(st, got, "center") || !require(st, got, "radius")) return false;
+    r.shape = Region::Shape::Circle;
+    r.center = point(got["center"]->values[0]);
+    r.radius = number(got["radius"]);
+    if (!(r.radius > 0)) return reject(got["radius"]->values[0].span, "the radius must be positive");
+    if (!(r.radius >= min_feature()))
+      return reject(got["radius"]->values[0].span, "the radius " + fmt(r.radius) + " is below the smallest size, " +
+                                                       fmt(min_feature()) + " (1e-6 of the workspace)");
+    r.P = {1 / (r.radius * r.radius), 0, 0, 1 / (r.radius * r.radius)};
+    bx0 = r.center.x - r.radius, bx1 = r.center.x + r.radius, by0 = r.center.y - r.radius, by1 = r.center.y + r.radius;
+    return true;
+  }
+
+  bool ellipse_region(const Statement& st, Region& r, BoundingBox& box) {
+    double &bx0 = box.x0, &bx1 = box.x1, &by0 = box.y0, &by1 = box.y1;
+    auto got = clauses(st, {{"center", Value::Kind::Point},
+                            {"axes", Value::Kind::Point},
+                            {"rotation", Value::Kind::Number},
+                            {"matrix", Value::Kind::Matrix}});
+    if (!require(st, got, "center")) return false;
+    r.shape = Region::Shape::Ellipse;
+    r.center = point(got["center"]->values[0]);
+    if (got.count("axes") == got.count("matrix")) {
+      return reject(st.span,
+                    "ellipse '" + r.name + "' needs either 'axes (a, b)' or 'matrix [[p11, p12], [p21, p22]]'");
+    }
+    if (got.count("axes")) {
+      const Value& ax = got["axes"]->values[0];
+      r.axes = {ax.numbers[0], ax.numbers[1]};
+      if (!(r.axes[0] > 0 && r.axes[1] > 0)) return reject(ax.span, "the semi-axes must be positive");
+      if (!(std::min(r.axes[0], r.axes[1]) >= min_feature()))
+        return reject(ax.span, "the semi-axis " + fmt(std::min(r.axes[0], r.axes[1])) +
+                                   " is below the smallest size, " + fmt(min_feature()) + " (1e-6 of the workspace)");
+      r.rotation = got.count("rotation") ? number(got["rotation"]) : 0;
+      // P = R diag(1/a², 1/b²) Rᵀ.
+      const double c = std::cos(r.rotation), s = std::sin(r.rotation);
+      const double ia = 1 / (r.axes[0] * r.axes[0]), ib = 1 / (r.axes[1] * r.axes[1]);
+      r.P = {c * c * ia + s * s * ib, c * s * (ia - ib), c * s * (ia - ib), s * s * ia + c * c * ib};
+    } else {
+      if (got.count("rotation")) error(got["rotation"]->key_span, "'rotation' goes with 'axes', not 'matrix'");
+      const Value& mv = got["matrix"]->values[0];
+      r.P = {mv.numbers[0], mv.numbers[1], mv.numbers[2], mv.numbers[3]};
+      if (std::abs(r.P[1] - r.P[2]) > 1e-12 * (std::abs(r.P[1]) + std::abs(r.P[2]) + 1))
+        return reject(mv.span, "the matrix P must be symmetric");
+      // P's eigenvalues, without forming the determinant (which overflows for large entries).
+      const auto [smallest, largest] = eigenvalues(r.P);
+      const double det = r.P[0] * r.P[3] - r.P[1] * r.P[2];
+      if (!(smallest > 0))
+        return reject(mv.span, "the matrix P is not positive definite (" +
+                                   (std::isfinite(det) ? "det = " + fmt(det) + ", p11 = " + fmt(r.P[0])
+                                                       : "eigenvalues " + fmt(smallest) + " and " + fmt(largest)) +
+                                   "): h = 1 - (x-c)'P(x-c) would not describe a bounded region");
+      if (!(1 / std::sqrt(largest) >= min_feature()))
+        return reject(mv.span, "the ellipse's smallest semi-axis, " + fmt(1 / std::sqrt(largest)) +
+                                   ", is below the smallest size, " + fmt(min_feature()) + " (1e-6 of the workspace)");
+    }
+    for (double& v : r.P) v = v == 0 ? 0.0 : v;  // no -0 in the output
+    // Half-widths of the bounding box: sqrt of the diagonal of P⁻¹.
+    const double det = r.P[0] * r.P[3] - r.P[1] * r.P[2];
+    const double hx = std::sqrt(r.P[3] / det), hy = std::sqrt(r.P[0] / det);
+    bx0 = r.center.x - hx, bx1 = r.center.x + hx, by0 = r.center.y - hy, by1 = r.center.y + hy;
+    return true;
+  }
+
+  bool box_region(const Statement& st, Region& r, BoundingBox& box) {
+    double &bx0 = box.x0, &bx1 = box.x1, &by0 = box.y0, &by1 = box.y1;
+    auto got = clauses(st, {{"x", Value::Kind::Interval}, {"y", Value::Kind::Interval}});
+    if (!require(st, got, "x") || !require(st, got, "y")) return false;
+    r.shape = Region::Shape::Box;
+    const auto& xs = got["x"]->values[0].numbers;
+    const auto& ys = got["y"]->values[0].numbers;
+    if (!(xs[0] < xs[1]) || !(ys[0] < ys[1]))
+      return reject(st.span, "box '" + r.name + "' is empty: each interval needs min < max");
+    if (!(std::min(xs[1] - xs[0], ys[1] - ys[0]) >= min_feature()))
+      return reject(st.span, "box '" + r.name + "' is thinner than the smallest size, " + fmt(min_feature()));
+    r.vertices = {{xs[0], ys[0]}, {xs[1], ys[0]}, {xs[1], ys[1]}, {xs[0], ys[1]}};
+    bx0 = xs[0], bx1 = xs[1], by0 = ys[0], by1 = ys[1];
+    return true;
+  }
+
+  bool polygon_region(const Statement& st, Region& r, BoundingBox& box) {
+    double &bx0 = box.x0, &bx1 = box.x1, &by0 = box.y0, &by1 = box.y1;
+    auto got = clauses(st, {{"vertices", Value::Kind::Point, 3, 1000}});
+    if (!require(st, got, "vertices")) return false;
+    r.shape = Region::Shape::Polygon;
+    for (const Value& v : got["vertices"]->values) r.vertices.push_back(point(v));
+    const auto& values = got["vertices"]->values;
+    const PolygonCheck check = check_polygon(r.vertices, min_feature());
+    if (!check.ok) {
+      error(values[check.vertex].span, "polygon '" + r.name + "' " + check.problem);
+      return false;
+    }
+    bx0 = bx1 = r.vertices[0].x, by0 = by1 = r.vertices[0].y;
+    for (Vec2 p : r.vertices) {
+      bx0 = std::min(bx0, p.x), bx1 = std::max(bx1, p.x), by0 = std::min(by0, p.y), by1 = std::max(by1, p.y);
+    }
+    return true;
+  }
+
+  /// Half-planes are unbounded: they must meet the workspace instead.
+  bool half_plane_region(const Statement& st, Region& r, bool have_workspace) {
+    auto got = clauses(st, {{"normal", Value::Kind::Point}, {"offset", Value::Kind::Number}});
+    if (!require(st, got, "normal") || !require(st, got, "offset")) return false;
+    r.shape = Region::Shape::HalfPlane;
+    r.normal = point(got["normal"]->values[0]);
+    r.offset = number(got["offset"]);
+    const double len = std::hypot(r.normal.x, r.normal.y);
+    if (!(len >= 1e-9)) return reject(got["normal"]->values[0].span, "the normal must not be zero");
+    r.normal = {r.normal.x / len, r.normal.y / len};
+    r.offset /= len;
+    if (have_workspace) {
+      const Workspace& w = m_.workspace;
+      double lo = 1e300, hi = -1e300;
+      for (Vec2 c : {Vec2{w.xmin, w.ymin}, Vec2{w.xmax, w.ymin}, Vec2{w.xmin, w.ymax}, Vec2{w.xmax, w.ymax}}) {
+        lo = std::min(lo, barrier::value(r, c));
+        hi = std::max(hi, barrier::value(r, c));
+      }
+      if (hi <= 0) error(st.span, "half-plane '" + r.name + "' does not meet the workspace " + workspace_text());
+    }
+    return true;
+  }
+
   void region_declaration(const Statement& st, bool have_workspace) {
     if (!check_unique(region_spans_, st, "region")) return;
     Region r;
     r.name = st.name;
     r.range = to_range(st.span);
-    double bx0 = 0, bx1 = 0, by0 = 0, by1 = 0;  // bounding box
-    if (st.type == "circle") {
-      auto got = clauses(st, {{"center", Value::Kind::Point}, {"radius", Value::Kind::Number}});
-      if (!require(st, got, "center") || !require(st, got, "radius")) return;
-      r.shape = Region::Shape::Circle;
-      r.center = point(got["center"]->values[0]);
-      r.radius = number(got["radius"]);
-      if (!(r.radius > 0)) return error(got["radius"]->values[0].span, "the radius must be positive");
-      if (!(r.radius >= min_feature()))
-        return error(got["radius"]->values[0].span, "the radius " + fmt(r.radius) + " is below the smallest size, " +
-                                                        fmt(min_feature()) + " (1e-6 of the workspace)");
-      r.P = {1 / (r.radius * r.radius), 0, 0, 1 / (r.radius * r.radius)};
-      bx0 = r.center.x - r.radius, bx1 = r.center.x + r.radius, by0 = r.center.y - r.radius,
-      by1 = r.center.y + r.radius;
-    } else if (st.type == "ellipse") {
-      auto got = clauses(st, {{"center", Value::Kind::Point},
-                              {"axes", Value::Kind::Point},
-                              {"rotation", Value::Kind::Number},
-                              {"matrix", Value::Kind::Matrix}});
-      if (!require(st, got, "center")) return;
-      r.shape = Region::Shape::Ellipse;
-      r.center = point(got["center"]->values[0]);
-      if (got.count("axes") == got.count("matrix")) {
-        return error(st.span,
-                     "ellipse '" + r.name + "' needs either 'axes (a, b)' or 'matrix [[p11, p12], [p21, p22]]'");
-      }
-      if (got.count("axes")) {
-        const Value& ax = got["axes"]->values[0];
-        r.axes = {ax.numbers[0], ax.numbers[1]};
-        if (!(r.axes[0] > 0 && r.axes[1] > 0)) return error(ax.span, "the semi-axes must be positive");
-        if (!(std::min(r.axes[0], r.axes[1]) >= min_feature()))
-          return error(ax.span, "the semi-axis " + fmt(std::min(r.axes[0], r.axes[1])) +
-                                    " is below the smallest size, " + fmt(min_feature()) + " (1e-6 of the workspace)");
-        r.rotation = got.count("rotation") ? number(got["rotation"]) : 0;
-        // P = R diag(1/a², 1/b²) Rᵀ.
-        const double c = std::cos(r.rotation), s = std::sin(r.rotation);
-        const double ia = 1 / (r.axes[0] * r.axes[0]), ib = 1 / (r.axes[1] * r.axes[1]);
-        r.P = {c * c * ia + s * s * ib, c * s * (ia - ib), c * s * (ia - ib), s * s * ia + c * c * ib};
-      } else {
-        if (got.count("rotation")) error(got["rotation"]->key_span, "'rotation' goes with 'axes', not 'matrix'");
-        const Value& mv = got["matrix"]->values[0];
-        r.P = {mv.numbers[0], mv.numbers[1], mv.numbers[2], mv.numbers[3]};
-        if (std::abs(r.P[1] - r.P[2]) > 1e-12 * (std::abs(r.P[1]) + std::abs(r.P[2]) + 1))
-          return error(mv.span, "the matrix P must be symmetric");
-        // P's eigenvalues, without forming the determinant (which overflows for large entries).
-        const auto [smallest, largest] = eigenvalues(r.P);
-        const double det = r.P[0] * r.P[3] - r.P[1] * r.P[2];
-        if (!(smallest > 0))
-          return error(mv.span, "the matrix P is not positive definite (" +
-                                    (std::isfinite(det) ? "det = " + fmt(det) + ", p11 = " + fmt(r.P[0])
-                                                        : "eigenvalues " + fmt(smallest) + " and " + fmt(largest)) +
-                                    "): h = 1 - (x-c)'P(x-c) would not describe a bounded region");
-        if (!(1 / std::sqrt(largest) >= min_feature()))
-          return error(mv.span, "the ellipse's smallest semi-axis, " + fmt(1 / std::sqrt(largest)) +
-                                    ", is below the smallest size, " + fmt(min_feature()) + " (1e-6 of the workspace)");
-      }
-      for (double& v : r.P) v = v == 0 ? 0.0 : v;  // no -0 in the output
-      // Half-widths of the bounding box: sqrt of the diagonal of P⁻¹.
-      const double det = r.P[0] * r.P[3] - r.P[1] * r.P[2];
-      const double hx = std::sqrt(r.P[3] / det), hy = std::sqrt(r.P[0] / det);
-      bx0 = r.center.x - hx, bx1 = r.center.x + hx, by0 = r.center.y - hy, by1 = r.center.y + hy;
-    } else if (st.type == "box") {
-      auto got = clauses(st, {{"x", Value::Kind::Interval}, {"y", Value::Kind::Interval}});
-      if (!require(st, got, "x") || !require(st, got, "y")) return;
-      r.shape = Region::Shape::Box;
-      const auto& xs = got["x"]->values[0].numbers;
-      const auto& ys = got["y"]->values[0].numbers;
-      if (!(xs[0] < xs[1]) || !(ys[0] < ys[1]))
-        return error(st.span, "box '" + r.name + "' is empty: each interval needs min < max");
-      if (!(std::min(xs[1] - xs[0], ys[1] - ys[0]) >= min_feature()))
-        return error(st.span, "box '" + r.name + "' is thinner than the smallest size, " + fmt(min_feature()));
-      r.vertices = {{xs[0], ys[0]}, {xs[1], ys[0]}, {xs[1], ys[1]}, {xs[0], ys[1]}};
-      bx0 = xs[0], bx1 = xs[1], by0 = ys[0], by1 = ys[1];
-    } else if (st.type == "polygon") {
-      auto got = clauses(st, {{"vertices", Value::Kind::Point, 3, 1000}});
-      if (!require(st, got, "vertices")) return;
-      r.shape = Region::Shape::Polygon;
-      for (const Value& v : got["vertices"]->values) r.vertices.push_back(point(v));
-      const auto& values = got["vertices"]->values;
-      const PolygonCheck check = check_polygon(r.vertices, min_feature());
-      if (!check.ok) {
-        error(values[check.vertex].span, "polygon '" + r.name + "' " + check.problem);
-        return;
-      }
-      bx0 = bx1 = r.vertices[0].x, by0 = by1 = r.vertices[0].y;
-      for (Vec2 p : r.vertices) {
-        bx0 = std::min(bx0, p.x), bx1 = std::max(bx1, p.x), by0 = std::min(by0, p.y), by1 = std::max(by1, p.y);
-      }
-    } else if (st.type == "halfplane") {
-      auto got = clauses(st, {{"normal", Value::Kind::Point}, {"offset", Value::Kind::Number}});
-      if (!require(st, got, "normal") || !require(st, got, "offset")) return;
-      r.shape = Region::Shape::HalfPlane;
-      r.normal = point(got["normal"]->values[0]);
-      r.offset = number(got["offset"]);
-      const double len = std::hypot(r.normal.x, r.normal.y);
-      if (!(len >= 1e-9)) return error(got["normal"]->values[0].span, "the normal must not be zero");
-      r.normal = {r.normal.x / len, r.normal.y / len};
-      r.offset /= len;
-      if (have_workspace) {
-        const Workspace& w = m_.workspace;
-        double lo = 1e300, hi = -1e300;
-        for (Vec2 c : {Vec2{w.xmin, w.ymin}, Vec2{w.xmax, w.ymin}, Vec2{w.xmin, w.ymax}, Vec2{w.xmax, w.ymax}}) {
-          lo = std::min(lo, barrier::value(r, c));
-          hi = std::max(hi, barrier::value(r, c));
-        }
-        if (hi <= 0) error(st.span, "half-plane '" + r.name + "' does not meet the workspace " + workspace_text());
-      }
-      region_index_[r.name] = static_cast<int>(m_.regions.size());
-      r.formulation = m_.params.formulation;
-      m_.regions.push_back(std::move(r));
-      return;
-    } else {
+    BoundingBox box;
+    bool ok = false;
+    if (st.type == "circle")
+      ok = circle_region(st, r, box);
+    else if (st.type == "ellipse")
+      ok = ellipse_region(st, r, box);
+    else if (st.type == "box")
+      ok = box_region(st, r, box);
+    else if (st.type == "polygon")
+      ok = polygon_region(st, r, box);
+    else if (st.type == "halfplane")
+      ok = half_plane_region(st, r, have_workspace);
+    else
       return error(st.type_span,
                    "unknown shape '" + st.type + "'; expected circle, ellipse, box, polygon or halfplane");
-    }
+    if (!ok) return;
     const Workspace& w = m_.workspace;
-    if (have_workspace && (bx0 < w.xmin || bx1 > w.xmax || by0 < w.ymin || by1 > w.ymax))
+    if (have_workspace && r.shape != Region::Shape::HalfPlane &&
+        (box.x0 < w.xmin || box.x1 > w.xmax || box.y0 < w.ymin || box.y1 > w.ymax))
       error(st.span, "region '" + r.name + "' extends outside the workspace " + workspace_text() +
-                         " (its bounding box is [" + fmt(bx0) + ", " + fmt(bx1) + "] x [" + fmt(by0) + ", " + fmt(by1) +
-                         "])");
+                         " (its bounding box is [" + fmt(box.x0) + ", " + fmt(box.x1) + "] x [" + fmt(box.y0) + ", " +
+                         fmt(box.y1) + "])");
     region_index_[r.name] = static_cast<int>(m_.regions.size());
     r.formulation = m_.params.formulation;
     m_.regions.push_back(std::move(r));

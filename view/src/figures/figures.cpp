@@ -330,14 +330,17 @@ void draw_trajectories(cairo_t* cr, const mission::Mission& m, const plan::Plan&
   draw_stall(cr, m, plan, r, f);
 }
 
-// Fig. 2.
-void draw_barriers(cairo_t* cr, const mission::Mission& m, const plan::Plan& plan, const RunResult& r, int width,
-                   int height) {
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  if (r.samples.empty()) return;
-  // The propositions that are some problem's goal, the global constraints
-  // (dashed), and the composite progress.
+/// Fig. 2's time axis and panels.
+struct BarrierFrame {
+  double left = 70, right = 160, top = 30, gap = 50, panel = 0;
+  double t0 = 0, t1 = 1;
+  int width = 0, height = 0;
+  double stalled_at = -1;  ///< where the run stalled (< 0: it did not)
+  double T(double t) const { return left + (t - t0) / (t1 - t0) * (width - left - right); }
+};
+
+/// The propositions that are some problem's goal, and the global constraints.
+std::vector<std::size_t> plotted_propositions(const mission::Mission& m, const plan::Plan& plan) {
   std::vector<std::size_t> goals;
   for (std::size_t i = 0; i < m.propositions.size(); ++i) {
     bool goal = !m.propositions[i].is_region();
@@ -345,92 +348,97 @@ void draw_barriers(cairo_t* cr, const mission::Mission& m, const plan::Plan& pla
       goal = goal || plan.problem(j).goal.requires_true(static_cast<std::uint32_t>(i));
     if (goal) goals.push_back(i);
   }
-  // Where the run stalled (or a reach row was relaxed), marked on both panels.
+  return goals;
+}
+
+double first_stall(const RunResult& r) {
   double stalled_at = -1;
   for (const auto& smp : r.samples)
     if (smp.status == rt::StepStatus::kStalled) {
       stalled_at = smp.t;
       break;
     }
-  const double t0 = 0, t1 = std::max(r.samples.back().t, 1e-9);
-  const double left = 70, right = 160, top = 30, gap = 50;
-  const double panel = (height - top - gap - 40) / 2;
-  auto T = [&](double t) { return left + (t - t0) / (t1 - t0) * (width - left - right); };
-  auto draw_panel = [&](double y0, double lo, double hi, const std::string& title,
-                        const std::function<void(std::function<double(double)>)>& curves) {
-    const double slo = symlog(lo), shi = symlog(hi);
-    auto Y = [&](double v) { return y0 + (shi - symlog(std::clamp(v, lo, hi))) / (shi - slo) * panel; };
-    cairo_set_source_rgb(cr, 0, 0, 0);
-    cairo_set_line_width(cr, 1);
-    cairo_rectangle(cr, left, y0, width - left - right, panel);
-    cairo_stroke(cr);
-    text(cr, left, y0 - 8, title, 13);
-    text(cr, left - 50, Y(lo) + 4, fmt(lo), 11);
-    text(cr, left - 50, Y(hi) + 4, fmt(hi), 11);
-    for (double v : {-100.0, -10.0, -1.0, 0.0, 1.0})  // decades, unless they crowd the ends
-      if (v > lo && v < hi && std::abs(Y(v) - Y(lo)) > 14 && std::abs(Y(v) - Y(hi)) > 14)
-        text(cr, left - 50, Y(v) + 4, fmt(v), 11);
-    for (double t : {t0, 0.25 * t1, 0.5 * t1, 0.75 * t1, t1}) text(cr, T(t), y0 + panel + 14, fmt(t), 10, true);
-    cairo_set_dash(cr, (const double[]){2, 3}, 2, 0);
-    cairo_move_to(cr, left, Y(0));
-    cairo_line_to(cr, width - right, Y(0));
-    cairo_stroke(cr);
-    // Problem switches.
-    cairo_set_source_rgba(cr, 0.4, 0.4, 0.4, 0.8);
-    for (const auto& pr : r.problems)
-      if (pr.start > 0) {
-        cairo_move_to(cr, T(pr.start), y0);
-        cairo_line_to(cr, T(pr.start), y0 + panel);
-        cairo_stroke(cr);
-      }
-    cairo_set_dash(cr, nullptr, 0, 0);
-    if (stalled_at >= 0) {
-      cairo_set_source_rgb(cr, 0.85, 0, 0);
-      cairo_set_line_width(cr, 2);
-      cairo_move_to(cr, T(stalled_at), y0);
-      cairo_line_to(cr, T(stalled_at), y0 + panel);
+  return stalled_at;
+}
+
+/// One panel on a signed log scale from lo to hi: frame, ticks, the zero line,
+/// problem switches and the stall, then `curves` with the panel's y scale.
+void draw_panel(cairo_t* cr, const BarrierFrame& f, const RunResult& r, double y0, double lo, double hi,
+                const std::string& title, const std::function<void(std::function<double(double)>)>& curves) {
+  const double left = f.left, right = f.right, panel = f.panel, t0 = f.t0, t1 = f.t1, stalled_at = f.stalled_at;
+  const int width = f.width;
+  const auto T = [&](double t) { return f.T(t); };
+  const double slo = symlog(lo), shi = symlog(hi);
+  auto Y = [&](double v) { return y0 + (shi - symlog(std::clamp(v, lo, hi))) / (shi - slo) * panel; };
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_line_width(cr, 1);
+  cairo_rectangle(cr, left, y0, width - left - right, panel);
+  cairo_stroke(cr);
+  text(cr, left, y0 - 8, title, 13);
+  text(cr, left - 50, Y(lo) + 4, fmt(lo), 11);
+  text(cr, left - 50, Y(hi) + 4, fmt(hi), 11);
+  for (double v : {-100.0, -10.0, -1.0, 0.0, 1.0})  // decades, unless they crowd the ends
+    if (v > lo && v < hi && std::abs(Y(v) - Y(lo)) > 14 && std::abs(Y(v) - Y(hi)) > 14)
+      text(cr, left - 50, Y(v) + 4, fmt(v), 11);
+  for (double t : {t0, 0.25 * t1, 0.5 * t1, 0.75 * t1, t1}) text(cr, T(t), y0 + panel + 14, fmt(t), 10, true);
+  cairo_set_dash(cr, (const double[]){2, 3}, 2, 0);
+  cairo_move_to(cr, left, Y(0));
+  cairo_line_to(cr, width - right, Y(0));
+  cairo_stroke(cr);
+  // Problem switches.
+  cairo_set_source_rgba(cr, 0.4, 0.4, 0.4, 0.8);
+  for (const auto& pr : r.problems)
+    if (pr.start > 0) {
+      cairo_move_to(cr, T(pr.start), y0);
+      cairo_line_to(cr, T(pr.start), y0 + panel);
       cairo_stroke(cr);
-      text(cr, T(stalled_at) + 4, y0 + 14, "stalled (" + fmt(stalled_at) + " s)", 11);
-      cairo_set_line_width(cr, 1);
     }
-    curves(Y);
-  };
-  const std::size_t step = std::max<std::size_t>(1, r.samples.size() / 3000);
-  // Top: h of each goal function, on a signed log scale.
-  double hlo = -1;
-  for (const auto& smp : r.samples)
-    for (std::size_t g : goals) hlo = std::min(hlo, smp.h[g]);
-  double hhi = 1.2;
-  for (const auto& smp : r.samples)
-    for (std::size_t g : goals) hhi = std::max(hhi, smp.h[g]);
-  draw_panel(top, hlo, hhi, "goal functions and constraints h(x(t)) (signed log scale; constraints dashed)",
-             [&](auto Y) {
-               for (std::size_t g = 0; g < goals.size(); ++g) {
-                 const Rgb c = color(g);
-                 const bool constraint = !m.propositions[goals[g]].is_region();
-                 cairo_set_source_rgb(cr, c.r, c.g, c.b);
-                 cairo_set_line_width(cr, constraint ? 2.0 : 1.4);
-                 const double dash[] = {6, 3};
-                 cairo_set_dash(cr, dash, constraint ? 2 : 0, 0);
-                 for (std::size_t k = 0; k < r.samples.size(); k += step) {
-                   const double x = T(r.samples[k].t), y = Y(r.samples[k].h[goals[g]]);
-                   if (k == 0)
-                     cairo_move_to(cr, x, y);
-                   else
-                     cairo_line_to(cr, x, y);
-                 }
-                 cairo_stroke(cr);
-                 const double ly = top + 14 + 18 * static_cast<double>(g);
-                 cairo_move_to(cr, width - right + 10, ly - 4);
-                 cairo_line_to(cr, width - right + 30, ly - 4);
-                 cairo_stroke(cr);
-                 cairo_set_dash(cr, nullptr, 0, 0);
-                 cairo_set_source_rgb(cr, 0, 0, 0);
-                 text(cr, width - right + 36, ly, "h " + m.propositions[goals[g]].name, 11);
-               }
-             });
-  // Bottom: composite progress Σα·h over the active problem's goals.
-  double lo = 0, hi = 0;
+  cairo_set_dash(cr, nullptr, 0, 0);
+  if (stalled_at >= 0) {
+    cairo_set_source_rgb(cr, 0.85, 0, 0);
+    cairo_set_line_width(cr, 2);
+    cairo_move_to(cr, T(stalled_at), y0);
+    cairo_line_to(cr, T(stalled_at), y0 + panel);
+    cairo_stroke(cr);
+    text(cr, T(stalled_at) + 4, y0 + 14, "stalled (" + fmt(stalled_at) + " s)", 11);
+    cairo_set_line_width(cr, 1);
+  }
+  curves(Y);
+}
+
+/// h of each plotted proposition over time, constraints dashed, with its legend.
+void draw_goal_curves(cairo_t* cr, const mission::Mission& m, const RunResult& r, const BarrierFrame& f,
+                      const std::vector<std::size_t>& goals, std::size_t step, const std::function<double(double)>& Y) {
+  const double top = f.top, right = f.right;
+  const int width = f.width;
+  const auto T = [&](double t) { return f.T(t); };
+  for (std::size_t g = 0; g < goals.size(); ++g) {
+    const Rgb c = color(g);
+    const bool constraint = !m.propositions[goals[g]].is_region();
+    cairo_set_source_rgb(cr, c.r, c.g, c.b);
+    cairo_set_line_width(cr, constraint ? 2.0 : 1.4);
+    const double dash[] = {6, 3};
+    cairo_set_dash(cr, dash, constraint ? 2 : 0, 0);
+    for (std::size_t k = 0; k < r.samples.size(); k += step) {
+      const double x = T(r.samples[k].t), y = Y(r.samples[k].h[goals[g]]);
+      if (k == 0)
+        cairo_move_to(cr, x, y);
+      else
+        cairo_line_to(cr, x, y);
+    }
+    cairo_stroke(cr);
+    const double ly = top + 14 + 18 * static_cast<double>(g);
+    cairo_move_to(cr, width - right + 10, ly - 4);
+    cairo_line_to(cr, width - right + 30, ly - 4);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    text(cr, width - right + 36, ly, "h " + m.propositions[goals[g]].name, 11);
+  }
+}
+
+/// Σα·h over the active problem's goals at each sample.
+std::vector<double> composite_progress(const mission::Mission& m, const plan::Plan& plan, const RunResult& r) {
   std::vector<double> progress(r.samples.size(), 0);
   for (std::size_t k = 0; k < r.samples.size(); ++k) {
     const auto& p = plan.problem(r.samples[k].problem);
@@ -439,11 +447,41 @@ void draw_barriers(cairo_t* cr, const mission::Mission& m, const plan::Plan& pla
       sum += m.params.alpha *
              (l.positive ? r.samples[k].h[l.proposition] : -r.samples[k].h[l.proposition] - m.params.epsilon);
     progress[k] = sum;
-    lo = std::min(lo, sum);
-    hi = std::max(hi, sum);
   }
-  draw_panel(top + panel + gap, std::min(lo, -1.0), std::max(hi, 0.5),
-             "composite progress: sum of alpha * h over the active goals (signed log scale)", [&](auto Y) {
+  return progress;
+}
+
+// Fig. 2.
+void draw_barriers(cairo_t* cr, const mission::Mission& m, const plan::Plan& plan, const RunResult& r, int width,
+                   int height) {
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  if (r.samples.empty()) return;
+  const std::vector<std::size_t> goals = plotted_propositions(m, plan);
+  BarrierFrame f;
+  f.width = width;
+  f.height = height;
+  f.stalled_at = first_stall(r);
+  f.t1 = std::max(r.samples.back().t, 1e-9);
+  f.panel = (height - f.top - f.gap - 40) / 2;
+  const std::size_t step = std::max<std::size_t>(1, r.samples.size() / 3000);
+  // Top: h of each goal function, on a signed log scale.
+  double hlo = -1;
+  for (const auto& smp : r.samples)
+    for (std::size_t g : goals) hlo = std::min(hlo, smp.h[g]);
+  double hhi = 1.2;
+  for (const auto& smp : r.samples)
+    for (std::size_t g : goals) hhi = std::max(hhi, smp.h[g]);
+  draw_panel(cr, f, r, f.top, hlo, hhi, "goal functions and constraints h(x(t)) (signed log scale; constraints dashed)",
+             [&](std::function<double(double)> Y) { draw_goal_curves(cr, m, r, f, goals, step, Y); });
+  // Bottom: composite progress Σα·h over the active problem's goals.
+  const std::vector<double> progress = composite_progress(m, plan, r);
+  double lo = 0, hi = 0;
+  for (double v : progress) lo = std::min(lo, v), hi = std::max(hi, v);
+  const auto T = [&](double t) { return f.T(t); };
+  draw_panel(cr, f, r, f.top + f.panel + f.gap, std::min(lo, -1.0), std::max(hi, 0.5),
+             "composite progress: sum of alpha * h over the active goals (signed log scale)",
+             [&](std::function<double(double)> Y) {
                cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
                cairo_set_line_width(cr, 1.4);
                for (std::size_t k = 0; k < r.samples.size(); k += step) {
@@ -456,7 +494,7 @@ void draw_barriers(cairo_t* cr, const mission::Mission& m, const plan::Plan& pla
                cairo_stroke(cr);
              });
   cairo_set_source_rgb(cr, 0, 0, 0);
-  text(cr, (left + width - right) / 2, height - 12, "time (s); dashed verticals: problem switches", 12, true);
+  text(cr, (f.left + width - f.right) / 2, height - 12, "time (s); dashed verticals: problem switches", 12, true);
 }
 
 }  // namespace

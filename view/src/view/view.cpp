@@ -119,16 +119,10 @@ json points(const std::vector<mission::Vec2>& pts) {
   return out;
 }
 
-json page_data(const ViewInput& in) {
+/// The mission's regions with their roles and source lines.
+json regions_json(const ViewInput& in) {
   const mission::Mission& m = *in.mission;
   const plan::Plan& plan = *in.plan;
-  json d;
-  d["mission"] = {
-      {"name", m.name},
-      {"formula", m.formula_text},
-      {"formula_line",
-       in.source && m.formula_range.end > m.formula_range.begin ? in.source->position(m.formula_range.begin).line : 0},
-      {"workspace", {m.workspace.xmin, m.workspace.xmax, m.workspace.ymin, m.workspace.ymax}}};
   const auto roles = plan::region_roles(m, plan);
   std::vector<std::string> role;
   for (auto r : roles)
@@ -141,7 +135,10 @@ json page_data(const ViewInput& in) {
                        {"line", in.source && m.regions[r].range.end > m.regions[r].range.begin
                                     ? in.source->position(m.regions[r].range.begin).line
                                     : 0}});
-  d["regions"] = regions;
+  return regions;
+}
+
+json agents_json(const mission::Mission& m) {
   json agents = json::array();
   for (const auto& a : m.agents)
     agents.push_back({{"name", a.name},
@@ -151,10 +148,13 @@ json page_data(const ViewInput& in) {
                       {"radius", a.radius},
                       {"body_offset", a.body_offset},
                       {"projection", a.dynamics == mission::Dynamics::Unicycle ? a.projection_distance : 0.0}});
-  d["agents"] = agents;
-  json props = json::array();
-  for (const auto& p : m.propositions) props.push_back({{"name", p.name}, {"region", p.is_region()}});
-  d["propositions"] = props;
+  return agents;
+}
+
+/// The plan's problems with their literals, bounds and routes.
+json problems_json(const ViewInput& in) {
+  const mission::Mission& m = *in.mission;
+  const plan::Plan& plan = *in.plan;
   json problems = json::array();
   for (std::size_t j = 0; j < plan.num_problems(); ++j) {
     const auto& p = plan.problem(j);
@@ -172,97 +172,119 @@ json page_data(const ViewInput& in) {
                         {"shortest", p.shortest_time},
                         {"routes", routes}});
   }
-  d["problems"] = problems;
+  return problems;
+}
+
+/// Automaton k: its drawing (when small enough), the lasso, and per problem
+/// the lasso's edges that hovering the problem lights up.
+json automaton_json(const ViewInput& in, std::size_t k) {
+  const mission::Mission& m = *in.mission;
+  const plan::Plan& plan = *in.plan;
+  const auto& a = (*in.automata)[k];
+  automata::PrintOptions options;
+  options.name = in.automata->size() == 1
+                     ? m.formula_text
+                     : "part " + std::to_string(k + 1) + " of " + std::to_string(in.automata->size());
+  const bool planned = in.searches && k < in.searches->size();
+  options.highlight = planned ? (*in.searches)[k].lasso_edges : edges_of_word(a, plan);
+  const auto& drawn = planned ? (*in.searches)[k].automaton : a;
+  std::string svg;
+  if (drawn.num_edges() <= kMaxDrawnEdges) {
+    std::ostringstream dot;
+    automata::print_dot(dot, drawn, options);
+    svg = graphviz_svg(dot.str());
+  }
+  json lasso = json::array();
+  for (const auto& [s, t] : options.highlight) lasso.push_back({s, t});
+  // Per problem, the lasso's edges labelled with its target letter (the
+  // lasso search's letters are edge labels), else those the letter implies:
+  // what hovering a problem lights up in the drawing.
+  json per_problem = json::array();
+  for (std::size_t j = 0; j < plan.num_problems(); ++j) {
+    automata::Cube to;
+    for (std::uint32_t i : plan.problem(j).to.pos) to.pos.set(i);
+    for (std::uint32_t i : plan.problem(j).to.neg) to.neg.set(i);
+    json exact = json::array(), implied = json::array();
+    const std::set<std::pair<std::uint32_t, std::uint32_t>> distinct(options.highlight.begin(),
+                                                                     options.highlight.end());
+    for (const auto& [s, t] : distinct) {
+      if (s >= drawn.num_states()) continue;
+      bool same = false, reads = false;
+      for (const auto& e : drawn.edges[s])
+        if (e.target == t) {
+          same = same || e.label == to;
+          reads = reads || to.implies(e.label);
+        }
+      if (same)
+        exact.push_back({s, t});
+      else if (reads)
+        implied.push_back({s, t});
+    }
+    per_problem.push_back(exact.empty() ? implied : exact);
+  }
+  return json({{"states", drawn.num_states()},
+               {"edges", drawn.num_edges()},
+               {"svg", svg.empty() ? json(nullptr) : json(svg)},
+               {"lasso", lasso},
+               {"problem_edges", per_problem}});
+}
+
+/// The run's frames, its events and problem switches.
+json run_json(const std::vector<run::Sample>& run) {
+  // Frames evenly spaced in steps, plus every step whose status matters.
+  std::vector<std::size_t> keep;
+  const std::size_t stride = (run.size() + kMaxFrames - 1) / kMaxFrames;
+  for (std::size_t i = 0; i < run.size(); ++i)
+    if (i % stride == 0 || i + 1 == run.size() || run[i].problem != run[i == 0 ? 0 : i - 1].problem) keep.push_back(i);
+  json t = json::array(), poses = json::array(), problem = json::array(), h = json::array(), status = json::array();
+  for (std::size_t i : keep) {
+    t.push_back(run[i].t);
+    poses.push_back(rounded(run[i].pose));
+    problem.push_back(run[i].problem);
+    h.push_back(rounded(run[i].h));
+    status.push_back(rt::to_string(run[i].status));
+  }
+  json events = json::array();
+  for (std::size_t i = 0; i < run.size(); ++i) {
+    const auto s = run[i].status;
+    if (s == rt::StepStatus::kTracking || s == rt::StepStatus::kSwitched) continue;
+    if (i > 0 && run[i - 1].status == s) continue;  // the first step of each episode
+    events.push_back({{"t", run[i].t}, {"status", rt::to_string(s)}, {"problem", run[i].problem}});
+  }
+  json switches = json::array();
+  for (std::size_t i = 0; i < run.size(); ++i)
+    if (i == 0 || run[i].problem != run[i - 1].problem)
+      switches.push_back({{"t", run[i].t}, {"problem", run[i].problem}});
+  return {{"t", t},
+          {"poses", poses},
+          {"problem", problem},
+          {"h", h},
+          {"status", status},
+          {"events", events},
+          {"switches", switches},
+          {"steps", run.size()},
+          {"end", run.back().t}};
+}
+
+json page_data(const ViewInput& in) {
+  const mission::Mission& m = *in.mission;
+  json d;
+  d["mission"] = {
+      {"name", m.name},
+      {"formula", m.formula_text},
+      {"formula_line",
+       in.source && m.formula_range.end > m.formula_range.begin ? in.source->position(m.formula_range.begin).line : 0},
+      {"workspace", {m.workspace.xmin, m.workspace.xmax, m.workspace.ymin, m.workspace.ymax}}};
+  d["regions"] = regions_json(in);
+  d["agents"] = agents_json(m);
+  json props = json::array();
+  for (const auto& p : m.propositions) props.push_back({{"name", p.name}, {"region", p.is_region()}});
+  d["propositions"] = props;
+  d["problems"] = problems_json(in);
   json automata = json::array();
-  for (std::size_t k = 0; k < in.automata->size(); ++k) {
-    const auto& a = (*in.automata)[k];
-    automata::PrintOptions options;
-    options.name = in.automata->size() == 1
-                       ? m.formula_text
-                       : "part " + std::to_string(k + 1) + " of " + std::to_string(in.automata->size());
-    const bool planned = in.searches && k < in.searches->size();
-    options.highlight = planned ? (*in.searches)[k].lasso_edges : edges_of_word(a, plan);
-    const auto& drawn = planned ? (*in.searches)[k].automaton : a;
-    std::string svg;
-    if (drawn.num_edges() <= kMaxDrawnEdges) {
-      std::ostringstream dot;
-      automata::print_dot(dot, drawn, options);
-      svg = graphviz_svg(dot.str());
-    }
-    json lasso = json::array();
-    for (const auto& [s, t] : options.highlight) lasso.push_back({s, t});
-    // Per problem, the lasso's edges labelled with its target letter (the
-    // lasso search's letters are edge labels), else those the letter implies:
-    // what hovering a problem lights up in the drawing.
-    json per_problem = json::array();
-    for (std::size_t j = 0; j < plan.num_problems(); ++j) {
-      automata::Cube to;
-      for (std::uint32_t i : plan.problem(j).to.pos) to.pos.set(i);
-      for (std::uint32_t i : plan.problem(j).to.neg) to.neg.set(i);
-      json exact = json::array(), implied = json::array();
-      const std::set<std::pair<std::uint32_t, std::uint32_t>> distinct(options.highlight.begin(),
-                                                                       options.highlight.end());
-      for (const auto& [s, t] : distinct) {
-        if (s >= drawn.num_states()) continue;
-        bool same = false, reads = false;
-        for (const auto& e : drawn.edges[s])
-          if (e.target == t) {
-            same = same || e.label == to;
-            reads = reads || to.implies(e.label);
-          }
-        if (same)
-          exact.push_back({s, t});
-        else if (reads)
-          implied.push_back({s, t});
-      }
-      per_problem.push_back(exact.empty() ? implied : exact);
-    }
-    automata.push_back({{"states", drawn.num_states()},
-                        {"edges", drawn.num_edges()},
-                        {"svg", svg.empty() ? json(nullptr) : json(svg)},
-                        {"lasso", lasso},
-                        {"problem_edges", per_problem}});
-  }
+  for (std::size_t k = 0; k < in.automata->size(); ++k) automata.push_back(automaton_json(in, k));
   d["automata"] = automata;
-  if (in.run && !in.run->empty()) {
-    const auto& run = *in.run;
-    // Frames evenly spaced in steps, plus every step whose status matters.
-    std::vector<std::size_t> keep;
-    const std::size_t stride = (run.size() + kMaxFrames - 1) / kMaxFrames;
-    for (std::size_t i = 0; i < run.size(); ++i)
-      if (i % stride == 0 || i + 1 == run.size() || run[i].problem != run[i == 0 ? 0 : i - 1].problem)
-        keep.push_back(i);
-    json t = json::array(), poses = json::array(), problem = json::array(), h = json::array(), status = json::array();
-    for (std::size_t i : keep) {
-      t.push_back(run[i].t);
-      poses.push_back(rounded(run[i].pose));
-      problem.push_back(run[i].problem);
-      h.push_back(rounded(run[i].h));
-      status.push_back(rt::to_string(run[i].status));
-    }
-    json events = json::array();
-    for (std::size_t i = 0; i < run.size(); ++i) {
-      const auto s = run[i].status;
-      if (s == rt::StepStatus::kTracking || s == rt::StepStatus::kSwitched) continue;
-      if (i > 0 && run[i - 1].status == s) continue;  // the first step of each episode
-      events.push_back({{"t", run[i].t}, {"status", rt::to_string(s)}, {"problem", run[i].problem}});
-    }
-    json switches = json::array();
-    for (std::size_t i = 0; i < run.size(); ++i)
-      if (i == 0 || run[i].problem != run[i - 1].problem)
-        switches.push_back({{"t", run[i].t}, {"problem", run[i].problem}});
-    d["run"] = {{"t", t},
-                {"poses", poses},
-                {"problem", problem},
-                {"h", h},
-                {"status", status},
-                {"events", events},
-                {"switches", switches},
-                {"steps", run.size()},
-                {"end", run.back().t}};
-  } else {
-    d["run"] = nullptr;
-  }
+  d["run"] = in.run && !in.run->empty() ? run_json(*in.run) : json(nullptr);
   return d;
 }
 
