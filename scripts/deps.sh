@@ -14,6 +14,7 @@ packages=(
   chromium                # tests/view/: the viewer in a real (headless) browser
   nlohmann-json3-dev      # plan files (compiler/src/plan/plan_file.cpp)
   libcli11-dev            # the command line (tools/ltl2cbf/)
+  cyclonedds-dev cyclonedds-tools   # ROS 2 over DDS (dds/): Eclipse Cyclone DDS and its idlc
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm  # examples/firmware
   libgtest-dev            # tests/
   libbenchmark-dev        # tests/bench/

@@ -45,6 +45,9 @@ target_link_libraries(view_tests PRIVATE ltl2cbf::view nlohmann_json::nlohmann_j
 ltl2cbf_test(qp_tests runtime/sparse_qp_test.cpp)
 target_link_libraries(qp_tests PRIVATE ltl2cbf::sparse_qp)
 target_link_libraries(figures_tests PRIVATE ltl2cbf::figures PkgConfig::CAIRO)
+# ROS 2's conventions over Cyclone DDS (dds/), on the loopback interface only.
+ltl2cbf_test(dds_tests dds/ros2_test.cpp)
+target_link_libraries(dds_tests PRIVATE ltl2cbf::dds)
 ltl2cbf_test(cli_tests cli/translate_cli_test.cpp cli/mission_cli_test.cpp)
 add_dependencies(cli_tests ltl2cbf)
 

@@ -6,7 +6,7 @@
 set -euo pipefail
 root=$1
 cd "$root"
-files=$(find compiler runtime grammar sim view tools python/src tests examples \
+files=$(find compiler runtime grammar sim dds view tools python/src tests examples \
           \( -name '*.cpp' -o -name '*.hpp' -o -name '*.h' -o -name '*.c' \) | sort)
 if [ "${2:-}" = --list ]; then echo "$files"; exit 0; fi
 bad=0

@@ -34,6 +34,7 @@ ALLOWED = {
     "runtime_host": ["runtime"],  # host only: status names, the sparse rows and QP
     "run": ["runtime", "support"],
     "sim": ["plan", "runtime_host", "run"],
+    "dds": ["support"],          # ROS 2 over Cyclone DDS (dds/)
     "figures": ["plan", "run"],
     "view": ["driver", "run", "runtime_host"],
     "tools": ["driver", "emit", "figures", "sim", "view"],
@@ -70,7 +71,7 @@ def module_of_file(rel):
     parts = rel.split("/")
     if parts[:2] == ["runtime", "host"]:
         return "runtime_host"
-    if parts[0] in ("runtime", "grammar", "sim", "tools"):
+    if parts[0] in ("runtime", "grammar", "sim", "dds", "tools"):
         return parts[0]
     if parts[:2] == ["python", "src"]:
         return "python"
@@ -87,7 +88,7 @@ def main():
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
     root = os.path.abspath(args[0] if args else os.path.join(os.path.dirname(__file__), "..", ".."))
     errors, edges = [], {}
-    for top in ("runtime", "grammar", "compiler", "sim", "view", "tools", "python/src"):
+    for top in ("runtime", "grammar", "compiler", "sim", "dds", "view", "tools", "python/src"):
         for dirpath, _, files in os.walk(os.path.join(root, top)):
             for f in sorted(files):
                 if not f.endswith((".hpp", ".cpp", ".h", ".c")):
