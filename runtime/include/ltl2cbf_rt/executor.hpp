@@ -139,6 +139,10 @@ class Executor {
     speed_.resize(agents_);
     reach_.resize(agents_);
     wobble_.resize(agents_);
+    if constexpr (kPoseMargins) {
+      pose_margin_ = AgentVector::Zero(agents_);
+      held_ = AgentVector::Zero(agents_);
+    }
     route_of_.resize(agents_);
     waypoint_.resize(agents_);
     radius_.resize(agents_);
@@ -208,6 +212,33 @@ class Executor {
     blocking_ = 0;
     collision_rows_dropped_ = false;
     enter_problem();
+  }
+
+  /// Resumes at problem `problem` (< plan.num_problems()) with `cycles`
+  /// completed, as if just switched to it: a controller restarted mid-run
+  /// picks up where observation says the mission is.
+  void resume(std::size_t problem, std::size_t cycles) {
+    reset();
+    problem_ = problem < plan_.num_problems() ? problem : 0;
+    cycles_ = cycles;
+    enter_problem();
+  }
+
+  static constexpr bool kPoseMargins = has_pose_margins<Plan>();
+  /// Host plans only (kPoseMargins): agent a's measured position may be up
+  /// to `metres` from its true one (a late or noisy pose), so each safety
+  /// literal, the workspace and every body gap involving it keep that much
+  /// more room (ℓ − ‖∇ₐℓ‖·metres is kept instead of ℓ). Until the next call.
+  void set_pose_margin(int a, Scalar metres) {
+    static_assert(kPoseMargins, "the plan does not declare kPoseMargins");
+    pose_margin_(a) = metres > 0 ? metres : Scalar(0);
+  }
+  /// Host plans only: holds agent a still — its input is fixed at zero, so
+  /// the others' collision rows take the whole gap and they keep clear of
+  /// it as of an obstacle (a robot whose pose is stale).
+  void set_held(int a, bool held) {
+    static_assert(kPoseMargins, "the plan does not declare kPoseMargins");
+    held_(a) = held ? Scalar(1) : Scalar(0);
   }
 
   /// One control period at the stacked controlled points `x` (state_dim
@@ -486,6 +517,8 @@ class Executor {
   template <class L>
   Scalar literal_gradient(const L& l, const Scalar* x, bool break_symmetry = false);
   Scalar literal_reach(std::size_t proposition) const;
+  /// Σₐ ‖∇ₐℓ‖·pose_margin(a) for the gradient in gradient_ (0 without kPoseMargins).
+  Scalar pose_margin_shift() const;
 
   void add_reach_rows(const Scalar* x);
 
@@ -672,6 +705,7 @@ class Executor {
   Scalar stall_time_ = 0;            // options_.stall_time
   Scalar inset_rate_ = 0;            // the rounding inset per period, added to every normalised safety row
   AgentVector radius_, projection_;  // clearance radius; projection distance (0: single integrator)
+  AgentVector pose_margin_, held_;   // kPoseMargins only: metres of pose uncertainty; 1 for a held agent
   AgentVector max_speed_;            // the declared speed bound (0: none)
 };
 

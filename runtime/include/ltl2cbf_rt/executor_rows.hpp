@@ -74,6 +74,15 @@ inline Scalar Executor<Plan, Rows, Scalar>::literal_reach(std::size_t propositio
 }
 
 template <class Plan, template <int, int> class Rows, class Scalar>
+inline Scalar Executor<Plan, Rows, Scalar>::pose_margin_shift() const {
+  Scalar shift = 0;
+  if constexpr (kPoseMargins)
+    for (int a = 0; a < agents_; ++a)
+      if (pose_margin_(a) > 0) shift += gradient_.template segment<2>(2 * a).norm() * pose_margin_(a);
+  return shift;
+}
+
+template <class Plan, template <int, int> class Rows, class Scalar>
 inline void Executor<Plan, Rows, Scalar>::add_reach_rows(const Scalar* x) {
   const auto& p = plan_.problem(problem_);
   const Scalar alpha = num_.alpha, reach_rate = reach_rate_;
@@ -127,7 +136,9 @@ inline void Executor<Plan, Rows, Scalar>::add_invariance_rows(const Scalar* x) {
     const Scalar wobble = literal_gradient(l, x);
     A_.add_vector(r, gradient_, Scalar(1));  // a fresh row
     const Scalar c = plan_.sampled_margin(l.proposition, l.sense > 0, x, literal_reach(l.proposition));
-    finish_row(r, -kappa(safe_value_(i)) + (c + wobble) / dt);
+    Scalar value = safe_value_(i);
+    if constexpr (kPoseMargins) value -= pose_margin_shift();
+    finish_row(r, -kappa(value) + (c + wobble) / dt);
     b_(r) += inset_rate_;  // (normalised: the literal kept `inset` inside, in metres along its gradient)
   }
 }
@@ -136,12 +147,16 @@ template <class Plan, template <int, int> class Rows, class Scalar>
 inline void Executor<Plan, Rows, Scalar>::add_workspace_bounds(const Scalar* x) {
   const Scalar* w = num_.workspace;  // xmin, xmax, ymin, ymax
   for (int a = 0; a < agents_; ++a) {
-    const Scalar R = radius_(a), wobble = wobble_(a) / num_.dt;
+    Scalar R = radius_(a);
+    const Scalar wobble = wobble_(a) / num_.dt;
+    if constexpr (kPoseMargins) R += pose_margin_(a);
     for (int axis = 0; axis < 2; ++axis) {
       const int c = 2 * a + axis;
       lower_(c) = -kappa(x[c] - (w[2 * axis] + R)) + wobble;
       upper_(c) = kappa((w[2 * axis + 1] - R) - x[c]) - wobble;
       if (!std::isfinite(lower_(c)) || !std::isfinite(upper_(c))) nonfinite_ = true;
+      if constexpr (kPoseMargins)
+        if (held_(a) > 0) lower_(c) = upper_(c) = 0;
     }
   }
 }
@@ -165,7 +180,8 @@ inline void Executor<Plan, Rows, Scalar>::add_collision_rows(const Scalar* x) {
     for (int j = i + 1; j < agents_; ++j) {
       const Scalar dx = x[2 * i] - x[2 * j], dy = x[2 * i + 1] - x[2 * j + 1];
       const Scalar d = std::sqrt(dx * dx + dy * dy);
-      const Scalar l = d - (radius_(i) + radius_(j) + num_.collision_margin);
+      Scalar l = d - (radius_(i) + radius_(j) + num_.collision_margin);
+      if constexpr (kPoseMargins) l -= pose_margin_(i) + pose_margin_(j);
       const Scalar V = speed_(i) + speed_(j);
       if (speed_(i) > 0 && speed_(j) > 0) {
         const Scalar finite = num_.rho > 0 ? power_inverse_rho(V / num_.gamma) : (V >= num_.gamma ? kHuge : Scalar(0));

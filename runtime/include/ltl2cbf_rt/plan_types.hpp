@@ -154,6 +154,22 @@ constexpr bool has_unicycles() {
     return true;
 }
 
+/// Whether the executor keeps per-agent pose margins and held agents
+/// (Executor::set_pose_margin, set_held): only for plans that say so (host
+/// plans' kPoseMargins, for controllers fed by a network), so that firmware
+/// builds carry none of it.
+template <class Plan, class = void>
+struct pose_margins_declared : std::false_type {};
+template <class Plan>
+struct pose_margins_declared<Plan, std::void_t<decltype(bool{Plan::kPoseMargins})>> : std::true_type {};
+template <class Plan>
+constexpr bool has_pose_margins() {
+  if constexpr (pose_margins_declared<Plan>::value)
+    return Plan::kPoseMargins;
+  else
+    return false;
+}
+
 /// Fails to compile, naming what is missing, unless `Plan` offers what the
 /// Executor reads in scalar type `S`. Capacities of 0 mean "sized at
 /// construction" (host plans).

@@ -21,6 +21,8 @@ namespace ltl2cbf::sim {
 class HostPlan {
  public:
   static constexpr std::size_t kMaxStateDim = 0, kMaxGoals = 0, kMaxSafe = 0;
+  /// Host runs may take poses from a network (dds/): late, noisy or missing.
+  static constexpr bool kPoseMargins = true;
 
   /// Literals without a fixed capacity: `goal` and `safe` point into the plan.
   using Problem = rt::ProblemView;
