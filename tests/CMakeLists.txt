@@ -228,3 +228,21 @@ if(LTL2CBF_CLANG_FORMAT AND NOT LTL2CBF_SANITIZE)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh ${PROJECT_SOURCE_DIR})
 endif()
 
+
+# Missions over DDS in separate processes (controller, a fleet process per
+# robot, the /clock keeper, the monitor) on simulated time, each scenario on
+# a DDS domain of its own, CYCLONEDDS_URI keeping it on 127.0.0.1.
+# Under the sanitizers only the paper's run (the others take minutes there).
+set(ltl2cbf_dds_domain 200)
+set(ltl2cbf_dds_scenarios paper five_robots patrol8 faults robot_killed controller_restarted)
+if(LTL2CBF_SANITIZE)
+  set(ltl2cbf_dds_scenarios paper)
+endif()
+foreach(scenario ${ltl2cbf_dds_scenarios})
+  math(EXPR ltl2cbf_dds_domain "${ltl2cbf_dds_domain} + 1")
+  add_test(NAME Ros2Fleet.${scenario}
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/dds/fleet_test.py $<TARGET_FILE:ltl2cbf>
+                   ${PROJECT_SOURCE_DIR}/specs ${CMAKE_CURRENT_BINARY_DIR}/dds_${scenario} ${ltl2cbf_dds_domain}
+                   ${scenario})
+  set_tests_properties(Ros2Fleet.${scenario} PROPERTIES TIMEOUT 400 LABELS dds)
+endforeach()

@@ -34,10 +34,10 @@ ALLOWED = {
     "runtime_host": ["runtime"],  # host only: status names, the sparse rows and QP
     "run": ["runtime", "support"],
     "sim": ["plan", "runtime_host", "run"],
-    "dds": ["support"],          # ROS 2 over Cyclone DDS (dds/)
+    "dds": ["support", "sim", "run", "mission", "plan", "automata", "runtime_host"],  # ROS 2 over Cyclone DDS (dds/)
     "figures": ["plan", "run"],
     "view": ["driver", "run", "runtime_host"],
-    "tools": ["driver", "emit", "figures", "sim", "view"],
+    "tools": ["driver", "emit", "figures", "sim", "view", "dds"],
     "python": ["driver", "emit", "sim"],
 }
 

@@ -22,6 +22,9 @@ Command add_compile(CLI::App& app);
 Command add_inspect(CLI::App& app);
 Command add_simulate(CLI::App& app);
 Command add_view(CLI::App& app);
+Command add_run(CLI::App& app);
+Command add_fleet(CLI::App& app);
+Command add_monitor(CLI::App& app);
 
 /// Prints the diagnostics to standard error; returns 1 if any is an error, else 0.
 int report(const Diagnostics& diagnostics);

@@ -5,6 +5,7 @@
 //   ltl2cbf compile MISSION.ltl [-o plan.json] [--emit-cpp DIR] [--dot automaton.dot]
 //   ltl2cbf inspect plan.json
 //   ltl2cbf simulate MISSION.ltl|plan.json [--cycles K] [--time T] [--dt DT] [--csv FILE] [--figures PREFIX]
+//   ltl2cbf run | fleet | monitor MISSION.ltl|plan.json [--domain ID] [--use-sim-time] ...   (ROS 2 over DDS)
 //
 // A thin driver over ltl2cbf/driver.hpp: each command is one file here.
 //===----------------------------------------------------------------------===//
@@ -20,8 +21,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("ltl2cbf ") + LTL2CBF_VERSION);
   app.require_subcommand(1, 1);
   app.fallthrough(false);
-  const Command commands[] = {add_translate(app), add_check(app),    add_compile(app),
-                              add_inspect(app),   add_simulate(app), add_view(app)};
+  const Command commands[] = {add_translate(app), add_check(app), add_compile(app), add_inspect(app), add_simulate(app),
+                              add_view(app),      add_run(app),   add_fleet(app),   add_monitor(app)};
   if (argc == 1) {
     std::cerr << app.help() << "\nltl2cbf: error: no command given\n";
     return 1;
@@ -42,7 +43,7 @@ int main(int argc, char** argv) {
   }
   int status = 1;
   const auto subcommands = app.get_subcommands();
-  const char* names[] = {"translate", "check", "compile", "inspect", "simulate", "view"};
+  const char* names[] = {"translate", "check", "compile", "inspect", "simulate", "view", "run", "fleet", "monitor"};
   for (std::size_t i = 0; i < std::size(names); ++i)
     if (subcommands.front()->get_name() == names[i]) status = commands[i]();
   // Output that could not be written is a failure.

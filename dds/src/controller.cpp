@@ -1,0 +1,293 @@
+#include "ltl2cbf/dds/controller.hpp"
+
+#include <time.h>
+
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "ltl2cbf/sim/stall_report.hpp"
+#include "ltl2cbf_rt/host/to_string.hpp"
+
+namespace ltl2cbf::dds {
+namespace {
+
+constexpr std::size_t kStatsCap = 1'000'000;
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
+void record(std::vector<float>& v, double x) {
+  if (v.size() < kStatsCap) v.push_back(static_cast<float>(x));
+}
+
+}  // namespace
+
+Controller::Controller(const mission::Mission& m, const plan::Plan& plan, Node& node, const ControllerOptions& o)
+    : mission_(m),
+      node_(node),
+      options_(o),
+      plan_(m, plan, m.params.dt),
+      exec_(plan_, o.executor),
+      plant_(m, o.executor.unicycle) {
+  for (const auto& a : m.agents) unicycles_ = unicycles_ || a.dynamics == mission::Dynamics::Unicycle;
+  stale_after_ = o.stale_after > 0 ? o.stale_after : 5 * m.params.dt;
+  newest_.resize(m.agents.size());
+  stale_.assign(m.agents.size(), false);
+  max_commanded_.assign(m.agents.size(), 0.0);
+  if (!node.ok()) {
+    error_ = node.error();
+    return;
+  }
+  for (const auto& a : m.agents) {
+    pose_readers_.push_back(node.pose_reader(expand_topic(o.pose_topic, a.name), o.pose_type, o.pose_qos));
+    command_writers_.push_back(
+        node.command_writer(expand_topic(o.command_topic, a.name), o.command_type, o.command_qos));
+  }
+  state_writer_ = node.string_writer(o.state_topic, default_qos());
+  if (node.sim_time()) clock_reader_ = node.clock_reader();
+  if (!node.ok()) error_ = node.error();
+}
+
+void Controller::take_poses() {
+  for (std::size_t a = 0; a < pose_readers_.size(); ++a)
+    for (const PoseSample& p : node_.take_poses(pose_readers_[a])) {
+      // The newest measurement wins, whatever order they came in; a pose
+      // that is not finite is no pose.
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw) || !std::isfinite(p.stamp)) continue;
+      if (!newest_[a] || p.stamp >= newest_[a]->stamp) newest_[a] = p;
+    }
+}
+
+bool Controller::all_seen() const {
+  for (const auto& p : newest_)
+    if (!p) return false;
+  return true;
+}
+
+double Controller::speed_bound(std::size_t a) const {
+  const rt::Agent& ag = plan_.agent(a);
+  if (ag.dynamics == rt::Dynamics::kUnicycle) {
+    // The controlled point's largest speed within the wheel limits (the executor's diamond).
+    const double w = options_.executor.unicycle.max_linear;
+    const double k = 0.5 * options_.executor.unicycle.base_length / ag.projection_distance;
+    const double widest = std::max(w, w / k);
+    return ag.max_speed > 0 ? std::min(ag.max_speed, widest) : widest;
+  }
+  return ag.max_speed > 0 ? ag.max_speed : max_commanded_[a];
+}
+
+// Which problem the poses say the mission is in: the first, in the plan's
+// order from the cycle, whose predecessor's goal holds now (as a letter),
+// whose own does not and whose safety literals hold (the robots stand where a switch
+// happens); failing that, the plan's first problem if every robot is at its
+// start (a fresh start); failing that, the problem with safety holding whose
+// goal is nearest (the least total shortfall). Cycles completed before
+// cannot be observed: they count from 0 again.
+void Controller::resume_from_observation() {
+  const double* x = plant_.points().data();
+  const std::size_t n = plan_.num_problems();
+  // A goal holds as a letter does (h ≥ 0 for "true"): robots that switched
+  // and moved on may have left the visit level already.
+  auto goal_holds = [&](std::size_t j) {
+    const auto& p = plan_.problem(j);
+    for (std::size_t i = 0; i < p.goal_count; ++i)
+      if (exec_.literal(p.goal[i], x) < 0) return false;
+    return true;
+  };
+  auto safety_holds = [&](std::size_t j) {
+    const auto& p = plan_.problem(j);
+    for (std::size_t i = 0; i < p.safe_count; ++i)
+      if (exec_.literal(p.safe[i], x) < 0) return false;
+    return true;
+  };
+  auto shortfall = [&](std::size_t j) {
+    const auto& p = plan_.problem(j);
+    double s = 0;
+    for (std::size_t i = 0; i < p.goal_count; ++i)
+      s += std::max(0.0, exec_.target(p.goal[i]) - exec_.literal(p.goal[i], x));
+    return s;
+  };
+  const std::size_t first = plan_.first_cycle_problem();
+  std::optional<std::size_t> chosen;
+  for (std::size_t k = 0; k < n && !chosen; ++k) {
+    // The cycle's problems, then the prefix's; a cycle problem's predecessor
+    // wraps around, the plan's first problem has none.
+    const std::size_t j = k < n - first ? first + k : k - (n - first);
+    if (j == 0 && first > 0) continue;
+    const std::size_t before = j == first ? n - 1 : j - 1;
+    if (goal_holds(before) && safety_holds(j) && !goal_holds(j)) chosen = j;
+  }
+  bool at_start = true;
+  for (std::size_t a = 0; a < mission_.agents.size(); ++a) {
+    const auto& ag = mission_.agents[a];
+    at_start =
+        at_start && std::hypot(plant_.poses()[3 * a] - ag.start.x, plant_.poses()[3 * a + 1] - ag.start.y) <= 0.02;
+  }
+  if (!chosen && at_start) chosen = 0;
+  if (!chosen) {
+    double best = 1e300;
+    for (std::size_t j = 0; j < n; ++j)
+      if (safety_holds(j) && shortfall(j) < best) {
+        best = shortfall(j);
+        chosen = j;
+      }
+  }
+  resumed_at_ = chosen ? *chosen : 0;
+  exec_.resume(*resumed_at_, 0);
+}
+
+void Controller::wait_for_tick_poses(double t) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(options_.sim_wait);
+  for (;;) {
+    take_poses();
+    bool complete = true;
+    for (std::size_t a = 0; a < newest_.size() && complete; ++a)
+      complete = !(!newest_[a] || (newest_[a]->sent < t - 1e-9 && t - newest_[a]->stamp <= stale_after_));
+    if (complete) return;
+    const double left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+    if (left <= 0) return;
+    node_.wait(std::min(left, 0.01));
+  }
+}
+
+void Controller::publish(const std::vector<double>& dxu) {
+  for (std::size_t a = 0; a < command_writers_.size(); ++a) {
+    Command c;
+    double u0 = dxu[2 * a], u1 = dxu[2 * a + 1];
+    if (!std::isfinite(u0) || !std::isfinite(u1)) u0 = u1 = 0;  // never a non-finite command
+    if (mission_.agents[a].dynamics == mission::Dynamics::Unicycle) {
+      c.linear_x = u0;
+      c.angular_z = u1;
+    } else {
+      c.linear_x = u0;
+      c.linear_y = u1;
+      max_commanded_[a] = std::max(max_commanded_[a], std::hypot(u0, u1));
+    }
+    node_.write_command(command_writers_[a], c, options_.frame);
+  }
+  node_.write_string(state_writer_, state_json());
+}
+
+void Controller::step() {
+  const double cpu0 = thread_cpu_seconds();
+  take_poses();
+  t_ = node_.now();
+  const std::size_t na = mission_.agents.size();
+  std::vector<double> dxu(2 * na, 0.0);
+  if (!all_seen()) {
+    ++stats_.waiting_steps;
+    publish(dxu);
+    return;
+  }
+  std::vector<double> poses(3 * na);
+  for (std::size_t a = 0; a < na; ++a) {
+    poses[3 * a] = newest_[a]->x;
+    poses[3 * a + 1] = newest_[a]->y;
+    poses[3 * a + 2] = newest_[a]->yaw;
+  }
+  plant_.set_poses(poses.data());
+  if (stats_.steps == 0 && options_.resume) resume_from_observation();
+  bool any_stale = false;
+  for (std::size_t a = 0; a < na; ++a) {
+    const double age = std::max(0.0, t_ - newest_[a]->stamp);
+    stale_[a] = age > stale_after_;
+    any_stale = any_stale || stale_[a];
+    // How far the robot can have moved since the pose was measured: at its
+    // speed while it was commanded, until it stops after the commands end.
+    const double moving = std::min(age, stale_after_ + options_.stop_within);
+    const int i = static_cast<int>(a);
+    exec_.set_pose_margin(i, speed_bound(a) * moving + options_.pose_error);
+    exec_.set_held(i, stale_[a]);
+  }
+  stats_.stale_steps += any_stale;
+  status_ = unicycles_ ? exec_.step_unicycle(poses.data(), dxu.data()) : exec_.step(plant_.points().data(), dxu.data());
+  for (std::size_t a = 0; a < na; ++a)
+    if (stale_[a]) dxu[2 * a] = dxu[2 * a + 1] = 0;
+  stalled_for_ = status_ == rt::StepStatus::kStalled ? stalled_for_ + mission_.params.dt : 0;
+  stall_report_ = status_ == rt::StepStatus::kStalled
+                      ? sim::stall_report(mission_, plan_, exec_, plant_, options_.source)
+                      : std::string();
+  ++stats_.steps;
+  if (samples_.size() < kStatsCap) {
+    ::ltl2cbf::run::Sample s;
+    s.t = t_;
+    s.pose = plant_.pose_sample();
+    s.problem = exec_.problem();
+    for (std::size_t i = 0; i < mission_.propositions.size(); ++i)
+      s.h.push_back(plan_.value(i, plant_.points().data()));
+    s.status = status_;
+    samples_.push_back(std::move(s));
+  }
+  publish(dxu);
+  record(stats_.step_cpu, thread_cpu_seconds() - cpu0);
+}
+
+std::string Controller::state_json() const {
+  nlohmann::json j;
+  j["t"] = t_;
+  j["problem"] = exec_.problem() + 1;
+  j["problems"] = plan_.num_problems();
+  j["status"] = stats_.steps == 0 ? "waiting" : rt::to_string(status_);
+  j["cycles"] = exec_.cycles_completed();
+  j["steps"] = stats_.steps;
+  j["missed_deadlines"] = stats_.missed_deadlines;
+  auto& props = j["propositions"] = nlohmann::json::object();
+  const bool seen = all_seen();
+  for (std::size_t i = 0; i < mission_.propositions.size(); ++i)
+    props[mission_.propositions[i].name] = seen && plan_.value(i, plant_.points().data()) >= 0;
+  auto& stale = j["stale"] = nlohmann::json::array();
+  auto& unseen = j["unseen"] = nlohmann::json::array();
+  for (std::size_t a = 0; a < newest_.size(); ++a) {
+    if (!newest_[a])
+      unseen.push_back(mission_.agents[a].name);
+    else if (stale_[a])
+      stale.push_back(mission_.agents[a].name);
+  }
+  if (resumed_at_) j["resumed_at"] = *resumed_at_ + 1;
+  j["stall"] = stall_report_;
+  return j.dump();
+}
+
+void Controller::run(const std::atomic<bool>& stop, double duration) {
+  const double dt = mission_.params.dt;
+  if (node_.sim_time()) {
+    std::optional<double> last;
+    double start = -1;
+    while (!stop) {
+      node_.wait(0.05);
+      take_poses();  // (what woke the wait may be a pose: taken, it stops triggering)
+      const auto now = node_.take_clock(clock_reader_);
+      if (!now || (last && *now < *last + dt - 1e-9)) continue;
+      if (start < 0) start = *now;
+      if (duration > 0 && *now - start >= duration) return;
+      wait_for_tick_poses(*now);
+      last = *now;
+      step();
+    }
+    return;
+  }
+  using clock = std::chrono::steady_clock;
+  const auto period = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(dt));
+  const auto start = clock::now();
+  auto next = start;
+  while (!stop) {
+    if (duration > 0 && std::chrono::duration<double>(clock::now() - start).count() >= duration) return;
+    std::this_thread::sleep_until(next);
+    record(stats_.jitter, std::chrono::duration<double>(clock::now() - next).count());
+    step();
+    next += period;
+    // A step that ends after its period is a missed deadline; the schedule
+    // skips the periods it overran instead of bursting to catch up.
+    if (clock::now() > next) {
+      ++stats_.missed_deadlines;
+      while (next < clock::now()) next += period;
+    }
+  }
+}
+
+}  // namespace ltl2cbf::dds

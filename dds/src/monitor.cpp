@@ -1,0 +1,138 @@
+#include "ltl2cbf/dds/monitor.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "ltl2cbf/support/number_text.hpp"
+
+namespace ltl2cbf::dds {
+
+LiveMonitor::LiveMonitor(const mission::Mission& m, const plan::Plan& plan,
+                         const std::vector<automata::BuchiAutomaton>& automata, Node& node, const MonitorOptions& o)
+    : mission_(m), node_(node), options_(o), plan_(m, plan, m.params.dt), plant_(m), watch_(m, plan_, automata) {
+  recent_.resize(m.agents.size());
+  if (!node.ok()) {
+    error_ = node.error();
+    return;
+  }
+  for (const auto& a : m.agents)
+    pose_readers_.push_back(node.pose_reader(expand_topic(o.pose_topic, a.name), o.pose_type, default_qos()));
+  state_reader_ = node.string_reader(o.state_topic, default_qos());
+  if (node.sim_time()) clock_reader_ = node.clock_reader();
+  if (!node.ok()) error_ = node.error();
+}
+
+void LiveMonitor::read_state(const std::string& text) {
+  const auto j = nlohmann::json::parse(text, nullptr, false);
+  if (!j.is_object() || !j.contains("t") || !j["t"].is_number()) return;
+  const auto steps = j.value("steps", std::size_t{0});
+  const auto cycles = j.value("cycles", std::size_t{0});
+  if (starts_ == 0 || steps < last_steps_) {
+    // A controller (re)started: its counts begin again.
+    if (starts_ > 0) cycles_before_ += cycles_;
+    ++starts_;
+    if (j.contains("resumed_at") && j["resumed_at"].is_number()) resumed_at_.push_back(j["resumed_at"]);
+  }
+  last_steps_ = steps;
+  cycles_ = cycles;
+  const auto problem = j.value("problem", std::size_t{1});
+  if (problem >= 1 && problem <= plan_.num_problems()) problem_ = problem - 1;
+  state_t_ = j["t"];
+  new_state_ = true;
+  const std::string status = j.value("status", "");
+  if (std::find(statuses_.begin(), statuses_.end(), status) == statuses_.end()) statuses_.push_back(status);
+  if (j.contains("stale") && j["stale"].is_array())
+    for (const auto& s : j["stale"])
+      if (s.is_string() && std::find(stale_seen_.begin(), stale_seen_.end(), s) == stale_seen_.end())
+        stale_seen_.push_back(s);
+  if (j.contains("stall") && j["stall"].is_string() && !j["stall"].get<std::string>().empty()) last_stall_ = j["stall"];
+}
+
+void LiveMonitor::take() {
+  for (std::size_t a = 0; a < pose_readers_.size(); ++a)
+    for (const PoseSample& p : node_.take_poses(pose_readers_[a])) {
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw)) continue;
+      auto& r = recent_[a];
+      if (!r.empty() && p.stamp <= r.back().stamp) continue;  // (a repeat, or late)
+      r.push_back(p);
+      if (r.size() > 16) r.erase(r.begin());
+    }
+  for (const auto& text : node_.take_strings(state_reader_)) read_state(text);
+  if (clock_reader_ >= 0) node_.take_clock(clock_reader_);
+}
+
+void LiveMonitor::observe(double t) {
+  std::vector<double> poses(3 * recent_.size());
+  for (std::size_t a = 0; a < recent_.size(); ++a) {
+    const PoseSample* at = nullptr;  // the newest measured by t: one instant for the whole team
+    for (const auto& p : recent_[a])
+      if (p.stamp <= t + 1e-9) at = &p;
+    if (!at) return;  // every robot seen once first
+    poses[3 * a] = at->x;
+    poses[3 * a + 1] = at->y;
+    poses[3 * a + 2] = at->yaw;
+  }
+  if (t <= observed_t_) return;
+  observed_t_ = t;
+  plant_.set_poses(poses.data());
+  watch_.observe(t, plant_, problem_);
+  ++observations_;
+}
+
+void LiveMonitor::run(const std::atomic<bool>& stop, double duration, std::size_t cycles) {
+  const double start = node_.now();
+  auto last_state = std::chrono::steady_clock::now();
+  while (!stop) {
+    node_.wait(0.02);
+    take();
+    if (duration > 0 && node_.now() - start >= duration) return;
+    if (cycles > 0 && this->cycles() >= cycles) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (new_state_) {
+      new_state_ = false;
+      last_state = now;
+      // The poses of the step the controller just made (with simulated time, all stamped at its tick).
+      const auto deadline = now + std::chrono::duration<double>(options_.sim_wait);
+      while (node_.sim_time() && std::chrono::steady_clock::now() < deadline) {
+        bool all = true;
+        for (const auto& r : recent_) all = all && !r.empty() && r.back().stamp >= state_t_ - 1e-9;
+        if (all) break;
+        node_.wait(0.005);
+        take();
+      }
+      observe(state_t_);
+    } else if (std::chrono::duration<double>(now - last_state).count() > options_.silence) {
+      // No controller: the latest instant every robot has been measured at.
+      double t = 1e300;
+      for (const auto& r : recent_) t = r.empty() ? -1e300 : std::min(t, r.back().stamp);
+      observe(t);
+    }
+  }
+}
+
+std::string LiveMonitor::report() const {
+  std::string out = "monitor: " + std::to_string(observations_) + " observations, " + std::to_string(cycles()) +
+                    " cycles, " + std::to_string(starts_) + " controller start" + (starts_ == 1 ? "" : "s");
+  for (std::size_t k = 0; k < resumed_at_.size(); ++k)
+    out += k == 0 ? " (resumed at R" + std::to_string(resumed_at_[k]) : ", R" + std::to_string(resumed_at_[k]);
+  if (!resumed_at_.empty()) out += ")";
+  out += "\nstatuses:";
+  for (const auto& s : statuses_) out += " " + s;
+  out += "\nstale robots:";
+  if (stale_seen_.empty()) out += " none";
+  for (const auto& s : stale_seen_) out += " " + s;
+  out += "\nclosest bodies: " +
+         (watch_.min_body_gap() < 1e299
+              ? short_text(watch_.min_body_gap(), 4) + " m at t = " + short_text(watch_.min_body_gap_time(), 5) + " s"
+              : std::string("-"));
+  out += "\ntrace: " + std::string(watch_.trace_in_automaton() ? "every prefix extends to a model of the formula"
+                                                               : "left the formula's automaton");
+  if (!last_stall_.empty()) out += "\nlast stall: " + last_stall_;
+  out += "\nviolations: " + std::to_string(watch_.violations().size());
+  for (const auto& v : watch_.violations()) out += "\n  t = " + short_text(v.t, 6) + " s: " + v.what;
+  return out + "\n";
+}
+
+}  // namespace ltl2cbf::dds
