@@ -2,6 +2,7 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -39,6 +40,9 @@ Controller::Controller(const mission::Mission& m, const plan::Plan& plan, Node& 
   newest_.resize(m.agents.size());
   stale_.assign(m.agents.size(), false);
   max_commanded_.assign(m.agents.size(), 0.0);
+  poses_.resize(3 * m.agents.size());
+  dxu_.resize(2 * m.agents.size());
+  h_.resize(m.propositions.size());
   if (!node.ok()) {
     error_ = node.error();
     return;
@@ -70,15 +74,8 @@ bool Controller::all_seen() const {
 }
 
 double Controller::speed_bound(std::size_t a) const {
-  const rt::Agent& ag = plan_.agent(a);
-  if (ag.dynamics == rt::Dynamics::kUnicycle) {
-    // The controlled point's largest speed within the wheel limits (the executor's diamond).
-    const double w = options_.executor.unicycle.max_linear;
-    const double k = 0.5 * options_.executor.unicycle.base_length / ag.projection_distance;
-    const double widest = std::max(w, w / k);
-    return ag.max_speed > 0 ? std::min(ag.max_speed, widest) : widest;
-  }
-  return ag.max_speed > 0 ? ag.max_speed : max_commanded_[a];
+  const double v = exec_.speed_bound(static_cast<int>(a));
+  return v > 0 ? v : max_commanded_[a];  // no bound declared: the fastest command sent
 }
 
 // Which problem the poses say the mission is in: the first, in the plan's
@@ -178,19 +175,21 @@ void Controller::step() {
   take_poses();
   t_ = node_.now();
   const std::size_t na = mission_.agents.size();
-  std::vector<double> dxu(2 * na, 0.0);
+  std::vector<double>& dxu = dxu_;
+  std::fill(dxu.begin(), dxu.end(), 0.0);
   if (!all_seen()) {
     ++stats_.waiting_steps;
     publish(dxu);
     return;
   }
-  std::vector<double> poses(3 * na);
+  std::vector<double>& poses = poses_;
   for (std::size_t a = 0; a < na; ++a) {
     poses[3 * a] = newest_[a]->x;
     poses[3 * a + 1] = newest_[a]->y;
     poses[3 * a + 2] = newest_[a]->yaw;
   }
   plant_.set_poses(poses.data());
+  for (std::size_t i = 0; i < h_.size(); ++i) h_[i] = plan_.value(i, plant_.points().data());
   if (stats_.steps == 0 && options_.resume) resume_from_observation();
   bool any_stale = false;
   for (std::size_t a = 0; a < na; ++a) {
@@ -218,8 +217,7 @@ void Controller::step() {
     s.t = t_;
     s.pose = plant_.pose_sample();
     s.problem = exec_.problem();
-    for (std::size_t i = 0; i < mission_.propositions.size(); ++i)
-      s.h.push_back(plan_.value(i, plant_.points().data()));
+    s.h = h_;
     s.status = status_;
     samples_.push_back(std::move(s));
   }
@@ -239,7 +237,7 @@ std::string Controller::state_json() const {
   auto& props = j["propositions"] = nlohmann::json::object();
   const bool seen = all_seen();
   for (std::size_t i = 0; i < mission_.propositions.size(); ++i)
-    props[mission_.propositions[i].name] = seen && plan_.value(i, plant_.points().data()) >= 0;
+    props[mission_.propositions[i].name] = seen && h_[i] >= 0;
   auto& stale = j["stale"] = nlohmann::json::array();
   auto& unseen = j["unseen"] = nlohmann::json::array();
   for (std::size_t a = 0; a < newest_.size(); ++a) {

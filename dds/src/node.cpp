@@ -127,6 +127,7 @@ int Node::reader(const std::string& ros_name, const void* descriptor, QosProfile
   if (!check(c, "creating a read condition on " + name)) return -1;
   if (!check(dds_waitset_attach(waitset_, c, c), "attaching " + name + " to the waitset")) return -1;
   conditions_.push_back(c);
+  types_.emplace_back(r, descriptor);
   return r;
 }
 
@@ -137,7 +138,9 @@ int Node::writer(const std::string& ros_name, const void* descriptor, QosProfile
   dds_qos_t* q = make_qos(qos);
   const dds_entity_t w = dds_create_writer(participant_, t, q, nullptr);
   dds_delete_qos(q);
-  return check(w, "creating a writer of " + name) ? w : -1;
+  if (!check(w, "creating a writer of " + name)) return -1;
+  types_.emplace_back(w, descriptor);
+  return w;
 }
 
 int Node::pose_reader(const std::string& topic, PoseType type, QosProfile qos) {
@@ -167,12 +170,15 @@ int Node::clock_writer() {
                 {QosProfile::Reliability::kReliable, QosProfile::Durability::kVolatile, 1});
 }
 
+const void* Node::type_of(int entity) const {
+  for (const auto& [e, type] : types_)
+    if (e == entity) return type;
+  return nullptr;
+}
+
 std::vector<PoseSample> Node::take_poses(int reader) {
   std::vector<PoseSample> out;
-  char type[160] = {};
-  dds_entity_t topic = dds_get_topic(reader);
-  dds_get_type_name(topic, type, sizeof type);
-  const bool odometry = std::string(type) == "nav_msgs::msg::dds_::Odometry_";
+  const bool odometry = type_of(reader) == &nav_msgs_msg_dds__Odometry__desc;
   take_all(reader, [&](const void* s, double sent) {
     if (odometry) {
       const auto* m = static_cast<const nav_msgs_msg_dds__Odometry_*>(s);
@@ -187,9 +193,7 @@ std::vector<PoseSample> Node::take_poses(int reader) {
 
 std::vector<Command> Node::take_commands(int reader) {
   std::vector<Command> out;
-  char type[160] = {};
-  dds_get_type_name(dds_get_topic(reader), type, sizeof type);
-  const bool stamped = std::string(type) == "geometry_msgs::msg::dds_::TwistStamped_";
+  const bool stamped = type_of(reader) == &geometry_msgs_msg_dds__TwistStamped__desc;
   take_all(reader, [&](const void* s, double sent) {
     const auto& t = stamped ? static_cast<const geometry_msgs_msg_dds__TwistStamped_*>(s)->twist
                             : *static_cast<const geometry_msgs_msg_dds__Twist_*>(s);
@@ -222,11 +226,9 @@ std::int64_t Node::source_time() const {
 }
 
 bool Node::write_pose(int writer, const PoseSample& pose, const std::string& frame) {
-  char type[160] = {};
-  dds_get_type_name(dds_get_topic(writer), type, sizeof type);
   std::string frame_id = frame;
   const std_msgs_msg_dds__Header_ header{time_of(pose.stamp), frame_id.data()};
-  if (std::string(type) == "nav_msgs::msg::dds_::Odometry_") {
+  if (type_of(writer) == &nav_msgs_msg_dds__Odometry__desc) {
     nav_msgs_msg_dds__Odometry_ m{};
     m.header = header;
     char child[] = "base_link";
@@ -239,10 +241,8 @@ bool Node::write_pose(int writer, const PoseSample& pose, const std::string& fra
 }
 
 bool Node::write_command(int writer, const Command& c, const std::string& frame) {
-  char type[160] = {};
-  dds_get_type_name(dds_get_topic(writer), type, sizeof type);
   const geometry_msgs_msg_dds__Twist_ twist{{c.linear_x, c.linear_y, 0}, {0, 0, c.angular_z}};
-  if (std::string(type) == "geometry_msgs::msg::dds_::TwistStamped_") {
+  if (type_of(writer) == &geometry_msgs_msg_dds__TwistStamped__desc) {
     std::string frame_id = frame;
     geometry_msgs_msg_dds__TwistStamped_ m{{time_of(now()), frame_id.data()}, twist};
     return dds_write_ts(writer, &m, source_time()) == DDS_RETCODE_OK;

@@ -62,7 +62,7 @@ dds::NodeOptions node_options(const DdsOptions& o) {
 }
 
 /// The compiled mission, or nothing (its errors reported).
-std::optional<driver::Compilation> open(const DdsOptions& o) {
+std::optional<driver::Compilation> open_mission(const DdsOptions& o) {
   driver::Compilation c = driver::open_file(o.input, o.compile);
   if (report(c.diagnostics) || !c.ok()) return std::nullopt;
   if (!sim::HostPlan::fits(*c.mission, *c.plan)) {
@@ -125,7 +125,7 @@ Command add_run(CLI::App& app) {
                 "start at the plan's first problem instead of the state observed in the poses");
   cmd->add_option("--csv", o->csv, "every step, as simulate --csv writes it")->type_name("FILE");
   return [o]() {
-    const auto c = open(*o);
+    const auto c = open_mission(*o);
     if (!c) return 1;
     o->c.pose_type = o->odometry ? dds::PoseType::kOdometry : dds::PoseType::kPoseStamped;
     o->c.command_type = o->twist_stamped ? dds::CommandType::kTwistStamped : dds::CommandType::kTwist;
@@ -194,7 +194,7 @@ Command add_fleet(CLI::App& app) {
       ->check(kOutage);
   cmd->add_option("--seed", o->f.seed, "the faults' random seed (default 1)")->type_name("N");
   return [o]() {
-    const auto c = open(*o);
+    const auto c = open_mission(*o);
     if (!c) return 1;
     o->f.robots = !o->clock_only;
     o->f.pose_type = o->odometry ? dds::PoseType::kOdometry : dds::PoseType::kPoseStamped;
@@ -244,7 +244,7 @@ Command add_monitor(CLI::App& app) {
       ->type_name("K")
       ->check(CLI::PositiveNumber);
   return [o]() {
-    const auto c = open(*o);
+    const auto c = open_mission(*o);
     if (!c) return 1;
     o->m.pose_type = o->odometry ? dds::PoseType::kOdometry : dds::PoseType::kPoseStamped;
     dds::Node node(node_options(*o));

@@ -294,6 +294,9 @@ class Executor {
     return status;
   }
 
+  /// Agent a's controlled point's speed bound (m/s): its declared speed, for
+  /// unicycles at most what the wheel limits allow; 0 when none is known.
+  Scalar speed_bound(int a) const { return speed_(a); }
   /// The active problem's index into plan_.problem().
   std::size_t problem() const { return problem_; }
   /// How many times the cycle was completed.

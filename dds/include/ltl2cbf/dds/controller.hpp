@@ -111,7 +111,8 @@ class Controller {
   int state_writer_ = -1, clock_reader_ = -1;
   std::vector<std::optional<PoseSample>> newest_;  ///< per agent
   std::vector<bool> stale_;
-  std::vector<double> max_commanded_;  ///< per agent: the fastest command sent (speed bound of agents without one)
+  std::vector<double> max_commanded_;    ///< per agent: the fastest command sent (speed bound of agents without one)
+  std::vector<double> poses_, dxu_, h_;  ///< this step's poses, inputs and every proposition's h
   double stale_after_ = 0, t_ = 0;
   rt::StepStatus status_ = rt::StepStatus::kTracking;
   double stalled_for_ = 0;

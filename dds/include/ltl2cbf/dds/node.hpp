@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ltl2cbf/dds/ros2.hpp"
@@ -96,7 +97,10 @@ class Node {
   NodeOptions options_;
   std::string error_;
   int domain_ = 0, participant_ = 0, waitset_ = 0;
+  /// The type (descriptor) of a reader or writer made here, or null.
+  const void* type_of(int entity) const;
   std::vector<int> conditions_;
+  std::vector<std::pair<int, const void*>> types_;  // reader/writer → its type's descriptor
   double sim_now_ = 0;
   bool clock_seen_ = false;
 };
