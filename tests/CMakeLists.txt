@@ -246,3 +246,10 @@ foreach(scenario ${ltl2cbf_dds_scenarios})
                    ${scenario})
   set_tests_properties(Ros2Fleet.${scenario} PROPERTIES TIMEOUT 400 LABELS dds)
 endforeach()
+if(TARGET dds_roundtrip)
+  # One step per round of poses from `ltl2cbf run --step-on-poses` (no timing asserted).
+  add_test(NAME Ros2Fleet.step_on_poses
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/dds/step_on_poses.sh $<TARGET_FILE:ltl2cbf> $<TARGET_FILE:dds_roundtrip>
+                   ${PROJECT_SOURCE_DIR}/specs/paper.ltl 207 ${CMAKE_CURRENT_BINARY_DIR}/step_on_poses.txt)
+  set_tests_properties(Ros2Fleet.step_on_poses PROPERTIES TIMEOUT 90 LABELS dds)
+endif()

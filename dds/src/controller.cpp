@@ -269,6 +269,20 @@ void Controller::run(const std::atomic<bool>& stop, double duration) {
     }
     return;
   }
+  if (options_.step_on_poses) {
+    const double start = node_.now();
+    std::vector<double> stepped(newest_.size(), -1e300);  // each robot's stamp at the last step
+    while (!stop && !(duration > 0 && node_.now() - start >= duration)) {
+      node_.wait(0.05);
+      take_poses();
+      bool fresh = true;
+      for (std::size_t a = 0; a < newest_.size() && fresh; ++a) fresh = newest_[a] && newest_[a]->stamp > stepped[a];
+      if (!fresh) continue;
+      for (std::size_t a = 0; a < newest_.size(); ++a) stepped[a] = newest_[a]->stamp;
+      step();
+    }
+    return;
+  }
   using clock = std::chrono::steady_clock;
   const auto period = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(dt));
   const auto start = clock::now();

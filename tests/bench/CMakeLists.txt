@@ -23,3 +23,7 @@ target_include_directories(executor_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..
 add_executable(host_executor_bench host_executor_bench.cpp)
 target_link_libraries(host_executor_bench PRIVATE ltl2cbf::sim benchmark::benchmark)
 target_compile_definitions(host_executor_bench PRIVATE LTL2CBF_SPECS="${PROJECT_SOURCE_DIR}/specs")
+
+# Pose-to-command round trips through ltl2cbf run (tests/bench/dds_bench.sh).
+add_executable(dds_roundtrip dds_roundtrip.cpp)
+target_link_libraries(dds_roundtrip PRIVATE ltl2cbf::dds ltl2cbf::compiler)

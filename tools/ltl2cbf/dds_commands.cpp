@@ -121,6 +121,8 @@ Command add_run(CLI::App& app) {
                   "with --use-sim-time: wall seconds a step waits for the tick's poses (default 0.2)")
       ->type_name("T")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--step-on-poses", o->c.step_on_poses,
+                "step when every robot's next pose has come instead of at a fixed rate (the poses set the rate)");
   cmd->add_flag("--from-start", o->restart_fresh,
                 "start at the plan's first problem instead of the state observed in the poses");
   cmd->add_option("--csv", o->csv, "every step, as simulate --csv writes it")->type_name("FILE");

@@ -49,6 +49,10 @@ struct ControllerOptions {
   /// With simulated time: how long (wall s) a step waits for every fresh
   /// robot's pose of the current /clock tick before it goes on without.
   double sim_wait = 0.2;
+  /// On the real clock: step as soon as every robot's pose newer than the
+  /// last step's has come, instead of at a fixed rate (a pose stream, e.g. a
+  /// motion-capture system, sets the rate; the plan's dt is still the maths').
+  bool step_on_poses = false;
   rt::ExecutorOptions executor;
   const SourceBuffer* source = nullptr;  ///< the mission's text, for the stall report (may be null)
 };
