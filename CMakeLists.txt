@@ -66,7 +66,7 @@ endif()
 # runtime's headers (and its host part's), the compiler library (with the
 # grammar) and the simulator (with the sparse QP), and a package config, so
 # that find_package(ltl2cbf) gives ltl2cbf::runtime (header-only, Eigen
-# only), ltl2cbf::compiler and ltl2cbf::sim.
+# only), ltl2cbf::compiler, ltl2cbf::sim and ltl2cbf::dds (the controller on ROS 2's DDS).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY runtime/include/ltl2cbf_rt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -74,9 +74,10 @@ set(ltl2cbf_exported ltl2cbf_runtime)
 if(LTL2CBF_BUILD_COMPILER)
   # The figures (Cairo) and the viewer (view/) stay inside the CLI: not installed.
   install(DIRECTORY runtime/host/include/ltl2cbf_rt compiler/include/ltl2cbf grammar/include/ltl2cbf
-                    sim/include/ltl2cbf DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+                    sim/include/ltl2cbf dds/include/ltl2cbf DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(TARGETS ltl2cbf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-  list(APPEND ltl2cbf_exported ltl2cbf_runtime_host ltl2cbf_grammar ltl2cbf_compiler ltl2cbf_sparse_qp ltl2cbf_sim)
+  list(APPEND ltl2cbf_exported ltl2cbf_runtime_host ltl2cbf_grammar ltl2cbf_compiler ltl2cbf_sparse_qp ltl2cbf_sim
+       ltl2cbf_dds)
 endif()
 install(TARGETS ${ltl2cbf_exported} EXPORT ltl2cbfTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -6,12 +6,16 @@ enable_language(C)                              # idlc generates C
 find_package(CycloneDDS 0.10 CONFIG REQUIRED)   # Debian: cyclonedds-dev, cyclonedds-tools (idlc)
 idlc_generate(TARGET ltl2cbf_ros2_msgs FILES ${CMAKE_CURRENT_SOURCE_DIR}/idl/ros2_msgs.idl)
 
-add_library(ltl2cbf_dds STATIC src/ros2.cpp src/node.cpp src/controller.cpp src/fleet.cpp src/monitor.cpp)
-set_target_properties(ltl2cbf_dds PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_library(ltl2cbf_dds STATIC src/ros2.cpp src/node.cpp src/controller.cpp src/fleet.cpp src/monitor.cpp
+                               ${CMAKE_CURRENT_BINARY_DIR}/ros2_msgs.c)
+add_dependencies(ltl2cbf_dds ltl2cbf_ros2_msgs_generate)
+set_target_properties(ltl2cbf_dds PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME dds)
 add_library(ltl2cbf::dds ALIAS ltl2cbf_dds)
-target_include_directories(ltl2cbf_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# The generated type support (ros2_msgs.c/.h, idlc's output here) is compiled
+# into this library once; only dds/src includes its header, so the installed
+# library needs none of it.
+target_include_directories(ltl2cbf_dds PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                              $<INSTALL_INTERFACE:include>
+                                       PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_features(ltl2cbf_dds PUBLIC cxx_std_20)
-# The generated type support is compiled once, into this library (idlc's
-# target carries its sources to whoever links it); users get its header.
-target_link_libraries(ltl2cbf_dds PUBLIC CycloneDDS::ddsc ltl2cbf::sim PRIVATE ltl2cbf_ros2_msgs nlohmann_json::nlohmann_json)
-target_include_directories(ltl2cbf_dds PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(ltl2cbf_dds PUBLIC CycloneDDS::ddsc ltl2cbf::sim PRIVATE nlohmann_json::nlohmann_json)

@@ -48,6 +48,7 @@ target_link_libraries(figures_tests PRIVATE ltl2cbf::figures PkgConfig::CAIRO)
 # ROS 2's conventions over Cyclone DDS (dds/), on the loopback interface only.
 ltl2cbf_test(dds_tests dds/ros2_test.cpp)
 target_link_libraries(dds_tests PRIVATE ltl2cbf::dds)
+target_include_directories(dds_tests PRIVATE ${PROJECT_BINARY_DIR}/dds)  # idlc's ros2_msgs.h: the test writes the C types itself
 ltl2cbf_test(cli_tests cli/translate_cli_test.cpp cli/mission_cli_test.cpp)
 add_dependencies(cli_tests ltl2cbf)
 

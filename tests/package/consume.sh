@@ -16,3 +16,4 @@ cmake -S "$src/tests/package/consumer" -B "$work/consumer" -G Ninja -DCMAKE_BUIL
 cmake --build "$work/consumer"
 "$work/consumer/run_generated"
 "$work/consumer/compile_and_run" "$src/specs/paper.ltl"
+"$work/consumer/host_controller" "$src/specs/paper.ltl"
