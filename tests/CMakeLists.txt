@@ -235,7 +235,7 @@ endif()
 # a DDS domain of its own, CYCLONEDDS_URI keeping it on 127.0.0.1.
 # Under the sanitizers only the paper's run (the others take minutes there).
 set(ltl2cbf_dds_domain 200)
-set(ltl2cbf_dds_scenarios paper five_robots patrol8 faults robot_killed controller_restarted)
+set(ltl2cbf_dds_scenarios paper five_robots patrol8 faults robot_killed controller_restarted team20)
 if(LTL2CBF_SANITIZE)
   set(ltl2cbf_dds_scenarios paper)
 endif()
@@ -251,6 +251,6 @@ if(TARGET dds_roundtrip)
   # One step per round of poses from `ltl2cbf run --step-on-poses` (no timing asserted).
   add_test(NAME Ros2Fleet.step_on_poses
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/dds/step_on_poses.sh $<TARGET_FILE:ltl2cbf> $<TARGET_FILE:dds_roundtrip>
-                   ${PROJECT_SOURCE_DIR}/specs/paper.ltl 207 ${CMAKE_CURRENT_BINARY_DIR}/step_on_poses.txt)
+                   ${PROJECT_SOURCE_DIR}/specs/paper.ltl 209 ${CMAKE_CURRENT_BINARY_DIR}/step_on_poses.txt)
   set_tests_properties(Ros2Fleet.step_on_poses PROPERTIES TIMEOUT 90 LABELS dds)
 endif()

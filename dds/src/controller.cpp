@@ -78,11 +78,11 @@ double Controller::speed_bound(std::size_t a) const {
   return v > 0 ? v : max_commanded_[a];  // no bound declared: the fastest command sent
 }
 
-// Which problem the poses say the mission is in: the first, in the plan's
-// order from the cycle, whose predecessor's goal holds now (as a letter),
-// whose own does not and whose safety literals hold (the robots stand where a switch
-// happens); failing that, the plan's first problem if every robot is at its
-// start (a fresh start); failing that, the problem with safety holding whose
+// Which problem the poses say the mission is in: the plan's first if every
+// robot is at its start (a fresh start); else the first, in the plan's order
+// from the cycle, whose predecessor's goal holds now (as a letter), whose own
+// does not and whose safety literals hold (the robots stand where a switch
+// happened); failing that, the problem with safety holding whose
 // goal is nearest (the least total shortfall). Cycles completed before
 // cannot be observed: they count from 0 again.
 void Controller::resume_from_observation() {
@@ -109,8 +109,15 @@ void Controller::resume_from_observation() {
       s += std::max(0.0, exec_.target(p.goal[i]) - exec_.literal(p.goal[i], x));
     return s;
   };
-  const std::size_t first = plan_.first_cycle_problem();
+  bool at_start = true;
+  for (std::size_t a = 0; a < mission_.agents.size(); ++a) {
+    const auto& ag = mission_.agents[a];
+    at_start =
+        at_start && std::hypot(plant_.poses()[3 * a] - ag.start.x, plant_.poses()[3 * a + 1] - ag.start.y) <= 0.02;
+  }
   std::optional<std::size_t> chosen;
+  if (at_start) chosen = 0;
+  const std::size_t first = plan_.first_cycle_problem();
   for (std::size_t k = 0; k < n && !chosen; ++k) {
     // The cycle's problems, then the prefix's; a cycle problem's predecessor
     // wraps around, the plan's first problem has none.
@@ -119,13 +126,6 @@ void Controller::resume_from_observation() {
     const std::size_t before = j == first ? n - 1 : j - 1;
     if (goal_holds(before) && safety_holds(j) && !goal_holds(j)) chosen = j;
   }
-  bool at_start = true;
-  for (std::size_t a = 0; a < mission_.agents.size(); ++a) {
-    const auto& ag = mission_.agents[a];
-    at_start =
-        at_start && std::hypot(plant_.poses()[3 * a] - ag.start.x, plant_.poses()[3 * a + 1] - ag.start.y) <= 0.02;
-  }
-  if (!chosen && at_start) chosen = 0;
   if (!chosen) {
     double best = 1e300;
     for (std::size_t j = 0; j < n; ++j)
@@ -207,10 +207,13 @@ void Controller::step() {
   status_ = unicycles_ ? exec_.step_unicycle(poses.data(), dxu.data()) : exec_.step(plant_.points().data(), dxu.data());
   for (std::size_t a = 0; a < na; ++a)
     if (stale_[a]) dxu[2 * a] = dxu[2 * a + 1] = 0;
-  stalled_for_ = status_ == rt::StepStatus::kStalled ? stalled_for_ + mission_.params.dt : 0;
-  stall_report_ = status_ == rt::StepStatus::kStalled
-                      ? sim::stall_report(mission_, plan_, exec_, plant_, options_.source)
-                      : std::string();
+  // The report is text built from the geometry: once a second while stalled, not every step.
+  if (status_ != rt::StepStatus::kStalled) {
+    stall_report_.clear();
+  } else if (stall_report_.empty() || t_ - stall_report_time_ >= 1.0) {
+    stall_report_ = sim::stall_report(mission_, plan_, exec_, plant_, options_.source);
+    stall_report_time_ = t_;
+  }
   ++stats_.steps;
   if (samples_.size() < kStatsCap) {
     ::ltl2cbf::run::Sample s;

@@ -20,7 +20,15 @@ echo "== ddsperf ping-pong round trip (topic KS, 200 Hz, 10 s)"
 timeout 20 ddsperf -i 220 -D 12 pong > /dev/null &
 timeout 20 ddsperf -i 220 -D 10 ping 200Hz > "$out/ddsperf.txt"
 wait
-grep -E "rtt|discarded" "$out/ddsperf.txt" | tail -2
+# ddsperf prints each second's round-trip statistics: their medians.
+grep -E " 50% " "$out/ddsperf.txt" | python3 -c '
+import re, statistics, sys
+rows = [l for l in sys.stdin]
+p50 = [float(re.search(r" 50% ([0-9.]+)us", l).group(1)) for l in rows]
+p99 = [float(re.search(r" 99% ([0-9.]+)us", l).group(1)) for l in rows]
+print("ddsperf round trip, %d one-second windows: p50 %.0f us, p99 %.0f us (medians over the windows)"
+      % (len(rows), statistics.median(p50), statistics.median(p99)))'
+
 
 echo "== pose-to-command round trip through ltl2cbf run --step-on-poses"
 domain=221

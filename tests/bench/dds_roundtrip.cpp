@@ -1,7 +1,9 @@
 // Pose-to-command latency through DDS: stands in for a team's robots, writes
 // every robot's pose (PoseStamped on /{agent}/pose, stamped now) and waits
-// for every robot's command back from `ltl2cbf run --step-on-poses`; each
-// round trip's wall time is one sample. Prints p50, p99 and the maximum in µs.
+// for every robot's command back from `ltl2cbf run --step-on-poses`, then
+// moves the robots by those commands for one control period (so that the
+// mission runs as it would); each round trip's wall time is one sample.
+// Prints p50, p99 and the maximum in µs.
 //   dds_roundtrip MISSION.ltl DOMAIN ROUNDS [--robotarium]
 // Keeps DDS on 127.0.0.1 (dds::loopback_config()). A benchmark, not a test.
 #include <algorithm>
@@ -14,6 +16,7 @@
 
 #include "ltl2cbf/dds/node.hpp"
 #include "ltl2cbf/driver.hpp"
+#include "ltl2cbf/sim/plant.hpp"
 
 using namespace ltl2cbf;
 
@@ -52,25 +55,33 @@ int main(int argc, char** argv) {
   }
   const int rounds = std::atoi(argv[3]);
   int written = 0, answered = 0;
+  sim::Plant plant(*c.mission);
+  std::vector<double> dxu(2 * c.mission->agents.size(), 0.0);
   std::vector<double> rtt;
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   for (int k = 0; k < rounds + 50 && std::chrono::steady_clock::now() < give_up; ++k) {
     const double stamp = dds::system_seconds();
     ++written;
     const auto t0 = std::chrono::steady_clock::now();
-    for (std::size_t a = 0; a < poses.size(); ++a) {
-      const auto& s = c.mission->agents[a].start;
-      node.write_pose(poses[a], {stamp, stamp, s.x, s.y, c.mission->agents[a].heading}, "world");
-    }
+    const std::vector<double>& pose = plant.poses();
+    for (std::size_t a = 0; a < poses.size(); ++a)
+      node.write_pose(poses[a], {stamp, stamp, pose[3 * a], pose[3 * a + 1], pose[3 * a + 2]}, "world");
     std::vector<bool> back(commands.size(), false);
     std::size_t got = 0;
     while (got < commands.size() && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(1)) {
       node.wait(0.1);
       for (std::size_t a = 0; a < commands.size(); ++a)
         for (const auto& cmd : node.take_commands(commands[a]))
-          if (!back[a] && cmd.sent >= stamp) back[a] = true, ++got;
+          if (!back[a] && cmd.sent >= stamp) {
+            back[a] = true;
+            ++got;
+            const bool unicycle = c.mission->agents[a].dynamics == mission::Dynamics::Unicycle;
+            dxu[2 * a] = cmd.linear_x;
+            dxu[2 * a + 1] = unicycle ? cmd.angular_z : cmd.linear_y;
+          }
     }
     answered += got == commands.size();
+    plant.advance(dxu.data(), c.mission->params.dt);
     if (got == commands.size() && k >= 50)  // the first 50: discovery and warm-up
       rtt.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     std::this_thread::sleep_for(std::chrono::milliseconds(5));

@@ -122,12 +122,15 @@ def main():
     tool, specs, work, domain, scenario = sys.argv[1:6]
     os.makedirs(work, exist_ok=True)
     spec_name = {'paper': 'paper', 'five_robots': 'five_robots', 'patrol8': 'patrol8', 'faults': 'paper',
-                 'robot_killed': 'five_robots', 'controller_restarted': 'paper'}[scenario]
-    spec = os.path.join(specs, spec_name + '.ltl')
+                 'robot_killed': 'five_robots', 'controller_restarted': 'paper', 'team20': 'team20'}[scenario]
+    # team20 (tests/bench/) starts in the goal regions of its plan's last problem: a fresh start must still
+    # begin at the first problem.
+    spec = os.path.join(specs, spec_name + '.ltl') if scenario != 'team20' else \
+        os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'bench', 'team20.ltl')
     agents = agents_of(tool, spec, work)
     team = Team(tool, spec, work, domain)
     try:
-        if scenario in ('paper', 'five_robots', 'patrol8'):
+        if scenario in ('paper', 'five_robots', 'patrol8', 'team20'):
             launch(team, agents, 1)
             assert wait_for(team, 'monitor') == 0, team.output('monitor')
             check_monitor(team, 1)

@@ -119,8 +119,8 @@ class Controller {
   std::vector<double> poses_, dxu_, h_;  ///< this step's poses, inputs and every proposition's h
   double stale_after_ = 0, t_ = 0;
   rt::StepStatus status_ = rt::StepStatus::kTracking;
-  double stalled_for_ = 0;
   std::string stall_report_;
+  double stall_report_time_ = 0;
   std::optional<std::size_t> resumed_at_;
   ControllerStats stats_;
   std::vector<::ltl2cbf::run::Sample> samples_;
