@@ -118,21 +118,24 @@ void Controller::resume_from_observation() {
   std::optional<std::size_t> chosen;
   if (at_start) chosen = 0;
   const std::size_t first = plan_.first_cycle_problem();
+  // The cycle's problems, then the prefix's.
+  auto in_order = [&](std::size_t k) { return k < n - first ? first + k : k - (n - first); };
   for (std::size_t k = 0; k < n && !chosen; ++k) {
-    // The cycle's problems, then the prefix's; a cycle problem's predecessor
-    // wraps around, the plan's first problem has none.
-    const std::size_t j = k < n - first ? first + k : k - (n - first);
+    // A cycle problem's predecessor wraps around; the plan's first problem has none.
+    const std::size_t j = in_order(k);
     if (j == 0 && first > 0) continue;
     const std::size_t before = j == first ? n - 1 : j - 1;
     if (goal_holds(before) && safety_holds(j) && !goal_holds(j)) chosen = j;
   }
   if (!chosen) {
     double best = 1e300;
-    for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t j = in_order(k);  // a tie goes to the cycle: its problems repeat, the prefix's do not
       if (safety_holds(j) && shortfall(j) < best) {
         best = shortfall(j);
         chosen = j;
       }
+    }
   }
   resumed_at_ = chosen ? *chosen : 0;
   exec_.resume(*resumed_at_, 0);

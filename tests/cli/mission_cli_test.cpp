@@ -254,7 +254,8 @@ TEST(ViewCli, PlanFileWithRunAndBadRuns) {
 
 TEST(Cli, HelpAndVersionForEveryCommand) {
   const std::string root = std::string(LTL2CBF_SPECS);
-  for (const char* command : {"translate", "check", "compile", "inspect", "simulate", "view"}) {
+  for (const char* command :
+       {"translate", "check", "compile", "inspect", "simulate", "view", "run", "fleet", "monitor"}) {
     const Result r = run_in(root, std::string(command) + " --help");
     EXPECT_EQ(r.status, 0) << command << r.err;
     EXPECT_NE(r.out.find(std::string("Usage: ltl2cbf ") + command), std::string::npos) << command << r.out;
@@ -271,7 +272,15 @@ TEST(Cli, BadValuesAreUsageErrors) {
        {"simulate paper.ltl --cycles -1", "simulate paper.ltl --cycles 2.5", "simulate paper.ltl --cycles 1e12",
         "simulate paper.ltl --dt 0", "simulate paper.ltl --dt 1e-9", "simulate paper.ltl --dt 0.01x",
         "simulate paper.ltl --time -5", "compile paper.ltl --bogus", "check", "check paper.ltl other.ltl",
-        "translate -f a --dot --stats"}) {
+        "translate -f a --dot --stats",
+        // The DDS commands refuse bad values before any DDS entity exists.
+        "run paper.ltl --domain 233", "run paper.ltl --domain -1", "run paper.ltl --stale-after nan",
+        "run paper.ltl --stale-after 0", "run paper.ltl --pose-error inf", "run paper.ltl --pose-qos reliable",
+        "run paper.ltl --sim-wait -1", "fleet paper.ltl --drop 1.5", "fleet paper.ltl --delay nan",
+        "fleet paper.ltl --outage r1", "fleet paper.ltl --outage r1:x --loopback --domain 230",
+        "fleet paper.ltl --outage r1:5:2 --loopback --domain 230", "fleet paper.ltl --publish-clock",
+        "fleet paper.ltl --agents nobody --loopback --domain 230", "monitor paper.ltl --cycles 2.5",
+        "run paper.ltl --pose-topic /a//b --loopback --domain 230"}) {
     const Result r = run_in(root, args);
     EXPECT_EQ(r.status, 1) << args;
     EXPECT_EQ(r.err.rfind("ltl2cbf: error: ", 0), 0u) << args << ": " << r.err;

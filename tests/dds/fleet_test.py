@@ -167,8 +167,8 @@ def main():
             assert re.search(r'stale robots:.* f3', text), 'the state does not name f3'
             assert 'the bodies of' not in text and 'the body of' not in text, 'a body was not kept'
         elif scenario == 'controller_restarted':
-            # The controller is stopped 149 s (simulated) in, just after the
-            # switch to R2 (at 148.8 s), and a new one starts: it must resume at R2.
+            # The controller stops 149 s (simulated) in, just after the switch
+            # to R2 (at 148.8 s), and a new one starts: it must resume at R2.
             team.start('monitor', 'monitor', '--cycles', '1')
             first = team.start('run', 'run', '--duration', '149')
             for a in agents:
@@ -177,9 +177,14 @@ def main():
             assert first.wait(timeout=BOUND) == 0, team.output('run')
             print(team.output('run'))
             team.start('run2', 'run')
+            # The second is killed (SIGKILL) soon after, wherever it is, and a
+            # third takes over from what it observes.
+            time.sleep(0.5)
+            team.signal('run2', signal.SIGKILL)
+            team.start('run3', 'run')
             assert wait_for(team, 'monitor') == 0, team.output('monitor')
             text = check_monitor(team, 1)
-            assert '2 controller starts (resumed at R1, R2)' in text, 'the restart did not resume at R2'
+            assert re.search(r'[23] controller starts \(resumed at R1, R2', text), 'the restart did not resume at R2'
         else:
             raise SystemExit('unknown scenario ' + scenario)
     finally:

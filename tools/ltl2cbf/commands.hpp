@@ -37,6 +37,9 @@ int fail(const std::string& message);
 /// The viewer page of a compilation (its mission `m`: compiled, or the plan
 /// file's), with `run` if not null. One home for what view and simulate --html show.
 std::string viewer_page(const driver::Compilation& c, const mission::Mission& m, const std::vector<run::Sample>* run);
+/// Option checks: "3", not "3.5", "1e3" or "0x3" (a count); a finite number (NaN and infinities are numbers to strtod).
+extern const CLI::Validator kWholeNumber;
+extern const CLI::Validator kNumber;
 /// Registers `--robotarium` and `--param NAME=VALUE` (repeatable) into `options`.
 void add_compile_options(CLI::App* command, driver::CompileOptions& options);
 

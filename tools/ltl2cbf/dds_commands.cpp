@@ -46,6 +46,7 @@ void add_dds_options(CLI::App* cmd, DdsOptions& o) {
   cmd->add_flag("--odometry", o.odometry, "poses are nav_msgs/Odometry (default geometry_msgs/PoseStamped)");
   cmd->add_option("--duration", o.duration, "stop after T seconds (default: until interrupted)")
       ->type_name("T")
+      ->check(kNumber)
       ->check(CLI::PositiveNumber);
 }
 
@@ -94,6 +95,7 @@ Command add_run(CLI::App& app) {
   struct Options : DdsOptions {
     dds::ControllerOptions c;
     bool twist_stamped = false, restart_fresh = false;
+    std::string pose_qos = "sensor_data", cmd_qos = "default";
     std::string csv;
   };
   auto o = std::make_shared<Options>();
@@ -104,22 +106,32 @@ Command add_run(CLI::App& app) {
   cmd->add_option("--state-topic", o->c.state_topic,
                   "the mission's state, std_msgs/String JSON (default /ltl2cbf/state)")
       ->type_name("TOPIC");
+  cmd->add_option("--pose-qos", o->pose_qos, "the poses' QoS profile: sensor_data (default) or default")
+      ->type_name("PROFILE")
+      ->check(CLI::IsMember({"sensor_data", "default"}));
+  cmd->add_option("--cmd-qos", o->cmd_qos, "the commands' QoS profile: default (default) or sensor_data")
+      ->type_name("PROFILE")
+      ->check(CLI::IsMember({"sensor_data", "default"}));
   cmd->add_flag("--twist-stamped", o->twist_stamped,
                 "commands are geometry_msgs/TwistStamped (ROS 2 Jazzy's diff_drive_controller) instead of Twist");
   cmd->add_option("--stale-after", o->c.stale_after, "a pose older than T s is stale (default 5 control periods)")
       ->type_name("T")
+      ->check(kNumber)
       ->check(CLI::PositiveNumber);
   cmd->add_option("--stop-within", o->c.stop_within,
                   "a robot stops within T s of zero commands (default 0.1; a link that can fail both ways: "
                   "the driver's cmd_vel_timeout)")
       ->type_name("T")
+      ->check(kNumber)
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--pose-error", o->c.pose_error, "a bound on pose measurement error, m (default 0)")
       ->type_name("M")
+      ->check(kNumber)
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--sim-wait", o->c.sim_wait,
                   "with --use-sim-time: wall seconds a step waits for the tick's poses (default 0.2)")
       ->type_name("T")
+      ->check(kNumber)
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--step-on-poses", o->c.step_on_poses,
                 "step when every robot's next pose has come instead of at a fixed rate (the poses set the rate)");
@@ -132,6 +144,11 @@ Command add_run(CLI::App& app) {
     o->c.pose_type = o->odometry ? dds::PoseType::kOdometry : dds::PoseType::kPoseStamped;
     o->c.command_type = o->twist_stamped ? dds::CommandType::kTwistStamped : dds::CommandType::kTwist;
     o->c.resume = !o->restart_fresh;
+    auto profile = [](const std::string& name) {
+      return name == "default" ? dds::default_qos() : dds::sensor_data_qos();
+    };
+    o->c.pose_qos = profile(o->pose_qos);
+    o->c.command_qos = profile(o->cmd_qos);
     if (c->input == driver::Compilation::Input::Mission) o->c.source = c->source.get();
     dds::Node node(node_options(*o));
     dds::Controller controller(*c->mission, *c->plan, node, o->c);
@@ -181,15 +198,19 @@ Command add_fleet(CLI::App& app) {
       ->type_name("PATTERN");
   cmd->add_option("--noise", o->f.noise, "pose noise: uniform in [-M, M] m on x and y")
       ->type_name("M")
+      ->check(kNumber)
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--yaw-noise", o->f.yaw_noise, "heading noise: uniform in [-R, R] rad")
       ->type_name("R")
+      ->check(kNumber)
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--delay", o->f.delay, "poses go out T s after they are measured")
       ->type_name("T")
+      ->check(kNumber)
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--drop", o->f.drop, "the fraction of poses dropped at random")
       ->type_name("P")
+      ->check(kNumber)
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--outage", o->outages, "a robot silent and still from FROM to TO s (repeatable)")
       ->type_name("AGENT:FROM[:TO]")
@@ -244,6 +265,7 @@ Command add_monitor(CLI::App& app) {
       ->type_name("TOPIC");
   cmd->add_option("--cycles", o->cycles, "stop once the controller reports K cycles (over restarts)")
       ->type_name("K")
+      ->check(kWholeNumber)
       ->check(CLI::PositiveNumber);
   return [o]() {
     const auto c = open_mission(*o);
