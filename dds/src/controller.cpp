@@ -270,8 +270,11 @@ void Controller::run(const std::atomic<bool>& stop, double duration) {
       if (start < 0) start = *now;
       if (duration > 0 && *now - start >= duration) return;
       wait_for_tick_poses(*now);
-      last = *now;
       step();
+      // A tick without every robot's first pose is stepped again when it
+      // comes once more (the clock repeats its first tick until the
+      // controller has stepped on it): a slow discovery shifts no step.
+      if (stats_.steps > 0) last = *now;
     }
     return;
   }
