@@ -235,12 +235,16 @@ endif()
 # a DDS domain of its own, CYCLONEDDS_URI keeping it on 127.0.0.1.
 # Under the sanitizers only the paper's run (the others take minutes there).
 set(ltl2cbf_dds_domain 200)
-set(ltl2cbf_dds_scenarios paper five_robots patrol8 faults robot_killed controller_restarted team20)
+set(ltl2cbf_dds_scenarios paper five_robots patrol8 faults robot_killed controller_restarted team20
+    monitor_sees_violation)
 if(LTL2CBF_SANITIZE)
   set(ltl2cbf_dds_scenarios paper)
 endif()
 foreach(scenario ${ltl2cbf_dds_scenarios})
   math(EXPR ltl2cbf_dds_domain "${ltl2cbf_dds_domain} + 1")
+  if(ltl2cbf_dds_domain EQUAL 208)
+    set(ltl2cbf_dds_domain 210)  # (208 and 209: the package consumer and step_on_poses)
+  endif()
   add_test(NAME Ros2Fleet.${scenario}
            COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/dds/fleet_test.py $<TARGET_FILE:ltl2cbf>
                    ${PROJECT_SOURCE_DIR}/specs ${CMAKE_CURRENT_BINARY_DIR}/dds_${scenario} ${ltl2cbf_dds_domain}

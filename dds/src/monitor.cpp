@@ -37,16 +37,23 @@ void LiveMonitor::read_state(const std::string& text) {
   }
   last_steps_ = steps;
   cycles_ = cycles;
+  StepToCheck step;
+  step.t = j["t"];
+  step.problem = problem_;
   const auto problem = j.value("problem", std::size_t{1});
-  if (problem >= 1 && problem <= plan_.num_problems()) problem_ = problem - 1;
-  state_t_ = j["t"];
-  new_state_ = true;
+  if (problem >= 1 && problem <= plan_.num_problems()) step.problem = problem - 1;
+  step.stale.assign(mission_.agents.size(), false);
+  step.arrived = last_state_ = std::chrono::steady_clock::now();
   const std::string status = j.value("status", "");
   if (std::find(statuses_.begin(), statuses_.end(), status) == statuses_.end()) statuses_.push_back(status);
   if (j.contains("stale") && j["stale"].is_array())
-    for (const auto& s : j["stale"])
-      if (s.is_string() && std::find(stale_seen_.begin(), stale_seen_.end(), s) == stale_seen_.end())
-        stale_seen_.push_back(s);
+    for (const auto& s : j["stale"]) {
+      if (!s.is_string()) continue;
+      if (std::find(stale_seen_.begin(), stale_seen_.end(), s) == stale_seen_.end()) stale_seen_.push_back(s);
+      for (std::size_t a = 0; a < mission_.agents.size(); ++a)
+        if (mission_.agents[a].name == s.get<std::string>()) step.stale[a] = true;
+    }
+  steps_.push_back(std::move(step));
   if (j.contains("stall") && j["stall"].is_string() && !j["stall"].get<std::string>().empty()) last_stall_ = j["stall"];
 }
 
@@ -57,7 +64,7 @@ void LiveMonitor::take() {
       auto& r = recent_[a];
       if (!r.empty() && p.stamp <= r.back().stamp) continue;  // (a repeat, or late)
       r.push_back(p);
-      if (r.size() > 16) r.erase(r.begin());
+      if (r.size() > 64) r.erase(r.begin());  // (enough for the steps still to check)
     }
   for (const auto& text : node_.take_strings(state_reader_)) read_state(text);
   if (clock_reader_ >= 0) node_.take_clock(clock_reader_);
@@ -81,35 +88,38 @@ void LiveMonitor::observe(double t) {
   ++observations_;
 }
 
+void LiveMonitor::check_steps(bool wait) {
+  const auto now = std::chrono::steady_clock::now();
+  while (!steps_.empty()) {
+    const StepToCheck& step = steps_.front();
+    // With simulated time the robots' poses of a step are stamped at its tick.
+    bool all = true;
+    for (std::size_t a = 0; a < recent_.size() && node_.sim_time(); ++a)
+      all = all && (step.stale[a] || (!recent_[a].empty() && recent_[a].back().stamp >= step.t - 1e-9));
+    if (wait && !all && now - step.arrived < std::chrono::duration<double>(options_.sim_wait)) return;
+    problem_ = step.problem;
+    observe(step.t);
+    steps_.pop_front();
+  }
+}
+
 void LiveMonitor::run(const std::atomic<bool>& stop, double duration, std::size_t cycles) {
   const double start = node_.now();
-  auto last_state = std::chrono::steady_clock::now();
+  last_state_ = std::chrono::steady_clock::now();
   while (!stop) {
-    node_.wait(0.02);
+    node_.wait(steps_.empty() ? 0.02 : 0.005);
     take();
-    if (duration > 0 && node_.now() - start >= duration) return;
-    if (cycles > 0 && this->cycles() >= cycles) return;
+    check_steps(true);
+    if ((duration > 0 && node_.now() - start >= duration) || (cycles > 0 && this->cycles() >= cycles)) break;
     const auto now = std::chrono::steady_clock::now();
-    if (new_state_) {
-      new_state_ = false;
-      last_state = now;
-      // The poses of the step the controller just made (with simulated time, all stamped at its tick).
-      const auto deadline = now + std::chrono::duration<double>(options_.sim_wait);
-      while (node_.sim_time() && std::chrono::steady_clock::now() < deadline) {
-        bool all = true;
-        for (const auto& r : recent_) all = all && !r.empty() && r.back().stamp >= state_t_ - 1e-9;
-        if (all) break;
-        node_.wait(0.005);
-        take();
-      }
-      observe(state_t_);
-    } else if (std::chrono::duration<double>(now - last_state).count() > options_.silence) {
+    if (steps_.empty() && std::chrono::duration<double>(now - last_state_).count() > options_.silence) {
       // No controller: the latest instant every robot has been measured at.
       double t = 1e300;
       for (const auto& r : recent_) t = r.empty() ? -1e300 : std::min(t, r.back().stamp);
       observe(t);
     }
   }
+  check_steps(false);  // the steps still waiting, on the poses there are
 }
 
 std::string LiveMonitor::report() const {

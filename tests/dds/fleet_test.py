@@ -122,7 +122,7 @@ def main():
     tool, specs, work, domain, scenario = sys.argv[1:6]
     os.makedirs(work, exist_ok=True)
     spec_name = {'paper': 'paper', 'five_robots': 'five_robots', 'patrol8': 'patrol8', 'faults': 'paper',
-                 'robot_killed': 'five_robots', 'controller_restarted': 'paper', 'team20': 'team20'}[scenario]
+                 'robot_killed': 'five_robots', 'monitor_sees_violation': 'five_robots', 'controller_restarted': 'paper', 'team20': 'team20'}[scenario]
     # team20 (tests/bench/) starts in the goal regions of its plan's last problem: a fresh start must still
     # begin at the first problem.
     spec = os.path.join(specs, spec_name + '.ltl') if scenario != 'team20' else \
@@ -159,13 +159,35 @@ def main():
             assert team.procs['monitor'].poll() is None, team.output('monitor')
             team.signal('monitor', signal.SIGINT)
             team.procs['monitor'].wait(timeout=30)
-            # Bodies are kept apart and inside what they must keep to; the
-            # state names f3. A coupled constraint of the others (near1/near2
-            # with the leader) may be relaxed while they go around the dead
-            # robot: docs/ros2.md states it, and it is reported here, not hidden.
-            text = check_monitor(team, 0, expect_clean=False)
+            # The others keep every literal and body gap (near1/near2, their
+            # range to the leader, included) while they go around the dead
+            # robot, and the state names f3.
+            text = check_monitor(team, 0)
             assert re.search(r'stale robots:.* f3', text), 'the state does not name f3'
-            assert 'the bodies of' not in text and 'the body of' not in text, 'a body was not kept'
+        elif scenario == 'monitor_sees_violation':
+            # The controller keeps the followers within 5 m of the leader, the
+            # monitor checks the file's 1.2 m; f3 goes silent at 3 s. The
+            # monitor must report near2 failing at the step where it first
+            # fails, although one robot's poses no longer come.
+            team.start('monitor', 'monitor', '--duration', '12')
+            team.start('run', 'run', '--csv', os.path.join(work, 'run.csv'), '--stale-after', '0.2',
+                       '--param', 'range=5')
+            for a in agents:
+                team.start('fleet_' + a, 'fleet', '--agents', a, *(('--outage', 'f3:3') if a == 'f3' else ()))
+            team.start('clock', 'fleet', '--clock-only', '--publish-clock')
+            assert wait_for(team, 'monitor') == 1, team.output('monitor')
+            text = team.output('monitor')
+            print(text)
+            m = re.search(r't = ([0-9.]+) s: near2 was required during problem R\d+ but failed', text)
+            assert m, 'the monitor did not report near2'
+            team.stop_all()  # (the controller writes its CSV as it stops)
+            head, rows = read_csv(os.path.join(work, 'run.csv'))
+            col = {name: k for k, name in enumerate(head)}
+            # (h is range² − d² at the controlled points: 5² there, 1.2² here)
+            first = next(r[0] for r in rows if r[col['h_near2']] - 5**2 + 1.2**2 < 0)
+            print('near2 fails first at %.3f s in the controller\'s CSV, at %s s in the monitor' % (first, m.group(1)))
+            assert first > 3.5, 'near2 failed before f3 was stale: the scenario does not test what it says'
+            assert abs(first - float(m.group(1))) <= 0.07, 'the monitor saw near2 fail late (or early)'
         elif scenario == 'controller_restarted':
             # The controller stops 149 s (simulated) in, just after the switch
             # to R2 (at 148.8 s), and a new one starts: it must resume at R2.

@@ -78,6 +78,36 @@ TEST(PoseMargins, AMarginKeepsTheBodiesThatMuchFurtherApart) {
   EXPECT_LT(wide.min_gap, 0.2);
 }
 
+// a is held just outside a region it must keep out of, with a margin that
+// reaches into it (a robot gone silent): no input can keep a's literal, and
+// its row must not drag b's rows into the least-violation recovery with it.
+const char* kHeldBesideZone = R"(workspace [-1.6, 1.6] x [-1.0, 1.0]
+agent a single_integrator at (0.0, 0.5) speed 0.2 radius 0.1
+agent b single_integrator at (-1.0, -0.5) speed 0.2 radius 0.1
+region Zone box x [-0.3, 0.3] y [0.0, 0.35]
+region Goal circle center (1.0, -0.5) radius 0.1
+spec: G !a.Zone & F b.Goal
+)";
+
+TEST(PoseMargins, ALiteralOnlyAHeldAgentActsOnRelaxesNothingElse) {
+  auto c = testing::compile_mission_text("held_beside_zone.ltl", kHeldBesideZone);
+  ASSERT_TRUE(c.plan);
+  const auto& m = *c.m.mission;
+  HostPlan plan(m, *c.plan, m.params.dt);
+  HostExecutor exec(plan);
+  Plant plant(m);
+  std::vector<double> u(plan.state_dim());
+  int relaxed = 0;
+  for (int k = 0; k < static_cast<int>(20 / m.params.dt); ++k) {
+    exec.set_pose_margin(0, 0.3);
+    exec.set_held(0, true);
+    if (exec.step(plant.points().data(), u.data()) == rt::StepStatus::kSafetyRelaxed) ++relaxed;
+    plant.advance(u.data(), m.params.dt);
+  }
+  EXPECT_EQ(relaxed, 0);
+  EXPECT_LT(std::hypot(plant.points()[2] - 1.0, plant.points()[3] + 0.5), 0.1);  // b reached its goal
+}
+
 TEST(PoseMargins, ResumeStartsAtTheGivenProblem) {
   auto c = testing::compile_spec("paper.ltl");
   const auto& m = *c.m.mission;

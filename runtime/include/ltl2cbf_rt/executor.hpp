@@ -235,7 +235,8 @@ class Executor {
   }
   /// Host plans only: holds agent a still — its input is fixed at zero, so
   /// the others' collision rows take the whole gap and they keep clear of
-  /// it as of an obstacle (a robot whose pose is stale).
+  /// it as of an obstacle (a robot whose pose is stale). Literals and body
+  /// gaps that only held agents act on get no row (no input can keep them).
   void set_held(int a, bool held) {
     static_assert(kPoseMargins, "the plan does not declare kPoseMargins");
     held_(a) = held ? Scalar(1) : Scalar(0);
@@ -522,6 +523,9 @@ class Executor {
   Scalar literal_reach(std::size_t proposition) const;
   /// Σₐ ‖∇ₐℓ‖·pose_margin(a) for the gradient in gradient_ (0 without kPoseMargins).
   Scalar pose_margin_shift() const;
+  /// Zeroes held agents' parts of gradient_ (their input is fixed at 0);
+  /// false when no free agent's part is left.
+  bool drop_held_columns();
 
   void add_reach_rows(const Scalar* x);
 

@@ -83,6 +83,20 @@ inline Scalar Executor<Plan, Rows, Scalar>::pose_margin_shift() const {
 }
 
 template <class Plan, template <int, int> class Rows, class Scalar>
+inline bool Executor<Plan, Rows, Scalar>::drop_held_columns() {
+  bool free_agent_acts = false;
+  if constexpr (kPoseMargins)
+    for (int a = 0; a < agents_; ++a) {
+      auto g = gradient_.template segment<2>(2 * a);
+      if (held_(a) > 0)
+        g.setZero();
+      else if (g.squaredNorm() > 0)
+        free_agent_acts = true;
+    }
+  return free_agent_acts;
+}
+
+template <class Plan, template <int, int> class Rows, class Scalar>
 inline void Executor<Plan, Rows, Scalar>::add_reach_rows(const Scalar* x) {
   const auto& p = plan_.problem(problem_);
   const Scalar alpha = num_.alpha, reach_rate = reach_rate_;
@@ -131,13 +145,18 @@ inline void Executor<Plan, Rows, Scalar>::add_invariance_rows(const Scalar* x) {
     const auto& l = p.safe[i];
     // Must-false regions keep a body out: the last to be relaxed.
     const int body = l.sense < 0 && plan_.is_region(l.proposition);
+    const Scalar wobble = literal_gradient(l, x);
+    Scalar value = safe_value_(i);
+    if constexpr (kPoseMargins) {
+      value -= pose_margin_shift();
+      // A literal only held agents act on: nobody can keep it, and a row
+      // no input can meet would relax every other row with it.
+      if (!drop_held_columns()) continue;
+    }
     const int r = begin_row(RowKind::kSafe, static_cast<int>(i), 0, body ? 1 : 2);
     if (r < 0) return;
-    const Scalar wobble = literal_gradient(l, x);
     A_.add_vector(r, gradient_, Scalar(1));  // a fresh row
     const Scalar c = plan_.sampled_margin(l.proposition, l.sense > 0, x, literal_reach(l.proposition));
-    Scalar value = safe_value_(i);
-    if constexpr (kPoseMargins) value -= pose_margin_shift();
     finish_row(r, -kappa(value) + (c + wobble) / dt);
     b_(r) += inset_rate_;  // (normalised: the literal kept `inset` inside, in metres along its gradient)
   }
@@ -181,7 +200,10 @@ inline void Executor<Plan, Rows, Scalar>::add_collision_rows(const Scalar* x) {
       const Scalar dx = x[2 * i] - x[2 * j], dy = x[2 * i + 1] - x[2 * j + 1];
       const Scalar d = std::sqrt(dx * dx + dy * dy);
       Scalar l = d - (radius_(i) + radius_(j) + num_.collision_margin);
-      if constexpr (kPoseMargins) l -= pose_margin_(i) + pose_margin_(j);
+      if constexpr (kPoseMargins) {
+        if (held_(i) > 0 && held_(j) > 0) continue;  // neither can move: no row can help
+        l -= pose_margin_(i) + pose_margin_(j);
+      }
       const Scalar V = speed_(i) + speed_(j);
       if (speed_(i) > 0 && speed_(j) > 0) {
         const Scalar finite = num_.rho > 0 ? power_inverse_rho(V / num_.gamma) : (V >= num_.gamma ? kHuge : Scalar(0));

@@ -6,6 +6,8 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
+#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,8 +59,19 @@ class LiveMonitor {
   const std::vector<std::size_t>& resumed_at() const { return resumed_at_; }  ///< 1-based, per restart
 
  private:
+  /// A controller's step to check: its time, its problem and the robots it
+  /// named stale (their poses are not waited for).
+  struct StepToCheck {
+    double t = 0;
+    std::size_t problem = 0;
+    std::vector<bool> stale;
+    std::chrono::steady_clock::time_point arrived;
+  };
   void take();
   void read_state(const std::string& text);
+  /// Checks the controller's steps in order, each once its non-stale robots'
+  /// poses of that instant have come (or, if `wait`, sim_wait has passed).
+  void check_steps(bool wait);
   /// Checks the team as it was at `t`: each robot's newest pose measured by then.
   void observe(double t);
 
@@ -73,8 +86,9 @@ class LiveMonitor {
   int state_reader_ = -1, clock_reader_ = -1;
   std::vector<std::vector<PoseSample>> recent_;  ///< per agent, the last few by stamp
   std::size_t problem_ = 0, cycles_ = 0, cycles_before_ = 0, last_steps_ = 0, observations_ = 0, starts_ = 0;
-  double state_t_ = -1, observed_t_ = -1e300;
-  bool new_state_ = false;
+  double observed_t_ = -1e300;
+  std::deque<StepToCheck> steps_;
+  std::chrono::steady_clock::time_point last_state_;
   std::vector<std::string> stale_seen_, statuses_;
   std::vector<std::size_t> resumed_at_;
   std::string last_stall_;
