@@ -191,6 +191,14 @@ if(TARGET _ltl2cbf)
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
     set_tests_properties(Python.${file} PROPERTIES TIMEOUT 900 ENVIRONMENT "${python_env}")
   endforeach()
+  if(NOT LTL2CBF_SANITIZE)
+    # ltl2cbf.dds.Controller against `ltl2cbf fleet` and `monitor` processes (DDS domains 211 and 212).
+    add_test(NAME Python.test_dds
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_dds.py
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(Python.test_dds PROPERTIES TIMEOUT 300 LABELS dds ENVIRONMENT
+                         "${python_env};LTL2CBF_TOOL=$<TARGET_FILE:ltl2cbf>;LTL2CBF_DDS_DOMAIN=211")
+  endif()
 endif()
 
 # The CMake package: install, then find_package(ltl2cbf) from a consumer project.

@@ -6,9 +6,11 @@
 #include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "ltl2cbf/sim/stall_report.hpp"
+#include "ltl2cbf/support/number_text.hpp"
 #include "ltl2cbf_rt/host/to_string.hpp"
 
 namespace ltl2cbf::dds {
@@ -229,6 +231,25 @@ void Controller::step() {
   }
   publish(dxu);
   record(stats_.step_cpu, thread_cpu_seconds() - cpu0);
+}
+
+double percentile(std::vector<float> values, double q) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  return values[static_cast<std::size_t>(q * static_cast<double>(values.size() - 1))];
+}
+
+std::string Controller::summary() const {
+  const auto& s = stats_;
+  std::ostringstream out;
+  out << "steps: " << s.steps << " (" << s.waiting_steps << " periods waiting for the first poses), " << s.stale_steps
+      << " with a stale robot, " << s.missed_deadlines << " missed deadlines\n"
+      << "problem R" << problem() + 1 << ", " << cycles() << " cycles completed";
+  if (resumed_at_) out << " (resumed at R" << *resumed_at_ + 1 << ")";
+  out << "\nCPU per step: p50 " << short_text(percentile(s.step_cpu, 0.5) * 1e6, 4) << " us, p99 "
+      << short_text(percentile(s.step_cpu, 0.99) * 1e6, 4) << " us";
+  if (!s.jitter.empty()) out << "; jitter p99 " << short_text(percentile(s.jitter, 0.99) * 1e6, 4) << " us";
+  return out.str() + "\n";
 }
 
 std::string Controller::state_json() const {

@@ -25,6 +25,7 @@
 #include "ltl2cbf/sim/simulate.hpp"
 #include "ltl2cbf_rt/executor.hpp"
 #include "ltl2cbf_rt/host/to_string.hpp"
+#include "plan_handle.hpp"
 
 namespace py = pybind11;
 using namespace ltl2cbf;
@@ -36,16 +37,8 @@ struct CompileError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// One compiled or loaded plan, shared by the executors and monitors made from it.
-struct PlanHandle {
-  driver::Compilation c;
-  std::unique_ptr<sim::HostPlan> host;
-  std::vector<std::string> warnings;
-
-  const mission::Mission& mission() const { return *c.mission; }
-  std::size_t agents() const { return c.mission->agents.size(); }
-};
-using PlanPtr = std::shared_ptr<PlanHandle>;
+using python::PlanHandle;
+using python::PlanPtr;
 
 PlanPtr finish(driver::Compilation c) {
   if (!c.ok()) {
@@ -92,12 +85,7 @@ PlanPtr load(const std::string& text_or_path, bool is_text, const std::string& n
   return finish(std::move(c));
 }
 
-/// pybind11 passes None for a shared_ptr argument as null.
-const PlanPtr& require_plan(const PlanPtr& plan, const char* who) {
-  if (!plan)
-    throw py::type_error(std::string(who) + "() takes a Plan (from ltl2cbf.compile or ltl2cbf.load), not None");
-  return plan;
-}
+using python::require_plan;
 
 /// One home for the ranges (sim/simulate.hpp), as the CLI checks its options.
 void check(const std::optional<std::string>& problem) {
@@ -441,4 +429,5 @@ PYBIND11_MODULE(_ltl2cbf, m) {
       .def_property_readonly("trace", &Monitor::trace);
   m.def("simulate", &simulate, py::arg("plan"), py::arg("cycles"), py::arg("max_time"), py::arg("dt"),
         py::arg("substeps"), py::arg("stall_time"));
+  python::bind_dds(m);
 }

@@ -38,7 +38,7 @@ ALLOWED = {
     "figures": ["plan", "run"],
     "view": ["driver", "run", "runtime_host"],
     "tools": ["driver", "emit", "figures", "sim", "view", "dds"],
-    "python": ["driver", "emit", "sim"],
+    "python": ["driver", "emit", "sim", "dds"],
 }
 
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"')

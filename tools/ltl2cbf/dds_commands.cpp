@@ -73,12 +73,6 @@ std::optional<driver::Compilation> open_mission(const DdsOptions& o) {
   return c;
 }
 
-double percentile(std::vector<float> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
-}
-
 // "r1:10:20" (down from 10 s to 20 s) or "r1:10" (from 10 s on).
 const CLI::Validator kOutage(
     [](std::string& s) {
@@ -155,17 +149,7 @@ Command add_run(CLI::App& app) {
     if (!controller.ok()) return fail(controller.error());
     stop_on_signals();
     controller.run(g_stop, o->duration);
-    const auto& s = controller.stats();
-    std::ostringstream out;
-    out << "steps: " << s.steps << " (" << s.waiting_steps << " periods waiting for the first poses), " << s.stale_steps
-        << " with a stale robot, " << s.missed_deadlines << " missed deadlines\n"
-        << "problem R" << controller.problem() + 1 << ", " << controller.cycles() << " cycles completed";
-    if (controller.resumed_at()) out << " (resumed at R" << *controller.resumed_at() + 1 << ")";
-    out << "\nCPU per step: p50 " << short_text(percentile(s.step_cpu, 0.5) * 1e6, 4) << " us, p99 "
-        << short_text(percentile(s.step_cpu, 0.99) * 1e6, 4) << " us";
-    if (!s.jitter.empty()) out << "; jitter p99 " << short_text(percentile(s.jitter, 0.99) * 1e6, 4) << " us";
-    out << "\n";
-    if (!write_output("-", out.str())) return 1;
+    if (!write_output("-", controller.summary())) return 1;
     if (!o->csv.empty()) {
       sim::SimulationResult r;
       r.samples = controller.samples();

@@ -67,6 +67,9 @@ struct ControllerStats {
   std::vector<float> jitter;         ///< wall seconds each step started after its schedule (real time), up to 10⁶
 };
 
+/// The value below which a fraction `q` (0–1) of `values` lie (0 when empty).
+double percentile(std::vector<float> values, double q);
+
 class Controller {
  public:
   /// `mission` and `plan` outlive the controller; `node` too (its readers
@@ -87,6 +90,9 @@ class Controller {
   /// The state as published: t, problem (1-based), status, cycles, each
   /// proposition's truth, stale robots, missed deadlines, the stall report.
   std::string state_json() const;
+  /// What `ltl2cbf run` prints when it ends: steps, stale and waiting
+  /// periods, missed deadlines, the problem and cycles, CPU per step, jitter.
+  std::string summary() const;
   const ControllerStats& stats() const { return stats_; }
   std::size_t problem() const { return exec_.problem(); }
   std::size_t cycles() const { return exec_.cycles_completed(); }
