@@ -247,7 +247,8 @@ std::string Controller::summary() const {
       << "problem R" << problem() + 1 << ", " << cycles() << " cycles completed";
   if (resumed_at_) out << " (resumed at R" << *resumed_at_ + 1 << ")";
   out << "\nCPU per step: p50 " << short_text(percentile(s.step_cpu, 0.5) * 1e6, 4) << " us, p99 "
-      << short_text(percentile(s.step_cpu, 0.99) * 1e6, 4) << " us";
+      << short_text(percentile(s.step_cpu, 0.99) * 1e6, 4) << " us, max "
+      << short_text(percentile(s.step_cpu, 1.0) * 1e6, 4) << " us";
   if (!s.jitter.empty()) out << "; jitter p99 " << short_text(percentile(s.jitter, 0.99) * 1e6, 4) << " us";
   return out.str() + "\n";
 }

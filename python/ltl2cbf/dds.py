@@ -57,7 +57,7 @@ class Controller:
     @property
     def stats(self):
         """steps, missed_deadlines, stale_steps, waiting_steps, and CPU per
-        step (cpu_p50, cpu_p99) and jitter_p99 in seconds."""
+        step (cpu_p50, cpu_p99, cpu_max) and jitter_p99 in seconds."""
         return self._ctl.stats
 
     def summary(self):

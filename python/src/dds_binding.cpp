@@ -120,6 +120,7 @@ class RosController {
     d["waiting_steps"] = s.waiting_steps;
     d["cpu_p50"] = dds::percentile(s.step_cpu, 0.5);
     d["cpu_p99"] = dds::percentile(s.step_cpu, 0.99);
+    d["cpu_max"] = dds::percentile(s.step_cpu, 1.0);
     d["jitter_p99"] = dds::percentile(s.jitter, 0.99);
     return d;
   }

@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # The DDS figures of docs/ros2.md, side by side in one run, all on 127.0.0.1
 # (CYCLONEDDS_URI: loopback interface only, multicast off, 127.0.0.1 the one
-# peer; DDS domains 220-225), every process bounded in time:
+# peer; DDS domains 220-228), every process bounded in time:
 #   bash tests/bench/dds_bench.sh BUILD_DIR
 # 1. ddsperf's own ping-pong round trip (its KS topic, 200 Hz, 10 s);
 # 2. pose-to-command round trip through `ltl2cbf run --step-on-poses`
 #    (tests/bench/dds_roundtrip), the paper's 2 GRITSbots and 20 robots;
 # 3. 20 and 100 robots at 30 Hz on the real clock (`ltl2cbf run` and
-#    `ltl2cbf fleet`, 20 s): CPU per step, jitter p99, missed deadlines.
+#    `ltl2cbf fleet`, 20 s; 100 robots five times): CPU per step, jitter p99,
+#    missed deadlines.
 set -euo pipefail
 B=$(cd "$1" && pwd)
 here=$(cd "$(dirname "$0")" && pwd)
@@ -41,8 +42,9 @@ for case in "$specs/paper.ltl --robotarium" "$here/team20.ltl"; do
   domain=$((domain + 1))
 done
 
-echo "== 30 Hz on the real clock, 20 s (ltl2cbf run + ltl2cbf fleet)"
-for spec in "$here/team20.ltl" "$specs/swarm100.ltl"; do
+echo "== 30 Hz on the real clock, 20 s (ltl2cbf run + ltl2cbf fleet); 100 robots five times"
+for spec in "$here/team20.ltl" "$specs/swarm100.ltl" "$specs/swarm100.ltl" "$specs/swarm100.ltl" \
+            "$specs/swarm100.ltl" "$specs/swarm100.ltl"; do
   timeout 60 "$B/ltl2cbf" fleet "$spec" --loopback --domain $domain --duration 24 > /dev/null &
   fleet=$!
   timeout 60 "$B/ltl2cbf" run "$spec" --loopback --domain $domain --duration 20 > "$out/run.txt"

@@ -20,6 +20,11 @@ def main():
     plan = ltl2cbf.compile(mission, robotarium="--robotarium" in sys.argv[4:])
     ctl = ltl2cbf.Executor(plan)
     n = len(plan.agents)
+    # rps drives the robots onto their start poses from random places, in a
+    # loop without a bound that can deadlock (once in many runs of
+    # five_robots, whose robots start 0.42 m apart): a fixed seed makes every
+    # run the same.
+    np.random.seed(1)
     r = robotarium.Robotarium(number_of_robots=n, show_figure=False, initial_conditions=plan.initial_poses(),
                               sim_in_real_time=False)
     statuses, steps = {}, 0

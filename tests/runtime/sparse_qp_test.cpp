@@ -82,6 +82,28 @@ TEST(SparseQp, RandomSparseProblemsAgreeWithTheDualMethod) {
   RecordProperty("fell_back", fell_back);
 }
 
+// 300 rows, 75 (scaled) copies each of u_k ≥ 1 for 4 inputs: the first
+// active set holds all of them, its Gram matrix has rank 4 and 296 rows must
+// leave it — at once, not one factorisation per row and then the dual method.
+TEST(SparseQp, ManyDependentActiveRowsLeaveTogether) {
+  constexpr int n = 4, copies = 75, m = n * copies;
+  std::vector<int> rowptr{0}, colidx;
+  std::vector<double> values, b;
+  for (int i = 0; i < m; ++i) {
+    const double scale = 1 + (i % 7);
+    colidx.push_back(i % n);
+    values.push_back(scale);
+    b.push_back(scale);
+    rowptr.push_back(static_cast<int>(colidx.size()));
+  }
+  const double f[n] = {0, 0, 0, 0};
+  SparseQp qp;
+  const CsrView A{m, n, rowptr.data(), colidx.data(), values.data()};
+  ASSERT_EQ(qp.solve(A, b.data(), f, 0, false), rt::QpStatus::kSolved);
+  EXPECT_FALSE(qp.stats().fell_back) << "reason " << qp.stats().fallback_reason;
+  for (int k = 0; k < n; ++k) EXPECT_NEAR(qp.solution()(k), 1.0, 1e-12);
+}
+
 TEST(SparseQp, NonFiniteDataIsInvalidInput) {
   const std::vector<int> rowptr{0, 2}, colidx{0, 1};
   std::vector<double> values{1, 1}, b{0.5};

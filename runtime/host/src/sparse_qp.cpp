@@ -5,6 +5,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "ltl2cbf_rt/identity_qp.hpp"
 
@@ -14,6 +15,8 @@ namespace {
 // Active sets up to this size are factored densely (Eigen's LLT): below it
 // CHOLMOD's analysis costs more than the dense flops.
 constexpr int kDenseLimit = 160;
+// Up to this size a Gram matrix CHOLMOD finds singular is factored densely.
+constexpr int kDenseRescueLimit = 400;
 constexpr int kMaxIterations = 12;
 
 }  // namespace
@@ -42,9 +45,10 @@ struct SparseQp::Impl {
   }
   ~Impl() { cholmod_finish(&cm); }
 
-  /// What multipliers() found: the multipliers, a row of W that depends on
-  /// the others (its position; dropped by the caller), or a failure.
-  static constexpr int kMultipliers = -1, kFailed = -2;
+  /// What multipliers() found: the multipliers, rows of W that depend on
+  /// the others (their positions in `dependent`; dropped by the caller), or a failure.
+  static constexpr int kMultipliers = -1, kFailed = -2, kDependent = -3;
+  std::vector<int> dependent;
 
   /// λ for the active set: (A_W A_Wᵀ) λ = b_W + A_W f.
   int multipliers(const double* f) {
@@ -59,7 +63,12 @@ struct SparseQp::Impl {
         s += values[static_cast<std::size_t>(e)] * f[colidx[static_cast<std::size_t>(e)]];
       rhs(p) = s;
     }
-    return k <= kDenseLimit ? dense_solve(rhs) : cholmod_solve_gram(rhs);
+    if (k <= kDenseLimit) return dense_solve(rhs);
+    const int found = cholmod_solve_gram(rhs);
+    // A singular or nearly singular A_W A_Wᵀ: CHOLMOD names at most one
+    // dependent row per factorisation (or none it can blame); the pivoted
+    // dense LDLᵀ names every one at once (or solves).
+    return found != kMultipliers && k <= kDenseRescueLimit ? dense_solve(rhs) : found;
   }
 
   int dense_solve(const Eigen::VectorXd& rhs) {
@@ -100,9 +109,15 @@ struct SparseQp::Impl {
     for (int i = 0; i < k; ++i)
       std::swap(order[static_cast<std::size_t>(i)], order[static_cast<std::size_t>(t.coeff(i))]);
     const Eigen::VectorXd d = ldlt.vectorD();
+    dependent.clear();
     for (int i = k - 1; i >= 0; --i)
-      if (!(d(i) > 1e-12)) return order[static_cast<std::size_t>(i)];
-    return kFailed;
+      if (!(d(i) > 1e-12)) dependent.push_back(order[static_cast<std::size_t>(i)]);
+    if (!dependent.empty()) return kDependent;
+    // Independent rows after all (the unpivoted LLT met a small pivot the
+    // pivoted LDLT avoids): its solution.
+    if (ldlt.info() != Eigen::Success) return kFailed;
+    lambda = ldlt.solve(rhs);
+    return lambda.allFinite() ? kMultipliers : kFailed;
   }
 
   int cholmod_solve_gram(const Eigen::VectorXd& rhs) {
@@ -134,7 +149,8 @@ struct SparseQp::Impl {
     cholmod_factor* L = cholmod_analyze(S, &cm);
     if (L && cholmod_factorize(S, L, &cm) && L->minor < static_cast<std::size_t>(k)) {
       // Not positive definite at pivot `minor` (in CHOLMOD's order): that row depends on earlier ones.
-      result = L->Perm ? static_cast<const int*>(L->Perm)[L->minor] : static_cast<int>(L->minor);
+      dependent.assign(1, L->Perm ? static_cast<const int*>(L->Perm)[L->minor] : static_cast<int>(L->minor));
+      result = kDependent;
     } else if (L && cm.status == CHOLMOD_OK && cholmod_rcond(L, &cm) > 1e-12) {
       cholmod_dense* B =
           cholmod_allocate_dense(static_cast<std::size_t>(k), 1, static_cast<std::size_t>(k), CHOLMOD_REAL, &cm);
@@ -223,10 +239,11 @@ rt::QpStatus SparseQp::solve(const CsrView& A, const double* b, const double* f,
     // Rows of W that depend on others leave it (their multiplier is 0;
     // the certificate below still checks them).
     int found = Impl::kFailed;
-    for (int dropped = 0; dropped <= 256; ++dropped) {
+    for (int rounds = 0; rounds <= 256; ++rounds) {
       found = s.multipliers(f);
-      if (found < 0) break;
-      s.active.erase(s.active.begin() + found);
+      if (found != Impl::kDependent) break;
+      std::sort(s.dependent.begin(), s.dependent.end(), std::greater<>());
+      for (const int p : s.dependent) s.active.erase(s.active.begin() + p);
     }
     if (found != Impl::kMultipliers) {  // the dual method
       stats_.fallback_reason = 1;

@@ -524,7 +524,7 @@ class Executor {
   /// Σₐ ‖∇ₐℓ‖·pose_margin(a) for the gradient in gradient_ (0 without kPoseMargins).
   Scalar pose_margin_shift() const;
   /// Zeroes held agents' parts of gradient_ (their input is fixed at 0);
-  /// false when no free agent's part is left.
+  /// false when only held agents had a part (a row no input can act on).
   bool drop_held_columns();
 
   void add_reach_rows(const Scalar* x);

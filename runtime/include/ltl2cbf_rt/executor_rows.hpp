@@ -84,16 +84,19 @@ inline Scalar Executor<Plan, Rows, Scalar>::pose_margin_shift() const {
 
 template <class Plan, template <int, int> class Rows, class Scalar>
 inline bool Executor<Plan, Rows, Scalar>::drop_held_columns() {
-  bool free_agent_acts = false;
+  bool held_agent_acts = false, free_agent_acts = false;
   if constexpr (kPoseMargins)
     for (int a = 0; a < agents_; ++a) {
       auto g = gradient_.template segment<2>(2 * a);
-      if (held_(a) > 0)
+      if (!(g.squaredNorm() > 0)) continue;
+      if (held_(a) > 0) {
+        held_agent_acts = true;
         g.setZero();
-      else if (g.squaredNorm() > 0)
+      } else {
         free_agent_acts = true;
+      }
     }
-  return free_agent_acts;
+  return free_agent_acts || !held_agent_acts;
 }
 
 template <class Plan, template <int, int> class Rows, class Scalar>

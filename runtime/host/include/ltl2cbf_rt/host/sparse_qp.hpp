@@ -10,7 +10,8 @@
 // strategy as a semismooth Newton method", SIAM J. Optim. 13, 2003) started
 // from the previous step's active set, each iteration one sparse Cholesky
 // factorisation of A_W A_Wᵀ by CHOLMOD (SuiteSparse; AMD ordering), or a
-// dense one for small W. A solution is returned only with its KKT
+// dense one for small W and for a nearly singular one CHOLMOD cannot factor
+// (a pivoted LDLᵀ, which names every dependent row at once). A solution is returned only with its KKT
 // certificate (λ ≥ 0, A u ≥ b within tolerance): exact like IdentityQp.
 // When the iteration does not settle (it may cycle on degenerate steps) or
 // the active rows are linearly dependent, the exact dual method
