@@ -20,6 +20,7 @@ add_library(ltl2cbf_compiler STATIC
   src/automata/wdba.cpp
   src/automata/containment.cpp
   src/automata/hoa.cpp
+  src/automata/start_at.cpp
   src/mission/eigenvalues.cpp
   src/mission/expression.cpp
   src/resolve/resolve.cpp
@@ -39,6 +40,7 @@ add_library(ltl2cbf_compiler STATIC
   src/plan/time_bounds.cpp
   src/plan/routes.cpp
   src/plan/plan_file.cpp
+  src/plan/replan.cpp
   src/emit/plan_c.cpp
   src/emit/plan_cpp.cpp
   src/emit/plan_summary.cpp

@@ -12,6 +12,7 @@ function(ltl2cbf_test name)
     LTL2CBF_TEST_DIAGNOSTICS="${CMAKE_CURRENT_SOURCE_DIR}/diagnostics"
     LTL2CBF_SPECS="${PROJECT_SOURCE_DIR}/specs"
     LTL2CBF_TEST_ROBOTARIUM="${CMAKE_CURRENT_SOURCE_DIR}/robotarium"
+    LTL2CBF_TEST_REPLAN="${CMAKE_CURRENT_SOURCE_DIR}/replan"
     LTL2CBF_BINARY="$<TARGET_FILE:ltl2cbf>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -38,7 +39,7 @@ ltl2cbf_test(mission_tests
   driver/driver_test.cpp)
 target_link_libraries(mission_tests PRIVATE generated_paper_firmware)
 ltl2cbf_test(sim_tests sim/plant_test.cpp sim/monitor_test.cpp sim/simulate_test.cpp sim/host_plan_test.cpp
-  sim/report_test.cpp sim/run_monitor_test.cpp sim/host_rows_test.cpp sim/pose_margin_test.cpp)
+  sim/report_test.cpp sim/run_monitor_test.cpp sim/host_rows_test.cpp sim/pose_margin_test.cpp sim/replan_test.cpp)
 ltl2cbf_test(figures_tests figures/figures_test.cpp)
 ltl2cbf_test(view_tests view/view_test.cpp)
 target_link_libraries(view_tests PRIVATE ltl2cbf::view nlohmann_json::nlohmann_json)

@@ -1,5 +1,9 @@
 #include "ltl2cbf/sim/monitor.hpp"
 
+#include <algorithm>
+
+#include "ltl2cbf/automata/start_at.hpp"
+
 namespace ltl2cbf::sim {
 
 TraceMonitor::TraceMonitor(const std::vector<automata::BuchiAutomaton>& automata) : automata_(automata) {
@@ -12,15 +16,8 @@ TraceMonitor::TraceMonitor(const std::vector<automata::BuchiAutomaton>& automata
 bool TraceMonitor::read(const Bits& letter) {
   if (!alive_) return false;
   for (std::size_t k = 0; k < automata_.size() && alive_; ++k) {
-    const auto& a = automata_[k];
-    std::vector<bool> next(a.num_states(), false);
-    bool any = false;
-    for (std::size_t q = 0; q < states_[k].size(); ++q)
-      if (states_[k][q])
-        for (const auto& e : a.edges[q])
-          if (e.label.contains(letter)) next[e.target] = any = true;
-    states_[k] = std::move(next);
-    alive_ = any;
+    states_[k] = automata::step(automata_[k], states_[k], letter);
+    alive_ = std::find(states_[k].begin(), states_[k].end(), true) != states_[k].end();
   }
   return alive_;
 }

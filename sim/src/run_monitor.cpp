@@ -10,23 +10,34 @@ namespace ltl2cbf::sim {
 
 RunMonitor::RunMonitor(const mission::Mission& m, const HostPlan& plan,
                        const std::vector<automata::BuchiAutomaton>& automata)
-    : mission_(m),
-      plan_(plan),
+    : mission_(&m),
+      plan_(&plan),
+      letter_propositions_(m.propositions.size()),
       automaton_(automata),
       h_(m.propositions.size()),
       min_h_(m.propositions.size(), 1e300),
       max_h_(m.propositions.size(), -1e300),
       reported_(2 * m.propositions.size(), false) {}
 
+void RunMonitor::set_plan(const mission::Mission& mission, const HostPlan& plan) {
+  mission_ = &mission;
+  plan_ = &plan;
+  const std::size_t np = mission.propositions.size();
+  h_.resize(np);
+  min_h_.resize(np, 1e300);
+  max_h_.resize(np, -1e300);
+  reported_.resize(2 * np, false);
+}
+
 void RunMonitor::observe(double now, const Plant& plant, std::size_t problem) {
-  const auto& m = mission_;
+  const auto& m = *mission_;
   const std::size_t np = m.propositions.size(), na = m.agents.size();
   Bits letter;
   for (std::size_t i = 0; i < np; ++i) {
-    h_[i] = plan_.value(i, plant.points().data());
+    h_[i] = plan_->value(i, plant.points().data());
     min_h_[i] = std::min(min_h_[i], h_[i]);
     max_h_[i] = std::max(max_h_[i], h_[i]);
-    if (h_[i] >= 0) letter.set(i);
+    if (h_[i] >= 0 && i < letter_propositions_) letter.set(i);
   }
   if (trace_.empty() || trace_.back() != letter) {
     trace_.push_back(letter);
@@ -36,7 +47,7 @@ void RunMonitor::observe(double now, const Plant& plant, std::size_t problem) {
       violations_.push_back({now, "the trace left the formula's automaton: no model of the formula starts so"});
     }
   }
-  const auto& prob = plan_.problem(problem);
+  const auto& prob = plan_->problem(problem);
   bool overlap = false;
   for (std::size_t k = 0; k < prob.safe_count; ++k) {
     const auto& l = prob.safe[k];

@@ -1,7 +1,9 @@
 #include "ltl2cbf/sim/simulate.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <memory>
 
 #include "ltl2cbf/support/number_text.hpp"
 
@@ -91,42 +93,136 @@ void check_run(const mission::Mission& m, const SimulationOptions& options, doub
 
 }  // namespace
 
+namespace {
+
+/// The plan the team runs: the compiled one, or one made while running.
+struct ActivePlan {
+  std::unique_ptr<plan::Replanned> owned;  ///< null for the compiled plan
+  const mission::Mission* mission = nullptr;
+  std::unique_ptr<HostPlan> host;
+  std::unique_ptr<HostExecutor> exec;
+  std::size_t index = 0;  ///< 0: the compiled plan; k: the k-th made while running
+};
+
+/// What the events due so far have changed.
+struct World {
+  plan::WorldChanges changes;
+  std::size_t next_event = 0;
+};
+
+void apply(const WorldEvent& e, plan::WorldChanges& c) {
+  auto& list = e.kind == WorldEvent::Kind::Lose ? c.lost : c.blocked;
+  const auto at = std::find(list.begin(), list.end(), e.index);
+  if (e.kind == WorldEvent::Kind::Open) {
+    if (at != list.end()) list.erase(at);
+  } else if (at == list.end()) {
+    list.push_back(e.index);
+  }
+}
+
+/// The events due at `t` applied, and a plan from here made for them: false
+/// when none could be made (recorded in r.replans either way).
+bool replan_for_events(const SimulationOptions& o, double t, const RunMonitor& watch, const Plant& plant, World& world,
+                       ActivePlan& active, double dt, SimulationResult& r) {
+  std::string events;
+  while (world.next_event < o.events.size() && o.events[world.next_event].t <= t + 1e-12) {
+    const WorldEvent& e = o.events[world.next_event++];
+    apply(e, world.changes);
+    events += (events.empty() ? "" : "; ") + e.text;
+  }
+  if (events.empty()) return true;
+  run::Replan record;
+  record.t = t;
+  record.event = events;
+  const auto start = std::chrono::steady_clock::now();
+  plan::ReplanRequest request{watch.trace(), plant.poses(), world.changes};
+  std::optional<plan::Replanned> swap;
+  if (o.replanner)
+    swap = o.replanner(request, record.note);
+  else
+    record.note = "no replanner was given";
+  record.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  record.ok = swap.has_value();
+  if (swap) {
+    ActivePlan next;
+    next.owned = std::make_unique<plan::Replanned>(std::move(*swap));
+    next.mission = &next.owned->mission;
+    next.host = std::make_unique<HostPlan>(next.owned->mission, next.owned->result.plan, dt);
+    next.exec = std::make_unique<HostExecutor>(*next.host, o.executor);
+    next.index = active.index + 1;
+    const plan::Plan& made = next.owned->result.plan;
+    record.note = std::to_string(made.prefix_problems.size()) + " prefix and " +
+                  std::to_string(made.cycle_problems.size()) + " cycle problems";
+    active = std::move(next);
+  }
+  r.replans.push_back(std::move(record));
+  return r.replans.back().ok;
+}
+
+}  // namespace
+
 SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan,
                           const std::vector<automata::BuchiAutomaton>& automata, const SimulationOptions& options) {
   SimulationResult r;
   const double dt = options.dt > 0 ? options.dt : m.params.dt;
-  HostPlan host(m, plan, dt);
-  HostExecutor exec(host, options.executor);
+  ActivePlan active;
+  active.mission = &m;
+  active.host = std::make_unique<HostPlan>(m, plan, dt);
+  active.exec = std::make_unique<HostExecutor>(*active.host, options.executor);
+  World world;
   Plant plant(m, options.executor.unicycle);
   bool unicycles = false;
   for (const auto& a : m.agents) unicycles = unicycles || a.dynamics == mission::Dynamics::Unicycle;
-  std::vector<double> dxu(host.state_dim());
-  const double max_time = options.max_time > 0 ? options.max_time : default_max_time(host, options.cycles);
+  std::vector<double> dxu(active.host->state_dim());
+  const double max_time = options.max_time > 0 ? options.max_time : default_max_time(*active.host, options.cycles);
   const int substeps = std::max(1, options.substeps);
   std::vector<std::size_t> cycle_start_trace;  // trace index when each cycle begins
-  std::size_t last_problem = exec.problem();
+  std::size_t cycles_done = 0;                 // cycles of the plans before the active one
+  auto cycles = [&] { return cycles_done + active.exec->cycles_completed(); };
+  std::size_t last_problem = active.exec->problem();
   for (std::size_t j = 0; j < plan.num_problems(); ++j) r.first_pass_shortest += plan.problem(j).shortest_time;
-  r.problems.push_back({last_problem, 0, -1, host.problem(last_problem).time_bound});
-  bool in_cycle = exec.problem() >= host.first_cycle_problem();
+  r.problems.push_back({last_problem, 0, 0, -1, active.host->problem(last_problem).time_bound});
+  bool in_cycle = active.exec->problem() >= active.host->first_cycle_problem();
   if (in_cycle) cycle_start_trace.push_back(0);
   double stalled_for = 0;
   double t = 0;
-  RunMonitor watch(m, host, automata);
+  RunMonitor watch(m, *active.host, automata);
   auto observe = [&](double now) {
-    watch.observe(now, plant, exec.problem());
+    watch.observe(now, plant, active.exec->problem());
     r.trace_in_automaton = watch.trace_in_automaton();
   };
   observe(0);
   r.stop_reason = StopReason::kTimeLimit;
-  while (exec.cycles_completed() < options.cycles && t < max_time && r.steps < options.max_steps) {
+  while (cycles() < options.cycles && t < max_time && r.steps < options.max_steps) {
+    if (world.next_event < options.events.size() && options.events[world.next_event].t <= t + 1e-12) {
+      const std::size_t before = active.index, cycles_of_this_plan = active.exec->cycles_completed();
+      const bool planned = replan_for_events(options, t, watch, plant, world, active, dt, r);
+      if (!planned) {
+        r.problems.back().end = -1;
+        r.stop_reason = StopReason::kNoPlan;
+        break;
+      }
+      if (active.index != before) {
+        cycles_done += cycles_of_this_plan;  // (the new executor counts its own)
+        watch.set_plan(*active.mission, *active.host);
+        r.problems.back().end = t;
+        last_problem = active.exec->problem();
+        in_cycle = false;
+        r.problems.push_back({last_problem, active.index, t, -1, active.host->problem(last_problem).time_bound});
+      }
+    }
+    HostExecutor& exec = *active.exec;
+    const HostPlan& host = *active.host;
+    for (std::size_t a : world.changes.lost) exec.set_held(static_cast<int>(a), true);
     const std::size_t cycles_before = exec.cycles_completed();
     const rt::StepStatus status =
         unicycles ? exec.step_unicycle(plant.poses().data(), dxu.data()) : exec.step(plant.points().data(), dxu.data());
+    for (std::size_t a : world.changes.lost) dxu[2 * a] = dxu[2 * a + 1] = 0;  // (lost: it does not move)
     if (status == rt::StepStatus::kReachRelaxed || status == rt::StepStatus::kSafetyRelaxed)
       r.problems.back().relaxed = true;
     if (exec.problem() != last_problem || exec.cycles_completed() != cycles_before) {
       r.problems.back().end = t;
-      if (exec.cycles_completed() > 0 && r.first_pass_time < 0) r.first_pass_time = t;
+      if (cycles() > 0 && r.first_pass_time < 0) r.first_pass_time = t;
       // A cycle starts when execution first enters the cycle's problems and
       // each time it wraps (a step may pass several problems whose goals
       // already hold).
@@ -136,7 +232,7 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan,
         cycle_start_trace.push_back(watch.trace().size() - 1);
       in_cycle = in_cycle || starts > 0 || exec.problem() >= host.first_cycle_problem();
       last_problem = exec.problem();
-      r.problems.push_back({last_problem, t, -1, host.problem(last_problem).time_bound});
+      r.problems.push_back({last_problem, active.index, t, -1, host.problem(last_problem).time_bound});
     }
     count_status(status, r);
     r.actuator_exceedances += !plant.within_limits(dxu.data());
@@ -144,7 +240,7 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan,
     if (stalled_for > options.give_up_after_stall) {
       r.problems.back().end = -1;
       r.stop_reason = StopReason::kStalled;
-      r.stall_report = stall_report(m, host, exec, plant, options.source);
+      r.stall_report = stall_report(*active.mission, host, exec, plant, options.source);
       r.violations.push_back({t, "stalled: the composite progress has not risen for " +
                                      short_text(options.give_up_after_stall + options.executor.stall_time) + " s; " +
                                      r.stall_report});
@@ -154,7 +250,7 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan,
     s.t = t;
     s.pose = plant.pose_sample();
     s.problem = exec.problem();
-    s.h = watch.h();
+    s.h.assign(watch.h().begin(), watch.h().begin() + static_cast<std::ptrdiff_t>(m.propositions.size()));
     s.status = status;
     r.samples.push_back(std::move(s));
     for (int k = 1; k <= substeps; ++k) {
@@ -163,12 +259,15 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan,
     }
     t += dt;
     ++r.steps;
-    if (options.progress && r.steps % 2000 == 0) options.progress(t, exec.cycles_completed());
+    if (options.progress && r.steps % 2000 == 0) options.progress(t, cycles());
   }
   r.time = t;
-  r.cycles = exec.cycles_completed();
-  r.min_h = watch.min_h();
-  r.max_h = watch.max_h();
+  r.cycles = cycles();
+  const auto first = [&](const std::vector<double>& v) {
+    return std::vector<double>(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m.propositions.size()));
+  };
+  r.min_h = first(watch.min_h());
+  r.max_h = first(watch.max_h());
   r.trace = watch.trace();
   r.trace_times = watch.trace_times();
   r.min_body_gap = watch.min_body_gap();

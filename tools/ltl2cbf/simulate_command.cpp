@@ -4,9 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 
 #include "commands.hpp"
 #include "ltl2cbf/figures/figures.hpp"
+#include "ltl2cbf/sim/events.hpp"
 #include "ltl2cbf/sim/host_plan.hpp"
 #include "ltl2cbf/sim/report.hpp"
 #include "ltl2cbf/sim/simulate.hpp"
@@ -15,7 +17,7 @@ namespace ltl2cbf::cli {
 namespace {
 
 struct Options {
-  std::string input, csv, figures, html;
+  std::string input, csv, figures, html, events;
   int cycles = 3, substeps = 10;
   double time = 0, dt = 0;
   driver::CompileOptions compile;
@@ -61,6 +63,10 @@ Command add_simulate(CLI::App& app) {
       ->type_name("K")
       ->check(kWholeNumber)
       ->check(CLI::Range(sim::kSubstepsRange.min, sim::kSubstepsRange.max));
+  cmd->add_option("--events", o->events,
+                  "changes of the world while running, a line each: TIME block|open REGION, TIME lose AGENT; "
+                  "the team replans from where it is")
+      ->type_name("FILE");
   cmd->add_option("--csv", o->csv, "every step: time, poses, active problem, every h, QP status")->type_name("FILE");
   cmd->add_option("--figures", o->figures, "P_trajectories.{svg,png} (Fig. 1) and P_barriers.{svg,png} (Fig. 2)")
       ->type_name("P");
@@ -82,6 +88,17 @@ Command add_simulate(CLI::App& app) {
     options.substeps = o->substeps;
     if (auto problem = sim::check_options(options)) return fail(*problem);
     if (c.input == driver::Compilation::Input::Mission) options.source = c.source.get();
+    std::unique_ptr<SourceBuffer> events_source;
+    if (!o->events.empty()) {
+      Diagnostics d;
+      auto text = driver::read_input_file(o->events, d);
+      if (!text) return report(d) | 1;
+      events_source = std::make_unique<SourceBuffer>(o->events, std::move(*text));
+      auto events = sim::parse_events(*events_source, m, d);
+      if (!events) return report(d) | 1;
+      options.events = std::move(*events);
+      options.replanner = driver::replanner(c);
+    }
     if (::isatty(STDOUT_FILENO)) {
       // A progress bar over the cycles asked for, redrawn in place.
       const std::size_t goal = options.cycles;

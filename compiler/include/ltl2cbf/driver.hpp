@@ -21,6 +21,7 @@
 #include "ltl2cbf/mission/mission.hpp"
 #include "ltl2cbf/plan/build_plan.hpp"
 #include "ltl2cbf/plan/plan.hpp"
+#include "ltl2cbf/plan/replan.hpp"
 #include "ltl2cbf/resolve/resolve.hpp"
 #include "ltl2cbf/support/diagnostic.hpp"
 
@@ -51,6 +52,9 @@ struct Compilation {
   /// (plan/parts.hpp), whose languages intersect to the formula's. Empty when
   /// translation failed.
   std::vector<automata::BuchiAutomaton> automata;
+  /// Per automaton, one of its negation (¬φ, or ¬φ_i per part): what a
+  /// plan made while the team runs is proved against (plan/replan.hpp).
+  std::vector<automata::BuchiAutomaton> negated;
   std::optional<plan::Plan> plan;
   /// Per automaton, the pruned automaton and the lasso's edges: for compiled
   /// missions only (empty for plan files).
@@ -80,6 +84,20 @@ Compilation open_file(const std::string& path, const CompileOptions& options = {
 /// reports a missing or unreadable file, a directory, a device or FIFO, and a
 /// file too large.
 std::optional<std::string> read_input_file(const std::string& path, Diagnostics& diagnostics);
+
+/// A plan from where a run of `compilation` is (plan/replan.hpp): the trace
+/// so far, the poses now and what changed; proven against ¬φ from the
+/// trace's state. `replanned` is empty when no plan is found, `diagnostics`
+/// saying why (located at the mission's formula).
+struct Replanning {
+  Diagnostics diagnostics;
+  std::optional<plan::Replanned> replanned;
+};
+Replanning replan(const Compilation& compilation, const plan::ReplanRequest& request,
+                  const plan::PlanOptions& options = {});
+/// replan() as the service hosts take (sim::SimulationOptions::replanner):
+/// `why` gets the diagnostics' text. `compilation` outlives it.
+plan::Replanner replanner(const Compilation& compilation, const plan::PlanOptions& options = {});
 
 /// One formula translated (ltl2cbf translate).
 struct Translation {

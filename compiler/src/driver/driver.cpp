@@ -53,14 +53,19 @@ bool translate_parts(Compilation& c, std::vector<plan::PartAutomata>& parts, std
   return true;
 }
 
-/// The automata the plan was made in (the run-time monitor's): the parts', or the whole formula's.
+/// The automata the plan was made in (the run-time monitor's), and their negations' (replanning's proofs): the parts',
+/// or the whole formula's.
 void keep_automata(Compilation& c, std::vector<plan::PartAutomata>& parts, std::optional<plan::PartAutomata>& whole,
                    bool in_parts) {
   if (!in_parts && whole) {
     c.automata.push_back(std::move(whole->automaton));
+    c.negated.push_back(std::move(whole->negated));
     return;
   }
-  for (auto& part : parts) c.automata.push_back(std::move(part.automaton));
+  for (auto& part : parts) {
+    c.automata.push_back(std::move(part.automaton));
+    c.negated.push_back(std::move(part.negated));
+  }
 }
 
 /// A compilation that stops at reading its input.
@@ -252,6 +257,26 @@ Translation translate_formula(const SourceBuffer& source, SourceRange range, Dia
   run_for_input(range.end > range.begin ? range.end - range.begin : 0,
                 [&] { translate_here(t, source, range, diagnostics, options); });
   return t;
+}
+
+Replanning replan(const Compilation& c, const plan::ReplanRequest& request, const plan::PlanOptions& options) {
+  Replanning out;
+  if (!c.ok() || c.automata.size() != c.negated.size()) {
+    out.diagnostics.error(c.source.get(), {}, "nothing to replan: the mission has no proven plan");
+    return out;
+  }
+  std::vector<plan::PartAutomata> parts;
+  for (std::size_t k = 0; k < c.automata.size(); ++k) parts.push_back({c.automata[k], c.negated[k]});
+  out.replanned = plan::replan(*c.mission, parts, request, *c.source, out.diagnostics, options);
+  return out;
+}
+
+plan::Replanner replanner(const Compilation& c, const plan::PlanOptions& options) {
+  return [&c, options](const plan::ReplanRequest& request, std::string& why) -> std::optional<plan::Replanned> {
+    Replanning r = replan(c, request, options);
+    if (!r.replanned) why = format_diagnostics(r.diagnostics);
+    return std::move(r.replanned);
+  };
 }
 
 }  // namespace ltl2cbf::driver

@@ -8,6 +8,7 @@ const char* to_string(StopReason reason) {
     case StopReason::kTimeLimit: return "time_limit";
     case StopReason::kStepLimit: return "step_limit";
     case StopReason::kStalled: return "stalled";
+    case StopReason::kNoPlan: return "no_plan";
   }
   return "?";
 }

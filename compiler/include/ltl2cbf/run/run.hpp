@@ -28,7 +28,8 @@ struct Sample {
 };
 
 struct ProblemRun {
-  std::size_t problem = 0;     ///< index into prefix then cycle problems
+  std::size_t problem = 0;     ///< index into prefix then cycle problems (of plan `plan`)
+  std::size_t plan = 0;        ///< 0: the compiled plan; k: the k-th plan made while running (RunResult::replans)
   double start = 0, end = -1;  ///< end < 0: still running
   double bound = 0;            ///< Theorem 1's bound (worst start)
   bool relaxed = false;        ///< the reach row was relaxed at some step (input bounds): the bound does not apply
@@ -40,6 +41,16 @@ enum class StopReason {
   kTimeLimit,        ///< the time limit passed first
   kStepLimit,        ///< options.max_steps control steps were taken first
   kStalled,          ///< the robots made no progress for executor.stall_time + give_up_after_stall
+  kNoPlan,           ///< after a change of the world no plan from where the team was could be proved
+};
+
+/// One replanning while running: the change that asked for it, and what came of it.
+struct Replan {
+  double t = 0;
+  std::string event;        ///< as written ("40 block Door")
+  bool ok = false;          ///< a new plan was proved and runs from here
+  std::string note;         ///< the new lasso's size, or why there is none
+  double milliseconds = 0;  ///< from the event to the new plan, proof included
 };
 const char* to_string(StopReason reason);
 
@@ -66,9 +77,10 @@ struct RunResult {
   /// The smallest gap between two bodies over the run, checked between
   /// samples (m; +inf with one agent), and when it happened.
   double min_body_gap = 1e300, min_body_gap_time = 0;
-  int body_overlap_steps = 0;  ///< substeps where a body overlapped a region it must avoid, or left the workspace
-  int collision_steps = 0;     ///< substeps where two bodies overlapped
-  std::string stall_report;    ///< who is blocked, where, by which rows (empty unless stalled)
+  int body_overlap_steps = 0;   ///< substeps where a body overlapped a region it must avoid, or left the workspace
+  int collision_steps = 0;      ///< substeps where two bodies overlapped
+  std::string stall_report;     ///< who is blocked, where, by which rows (empty unless stalled)
+  std::vector<Replan> replans;  ///< in order; plan k of ProblemRun is replans[k-1]'s
   /// The prefix and the first cycle: when they were done (s; < 0: not done)
   /// and the sum of the problems' shortest-path times (plan::ReachProblem::shortest_time).
   double first_pass_time = -1, first_pass_shortest = 0;

@@ -30,6 +30,12 @@ class RunMonitor {
 
   /// Reads the agents as `plant` has them at time `t`, while problem `problem` is active.
   void observe(double t, const Plant& plant, std::size_t problem);
+  /// From now on the active problems are `plan`'s, over `mission` (a plan
+  /// made while the team runs, plan/replan.hpp: the same agents, the
+  /// propositions of the first mission first). The trace, its letters and the
+  /// automata stay the first mission's, so that the whole run is checked
+  /// against the formula across the swap. Both outlive the monitor.
+  void set_plan(const mission::Mission& mission, const HostPlan& plan);
 
   /// Each kind of violation once, when it first happened.
   const std::vector<Violation>& violations() const { return violations_; }
@@ -49,8 +55,9 @@ class RunMonitor {
   int collision_steps() const { return collision_steps_; }
 
  private:
-  const mission::Mission& mission_;
-  const HostPlan& plan_;
+  const mission::Mission* mission_;
+  const HostPlan* plan_;
+  std::size_t letter_propositions_;  ///< the first mission's: the trace's letters
   TraceMonitor automaton_;
   std::vector<double> h_, min_h_, max_h_;
   std::vector<Bits> trace_;

@@ -15,6 +15,7 @@
 #include "ltl2cbf/ltl/formula.hpp"
 #include "ltl2cbf/mission/mission.hpp"
 #include "ltl2cbf/plan/plan.hpp"
+#include "ltl2cbf/plan/replan.hpp"
 #include "ltl2cbf/run/run.hpp"
 #include "ltl2cbf/sim/plant.hpp"
 #include "ltl2cbf/sim/run_monitor.hpp"
@@ -39,6 +40,20 @@ inline constexpr OptionRange kStallTimeRange{1e-3, 1e7};  ///< s, the executor's
 std::optional<std::string> range_problem(const char* name, double value, OptionRange range, const char* unit,
                                          bool zero_is_default = false);
 
+/// A change of the world while the team runs (`simulate --events`).
+struct WorldEvent {
+  enum class Kind { Block, Open, Lose };
+  double t = 0;  ///< s
+  Kind kind = Kind::Block;
+  std::size_t index = 0;  ///< the region (block, open) or the agent (lose)
+  std::string text;       ///< as written, for the report ("40 block DoorB")
+};
+
+/// Makes the plan from where the team is (driver::replanner): the request
+/// has the trace so far, the poses now and every change in force. Nothing,
+/// with `why` set, when no plan can be proved from here.
+using Replanner = plan::Replanner;
+
 struct SimulationOptions {
   std::size_t cycles = 3;  ///< stop after this many completed cycles
   double max_time = 0;     ///< s; 0: 1.5 × the plan's time bounds for those cycles
@@ -58,6 +73,13 @@ struct SimulationOptions {
   std::function<void(double, std::size_t)> progress;
   /// The mission's text, for the mission lines a stall report names (may be null).
   const SourceBuffer* source = nullptr;
+  /// Changes of the world, by time: at the first step boundary at or after
+  /// each, the team swaps to a plan made by `replanner` from where it is
+  /// (the monitor checks the whole trace across the swap). A lost agent is
+  /// held still from then on. When no plan can be made the team stops and
+  /// the run ends with StopReason::kNoPlan.
+  std::vector<WorldEvent> events;
+  Replanner replanner;  ///< needed when there are events
 };
 
 // The run's types (run/run.hpp), under their simulator names.

@@ -1,0 +1,165 @@
+// Replanning while the team runs (plan/replan.hpp, simulate's events): a
+// door closed on the way is gone around through the other, a lost robot's
+// cell is taken by the other, no plan when no way is left, a replan from the
+// start is proven, and the events file's errors are located.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "ltl2cbf/driver.hpp"
+#include "ltl2cbf/sim/events.hpp"
+#include "ltl2cbf/sim/simulate.hpp"
+
+namespace ltl2cbf::sim {
+namespace {
+
+std::string read(const std::string& name) {
+  std::ifstream in(std::string(LTL2CBF_TEST_REPLAN) + "/" + name);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+driver::Compilation compile(const std::string& name) {
+  auto c = driver::compile_mission_file(std::string(LTL2CBF_TEST_REPLAN) + "/" + name);
+  EXPECT_TRUE(c.ok()) << format_diagnostics(c.diagnostics);
+  return c;
+}
+
+SimulationResult run_with_events(const driver::Compilation& c, const std::string& events, std::size_t cycles) {
+  SourceBuffer text("events", events);
+  Diagnostics d;
+  auto parsed = parse_events(text, *c.mission, d);
+  EXPECT_TRUE(parsed) << format_diagnostics(d);
+  SimulationOptions o;
+  o.cycles = cycles;
+  o.max_time = 120;
+  o.events = parsed.value_or(std::vector<WorldEvent>{});
+  o.replanner = driver::replanner(c);
+  return simulate(*c.mission, *c.plan, c.automata, o);
+}
+
+bool inside_box(double x, double y, double x0, double x1, double y0, double y1) {
+  return x >= x0 && x <= x1 && y >= y0 && y <= y1;
+}
+
+TEST(Replan, ADoorClosedOnTheWayIsGoneAroundThroughTheOther) {
+  const auto c = compile("two_doors.ltl");
+  ASSERT_TRUE(c.ok());
+  const auto r = run_with_events(c, read("two_doors.events"), 2);
+  ASSERT_EQ(r.replans.size(), 1u);
+  EXPECT_TRUE(r.replans[0].ok) << r.replans[0].note;
+  EXPECT_TRUE(r.ok()) << (r.violations.empty() ? "" : r.violations[0].what);
+  EXPECT_EQ(r.cycles, 2u);
+  // Before the event the plan goes through DoorLow (y in [-0.5, -0.1]); from
+  // the event on r1 is never in it and crosses the wall through DoorHigh.
+  int crossings = 0;
+  for (std::size_t k = 1; k < r.samples.size(); ++k) {
+    const auto& s = r.samples[k];
+    if (s.t < 3) continue;
+    EXPECT_FALSE(inside_box(s.pose[0], s.pose[1], -0.1, 0.1, -0.5, -0.1)) << "in DoorLow at " << s.t;
+    if ((r.samples[k - 1].pose[0] < 0) != (s.pose[0] < 0)) {
+      ++crossings;
+      EXPECT_GE(s.pose[1], 0.4) << s.t;
+      EXPECT_LE(s.pose[1], 0.8) << s.t;
+    }
+  }
+  EXPECT_GE(crossings, 3);
+  // The problems after the swap are the new plan's.
+  EXPECT_EQ(r.problems.back().plan, 1u);
+}
+
+TEST(Replan, ALostRobotsCellIsTakenByTheOther) {
+  const auto c = compile("shared_cells.ltl");
+  ASSERT_TRUE(c.ok());
+  const auto r = run_with_events(c, read("shared_cells.events"), 2);
+  ASSERT_EQ(r.replans.size(), 1u);
+  EXPECT_TRUE(r.replans[0].ok) << r.replans[0].note;
+  EXPECT_TRUE(r.ok()) << (r.violations.empty() ? "" : r.violations[0].what);
+  EXPECT_EQ(r.cycles, 2u);
+  // r2 stands where it was lost; r1 visits B (centre (1, 0.6), radius 0.2).
+  bool r1_in_b = false;
+  std::vector<double> lost_at;
+  for (const auto& s : r.samples) {
+    if (s.t < 1) continue;
+    if (lost_at.empty()) lost_at = {s.pose[2], s.pose[3]};
+    EXPECT_EQ(s.pose[2], lost_at[0]);
+    EXPECT_EQ(s.pose[3], lost_at[1]);
+    r1_in_b = r1_in_b || std::hypot(s.pose[0] - 1.0, s.pose[1] - 0.6) < 0.2;
+  }
+  EXPECT_TRUE(r1_in_b);
+}
+
+TEST(Replan, NoPlanWhenEveryWayIsBlocked) {
+  const auto c = compile("two_doors.ltl");
+  ASSERT_TRUE(c.ok());
+  const auto r = run_with_events(c, "1 block DoorLow\n1 block DoorHigh\n", 2);
+  EXPECT_EQ(r.stop_reason, StopReason::kNoPlan);
+  ASSERT_EQ(r.replans.size(), 1u);
+  EXPECT_FALSE(r.replans[0].ok);
+  EXPECT_NE(r.replans[0].note.find("no route"), std::string::npos) << r.replans[0].note;
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.replans[0].event, "1 block DoorLow; 1 block DoorHigh");
+}
+
+TEST(Replan, FromTheStartWithoutChangesIsProven) {
+  const auto c = compile("two_doors.ltl");
+  ASSERT_TRUE(c.ok());
+  plan::ReplanRequest request;
+  automata::Letter start;
+  for (std::uint32_t p : c.plan->initial_letter.pos) start.set(p);
+  request.trace = {start};
+  for (const auto& a : c.mission->agents) request.poses.insert(request.poses.end(), {a.start.x, a.start.y, 0.0});
+  const auto r = driver::replan(c, request);
+  ASSERT_TRUE(r.replanned) << format_diagnostics(r.diagnostics);
+  EXPECT_EQ(r.replanned->mission.propositions.size(), c.mission->propositions.size());
+  EXPECT_FALSE(r.replanned->result.plan.cycle_problems.empty());
+}
+
+TEST(Replan, ATraceNoModelStartsWithHasNoPlan) {
+  const auto c = compile("two_doors.ltl");
+  ASSERT_TRUE(c.ok());
+  plan::ReplanRequest request;
+  automata::Letter in_wall;  // r1 inside WallMid: G !r1.WallMid is broken already
+  in_wall.set(3);
+  request.trace = {in_wall};
+  for (const auto& a : c.mission->agents) request.poses.insert(request.poses.end(), {a.start.x, a.start.y, 0.0});
+  ASSERT_EQ(c.mission->propositions[3].name, "r1.WallMid");
+  const auto r = driver::replan(c, request);
+  EXPECT_FALSE(r.replanned);
+  EXPECT_NE(format_diagnostics(r.diagnostics).find("no model of the formula starts with the trace"), std::string::npos);
+}
+
+TEST(Events, BadLinesAreLocated) {
+  const auto c = compile("two_doors.ltl");
+  ASSERT_TRUE(c.ok());
+  SourceBuffer text("bad.events",
+                    "# fine\n1 block DoorLow\n2 bogus DoorHigh\n3 block Nowhere\nx lose r1\n4 lose\n5 lose r1 now\n");
+  Diagnostics d;
+  EXPECT_FALSE(parse_events(text, *c.mission, d));
+  const std::string all = format_diagnostics(d);
+  EXPECT_NE(all.find("bad.events:3:3: error: unknown event 'bogus'"), std::string::npos) << all;
+  EXPECT_NE(all.find("bad.events:4:9: error: no region named 'Nowhere'"), std::string::npos) << all;
+  EXPECT_NE(all.find("bad.events:5:1: error: expected a time in seconds"), std::string::npos) << all;
+  EXPECT_NE(all.find("bad.events:6:7: error: expected a name after 'lose'"), std::string::npos) << all;
+  EXPECT_NE(all.find("bad.events:7:11: error: unexpected 'now'"), std::string::npos) << all;
+}
+
+TEST(Events, SortedByTimeTiesInFileOrder) {
+  const auto c = compile("two_doors.ltl");
+  ASSERT_TRUE(c.ok());
+  SourceBuffer text("ok.events", "9 open DoorLow\n2 block DoorLow  # closes\n\n2 block DoorHigh\n");
+  Diagnostics d;
+  const auto e = parse_events(text, *c.mission, d);
+  ASSERT_TRUE(e) << format_diagnostics(d);
+  ASSERT_EQ(e->size(), 3u);
+  EXPECT_EQ((*e)[0].text, "2 block DoorLow");
+  EXPECT_EQ((*e)[1].text, "2 block DoorHigh");
+  EXPECT_EQ((*e)[2].kind, WorldEvent::Kind::Open);
+  EXPECT_EQ((*e)[2].t, 9.0);
+}
+
+}  // namespace
+}  // namespace ltl2cbf::sim
