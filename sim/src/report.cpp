@@ -131,14 +131,24 @@ std::string report_text(const mission::Mission& m, const SimulationResult& r, co
   auto add = [&](int n) { out.append(line, static_cast<std::size_t>(std::min<int>(n, sizeof line - 1))); };
   add(std::snprintf(line, sizeof line, "simulated %.2f s (%zu steps of %g s): %zu of %zu cycles completed\n", r.time,
                     r.steps, o.dt > 0 ? o.dt : m.params.dt, r.cycles, o.cycles));
-  std::size_t plan = 0;
-  for (const auto& pr : r.problems) {
-    if (pr.plan != plan && pr.plan >= 1 && pr.plan <= r.replans.size()) {
-      plan = pr.plan;
-      const auto& rp = r.replans[plan - 1];
-      add(std::snprintf(line, sizeof line, "replanned at %.2f s (%s) in %.1f ms: %s\n", rp.t, rp.event.c_str(),
-                        rp.milliseconds, rp.note.c_str()));
+  std::size_t next_replan = 0;
+  // Each replan where it happened, before the problems that started after it.
+  auto replans_until = [&](double t) {
+    for (; next_replan < r.replans.size() && r.replans[next_replan].t <= t + 1e-9; ++next_replan) {
+      const auto& rp = r.replans[next_replan];
+      if (rp.ok) {
+        add(std::snprintf(line, sizeof line, "replanned at %.2f s (%s) in %.1f ms: %s\n", rp.t, rp.event.c_str(),
+                          rp.milliseconds, rp.note.c_str()));
+        continue;
+      }
+      add(std::snprintf(line, sizeof line, "no plan from here at %.2f s (%s); the team holds where it is:\n", rp.t,
+                        rp.event.c_str()));
+      out += rp.note;
+      if (!rp.note.empty() && rp.note.back() != '\n') out += "\n";
     }
+  };
+  for (const auto& pr : r.problems) {
+    replans_until(pr.start);
     if (pr.end < 0)
       add(std::snprintf(line, sizeof line, "  R%-3zu started at %8.2f s, still running (bound %.1f s)\n",
                         pr.problem + 1, pr.start, pr.bound));
@@ -147,13 +157,9 @@ std::string report_text(const mission::Mission& m, const SimulationResult& r, co
                         pr.start, pr.end, pr.end - pr.start, pr.bound,
                         pr.relaxed ? "; reach row relaxed, so it does not apply" : ""));
   }
-  if (r.stop_reason == StopReason::kNoPlan && !r.replans.empty()) {
-    const auto& rp = r.replans.back();
-    add(std::snprintf(line, sizeof line, "no plan from here at %.2f s (%s); the team holds where it is:\n", rp.t,
-                      rp.event.c_str()));
-    out += rp.note;
-    if (!rp.note.empty() && rp.note.back() != '\n') out += "\n";
-  }
+  replans_until(r.time);
+  if (r.stop_reason == StopReason::kNoPlan)
+    out += "the run ends: no plan from where the team is under the facts in force (no_plan)\n";
   if (r.first_pass_time >= 0 && r.first_pass_shortest > 0)
     add(std::snprintf(
         line, sizeof line,

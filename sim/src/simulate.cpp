@@ -55,7 +55,7 @@ void count_status(rt::StepStatus status, SimulationResult& r) {
 /// After the run: why it stopped, Theorem 1's bounds, and the observed trace
 /// (with its last cycle repeated) against the formula, as violations.
 void check_run(const mission::Mission& m, const SimulationOptions& options, double dt, double t,
-               const std::vector<std::size_t>& cycle_start_trace, SimulationResult& r) {
+               const std::vector<std::size_t>& cycle_start_trace, bool started_at_swap, SimulationResult& r) {
   if (r.cycles >= options.cycles)
     r.stop_reason = StopReason::kCyclesCompleted;
   else if (r.stop_reason == StopReason::kTimeLimit && r.steps >= options.max_steps) {
@@ -77,7 +77,10 @@ void check_run(const mission::Mission& m, const SimulationOptions& options, doub
   if (r.cycles >= 1 && cycle_start_trace.size() < 2)
     r.violations.push_back({t, "no complete cycle was observed in the trace"});
   if (r.cycles >= 1 && cycle_start_trace.size() >= 2) {
-    const std::size_t a = cycle_start_trace[cycle_start_trace.size() - 2], b = cycle_start_trace.back();
+    const std::size_t a = cycle_start_trace[cycle_start_trace.size() - 2];
+    // A cycle counted from a swap starts at the letter that held then, not at
+    // the letter that ended a cycle: it runs through the letter of its own end.
+    const std::size_t b = cycle_start_trace.back() + (started_at_swap && cycle_start_trace.size() == 2 ? 1 : 0);
     ltl::LassoWord w;
     w.prefix.assign(r.trace.begin(), r.trace.begin() + static_cast<std::ptrdiff_t>(a));
     w.cycle.assign(r.trace.begin() + static_cast<std::ptrdiff_t>(a), r.trace.begin() + static_cast<std::ptrdiff_t>(b));
@@ -192,24 +195,50 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan,
     r.trace_in_automaton = watch.trace_in_automaton();
   };
   observe(0);
+  // The step's sample, then the plant over the period, checked at each substep.
+  auto record_and_advance = [&](rt::StepStatus status) {
+    Sample s;
+    s.t = t;
+    s.pose = plant.pose_sample();
+    s.problem = active.exec->problem();
+    s.h.assign(watch.h().begin(), watch.h().begin() + static_cast<std::ptrdiff_t>(m.propositions.size()));
+    s.status = status;
+    r.samples.push_back(std::move(s));
+    for (int k = 1; k <= substeps; ++k) {
+      plant.advance(dxu.data(), dt / substeps);
+      observe(t + dt * k / substeps);
+    }
+    t += dt;
+    ++r.steps;
+    if (options.progress && r.steps % 2000 == 0) options.progress(t, cycles());
+  };
+  bool holding = false;          // no plan under the facts now
+  bool started_at_swap = false;  // the first cycle start recorded is a swap's
   r.stop_reason = StopReason::kTimeLimit;
   while (cycles() < options.cycles && t < max_time && r.steps < options.max_steps) {
     if (world.next_event < options.events.size() && options.events[world.next_event].t <= t + 1e-12) {
       const std::size_t before = active.index, cycles_of_this_plan = active.exec->cycles_completed();
-      const bool planned = replan_for_events(options, t, watch, plant, world, active, dt, r);
-      if (!planned) {
-        r.problems.back().end = -1;
-        r.stop_reason = StopReason::kNoPlan;
-        break;
-      }
-      if (active.index != before) {
+      const bool was_holding = holding;
+      holding = !replan_for_events(options, t, watch, plant, world, active, dt, r);
+      if (!was_holding && (holding || active.index != before)) r.problems.back().end = t;  // (interrupted)
+      if (holding && world.next_event >= options.events.size()) break;  // nothing left that could change it
+      if (!holding && active.index != before) {
         cycles_done += cycles_of_this_plan;  // (the new executor counts its own)
         watch.set_plan(*active.mission, *active.host);
-        r.problems.back().end = t;
         last_problem = active.exec->problem();
-        in_cycle = false;
         r.problems.push_back({last_problem, active.index, t, -1, active.host->problem(last_problem).time_bound});
+        // The observed lasso (check_run) is the new plan's: its cycles start afresh.
+        cycle_start_trace.clear();
+        in_cycle = started_at_swap = last_problem >= active.host->first_cycle_problem();
+        if (in_cycle) cycle_start_trace.push_back(watch.trace().size() - 1);
       }
+    }
+    if (holding) {
+      // No plan under the facts now: the team stands still (every literal
+      // keeps its value) until the next event changes them.
+      std::fill(dxu.begin(), dxu.end(), 0.0);
+      record_and_advance(rt::StepStatus::kStalled);
+      continue;
     }
     HostExecutor& exec = *active.exec;
     const HostPlan& host = *active.host;
@@ -246,20 +275,11 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan,
                                      r.stall_report});
       break;
     }
-    Sample s;
-    s.t = t;
-    s.pose = plant.pose_sample();
-    s.problem = exec.problem();
-    s.h.assign(watch.h().begin(), watch.h().begin() + static_cast<std::ptrdiff_t>(m.propositions.size()));
-    s.status = status;
-    r.samples.push_back(std::move(s));
-    for (int k = 1; k <= substeps; ++k) {
-      plant.advance(dxu.data(), dt / substeps);
-      observe(t + dt * k / substeps);
-    }
-    t += dt;
-    ++r.steps;
-    if (options.progress && r.steps % 2000 == 0) options.progress(t, cycles());
+    record_and_advance(status);
+  }
+  if (holding) {
+    r.problems.back().end = -1;
+    r.stop_reason = StopReason::kNoPlan;
   }
   r.time = t;
   r.cycles = cycles();
@@ -275,7 +295,7 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan,
   r.body_overlap_steps = watch.body_overlap_steps();
   r.collision_steps = watch.collision_steps();
   r.violations.insert(r.violations.begin(), watch.violations().begin(), watch.violations().end());
-  check_run(m, options, dt, t, cycle_start_trace, r);
+  check_run(m, options, dt, t, cycle_start_trace, started_at_swap, r);
   return r;
 }
 

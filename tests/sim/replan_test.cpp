@@ -92,6 +92,26 @@ TEST(Replan, ALostRobotsCellIsTakenByTheOther) {
   EXPECT_TRUE(r1_in_b);
 }
 
+TEST(Replan, ADockBlockedHoldsTheTeamUntilItIsOpenedAgain) {
+  auto c = driver::compile_mission_file(std::string(LTL2CBF_SPECS) + "/mutual_exclusion.ltl");
+  ASSERT_TRUE(c.ok()) << format_diagnostics(c.diagnostics);
+  const auto r = run_with_events(c, "5 block Pad\n25 open Pad\n", 3);
+  ASSERT_EQ(r.replans.size(), 2u);
+  EXPECT_FALSE(r.replans[0].ok);  // G F r1.Pad cannot be met while the pad is blocked
+  EXPECT_NE(r.replans[0].note.find("unrealizable"), std::string::npos) << r.replans[0].note;
+  EXPECT_TRUE(r.replans[1].ok) << r.replans[1].note;
+  EXPECT_TRUE(r.ok()) << (r.violations.empty() ? "" : r.violations[0].what);
+  EXPECT_EQ(r.cycles, 3u);
+  // Meanwhile every robot stands where it was at 5 s.
+  std::vector<double> held;
+  for (const auto& s : r.samples) {
+    if (s.t < 5 || s.t >= 25) continue;
+    if (held.empty()) held = s.pose;
+    EXPECT_EQ(s.pose, held) << s.t;
+  }
+  EXPECT_FALSE(held.empty());
+}
+
 TEST(Replan, NoPlanWhenEveryWayIsBlocked) {
   const auto c = compile("two_doors.ltl");
   ASSERT_TRUE(c.ok());

@@ -41,7 +41,7 @@ enum class StopReason {
   kTimeLimit,        ///< the time limit passed first
   kStepLimit,        ///< options.max_steps control steps were taken first
   kStalled,          ///< the robots made no progress for executor.stall_time + give_up_after_stall
-  kNoPlan,           ///< after a change of the world no plan from where the team was could be proved
+  kNoPlan,  ///< after a change of the world no plan from where the team was could be proved, and no later event
 };
 
 /// One replanning while running: the change that asked for it, and what came of it.
@@ -80,7 +80,7 @@ struct RunResult {
   int body_overlap_steps = 0;   ///< substeps where a body overlapped a region it must avoid, or left the workspace
   int collision_steps = 0;      ///< substeps where two bodies overlapped
   std::string stall_report;     ///< who is blocked, where, by which rows (empty unless stalled)
-  std::vector<Replan> replans;  ///< in order; plan k of ProblemRun is replans[k-1]'s
+  std::vector<Replan> replans;  ///< in order; those that made a plan made plans 1, 2, ... (ProblemRun::plan)
   /// The prefix and the first cycle: when they were done (s; < 0: not done)
   /// and the sum of the problems' shortest-path times (plan::ReachProblem::shortest_time).
   double first_pass_time = -1, first_pass_shortest = 0;
