@@ -141,8 +141,9 @@ std::string report_text(const mission::Mission& m, const SimulationResult& r, co
                           rp.milliseconds, rp.note.c_str()));
         continue;
       }
-      add(std::snprintf(line, sizeof line, "no plan from here at %.2f s (%s); the team holds where it is:\n", rp.t,
-                        rp.event.c_str()));
+      add(std::snprintf(line, sizeof line,
+                        "no plan from here at %.2f s (%s), found in %.1f ms; the team holds where it is:\n", rp.t,
+                        rp.event.c_str(), rp.milliseconds));
       out += rp.note;
       if (!rp.note.empty() && rp.note.back() != '\n') out += "\n";
     }
