@@ -126,7 +126,8 @@ returns False when the observation added a violation (see .violations)."""
 class SimulationResult:
     """What simulate() returns: samples as arrays (t: K, poses: K×3×N, h: K×P
     in plan.propositions' order, problem: K, status: K as Status values),
-    cycles, time, stop_reason, violations [(t, text)], ok, stall_report."""
+    cycles, time, stop_reason, violations [(t, text)], ok, stall_report, and
+    replans [{t, event, ok, note, milliseconds}] when events were given."""
 
     def __init__(self, fields):
         self.__dict__.update(fields)
@@ -137,7 +138,33 @@ class SimulationResult:
             self.cycles, self.time, self.stop_reason, len(self.violations))
 
 
-def simulate(plan, cycles=3, max_time=0.0, dt=0.0, substeps=10, stall_time=10.0):
+def _events_text(events):
+    """The events file's text and its name for diagnostics, from a path, the text, or (t, event, name) tuples."""
+    if events is None:
+        return "", ""
+    if isinstance(events, os.PathLike) or (isinstance(events, str) and "\n" not in events and os.path.exists(events)):
+        path = os.fspath(events)
+        with open(path, encoding="utf-8", errors="replace") as f:
+            return f.read(), path
+    if isinstance(events, str):
+        return events, "<events>"
+    lines = []
+    for item in events:
+        if not (isinstance(item, (tuple, list)) and len(item) == 3):
+            raise TypeError("events: expected (t, event, name) tuples, not %r" % (item,))
+        t, kind, name = item
+        lines.append("%r %s %s" % (float(t), kind, name))
+    return "\n".join(lines) + "\n", "<events>"
+
+
+def simulate(plan, cycles=3, max_time=0.0, dt=0.0, substeps=10, stall_time=10.0, events=None):
     """Closed-loop simulation as `ltl2cbf simulate` runs it (unicycles through
-    the Robotarium's projection, each period checked at `substeps` points)."""
-    return SimulationResult(_ltl2cbf.simulate(plan, cycles, max_time, dt, substeps, stall_time))
+    the Robotarium's projection, each period checked at `substeps` points).
+
+    events: changes of the world while running, as `simulate --events` takes
+    them (docs/replanning.md) — a file's path, its text, or (t, event, name)
+    tuples such as (3.0, "block", "DoorLow") or (41.2, "lose", "r3"); the team
+    replans from where it is. The result's `replans` lists what came of each.
+    Bad events raise ltl2cbf.Error with the located diagnostics."""
+    text, name = _events_text(events)
+    return SimulationResult(_ltl2cbf.simulate(plan, cycles, max_time, dt, substeps, stall_time, text, name))

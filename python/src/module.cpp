@@ -19,6 +19,7 @@
 #include "ltl2cbf/driver.hpp"
 #include "ltl2cbf/emit/plan_summary.hpp"
 #include "ltl2cbf/plan/plan_file.hpp"
+#include "ltl2cbf/sim/events.hpp"
 #include "ltl2cbf/sim/host_plan.hpp"
 #include "ltl2cbf/sim/plant.hpp"
 #include "ltl2cbf/sim/run_monitor.hpp"
@@ -278,7 +279,7 @@ class Monitor {
 };
 
 py::dict simulate(const PlanPtr& plan, std::size_t cycles, double max_time, double dt, int substeps,
-                  double stall_time) {
+                  double stall_time, const std::string& events, const std::string& events_name) {
   require_plan(plan, "simulate");
   sim::SimulationOptions o;
   o.cycles = cycles;
@@ -288,6 +289,14 @@ py::dict simulate(const PlanPtr& plan, std::size_t cycles, double max_time, doub
   o.executor.stall_time = stall_time;
   check(sim::check_options(o));
   if (plan->c.input == driver::Compilation::Input::Mission) o.source = plan->c.source.get();
+  if (!events.empty()) {
+    const SourceBuffer text(events_name, events);
+    Diagnostics d;
+    auto parsed = sim::parse_events(text, plan->mission(), d);
+    if (!parsed) throw CompileError(format_diagnostics(d));
+    o.events = std::move(*parsed);
+    o.replanner = driver::replanner(plan->c);
+  }
   sim::SimulationResult r;
   {
     py::gil_scoped_release unlocked;
@@ -333,6 +342,17 @@ py::dict simulate(const PlanPtr& plan, std::size_t cycles, double max_time, doub
   d["violations"] = violations;
   d["ok"] = r.ok();
   d["stall_report"] = r.stall_report;
+  py::list replans;
+  for (const auto& rp : r.replans) {
+    py::dict one;
+    one["t"] = rp.t;
+    one["event"] = rp.event;
+    one["ok"] = rp.ok;
+    one["note"] = rp.note;
+    one["milliseconds"] = rp.milliseconds;
+    replans.append(one);
+  }
+  d["replans"] = replans;
   d["min_h"] = py::array_t<double>(r.min_h.size(), r.min_h.data());
   d["max_h"] = py::array_t<double>(r.max_h.size(), r.max_h.data());
   d["min_body_gap"] = r.min_body_gap;
@@ -428,6 +448,6 @@ PYBIND11_MODULE(_ltl2cbf, m) {
       .def_property_readonly("min_body_gap", &Monitor::min_body_gap)
       .def_property_readonly("trace", &Monitor::trace);
   m.def("simulate", &simulate, py::arg("plan"), py::arg("cycles"), py::arg("max_time"), py::arg("dt"),
-        py::arg("substeps"), py::arg("stall_time"));
+        py::arg("substeps"), py::arg("stall_time"), py::arg("events"), py::arg("events_name"));
   python::bind_dds(m);
 }

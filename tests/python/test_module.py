@@ -1,11 +1,12 @@
 """The compiled module: compile, load, Plan, Executor, Monitor, simulate."""
 import json
+import os
 
 import numpy as np
 import pytest
 
 import ltl2cbf
-from conftest import spec
+from conftest import ROOT, spec
 
 
 @pytest.fixture(scope="module")
@@ -157,3 +158,21 @@ def test_monitor_agrees_with_simulate_and_catches_violations(gritsbots):
         mon.observe(0.0, inside_o, 99)
     with pytest.raises(ValueError, match="is a unicycle"):
         mon.observe(0.0, inside_o[:2], 0)
+
+
+def test_simulate_replans_for_events():
+    """A door closed on the way (docs/replanning.md): the run replans from
+    where it is and completes its cycles; bad events raise ltl2cbf.Error with
+    the located text."""
+    path = os.path.join(ROOT, "tests", "replan", "two_doors.ltl")
+    plan = ltl2cbf.compile(path)
+    r = ltl2cbf.simulate(plan, cycles=2, events=[(3.0, "block", "DoorLow")])
+    assert r.ok and r.cycles == 2
+    assert len(r.replans) == 1 and r.replans[0]["ok"] and r.replans[0]["event"] == "3.0 block DoorLow"
+    after = r.t >= 3.0
+    in_door = (np.abs(r.poses[:, 0, 0]) <= 0.1) & (r.poses[:, 1, 0] >= -0.5) & (r.poses[:, 1, 0] <= -0.1)
+    assert not np.any(in_door & after)
+    with pytest.raises(ltl2cbf.Error, match=r"<events>:1:9: error: no region named 'Nowhere'"):
+        ltl2cbf.simulate(plan, events="3 block Nowhere\n")
+    with pytest.raises(TypeError):
+        ltl2cbf.simulate(plan, events=[(3.0, "block")])
