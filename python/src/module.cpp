@@ -278,8 +278,8 @@ class Monitor {
   sim::RunMonitor watch_;
 };
 
-py::dict simulate(const PlanPtr& plan, std::size_t cycles, double max_time, double dt, int substeps,
-                  double stall_time, const std::string& events, const std::string& events_name) {
+py::dict simulate(const PlanPtr& plan, std::size_t cycles, double max_time, double dt, int substeps, double stall_time,
+                  const std::string& events, const std::string& events_name) {
   require_plan(plan, "simulate");
   sim::SimulationOptions o;
   o.cycles = cycles;
