@@ -245,14 +245,14 @@ endif()
 # Under the sanitizers only the paper's run (the others take minutes there).
 set(ltl2cbf_dds_domain 200)
 set(ltl2cbf_dds_scenarios paper five_robots patrol8 faults robot_killed controller_restarted team20
-    monitor_sees_violation)
+    monitor_sees_violation replan_event)
 if(LTL2CBF_SANITIZE)
   set(ltl2cbf_dds_scenarios paper)
 endif()
 foreach(scenario ${ltl2cbf_dds_scenarios})
   math(EXPR ltl2cbf_dds_domain "${ltl2cbf_dds_domain} + 1")
   if(ltl2cbf_dds_domain EQUAL 208)
-    set(ltl2cbf_dds_domain 210)  # (208 and 209: the package consumer and step_on_poses)
+    set(ltl2cbf_dds_domain 213)  # (208, 209, 211, 212: the package consumer, step_on_poses, Python.test_dds)
   endif()
   add_test(NAME Ros2Fleet.${scenario}
            COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/dds/fleet_test.py $<TARGET_FILE:ltl2cbf>

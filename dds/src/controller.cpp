@@ -9,6 +9,7 @@
 #include <sstream>
 #include <thread>
 
+#include "ltl2cbf/sim/events.hpp"
 #include "ltl2cbf/sim/stall_report.hpp"
 #include "ltl2cbf/support/number_text.hpp"
 #include "ltl2cbf_rt/host/to_string.hpp"
@@ -34,8 +35,8 @@ Controller::Controller(const mission::Mission& m, const plan::Plan& plan, Node& 
     : mission_(m),
       node_(node),
       options_(o),
-      plan_(m, plan, m.params.dt),
-      exec_(plan_, o.executor),
+      plan_(std::make_unique<sim::HostPlan>(m, plan, m.params.dt)),
+      exec_(std::make_unique<sim::HostExecutor>(*plan_, o.executor)),
       plant_(m, o.executor.unicycle) {
   for (const auto& a : m.agents) unicycles_ = unicycles_ || a.dynamics == mission::Dynamics::Unicycle;
   stale_after_ = o.stale_after > 0 ? o.stale_after : 5 * m.params.dt;
@@ -55,8 +56,61 @@ Controller::Controller(const mission::Mission& m, const plan::Plan& plan, Node& 
         node.command_writer(expand_topic(o.command_topic, a.name), o.command_type, o.command_qos));
   }
   state_writer_ = node.string_writer(o.state_topic, default_qos());
+  if (!o.events_topic.empty()) event_reader_ = node.string_reader(o.events_topic, default_qos());
   if (node.sim_time()) clock_reader_ = node.clock_reader();
   if (!node.ok()) error_ = node.error();
+}
+
+void Controller::record_letter() {
+  automata::Letter letter;
+  for (std::size_t i = 0; i < h_.size(); ++i)
+    if (h_[i] >= 0) letter.set(i);
+  if (trace_.empty() || !(trace_.back() == letter)) trace_.push_back(std::move(letter));
+}
+
+void Controller::take_events() {
+  if (event_reader_ < 0) return;
+  std::string lines;
+  for (const auto& text : node_.take_strings(event_reader_)) lines += "0 " + text + "\n";
+  if (lines.empty()) return;
+  ::ltl2cbf::run::Replan record;
+  record.t = t_;
+  Diagnostics d;
+  const SourceBuffer source(options_.events_topic, lines);
+  const auto events = sim::parse_events(source, mission_, d);
+  if (!events) {
+    record.event = lines;
+    record.note = format_diagnostics(d);
+    replans_.push_back(std::move(record));
+    return;
+  }
+  for (const auto& e : *events) {
+    auto& list = e.kind == sim::WorldEvent::Kind::Lose ? changes_.lost : changes_.blocked;
+    const auto at = std::find(list.begin(), list.end(), e.index);
+    if (e.kind == sim::WorldEvent::Kind::Open && at != list.end()) list.erase(at);
+    if (e.kind != sim::WorldEvent::Kind::Open && at == list.end()) list.push_back(e.index);
+    record.event += (record.event.empty() ? "" : "; ") + e.text.substr(2);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  std::optional<plan::Replanned> made;
+  if (options_.replanner)
+    made = options_.replanner(plan::ReplanRequest{trace_, poses_, changes_}, record.note);
+  else
+    record.note = "this controller has no replanner";
+  record.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  record.ok = made.has_value();
+  holding_ = !record.ok;
+  if (made) {
+    replanned_ = std::make_unique<plan::Replanned>(std::move(*made));
+    mission_now_ = &replanned_->mission;
+    const std::size_t cycles = exec_->cycles_completed();
+    plan_ = std::make_unique<sim::HostPlan>(replanned_->mission, replanned_->result.plan, mission_.params.dt);
+    exec_ = std::make_unique<sim::HostExecutor>(*plan_, options_.executor);
+    exec_->resume(0, cycles);
+    record.note = std::to_string(replanned_->result.plan.prefix_problems.size()) + " prefix and " +
+                  std::to_string(replanned_->result.plan.cycle_problems.size()) + " cycle problems";
+  }
+  replans_.push_back(std::move(record));
 }
 
 void Controller::take_poses() {
@@ -76,7 +130,7 @@ bool Controller::all_seen() const {
 }
 
 double Controller::speed_bound(std::size_t a) const {
-  const double v = exec_.speed_bound(static_cast<int>(a));
+  const double v = exec_->speed_bound(static_cast<int>(a));
   return v > 0 ? v : max_commanded_[a];  // no bound declared: the fastest command sent
 }
 
@@ -89,26 +143,26 @@ double Controller::speed_bound(std::size_t a) const {
 // cannot be observed: they count from 0 again.
 void Controller::resume_from_observation() {
   const double* x = plant_.points().data();
-  const std::size_t n = plan_.num_problems();
+  const std::size_t n = plan_->num_problems();
   // A goal holds as a letter does (h ≥ 0 for "true"): robots that switched
   // and moved on may have left the visit level already.
   auto goal_holds = [&](std::size_t j) {
-    const auto& p = plan_.problem(j);
+    const auto& p = plan_->problem(j);
     for (std::size_t i = 0; i < p.goal_count; ++i)
-      if (exec_.literal(p.goal[i], x) < 0) return false;
+      if (exec_->literal(p.goal[i], x) < 0) return false;
     return true;
   };
   auto safety_holds = [&](std::size_t j) {
-    const auto& p = plan_.problem(j);
+    const auto& p = plan_->problem(j);
     for (std::size_t i = 0; i < p.safe_count; ++i)
-      if (exec_.literal(p.safe[i], x) < 0) return false;
+      if (exec_->literal(p.safe[i], x) < 0) return false;
     return true;
   };
   auto shortfall = [&](std::size_t j) {
-    const auto& p = plan_.problem(j);
+    const auto& p = plan_->problem(j);
     double s = 0;
     for (std::size_t i = 0; i < p.goal_count; ++i)
-      s += std::max(0.0, exec_.target(p.goal[i]) - exec_.literal(p.goal[i], x));
+      s += std::max(0.0, exec_->target(p.goal[i]) - exec_->literal(p.goal[i], x));
     return s;
   };
   bool at_start = true;
@@ -119,7 +173,7 @@ void Controller::resume_from_observation() {
   }
   std::optional<std::size_t> chosen;
   if (at_start) chosen = 0;
-  const std::size_t first = plan_.first_cycle_problem();
+  const std::size_t first = plan_->first_cycle_problem();
   // The cycle's problems, then the prefix's.
   auto in_order = [&](std::size_t k) { return k < n - first ? first + k : k - (n - first); };
   for (std::size_t k = 0; k < n && !chosen; ++k) {
@@ -140,7 +194,7 @@ void Controller::resume_from_observation() {
     }
   }
   resumed_at_ = chosen ? *chosen : 0;
-  exec_.resume(*resumed_at_, 0);
+  exec_->resume(*resumed_at_, 0);
 }
 
 void Controller::wait_for_tick_poses(double t) {
@@ -194,8 +248,18 @@ void Controller::step() {
     poses[3 * a + 2] = newest_[a]->yaw;
   }
   plant_.set_poses(poses.data());
-  for (std::size_t i = 0; i < h_.size(); ++i) h_[i] = plan_.value(i, plant_.points().data());
+  for (std::size_t i = 0; i < h_.size(); ++i) h_[i] = plan_->value(i, plant_.points().data());
+  record_letter();
   if (stats_.steps == 0 && options_.resume) resume_from_observation();
+  take_events();
+  if (holding_) {
+    // No plan under the changes in force: every robot stands still until
+    // the next event.
+    ++stats_.steps;
+    publish(dxu);
+    record(stats_.step_cpu, thread_cpu_seconds() - cpu0);
+    return;
+  }
   bool any_stale = false;
   for (std::size_t a = 0; a < na; ++a) {
     const double age = std::max(0.0, t_ - newest_[a]->stamp);
@@ -205,18 +269,21 @@ void Controller::step() {
     // speed while it was commanded, until it stops after the commands end.
     const double moving = std::min(age, stale_after_ + options_.stop_within);
     const int i = static_cast<int>(a);
-    exec_.set_pose_margin(i, speed_bound(a) * moving + options_.pose_error);
-    exec_.set_held(i, stale_[a]);
+    exec_->set_pose_margin(i, speed_bound(a) * moving + options_.pose_error);
+    const bool lost = std::find(changes_.lost.begin(), changes_.lost.end(), a) != changes_.lost.end();
+    exec_->set_held(i, stale_[a] || lost);
   }
   stats_.stale_steps += any_stale;
-  status_ = unicycles_ ? exec_.step_unicycle(poses.data(), dxu.data()) : exec_.step(plant_.points().data(), dxu.data());
+  status_ =
+      unicycles_ ? exec_->step_unicycle(poses.data(), dxu.data()) : exec_->step(plant_.points().data(), dxu.data());
   for (std::size_t a = 0; a < na; ++a)
-    if (stale_[a]) dxu[2 * a] = dxu[2 * a + 1] = 0;
+    if (stale_[a] || std::find(changes_.lost.begin(), changes_.lost.end(), a) != changes_.lost.end())
+      dxu[2 * a] = dxu[2 * a + 1] = 0;
   // The report is text built from the geometry: once a second while stalled, not every step.
   if (status_ != rt::StepStatus::kStalled) {
     stall_report_.clear();
   } else if (stall_report_.empty() || t_ - stall_report_time_ >= 1.0) {
-    stall_report_ = sim::stall_report(mission_, plan_, exec_, plant_, options_.source);
+    stall_report_ = sim::stall_report(*mission_now_, *plan_, *exec_, plant_, options_.source);
     stall_report_time_ = t_;
   }
   ++stats_.steps;
@@ -224,7 +291,7 @@ void Controller::step() {
     ::ltl2cbf::run::Sample s;
     s.t = t_;
     s.pose = plant_.pose_sample();
-    s.problem = exec_.problem();
+    s.problem = exec_->problem();
     s.h = h_;
     s.status = status_;
     samples_.push_back(std::move(s));
@@ -250,16 +317,20 @@ std::string Controller::summary() const {
       << short_text(percentile(s.step_cpu, 0.99) * 1e6, 4) << " us, max "
       << short_text(percentile(s.step_cpu, 1.0) * 1e6, 4) << " us";
   if (!s.jitter.empty()) out << "; jitter p99 " << short_text(percentile(s.jitter, 0.99) * 1e6, 4) << " us";
+  for (const auto& rp : replans_)
+    out << "\n"
+        << (rp.ok ? "replanned" : "no plan") << " at " << short_text(rp.t, 6) << " s (" << rp.event << ") in "
+        << short_text(rp.milliseconds, 3) << " ms: " << rp.note;
   return out.str() + "\n";
 }
 
 std::string Controller::state_json() const {
   nlohmann::json j;
   j["t"] = t_;
-  j["problem"] = exec_.problem() + 1;
-  j["problems"] = plan_.num_problems();
-  j["status"] = stats_.steps == 0 ? "waiting" : rt::to_string(status_);
-  j["cycles"] = exec_.cycles_completed();
+  j["problem"] = exec_->problem() + 1;
+  j["problems"] = plan_->num_problems();
+  j["status"] = stats_.steps == 0 ? "waiting" : holding_ ? "no_plan" : rt::to_string(status_);
+  j["cycles"] = exec_->cycles_completed();
   j["steps"] = stats_.steps;
   j["missed_deadlines"] = stats_.missed_deadlines;
   auto& props = j["propositions"] = nlohmann::json::object();
@@ -276,6 +347,11 @@ std::string Controller::state_json() const {
   }
   if (resumed_at_) j["resumed_at"] = *resumed_at_ + 1;
   j["stall"] = stall_report_;
+  j["plan"] = replanned_ ? "replanned" : "compiled";
+  if (!replans_.empty()) {
+    const auto& rp = replans_.back();
+    j["last_replan"] = {{"t", rp.t}, {"event", rp.event}, {"ok", rp.ok}, {"note", rp.note}, {"ms", rp.milliseconds}};
+  }
   return j.dump();
 }
 

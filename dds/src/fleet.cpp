@@ -60,6 +60,7 @@ Fleet::Fleet(const mission::Mission& m, Node& node, const FleetOptions& o)
       state_reader_ = node.string_reader(o.state_topic, default_qos());
     }
   }
+  if (!o.events.empty()) event_writer_ = node.string_writer(o.events_topic, default_qos());
   if (!node.ok()) error_ = node.error();
 }
 
@@ -101,6 +102,10 @@ void Fleet::advance(double from, double to) {
 }
 
 void Fleet::publish(double t) {
+  for (; next_event_ < options_.events.size() && options_.events[next_event_].t <= t + 1e-9; ++next_event_) {
+    const std::string& text = options_.events[next_event_].text;  // "TIME EVENT NAME": the time stays here
+    node_.write_string(event_writer_, text.substr(text.find(' ') + 1));
+  }
   const auto& pose = plant_.poses();
   for (auto& r : robots_) {
     if (down(r, t)) {

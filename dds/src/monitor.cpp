@@ -37,6 +37,7 @@ void LiveMonitor::read_state(const std::string& text) {
   }
   last_steps_ = steps;
   cycles_ = cycles;
+  if (j.value("plan", std::string("compiled")) != "compiled") watch_.forget_problems();
   StepToCheck step;
   step.t = j["t"];
   step.problem = problem_;

@@ -49,7 +49,7 @@ void RunMonitor::observe(double now, const Plant& plant, std::size_t problem) {
   }
   const auto& prob = plan_->problem(problem);
   bool overlap = false;
-  for (std::size_t k = 0; k < prob.safe_count; ++k) {
+  for (std::size_t k = 0; k < prob.safe_count && problems_known_; ++k) {
     const auto& l = prob.safe[k];
     const bool holds = l.sense > 0 ? h_[l.proposition] >= 0 : h_[l.proposition] < 0;
     const std::size_t key = 2 * l.proposition + (l.sense > 0);

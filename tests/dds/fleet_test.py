@@ -122,11 +122,14 @@ def main():
     tool, specs, work, domain, scenario = sys.argv[1:6]
     os.makedirs(work, exist_ok=True)
     spec_name = {'paper': 'paper', 'five_robots': 'five_robots', 'patrol8': 'patrol8', 'faults': 'paper',
-                 'robot_killed': 'five_robots', 'monitor_sees_violation': 'five_robots', 'controller_restarted': 'paper', 'team20': 'team20'}[scenario]
+                 'robot_killed': 'five_robots', 'monitor_sees_violation': 'five_robots', 'controller_restarted': 'paper', 'team20': 'team20',
+                 'replan_event': 'two_doors'}[scenario]
     # team20 (tests/bench/) starts in the goal regions of its plan's last problem: a fresh start must still
     # begin at the first problem.
-    spec = os.path.join(specs, spec_name + '.ltl') if scenario != 'team20' else \
-        os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'bench', 'team20.ltl')
+    here = os.path.dirname(os.path.abspath(__file__))
+    spec = {'team20': os.path.join(here, '..', 'bench', 'team20.ltl'),
+            'replan_event': os.path.join(here, '..', 'replan', 'two_doors.ltl')}.get(
+                scenario, os.path.join(specs, spec_name + '.ltl'))
     agents = agents_of(tool, spec, work)
     team = Team(tool, spec, work, domain)
     try:
@@ -188,6 +191,29 @@ def main():
             print('near2 fails first at %.3f s in the controller\'s CSV, at %s s in the monitor' % (first, m.group(1)))
             assert first > 3.5, 'near2 failed before f3 was stale: the scenario does not test what it says'
             assert abs(first - float(m.group(1))) <= 0.07, 'the monitor saw near2 fail late (or early)'
+        elif scenario == 'replan_event':
+            # tests/replan/two_doors.ltl on a GRITSbot: the clock keeper
+            # announces DoorLow closed at 3 s on /ltl2cbf/events; the
+            # controller replans from where the robot is, and it goes
+            # through DoorHigh. The monitor checks the whole trace.
+            events = os.path.join(os.path.dirname(spec), 'two_doors.events')
+            team.start('monitor', 'monitor', '--cycles', '1')
+            team.start('run', 'run', '--csv', os.path.join(work, 'run.csv'))
+            for a in agents:
+                team.start('fleet_' + a, 'fleet', '--agents', a)
+            team.start('clock', 'fleet', '--clock-only', '--publish-clock', '--events', events)
+            assert wait_for(team, 'monitor') == 0, team.output('monitor')
+            check_monitor(team, 1)
+            team.stop_all()
+            text = team.output('run')
+            print(text)
+            assert re.search(r'replanned at 3\.0\d* s \(block DoorLow\)', text), 'no replan for the event'
+            head, rows = read_csv(os.path.join(work, 'run.csv'))
+            col = {name: k for k, name in enumerate(head)}
+            x, y = col['r1.x'], col['r1.y']
+            crossings = [r[y] for a, r in zip(rows, rows[1:]) if r[0] > 3.1 and (a[x] < 0) != (r[x] < 0)]
+            assert crossings and all(0.4 <= v <= 0.8 for v in crossings), crossings
+            assert not any(r[0] > 3.1 and -0.1 <= r[x] <= 0.1 and -0.5 <= r[y] <= -0.1 for r in rows), 'in DoorLow'
         elif scenario == 'controller_restarted':
             # The controller stops 149 s (simulated) in, just after the switch
             # to R2 (at 148.8 s), and a new one starts: it must resume at R2.

@@ -10,6 +10,7 @@
 #include "ltl2cbf/dds/controller.hpp"
 #include "ltl2cbf/dds/fleet.hpp"
 #include "ltl2cbf/dds/monitor.hpp"
+#include "ltl2cbf/sim/events.hpp"
 #include "ltl2cbf/sim/host_plan.hpp"
 #include "ltl2cbf/sim/report.hpp"
 #include "ltl2cbf/support/number_text.hpp"
@@ -131,6 +132,10 @@ Command add_run(CLI::App& app) {
                 "step when every robot's next pose has come instead of at a fixed rate (the poses set the rate)");
   cmd->add_flag("--from-start", o->restart_fresh,
                 "start at the plan's first problem instead of the state observed in the poses");
+  cmd->add_option("--events-topic", o->c.events_topic,
+                  "changes of the world, std_msgs/String 'block REGION', 'open REGION', 'lose AGENT': the team "
+                  "replans from where it is (default /ltl2cbf/events; empty: none)")
+      ->type_name("TOPIC");
   cmd->add_option("--csv", o->csv, "every step, as simulate --csv writes it")->type_name("FILE");
   return [o]() {
     const auto c = open_mission(*o);
@@ -144,6 +149,7 @@ Command add_run(CLI::App& app) {
     o->c.pose_qos = profile(o->pose_qos);
     o->c.command_qos = profile(o->cmd_qos);
     if (c->input == driver::Compilation::Input::Mission) o->c.source = c->source.get();
+    o->c.replanner = driver::replanner(*c);
     dds::Node node(node_options(*o));
     dds::Controller controller(*c->mission, *c->plan, node, o->c);
     if (!controller.ok()) return fail(controller.error());
@@ -165,6 +171,7 @@ Command add_fleet(CLI::App& app) {
     dds::FleetOptions f;
     std::vector<std::string> outages;
     bool clock_only = false;
+    std::string events_file;
   };
   auto o = std::make_shared<Options>();
   add_dds_options(cmd, *o);
@@ -200,6 +207,10 @@ Command add_fleet(CLI::App& app) {
       ->type_name("AGENT:FROM[:TO]")
       ->check(kOutage);
   cmd->add_option("--seed", o->f.seed, "the faults' random seed (default 1)")->type_name("N");
+  cmd->add_option("--events", o->events_file,
+                  "announce changes of the world on /ltl2cbf/events when their time comes (the events file of "
+                  "simulate --events)")
+      ->type_name("FILE");
   return [o]() {
     const auto c = open_mission(*o);
     if (!c) return 1;
@@ -222,6 +233,16 @@ Command add_fleet(CLI::App& app) {
       o->f.outages.push_back(out);
     }
     if (o->f.publish_clock && !o->sim_time) return fail("--publish-clock needs --use-sim-time");
+    std::unique_ptr<SourceBuffer> events_source;
+    if (!o->events_file.empty()) {
+      Diagnostics d;
+      auto text = driver::read_input_file(o->events_file, d);
+      if (!text) return report(d) | 1;
+      events_source = std::make_unique<SourceBuffer>(o->events_file, std::move(*text));
+      auto events = sim::parse_events(*events_source, *c->mission, d);
+      if (!events) return report(d) | 1;
+      o->f.events = std::move(*events);
+    }
     dds::Node node(node_options(*o));
     dds::Fleet fleet(*c->mission, node, o->f);
     if (!fleet.ok()) return fail(fleet.error());

@@ -12,6 +12,7 @@
 
 #include <atomic>
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@
 #include "ltl2cbf/dds/node.hpp"
 #include "ltl2cbf/mission/mission.hpp"
 #include "ltl2cbf/plan/plan.hpp"
+#include "ltl2cbf/plan/replan.hpp"
 #include "ltl2cbf/run/run.hpp"
 #include "ltl2cbf/sim/host_plan.hpp"
 #include "ltl2cbf/sim/plant.hpp"
@@ -53,6 +55,13 @@ struct ControllerOptions {
   /// last step's has come, instead of at a fixed rate (a pose stream, e.g. a
   /// motion-capture system, sets the rate; the plan's dt is still the maths').
   bool step_on_poses = false;
+  /// Changes of the world, one per std_msgs/String sample: `block REGION`,
+  /// `open REGION`, `lose AGENT` (docs/replanning.md); the team replans from
+  /// where it is. Empty: no such topic.
+  std::string events_topic = "/ltl2cbf/events";
+  /// Makes the plans from here (driver::replanner); without one, events are
+  /// refused (said in the state).
+  plan::Replanner replanner;
   rt::ExecutorOptions executor;
   const SourceBuffer* source = nullptr;  ///< the mission's text, for the stall report (may be null)
 };
@@ -94,15 +103,20 @@ class Controller {
   /// periods, missed deadlines, the problem and cycles, CPU per step, jitter.
   std::string summary() const;
   const ControllerStats& stats() const { return stats_; }
-  std::size_t problem() const { return exec_.problem(); }
-  std::size_t cycles() const { return exec_.cycles_completed(); }
+  std::size_t problem() const { return exec_->problem(); }
+  std::size_t cycles() const { return exec_->cycles_completed(); }
   /// The problem observation gave at start (resume), if it resumed.
   std::optional<std::size_t> resumed_at() const { return resumed_at_; }
   /// The steps so far as `ltl2cbf simulate --csv` writes them (sim/report.hpp).
   const std::vector<::ltl2cbf::run::Sample>& samples() const { return samples_; }
+  /// Each replanning for an event, in order.
+  const std::vector<::ltl2cbf::run::Replan>& replans() const { return replans_; }
 
  private:
   void take_poses();
+  /// Applies the events that came and replans for them (at a step boundary).
+  void take_events();
+  void record_letter();
   bool all_seen() const;
   void resume_from_observation();
   void publish(const std::vector<double>& dxu);
@@ -113,8 +127,15 @@ class Controller {
   Node& node_;
   ControllerOptions options_;
   std::string error_;
-  sim::HostPlan plan_;
-  sim::HostExecutor exec_;
+  std::unique_ptr<sim::HostPlan> plan_;  ///< the plan running: the compiled one, or one made while running
+  std::unique_ptr<sim::HostExecutor> exec_;
+  std::unique_ptr<plan::Replanned> replanned_;       ///< owns the plan made while running, and its mission
+  const mission::Mission* mission_now_ = &mission_;  ///< the running plan's mission
+  int event_reader_ = -1;
+  std::vector<automata::Letter> trace_;  ///< the letters observed since the start (the first mission's propositions)
+  plan::WorldChanges changes_;
+  bool holding_ = false;  ///< no plan under the changes in force: every robot is sent zero
+  std::vector<::ltl2cbf::run::Replan> replans_;
   sim::Plant plant_;  ///< the newest poses, for the truth of propositions and the stall report
   bool unicycles_ = false;
   std::vector<int> pose_readers_, command_writers_;

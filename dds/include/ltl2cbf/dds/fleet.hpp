@@ -14,6 +14,7 @@
 #include "ltl2cbf/dds/node.hpp"
 #include "ltl2cbf/mission/mission.hpp"
 #include "ltl2cbf/sim/plant.hpp"
+#include "ltl2cbf/sim/simulate.hpp"
 
 namespace ltl2cbf::dds {
 
@@ -47,6 +48,10 @@ struct FleetOptions {
   double delay = 0;      ///< s: poses are published this long after they were measured
   double drop = 0;       ///< the fraction of poses not published, at random
   std::vector<Outage> outages;
+  /// Changes of the world to announce on `events_topic` when their time
+  /// comes (`block DoorB` ...: what the controller replans for).
+  std::vector<sim::WorldEvent> events;
+  std::string events_topic = "/ltl2cbf/events";
   std::uint64_t seed = 1;
 };
 
@@ -85,7 +90,8 @@ class Fleet {
   std::string error_;
   sim::Plant plant_;
   std::vector<Robot> robots_;
-  int clock_writer_ = -1, clock_reader_ = -1, state_reader_ = -1;
+  int clock_writer_ = -1, clock_reader_ = -1, state_reader_ = -1, event_writer_ = -1;
+  std::size_t next_event_ = 0;
   std::uint64_t rng_;
   std::size_t published_ = 0, dropped_ = 0;
 };

@@ -36,6 +36,11 @@ class RunMonitor {
   /// automata stay the first mission's, so that the whole run is checked
   /// against the formula across the swap. Both outlive the monitor.
   void set_plan(const mission::Mission& mission, const HostPlan& plan);
+  /// From now on the active problems are a plan the monitor does not have
+  /// (a controller replanned, over DDS): the trace through the automaton,
+  /// the workspace and the gaps between bodies are still checked, the
+  /// problems' safety literals no longer.
+  void forget_problems() { problems_known_ = false; }
 
   /// Each kind of violation once, when it first happened.
   const std::vector<Violation>& violations() const { return violations_; }
@@ -58,6 +63,7 @@ class RunMonitor {
   const mission::Mission* mission_;
   const HostPlan* plan_;
   std::size_t letter_propositions_;  ///< the first mission's: the trace's letters
+  bool problems_known_ = true;
   TraceMonitor automaton_;
   std::vector<double> h_, min_h_, max_h_;
   std::vector<Bits> trace_;
