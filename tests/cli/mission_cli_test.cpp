@@ -451,3 +451,26 @@ TEST(MissionCli, AClosedPassageIsNamed) {
 }
 
 }  // namespace
+
+namespace {
+
+// simulate --events: a bad events file is a located error with exit status 1,
+// and the run does not start; a good one replans and says so.
+TEST(MissionCli, SimulateEvents) {
+  const std::string dir = ::testing::TempDir() + "/cli_events";
+  std::filesystem::create_directories(dir);
+  const std::string mission = std::string(LTL2CBF_TEST_REPLAN) + "/two_doors.ltl";
+  { std::ofstream(dir + "/bad.events") << "1 block DoorLow\n2 shut DoorHigh\n"; }
+  const Result bad = run_in(dir, "simulate " + mission + " --events bad.events");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("bad.events:2:3: error: unknown event 'shut': expected block, open or lose"),
+            std::string::npos)
+      << bad.err;
+  EXPECT_EQ(bad.out.find("simulated"), std::string::npos);
+  const Result good = run_in(
+      dir, "simulate " + mission + " --cycles 1 --events " + std::string(LTL2CBF_TEST_REPLAN) + "/two_doors.events");
+  EXPECT_EQ(good.status, 0) << good.out << good.err;
+  EXPECT_NE(good.out.find("replanned at 3.00 s (3 block DoorLow)"), std::string::npos) << good.out;
+}
+
+}  // namespace

@@ -10,7 +10,6 @@
 #include "ltl2cbf/dds/controller.hpp"
 #include "ltl2cbf/dds/fleet.hpp"
 #include "ltl2cbf/dds/monitor.hpp"
-#include "ltl2cbf/sim/events.hpp"
 #include "ltl2cbf/sim/host_plan.hpp"
 #include "ltl2cbf/sim/report.hpp"
 #include "ltl2cbf/support/number_text.hpp"
@@ -233,14 +232,9 @@ Command add_fleet(CLI::App& app) {
       o->f.outages.push_back(out);
     }
     if (o->f.publish_clock && !o->sim_time) return fail("--publish-clock needs --use-sim-time");
-    std::unique_ptr<SourceBuffer> events_source;
     if (!o->events_file.empty()) {
-      Diagnostics d;
-      auto text = driver::read_input_file(o->events_file, d);
-      if (!text) return report(d) | 1;
-      events_source = std::make_unique<SourceBuffer>(o->events_file, std::move(*text));
-      auto events = sim::parse_events(*events_source, *c->mission, d);
-      if (!events) return report(d) | 1;
+      auto events = read_events(o->events_file, *c->mission);
+      if (!events) return 1;
       o->f.events = std::move(*events);
     }
     dds::Node node(node_options(*o));

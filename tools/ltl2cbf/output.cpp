@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "ltl2cbf/sim/events.hpp"
 
 namespace ltl2cbf::cli {
 
@@ -63,6 +64,19 @@ void add_compile_options(CLI::App* cmd, driver::CompileOptions& options) {
                                                                             : std::string();
           },
           ""));
+}
+
+std::optional<std::vector<sim::WorldEvent>> read_events(const std::string& path, const mission::Mission& m) {
+  Diagnostics d;
+  auto text = driver::read_input_file(path, d);
+  if (!text) {
+    report(d);
+    return std::nullopt;
+  }
+  const SourceBuffer source(path, std::move(*text));
+  auto events = sim::parse_events(source, m, d);
+  report(d);
+  return events;
 }
 
 }  // namespace ltl2cbf::cli

@@ -8,7 +8,6 @@
 
 #include "commands.hpp"
 #include "ltl2cbf/figures/figures.hpp"
-#include "ltl2cbf/sim/events.hpp"
 #include "ltl2cbf/sim/host_plan.hpp"
 #include "ltl2cbf/sim/report.hpp"
 #include "ltl2cbf/sim/simulate.hpp"
@@ -88,14 +87,9 @@ Command add_simulate(CLI::App& app) {
     options.substeps = o->substeps;
     if (auto problem = sim::check_options(options)) return fail(*problem);
     if (c.input == driver::Compilation::Input::Mission) options.source = c.source.get();
-    std::unique_ptr<SourceBuffer> events_source;
     if (!o->events.empty()) {
-      Diagnostics d;
-      auto text = driver::read_input_file(o->events, d);
-      if (!text) return report(d) | 1;
-      events_source = std::make_unique<SourceBuffer>(o->events, std::move(*text));
-      auto events = sim::parse_events(*events_source, m, d);
-      if (!events) return report(d) | 1;
+      auto events = read_events(o->events, m);
+      if (!events) return 1;
       options.events = std::move(*events);
       options.replanner = driver::replanner(c);
     }
