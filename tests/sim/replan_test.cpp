@@ -112,6 +112,20 @@ TEST(Replan, ADockBlockedHoldsTheTeamUntilItIsOpenedAgain) {
   EXPECT_FALSE(held.empty());
 }
 
+TEST(Replan, ALostRobotsOwnCellLeavesNoPlan) {
+  // Each cell is one robot's: losing r2 outside B leaves G F r2.B unmeetable.
+  const std::string text = read("shared_cells.ltl");
+  const std::string own = text.substr(0, text.find("spec:")) + "spec: G F r1.A & G F r2.B\n";
+  auto c = driver::compile_mission_text("own_cells.ltl", own);
+  ASSERT_TRUE(c.ok()) << format_diagnostics(c.diagnostics);
+  const auto r = run_with_events(c, "1 lose r2\n", 2);
+  EXPECT_EQ(r.stop_reason, StopReason::kNoPlan);
+  ASSERT_EQ(r.replans.size(), 1u);
+  EXPECT_FALSE(r.replans[0].ok);
+  EXPECT_NE(r.replans[0].note.find("own_cells.ltl:8:7: error: unrealizable"), std::string::npos) << r.replans[0].note;
+  EXPECT_LT(r.time, 1.1);  // no later event: the run ends there
+}
+
 TEST(Replan, NoPlanWhenEveryWayIsBlocked) {
   const auto c = compile("two_doors.ltl");
   ASSERT_TRUE(c.ok());

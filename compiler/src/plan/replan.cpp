@@ -45,6 +45,23 @@ automata::Cube allowed(mission::Mission& m, const ReplanRequest& request) {
   return keep;
 }
 
+/// What the planner was told, after its reason: each change in force.
+void note_changes(const mission::Mission& m, const ReplanRequest& request, const SourceBuffer& source,
+                  Diagnostics& diagnostics) {
+  for (std::size_t r : request.changes.blocked)
+    diagnostics.note(&source, m.regions[r].range, "region " + m.regions[r].name + " is blocked for every agent");
+  const automata::Letter& now = request.trace.back();
+  for (std::size_t a : request.changes.lost) {
+    std::string fixed;
+    for (std::size_t p = 0; p < m.propositions.size(); ++p)
+      if (involves(m, m.propositions[p], a))
+        fixed += (fixed.empty() ? "" : ", ") + m.propositions[p].name + (now.test(p) ? " true" : " false");
+    diagnostics.note(&source, m.agents[a].range,
+                     m.agents[a].name + " is lost: its propositions keep their values (" +
+                         (fixed.empty() ? std::string("none") : fixed) + ")");
+  }
+}
+
 }  // namespace
 
 std::optional<Replanned> replan(const mission::Mission& mission, const std::vector<PartAutomata>& parts,
@@ -80,7 +97,10 @@ std::optional<Replanned> replan(const mission::Mission& mission, const std::vect
   }
   const std::size_t said = diagnostics.all().size();
   auto result = build_plan_in_parts(out.mission, out.parts, nullptr, source, diagnostics, options);
-  if (!result) return std::nullopt;
+  if (!result) {
+    note_changes(mission, request, source, diagnostics);
+    return std::nullopt;
+  }
   // A compiled plan whose robot has no way to its goal is a warning (the
   // mission's author sees it before running); here it is a plan the team
   // would stall in, so none.
