@@ -85,10 +85,7 @@ void Controller::take_events() {
     return;
   }
   for (const auto& e : *events) {
-    auto& list = e.kind == sim::WorldEvent::Kind::Lose ? changes_.lost : changes_.blocked;
-    const auto at = std::find(list.begin(), list.end(), e.index);
-    if (e.kind == sim::WorldEvent::Kind::Open && at != list.end()) list.erase(at);
-    if (e.kind != sim::WorldEvent::Kind::Open && at == list.end()) list.push_back(e.index);
+    sim::apply_event(e, changes_);
     record.event += (record.event.empty() ? "" : "; ") + e.text.substr(2);
   }
   const auto start = std::chrono::steady_clock::now();

@@ -114,6 +114,44 @@ class Executor:
         """Back to the first problem."""
         self._exec.reset()
 
+    # Changes of the world while the team runs (docs/replanning.md): each
+    # replans from where the last step was (the trace this executor has
+    # seen and the poses it was given), proved against the formula from the
+    # trace's state; the new plan runs from the next step. False: no plan
+    # exists under the changes in force (replan_note says why); the robots
+    # are then sent zero until a change brings one.
+
+    def block(self, region):
+        """Region `region` is an obstacle for every agent from now on."""
+        return self._exec.block(region)
+
+    def open(self, region):
+        """Region `region` may be entered again."""
+        return self._exec.open(region)
+
+    def lose(self, agent):
+        """Agent `agent` is lost: held where it is, its propositions as they are now."""
+        return self._exec.lose(agent)
+
+    def replan(self):
+        """A plan from here under the changes in force (e.g. after a stall)."""
+        return self._exec.replan()
+
+    @property
+    def current_plan(self):
+        """The Plan running: `plan` until a change made a new one."""
+        return self._exec.plan
+
+    @property
+    def holding(self):
+        """No plan exists under the changes in force: the robots are sent zero."""
+        return self._exec.holding
+
+    @property
+    def replan_note(self):
+        """The last replan's diagnostics (why there was no plan), or ''."""
+        return self._exec.replan_note
+
 
 Monitor = _ltl2cbf.Monitor
 Monitor.__doc__ = """Checks a run as `ltl2cbf simulate` does, one observation at a time:

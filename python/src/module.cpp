@@ -189,7 +189,11 @@ py::dict parameters(const mission::Mission& m) {
 class Executor {
  public:
   Executor(PlanPtr plan, double stall_time)
-      : plan_(require_plan(plan, "Executor")), exec_(*plan_->host, options(stall_time)) {
+      : compiled_(require_plan(plan, "Executor")),
+        plan_(compiled_),
+        exec_(std::make_unique<sim::HostExecutor>(*plan_->host, options(stall_time))),
+        plant_(plan_->mission()),
+        stall_time_(stall_time) {
     u_.resize(plan_->host->state_dim());
   }
   py::tuple step(const Array& points, const std::optional<Array>& u_nom) {
@@ -197,19 +201,77 @@ class Executor {
     const std::vector<double> x = columns(points, 2, n, "points");
     std::vector<double> nominal;
     if (u_nom) nominal = columns(*u_nom, 2, n, "u_nom");
-    const rt::StepStatus s = exec_.step(x.data(), u_.data(), u_nom ? nominal.data() : nullptr);
+    poses_.clear();
+    for (std::size_t a = 0; a < n; ++a) poses_.insert(poses_.end(), {x[2 * a], x[2 * a + 1], 0.0});
+    record_letter(x.data());
+    if (holding_) return held(n);
+    hold_lost();
+    const rt::StepStatus s = exec_->step(x.data(), u_.data(), u_nom ? nominal.data() : nullptr);
+    zero_lost();
     return py::make_tuple(to_columns(u_.data(), 2, n), static_cast<int>(s));
   }
   py::tuple step_unicycle(const Array& poses) {
     const std::size_t n = plan_->agents();
     const std::vector<double> x = columns(poses, 3, n, "poses");
-    const rt::StepStatus s = exec_.step_unicycle(x.data(), u_.data());
+    poses_ = x;
+    plant_.set_poses(x.data());
+    record_letter(plant_.points().data());
+    if (holding_) return held(n);
+    hold_lost();
+    const rt::StepStatus s = exec_->step_unicycle(x.data(), u_.data());
+    zero_lost();
     return py::make_tuple(to_columns(u_.data(), 2, n), static_cast<int>(s));
   }
-  std::size_t problem() const { return exec_.problem(); }
-  std::size_t cycles_completed() const { return exec_.cycles_completed(); }
-  double time_in_problem() const { return exec_.time_in_problem(); }
-  void reset() { exec_.reset(); }
+  std::size_t problem() const { return exec_->problem(); }
+  std::size_t cycles_completed() const { return cycles_before_ + exec_->cycles_completed(); }
+  double time_in_problem() const { return exec_->time_in_problem(); }
+  void reset() { exec_->reset(); }
+
+  /// A change of the world (docs/replanning.md) and a plan from where the
+  /// last step was: true when one was made (it runs from the next step),
+  /// false when none exists (the robots are sent zero until a change brings one).
+  bool change(sim::WorldEvent::Kind kind, const std::string& name) {
+    const auto& m = compiled_->mission();
+    std::optional<std::size_t> index;
+    if (kind == sim::WorldEvent::Kind::Lose) {
+      for (std::size_t a = 0; a < m.agents.size(); ++a)
+        if (m.agents[a].name == name) index = a;
+      if (!index) throw py::value_error("no agent named '" + name + "'");
+    } else {
+      for (std::size_t r = 0; r < m.regions.size(); ++r)
+        if (m.regions[r].name == name) index = r;
+      if (!index) throw py::value_error("no region named '" + name + "'");
+    }
+    sim::WorldEvent e;
+    e.kind = kind;
+    e.index = *index;
+    sim::apply_event(e, changes_);
+    return replan();
+  }
+  /// A plan from where the last step was, under the changes in force.
+  bool replan() {
+    if (trace_.empty()) throw py::value_error("replan() needs a step first: the trace starts with it");
+    driver::Replanning r;
+    {
+      py::gil_scoped_release unlocked;
+      r = driver::replan(compiled_->c, plan::ReplanRequest{trace_, poses_, changes_});
+    }
+    note_ = format_diagnostics(r.diagnostics);
+    holding_ = !r.replanned;
+    if (holding_) return false;
+    auto h = std::make_shared<PlanHandle>();
+    h->c.input = driver::Compilation::Input::Mission;
+    h->c.mission = std::move(r.replanned->mission);
+    h->c.plan = std::move(r.replanned->result.plan);
+    h->host = std::make_unique<sim::HostPlan>(*h->c.mission, *h->c.plan, h->c.mission->params.dt);
+    cycles_before_ += exec_->cycles_completed();
+    plan_ = std::move(h);
+    exec_ = std::make_unique<sim::HostExecutor>(*plan_->host, options(stall_time_));
+    return true;
+  }
+  const PlanPtr& plan() const { return plan_; }
+  const std::string& note() const { return note_; }
+  bool holding() const { return holding_; }
 
  private:
   static rt::ExecutorOptions options(double stall_time) {
@@ -218,9 +280,32 @@ class Executor {
     o.stall_time = stall_time;
     return o;
   }
-  PlanPtr plan_;
-  sim::HostExecutor exec_;
-  std::vector<double> u_;
+  void record_letter(const double* points) {
+    Bits letter;
+    for (std::size_t i = 0; i < compiled_->mission().propositions.size(); ++i)
+      if (compiled_->host->value(i, points) >= 0) letter.set(i);
+    if (trace_.empty() || !(trace_.back() == letter)) trace_.push_back(std::move(letter));
+  }
+  void hold_lost() {
+    for (std::size_t a : changes_.lost) exec_->set_held(static_cast<int>(a), true);
+  }
+  void zero_lost() {
+    for (std::size_t a : changes_.lost) u_[2 * a] = u_[2 * a + 1] = 0;
+  }
+  py::tuple held(std::size_t n) {
+    std::fill(u_.begin(), u_.end(), 0.0);
+    return py::make_tuple(to_columns(u_.data(), 2, n), static_cast<int>(rt::StepStatus::kStalled));
+  }
+  PlanPtr compiled_, plan_;
+  std::unique_ptr<sim::HostExecutor> exec_;
+  sim::Plant plant_;  ///< the projection of unicycle poses to controlled points
+  double stall_time_;
+  std::vector<double> u_, poses_;
+  std::vector<Bits> trace_;
+  plan::WorldChanges changes_;
+  bool holding_ = false;
+  std::size_t cycles_before_ = 0;
+  std::string note_;
 };
 
 /// Letters as Python ints (bit i: proposition i holds), any number of propositions.
@@ -435,7 +520,20 @@ PYBIND11_MODULE(_ltl2cbf, m) {
       .def_property_readonly("problem", &Executor::problem)
       .def_property_readonly("cycles_completed", &Executor::cycles_completed)
       .def_property_readonly("time_in_problem", &Executor::time_in_problem)
-      .def("reset", &Executor::reset);
+      .def("reset", &Executor::reset)
+      .def(
+          "block", [](Executor& e, const std::string& r) { return e.change(sim::WorldEvent::Kind::Block, r); },
+          py::arg("region"))
+      .def(
+          "open", [](Executor& e, const std::string& r) { return e.change(sim::WorldEvent::Kind::Open, r); },
+          py::arg("region"))
+      .def(
+          "lose", [](Executor& e, const std::string& a) { return e.change(sim::WorldEvent::Kind::Lose, a); },
+          py::arg("agent"))
+      .def("replan", &Executor::replan)
+      .def_property_readonly("plan", &Executor::plan)
+      .def_property_readonly("replan_note", &Executor::note)
+      .def_property_readonly("holding", &Executor::holding);
   py::class_<Monitor>(m, "Monitor")
       .def(py::init<PlanPtr>(), py::arg("plan"))
       .def("observe", &Monitor::observe, py::arg("t"), py::arg("poses"), py::arg("problem"))

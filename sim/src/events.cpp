@@ -112,4 +112,14 @@ std::optional<std::vector<WorldEvent>> parse_events(const SourceBuffer& source, 
   return events;
 }
 
+void apply_event(const WorldEvent& e, plan::WorldChanges& c) {
+  auto& list = e.kind == WorldEvent::Kind::Lose ? c.lost : c.blocked;
+  const auto at = std::find(list.begin(), list.end(), e.index);
+  if (e.kind == WorldEvent::Kind::Open) {
+    if (at != list.end()) list.erase(at);
+  } else if (at == list.end()) {
+    list.push_back(e.index);
+  }
+}
+
 }  // namespace ltl2cbf::sim

@@ -9,6 +9,7 @@
 
 #include "ltl2cbf/barrier/region_barrier.hpp"
 #include "ltl2cbf/ltl/evaluate.hpp"
+#include "ltl2cbf/sim/events.hpp"
 #include "ltl2cbf/sim/host_plan.hpp"
 #include "ltl2cbf/sim/run_monitor.hpp"
 #include "ltl2cbf/sim/stall_report.hpp"
@@ -113,16 +114,6 @@ struct World {
   std::size_t next_event = 0;
 };
 
-void apply(const WorldEvent& e, plan::WorldChanges& c) {
-  auto& list = e.kind == WorldEvent::Kind::Lose ? c.lost : c.blocked;
-  const auto at = std::find(list.begin(), list.end(), e.index);
-  if (e.kind == WorldEvent::Kind::Open) {
-    if (at != list.end()) list.erase(at);
-  } else if (at == list.end()) {
-    list.push_back(e.index);
-  }
-}
-
 /// The events due at `t` applied, and a plan from here made for them: false
 /// when none could be made (recorded in r.replans either way).
 bool replan_for_events(const SimulationOptions& o, double t, const RunMonitor& watch, const Plant& plant, World& world,
@@ -130,7 +121,7 @@ bool replan_for_events(const SimulationOptions& o, double t, const RunMonitor& w
   std::string events;
   while (world.next_event < o.events.size() && o.events[world.next_event].t <= t + 1e-12) {
     const WorldEvent& e = o.events[world.next_event++];
-    apply(e, world.changes);
+    apply_event(e, world.changes);
     events += (events.empty() ? "" : "; ") + e.text;
   }
   if (events.empty()) return true;

@@ -176,3 +176,35 @@ def test_simulate_replans_for_events():
         ltl2cbf.simulate(plan, events="3 block Nowhere\n")
     with pytest.raises(TypeError):
         ltl2cbf.simulate(plan, events=[(3.0, "block")])
+
+
+def test_executor_replans_in_a_users_loop():
+    """A script that steps the executor itself closes a door mid-run: the
+    executor replans from where the robot is and the robot goes through the
+    other door; with both closed there is no plan and the robot is sent zero."""
+    plan = ltl2cbf.compile(os.path.join(ROOT, "tests", "replan", "two_doors.ltl"))
+    ex = ltl2cbf.Executor(plan)
+    with pytest.raises(ValueError, match="needs a step first"):
+        ex.replan()
+    x = np.array([[-1.2], [-0.3]])
+    crossings = []
+    for k in range(8000):
+        if k == 300:
+            assert ex.block("DoorLow") and not ex.holding
+            assert "r1.DoorLow" in ex.current_plan.propositions and ex.current_plan is not plan
+        u, status = ex.step(x)
+        nxt = x + u * plan.dt
+        if k >= 300 and (x[0, 0] < 0) != (nxt[0, 0] < 0):
+            crossings.append(float(nxt[1, 0]))
+        x = nxt
+        if ex.cycles_completed >= 2:
+            break
+    assert ex.cycles_completed == 2
+    assert crossings and all(0.4 <= y <= 0.8 for y in crossings)  # through DoorHigh
+    assert not ex.block("DoorHigh") and ex.holding and "no route" in ex.replan_note
+    u, status = ex.step(x)
+    assert np.all(u == 0) and status == ltl2cbf.Status.STALLED
+    with pytest.raises(ValueError, match="no region named 'Nowhere'"):
+        ex.block("Nowhere")
+    with pytest.raises(ValueError, match="no agent named 'r9'"):
+        ex.lose("r9")

@@ -26,4 +26,7 @@ namespace ltl2cbf::sim {
 std::optional<std::vector<WorldEvent>> parse_events(const SourceBuffer& source, const mission::Mission& mission,
                                                     Diagnostics& diagnostics);
 
+/// `changes` with event `e` in force: a region blocked or opened again, an agent lost.
+void apply_event(const WorldEvent& e, plan::WorldChanges& changes);
+
 }  // namespace ltl2cbf::sim
