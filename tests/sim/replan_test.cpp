@@ -123,7 +123,23 @@ TEST(Replan, ALostRobotsOwnCellLeavesNoPlan) {
   ASSERT_EQ(r.replans.size(), 1u);
   EXPECT_FALSE(r.replans[0].ok);
   EXPECT_NE(r.replans[0].note.find("own_cells.ltl:8:7: error: unrealizable"), std::string::npos) << r.replans[0].note;
+  EXPECT_NE(r.replans[0].note.find("note: 'GFr2.B' cannot be met from here"), std::string::npos) << r.replans[0].note;
+  EXPECT_EQ(r.replans[0].note.find("'GFr1.A' cannot"), std::string::npos) << r.replans[0].note;
   EXPECT_LT(r.time, 1.1);  // no later event: the run ends there
+}
+
+TEST(Replan, ALostRobotNamesTheConjunctsLeftUnmet) {
+  // patrol8: r3 lost beside B3 (its body inside the band it keeps from B3:
+  // held robots are not asked to start clear); only r3's two conjuncts fail.
+  auto c = driver::compile_mission_file(std::string(LTL2CBF_SPECS) + "/patrol8.ltl");
+  ASSERT_TRUE(c.ok()) << format_diagnostics(c.diagnostics);
+  const auto r = run_with_events(c, "5 lose r3\n", 1);
+  ASSERT_EQ(r.replans.size(), 1u);
+  const std::string& note = r.replans[0].note;
+  EXPECT_NE(note.find("'GFr3.A3' cannot be met"), std::string::npos) << note;
+  EXPECT_NE(note.find("'GFr3.B3' cannot be met"), std::string::npos) << note;
+  EXPECT_EQ(note.find("'GFr0.A0' cannot be met"), std::string::npos) << note;
+  EXPECT_EQ(note.find("starts too close"), std::string::npos) << note;
 }
 
 TEST(Replan, NoPlanWhenEveryWayIsBlocked) {

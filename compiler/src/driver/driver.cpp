@@ -1,5 +1,7 @@
 #include "ltl2cbf/driver.hpp"
 
+#include "ltl2cbf/ltl/print.hpp"
+
 #include "ltl2cbf/mission/robotarium.hpp"
 
 #include <sys/stat.h>
@@ -259,6 +261,34 @@ Translation translate_formula(const SourceBuffer& source, SourceRange range, Dia
   return t;
 }
 
+namespace {
+
+/// After a failed replan: the formula's top-level conjuncts that cannot be
+/// met from here on their own, each planned alone (at most 64 are tried).
+std::vector<std::string> unmet_conjuncts(const Compilation& c, const plan::ReplanRequest& request,
+                                         const plan::PlanOptions& options) {
+  const ltl::Formula f = c.mission->formula;
+  std::vector<ltl::Formula> conjuncts;
+  if (f->op() == ltl::Op::And)
+    conjuncts.assign(f->children().begin(), f->children().end());
+  else
+    conjuncts.push_back(f);
+  std::vector<std::string> unmet;
+  if (conjuncts.size() < 2 || conjuncts.size() > 64) return unmet;
+  const auto names = c.proposition_names();
+  for (ltl::Formula conjunct : conjuncts) {
+    Diagnostics quiet;
+    auto positive = automata::translate(*c.factory, conjunct, names, quiet);
+    auto negated = positive ? automata::translate(*c.factory, c.factory->not_(conjunct), names, quiet) : std::nullopt;
+    if (!positive || !negated) continue;
+    const std::vector<plan::PartAutomata> alone{{std::move(*positive), std::move(*negated)}};
+    if (!plan::replan(*c.mission, alone, request, *c.source, quiet, options)) unmet.push_back(ltl::to_string(conjunct));
+  }
+  return unmet;
+}
+
+}  // namespace
+
 Replanning replan(const Compilation& c, const plan::ReplanRequest& request, const plan::PlanOptions& options) {
   Replanning out;
   if (!c.ok() || c.automata.size() != c.negated.size()) {
@@ -268,6 +298,10 @@ Replanning replan(const Compilation& c, const plan::ReplanRequest& request, cons
   std::vector<plan::PartAutomata> parts;
   for (std::size_t k = 0; k < c.automata.size(); ++k) parts.push_back({c.automata[k], c.negated[k]});
   out.replanned = plan::replan(*c.mission, parts, request, *c.source, out.diagnostics, options);
+  if (!out.replanned)
+    for (const std::string& conjunct : unmet_conjuncts(c, request, options))
+      out.diagnostics.note(c.source.get(), c.mission->formula_range,
+                           "'" + conjunct + "' cannot be met from here under the changes in force");
   return out;
 }
 

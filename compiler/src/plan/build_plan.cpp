@@ -215,11 +215,12 @@ namespace {
 /// whose body is already within a region it must avoid (its point outside)
 /// could only begin by violating it.
 bool bodies_clear_at_start(const Mission& m, const Plan& plan, const std::vector<double>& x0,
-                           const SourceBuffer& source, Diagnostics& diag) {
+                           const std::vector<std::size_t>& held, const SourceBuffer& source, Diagnostics& diag) {
   if (plan.num_problems() == 0) return true;
   for (const Literal& l : plan.problem(0).safe.literals()) {
     const auto& p = m.propositions[l.proposition];
     if (l.positive || !p.is_region()) continue;
+    if (std::find(held.begin(), held.end(), static_cast<std::size_t>(p.agent)) != held.end()) continue;
     const double gap = barrier::avoid_level(m, l.proposition) - barrier::proposition_value(m, l.proposition, x0);
     if (gap >= 0) continue;
     const auto& agent = m.agents[static_cast<std::size_t>(p.agent)];
@@ -444,7 +445,7 @@ std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& ful
         continue;
       }
       found.automaton = pruned;
-      if (!bodies_clear_at_start(m, plan, x0, source, diag)) return std::nullopt;
+      if (!bodies_clear_at_start(m, plan, x0, options.held_agents, source, diag)) return std::nullopt;
       Diagnostics route_diag;
       Plan routed = plan;
       const std::size_t unproven = add_routes(m, routed, real, source, route_diag, budget);

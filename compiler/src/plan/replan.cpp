@@ -96,7 +96,9 @@ std::optional<Replanned> replan(const mission::Mission& mission, const std::vect
     out.parts.push_back(std::move(started));
   }
   const std::size_t said = diagnostics.all().size();
-  auto result = build_plan_in_parts(out.mission, out.parts, nullptr, source, diagnostics, options);
+  PlanOptions held = options;
+  held.held_agents.insert(held.held_agents.end(), request.changes.lost.begin(), request.changes.lost.end());
+  auto result = build_plan_in_parts(out.mission, out.parts, nullptr, source, diagnostics, held);
   if (!result) {
     note_changes(mission, request, source, diagnostics);
     return std::nullopt;

@@ -26,6 +26,9 @@ struct PlanSearch {
 
 struct PlanOptions {
   int max_candidates = 64;  ///< lassos tried before giving up
+  /// Agents held where they are (lost robots, plan/replan.hpp): their bodies
+  /// are not asked to start clear of the regions they keep out of.
+  std::vector<std::size_t> held_agents;
 };
 
 struct PlanResult {
