@@ -245,7 +245,7 @@ endif()
 # Under the sanitizers only the paper's run (the others take minutes there).
 set(ltl2cbf_dds_domain 200)
 set(ltl2cbf_dds_scenarios paper five_robots patrol8 faults robot_killed controller_restarted team20
-    monitor_sees_violation replan_event)
+    monitor_sees_violation replan_event stall_replan)
 if(LTL2CBF_SANITIZE)
   set(ltl2cbf_dds_scenarios paper)
 endif()

@@ -36,6 +36,7 @@ Controller::Controller(const mission::Mission& m, const plan::Plan& plan, Node& 
       node_(node),
       options_(o),
       plan_(std::make_unique<sim::HostPlan>(m, plan, m.params.dt)),
+      plan_now_(&plan),
       exec_(std::make_unique<sim::HostExecutor>(*plan_, o.executor)),
       plant_(m, o.executor.unicycle) {
   for (const auto& a : m.agents) unicycles_ = unicycles_ || a.dynamics == mission::Dynamics::Unicycle;
@@ -84,10 +85,18 @@ void Controller::take_events() {
     replans_.push_back(std::move(record));
     return;
   }
-  for (const auto& e : *events) {
+  for (sim::WorldEvent e : *events) {
+    e.t = t_;
     sim::apply_event(e, changes_);
     record.event += (record.event.empty() ? "" : "; ") + e.text.substr(2);
   }
+  replan_from_here(record, true);
+}
+
+// A plan from here under changes_, for the reason in `record`: swapped in
+// when made; otherwise the robots hold (`hold_on_failure`) or keep to the
+// plan. Recorded in replans_ either way.
+bool Controller::replan_from_here(::ltl2cbf::run::Replan& record, bool hold_on_failure) {
   const auto start = std::chrono::steady_clock::now();
   std::optional<plan::Replanned> made;
   if (options_.replanner)
@@ -96,18 +105,36 @@ void Controller::take_events() {
     record.note = "this controller has no replanner";
   record.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   record.ok = made.has_value();
-  holding_ = !record.ok;
+  holding_ = record.ok ? false : holding_ || hold_on_failure;
   if (made) {
     replanned_ = std::make_unique<plan::Replanned>(std::move(*made));
     mission_now_ = &replanned_->mission;
+    plan_now_ = &replanned_->result.plan;
     const std::size_t cycles = exec_->cycles_completed();
     plan_ = std::make_unique<sim::HostPlan>(replanned_->mission, replanned_->result.plan, mission_.params.dt);
     exec_ = std::make_unique<sim::HostExecutor>(*plan_, options_.executor);
     exec_->resume(0, cycles);
-    record.note = std::to_string(replanned_->result.plan.prefix_problems.size()) + " prefix and " +
-                  std::to_string(replanned_->result.plan.cycle_problems.size()) + " cycle problems";
+    record.note = plan::problems_text(replanned_->result.plan);
   }
   replans_.push_back(std::move(record));
+  return replans_.back().ok;
+}
+
+// The active problem's goal set aside from where the team is, and a plan
+// from here without it; without one the team keeps trying that goal.
+void Controller::replan_for_stall() {
+  const std::size_t j = exec_->problem();
+  const plan::Letter& goal = plan_now_->problem(j).goal;
+  changes_.set_aside.push_back(goal);
+  set_aside_at_ = trace_.size();
+  ::ltl2cbf::run::Replan record;
+  record.t = t_;
+  record.event = "stall in R" + std::to_string(j + 1) + " (";
+  for (const plan::Literal& l : goal.literals())
+    record.event += std::string(record.event.back() == '(' ? "" : ", ") + (l.positive ? "" : "!") +
+                    mission_now_->propositions[l.proposition].name;
+  record.event += " set aside)";
+  replan_from_here(record, false);
 }
 
 void Controller::take_poses() {
@@ -248,7 +275,10 @@ void Controller::step() {
   for (std::size_t i = 0; i < h_.size(); ++i) h_[i] = plan_->value(i, plant_.points().data());
   record_letter();
   if (stats_.steps == 0 && options_.resume) resume_from_observation();
+  if (!changes_.set_aside.empty() && trace_.size() != set_aside_at_) changes_.set_aside.clear();
   take_events();
+  if (stall_replan_due_ && !holding_) replan_for_stall();
+  stall_replan_due_ = false;
   if (holding_) {
     // No plan under the changes in force: every robot stands still until
     // the next event.
@@ -276,6 +306,9 @@ void Controller::step() {
   for (std::size_t a = 0; a < na; ++a)
     if (stale_[a] || std::find(changes_.lost.begin(), changes_.lost.end(), a) != changes_.lost.end())
       dxu[2 * a] = dxu[2 * a + 1] = 0;
+  // A stall is replanned once, at the next step after it is first reported.
+  stall_replan_due_ =
+      options_.replan_on_stall && options_.replanner && status_ == rt::StepStatus::kStalled && stall_report_.empty();
   // The report is text built from the geometry: once a second while stalled, not every step.
   if (status_ != rt::StepStatus::kStalled) {
     stall_report_.clear();

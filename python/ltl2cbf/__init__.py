@@ -75,9 +75,13 @@ class Executor:
     """Runs a plan: the runtime's executor (Theorem 1's composite QP, the
     invariance conditions (19), switching problems when Γ_j holds)."""
 
-    def __init__(self, plan, stall_time=10.0):
+    def __init__(self, plan, stall_time=10.0, replan_on_stall=True):
+        """replan_on_stall: when a step first reports Status.STALLED, the stalled
+        goal is set aside from where the team is and, if a plan without it is
+        proved, that plan runs from the next step (`replans` counts them); if
+        none is, the executor keeps trying the goal."""
         self.plan = plan
-        self._exec = _ltl2cbf.Executor(plan, stall_time)
+        self._exec = _ltl2cbf.Executor(plan, stall_time, replan_on_stall)
         self._points = [a for a, d in zip(plan.agents, plan.dynamics) if d != "unicycle"]
         self._warned = False
 
@@ -148,6 +152,11 @@ class Executor:
         return self._exec.holding
 
     @property
+    def replans(self):
+        """How many plans were made while running (events and stalls)."""
+        return self._exec.replans
+
+    @property
     def replan_note(self):
         """The last replan's diagnostics (why there was no plan), or ''."""
         return self._exec.replan_note
@@ -165,7 +174,7 @@ class SimulationResult:
     """What simulate() returns: samples as arrays (t: K, poses: K×3×N, h: K×P
     in plan.propositions' order, problem: K, status: K as Status values),
     cycles, time, stop_reason, violations [(t, text)], ok, stall_report, and
-    replans [{t, event, ok, note, milliseconds}] when events were given."""
+    replans [{t, event, ok, note, milliseconds}] (events and stalls)."""
 
     def __init__(self, fields):
         self.__dict__.update(fields)
@@ -195,7 +204,7 @@ def _events_text(events):
     return "\n".join(lines) + "\n", "<events>"
 
 
-def simulate(plan, cycles=3, max_time=0.0, dt=0.0, substeps=10, stall_time=10.0, events=None):
+def simulate(plan, cycles=3, max_time=0.0, dt=0.0, substeps=10, stall_time=10.0, events=None, replan_on_stall=True):
     """Closed-loop simulation as `ltl2cbf simulate` runs it (unicycles through
     the Robotarium's projection, each period checked at `substeps` points).
 
@@ -203,6 +212,11 @@ def simulate(plan, cycles=3, max_time=0.0, dt=0.0, substeps=10, stall_time=10.0,
     them (docs/replanning.md) — a file's path, its text, or (t, event, name)
     tuples such as (3.0, "block", "DoorLow") or (41.2, "lose", "r3"); the team
     replans from where it is. The result's `replans` lists what came of each.
-    Bad events raise ltl2cbf.Error with the located diagnostics."""
+    Bad events raise ltl2cbf.Error with the located diagnostics.
+
+    replan_on_stall: when the executor reports a stall, set the stalled goal
+    aside from where the team is and replan (a replan whose event is
+    "stall in R1 (r1.A set aside)"); False keeps trying the stalled goal."""
     text, name = _events_text(events)
-    return SimulationResult(_ltl2cbf.simulate(plan, cycles, max_time, dt, substeps, stall_time, text, name))
+    return SimulationResult(
+        _ltl2cbf.simulate(plan, cycles, max_time, dt, substeps, stall_time, text, name, replan_on_stall))

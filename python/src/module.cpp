@@ -188,12 +188,13 @@ py::dict parameters(const mission::Mission& m) {
 
 class Executor {
  public:
-  Executor(PlanPtr plan, double stall_time)
+  Executor(PlanPtr plan, double stall_time, bool replan_on_stall)
       : compiled_(require_plan(plan, "Executor")),
         plan_(compiled_),
         exec_(std::make_unique<sim::HostExecutor>(*plan_->host, options(stall_time))),
         plant_(plan_->mission()),
-        stall_time_(stall_time) {
+        stall_time_(stall_time),
+        replan_on_stall_(replan_on_stall) {
     u_.resize(plan_->host->state_dim());
   }
   py::tuple step(const Array& points, const std::optional<Array>& u_nom) {
@@ -208,6 +209,7 @@ class Executor {
     hold_lost();
     const rt::StepStatus s = exec_->step(x.data(), u_.data(), u_nom ? nominal.data() : nullptr);
     zero_lost();
+    after_step(s);
     return py::make_tuple(to_columns(u_.data(), 2, n), static_cast<int>(s));
   }
   py::tuple step_unicycle(const Array& poses) {
@@ -220,6 +222,7 @@ class Executor {
     hold_lost();
     const rt::StepStatus s = exec_->step_unicycle(x.data(), u_.data());
     zero_lost();
+    after_step(s);
     return py::make_tuple(to_columns(u_.data(), 2, n), static_cast<int>(s));
   }
   std::size_t problem() const { return exec_->problem(); }
@@ -243,13 +246,22 @@ class Executor {
       if (!index) throw py::value_error("no region named '" + name + "'");
     }
     sim::WorldEvent e;
+    e.t = static_cast<double>(steps_) * compiled_->mission().params.dt;
     e.kind = kind;
     e.index = *index;
     sim::apply_event(e, changes_);
     return replan();
   }
   /// A plan from where the last step was, under the changes in force.
-  bool replan() {
+  bool replan() { return replan_from_here(true); }
+  const PlanPtr& plan() const { return plan_; }
+  const std::string& note() const { return note_; }
+  bool holding() const { return holding_; }
+  std::size_t replans() const { return replans_; }
+
+ private:
+  /// On failure the robots hold (`hold_on_failure`) or keep to the plan.
+  bool replan_from_here(bool hold_on_failure) {
     if (trace_.empty()) throw py::value_error("replan() needs a step first: the trace starts with it");
     driver::Replanning r;
     {
@@ -257,8 +269,12 @@ class Executor {
       r = driver::replan(compiled_->c, plan::ReplanRequest{trace_, poses_, changes_});
     }
     note_ = format_diagnostics(r.diagnostics);
-    holding_ = !r.replanned;
-    if (holding_) return false;
+    if (!r.replanned) {
+      holding_ = holding_ || hold_on_failure;
+      return false;
+    }
+    holding_ = false;
+    ++replans_;
     auto h = std::make_shared<PlanHandle>();
     h->c.input = driver::Compilation::Input::Mission;
     h->c.mission = std::move(r.replanned->mission);
@@ -269,11 +285,18 @@ class Executor {
     exec_ = std::make_unique<sim::HostExecutor>(*plan_->host, options(stall_time_));
     return true;
   }
-  const PlanPtr& plan() const { return plan_; }
-  const std::string& note() const { return note_; }
-  bool holding() const { return holding_; }
-
- private:
+  /// When the executor first reports a stall, the active problem's goal is
+  /// set aside from here and a plan without it replaces the plan, if one is
+  /// proved (sim::SimulationOptions::replan_on_stall, for a user's loop).
+  void after_step(rt::StepStatus s) {
+    ++steps_;
+    const bool stalled = s == rt::StepStatus::kStalled;
+    if (stalled && !stalled_before_ && replan_on_stall_) {
+      changes_.set_aside.push_back(plan_->c.plan->problem(exec_->problem()).goal);
+      replan_from_here(false);
+    }
+    stalled_before_ = stalled;
+  }
   static rt::ExecutorOptions options(double stall_time) {
     check(sim::range_problem("stall_time", stall_time, sim::kStallTimeRange, "s"));
     rt::ExecutorOptions o;
@@ -284,7 +307,10 @@ class Executor {
     Bits letter;
     for (std::size_t i = 0; i < compiled_->mission().propositions.size(); ++i)
       if (compiled_->host->value(i, points) >= 0) letter.set(i);
-    if (trace_.empty() || !(trace_.back() == letter)) trace_.push_back(std::move(letter));
+    if (trace_.empty() || !(trace_.back() == letter)) {
+      trace_.push_back(std::move(letter));
+      changes_.set_aside.clear();  // (set aside from where the team was)
+    }
   }
   void hold_lost() {
     for (std::size_t a : changes_.lost) exec_->set_held(static_cast<int>(a), true);
@@ -300,6 +326,9 @@ class Executor {
   std::unique_ptr<sim::HostExecutor> exec_;
   sim::Plant plant_;  ///< the projection of unicycle poses to controlled points
   double stall_time_;
+  bool replan_on_stall_;
+  bool stalled_before_ = false;
+  std::size_t steps_ = 0, replans_ = 0;
   std::vector<double> u_, poses_;
   std::vector<Bits> trace_;
   plan::WorldChanges changes_;
@@ -364,7 +393,7 @@ class Monitor {
 };
 
 py::dict simulate(const PlanPtr& plan, std::size_t cycles, double max_time, double dt, int substeps, double stall_time,
-                  const std::string& events, const std::string& events_name) {
+                  const std::string& events, const std::string& events_name, bool replan_on_stall) {
   require_plan(plan, "simulate");
   sim::SimulationOptions o;
   o.cycles = cycles;
@@ -380,8 +409,9 @@ py::dict simulate(const PlanPtr& plan, std::size_t cycles, double max_time, doub
     auto parsed = sim::parse_events(text, plan->mission(), d);
     if (!parsed) throw CompileError(format_diagnostics(d));
     o.events = std::move(*parsed);
-    o.replanner = driver::replanner(plan->c);
   }
+  o.replanner = driver::replanner(plan->c);
+  o.replan_on_stall = replan_on_stall;
   sim::SimulationResult r;
   {
     py::gil_scoped_release unlocked;
@@ -514,7 +544,8 @@ PYBIND11_MODULE(_ltl2cbf, m) {
         return out.str();
       });
   py::class_<Executor>(m, "Executor")
-      .def(py::init<PlanPtr, double>(), py::arg("plan"), py::arg("stall_time") = 10.0)
+      .def(py::init<PlanPtr, double, bool>(), py::arg("plan"), py::arg("stall_time") = 10.0,
+           py::arg("replan_on_stall") = true)
       .def("step", &Executor::step, py::arg("points"), py::arg("u_nom") = py::none())
       .def("step_unicycle", &Executor::step_unicycle, py::arg("poses"))
       .def_property_readonly("problem", &Executor::problem)
@@ -533,7 +564,8 @@ PYBIND11_MODULE(_ltl2cbf, m) {
       .def("replan", &Executor::replan)
       .def_property_readonly("plan", &Executor::plan)
       .def_property_readonly("replan_note", &Executor::note)
-      .def_property_readonly("holding", &Executor::holding);
+      .def_property_readonly("holding", &Executor::holding)
+      .def_property_readonly("replans", &Executor::replans);
   py::class_<Monitor>(m, "Monitor")
       .def(py::init<PlanPtr>(), py::arg("plan"))
       .def("observe", &Monitor::observe, py::arg("t"), py::arg("poses"), py::arg("problem"))
@@ -546,6 +578,7 @@ PYBIND11_MODULE(_ltl2cbf, m) {
       .def_property_readonly("min_body_gap", &Monitor::min_body_gap)
       .def_property_readonly("trace", &Monitor::trace);
   m.def("simulate", &simulate, py::arg("plan"), py::arg("cycles"), py::arg("max_time"), py::arg("dt"),
-        py::arg("substeps"), py::arg("stall_time"), py::arg("events"), py::arg("events_name"));
+        py::arg("substeps"), py::arg("stall_time"), py::arg("events"), py::arg("events_name"),
+        py::arg("replan_on_stall"));
   python::bind_dds(m);
 }

@@ -119,6 +119,7 @@ void apply_event(const WorldEvent& e, plan::WorldChanges& c) {
     if (at != list.end()) list.erase(at);
   } else if (at == list.end()) {
     list.push_back(e.index);
+    if (e.kind == WorldEvent::Kind::Lose && c.lost_since.size() + 1 == c.lost.size()) c.lost_since.push_back(e.t);
   }
 }
 

@@ -103,31 +103,27 @@ namespace {
 struct ActivePlan {
   std::unique_ptr<plan::Replanned> owned;  ///< null for the compiled plan
   const mission::Mission* mission = nullptr;
+  const plan::Plan* plan = nullptr;
   std::unique_ptr<HostPlan> host;
   std::unique_ptr<HostExecutor> exec;
   std::size_t index = 0;  ///< 0: the compiled plan; k: the k-th made while running
 };
 
-/// What the events due so far have changed.
+/// What the events due so far have changed, and the goals set aside.
 struct World {
   plan::WorldChanges changes;
   std::size_t next_event = 0;
+  std::size_t set_aside_at = 0;  ///< the trace's length when changes.set_aside was last added to
 };
 
-/// The events due at `t` applied, and a plan from here made for them: false
-/// when none could be made (recorded in r.replans either way).
-bool replan_for_events(const SimulationOptions& o, double t, const RunMonitor& watch, const Plant& plant, World& world,
-                       ActivePlan& active, double dt, SimulationResult& r) {
-  std::string events;
-  while (world.next_event < o.events.size() && o.events[world.next_event].t <= t + 1e-12) {
-    const WorldEvent& e = o.events[world.next_event++];
-    apply_event(e, world.changes);
-    events += (events.empty() ? "" : "; ") + e.text;
-  }
-  if (events.empty()) return true;
+/// A plan from here under world.changes, for `why` (the events or the
+/// stall): swapped into `active` when made; false when none could be made
+/// (recorded in r.replans either way).
+bool replan(const SimulationOptions& o, double t, std::string why, const RunMonitor& watch, const Plant& plant,
+            const World& world, ActivePlan& active, double dt, SimulationResult& r) {
   run::Replan record;
   record.t = t;
-  record.event = events;
+  record.event = std::move(why);
   const auto start = std::chrono::steady_clock::now();
   plan::ReplanRequest request{watch.trace(), plant.poses(), world.changes};
   std::optional<plan::Replanned> swap;
@@ -141,16 +137,45 @@ bool replan_for_events(const SimulationOptions& o, double t, const RunMonitor& w
     ActivePlan next;
     next.owned = std::make_unique<plan::Replanned>(std::move(*swap));
     next.mission = &next.owned->mission;
+    next.plan = &next.owned->result.plan;
     next.host = std::make_unique<HostPlan>(next.owned->mission, next.owned->result.plan, dt);
     next.exec = std::make_unique<HostExecutor>(*next.host, o.executor);
     next.index = active.index + 1;
-    const plan::Plan& made = next.owned->result.plan;
-    record.note = std::to_string(made.prefix_problems.size()) + " prefix and " +
-                  std::to_string(made.cycle_problems.size()) + " cycle problems";
+    record.note = plan::problems_text(*next.plan);
     active = std::move(next);
   }
   r.replans.push_back(std::move(record));
   return r.replans.back().ok;
+}
+
+/// The events due at `t` applied, and a plan from here made for them
+/// (replan); true when none were due.
+bool replan_for_events(const SimulationOptions& o, double t, const RunMonitor& watch, const Plant& plant, World& world,
+                       ActivePlan& active, double dt, SimulationResult& r) {
+  std::string events;
+  while (world.next_event < o.events.size() && o.events[world.next_event].t <= t + 1e-12) {
+    const WorldEvent& e = o.events[world.next_event++];
+    apply_event(e, world.changes);
+    events += (events.empty() ? "" : "; ") + e.text;
+  }
+  return events.empty() || replan(o, t, events, watch, plant, world, active, dt, r);
+}
+
+/// After the executor reported kStalled: the active problem's goal set aside
+/// from where the team is, and a plan from here without it (replan). When
+/// none can be made the team keeps to its plan, trying that goal again.
+bool replan_for_stall(const SimulationOptions& o, double t, const RunMonitor& watch, const Plant& plant, World& world,
+                      ActivePlan& active, double dt, SimulationResult& r) {
+  const std::size_t j = active.exec->problem();
+  const plan::Letter& goal = active.plan->problem(j).goal;
+  world.changes.set_aside.push_back(goal);
+  world.set_aside_at = watch.trace().size();
+  std::string why = "stall in R" + std::to_string(j + 1) + " (";
+  for (const plan::Literal& l : goal.literals())
+    why += std::string(why.back() == '(' ? "" : ", ") + (l.positive ? "" : "!") +
+           active.mission->propositions[l.proposition].name;
+  why += " set aside)";
+  return replan(o, t, why, watch, plant, world, active, dt, r);
 }
 
 }  // namespace
@@ -161,6 +186,7 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan,
   const double dt = options.dt > 0 ? options.dt : m.params.dt;
   ActivePlan active;
   active.mission = &m;
+  active.plan = &plan;
   active.host = std::make_unique<HostPlan>(m, plan, dt);
   active.exec = std::make_unique<HostExecutor>(*active.host, options.executor);
   World world;
@@ -205,25 +231,37 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan,
   };
   bool holding = false;          // no plan under the facts now
   bool started_at_swap = false;  // the first cycle start recorded is a swap's
+  bool stall_replan_due = false;
+  // The new plan from here on: its problems, its cycles, its safety rows.
+  auto swapped = [&](std::size_t cycles_of_old_plan) {
+    cycles_done += cycles_of_old_plan;  // (the new executor counts its own)
+    watch.set_plan(*active.mission, *active.host);
+    last_problem = active.exec->problem();
+    r.problems.push_back({last_problem, active.index, t, -1, active.host->problem(last_problem).time_bound});
+    // The observed lasso (check_run) is the new plan's: its cycles start afresh.
+    cycle_start_trace.clear();
+    in_cycle = started_at_swap = last_problem >= active.host->first_cycle_problem();
+    if (in_cycle) cycle_start_trace.push_back(watch.trace().size() - 1);
+  };
   r.stop_reason = StopReason::kTimeLimit;
   while (cycles() < options.cycles && t < max_time && r.steps < options.max_steps) {
+    // Goals set aside on a stall are set aside from where the team was.
+    if (!world.changes.set_aside.empty() && watch.trace().size() != world.set_aside_at) world.changes.set_aside.clear();
     if (world.next_event < options.events.size() && options.events[world.next_event].t <= t + 1e-12) {
       const std::size_t before = active.index, cycles_of_this_plan = active.exec->cycles_completed();
       const bool was_holding = holding;
       holding = !replan_for_events(options, t, watch, plant, world, active, dt, r);
       if (!was_holding && (holding || active.index != before)) r.problems.back().end = t;  // (interrupted)
       if (holding && world.next_event >= options.events.size()) break;  // nothing left that could change it
-      if (!holding && active.index != before) {
-        cycles_done += cycles_of_this_plan;  // (the new executor counts its own)
-        watch.set_plan(*active.mission, *active.host);
-        last_problem = active.exec->problem();
-        r.problems.push_back({last_problem, active.index, t, -1, active.host->problem(last_problem).time_bound});
-        // The observed lasso (check_run) is the new plan's: its cycles start afresh.
-        cycle_start_trace.clear();
-        in_cycle = started_at_swap = last_problem >= active.host->first_cycle_problem();
-        if (in_cycle) cycle_start_trace.push_back(watch.trace().size() - 1);
+      if (!holding && active.index != before) swapped(cycles_of_this_plan);
+    } else if (stall_replan_due && !holding) {
+      const std::size_t cycles_of_this_plan = active.exec->cycles_completed();
+      if (replan_for_stall(options, t, watch, plant, world, active, dt, r)) {
+        r.problems.back().end = t;  // (interrupted)
+        swapped(cycles_of_this_plan);
       }
     }
+    stall_replan_due = false;
     if (holding) {
       // No plan under the facts now: the team stands still (every literal
       // keeps its value) until the next event changes them.
@@ -256,6 +294,10 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan,
     }
     count_status(status, r);
     r.actuator_exceedances += !plant.within_limits(dxu.data());
+    // A stall is replanned once, when it is first reported; a plan made
+    // then that stalls too is replanned in its turn.
+    stall_replan_due =
+        options.replan_on_stall && options.replanner && status == rt::StepStatus::kStalled && stalled_for == 0;
     stalled_for = status == rt::StepStatus::kStalled ? stalled_for + dt : 0;
     if (stalled_for > options.give_up_after_stall) {
       r.problems.back().end = -1;

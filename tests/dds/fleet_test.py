@@ -118,17 +118,36 @@ def matches_simulate(tool, spec, work, team, agents, cycles):
     assert worst <= TOLERANCE
 
 
+def one_cycle_watched(team, agents, work, clock_args):
+    """One cycle of a one-robot-per-process team, the monitor checking it:
+    the controller's output, its CSV rows, and r1's x and y columns."""
+    team.start('monitor', 'monitor', '--cycles', '1')
+    team.start('run', 'run', '--csv', os.path.join(work, 'run.csv'))
+    for a in agents:
+        team.start('fleet_' + a, 'fleet', '--agents', a)
+    team.start('clock', 'fleet', '--clock-only', '--publish-clock', *clock_args)
+    assert wait_for(team, 'monitor') == 0, team.output('monitor')
+    check_monitor(team, 1)
+    team.stop_all()
+    text = team.output('run')
+    print(text)
+    head, rows = read_csv(os.path.join(work, 'run.csv'))
+    col = {name: k for k, name in enumerate(head)}
+    return text, rows, col['r1.x'], col['r1.y']
+
+
 def main():
     tool, specs, work, domain, scenario = sys.argv[1:6]
     os.makedirs(work, exist_ok=True)
     spec_name = {'paper': 'paper', 'five_robots': 'five_robots', 'patrol8': 'patrol8', 'faults': 'paper',
                  'robot_killed': 'five_robots', 'monitor_sees_violation': 'five_robots', 'controller_restarted': 'paper', 'team20': 'team20',
-                 'replan_event': 'two_doors'}[scenario]
+                 'replan_event': 'two_doors', 'stall_replan': 'pinned'}[scenario]
     # team20 (tests/bench/) starts in the goal regions of its plan's last problem: a fresh start must still
     # begin at the first problem.
     here = os.path.dirname(os.path.abspath(__file__))
     spec = {'team20': os.path.join(here, '..', 'bench', 'team20.ltl'),
-            'replan_event': os.path.join(here, '..', 'replan', 'two_doors.ltl')}.get(
+            'replan_event': os.path.join(here, '..', 'replan', 'two_doors.ltl'),
+            'stall_replan': os.path.join(here, '..', 'replan', 'pinned.ltl')}.get(
                 scenario, os.path.join(specs, spec_name + '.ltl'))
     agents = agents_of(tool, spec, work)
     team = Team(tool, spec, work, domain)
@@ -197,23 +216,20 @@ def main():
             # controller replans from where the robot is, and it goes
             # through DoorHigh. The monitor checks the whole trace.
             events = os.path.join(os.path.dirname(spec), 'two_doors.events')
-            team.start('monitor', 'monitor', '--cycles', '1')
-            team.start('run', 'run', '--csv', os.path.join(work, 'run.csv'))
-            for a in agents:
-                team.start('fleet_' + a, 'fleet', '--agents', a)
-            team.start('clock', 'fleet', '--clock-only', '--publish-clock', '--events', events)
-            assert wait_for(team, 'monitor') == 0, team.output('monitor')
-            check_monitor(team, 1)
-            team.stop_all()
-            text = team.output('run')
-            print(text)
+            text, rows, x, y = one_cycle_watched(team, agents, work, ('--events', events))
             assert re.search(r'replanned at 3\.0\d* s \(block DoorLow\)', text), 'no replan for the event'
-            head, rows = read_csv(os.path.join(work, 'run.csv'))
-            col = {name: k for k, name in enumerate(head)}
-            x, y = col['r1.x'], col['r1.y']
             crossings = [r[y] for a, r in zip(rows, rows[1:]) if r[0] > 3.1 and (a[x] < 0) != (r[x] < 0)]
             assert crossings and all(0.4 <= v <= 0.8 for v in crossings), crossings
             assert not any(r[0] > 3.1 and -0.1 <= r[x] <= 0.1 and -0.5 <= r[y] <= -0.1 for r in rows), 'in DoorLow'
+        elif scenario == 'stall_replan':
+            # tests/replan/pinned.ltl on GRITSbots: r2, kept to the doorway,
+            # pins r1 on its way to A. The controller sees the stall, sets
+            # r1.A aside and replans; r1 goes to B. The monitor checks the
+            # whole trace across the swap.
+            text, rows, x, y = one_cycle_watched(team, agents, work, ())
+            assert re.search(r'replanned at [0-9.]+ s \(stall in R1 \(r1\.A set aside\)\)', text), 'no stall replan'
+            assert not any((r[x] - 1.2) ** 2 + r[y] ** 2 < 0.15 ** 2 for r in rows), 'r1 in A'
+            assert (rows[-1][x] + 1.4) ** 2 + (rows[-1][y] + 0.8) ** 2 < 0.2 ** 2, 'r1 did not reach B'
         elif scenario == 'controller_restarted':
             # The controller stops 149 s (simulated) in, just after the switch
             # to R2 (at 148.8 s), and a new one starts: it must resume at R2.

@@ -178,6 +178,32 @@ def test_simulate_replans_for_events():
         ltl2cbf.simulate(plan, events=[(3.0, "block")])
 
 
+def test_a_stall_in_a_users_loop_sets_the_goal_aside():
+    """pinned.ltl: r2, kept to Bay, pins r1 in the corridor to A. The executor
+    sees the stall, sets r1.A aside from there and the loop goes on to B on the
+    new plan; with replan_on_stall=False the stall stays."""
+    plan = ltl2cbf.compile(os.path.join(ROOT, "tests", "replan", "pinned.ltl"))
+    for replan_on_stall in (True, False):
+        ex = ltl2cbf.Executor(plan, replan_on_stall=replan_on_stall)
+        x = plan.initial_poses()[:2, :].copy()
+        statuses = []
+        for _ in range(4000):
+            u, status = ex.step(x)
+            statuses.append(status)
+            x = x + u * plan.dt
+            if ex.cycles_completed >= 1:
+                break
+        in_b = np.hypot(x[0, 0] + 1.4, x[1, 0] + 0.8) < 0.15
+        if replan_on_stall:
+            assert ex.replans == 1 and ex.current_plan is not plan
+            assert ex.cycles_completed >= 1 and in_b
+        else:
+            assert ex.replans == 0 and not in_b and statuses[-1] == ltl2cbf.Status.STALLED
+    result = ltl2cbf.simulate(plan, cycles=2)
+    assert result.ok and [r["event"] for r in result.replans] == ["stall in R1 (r1.A set aside)"]
+    assert not ltl2cbf.simulate(plan, cycles=2, max_time=60, replan_on_stall=False).ok
+
+
 def test_executor_replans_in_a_users_loop():
     """A script that steps the executor itself closes a door mid-run: the
     executor replans from where the robot is and the robot goes through the

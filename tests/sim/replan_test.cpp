@@ -41,6 +41,16 @@ SimulationResult run_with_events(const driver::Compilation& c, const std::string
   return simulate(*c.mission, *c.plan, c.automata, o);
 }
 
+/// A replan request at the mission's start: its initial letter, its start poses.
+plan::ReplanRequest from_the_start(const driver::Compilation& c) {
+  plan::ReplanRequest request;
+  automata::Letter start;
+  for (std::uint32_t p : c.plan->initial_letter.pos) start.set(p);
+  request.trace = {start};
+  for (const auto& a : c.mission->agents) request.poses.insert(request.poses.end(), {a.start.x, a.start.y, 0.0});
+  return request;
+}
+
 bool inside_box(double x, double y, double x0, double x1, double y0, double y1) {
   return x >= x0 && x <= x1 && y >= y0 && y <= y1;
 }
@@ -123,8 +133,12 @@ TEST(Replan, ALostRobotsOwnCellLeavesNoPlan) {
   ASSERT_EQ(r.replans.size(), 1u);
   EXPECT_FALSE(r.replans[0].ok);
   EXPECT_NE(r.replans[0].note.find("own_cells.ltl:8:7: error: unrealizable"), std::string::npos) << r.replans[0].note;
-  EXPECT_NE(r.replans[0].note.find("note: 'GFr2.B' cannot be met from here"), std::string::npos) << r.replans[0].note;
-  EXPECT_EQ(r.replans[0].note.find("'GFr1.A' cannot"), std::string::npos) << r.replans[0].note;
+  EXPECT_NE(r.replans[0].note.find("note: 'GFr2.B' needs r2, which is lost since 1.0 s"), std::string::npos)
+      << r.replans[0].note;
+  EXPECT_NE(r.replans[0].note.find("note: r2 is lost since 1.0 s: its propositions keep their values (r2.B false)"),
+            std::string::npos)
+      << r.replans[0].note;
+  EXPECT_EQ(r.replans[0].note.find("'GFr1.A'"), std::string::npos) << r.replans[0].note;
   EXPECT_LT(r.time, 1.1);  // no later event: the run ends there
 }
 
@@ -136,9 +150,9 @@ TEST(Replan, ALostRobotNamesTheConjunctsLeftUnmet) {
   const auto r = run_with_events(c, "5 lose r3\n", 1);
   ASSERT_EQ(r.replans.size(), 1u);
   const std::string& note = r.replans[0].note;
-  EXPECT_NE(note.find("'GFr3.A3' cannot be met"), std::string::npos) << note;
-  EXPECT_NE(note.find("'GFr3.B3' cannot be met"), std::string::npos) << note;
-  EXPECT_EQ(note.find("'GFr0.A0' cannot be met"), std::string::npos) << note;
+  EXPECT_NE(note.find("'GFr3.A3' needs r3, which is lost since 5.0 s"), std::string::npos) << note;
+  EXPECT_NE(note.find("'GFr3.B3' needs r3, which is lost since 5.0 s"), std::string::npos) << note;
+  EXPECT_EQ(note.find("'GFr0.A0'"), std::string::npos) << note;
   EXPECT_EQ(note.find("starts too close"), std::string::npos) << note;
 }
 
@@ -154,14 +168,75 @@ TEST(Replan, NoPlanWhenEveryWayIsBlocked) {
   EXPECT_EQ(r.replans[0].event, "1 block DoorLow; 1 block DoorHigh");
 }
 
+TEST(Replan, ADockBlockedNamesTheBlockedRegionTheConjunctNeeds) {
+  auto c = driver::compile_mission_file(std::string(LTL2CBF_SPECS) + "/mutual_exclusion.ltl");
+  ASSERT_TRUE(c.ok()) << format_diagnostics(c.diagnostics);
+  const auto r = run_with_events(c, "5 block Pad\n", 3);
+  ASSERT_EQ(r.replans.size(), 1u);
+  EXPECT_NE(r.replans[0].note.find("needs Pad, which is blocked"), std::string::npos) << r.replans[0].note;
+}
+
+// pinned.ltl: the planner sends r1 to A through the wall's one doorway, where
+// r2 (kept to Bay, the doorway) pins it: a stall the planner could not
+// foresee (its routes ignore other robots). On the stall the team sets r1.A
+// aside and goes to B.
+TEST(Replan, AStallSetsTheStalledGoalAsideAndTheTeamGoesOn) {
+  const auto c = compile("pinned.ltl");
+  ASSERT_TRUE(c.ok());
+  ASSERT_TRUE(c.plan->prefix_problems.front().goal.requires_true(0));  // r1.A first
+  ASSERT_EQ(c.mission->propositions[0].name, "r1.A");
+  const auto r = run_with_events(c, "", 2);
+  ASSERT_EQ(r.replans.size(), 1u);
+  EXPECT_EQ(r.replans[0].event, "stall in R1 (r1.A set aside)");
+  EXPECT_TRUE(r.replans[0].ok) << r.replans[0].note;
+  EXPECT_TRUE(r.ok()) << (r.violations.empty() ? "" : r.violations[0].what);
+  EXPECT_GE(r.cycles, 2u);
+  EXPECT_TRUE(r.lasso_satisfies);
+  EXPECT_EQ(r.body_overlap_steps, 0u);
+  // r1 never got to A (centre (1.2, 0), radius 0.15), and
+  // is in B (centre (-1.4, -0.8), radius 0.15) at the end.
+  for (const auto& s : r.samples) EXPECT_GT(std::hypot(s.pose[0] - 1.2, s.pose[1]), 0.15) << s.t;
+  EXPECT_LT(std::hypot(r.samples.back().pose[0] + 1.4, r.samples.back().pose[1] + 0.8), 0.15);
+}
+
+TEST(Replan, WithoutReplanningOnAStallTheRunStalls) {
+  const auto c = compile("pinned.ltl");
+  ASSERT_TRUE(c.ok());
+  SimulationOptions o;
+  o.cycles = 2;
+  o.max_time = 120;
+  o.replanner = driver::replanner(c);
+  o.replan_on_stall = false;
+  const auto r = simulate(*c.mission, *c.plan, c.automata, o);
+  EXPECT_EQ(r.stop_reason, StopReason::kStalled);
+  EXPECT_TRUE(r.replans.empty());
+}
+
+TEST(Replan, AGoalSetAsideIsNotTheFirstMoveAndBothSetAsideLeaveNone) {
+  const auto c = compile("pinned.ltl");
+  ASSERT_TRUE(c.ok());
+  plan::ReplanRequest request = from_the_start(c);
+  request.changes.set_aside = {plan::Letter{{0}, {}}};  // r1.A
+  auto r = driver::replan(c, request);
+  ASSERT_TRUE(r.replanned) << format_diagnostics(r.diagnostics);
+  const auto& first = r.replanned->result.plan.problem(0).goal;
+  EXPECT_FALSE(first.requires_true(0));
+  EXPECT_TRUE(first.requires_true(1));  // r1.B
+  // Set aside for the first move only: A may come later in the plan.
+  request.changes.set_aside.push_back(plan::Letter{{1}, {}});
+  r = driver::replan(c, request);
+  EXPECT_FALSE(r.replanned);
+  const std::string text = format_diagnostics(r.diagnostics);
+  EXPECT_NE(text.find("error: no plan found: no accepting run starts with a move other than those set aside"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("note: the team stalled on r1.B, set aside"), std::string::npos) << text;
+}
+
 TEST(Replan, FromTheStartWithoutChangesIsProven) {
   const auto c = compile("two_doors.ltl");
   ASSERT_TRUE(c.ok());
-  plan::ReplanRequest request;
-  automata::Letter start;
-  for (std::uint32_t p : c.plan->initial_letter.pos) start.set(p);
-  request.trace = {start};
-  for (const auto& a : c.mission->agents) request.poses.insert(request.poses.end(), {a.start.x, a.start.y, 0.0});
+  plan::ReplanRequest request = from_the_start(c);
   const auto r = driver::replan(c, request);
   ASSERT_TRUE(r.replanned) << format_diagnostics(r.diagnostics);
   EXPECT_EQ(r.replanned->mission.propositions.size(), c.mission->propositions.size());

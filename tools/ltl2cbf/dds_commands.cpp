@@ -135,6 +135,9 @@ Command add_run(CLI::App& app) {
                   "changes of the world, std_msgs/String 'block REGION', 'open REGION', 'lose AGENT': the team "
                   "replans from where it is (default /ltl2cbf/events; empty: none)")
       ->type_name("TOPIC");
+  cmd->add_flag_callback(
+      "--no-replan-on-stall", [o] { o->c.replan_on_stall = false; },
+      "on a stall, keep trying the stalled goal (by default the team sets it aside and replans from here)");
   cmd->add_option("--csv", o->csv, "every step, as simulate --csv writes it")->type_name("FILE");
   return [o]() {
     const auto c = open_mission(*o);

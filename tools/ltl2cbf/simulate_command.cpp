@@ -19,6 +19,7 @@ struct Options {
   std::string input, csv, figures, html, events;
   int cycles = 3, substeps = 10;
   double time = 0, dt = 0;
+  bool no_replan_on_stall = false;
   driver::CompileOptions compile;
 };
 
@@ -66,6 +67,8 @@ Command add_simulate(CLI::App& app) {
                   "changes of the world while running, a line each: TIME block|open REGION, TIME lose AGENT; "
                   "the team replans from where it is")
       ->type_name("FILE");
+  cmd->add_flag("--no-replan-on-stall", o->no_replan_on_stall,
+                "on a stall, keep trying the stalled goal (by default the team sets it aside and replans from here)");
   cmd->add_option("--csv", o->csv, "every step: time, poses, active problem, every h, QP status")->type_name("FILE");
   cmd->add_option("--figures", o->figures, "P_trajectories.{svg,png} (Fig. 1) and P_barriers.{svg,png} (Fig. 2)")
       ->type_name("P");
@@ -91,8 +94,9 @@ Command add_simulate(CLI::App& app) {
       auto events = read_events(o->events, m);
       if (!events) return 1;
       options.events = std::move(*events);
-      options.replanner = driver::replanner(c);
     }
+    options.replan_on_stall = !o->no_replan_on_stall;
+    options.replanner = driver::replanner(c);
     if (::isatty(STDOUT_FILENO)) {
       // A progress bar over the cycles asked for, redrawn in place.
       const std::size_t goal = options.cycles;

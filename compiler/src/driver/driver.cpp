@@ -6,6 +6,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <iostream>
@@ -265,15 +266,15 @@ namespace {
 
 /// After a failed replan: the formula's top-level conjuncts that cannot be
 /// met from here on their own, each planned alone (at most 64 are tried).
-std::vector<std::string> unmet_conjuncts(const Compilation& c, const plan::ReplanRequest& request,
-                                         const plan::PlanOptions& options) {
+std::vector<ltl::Formula> unmet_conjuncts(const Compilation& c, const plan::ReplanRequest& request,
+                                          const plan::PlanOptions& options) {
   const ltl::Formula f = c.mission->formula;
   std::vector<ltl::Formula> conjuncts;
   if (f->op() == ltl::Op::And)
     conjuncts.assign(f->children().begin(), f->children().end());
   else
     conjuncts.push_back(f);
-  std::vector<std::string> unmet;
+  std::vector<ltl::Formula> unmet;
   if (conjuncts.size() < 2 || conjuncts.size() > 64) return unmet;
   const auto names = c.proposition_names();
   for (ltl::Formula conjunct : conjuncts) {
@@ -282,9 +283,33 @@ std::vector<std::string> unmet_conjuncts(const Compilation& c, const plan::Repla
     auto negated = positive ? automata::translate(*c.factory, c.factory->not_(conjunct), names, quiet) : std::nullopt;
     if (!positive || !negated) continue;
     const std::vector<plan::PartAutomata> alone{{std::move(*positive), std::move(*negated)}};
-    if (!plan::replan(*c.mission, alone, request, *c.source, quiet, options)) unmet.push_back(ltl::to_string(conjunct));
+    if (!plan::replan(*c.mission, alone, request, *c.source, quiet, options)) unmet.push_back(conjunct);
   }
   return unmet;
+}
+
+/// Why an unmet conjunct cannot be met: the lost agents its propositions
+/// name ("needs r2, which is lost since 41.2 s"), else the blocked regions
+/// they name, else the changes in general.
+std::string why_unmet(const mission::Mission& m, const ltl::Formula& conjunct, const plan::WorldChanges& changes) {
+  std::string lost, blocked;
+  for (const ltl::Formula& ap : ltl::atomic_propositions(conjunct)) {
+    const auto p = std::find_if(m.propositions.begin(), m.propositions.end(),
+                                [&](const mission::Proposition& q) { return q.name == ap->name(); });
+    if (p == m.propositions.end() || !p->is_region()) continue;
+    const auto agent = static_cast<std::size_t>(p->agent), region = static_cast<std::size_t>(p->region);
+    const auto k = std::find(changes.lost.begin(), changes.lost.end(), agent) - changes.lost.begin();
+    const std::string who = m.agents[agent].name + ", which is lost" + plan::lost_since_text(changes, k);
+    if (static_cast<std::size_t>(k) < changes.lost.size() && lost.find(who) == std::string::npos)
+      lost += (lost.empty() ? "" : "; and ") + who;
+    const std::string where = m.regions[region].name + ", which is blocked";
+    if (std::find(changes.blocked.begin(), changes.blocked.end(), region) != changes.blocked.end() &&
+        blocked.find(where) == std::string::npos)
+      blocked += (blocked.empty() ? "" : "; and ") + where;
+  }
+  if (!lost.empty()) return "needs " + lost;
+  if (!blocked.empty()) return "needs " + blocked;
+  return "cannot be met from here under the changes in force";
 }
 
 }  // namespace
@@ -299,9 +324,9 @@ Replanning replan(const Compilation& c, const plan::ReplanRequest& request, cons
   for (std::size_t k = 0; k < c.automata.size(); ++k) parts.push_back({c.automata[k], c.negated[k]});
   out.replanned = plan::replan(*c.mission, parts, request, *c.source, out.diagnostics, options);
   if (!out.replanned)
-    for (const std::string& conjunct : unmet_conjuncts(c, request, options))
+    for (const ltl::Formula& conjunct : unmet_conjuncts(c, request, options))
       out.diagnostics.note(c.source.get(), c.mission->formula_range,
-                           "'" + conjunct + "' cannot be met from here under the changes in force");
+                           "'" + ltl::to_string(conjunct) + "' " + why_unmet(*c.mission, conjunct, request.changes));
   return out;
 }
 

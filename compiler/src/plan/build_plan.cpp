@@ -411,7 +411,7 @@ std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& ful
   const std::vector<double> x0 = barrier::start_state(m);
   const std::optional<Cube> initial = initial_letter(m, pruned, x0, source, diag);
   if (!initial) return std::nullopt;
-  LassoSearch search(pruned, m, real, *initial);
+  LassoSearch search(pruned, m, real, *initial, options.set_aside);
   Plan plan;
   PlanSearch found;
   plan.automaton_states = full.num_states();
@@ -468,8 +468,11 @@ std::optional<PlanResult> build_plan(const Mission& m, const BuchiAutomaton& ful
     diag.append(fallback->diagnostics);
     return std::move(fallback->result);
   }
-  at_formula("no plan found: " + std::to_string(plan.lassos_rejected) +
-             " candidate lassos were tried and each allows traces that violate the formula");
+  if (tried == 0 && !options.set_aside.empty())
+    at_formula("no plan found: no accepting run starts with a move other than those set aside");
+  else
+    at_formula("no plan found: " + std::to_string(plan.lassos_rejected) +
+               " candidate lassos were tried and each allows traces that violate the formula");
   return std::nullopt;
 }
 

@@ -6,6 +6,7 @@
 #include <limits>
 #include <queue>
 #include <set>
+#include <utility>
 
 namespace ltl2cbf::plan {
 
@@ -45,8 +46,8 @@ void run(const std::vector<std::vector<std::pair<std::uint32_t, double>>>& succ,
 }  // namespace
 
 LassoSearch::LassoSearch(const automata::BuchiAutomaton& a, const mission::Mission& m, geometry::Realizability& real,
-                         const Cube& initial)
-    : a_(a), m_(m), real_(real) {
+                         const Cube& initial, std::vector<Cube> set_aside)
+    : a_(a), m_(m), real_(real), set_aside_(std::move(set_aside)) {
   letters_.push_back(initial);
   // Positions of the initial letter are the agents' real start positions.
   std::vector<std::optional<mission::Vec2>> start;
@@ -124,10 +125,20 @@ double LassoSearch::travel(std::uint32_t from, std::uint32_t to) const {
   return cost;
 }
 
+/// Whether the move from letter `from` to `to` is one the team stalled on:
+/// still where it is now (letter 0, the initial one, satisfies `from`),
+/// into a letter that asks again for a goal set aside.
+bool LassoSearch::set_aside(std::uint32_t from, std::uint32_t to) const {
+  if (set_aside_.empty() || !letters_[0].implies(letters_[from]) || letters_[0].implies(letters_[to])) return false;
+  return std::any_of(set_aside_.begin(), set_aside_.end(),
+                     [&](const Cube& goal) { return letters_[to].implies(goal); });
+}
+
 void LassoSearch::expand(std::size_t i) {
   const Node n = nodes_[i];
   for (const BuchiEdge& e : a_.edges[n.state]) {
     const std::uint32_t l = letter_id(e.label);
+    if (set_aside(n.letter, l)) continue;
     const std::uint32_t target = node_id({e.target, l});
     succ_[i].push_back({target, travel(n.letter, l) + kStepCost});
   }

@@ -5,6 +5,11 @@
 
 namespace ltl2cbf::plan {
 
+std::string problems_text(const Plan& plan) {
+  return std::to_string(plan.prefix_problems.size()) + " prefix and " + std::to_string(plan.cycle_problems.size()) +
+         " cycle problems";
+}
+
 Letter to_letter(const automata::Cube& c) {
   Letter l;
   c.pos.for_each([&](std::size_t i) { l.pos.push_back(static_cast<std::uint32_t>(i)); });

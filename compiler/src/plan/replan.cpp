@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <iomanip>
+#include <sstream>
 #include <string>
 
 #include "ltl2cbf/automata/start_at.hpp"
@@ -45,24 +47,46 @@ automata::Cube allowed(mission::Mission& m, const ReplanRequest& request) {
   return keep;
 }
 
+/// The literals of `letter`, by name ("r1.A, !r2.B").
+std::string letter_text(const mission::Mission& m, const Letter& letter) {
+  std::string text;
+  for (const Literal& l : letter.literals())
+    text += (text.empty() ? "" : ", ") + std::string(l.positive ? "" : "!") + m.propositions[l.proposition].name;
+  return text.empty() ? "true" : text;
+}
+
 /// What the planner was told, after its reason: each change in force.
 void note_changes(const mission::Mission& m, const ReplanRequest& request, const SourceBuffer& source,
                   Diagnostics& diagnostics) {
   for (std::size_t r : request.changes.blocked)
     diagnostics.note(&source, m.regions[r].range, "region " + m.regions[r].name + " is blocked for every agent");
   const automata::Letter& now = request.trace.back();
-  for (std::size_t a : request.changes.lost) {
+  for (std::size_t k = 0; k < request.changes.lost.size(); ++k) {
+    const std::size_t a = request.changes.lost[k];
     std::string fixed;
     for (std::size_t p = 0; p < m.propositions.size(); ++p)
       if (involves(m, m.propositions[p], a))
         fixed += (fixed.empty() ? "" : ", ") + m.propositions[p].name + (now.test(p) ? " true" : " false");
     diagnostics.note(&source, m.agents[a].range,
-                     m.agents[a].name + " is lost: its propositions keep their values (" +
-                         (fixed.empty() ? std::string("none") : fixed) + ")");
+                     m.agents[a].name + " is lost" + lost_since_text(request.changes, k) +
+                         ": its propositions keep their values (" + (fixed.empty() ? std::string("none") : fixed) +
+                         ")");
   }
+  for (const Letter& goal : request.changes.set_aside)
+    if (std::all_of(goal.pos.begin(), goal.pos.end(), [&](std::uint32_t p) { return p < m.propositions.size(); }) &&
+        std::all_of(goal.neg.begin(), goal.neg.end(), [&](std::uint32_t p) { return p < m.propositions.size(); }))
+      diagnostics.note(&source, m.formula_range,
+                       "the team stalled on " + letter_text(m, goal) + ", set aside as the first move from here");
 }
 
 }  // namespace
+
+std::string lost_since_text(const WorldChanges& changes, std::size_t k) {
+  if (k >= changes.lost_since.size()) return "";
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(1) << changes.lost_since[k];
+  return " since " + s.str() + " s";
+}
 
 std::optional<Replanned> replan(const mission::Mission& mission, const std::vector<PartAutomata>& parts,
                                 const ReplanRequest& request, const SourceBuffer& source, Diagnostics& diagnostics,
@@ -98,6 +122,14 @@ std::optional<Replanned> replan(const mission::Mission& mission, const std::vect
   const std::size_t said = diagnostics.all().size();
   PlanOptions held = options;
   held.held_agents.insert(held.held_agents.end(), request.changes.lost.begin(), request.changes.lost.end());
+  // (A goal's literals over propositions appended for blocked regions say
+  // nothing the blocked regions do not.)
+  for (const Letter& goal : request.changes.set_aside) {
+    std::vector<Literal> own;
+    for (const Literal& l : goal.literals())
+      if (l.proposition < mission.propositions.size()) own.push_back(l);
+    if (!own.empty()) held.set_aside.push_back(to_cube(Letter::of(own)));
+  }
   auto result = build_plan_in_parts(out.mission, out.parts, nullptr, source, diagnostics, held);
   if (!result) {
     note_changes(mission, request, source, diagnostics);

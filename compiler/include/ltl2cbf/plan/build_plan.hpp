@@ -29,6 +29,10 @@ struct PlanOptions {
   /// Agents held where they are (lost robots, plan/replan.hpp): their bodies
   /// are not asked to start clear of the regions they keep out of.
   std::vector<std::size_t> held_agents;
+  /// Goals the team stalled on where it is now (plan/replan.hpp): the plan's
+  /// first move, out of the letter that holds at the start, asks for none of
+  /// them again. (Later moves may: the goal is set aside, not forbidden.)
+  std::vector<automata::Cube> set_aside;
 };
 
 struct PlanResult {

@@ -24,9 +24,13 @@ class LassoSearch {
   /// Builds the product graph reachable from `automaton`'s initial state by
   /// edges that `initial` (the letter that holds at the start) satisfies.
   /// `realizability` gives each letter's witness positions. Preconditions:
-  /// the automaton, mission and realizability outlive the search.
+  /// the automaton, mission and realizability outlive the search. A move
+  /// out of a letter that `initial` satisfies (the team has not moved yet)
+  /// into a letter it does not, and that asks for every literal of one of
+  /// `set_aside`, is left out of the graph: the goals the team stalled on.
   LassoSearch(const automata::BuchiAutomaton& automaton, const mission::Mission& mission,
-              geometry::Realizability& realizability, const automata::Cube& initial);
+              geometry::Realizability& realizability, const automata::Cube& initial,
+              std::vector<automata::Cube> set_aside = {});
 
   /// A lasso as nodes of the product graph (letter(), state() read them).
   struct Candidate {
@@ -58,12 +62,14 @@ class LassoSearch {
   std::uint32_t node_id(Node n);
   double travel(std::uint32_t from, std::uint32_t to) const;
   void expand(std::size_t i);
+  bool set_aside(std::uint32_t from, std::uint32_t to) const;
   Distances dijkstra(const std::vector<std::uint32_t>& sources) const;
   Distances dijkstra_from_successors(std::uint32_t n) const;
 
   const automata::BuchiAutomaton& a_;
   const mission::Mission& m_;
   geometry::Realizability& real_;
+  std::vector<automata::Cube> set_aside_;
   std::vector<automata::Cube> letters_;
   std::map<automata::Cube, std::uint32_t> letter_index_;
   std::vector<std::vector<std::optional<mission::Vec2>>> positions_;

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -107,6 +108,9 @@ struct Plan {
 enum class RegionRole { Goal, Avoid, Free };
 /// Per mission region.
 std::vector<RegionRole> region_roles(const mission::Mission& mission, const Plan& plan);
+
+/// "1 prefix and 2 cycle problems": the plan's size, as reports say it.
+std::string problems_text(const Plan& plan);
 
 /// The same literals as a cube of the automata's alphabet, and back.
 automata::Cube to_cube(const Letter& letter);

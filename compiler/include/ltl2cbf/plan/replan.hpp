@@ -18,6 +18,7 @@
 #include "ltl2cbf/mission/mission.hpp"
 #include "ltl2cbf/plan/build_plan.hpp"
 #include "ltl2cbf/plan/parts.hpp"
+#include "ltl2cbf/plan/plan.hpp"
 #include "ltl2cbf/support/diagnostic.hpp"
 
 namespace ltl2cbf::plan {
@@ -30,6 +31,12 @@ struct WorldChanges {
   /// Agents lost (no pose for long, or declared failed): their propositions
   /// keep the values they have now; the executor holds them where they are.
   std::vector<std::size_t> lost;
+  /// s, when each agent of `lost` was lost, in the same order (for the
+  /// report; shorter when not known).
+  std::vector<double> lost_since;
+  /// The goals of problems the team stalled on where it is now: the new
+  /// plan's first move asks for none of them (PlanOptions::set_aside).
+  std::vector<Letter> set_aside;
 };
 
 struct ReplanRequest {
@@ -56,6 +63,9 @@ struct Replanned {
 /// makes one from a compilation): nothing, with `why` set, when no plan can
 /// be proved from here.
 using Replanner = std::function<std::optional<Replanned>(const ReplanRequest& request, std::string& why)>;
+
+/// " since 41.2 s" for the k-th lost agent of `changes`, or "" when its time is not known.
+std::string lost_since_text(const WorldChanges& changes, std::size_t k);
 
 /// Plans from the request's state. `parts` are the mission's (φ_i, ¬φ_i)
 /// per independent part (driver::Compilation::automata and ::negated).

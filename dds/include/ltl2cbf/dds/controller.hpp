@@ -62,6 +62,9 @@ struct ControllerOptions {
   /// Makes the plans from here (driver::replanner); without one, events are
   /// refused (said in the state).
   plan::Replanner replanner;
+  /// When the executor first reports kStalled, set the stalled problem's
+  /// goal aside from where the team is and replan (sim::SimulationOptions::replan_on_stall).
+  bool replan_on_stall = true;
   rt::ExecutorOptions executor;
   const SourceBuffer* source = nullptr;  ///< the mission's text, for the stall report (may be null)
 };
@@ -119,6 +122,8 @@ class Controller {
   void record_letter();
   bool all_seen() const;
   void resume_from_observation();
+  bool replan_from_here(::ltl2cbf::run::Replan& record, bool hold_on_failure);
+  void replan_for_stall();
   void publish(const std::vector<double>& dxu);
   void wait_for_tick_poses(double t);
   double speed_bound(std::size_t agent) const;
@@ -131,6 +136,9 @@ class Controller {
   std::unique_ptr<sim::HostExecutor> exec_;
   std::unique_ptr<plan::Replanned> replanned_;       ///< owns the plan made while running, and its mission
   const mission::Mission* mission_now_ = &mission_;  ///< the running plan's mission
+  const plan::Plan* plan_now_ = nullptr;             ///< the running plan (problems' goals, for a stall)
+  std::size_t set_aside_at_ = 0;                     ///< trace_'s length when changes_.set_aside was added to
+  bool stall_replan_due_ = false;
   int event_reader_ = -1;
   std::vector<automata::Letter> trace_;  ///< the letters observed since the start (the first mission's propositions)
   plan::WorldChanges changes_;

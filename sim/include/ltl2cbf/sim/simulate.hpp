@@ -80,6 +80,11 @@ struct SimulationOptions {
   /// the run ends with StopReason::kNoPlan.
   std::vector<WorldEvent> events;
   Replanner replanner;  ///< needed when there are events
+  /// When the executor first reports kStalled (and a replanner is given),
+  /// the stalled problem's goal is set aside from where the team is and the
+  /// team swaps to a plan from here without it, if one is proved; otherwise
+  /// it keeps trying that goal.
+  bool replan_on_stall = true;
 };
 
 // The run's types (run/run.hpp), under their simulator names.
