@@ -130,12 +130,19 @@ class Executor:
         return self._exec.block(region)
 
     def open(self, region):
-        """Region `region` may be entered again."""
+        """Region `region` (or an obstacle added) may be entered again."""
         return self._exec.open(region)
 
     def lose(self, agent):
         """Agent `agent` is lost: held where it is, its propositions as they are now."""
         return self._exec.lose(agent)
+
+    def add_obstacle(self, region):
+        """A new obstacle for every agent, written as a mission file's region
+        after the word `region`: "Crate circle center (0.5, 0.2) radius 0.1".
+        A bad one raises ltl2cbf.Error with the located diagnostics.
+        open(name) removes it again."""
+        return self._exec.add_obstacle(region)
 
     def replan(self):
         """A plan from here under the changes in force (e.g. after a stall)."""

@@ -8,6 +8,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -243,13 +244,30 @@ class Executor {
     } else {
       for (std::size_t r = 0; r < m.regions.size(); ++r)
         if (m.regions[r].name == name) index = r;
+      const auto& reported = changes_.obstacles;
+      const bool obstacle =
+          std::any_of(reported.begin(), reported.end(), [&](const mission::Region& r) { return r.name == name; });
+      if (!index && obstacle && kind == sim::WorldEvent::Kind::Open) index = sim::WorldEvent::kObstacle;
       if (!index) throw py::value_error("no region named '" + name + "'");
     }
     sim::WorldEvent e;
     e.t = static_cast<double>(steps_) * compiled_->mission().params.dt;
     e.kind = kind;
     e.index = *index;
+    e.obstacle.name = name;
     sim::apply_event(e, changes_);
+    return replan();
+  }
+  /// A new obstacle, `NAME SHAPE CLAUSES` as a mission file's region
+  /// (`Crate circle center (0.5, 0.2) radius 0.1`), blocked from now on; a
+  /// plan from where the last step was, as change() makes it.
+  bool add_obstacle(const std::string& region) {
+    const SourceBuffer text("add_obstacle", "0 obstacle " + region + "\n");
+    Diagnostics d;
+    auto parsed = sim::parse_events(text, compiled_->mission(), d);
+    if (!parsed || parsed->size() != 1 || parsed->front().kind != sim::WorldEvent::Kind::Obstacle)
+      throw CompileError(d.has_errors() ? format_diagnostics(d) : "add_obstacle: expected NAME SHAPE CLAUSES");
+    sim::apply_event(parsed->front(), changes_);
     return replan();
   }
   /// A plan from where the last step was, under the changes in force.
@@ -561,6 +579,7 @@ PYBIND11_MODULE(_ltl2cbf, m) {
       .def(
           "lose", [](Executor& e, const std::string& a) { return e.change(sim::WorldEvent::Kind::Lose, a); },
           py::arg("agent"))
+      .def("add_obstacle", &Executor::add_obstacle, py::arg("region"))
       .def("replan", &Executor::replan)
       .def_property_readonly("plan", &Executor::plan)
       .def_property_readonly("replan_note", &Executor::note)

@@ -9,7 +9,7 @@ namespace ltl2cbf::sim {
 namespace {
 
 std::string where(const SourceBuffer* source, SourceRange range) {
-  if (!source) return "";
+  if (!source || range.end <= range.begin) return "";  // (an obstacle reported while running)
   return ", line " + std::to_string(source->position(range.begin).line);
 }
 

@@ -463,7 +463,7 @@ TEST(MissionCli, SimulateEvents) {
   { std::ofstream(dir + "/bad.events") << "1 block DoorLow\n2 shut DoorHigh\n"; }
   const Result bad = run_in(dir, "simulate " + mission + " --events bad.events");
   EXPECT_EQ(bad.status, 1);
-  EXPECT_NE(bad.err.find("bad.events:2:3: error: unknown event 'shut': expected block, open or lose"),
+  EXPECT_NE(bad.err.find("bad.events:2:3: error: unknown event 'shut': expected block, open, lose or obstacle"),
             std::string::npos)
       << bad.err;
   EXPECT_EQ(bad.out.find("simulated"), std::string::npos);

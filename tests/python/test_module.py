@@ -204,6 +204,30 @@ def test_a_stall_in_a_users_loop_sets_the_goal_aside():
     assert not ltl2cbf.simulate(plan, cycles=2, max_time=60, replan_on_stall=False).ok
 
 
+def test_an_obstacle_added_in_a_users_loop_is_kept_out_of():
+    """add_obstacle takes a region as a mission file writes it: the robot keeps
+    out of it (through DoorHigh), open() clears it, a bad one is located."""
+    plan = ltl2cbf.compile(os.path.join(ROOT, "tests", "replan", "two_doors.ltl"))
+    ex = ltl2cbf.Executor(plan)
+    x = np.array([[-1.2], [-0.3]])
+    inside = 0
+    for k in range(6000):
+        if k == 300:
+            assert ex.add_obstacle("Crate box x [-0.1, 0.1] y [-0.45, -0.15]")
+            assert "r1.Crate" in ex.current_plan.propositions
+        u, status = ex.step(x)
+        x = x + u * plan.dt
+        inside += k >= 300 and -0.1 <= x[0, 0] <= 0.1 and -0.45 <= x[1, 0] <= -0.15
+        if ex.cycles_completed >= 1:
+            break
+    assert ex.cycles_completed == 1 and inside == 0
+    assert ex.open("Crate") and "r1.Crate" not in ex.current_plan.propositions
+    with pytest.raises(ltl2cbf.Error, match=r"add_obstacle:1:45: error: the radius must be positive"):
+        ex.add_obstacle("Ball circle center (0, 0) radius -1")
+    result = ltl2cbf.simulate(plan, cycles=2, events=[(3.0, "obstacle", "Crate box x [-0.1, 0.1] y [-0.45, -0.15]")])
+    assert result.ok and result.replans[0]["ok"]
+
+
 def test_executor_replans_in_a_users_loop():
     """A script that steps the executor itself closes a door mid-run: the
     executor replans from where the robot is and the robot goes through the

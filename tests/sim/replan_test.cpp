@@ -41,6 +41,15 @@ SimulationResult run_with_events(const driver::Compilation& c, const std::string
   return simulate(*c.mission, *c.plan, c.automata, o);
 }
 
+/// The events of `text` (a test's own, expected to be right).
+std::optional<std::vector<WorldEvent>> events_of(const driver::Compilation& c, const std::string& text) {
+  SourceBuffer source("ok.events", text);
+  Diagnostics d;
+  auto e = parse_events(source, *c.mission, d);
+  EXPECT_TRUE(e) << format_diagnostics(d);
+  return e ? e : std::vector<WorldEvent>{};
+}
+
 /// A replan request at the mission's start: its initial letter, its start poses.
 plan::ReplanRequest from_the_start(const driver::Compilation& c) {
   plan::ReplanRequest request;
@@ -154,6 +163,28 @@ TEST(Replan, ALostRobotNamesTheConjunctsLeftUnmet) {
   EXPECT_NE(note.find("'GFr3.B3' needs r3, which is lost since 5.0 s"), std::string::npos) << note;
   EXPECT_EQ(note.find("'GFr0.A0'"), std::string::npos) << note;
   EXPECT_EQ(note.find("starts too close"), std::string::npos) << note;
+}
+
+TEST(Replan, AnObstacleReportedOnTheWayIsGoneAroundUntilItIsOpened) {
+  const auto c = compile("two_doors.ltl");
+  ASSERT_TRUE(c.ok());
+  // A crate in DoorLow at 3 s (a shape the mission does not have), cleared at 20 s.
+  const auto r = run_with_events(c, "3 obstacle Crate box x [-0.1, 0.1] y [-0.45, -0.15]\n20 open Crate\n", 3);
+  ASSERT_EQ(r.replans.size(), 2u);
+  EXPECT_TRUE(r.replans[0].ok) << r.replans[0].note;
+  EXPECT_TRUE(r.replans[1].ok) << r.replans[1].note;
+  EXPECT_TRUE(r.ok()) << (r.violations.empty() ? "" : r.violations[0].what);
+  int crossings = 0;
+  for (std::size_t k = 1; k < r.samples.size(); ++k) {
+    const auto& s = r.samples[k];
+    if (s.t < 3 || s.t >= 20) continue;
+    EXPECT_FALSE(inside_box(s.pose[0], s.pose[1], -0.1, 0.1, -0.45, -0.15)) << "in the crate at " << s.t;
+    if ((r.samples[k - 1].pose[0] < 0) != (s.pose[0] < 0)) {
+      ++crossings;
+      EXPECT_GE(s.pose[1], 0.4) << s.t;  // through DoorHigh
+    }
+  }
+  EXPECT_GE(crossings, 1);
 }
 
 TEST(Replan, NoPlanWhenEveryWayIsBlocked) {
@@ -272,13 +303,40 @@ TEST(Events, BadLinesAreLocated) {
   EXPECT_NE(all.find("bad.events:7:11: error: unexpected 'now'"), std::string::npos) << all;
 }
 
+TEST(Events, ObstaclesAreRegionsResolvedAsTheMissionsAndLocated) {
+  const auto c = compile("two_doors.ltl");
+  ASSERT_TRUE(c.ok());
+  const auto e = events_of(c, "3 obstacle Crate circle center (0.5, 0.2) radius 0.1  # a crate\n9 open Crate\n");
+  ASSERT_EQ(e->size(), 2u);
+  EXPECT_EQ((*e)[0].kind, WorldEvent::Kind::Obstacle);
+  EXPECT_EQ((*e)[0].obstacle.name, "Crate");
+  EXPECT_EQ((*e)[0].obstacle.radius, 0.1);
+  EXPECT_EQ((*e)[0].text, "3 obstacle Crate circle center (0.5, 0.2) radius 0.1");
+  EXPECT_EQ((*e)[1].index, WorldEvent::kObstacle);
+  plan::WorldChanges changes;
+  apply_event((*e)[0], changes);
+  ASSERT_EQ(changes.obstacles.size(), 1u);
+  apply_event((*e)[1], changes);
+  EXPECT_TRUE(changes.obstacles.empty());
+
+  SourceBuffer bad("bad.events",
+                   "3 obstacle Crate circle center (0.5, 0.2)\n4 obstacle Home circle center (0, 0) radius 0.1\n"
+                   "5 obstacle Far box x [0, 9] y [0, 1]\n6 obstacle Odd blob size 3\n7 open Far\n");
+  Diagnostics d2;
+  EXPECT_FALSE(parse_events(bad, *c.mission, d2));
+  const std::string all = format_diagnostics(d2);
+  EXPECT_NE(all.find("bad.events:1:3: error: circle 'Crate' needs a 'radius' clause"), std::string::npos) << all;
+  EXPECT_NE(all.find("bad.events:2:12: error: the mission has a region named 'Home' already"), std::string::npos)
+      << all;
+  EXPECT_NE(all.find("bad.events:3:3: error: region 'Far' extends outside the workspace"), std::string::npos) << all;
+  EXPECT_NE(all.find("bad.events:4:16: error: unknown shape 'blob'"), std::string::npos) << all;
+  EXPECT_NE(all.find("bad.events:5:8: error: no region named 'Far'"), std::string::npos) << all;
+}
+
 TEST(Events, SortedByTimeTiesInFileOrder) {
   const auto c = compile("two_doors.ltl");
   ASSERT_TRUE(c.ok());
-  SourceBuffer text("ok.events", "9 open DoorLow\n2 block DoorLow  # closes\n\n2 block DoorHigh\n");
-  Diagnostics d;
-  const auto e = parse_events(text, *c.mission, d);
-  ASSERT_TRUE(e) << format_diagnostics(d);
+  const auto e = events_of(c, "9 open DoorLow\n2 block DoorLow  # closes\n\n2 block DoorHigh\n");
   ASSERT_EQ(e->size(), 3u);
   EXPECT_EQ((*e)[0].text, "2 block DoorLow");
   EXPECT_EQ((*e)[1].text, "2 block DoorHigh");

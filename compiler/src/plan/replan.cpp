@@ -32,12 +32,16 @@ bool involves(const mission::Mission& m, const mission::Proposition& p, std::siz
   return h.depends_on(static_cast<int>(2 * a)) || h.depends_on(static_cast<int>(2 * a + 1));
 }
 
-/// What every letter from here must have: blocked regions empty of agents,
-/// lost agents' propositions as they are now.
+/// What every letter from here must have: blocked regions (the mission's,
+/// and the obstacles appended to `m`) empty of agents, lost agents'
+/// propositions as they are now.
 automata::Cube allowed(mission::Mission& m, const ReplanRequest& request) {
   automata::Cube keep;
   const std::size_t original = m.propositions.size();
-  for (std::size_t r : request.changes.blocked)
+  std::vector<std::size_t> blocked = request.changes.blocked;
+  for (std::size_t k = 0; k < request.changes.obstacles.size(); ++k)
+    blocked.push_back(m.regions.size() - request.changes.obstacles.size() + k);
+  for (std::size_t r : blocked)
     for (std::size_t a = 0; a < m.agents.size(); ++a)
       keep = keep & automata::Cube::literal(region_proposition(m, a, r), false);
   const automata::Letter& now = request.trace.back();
@@ -60,6 +64,9 @@ void note_changes(const mission::Mission& m, const ReplanRequest& request, const
                   Diagnostics& diagnostics) {
   for (std::size_t r : request.changes.blocked)
     diagnostics.note(&source, m.regions[r].range, "region " + m.regions[r].name + " is blocked for every agent");
+  for (const mission::Region& r : request.changes.obstacles)
+    diagnostics.note(&source, m.formula_range,
+                     "obstacle " + r.name + " (reported while running) is blocked for every agent");
   const automata::Letter& now = request.trace.back();
   for (std::size_t k = 0; k < request.changes.lost.size(); ++k) {
     const std::size_t a = request.changes.lost[k];
@@ -98,6 +105,8 @@ std::optional<Replanned> replan(const mission::Mission& mission, const std::vect
     agent.start = {request.poses[3 * a], request.poses[3 * a + 1]};
     if (agent.dynamics == mission::Dynamics::Unicycle) agent.heading = request.poses[3 * a + 2];
   }
+  out.mission.regions.insert(out.mission.regions.end(), request.changes.obstacles.begin(),
+                             request.changes.obstacles.end());
   const automata::Cube keep = allowed(out.mission, request);
   if (!keep.satisfiable()) {
     diagnostics.error(&source, mission.formula_range,

@@ -47,6 +47,32 @@ class Resolver {
   Resolver(ltl::FormulaFactory& f, const SourceBuffer& s, Diagnostics& d, const ParameterOverrides& o)
       : factory_(f), src_(s), diag_(d), overrides_(o) {}
 
+  /// One region statement in `text` (at source offsets), resolved against `m`.
+  std::optional<Region> one_region(const Mission& m, std::string_view text) {
+    grammar::MissionAst ast;
+    grammar::LtlSyntaxError syntax;
+    if (!grammar::parse_mission(text, ast, syntax)) {
+      diag_.error(&src_, {syntax.begin, syntax.end}, syntax.message);
+      return std::nullopt;
+    }
+    if (ast.statements.size() != 1 || ast.statements[0].kind != Statement::Kind::Region) {
+      diag_.error(&src_, {}, "expected one region: NAME SHAPE CLAUSES");
+      return std::nullopt;
+    }
+    const Statement& st = ast.statements[0];
+    for (const Region& r : m.regions)
+      if (r.name == st.name) {
+        error(st.name_span, "the mission has a region named '" + st.name + "' already");
+        return std::nullopt;
+      }
+    m_ = m;
+    workspace_ok_ = true;
+    const std::size_t before = m_.regions.size();
+    region_declaration(st, true);
+    if (diag_.has_errors() || m_.regions.size() != before + 1) return std::nullopt;
+    return m_.regions.back();
+  }
+
   std::optional<Mission> run() {
     grammar::MissionAst ast;
     grammar::LtlSyntaxError syntax;
@@ -800,6 +826,16 @@ std::optional<Mission> parse_mission(ltl::FormulaFactory& factory, const SourceB
   std::optional<Mission> result;
   run_for_input(source.text().size(), [&] { result = Resolver(factory, source, diagnostics, overrides).run(); });
   return result;
+}
+
+std::optional<Region> resolve_region(const Mission& mission, const SourceBuffer& source, std::string_view statement,
+                                     Diagnostics& diagnostics) {
+  ltl::FormulaFactory unused;
+  Diagnostics found;
+  std::optional<Region> result;
+  run_for_input(statement.size(), [&] { result = Resolver(unused, source, found, {}).one_region(mission, statement); });
+  diagnostics.append(found);
+  return found.has_errors() ? std::nullopt : result;
 }
 
 const std::vector<std::string>& known_parameters() {

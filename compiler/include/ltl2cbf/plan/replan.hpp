@@ -28,6 +28,9 @@ struct WorldChanges {
   /// Regions no agent may enter from now on (a closed door, an area declared
   /// off-limits): every letter of the new plan keeps every agent out.
   std::vector<std::size_t> blocked;
+  /// Regions reported while the team runs (a new obstacle), each blocked
+  /// like those above: appended to the mission's regions, after them.
+  std::vector<mission::Region> obstacles;
   /// Agents lost (no pose for long, or declared failed): their propositions
   /// keep the values they have now; the executor holds them where they are.
   std::vector<std::size_t> lost;

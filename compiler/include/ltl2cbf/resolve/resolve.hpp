@@ -4,6 +4,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ltl2cbf/ltl/formula.hpp"
@@ -26,6 +27,15 @@ using ParameterOverrides = std::map<std::string, std::string>;
 /// error. The formula is built in `factory`.
 std::optional<Mission> parse_mission(ltl::FormulaFactory& factory, const SourceBuffer& source, Diagnostics& diagnostics,
                                      const ParameterOverrides& overrides = {});
+
+/// A region declared while the team runs (an obstacle reported at run time,
+/// sim/events.hpp), checked as a mission file's regions are, against
+/// `mission`'s workspace and parameters; its name must be new. `statement`
+/// is the text of one `region NAME SHAPE CLAUSES` statement at the offsets
+/// it has in `source`, blank elsewhere, so that errors are located in
+/// `source`. Nothing, with the errors reported, when it is wrong.
+std::optional<Region> resolve_region(const Mission& mission, const SourceBuffer& source, std::string_view statement,
+                                     Diagnostics& diagnostics);
 
 /// The parameters the compiler reads (others a file declares are names for its expressions).
 const std::vector<std::string>& known_parameters();

@@ -8,8 +8,10 @@
 //
 // TIME in seconds (≥ 0; lines in any order, applied by time, ties in file
 // order); EVENT `block` or `open` with a region's name (a blocked region is
-// an obstacle for every agent), `lose` with an agent's name. `#` starts a
-// comment; blank lines are ignored.
+// an obstacle for every agent), `lose` with an agent's name, or `obstacle`
+// with a new region written as the mission file writes one after `region`
+// (`12 obstacle Crate circle center (0.5, 0.2) radius 0.1`; `open Crate` on
+// a later line clears it). `#` starts a comment; blank lines are ignored.
 #pragma once
 
 #include <optional>

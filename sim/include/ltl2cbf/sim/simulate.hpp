@@ -42,11 +42,14 @@ std::optional<std::string> range_problem(const char* name, double value, OptionR
 
 /// A change of the world while the team runs (`simulate --events`).
 struct WorldEvent {
-  enum class Kind { Block, Open, Lose };
+  enum class Kind { Block, Open, Lose, Obstacle };
+  /// For an Open of an obstacle reported earlier (not a mission region).
+  static constexpr std::size_t kObstacle = static_cast<std::size_t>(-1);
   double t = 0;  ///< s
   Kind kind = Kind::Block;
-  std::size_t index = 0;  ///< the region (block, open) or the agent (lose)
-  std::string text;       ///< as written, for the report ("40 block DoorB")
+  std::size_t index = 0;     ///< the region (block, open; kObstacle: obstacle.name's) or the agent (lose)
+  mission::Region obstacle;  ///< Obstacle: the region reported; Open of one: its name
+  std::string text;          ///< as written, for the report ("40 block DoorB")
 };
 
 /// Makes the plan from where the team is (driver::replanner): the request
