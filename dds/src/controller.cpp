@@ -105,6 +105,7 @@ bool Controller::replan_from_here(::ltl2cbf::run::Replan& record, bool hold_on_f
     record.note = "this controller has no replanner";
   record.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   record.ok = made.has_value();
+  record.from_lasso = plan::lasso_text(*mission_now_, *plan_now_);
   holding_ = record.ok ? false : holding_ || hold_on_failure;
   if (made) {
     replanned_ = std::make_unique<plan::Replanned>(std::move(*made));
@@ -115,6 +116,8 @@ bool Controller::replan_from_here(::ltl2cbf::run::Replan& record, bool hold_on_f
     exec_ = std::make_unique<sim::HostExecutor>(*plan_, options_.executor);
     exec_->resume(0, cycles);
     record.note = plan::problems_text(replanned_->result.plan);
+    record.lasso = plan::lasso_text(replanned_->mission, replanned_->result.plan);
+    ++plan_index_;
   }
   replans_.push_back(std::move(record));
   return replans_.back().ok;
@@ -322,6 +325,7 @@ void Controller::step() {
     s.t = t_;
     s.pose = plant_.pose_sample();
     s.problem = exec_->problem();
+    s.plan = plan_index_;
     s.h = h_;
     s.status = status_;
     samples_.push_back(std::move(s));

@@ -179,9 +179,10 @@ returns False when the observation added a violation (see .violations)."""
 
 class SimulationResult:
     """What simulate() returns: samples as arrays (t: K, poses: K×3×N, h: K×P
-    in plan.propositions' order, problem: K, status: K as Status values),
-    cycles, time, stop_reason, violations [(t, text)], ok, stall_report, and
-    replans [{t, event, ok, note, milliseconds}] (events and stalls)."""
+    in plan.propositions' order, problem: K, plan: K (0: the compiled plan,
+    k: the k-th made while running), status: K as Status values), cycles,
+    time, stop_reason, violations [(t, text)], ok, stall_report, and replans
+    [{t, event, ok, note, milliseconds, from_lasso, lasso}] (events and stalls)."""
 
     def __init__(self, fields):
         self.__dict__.update(fields)

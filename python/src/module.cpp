@@ -439,11 +439,13 @@ py::dict simulate(const PlanPtr& plan, std::size_t cycles, double max_time, doub
   py::array_t<double> t(static_cast<py::ssize_t>(k)),
       poses({static_cast<py::ssize_t>(k), py::ssize_t{3}, static_cast<py::ssize_t>(n)}),
       h({static_cast<py::ssize_t>(k), static_cast<py::ssize_t>(np)});
-  py::array_t<long> problem(static_cast<py::ssize_t>(k)), status(static_cast<py::ssize_t>(k));
+  py::array_t<long> problem(static_cast<py::ssize_t>(k)), plan_of(static_cast<py::ssize_t>(k)),
+      status(static_cast<py::ssize_t>(k));
   auto tv = t.mutable_unchecked<1>();
   auto pv = poses.mutable_unchecked<3>();
   auto hv = h.mutable_unchecked<2>();
   auto prv = problem.mutable_unchecked<1>();
+  auto plv = plan_of.mutable_unchecked<1>();
   auto sv = status.mutable_unchecked<1>();
   for (std::size_t s = 0; s < k; ++s) {
     const auto& sample = r.samples[s];
@@ -458,6 +460,7 @@ py::dict simulate(const PlanPtr& plan, std::size_t cycles, double max_time, doub
     }
     for (std::size_t i = 0; i < np; ++i) hv(ss, static_cast<py::ssize_t>(i)) = sample.h[i];
     prv(ss) = static_cast<long>(sample.problem);
+    plv(ss) = static_cast<long>(sample.plan);
     sv(ss) = static_cast<long>(sample.status);
   }
   py::dict d;
@@ -465,6 +468,7 @@ py::dict simulate(const PlanPtr& plan, std::size_t cycles, double max_time, doub
   d["poses"] = poses;
   d["h"] = h;
   d["problem"] = problem;
+  d["plan"] = plan_of;
   d["status"] = status;
   d["cycles"] = r.cycles;
   d["time"] = r.time;
@@ -483,6 +487,8 @@ py::dict simulate(const PlanPtr& plan, std::size_t cycles, double max_time, doub
     one["ok"] = rp.ok;
     one["note"] = rp.note;
     one["milliseconds"] = rp.milliseconds;
+    one["from_lasso"] = rp.from_lasso;
+    one["lasso"] = rp.lasso;
     replans.append(one);
   }
   d["replans"] = replans;

@@ -10,47 +10,184 @@
 
 namespace ltl2cbf::sim {
 
+namespace {
+
+/// The header csv_text writes for `m`, and the number of pose columns.
+std::string csv_header(const mission::Mission& m, std::size_t& pose_size) {
+  std::string header = "t";
+  pose_size = 0;
+  for (const auto& a : m.agents) {
+    header += "," + a.name + ".x," + a.name + ".y";
+    pose_size += 2;
+    if (a.dynamics == mission::Dynamics::Unicycle) header += "," + a.name + ".theta", ++pose_size;
+  }
+  header += ",problem,plan";
+  for (const auto& p : m.propositions) header += ",h_" + p.name;
+  return header + ",status,replan";
+}
+
+constexpr const char* kReplanSeparator = " || ";
+
+/// A replan as the CSV's replan column writes it: "3.000 s (26.4 ms): EVENT
+/// | FROM => TO" (TO: "(no plan)" when none was made).
+std::string replan_field(const run::Replan& rp) {
+  char head[64];
+  std::snprintf(head, sizeof head, "%.3f s (%.1f ms): ", rp.t, rp.milliseconds);
+  return head + rp.event + " | " + rp.from_lasso + " => " + (rp.ok ? rp.lasso : std::string("(no plan)"));
+}
+
+/// replan_field read back; nothing when `text` is not one.
+std::optional<run::Replan> parse_replan_field(const std::string& text) {
+  run::Replan rp;
+  char* stop = nullptr;
+  rp.t = std::strtod(text.c_str(), &stop);
+  const std::size_t time_end = static_cast<std::size_t>(stop - text.c_str());
+  if (time_end == 0 || text.compare(time_end, 4, " s (") != 0) return std::nullopt;
+  rp.milliseconds = std::strtod(text.c_str() + time_end + 4, &stop);
+  const std::size_t head = static_cast<std::size_t>(stop - text.c_str());
+  const std::size_t bar = text.find(" | "), arrow = text.find(" => ");
+  if (text.compare(head, 6, " ms): ") != 0 || bar == std::string::npos || arrow == std::string::npos || arrow < bar ||
+      bar < head || !std::isfinite(rp.t) || !std::isfinite(rp.milliseconds))
+    return std::nullopt;
+  rp.event = text.substr(head + 6, bar - head - 6);
+  rp.from_lasso = text.substr(bar + 3, arrow - bar - 3);
+  rp.lasso = text.substr(arrow + 4);
+  rp.ok = rp.lasso != "(no plan)";
+  if (!rp.ok) rp.lasso.clear();
+  return rp;
+}
+
+/// A CSV field: quoted (RFC 4180) when it holds a comma or a quote.
+std::string quoted(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+/// The last field of a row (from `pos` to its end), unquoted; nothing when a quote is unbalanced.
+std::optional<std::string> unquoted(const std::string& row, std::size_t pos) {
+  if (pos >= row.size() || row[pos] != '"') return row.substr(pos);
+  std::string out;
+  for (std::size_t i = pos + 1; i < row.size(); ++i) {
+    if (row[i] != '"') {
+      out += row[i];
+    } else if (i + 1 < row.size() && row[i + 1] == '"') {
+      out += '"';
+      ++i;
+    } else {
+      return i + 1 == row.size() ? std::optional<std::string>(out) : std::nullopt;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::string csv_text(const mission::Mission& m, const SimulationResult& r) {
   std::ostringstream out;
-  out << "t";
-  for (const auto& a : m.agents) {
-    out << ',' << a.name << ".x," << a.name << ".y";
-    if (a.dynamics == mission::Dynamics::Unicycle) out << ',' << a.name << ".theta";
+  std::size_t pose_size = 0;
+  out << csv_header(m, pose_size) << '\n';
+  // Each replan goes on the first sample at or after it.
+  std::vector<std::string> replans(r.samples.size());
+  std::size_t at = 0;
+  for (const auto& rp : r.replans) {
+    while (at + 1 < r.samples.size() && r.samples[at].t < rp.t - 1e-9) ++at;
+    if (at < replans.size()) replans[at] += (replans[at].empty() ? "" : kReplanSeparator) + replan_field(rp);
   }
-  out << ",problem";
-  for (const auto& p : m.propositions) out << ",h_" << p.name;
-  out << ",status\n";
   char buf[64];
-  for (const auto& s : r.samples) {
+  for (std::size_t k = 0; k < r.samples.size(); ++k) {
+    const Sample& s = r.samples[k];
     std::snprintf(buf, sizeof buf, "%.4f", s.t);
     out << buf;
     for (double v : s.pose) {
       std::snprintf(buf, sizeof buf, ",%.6g", v);
       out << buf;
     }
-    out << ',' << s.problem + 1;
+    out << ',' << s.problem + 1 << ',' << s.plan;
     for (double v : s.h) {
       std::snprintf(buf, sizeof buf, ",%.6g", v);
       out << buf;
     }
-    out << ',' << rt::to_string(s.status) << '\n';
+    out << ',' << rt::to_string(s.status) << ',' << quoted(replans[k]) << '\n';
   }
   return out.str();
 }
 
-std::optional<std::vector<Sample>> read_csv(const mission::Mission& m, const SourceBuffer& csv, Diagnostics& d) {
-  const std::string& text = csv.text();
-  // The header csv_text writes for this mission.
-  std::string header = "t";
-  std::size_t pose_size = 0;
-  for (const auto& a : m.agents) {
-    header += "," + a.name + ".x," + a.name + ".y";
-    pose_size += 2;
-    if (a.dynamics == mission::Dynamics::Unicycle) header += "," + a.name + ".theta", ++pose_size;
+namespace {
+
+/// One sample's number fields into `s`; false with the error reported.
+bool number_field(const SourceBuffer& csv, SourceRange range, const std::string& value, std::size_t field,
+                  std::size_t pose_size, Sample& s, Diagnostics& d) {
+  char* stop = nullptr;
+  const double v = std::strtod(value.c_str(), &stop);
+  if (value.empty() || stop != value.c_str() + value.size()) {
+    d.error(&csv, range, "expected a number, found '" + value + "'");
+    return false;
   }
-  header += ",problem";
-  for (const auto& p : m.propositions) header += ",h_" + p.name;
-  header += ",status";
+  const bool whole = v == std::floor(v) && v <= 1e9;
+  if (field == 0) {
+    s.t = v;
+  } else if (field <= pose_size) {
+    s.pose.push_back(v);
+  } else if (field == pose_size + 1) {
+    if (!whole || v < 1) {
+      d.error(&csv, range, "expected a problem number (1, 2, ...), found '" + value + "'");
+      return false;
+    }
+    s.problem = static_cast<std::size_t>(v) - 1;
+  } else if (field == pose_size + 2) {
+    if (!whole || v < 0) {
+      d.error(&csv, range, "expected a plan number (0 for the compiled plan, 1, ...), found '" + value + "'");
+      return false;
+    }
+    s.plan = static_cast<std::size_t>(v);
+  } else {
+    s.h.push_back(v);
+  }
+  return true;
+}
+
+bool status_field(const SourceBuffer& csv, SourceRange range, const std::string& value, Sample& s, Diagnostics& d) {
+  for (int k = 0; k <= static_cast<int>(rt::StepStatus::kInvalidInput); ++k)
+    if (value == rt::to_string(static_cast<rt::StepStatus>(k))) {
+      s.status = static_cast<rt::StepStatus>(k);
+      return true;
+    }
+  d.error(&csv, range, "expected an executor status (tracking, switched, reach_relaxed, ...), found '" + value + "'");
+  return false;
+}
+
+/// The replan column's replans into `replans`; false with the error reported.
+bool replan_fields(const SourceBuffer& csv, SourceRange range, const std::string& row, std::size_t pos,
+                   std::vector<run::Replan>* replans, Diagnostics& d) {
+  const auto text = unquoted(row, pos);
+  if (!text) {
+    d.error(&csv, range, "the replan field's quotes are not closed");
+    return false;
+  }
+  for (std::size_t from = 0; !text->empty() && from <= text->size();) {
+    std::size_t to = text->find(kReplanSeparator, from);
+    if (to == std::string::npos) to = text->size();
+    const auto rp = parse_replan_field(text->substr(from, to - from));
+    if (!rp) {
+      d.error(&csv, range, "expected a replan (TIME s (MS ms): EVENT | LASSO => LASSO), found '" + *text + "'");
+      return false;
+    }
+    if (replans) replans->push_back(*rp);
+    from = to + std::string(kReplanSeparator).size();
+  }
+  return true;
+}
+
+}  // namespace
+
+std::optional<std::vector<Sample>> read_csv(const mission::Mission& m, const SourceBuffer& csv, Diagnostics& d,
+                                            std::vector<run::Replan>* replans) {
+  const std::string& text = csv.text();
+  std::size_t pose_size = 0;
+  const std::string header = csv_header(m, pose_size);
+  const std::size_t fields = 1 + pose_size + 2 + m.propositions.size() + 2;
   std::vector<Sample> out;
   std::size_t line_start = 0;
   for (std::size_t line = 0; line_start < text.size(); ++line) {
@@ -72,41 +209,16 @@ std::optional<std::vector<Sample>> read_csv(const mission::Mission& m, const Sou
     if (row.empty()) continue;
     Sample s;
     std::size_t field = 0, pos = 0;
-    const std::size_t fields = 1 + pose_size + 1 + m.propositions.size() + 1;
     while (true) {
-      std::size_t comma = row.find(',', pos);
+      const bool last = field + 1 == fields;  // (the replan text may hold commas)
+      const std::size_t comma = last ? std::string::npos : row.find(',', pos);
       const std::string value = row.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
       const SourceRange range{at + pos, at + pos + std::max<std::size_t>(value.size(), 1)};
-      if (field + 1 == fields) {
-        bool known = false;
-        for (int k = 0; k <= static_cast<int>(rt::StepStatus::kInvalidInput); ++k)
-          if (value == rt::to_string(static_cast<rt::StepStatus>(k)))
-            s.status = static_cast<rt::StepStatus>(k), known = true;
-        if (!known) {
-          d.error(&csv, range,
-                  "expected an executor status (tracking, switched, reach_relaxed, ...), found '" + value + "'");
-          return std::nullopt;
-        }
-      } else if (field < fields) {
-        char* stop = nullptr;
-        const double v = std::strtod(value.c_str(), &stop);
-        if (value.empty() || stop != value.c_str() + value.size()) {
-          d.error(&csv, range, "expected a number, found '" + value + "'");
-          return std::nullopt;
-        }
-        if (field == 0)
-          s.t = v;
-        else if (field <= pose_size)
-          s.pose.push_back(v);
-        else if (field == pose_size + 1) {
-          if (v < 1 || v > 1e9 || v != std::floor(v)) {
-            d.error(&csv, range, "expected a problem number (1, 2, ...), found '" + value + "'");
-            return std::nullopt;
-          }
-          s.problem = static_cast<std::size_t>(v) - 1;
-        } else
-          s.h.push_back(v);
-      }
+      const bool ok = last                  ? replan_fields(csv, range, row, pos, replans, d)
+                      : field + 2 == fields ? status_field(csv, range, value, s, d)
+                      : field < fields      ? number_field(csv, range, value, field, pose_size, s, d)
+                                            : true;
+      if (!ok) return std::nullopt;
       ++field;
       if (comma == std::string::npos) break;
       pos = comma + 1;

@@ -133,6 +133,7 @@ bool replan(const SimulationOptions& o, double t, std::string why, const RunMoni
     record.note = "no replanner was given";
   record.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   record.ok = swap.has_value();
+  record.from_lasso = plan::lasso_text(*active.mission, *active.plan);
   if (swap) {
     ActivePlan next;
     next.owned = std::make_unique<plan::Replanned>(std::move(*swap));
@@ -142,6 +143,7 @@ bool replan(const SimulationOptions& o, double t, std::string why, const RunMoni
     next.exec = std::make_unique<HostExecutor>(*next.host, o.executor);
     next.index = active.index + 1;
     record.note = plan::problems_text(*next.plan);
+    record.lasso = plan::lasso_text(*next.mission, *next.plan);
     active = std::move(next);
   }
   r.replans.push_back(std::move(record));
@@ -218,6 +220,7 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan,
     s.t = t;
     s.pose = plant.pose_sample();
     s.problem = active.exec->problem();
+    s.plan = active.index;
     s.h.assign(watch.h().begin(), watch.h().begin() + static_cast<std::ptrdiff_t>(m.propositions.size()));
     s.status = status;
     r.samples.push_back(std::move(s));

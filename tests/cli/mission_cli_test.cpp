@@ -163,7 +163,7 @@ TEST(SimulateCli, PaperOneCycleWithCsv) {
   EXPECT_NE(r.out.find("with its last cycle repeated it satisfies the formula"), std::string::npos) << r.out;
   const std::string text = slurp(csv.string());
   EXPECT_EQ(text.substr(0, text.find('\n')),
-            "t,r1.x,r1.y,r2.x,r2.y,problem,h_r1.A,h_r2.B,h_r1.C,h_r2.C,h_link,h_r1.O,h_r2.O,status");
+            "t,r1.x,r1.y,r2.x,r2.y,problem,plan,h_r1.A,h_r2.B,h_r1.C,h_r2.C,h_link,h_r1.O,h_r2.O,status,replan");
   EXPECT_GT(std::count(text.begin(), text.end(), '\n'), 1000);
 }
 

@@ -201,6 +201,7 @@ def test_a_stall_in_a_users_loop_sets_the_goal_aside():
             assert ex.replans == 0 and not in_b and statuses[-1] == ltl2cbf.Status.STALLED
     result = ltl2cbf.simulate(plan, cycles=2)
     assert result.ok and [r["event"] for r in result.replans] == ["stall in R1 (r1.A set aside)"]
+    assert result.plan[0] == 0 and result.plan[-1] == 1 and result.replans[0]["lasso"].startswith("r1.B")
     assert not ltl2cbf.simulate(plan, cycles=2, max_time=60, replan_on_stall=False).ok
 
 

@@ -23,7 +23,7 @@ TEST(Report, TextAndCsvOfOneCycle) {
   EXPECT_EQ(text.find("violation"), std::string::npos);
   const std::string csv = csv_text(*c.m.mission, r);
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "t,r1.x,r1.y,r2.x,r2.y,problem,h_r1.A,h_r2.B,h_r1.C,h_r2.C,h_link,h_r1.O,h_r2.O,status");
+            "t,r1.x,r1.y,r2.x,r2.y,problem,plan,h_r1.A,h_r2.B,h_r1.C,h_r2.C,h_link,h_r1.O,h_r2.O,status,replan");
   EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), r.samples.size() + 1);
 }
 

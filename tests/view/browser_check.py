@@ -131,6 +131,9 @@ def check_page(chromium, page, mission, with_run, slider=False):
             fail(page + ": the timeline does not show every problem switch")
         if count(r'<circle class="event"', dom) != len(mission["run"]["events"]):
             fail(page + ": status events not marked")
+        replans = mission["run"]["replans"]
+        if count(r'<line class="replan"', dom) != len(replans) or count(r'<li data-ok=', dom) != len(replans):
+            fail(page + ": the replans are not each marked on the timeline and listed")
     if with_run and slider:
         # The slider moves the robots: the bodies are elsewhere at the last frame.
         last = len(mission["run"]["t"]) - 1
@@ -197,6 +200,21 @@ def main():
         print("ok %s: viewer with and without a run" % name)
     if checked < 10:
         fail("only %d specs were viewed" % checked)
+    # A run that replans (docs/replanning.md): each replan marked and listed
+    # with the lasso before and after, the new plan's problems on the timeline.
+    replan_dir = os.path.join(specs, "..", "tests", "replan")
+    replanned = os.path.join(out, "two_doors_replanned.html")
+    code, _, err = run([ltl2cbf, "simulate", os.path.join(replan_dir, "two_doors.ltl"), "--cycles", "1",
+                        "--events", os.path.join(replan_dir, "two_doors.events"), "--html", replanned])
+    if code != 0:
+        fail("ltl2cbf simulate two_doors --events: " + err)
+    data = page_data(replanned)
+    if len(data["run"]["replans"]) != 1 or "!r1.DoorLow" not in data["run"]["replans"][0]["to"]:
+        fail(replanned + ": the replan or its new lasso is missing")
+    dom = check_page(chromium, replanned, data, True)
+    if "3 block DoorLow: replanned in" not in dom or 'data-plan="1"' not in dom:
+        fail(replanned + ": the timeline does not show the replan and the new plan's problems")
+    print("ok two_doors with a replan: marked, listed, the new plan's problems on the timeline")
     # A screenshot of the paper's page with its run: not blank, the goal
     # regions' green and the avoided region's red present.
     paper = os.path.join(out, "paper_unicycles_run.html")

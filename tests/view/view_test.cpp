@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ltl2cbf/driver.hpp"
+#include "ltl2cbf/sim/events.hpp"
 #include "ltl2cbf/sim/report.hpp"
 
 namespace ltl2cbf::view {
@@ -89,6 +90,51 @@ TEST(Viewer, RunFromTheCsvRoundTrips) {
   EXPECT_FALSE(data["automata"][0]["lasso"].empty());
 }
 
+// A run with replans: the CSV carries each (the old and the new lasso) and
+// which plan each step ran, and the page marks them on its timeline.
+TEST(Viewer, ReplansRoundTripThroughTheCsvOntoTheTimeline) {
+  const auto c = compiled("mutual_exclusion.ltl");
+  const SourceBuffer text("pad.events", "5 block Pad\n25 open Pad\n");
+  Diagnostics d;
+  sim::SimulationOptions options;
+  options.cycles = 2;
+  options.events = sim::parse_events(text, *c.mission, d).value_or(std::vector<sim::WorldEvent>{});
+  options.replanner = driver::replanner(c);
+  const auto r = sim::simulate(*c.mission, *c.plan, c.automata, options);
+  ASSERT_EQ(r.replans.size(), 2u);
+  ASSERT_FALSE(r.replans[0].ok);
+  ASSERT_TRUE(r.replans[1].ok);
+  EXPECT_NE(r.replans[1].lasso.find("cycle: "), std::string::npos) << r.replans[1].lasso;
+  const SourceBuffer csv("run.csv", sim::csv_text(*c.mission, r));
+  std::vector<run::Replan> replans;
+  const auto run = sim::read_csv(*c.mission, csv, d, &replans);
+  ASSERT_TRUE(run) << format_diagnostics(d);
+  ASSERT_EQ(replans.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_NEAR(replans[k].t, r.replans[k].t, 1e-3);
+    EXPECT_NEAR(replans[k].milliseconds, r.replans[k].milliseconds, 0.06);
+    EXPECT_EQ(replans[k].event, r.replans[k].event);
+    EXPECT_EQ(replans[k].ok, r.replans[k].ok);
+    EXPECT_EQ(replans[k].from_lasso, r.replans[k].from_lasso);
+    EXPECT_EQ(replans[k].lasso, r.replans[k].lasso);
+  }
+  EXPECT_EQ(run->front().plan, 0u);
+  EXPECT_EQ(run->back().plan, 1u);
+  ViewInput in;
+  in.mission = &*c.mission;
+  in.plan = &*c.plan;
+  in.automata = &c.automata;
+  in.run = &*run;
+  in.replans = &replans;
+  const auto data = data_of(viewer_html(in));
+  ASSERT_EQ(data["run"]["replans"].size(), 2u);
+  EXPECT_EQ(data["run"]["replans"][1]["event"], "25 open Pad");
+  EXPECT_EQ(data["run"]["replans"][1]["to"], r.replans[1].lasso);
+  bool switched_to_new_plan = false;
+  for (const auto& s : data["run"]["switches"]) switched_to_new_plan = switched_to_new_plan || s["plan"] == 1;
+  EXPECT_TRUE(switched_to_new_plan);
+}
+
 TEST(Viewer, BadRunsAreRefusedWithTheirPlace) {
   const auto c = compiled("paper.ltl");
   auto refused = [&](const std::string& text) {
@@ -97,26 +143,39 @@ TEST(Viewer, BadRunsAreRefusedWithTheirPlace) {
     EXPECT_FALSE(sim::read_csv(*c.mission, csv, d)) << text;
     return format_diagnostics(d);
   };
-  const std::string header = "t,r1.x,r1.y,r2.x,r2.y,problem,h_r1.A,h_r2.B,h_r1.C,h_r2.C,h_link,h_r1.O,h_r2.O,status\n";
+  const std::string header =
+      "t,r1.x,r1.y,r2.x,r2.y,problem,plan,h_r1.A,h_r2.B,h_r1.C,h_r2.C,h_link,h_r1.O,h_r2.O,status,replan\n";
   EXPECT_NE(refused("t,a.x,a.y,problem,status\n0,0,0,1,tracking\n")
                 .find("run.csv:1:1: error: this is not a run of mission 'paper'"),
             std::string::npos);
-  EXPECT_NE(refused(header + "0.01,1,2,3,4,1,0,0,0,0,0,0,x,tracking\n")
-                .find("run.csv:2:28: error: expected a number, found 'x'"),
+  EXPECT_NE(refused(header + "0.01,1,2,3,4,1,0,0,0,0,0,0,0,x,tracking,\n")
+                .find("run.csv:2:30: error: expected a number, found 'x'"),
             std::string::npos);
-  EXPECT_NE(refused(header + "0.01,1,2,3,4,1,0,0,0,0,0,0,0,dancing\n").find("expected an executor status"),
+  EXPECT_NE(refused(header + "0.01,1,2,3,4,1,0,0,0,0,0,0,0,0,dancing,\n").find("expected an executor status"),
             std::string::npos);
-  EXPECT_NE(refused(header + "0.01,1,2,3,4,0,0,0,0,0,0,0,0,tracking\n").find("expected a problem number"),
+  EXPECT_NE(refused(header + "0.01,1,2,3,4,0,0,0,0,0,0,0,0,0,tracking,\n").find("expected a problem number"),
             std::string::npos);
-  EXPECT_NE(refused(header + "0.01,1,2\n").find("expected 14 fields, found 3"), std::string::npos);
+  EXPECT_NE(refused(header + "0.01,1,2,3,4,1,-1,0,0,0,0,0,0,0,tracking,\n").find("expected a plan number"),
+            std::string::npos);
+  EXPECT_NE(refused(header + "0.01,1,2,3,4,1,0,0,0,0,0,0,0,0,tracking,\"3 s: half\n").find("quotes are not closed"),
+            std::string::npos);
+  EXPECT_NE(refused(header + "0.01,1,2,3,4,1,0,0,0,0,0,0,0,0,tracking,soon\n")
+                .find("run.csv:2:41: error: expected a replan (TIME s (MS ms): EVENT | LASSO => LASSO), found 'soon'"),
+            std::string::npos);
+  EXPECT_NE(refused(header + "0.01,1,2\n").find("expected 16 fields, found 3"), std::string::npos);
   EXPECT_NE(refused(header).find("the run has no steps"), std::string::npos);
   // A problem the plan does not have.
-  const SourceBuffer csv("run.csv", header + "0.01,1,2,3,4,9,0,0,0,0,0,0,0,tracking\n");
+  const SourceBuffer csv("run.csv", header + "0.01,1,2,3,4,9,0,0,0,0,0,0,0,0,tracking,\n");
   Diagnostics d;
   const auto run = sim::read_csv(*c.mission, csv, d);
   ASSERT_TRUE(run);
   EXPECT_FALSE(check_run(*c.plan, *run, "run.csv", d));
   EXPECT_NE(format_diagnostics(d).find("the run names problem 9, but the plan has 3"), std::string::npos);
+  // The same problem of a plan made while running is not the compiled plan's.
+  const SourceBuffer later("run.csv", header + "0.01,1,2,3,4,9,1,0,0,0,0,0,0,0,tracking,\n");
+  const auto replanned = sim::read_csv(*c.mission, later, d);
+  ASSERT_TRUE(replanned);
+  EXPECT_TRUE(check_run(*c.plan, *replanned, "run.csv", d));
 }
 
 }  // namespace

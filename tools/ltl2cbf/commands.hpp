@@ -36,8 +36,10 @@ bool write_output(const std::string& path, const std::string& text);
 int fail(const std::string& message);
 
 /// The viewer page of a compilation (its mission `m`: compiled, or the plan
-/// file's), with `run` if not null. One home for what view and simulate --html show.
-std::string viewer_page(const driver::Compilation& c, const mission::Mission& m, const std::vector<run::Sample>* run);
+/// file's), with `run` and its `replans` if not null. One home for what view
+/// and simulate --html show.
+std::string viewer_page(const driver::Compilation& c, const mission::Mission& m, const std::vector<run::Sample>* run,
+                        const std::vector<run::Replan>* replans);
 /// The events file at `path` (sim/events.hpp), its errors reported; nothing on error.
 std::optional<std::vector<sim::WorldEvent>> read_events(const std::string& path, const mission::Mission& m);
 /// Option checks: "3", not "3.5", "1e3" or "0x3" (a count); a finite number (NaN and infinities are numbers to strtod).

@@ -161,6 +161,7 @@ Command add_run(CLI::App& app) {
     if (!o->csv.empty()) {
       sim::SimulationResult r;
       r.samples = controller.samples();
+      r.replans = controller.replans();
       if (!write_output(o->csv, sim::csv_text(*c->mission, r))) return 1;
     }
     return 0;

@@ -121,7 +121,7 @@ Command add_simulate(CLI::App& app) {
       if (!write_output("-", line + "\n")) return 1;
     }
     if (!o->html.empty()) {
-      if (!write_output(o->html, viewer_page(c, m, &r.samples))) return 1;
+      if (!write_output(o->html, viewer_page(c, m, &r.samples, &r.replans))) return 1;
     }
     return r.ok() ? 0 : 1;
   };

@@ -10,6 +10,36 @@ std::string problems_text(const Plan& plan) {
          " cycle problems";
 }
 
+std::string lasso_text(const mission::Mission& m, const Plan& plan) {
+  auto name = [&](const Literal& l) { return std::string(l.positive ? "" : "!") + m.propositions[l.proposition].name; };
+  auto goals = [&](const std::vector<ReachProblem>& problems) {
+    std::string out;
+    for (const ReachProblem& p : problems) {
+      std::string goal;
+      for (const Literal& l : p.goal.literals()) goal += (goal.empty() ? "" : " & ") + name(l);
+      out += (out.empty() ? "" : ", ") + (goal.empty() ? std::string("true") : goal);
+    }
+    return out;
+  };
+  const std::string prefix = goals(plan.prefix_problems);
+  std::string text = (prefix.empty() ? "" : prefix + "; ") + "cycle: " + goals(plan.cycle_problems);
+  // What every problem keeps: where two plans of one mission differ when
+  // their goals do not (a region blocked, an obstacle).
+  std::vector<Literal> always;
+  if (plan.num_problems() > 0) always = plan.problem(0).safe.literals();
+  for (std::size_t j = 1; j < plan.num_problems(); ++j) {
+    const Letter& safe = plan.problem(j).safe;
+    std::erase_if(always, [&](const Literal& l) {
+      return l.positive ? !safe.requires_true(l.proposition) : !safe.requires_false(l.proposition);
+    });
+  }
+  constexpr std::size_t kShown = 12;
+  for (std::size_t k = 0; k < std::min(always.size(), kShown); ++k)
+    text += (k ? " & " : "; always: ") + name(always[k]);
+  if (always.size() > kShown) text += " and " + std::to_string(always.size() - kShown) + " more";
+  return text;
+}
+
 Letter to_letter(const automata::Cube& c) {
   Letter l;
   c.pos.for_each([&](std::size_t i) { l.pos.push_back(static_cast<std::uint32_t>(i)); });

@@ -229,18 +229,24 @@ json automaton_json(const ViewInput& in, std::size_t k) {
                {"problem_edges", per_problem}});
 }
 
-/// The run's frames, its events and problem switches.
-json run_json(const std::vector<run::Sample>& run) {
+/// The run's frames, its events, its problem switches (a new plan's first
+/// problem among them) and its replans.
+json run_json(const std::vector<run::Sample>& run, const std::vector<run::Replan>* replans) {
+  const auto moved_on = [&](std::size_t i) {
+    return i == 0 || run[i].problem != run[i - 1].problem || run[i].plan != run[i - 1].plan;
+  };
   // Frames evenly spaced in steps, plus every step whose status matters.
   std::vector<std::size_t> keep;
   const std::size_t stride = (run.size() + kMaxFrames - 1) / kMaxFrames;
   for (std::size_t i = 0; i < run.size(); ++i)
-    if (i % stride == 0 || i + 1 == run.size() || run[i].problem != run[i == 0 ? 0 : i - 1].problem) keep.push_back(i);
-  json t = json::array(), poses = json::array(), problem = json::array(), h = json::array(), status = json::array();
+    if (i % stride == 0 || i + 1 == run.size() || moved_on(i)) keep.push_back(i);
+  json t = json::array(), poses = json::array(), problem = json::array(), plan = json::array(), h = json::array(),
+       status = json::array();
   for (std::size_t i : keep) {
     t.push_back(run[i].t);
     poses.push_back(rounded(run[i].pose));
     problem.push_back(run[i].problem);
+    plan.push_back(run[i].plan);
     h.push_back(rounded(run[i].h));
     status.push_back(rt::to_string(run[i].status));
   }
@@ -249,21 +255,24 @@ json run_json(const std::vector<run::Sample>& run) {
     const auto s = run[i].status;
     if (s == rt::StepStatus::kTracking || s == rt::StepStatus::kSwitched) continue;
     if (i > 0 && run[i - 1].status == s) continue;  // the first step of each episode
-    events.push_back({{"t", run[i].t}, {"status", rt::to_string(s)}, {"problem", run[i].problem}});
+    events.push_back(
+        {{"t", run[i].t}, {"status", rt::to_string(s)}, {"problem", run[i].problem}, {"plan", run[i].plan}});
   }
   json switches = json::array();
   for (std::size_t i = 0; i < run.size(); ++i)
-    if (i == 0 || run[i].problem != run[i - 1].problem)
-      switches.push_back({{"t", run[i].t}, {"problem", run[i].problem}});
-  return {{"t", t},
-          {"poses", poses},
-          {"problem", problem},
-          {"h", h},
-          {"status", status},
-          {"events", events},
-          {"switches", switches},
-          {"steps", run.size()},
-          {"end", run.back().t}};
+    if (moved_on(i)) switches.push_back({{"t", run[i].t}, {"problem", run[i].problem}, {"plan", run[i].plan}});
+  json made = json::array();
+  if (replans)
+    for (const auto& rp : *replans)
+      made.push_back({{"t", rp.t},
+                      {"event", rp.event},
+                      {"ok", rp.ok},
+                      {"from", rp.from_lasso},
+                      {"to", rp.lasso},
+                      {"milliseconds", rp.milliseconds}});
+  return {{"t", t},          {"poses", poses},      {"problem", problem}, {"plan", plan},
+          {"h", h},          {"status", status},    {"events", events},   {"switches", switches},
+          {"replans", made}, {"steps", run.size()}, {"end", run.back().t}};
 }
 
 json page_data(const ViewInput& in) {
@@ -284,7 +293,7 @@ json page_data(const ViewInput& in) {
   json automata = json::array();
   for (std::size_t k = 0; k < in.automata->size(); ++k) automata.push_back(automaton_json(in, k));
   d["automata"] = automata;
-  d["run"] = in.run && !in.run->empty() ? run_json(*in.run) : json(nullptr);
+  d["run"] = in.run && !in.run->empty() ? run_json(*in.run, in.replans) : json(nullptr);
   return d;
 }
 
@@ -293,7 +302,7 @@ json page_data(const ViewInput& in) {
 bool check_run(const plan::Plan& plan, const std::vector<run::Sample>& run, const std::string& run_name,
                Diagnostics& diagnostics) {
   for (const auto& s : run)
-    if (s.problem >= plan.num_problems()) {
+    if (s.plan == 0 && s.problem >= plan.num_problems()) {
       diagnostics.error(nullptr, {},
                         run_name + ": the run names problem " + std::to_string(s.problem + 1) + ", but the plan has " +
                             std::to_string(plan.num_problems()));

@@ -41,6 +41,8 @@ tr.problem.active { background: #fff4c2; } tr.problem:hover { background: #eef5f
 .event[data-status="stalled"] { fill: #d62728; } .event[data-status="reach_relaxed"] { fill: #ff7f0e; }
 .event[data-status="safety_relaxed"], .event[data-status="safety_infeasible"], .event[data-status="invalid_input"] { fill: #9467bd; }
 .cursor { stroke: #000; stroke-width: 1; stroke-dasharray: 3 2; }
+.replan { stroke: #000; stroke-width: 2; } .replan[data-ok="false"] { stroke: #d62728; }
+#replans li[data-ok="false"] { color: #a00; }
 .axis { stroke: #555; stroke-width: 1; } .zero { stroke: #999; stroke-width: 1; stroke-dasharray: 4 3; }
 .tick { font-size: 10px; fill: #555; }
 </style>
@@ -219,20 +221,33 @@ tr.problem.active { background: #fff4c2; } tr.problem:hover { background: #eef5f
     html("h2", {}, plots, "Run: " + run.steps + " steps, " + run.end.toFixed(2) + " s");
     const W = 900, left = 60, right = 20;
     const tx = (t) => left + (W - left - right) * t / Math.max(run.end, 1e-9);
-    // Timeline of problem switches.
+    // Timeline of problem switches; a plan made while running numbers its
+    // problems afresh ("R1 of plan 1"), and each replan is a mark on it.
+    const name = (problem, plan) => "R" + (problem + 1) + (plan ? " of plan " + plan : "");
     const tl = el("svg", {id: "timeline", width: W, height: 46});
     plots.appendChild(tl);
     run.switches.forEach((s, k) => {
       const end = k + 1 < run.switches.length ? run.switches[k + 1].t : run.end;
-      const rect = el("rect", {class: "phase", "data-problem": s.problem, x: tx(s.t), y: 4, height: 22,
-                               width: Math.max(tx(end) - tx(s.t), 0.5), fill: color(s.problem), "fill-opacity": 0.55}, tl);
-      el("title", {}, rect).textContent = "R" + (s.problem + 1) + " from " + s.t.toFixed(2) + " s";
+      const rect = el("rect", {class: "phase", "data-problem": s.problem, "data-plan": s.plan, x: tx(s.t), y: 4, height: 22,
+                               width: Math.max(tx(end) - tx(s.t), 0.5), fill: color(s.problem), "fill-opacity": s.plan ? 0.3 : 0.55}, tl);
+      el("title", {}, rect).textContent = name(s.problem, s.plan) + " from " + s.t.toFixed(2) + " s";
       if (tx(end) - tx(s.t) > 22) {
         const t = el("text", {class: "tick", x: tx(s.t) + 3, y: 19}, tl);
-        t.textContent = "R" + (s.problem + 1);
+        t.textContent = "R" + (s.problem + 1) + (s.plan ? "′".repeat(Math.min(s.plan, 3)) : "");
       }
     });
     el("text", {class: "tick", x: 4, y: 19}, tl).textContent = "problem";
+    const describe = (r) => r.t.toFixed(2) + " s, " + r.event + ": " +
+        (r.ok ? "replanned in " + r.milliseconds.toFixed(1) + " ms, " + r.from + " ⇒ " + r.to : "no plan from here (the team holds), " + r.from);
+    for (const r of run.replans) {
+      const mark = el("line", {class: "replan", "data-ok": r.ok, x1: tx(r.t), x2: tx(r.t), y1: 0, y2: 30}, tl);
+      el("title", {}, mark).textContent = describe(r);
+    }
+    if (run.replans.length) {
+      html("div", {class: "note"}, plots, "replans (marks on the timeline): the lasso before ⇒ the lasso after, by the problems' goals");
+      const list = html("ol", {id: "replans"}, plots);
+      for (const r of run.replans) html("li", {"data-ok": r.ok}, list, describe(r));
+    }
     // Barrier values of every proposition (goals, safety literals, constraints).
     const H = 300, top = 10, bottom = 30;
     let lo = 0, hi = 0;
@@ -278,9 +293,9 @@ tr.problem.active { background: #fff4c2; } tr.problem:hover { background: #eef5f
         k += a.unicycle ? 3 : 2;
       });
       for (const c of cursors) { c.setAttribute("x1", tx(run.t[frame])); c.setAttribute("x2", tx(run.t[frame])); }
-      rows.forEach((r, j) => r.classList.toggle("active", j === run.problem[frame]));
+      rows.forEach((r, j) => r.classList.toggle("active", run.plan[frame] === 0 && j === run.problem[frame]));
       slider.value = frame;
-      clock.textContent = run.t[frame].toFixed(2) + " s, R" + (run.problem[frame] + 1) + ", " + run.status[frame];
+      clock.textContent = run.t[frame].toFixed(2) + " s, " + name(run.problem[frame], run.plan[frame]) + ", " + run.status[frame];
       document.body.dataset.frame = frame;
     }
     slider.addEventListener("input", () => show(+slider.value));

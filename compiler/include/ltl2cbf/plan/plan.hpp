@@ -111,6 +111,11 @@ std::vector<RegionRole> region_roles(const mission::Mission& mission, const Plan
 
 /// "1 prefix and 2 cycle problems": the plan's size, as reports say it.
 std::string problems_text(const Plan& plan);
+/// The plan's lasso by its problems' goals, and the literals every problem
+/// keeps (the first 12), for a run's timeline:
+/// "r1.Goal; cycle: r1.Home, r1.Goal; always: !r1.WallLow & !r1.DoorLow"
+/// (a goal of several literals joined by " & ").
+std::string lasso_text(const mission::Mission& mission, const Plan& plan);
 
 /// The same literals as a cube of the automata's alphabet, and back.
 automata::Cube to_cube(const Letter& letter);

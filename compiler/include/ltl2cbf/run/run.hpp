@@ -23,6 +23,7 @@ struct Sample {
   double t = 0;
   std::vector<double> pose;  ///< x, y per agent (and θ for unicycles)
   std::size_t problem = 0;
+  std::size_t plan = 0;   ///< the plan `problem` is of (ProblemRun::plan)
   std::vector<double> h;  ///< every proposition's h at the controlled points
   rt::StepStatus status = rt::StepStatus::kTracking;
 };
@@ -51,6 +52,8 @@ struct Replan {
   bool ok = false;          ///< a new plan was proved and runs from here
   std::string note;         ///< the new lasso's size, or why there is none
   double milliseconds = 0;  ///< from the event to the new plan, proof included
+  std::string from_lasso;   ///< the plan running before (plan::lasso_text)
+  std::string lasso;        ///< the new plan's, when ok
 };
 const char* to_string(StopReason reason);
 

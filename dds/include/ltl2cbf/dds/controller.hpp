@@ -139,6 +139,7 @@ class Controller {
   const plan::Plan* plan_now_ = nullptr;             ///< the running plan (problems' goals, for a stall)
   std::size_t set_aside_at_ = 0;                     ///< trace_'s length when changes_.set_aside was added to
   bool stall_replan_due_ = false;
+  std::size_t plan_index_ = 0;  ///< 0: the compiled plan; k: the k-th made while running
   int event_reader_ = -1;
   std::vector<automata::Letter> trace_;  ///< the letters observed since the start (the first mission's propositions)
   plan::WorldChanges changes_;

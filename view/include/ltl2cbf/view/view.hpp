@@ -29,6 +29,9 @@ struct ViewInput {
   const std::vector<plan::PlanSearch>* searches = nullptr;
   /// A run (sim::simulate's, or sim::read_csv of `simulate --csv`); may be null.
   const std::vector<run::Sample>* run = nullptr;
+  /// The plans made while it ran (run::RunResult::replans), marked on its
+  /// timeline with the old and the new lasso; may be null.
+  const std::vector<run::Replan>* replans = nullptr;
   /// The mission text, for the line of each literal; may be null (plan files).
   const SourceBuffer* source = nullptr;
 };
@@ -44,8 +47,8 @@ inline constexpr std::size_t kMaxFrames = 1500;
 /// (sim::read_csv checks the sizes; check_run the problems).
 std::string viewer_html(const ViewInput& input);
 
-/// Whether each sample's problem is one of the plan's; an error in
-/// `diagnostics` (naming `run_name`) otherwise.
+/// Whether each sample of the compiled plan (Sample::plan 0) names one of its
+/// problems; an error in `diagnostics` (naming `run_name`) otherwise.
 bool check_run(const plan::Plan& plan, const std::vector<run::Sample>& run, const std::string& run_name,
                Diagnostics& diagnostics);
 
