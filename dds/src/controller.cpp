@@ -103,7 +103,6 @@ bool Controller::replan_from_here(::ltl2cbf::run::Replan& record, bool hold_on_f
     made = options_.replanner(plan::ReplanRequest{trace_, poses_, changes_}, record.note);
   else
     record.note = "this controller has no replanner";
-  record.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   record.ok = made.has_value();
   record.from_lasso = plan::lasso_text(*mission_now_, *plan_now_);
   holding_ = record.ok ? false : holding_ || hold_on_failure;
@@ -119,6 +118,8 @@ bool Controller::replan_from_here(::ltl2cbf::run::Replan& record, bool hold_on_f
     record.lasso = plan::lasso_text(replanned_->mission, replanned_->result.plan);
     ++plan_index_;
   }
+  // Until the new plan can take its first step: the executor built too.
+  record.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   replans_.push_back(std::move(record));
   return replans_.back().ok;
 }

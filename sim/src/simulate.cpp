@@ -131,7 +131,6 @@ bool replan(const SimulationOptions& o, double t, std::string why, const RunMoni
     swap = o.replanner(request, record.note);
   else
     record.note = "no replanner was given";
-  record.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   record.ok = swap.has_value();
   record.from_lasso = plan::lasso_text(*active.mission, *active.plan);
   if (swap) {
@@ -146,6 +145,8 @@ bool replan(const SimulationOptions& o, double t, std::string why, const RunMoni
     record.lasso = plan::lasso_text(*next.mission, *next.plan);
     active = std::move(next);
   }
+  // Until the new plan can take its first step: the executor built too.
+  record.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   r.replans.push_back(std::move(record));
   return r.replans.back().ok;
 }

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Replanning latency, side by side with each mission's compile time, in one
-run: from the event to the first step on the new plan, proof included (the
-`in X ms` of `ltl2cbf simulate --events`), five runs each, p50 and worst; the
-compile time is `ltl2cbf check`'s wall time, best of three.
+run: from the event (or the stall) to the new plan's executor, ready for
+its first step, proof included (the `in X ms` of `ltl2cbf simulate
+--events`), five runs each, p50 and worst; the compile time is `ltl2cbf
+check`'s wall time, best of three.
 
   python3 tests/bench/replan_bench.py BUILD_DIR
 """
@@ -19,6 +20,8 @@ ROOT = os.path.join(HERE, "..", "..")
 # (mission, robots, events, simulated seconds)
 SCENARIOS = [
     ("tests/replan/two_doors.ltl", 1, "3 block DoorLow\n", 6),
+    ("tests/replan/two_doors.ltl", 1, "3 obstacle Crate box x [-0.1, 0.1] y [-0.45, -0.15]\n", 6),
+    ("tests/replan/pinned.ltl", 2, "", 16),  # the stall at 12.7 s, replanned
     ("tests/replan/shared_cells.ltl", 2, "1 lose r2\n", 3),
     ("specs/mutual_exclusion.ltl", 2, "5 block Pad\n6 open Pad\n", 8),
     ("specs/five_robots.ltl", 5, "4 block Pb\n5 open Pb\n", 7),
@@ -50,7 +53,7 @@ def main():
                 subprocess.run([tool, "check", path], capture_output=True, timeout=600)
                 best = min(best, time.perf_counter() - t0)
             print("| %s | %d | %s | %s | %s | %d of %d | %.0f ms |" % (
-                os.path.basename(mission), robots, events.strip().replace("\n", "; "),
+                os.path.basename(mission), robots, events.strip().replace("\n", "; ") or "(a stall)",
                 "%.1f ms" % statistics.median(ms) if ms else "-", "%.1f ms" % max(ms) if ms else "-",
                 sum(made), len(made), best * 1e3))
 
