@@ -9,6 +9,7 @@
 #include <sstream>
 #include <thread>
 
+#include "ltl2cbf/plan/plan_file.hpp"
 #include "ltl2cbf/sim/events.hpp"
 #include "ltl2cbf/sim/stall_report.hpp"
 #include "ltl2cbf/support/number_text.hpp"
@@ -58,6 +59,7 @@ Controller::Controller(const mission::Mission& m, const plan::Plan& plan, Node& 
   }
   state_writer_ = node.string_writer(o.state_topic, default_qos());
   if (!o.events_topic.empty()) event_reader_ = node.string_reader(o.events_topic, default_qos());
+  if (!o.plan_topic.empty()) plan_writer_ = node.string_writer(o.plan_topic, plan_qos());
   if (node.sim_time()) clock_reader_ = node.clock_reader();
   if (!node.ok()) error_ = node.error();
 }
@@ -117,6 +119,12 @@ bool Controller::replan_from_here(::ltl2cbf::run::Replan& record, bool hold_on_f
     record.note = plan::problems_text(replanned_->result.plan);
     record.lasso = plan::lasso_text(replanned_->mission, replanned_->result.plan);
     ++plan_index_;
+    if (plan_writer_ >= 0) {
+      const nlohmann::json published{
+          {"plan_index", plan_index_},
+          {"plan", nlohmann::json::parse(plan::write_plan_json(replanned_->mission, replanned_->result.plan))}};
+      node_.write_string(plan_writer_, published.dump());
+    }
   }
   // Until the new plan can take its first step: the executor built too.
   record.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -383,6 +391,7 @@ std::string Controller::state_json() const {
   if (resumed_at_) j["resumed_at"] = *resumed_at_ + 1;
   j["stall"] = stall_report_;
   j["plan"] = replanned_ ? "replanned" : "compiled";
+  j["plan_index"] = plan_index_;
   if (!replans_.empty()) {
     const auto& rp = replans_.back();
     j["last_replan"] = {{"t", rp.t}, {"event", rp.event}, {"ok", rp.ok}, {"note", rp.note}, {"ms", rp.milliseconds}};

@@ -20,6 +20,7 @@ LiveMonitor::LiveMonitor(const mission::Mission& m, const plan::Plan& plan,
   for (const auto& a : m.agents)
     pose_readers_.push_back(node.pose_reader(expand_topic(o.pose_topic, a.name), o.pose_type, default_qos()));
   state_reader_ = node.string_reader(o.state_topic, default_qos());
+  if (!o.plan_topic.empty()) plan_reader_ = node.string_reader(o.plan_topic, plan_qos());
   if (node.sim_time()) clock_reader_ = node.clock_reader();
   if (!node.ok()) error_ = node.error();
 }
@@ -37,12 +38,12 @@ void LiveMonitor::read_state(const std::string& text) {
   }
   last_steps_ = steps;
   cycles_ = cycles;
-  if (j.value("plan", std::string("compiled")) != "compiled") watch_.forget_problems();
   StepToCheck step;
   step.t = j["t"];
   step.problem = problem_;
+  step.plan = j.value("plan_index", std::size_t{j.value("plan", std::string("compiled")) == "compiled" ? 0 : 1});
   const auto problem = j.value("problem", std::size_t{1});
-  if (problem >= 1 && problem <= plan_.num_problems()) step.problem = problem - 1;
+  if (problem >= 1 && problem <= 1'000'000) step.problem = problem - 1;
   step.stale.assign(mission_.agents.size(), false);
   step.arrived = last_state_ = std::chrono::steady_clock::now();
   const std::string status = j.value("status", "");
@@ -58,6 +59,42 @@ void LiveMonitor::read_state(const std::string& text) {
   if (j.contains("stall") && j["stall"].is_string() && !j["stall"].get<std::string>().empty()) last_stall_ = j["stall"];
 }
 
+void LiveMonitor::read_plan(const std::string& text) {
+  const auto j = nlohmann::json::parse(text, nullptr, false);
+  if (!j.is_object() || !j.contains("plan_index") || !j["plan_index"].is_number_unsigned() || !j.contains("plan")) {
+    bad_plans_.push_back("a message on " + options_.plan_topic + " that is not {plan_index, plan}");
+    return;
+  }
+  const std::size_t k = j["plan_index"];
+  const SourceBuffer source(options_.plan_topic, j["plan"].dump());
+  Diagnostics d;
+  auto file = plan::read_plan_json(source, *factory_, d);
+  if (!file || file->mission.agents.size() != mission_.agents.size()) {
+    bad_plans_.push_back("plan " + std::to_string(k) + ": " + (file ? "another team" : format_diagnostics(d)));
+    return;
+  }
+  MadePlan& made = made_[k];
+  made.file = std::move(*file);
+  made.host = std::make_unique<sim::HostPlan>(made.file.mission, made.file.plan, mission_.params.dt);
+  if (checking_plan_ == k) checking_plan_ = static_cast<std::size_t>(-1);  // (to be switched to it again)
+}
+
+void LiveMonitor::check_with_plan(std::size_t k) {
+  if (k == checking_plan_) return;
+  checking_plan_ = k;
+  if (k == 0) {
+    watch_.set_plan(mission_, plan_);
+    return;
+  }
+  const auto made = made_.find(k);
+  if (made == made_.end()) {
+    watch_.forget_problems();
+    ++unchecked_plans_;
+    return;
+  }
+  watch_.set_plan(made->second.file.mission, *made->second.host);
+}
+
 void LiveMonitor::take() {
   for (std::size_t a = 0; a < pose_readers_.size(); ++a)
     for (const PoseSample& p : node_.take_poses(pose_readers_[a])) {
@@ -67,6 +104,8 @@ void LiveMonitor::take() {
       r.push_back(p);
       if (r.size() > 64) r.erase(r.begin());  // (enough for the steps still to check)
     }
+  if (plan_reader_ >= 0)
+    for (const auto& text : node_.take_strings(plan_reader_)) read_plan(text);
   for (const auto& text : node_.take_strings(state_reader_)) read_state(text);
   if (clock_reader_ >= 0) node_.take_clock(clock_reader_);
 }
@@ -98,6 +137,7 @@ void LiveMonitor::check_steps(bool wait) {
     for (std::size_t a = 0; a < recent_.size() && node_.sim_time(); ++a)
       all = all && (step.stale[a] || (!recent_[a].empty() && recent_[a].back().stamp >= step.t - 1e-9));
     if (wait && !all && now - step.arrived < std::chrono::duration<double>(options_.sim_wait)) return;
+    check_with_plan(step.plan);
     problem_ = step.problem;
     observe(step.t);
     steps_.pop_front();
@@ -141,6 +181,13 @@ std::string LiveMonitor::report() const {
   out += "\ntrace: " + std::string(watch_.trace_in_automaton() ? "every prefix extends to a model of the formula"
                                                                : "left the formula's automaton");
   if (!last_stall_.empty()) out += "\nlast stall: " + last_stall_;
+  if (!made_.empty() || unchecked_plans_ > 0 || !bad_plans_.empty()) {
+    out += "\nplans made while running: " + std::to_string(made_.size()) +
+           " received, each step checked with its own plan's problems";
+    if (unchecked_plans_ > 0)
+      out += "; " + std::to_string(unchecked_plans_) + " switches to a plan not received (its problems unchecked)";
+    for (const auto& b : bad_plans_) out += "\n  unreadable: " + b;
+  }
   out += "\nviolations: " + std::to_string(watch_.violations().size());
   for (const auto& v : watch_.violations()) out += "\n  t = " + short_text(v.t, 6) + " s: " + v.what;
   return out + "\n";

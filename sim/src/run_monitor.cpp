@@ -27,6 +27,7 @@ void RunMonitor::set_plan(const mission::Mission& mission, const HostPlan& plan)
   min_h_.resize(np, 1e300);
   max_h_.resize(np, -1e300);
   reported_.resize(2 * np, false);
+  problems_known_ = true;
 }
 
 void RunMonitor::observe(double now, const Plant& plant, std::size_t problem) {
@@ -47,10 +48,12 @@ void RunMonitor::observe(double now, const Plant& plant, std::size_t problem) {
       violations_.push_back({now, "the trace left the formula's automaton: no model of the formula starts so"});
     }
   }
-  const auto& prob = plan_->problem(problem);
+  // (A problem the plan does not have is a controller's report gone wrong:
+  // its safety literals cannot be checked.)
+  const bool known = problems_known_ && problem < plan_->num_problems();
   bool overlap = false;
-  for (std::size_t k = 0; k < prob.safe_count && problems_known_; ++k) {
-    const auto& l = prob.safe[k];
+  for (std::size_t k = 0; known && k < plan_->problem(problem).safe_count; ++k) {
+    const auto& l = plan_->problem(problem).safe[k];
     const bool holds = l.sense > 0 ? h_[l.proposition] >= 0 : h_[l.proposition] < 0;
     const std::size_t key = 2 * l.proposition + (l.sense > 0);
     if (!holds && !reported_[key]) {

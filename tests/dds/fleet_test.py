@@ -127,7 +127,11 @@ def one_cycle_watched(team, agents, work, clock_args):
         team.start('fleet_' + a, 'fleet', '--agents', a)
     team.start('clock', 'fleet', '--clock-only', '--publish-clock', *clock_args)
     assert wait_for(team, 'monitor') == 0, team.output('monitor')
-    check_monitor(team, 1)
+    report = check_monitor(team, 1)
+    # The monitor checked the steps after the replan against the new plan's
+    # own problems (published on /ltl2cbf/plan), not only the formula.
+    assert 'plans made while running: 1 received, each step checked with its own plan' in report, report
+    assert 'unreadable' not in report and 'not received' not in report, report
     team.stop_all()
     text = team.output('run')
     print(text)

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "ltl2cbf/driver.hpp"
+#include "ltl2cbf/plan/plan_file.hpp"
 #include "ltl2cbf/sim/events.hpp"
 #include "ltl2cbf/sim/simulate.hpp"
 
@@ -185,6 +186,27 @@ TEST(Replan, AnObstacleReportedOnTheWayIsGoneAroundUntilItIsOpened) {
     }
   }
   EXPECT_GE(crossings, 1);
+}
+
+TEST(Replan, APlanMadeWhileRunningReadsBackAsAPlanFile) {
+  // (What the DDS controller publishes for its monitor: the new plan keeps
+  // r1 out of DoorLow, a proposition the formula does not name.)
+  const auto c = compile("two_doors.ltl");
+  ASSERT_TRUE(c.ok());
+  auto request = from_the_start(c);
+  request.changes.blocked = {5};  // DoorLow
+  ASSERT_EQ(c.mission->regions[5].name, "DoorLow");
+  const auto r = driver::replan(c, request);
+  ASSERT_TRUE(r.replanned) << format_diagnostics(r.diagnostics);
+  const std::string text = plan::write_plan_json(r.replanned->mission, r.replanned->result.plan);
+  ltl::FormulaFactory factory;
+  Diagnostics d;
+  const auto file = plan::read_plan_json(SourceBuffer("plan.json", text), factory, d);
+  ASSERT_TRUE(file) << format_diagnostics(d);
+  ASSERT_EQ(file->mission.propositions.size(), c.mission->propositions.size() + 1);
+  EXPECT_EQ(file->mission.propositions.back().name, "r1.DoorLow");
+  EXPECT_EQ(file->plan.num_problems(), r.replanned->result.plan.num_problems());
+  EXPECT_TRUE(file->plan.problem(0).safe.requires_false(static_cast<std::uint32_t>(c.mission->propositions.size())));
 }
 
 TEST(Replan, NoPlanWhenEveryWayIsBlocked) {

@@ -1,5 +1,6 @@
 #include "ltl2cbf/plan/plan_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -389,8 +390,17 @@ class Reader {
     const std::size_t k = props.size();
     std::vector<std::string> listed;
     for (std::size_t i = 0; i < k; ++i) listed.push_back(props.at(i).string());
-    if (listed != parsed.ap_names)
-      props.fail("expected the formula's propositions in order of first occurrence, [" + join(parsed.ap_names) + "]");
+    // The formula's, then any agent.region the formula does not name: a plan
+    // made while running keeps agents out of blocked regions (plan/replan.hpp).
+    const std::size_t own = parsed.ap_names.size();
+    if (k < own || !std::equal(parsed.ap_names.begin(), parsed.ap_names.end(), listed.begin()))
+      props.fail("expected the formula's propositions in order of first occurrence, [" + join(parsed.ap_names) +
+                 "], then any agent.region it does not name");
+    for (std::size_t i = own; i < k; ++i)
+      if (std::find(listed.begin(), listed.begin() + static_cast<std::ptrdiff_t>(i), listed[i]) !=
+              listed.begin() + static_cast<std::ptrdiff_t>(i) ||
+          constraint_index_.count(listed[i]) > 0)
+        props.at(i).fail("'" + listed[i] + "' is listed twice, or is a constraint the formula does not name");
     for (std::size_t i = 0; i < k; ++i) {
       mission::Proposition p;
       p.name = listed[i];

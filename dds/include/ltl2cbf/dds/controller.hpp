@@ -56,9 +56,14 @@ struct ControllerOptions {
   /// motion-capture system, sets the rate; the plan's dt is still the maths').
   bool step_on_poses = false;
   /// Changes of the world, one per std_msgs/String sample: `block REGION`,
-  /// `open REGION`, `lose AGENT` (docs/replanning.md); the team replans from
-  /// where it is. Empty: no such topic.
+  /// `open REGION`, `lose AGENT`, `obstacle NAME SHAPE ...`
+  /// (docs/replanning.md); the team replans from where it is. Empty: no such topic.
   std::string events_topic = "/ltl2cbf/events";
+  /// Each plan made while running, std_msgs/String with JSON
+  /// {"plan_index": k, "plan": <the plan file>}, reliable and transient-local
+  /// (keep last 1): what a monitor checks the steps of plan k against (the
+  /// state's plan_index). Empty: not published.
+  std::string plan_topic = kPlanTopic;
   /// Makes the plans from here (driver::replanner); without one, events are
   /// refused (said in the state).
   plan::Replanner replanner;
@@ -140,7 +145,7 @@ class Controller {
   std::size_t set_aside_at_ = 0;                     ///< trace_'s length when changes_.set_aside was added to
   bool stall_replan_due_ = false;
   std::size_t plan_index_ = 0;  ///< 0: the compiled plan; k: the k-th made while running
-  int event_reader_ = -1;
+  int event_reader_ = -1, plan_writer_ = -1;
   std::vector<automata::Letter> trace_;  ///< the letters observed since the start (the first mission's propositions)
   plan::WorldChanges changes_;
   bool holding_ = false;  ///< no plan under the changes in force: every robot is sent zero

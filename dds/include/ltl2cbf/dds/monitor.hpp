@@ -8,6 +8,8 @@
 #include <atomic>
 #include <chrono>
 #include <deque>
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +18,7 @@
 #include "ltl2cbf/dds/node.hpp"
 #include "ltl2cbf/mission/mission.hpp"
 #include "ltl2cbf/plan/plan.hpp"
+#include "ltl2cbf/plan/plan_file.hpp"
 #include "ltl2cbf/sim/host_plan.hpp"
 #include "ltl2cbf/sim/plant.hpp"
 #include "ltl2cbf/sim/run_monitor.hpp"
@@ -28,6 +31,9 @@ struct MonitorOptions {
   std::string pose_topic = "/{agent}/ground_truth/pose";
   PoseType pose_type = PoseType::kPoseStamped;
   std::string state_topic = "/ltl2cbf/state";
+  /// The plans the controller makes while running (ControllerOptions::plan_topic):
+  /// each step is checked against its own plan's problems. Empty: not read.
+  std::string plan_topic = kPlanTopic;
   double sim_wait = 0.05;  ///< wall s to wait for every robot's pose of a step with simulated time
   /// Wall s without the controller's state after which poses alone are
   /// checked (against the last active problem): a dead controller is watched too.
@@ -64,11 +70,17 @@ class LiveMonitor {
   struct StepToCheck {
     double t = 0;
     std::size_t problem = 0;
+    std::size_t plan = 0;  ///< 0: the compiled plan; k: the k-th made while running
     std::vector<bool> stale;
     std::chrono::steady_clock::time_point arrived;
   };
   void take();
   void read_state(const std::string& text);
+  void read_plan(const std::string& text);
+  /// The monitor's checks follow plan k (0: the compiled one); a plan not
+  /// received leaves the problems unchecked (the formula, bodies and
+  /// workspace still are).
+  void check_with_plan(std::size_t k);
   /// Checks the controller's steps in order, each once its non-stale robots'
   /// poses of that instant have come (or, if `wait`, sim_wait has passed).
   void check_steps(bool wait);
@@ -83,7 +95,16 @@ class LiveMonitor {
   sim::Plant plant_;
   sim::RunMonitor watch_;
   std::vector<int> pose_readers_;
-  int state_reader_ = -1, clock_reader_ = -1;
+  int state_reader_ = -1, clock_reader_ = -1, plan_reader_ = -1;
+  /// The plans made while running, as received, by index.
+  struct MadePlan {
+    plan::PlanFile file;
+    std::unique_ptr<sim::HostPlan> host;
+  };
+  std::unique_ptr<ltl::FormulaFactory> factory_ = std::make_unique<ltl::FormulaFactory>();
+  std::map<std::size_t, MadePlan> made_;
+  std::size_t checking_plan_ = 0, unchecked_plans_ = 0;
+  std::vector<std::string> bad_plans_;           ///< why a plan received could not be read
   std::vector<std::vector<PoseSample>> recent_;  ///< per agent, the last few by stamp
   std::size_t problem_ = 0, cycles_ = 0, cycles_before_ = 0, last_steps_ = 0, observations_ = 0, starts_ = 0;
   double observed_t_ = -1e300;

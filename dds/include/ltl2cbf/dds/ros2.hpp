@@ -28,6 +28,13 @@ struct QosProfile {
 QosProfile sensor_data_qos();
 /// rmw_qos_profile_default: reliable, volatile, keep last 10 (commands, state).
 QosProfile default_qos();
+/// Where a controller publishes the plans it makes while running, and their
+/// QoS: reliable, transient-local, keep last 1 (a monitor that joins late
+/// still gets the plan running, as a latched topic would give it).
+inline constexpr const char* kPlanTopic = "/ltl2cbf/plan";
+inline QosProfile plan_qos() {
+  return {QosProfile::Reliability::kReliable, QosProfile::Durability::kTransientLocal, 1};
+}
 
 /// The yaw (rotation about z, radians in (−π, π]) of the unit quaternion
 /// (x, y, z, w), REP 103's convention (counter-clockwise from +x seen from

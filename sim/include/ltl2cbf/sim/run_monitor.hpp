@@ -40,7 +40,7 @@ class RunMonitor {
   /// (a controller replanned, over DDS): the trace through the automaton,
   /// the workspace and the gaps between bodies are still checked, the
   /// problems' safety literals no longer.
-  void forget_problems() { problems_known_ = false; }
+  void forget_problems() { problems_known_ = false; }  ///< (until set_plan)
 
   /// Each kind of violation once, when it first happened.
   const std::vector<Violation>& violations() const { return violations_; }
