@@ -9,7 +9,8 @@ add_library(ltl2cbf_sim STATIC
   src/simulate.cpp
   src/stall_report.cpp
   src/events.cpp
-  src/report.cpp)
+  src/report.cpp
+  src/faults.cpp)
 add_library(ltl2cbf::sim ALIAS ltl2cbf_sim)
 target_include_directories(ltl2cbf_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                               $<INSTALL_INTERFACE:include>)

@@ -212,7 +212,8 @@ def _events_text(events):
     return "\n".join(lines) + "\n", "<events>"
 
 
-def simulate(plan, cycles=3, max_time=0.0, dt=0.0, substeps=10, stall_time=10.0, events=None, replan_on_stall=True):
+def simulate(plan, cycles=3, max_time=0.0, dt=0.0, substeps=10, stall_time=10.0, events=None, replan_on_stall=True,
+             seed=1, noise=0.0, noise_kind="uniform", heading_noise=0.0, delay=0.0, disturbance=0.0, drop=0.0):
     """Closed-loop simulation as `ltl2cbf simulate` runs it (unicycles through
     the Robotarium's projection, each period checked at `substeps` points).
 
@@ -224,7 +225,15 @@ def simulate(plan, cycles=3, max_time=0.0, dt=0.0, substeps=10, stall_time=10.0,
 
     replan_on_stall: when the executor reports a stall, set the stalled goal
     aside from where the team is and replan (a replan whose event is
-    "stall in R1 (r1.A set aside)"); False keeps trying the stalled goal."""
+    "stall in R1 (r1.A set aside)"); False keeps trying the stalled goal.
+
+    Faults, as `simulate --seed --noise --heading-noise ...` injects them
+    (docs/uncertainty.md): the controller is given poses measured with
+    `noise` (m) and `heading_noise` (rad) of `noise_kind` "uniform" (the
+    bound) or "gaussian" (σ), `delay` s old; a `disturbance` velocity (m/s, in the
+    disc) pushes every robot; each control step is lost with chance `drop`.
+    The same seed gives the same run; result.dropped_steps counts the lost."""
     text, name = _events_text(events)
+    faults = _ltl2cbf.FaultModel(seed, noise_kind, noise, heading_noise, delay, disturbance, drop)
     return SimulationResult(
-        _ltl2cbf.simulate(plan, cycles, max_time, dt, substeps, stall_time, text, name, replan_on_stall))
+        _ltl2cbf.simulate(plan, cycles, max_time, dt, substeps, stall_time, text, name, replan_on_stall, faults))

@@ -411,7 +411,8 @@ class Monitor {
 };
 
 py::dict simulate(const PlanPtr& plan, std::size_t cycles, double max_time, double dt, int substeps, double stall_time,
-                  const std::string& events, const std::string& events_name, bool replan_on_stall) {
+                  const std::string& events, const std::string& events_name, bool replan_on_stall,
+                  const sim::FaultModel& faults) {
   require_plan(plan, "simulate");
   sim::SimulationOptions o;
   o.cycles = cycles;
@@ -419,6 +420,7 @@ py::dict simulate(const PlanPtr& plan, std::size_t cycles, double max_time, doub
   o.dt = dt;
   o.substeps = substeps;
   o.executor.stall_time = stall_time;
+  o.faults = faults;
   check(sim::check_options(o));
   if (plan->c.input == driver::Compilation::Input::Mission) o.source = plan->c.source.get();
   if (!events.empty()) {
@@ -479,6 +481,7 @@ py::dict simulate(const PlanPtr& plan, std::size_t cycles, double max_time, doub
   d["violations"] = violations;
   d["ok"] = r.ok();
   d["stall_report"] = r.stall_report;
+  d["dropped_steps"] = r.dropped_steps;
   py::list replans;
   for (const auto& rp : r.replans) {
     py::dict one;
@@ -604,6 +607,22 @@ PYBIND11_MODULE(_ltl2cbf, m) {
       .def_property_readonly("trace", &Monitor::trace);
   m.def("simulate", &simulate, py::arg("plan"), py::arg("cycles"), py::arg("max_time"), py::arg("dt"),
         py::arg("substeps"), py::arg("stall_time"), py::arg("events"), py::arg("events_name"),
-        py::arg("replan_on_stall"));
+        py::arg("replan_on_stall"), py::arg("faults"));
+  py::class_<sim::FaultModel>(m, "FaultModel")
+      .def(py::init([](std::uint64_t seed, const std::string& noise, double position_noise, double heading_noise,
+                       double delay, double disturbance, double drop_rate) {
+             if (noise != "uniform" && noise != "gaussian")
+               throw py::value_error("noise_kind must be 'uniform' or 'gaussian', not '" + noise + "'");
+             return sim::FaultModel{
+                 .seed = seed,
+                 .noise = noise == "gaussian" ? sim::FaultModel::Noise::Gaussian : sim::FaultModel::Noise::Uniform,
+                 .position_noise = position_noise,
+                 .heading_noise = heading_noise,
+                 .delay = delay,
+                 .disturbance = disturbance,
+                 .drop_rate = drop_rate};
+           }),
+           py::arg("seed"), py::arg("noise"), py::arg("position_noise"), py::arg("heading_noise"), py::arg("delay"),
+           py::arg("disturbance"), py::arg("drop_rate"));
   python::bind_dds(m);
 }

@@ -27,9 +27,13 @@ void Plant::project() {
   }
 }
 
-void Plant::advance(const double* dxu, double dt) {
+void Plant::advance(const double* dxu, double dt, const double* drift) {
   for (std::size_t i = 0; i < mission_.agents.size(); ++i) {
     double* pose = &pose_[3 * i];
+    if (drift) {
+      pose[0] += dt * drift[2 * i];
+      pose[1] += dt * drift[2 * i + 1];
+    }
     const double a = dxu[2 * i], b = dxu[2 * i + 1];
     if (mission_.agents[i].dynamics == Dynamics::SingleIntegrator) {
       pose[0] += dt * a;

@@ -287,6 +287,10 @@ std::string report_text(const mission::Mission& m, const SimulationResult& r, co
                     "QP: %d steps with the reach row relaxed, %d with safety rows relaxed (recovery), %d frozen, "
                     "%d stalled\n",
                     r.relaxed_steps, r.safety_relaxed_steps, r.frozen_steps, r.stalled_steps));
+  if (o.faults.any()) {
+    out += "faults injected: " + faults_text(o.faults);
+    add(std::snprintf(line, sizeof line, "; %d of %zu control steps lost\n", r.dropped_steps, r.steps));
+  }
   if (m.agents.size() > 1)
     add(std::snprintf(line, sizeof line, "bodies: smallest gap between two bodies %.4f m (at %.2f s)%s\n",
                       r.min_body_gap, r.min_body_gap_time, m.params.collisions ? "" : "; collision avoidance is off"));

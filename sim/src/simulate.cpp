@@ -30,7 +30,8 @@ std::optional<std::string> check_options(const SimulationOptions& o) {
   if (auto p = range_problem("max_time", o.max_time, kMaxTimeRange, "s", true)) return p;
   if (auto p = range_problem("dt", o.dt, kDtRange, "s", true)) return p;
   if (auto p = range_problem("substeps", o.substeps, kSubstepsRange, "")) return p;
-  return range_problem("stall_time", o.executor.stall_time, kStallTimeRange, "s");
+  if (auto p = range_problem("stall_time", o.executor.stall_time, kStallTimeRange, "s")) return p;
+  return check_faults(o.faults);
 }
 
 namespace {
@@ -194,6 +195,12 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan,
   active.exec = std::make_unique<HostExecutor>(*active.host, options.executor);
   World world;
   Plant plant(m, options.executor.unicycle);
+  // What the controller is given: the true poses, or with faults the poses
+  // measured (noise, delay) as a plant of their own, for the points.
+  const bool faulty = options.faults.any();
+  Plant sensed(m, options.executor.unicycle);
+  FaultInjector faults(m, options.faults, options.dt > 0 ? options.dt : m.params.dt, std::max(1, options.substeps));
+  faults.record(plant.poses());
   bool unicycles = false;
   for (const auto& a : m.agents) unicycles = unicycles || a.dynamics == mission::Dynamics::Unicycle;
   std::vector<double> dxu(active.host->state_dim());
@@ -225,8 +232,10 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan,
     s.h.assign(watch.h().begin(), watch.h().begin() + static_cast<std::ptrdiff_t>(m.propositions.size()));
     s.status = status;
     r.samples.push_back(std::move(s));
+    const double* drift = options.faults.disturbance > 0 ? faults.draw_disturbance().data() : nullptr;
     for (int k = 1; k <= substeps; ++k) {
-      plant.advance(dxu.data(), dt / substeps);
+      plant.advance(dxu.data(), dt / substeps, drift);
+      if (faulty) faults.record(plant.poses());
       observe(t + dt * k / substeps);
     }
     t += dt;
@@ -236,6 +245,7 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan,
   bool holding = false;          // no plan under the facts now
   bool started_at_swap = false;  // the first cycle start recorded is a swap's
   bool stall_replan_due = false;
+  rt::StepStatus last_status = rt::StepStatus::kTracking;  // (what a lost step repeats)
   // The new plan from here on: its problems, its cycles, its safety rows.
   auto swapped = [&](std::size_t cycles_of_old_plan) {
     cycles_done += cycles_of_old_plan;  // (the new executor counts its own)
@@ -277,8 +287,18 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan,
     const HostPlan& host = *active.host;
     for (std::size_t a : world.changes.lost) exec.set_held(static_cast<int>(a), true);
     const std::size_t cycles_before = exec.cycles_completed();
-    const rt::StepStatus status =
-        unicycles ? exec.step_unicycle(plant.poses().data(), dxu.data()) : exec.step(plant.points().data(), dxu.data());
+    rt::StepStatus status = last_status;
+    if (faulty && faults.drop_step()) {
+      ++r.dropped_steps;  // (the robots keep the last input)
+    } else if (faulty) {
+      sensed.set_poses(faults.measure().data());
+      status = unicycles ? exec.step_unicycle(sensed.poses().data(), dxu.data())
+                         : exec.step(sensed.points().data(), dxu.data());
+    } else {
+      status = unicycles ? exec.step_unicycle(plant.poses().data(), dxu.data())
+                         : exec.step(plant.points().data(), dxu.data());
+    }
+    last_status = status;
     for (std::size_t a : world.changes.lost) dxu[2 * a] = dxu[2 * a + 1] = 0;  // (lost: it does not move)
     if (status == rt::StepStatus::kReachRelaxed || status == rt::StepStatus::kSafetyRelaxed)
       r.problems.back().relaxed = true;

@@ -204,6 +204,24 @@ TEST(SimulateCli, BadOptions) {
   EXPECT_NE(json.err.find("cannot read 'paper.ltl.json'"), std::string::npos) << json.err;
   const Result not_plan = run_in(std::string(LTL2CBF_SPECS) + "/..", "simulate tests/data/qp/README.md.json");
   EXPECT_EQ(not_plan.status, 1);
+  const Result noise = run_in(root, "simulate paper.ltl --noise -0.5");
+  EXPECT_EQ(noise.status, 1);
+  EXPECT_NE(noise.err.find("position_noise must be in [0, 1] m, not -0.5"), std::string::npos) << noise.err;
+  EXPECT_EQ(run_in(root, "simulate paper.ltl --noise-kind pink").status, 1);
+  EXPECT_EQ(run_in(root, "simulate paper.ltl --drop 2").status, 1);
+}
+
+TEST(SimulateCli, FaultsAreInjectedAndReported) {
+  const std::string root = std::string(LTL2CBF_SPECS);
+  const std::string faults =
+      "simulate paper_unicycles.ltl --cycles 1 --noise 0.01 --heading-noise 0.0175 "
+      "--delay 0.033 --disturbance 0.02 --drop 0.05 --seed 3";
+  const Result a = run_in(root, faults), b = run_in(root, faults);
+  EXPECT_NE(a.out.find("faults injected: uniform ±0.01 m position, uniform ±0.0175 rad heading, 0.033 s delay, "
+                       "disturbance up to 0.02 m/s, 0.05 of the control steps lost (seed 3); "),
+            std::string::npos)
+      << a.out;
+  EXPECT_EQ(a.out, b.out);  // the same seed, the same run
 }
 
 }  // namespace

@@ -229,6 +229,23 @@ def test_an_obstacle_added_in_a_users_loop_is_kept_out_of():
     assert result.ok and result.replans[0]["ok"]
 
 
+def test_simulate_injects_faults_reproducibly():
+    """Noise, delay, disturbance and lost steps as simulate --noise ...
+    injects them: the same seed gives the same run, another seed another;
+    bad values raise with the range."""
+    plan = ltl2cbf.compile(os.path.join(ROOT, "specs", "paper_unicycles.ltl"))
+    kw = dict(cycles=1, noise=0.005, heading_noise=0.01, delay=0.033, disturbance=0.01, drop=0.05)
+    a = ltl2cbf.simulate(plan, seed=3, **kw)
+    b = ltl2cbf.simulate(plan, seed=3, **kw)
+    c = ltl2cbf.simulate(plan, seed=4, **kw)
+    assert np.array_equal(a.poses, b.poses) and not np.array_equal(a.poses[:len(c.poses)], c.poses[:len(a.poses)])
+    assert a.dropped_steps > 0 and ltl2cbf.simulate(plan, cycles=1).dropped_steps == 0
+    with pytest.raises(ValueError, match=r"delay must be in \[0, 10\] s, not -1"):
+        ltl2cbf.simulate(plan, delay=-1)
+    with pytest.raises(ValueError, match="noise_kind must be 'uniform' or 'gaussian'"):
+        ltl2cbf.simulate(plan, noise_kind="pink")
+
+
 def test_executor_replans_in_a_users_loop():
     """A script that steps the executor itself closes a door mid-run: the
     executor replans from where the robot is and the robot goes through the

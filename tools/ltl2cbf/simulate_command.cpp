@@ -20,6 +20,8 @@ struct Options {
   int cycles = 3, substeps = 10;
   double time = 0, dt = 0;
   bool no_replan_on_stall = false;
+  sim::FaultModel faults;
+  std::string noise = "uniform";
   driver::CompileOptions compile;
 };
 
@@ -69,6 +71,29 @@ Command add_simulate(CLI::App& app) {
       ->type_name("FILE");
   cmd->add_flag("--no-replan-on-stall", o->no_replan_on_stall,
                 "on a stall, keep trying the stalled goal (by default the team sets it aside and replans from here)");
+  // Faults and noise (sim/faults.hpp); check_options states the ranges.
+  cmd->add_option("--seed", o->faults.seed, "the faults' random seed (default 1): the same seed, the same run")
+      ->type_name("N");
+  cmd->add_option("--noise", o->faults.position_noise,
+                  "error of each measured x and y (m: the bound, or σ; as fleet --noise)")
+      ->type_name("M")
+      ->check(kNumber);
+  cmd->add_option("--noise-kind", o->noise, "uniform (bounded, default) or gaussian")
+      ->type_name("KIND")
+      ->check(CLI::IsMember({"uniform", "gaussian"}));
+  cmd->add_option("--heading-noise", o->faults.heading_noise, "error of each measured heading (rad; 0.0175 is 1°)")
+      ->type_name("RAD")
+      ->check(kNumber);
+  cmd->add_option("--delay", o->faults.delay, "seconds from measurement to actuation (to the plant's substep)")
+      ->type_name("S")
+      ->check(kNumber);
+  cmd->add_option("--disturbance", o->faults.disturbance,
+                  "an additive velocity on every robot, uniform in the disc of this radius, drawn each period (m/s)")
+      ->type_name("V")
+      ->check(kNumber);
+  cmd->add_option("--drop", o->faults.drop_rate, "the chance that a control step is lost (the last input is held)")
+      ->type_name("P")
+      ->check(kNumber);
   cmd->add_option("--csv", o->csv, "every step: time, poses, active problem, every h, QP status")->type_name("FILE");
   cmd->add_option("--figures", o->figures, "P_trajectories.{svg,png} (Fig. 1) and P_barriers.{svg,png} (Fig. 2)")
       ->type_name("P");
@@ -88,6 +113,8 @@ Command add_simulate(CLI::App& app) {
     options.max_time = o->time;
     options.dt = o->dt;
     options.substeps = o->substeps;
+    options.faults = o->faults;
+    options.faults.noise = o->noise == "gaussian" ? sim::FaultModel::Noise::Gaussian : sim::FaultModel::Noise::Uniform;
     if (auto problem = sim::check_options(options)) return fail(*problem);
     if (c.input == driver::Compilation::Input::Mission) options.source = c.source.get();
     if (!o->events.empty()) {

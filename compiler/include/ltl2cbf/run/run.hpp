@@ -76,6 +76,7 @@ struct RunResult {
   int relaxed_steps = 0, stalled_steps = 0, infeasible_steps = 0;
   int safety_relaxed_steps = 0;  ///< least-violation recovery steps
   int frozen_steps = 0;          ///< steps whose input was forced to zero (infeasible or invalid)
+  int dropped_steps = 0;         ///< control steps lost to an injected fault (sim/faults.hpp)
   int actuator_exceedances = 0;  ///< steps with a wheel command beyond the limits (the Robotarium's count)
   /// The smallest gap between two bodies over the run, checked between
   /// samples (m; +inf with one agent), and when it happened.

@@ -19,8 +19,10 @@ class Plant {
   /// Holds `dxu` for dt — per agent (u_x, u_y) for single integrators, (v, ω)
   /// for unicycles — integrating exactly (unicycles move on circular arcs).
   /// Nothing is scaled: commands beyond the actuator limits are applied as
-  /// given and counted by within_limits().
-  void advance(const double* dxu, double dt);
+  /// given and counted by within_limits(). `drift`, if given, is a
+  /// world-frame velocity (v_x, v_y) per agent added to each robot's motion
+  /// (a disturbance, sim/faults.hpp).
+  void advance(const double* dxu, double dt, const double* drift = nullptr);
   /// Whether every unicycle command of `dxu` keeps both wheels within the
   /// limits, as the Robotarium checks it: |(v ± ω·L/2)/r| ≤ max_wheel.
   bool within_limits(const double* dxu) const;

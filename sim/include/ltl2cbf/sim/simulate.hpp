@@ -17,6 +17,7 @@
 #include "ltl2cbf/plan/plan.hpp"
 #include "ltl2cbf/plan/replan.hpp"
 #include "ltl2cbf/run/run.hpp"
+#include "ltl2cbf/sim/faults.hpp"
 #include "ltl2cbf/sim/plant.hpp"
 #include "ltl2cbf/sim/run_monitor.hpp"
 #include "ltl2cbf/support/diagnostic.hpp"
@@ -88,6 +89,8 @@ struct SimulationOptions {
   /// team swaps to a plan from here without it, if one is proved; otherwise
   /// it keeps trying that goal.
   bool replan_on_stall = true;
+  /// Noise, delay, lost steps and disturbance (sim/faults.hpp); none by default.
+  FaultModel faults;
 };
 
 // The run's types (run/run.hpp), under their simulator names.
@@ -98,7 +101,7 @@ using run::to_string;
 using SimulationResult = run::RunResult;
 
 /// The first option of `options` outside its range, as range_problem says it
-/// (cycles, max_time, dt, substeps, executor.stall_time).
+/// (cycles, max_time, dt, substeps, executor.stall_time, the faults).
 std::optional<std::string> check_options(const SimulationOptions& options);
 
 /// Runs the plan from the mission's start until `options.cycles` cycles are
