@@ -58,7 +58,7 @@ std::optional<WorldEvent> obstacle_line(const SourceBuffer& src, const std::vect
   statement.replace(from, 8, "region  ");
   for (std::size_t i = 0; i < statement.size(); ++i)
     if (src.text()[i] == '\n') statement[i] = '\n';  // (lines and columns as in the file)
-  auto region = mission::resolve_region(m, src, statement, d);
+  auto region = mission::resolve_region(m, src, statement, {w[2].range.begin, to}, d);
   if (!region) return std::nullopt;
   region->range = {};  // (not in the mission's text)
   WorldEvent e;

@@ -343,7 +343,8 @@ TEST(Events, ObstaclesAreRegionsResolvedAsTheMissionsAndLocated) {
 
   SourceBuffer bad("bad.events",
                    "3 obstacle Crate circle center (0.5, 0.2)\n4 obstacle Home circle center (0, 0) radius 0.1\n"
-                   "5 obstacle Far box x [0, 9] y [0, 1]\n6 obstacle Odd blob size 3\n7 open Far\n");
+                   "5 obstacle Far box x [0, 9] y [0, 1]\n6 obstacle Odd blob size 3\n7 open Far\n"
+                   "9 obstacle Z circle center (0, 0) radius 0.1 spec: G a\n");
   Diagnostics d2;
   EXPECT_FALSE(parse_events(bad, *c.mission, d2));
   const std::string all = format_diagnostics(d2);
@@ -353,6 +354,9 @@ TEST(Events, ObstaclesAreRegionsResolvedAsTheMissionsAndLocated) {
   EXPECT_NE(all.find("bad.events:3:3: error: region 'Far' extends outside the workspace"), std::string::npos) << all;
   EXPECT_NE(all.find("bad.events:4:16: error: unknown shape 'blob'"), std::string::npos) << all;
   EXPECT_NE(all.find("bad.events:5:8: error: no region named 'Far'"), std::string::npos) << all;
+  EXPECT_NE(all.find("bad.events:6:46: error: expected one region, NAME SHAPE CLAUSES, and nothing after it"),
+            std::string::npos)
+      << all;
 }
 
 TEST(Events, SortedByTimeTiesInFileOrder) {

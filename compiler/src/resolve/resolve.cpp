@@ -48,7 +48,7 @@ class Resolver {
       : factory_(f), src_(s), diag_(d), overrides_(o) {}
 
   /// One region statement in `text` (at source offsets), resolved against `m`.
-  std::optional<Region> one_region(const Mission& m, std::string_view text) {
+  std::optional<Region> one_region(const Mission& m, std::string_view text, SourceRange range) {
     grammar::MissionAst ast;
     grammar::LtlSyntaxError syntax;
     if (!grammar::parse_mission(text, ast, syntax)) {
@@ -56,7 +56,8 @@ class Resolver {
       return std::nullopt;
     }
     if (ast.statements.size() != 1 || ast.statements[0].kind != Statement::Kind::Region) {
-      diag_.error(&src_, {}, "expected one region: NAME SHAPE CLAUSES");
+      diag_.error(&src_, ast.statements.size() > 1 ? to_range(ast.statements[1].span) : range,
+                  "expected one region, NAME SHAPE CLAUSES, and nothing after it");
       return std::nullopt;
     }
     const Statement& st = ast.statements[0];
@@ -829,11 +830,12 @@ std::optional<Mission> parse_mission(ltl::FormulaFactory& factory, const SourceB
 }
 
 std::optional<Region> resolve_region(const Mission& mission, const SourceBuffer& source, std::string_view statement,
-                                     Diagnostics& diagnostics) {
+                                     SourceRange range, Diagnostics& diagnostics) {
   ltl::FormulaFactory unused;
   Diagnostics found;
   std::optional<Region> result;
-  run_for_input(statement.size(), [&] { result = Resolver(unused, source, found, {}).one_region(mission, statement); });
+  run_for_input(statement.size(),
+                [&] { result = Resolver(unused, source, found, {}).one_region(mission, statement, range); });
   diagnostics.append(found);
   return found.has_errors() ? std::nullopt : result;
 }

@@ -33,9 +33,11 @@ std::optional<Mission> parse_mission(ltl::FormulaFactory& factory, const SourceB
 /// `mission`'s workspace and parameters; its name must be new. `statement`
 /// is the text of one `region NAME SHAPE CLAUSES` statement at the offsets
 /// it has in `source`, blank elsewhere, so that errors are located in
-/// `source`. Nothing, with the errors reported, when it is wrong.
+/// `source`; `range` is the statement's, where an error with no place of
+/// its own is reported (not one statement). Nothing, with the errors
+/// reported, when it is wrong.
 std::optional<Region> resolve_region(const Mission& mission, const SourceBuffer& source, std::string_view statement,
-                                     Diagnostics& diagnostics);
+                                     SourceRange range, Diagnostics& diagnostics);
 
 /// The parameters the compiler reads (others a file declares are names for its expressions).
 const std::vector<std::string>& known_parameters();
