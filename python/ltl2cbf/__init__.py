@@ -213,7 +213,8 @@ def _events_text(events):
 
 
 def simulate(plan, cycles=3, max_time=0.0, dt=0.0, substeps=10, stall_time=10.0, events=None, replan_on_stall=True,
-             seed=1, noise=0.0, noise_kind="uniform", heading_noise=0.0, delay=0.0, disturbance=0.0, drop=0.0):
+             seed=1, noise=0.0, noise_kind="uniform", heading_noise=0.0, delay=0.0, disturbance=0.0, drop=0.0,
+             robust=False):
     """Closed-loop simulation as `ltl2cbf simulate` runs it (unicycles through
     the Robotarium's projection, each period checked at `substeps` points).
 
@@ -232,8 +233,11 @@ def simulate(plan, cycles=3, max_time=0.0, dt=0.0, substeps=10, stall_time=10.0,
     `noise` (m) and `heading_noise` (rad) of `noise_kind` "uniform" (the
     bound) or "gaussian" (σ), `delay` s old; a `disturbance` velocity (m/s, in the
     disc) pushes every robot; each control step is lost with chance `drop`.
-    The same seed gives the same run; result.dropped_steps counts the lost."""
+    The same seed gives the same run; result.dropped_steps counts the lost.
+    robust: every safety literal and body gap keeps the room those bounds can
+    take (the executor's pose margins, as `simulate --robust`)."""
     text, name = _events_text(events)
     faults = _ltl2cbf.FaultModel(seed, noise_kind, noise, heading_noise, delay, disturbance, drop)
     return SimulationResult(
-        _ltl2cbf.simulate(plan, cycles, max_time, dt, substeps, stall_time, text, name, replan_on_stall, faults))
+        _ltl2cbf.simulate(plan, cycles, max_time, dt, substeps, stall_time, text, name, replan_on_stall, faults,
+                          robust))

@@ -412,7 +412,7 @@ class Monitor {
 
 py::dict simulate(const PlanPtr& plan, std::size_t cycles, double max_time, double dt, int substeps, double stall_time,
                   const std::string& events, const std::string& events_name, bool replan_on_stall,
-                  const sim::FaultModel& faults) {
+                  const sim::FaultModel& faults, bool robust) {
   require_plan(plan, "simulate");
   sim::SimulationOptions o;
   o.cycles = cycles;
@@ -421,6 +421,7 @@ py::dict simulate(const PlanPtr& plan, std::size_t cycles, double max_time, doub
   o.substeps = substeps;
   o.executor.stall_time = stall_time;
   o.faults = faults;
+  o.robust_margins = robust;
   check(sim::check_options(o));
   if (plan->c.input == driver::Compilation::Input::Mission) o.source = plan->c.source.get();
   if (!events.empty()) {
@@ -607,7 +608,7 @@ PYBIND11_MODULE(_ltl2cbf, m) {
       .def_property_readonly("trace", &Monitor::trace);
   m.def("simulate", &simulate, py::arg("plan"), py::arg("cycles"), py::arg("max_time"), py::arg("dt"),
         py::arg("substeps"), py::arg("stall_time"), py::arg("events"), py::arg("events_name"),
-        py::arg("replan_on_stall"), py::arg("faults"));
+        py::arg("replan_on_stall"), py::arg("faults"), py::arg("robust"));
   py::class_<sim::FaultModel>(m, "FaultModel")
       .def(py::init([](std::uint64_t seed, const std::string& noise, double position_noise, double heading_noise,
                        double delay, double disturbance, double drop_rate) {

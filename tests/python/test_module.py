@@ -240,6 +240,8 @@ def test_simulate_injects_faults_reproducibly():
     c = ltl2cbf.simulate(plan, seed=4, **kw)
     assert np.array_equal(a.poses, b.poses) and not np.array_equal(a.poses[:len(c.poses)], c.poses[:len(a.poses)])
     assert a.dropped_steps > 0 and ltl2cbf.simulate(plan, cycles=1).dropped_steps == 0
+    bounded = dict(cycles=1, noise=0.01, heading_noise=0.0175, delay=0.033, disturbance=0.02, seed=2)
+    assert not ltl2cbf.simulate(plan, **bounded).ok and ltl2cbf.simulate(plan, robust=True, **bounded).ok
     with pytest.raises(ValueError, match=r"delay must be in \[0, 10\] s, not -1"):
         ltl2cbf.simulate(plan, delay=-1)
     with pytest.raises(ValueError, match="noise_kind must be 'uniform' or 'gaussian'"):

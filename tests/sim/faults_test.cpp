@@ -20,6 +20,18 @@ driver::Compilation paper(const char* name = "paper_unicycles.ltl") {
   return c;
 }
 
+/// One cycle under the given bounds (m, rad, s, m/s, the chance of a lost step).
+SimulationOptions one_cycle_with(double position, double heading, double delay, double disturbance, double drop) {
+  SimulationOptions o;
+  o.cycles = 1;
+  o.faults.position_noise = position;
+  o.faults.heading_noise = heading;
+  o.faults.delay = delay;
+  o.faults.disturbance = disturbance;
+  o.faults.drop_rate = drop;
+  return o;
+}
+
 TEST(Faults, BoundedNoiseStaysWithinItsBound) {
   const auto c = paper();
   FaultModel f;
@@ -101,13 +113,7 @@ TEST(Faults, TheDisturbanceIsWithinItsDisc) {
 
 TEST(Faults, ARunWithFaultsIsTheSameForTheSameSeedAndOtherForAnother) {
   const auto c = paper();
-  SimulationOptions o;
-  o.cycles = 1;
-  o.faults.position_noise = 0.005;
-  o.faults.heading_noise = 0.01;
-  o.faults.delay = 0.033;
-  o.faults.disturbance = 0.01;
-  o.faults.drop_rate = 0.05;
+  SimulationOptions o = one_cycle_with(0.005, 0.01, 0.033, 0.01, 0.05);
   o.faults.seed = 11;
   const auto first = simulate(*c.mission, *c.plan, c.automata, o);
   const auto again = simulate(*c.mission, *c.plan, c.automata, o);
@@ -137,6 +143,25 @@ TEST(Faults, ADisturbanceMovesRobotsThatAreSentNothing) {
   const double moved = std::hypot(end[0] - start[0], end[1] - start[1]);
   EXPECT_GT(moved, 0.0);
   EXPECT_LE(moved, 0.1 * r.samples.back().t + 1e-9);
+}
+
+TEST(Faults, PoseMarginsSizedByTheBoundsKeepTheLiteralsThatTheIdealRowsBreak) {
+  // The paper's mission on GRITSbots with 1 cm, 1°, one period of delay and
+  // 0.02 m/s of disturbance: the rows made for exact poses let the
+  // connectivity constraint fail; with the margins every run is clean.
+  const auto c = paper();
+  SimulationOptions o = one_cycle_with(0.01, 0.0175, 0.033, 0.02, 0);
+  int ideal_broken = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    o.faults.seed = seed;
+    o.robust_margins = false;
+    ideal_broken += !simulate(*c.mission, *c.plan, c.automata, o).ok();
+    o.robust_margins = true;
+    const auto r = simulate(*c.mission, *c.plan, c.automata, o);
+    EXPECT_TRUE(r.ok()) << "seed " << seed << ": " << (r.violations.empty() ? "" : r.violations[0].what);
+    EXPECT_EQ(r.cycles, 1u) << seed;
+  }
+  EXPECT_GT(ideal_broken, 0);  // (the margins are what makes the difference)
 }
 
 TEST(Faults, ValuesOutOfRangeAreRefused) {

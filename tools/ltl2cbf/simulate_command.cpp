@@ -19,7 +19,7 @@ struct Options {
   std::string input, csv, figures, html, events;
   int cycles = 3, substeps = 10;
   double time = 0, dt = 0;
-  bool no_replan_on_stall = false;
+  bool no_replan_on_stall = false, robust = false;
   sim::FaultModel faults;
   std::string noise = "uniform";
   driver::CompileOptions compile;
@@ -94,6 +94,8 @@ Command add_simulate(CLI::App& app) {
   cmd->add_option("--drop", o->faults.drop_rate, "the chance that a control step is lost (the last input is held)")
       ->type_name("P")
       ->check(kNumber);
+  cmd->add_flag("--robust", o->robust,
+                "keep the room the faults' bounds can take in every safety literal and body gap (pose margins)");
   cmd->add_option("--csv", o->csv, "every step: time, poses, active problem, every h, QP status")->type_name("FILE");
   cmd->add_option("--figures", o->figures, "P_trajectories.{svg,png} (Fig. 1) and P_barriers.{svg,png} (Fig. 2)")
       ->type_name("P");
@@ -114,6 +116,7 @@ Command add_simulate(CLI::App& app) {
     options.dt = o->dt;
     options.substeps = o->substeps;
     options.faults = o->faults;
+    options.robust_margins = o->robust;
     options.faults.noise = o->noise == "gaussian" ? sim::FaultModel::Noise::Gaussian : sim::FaultModel::Noise::Uniform;
     if (auto problem = sim::check_options(options)) return fail(*problem);
     if (c.input == driver::Compilation::Input::Mission) options.source = c.source.get();

@@ -91,6 +91,9 @@ struct SimulationOptions {
   bool replan_on_stall = true;
   /// Noise, delay, lost steps and disturbance (sim/faults.hpp); none by default.
   FaultModel faults;
+  /// With faults: every safety literal, the workspace and the body gaps keep
+  /// the room the faults' bounds can take (the executor's pose margins).
+  bool robust_margins = false;
 };
 
 // The run's types (run/run.hpp), under their simulator names.
