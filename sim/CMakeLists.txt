@@ -10,9 +10,11 @@ add_library(ltl2cbf_sim STATIC
   src/stall_report.cpp
   src/events.cpp
   src/report.cpp
-  src/faults.cpp)
+  src/faults.cpp
+  src/sweep.cpp)
 add_library(ltl2cbf::sim ALIAS ltl2cbf_sim)
 target_include_directories(ltl2cbf_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                               $<INSTALL_INTERFACE:include>)
 set_target_properties(ltl2cbf_sim PROPERTIES EXPORT_NAME sim)
 target_link_libraries(ltl2cbf_sim PUBLIC ltl2cbf::compiler ltl2cbf::runtime ltl2cbf::sparse_qp)
+target_link_libraries(ltl2cbf_sim PRIVATE nlohmann_json::nlohmann_json)

@@ -8,6 +8,7 @@ add_executable(ltl2cbf
   ltl2cbf/compile_command.cpp
   ltl2cbf/inspect_command.cpp
   ltl2cbf/simulate_command.cpp
+  ltl2cbf/sweep_command.cpp
   ltl2cbf/view_command.cpp
   ltl2cbf/dds_commands.cpp)
 target_link_libraries(ltl2cbf PRIVATE ltl2cbf::compiler ltl2cbf::sim ltl2cbf::figures ltl2cbf::view ltl2cbf::dds CLI11::CLI11)

@@ -366,6 +366,7 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan,
   r.body_overlap_steps = watch.body_overlap_steps();
   r.collision_steps = watch.collision_steps();
   r.violations.insert(r.violations.begin(), watch.violations().begin(), watch.violations().end());
+  r.safety_violations = watch.violations().size();
   check_run(m, options, dt, t, cycle_start_trace, started_at_swap, r);
   return r;
 }

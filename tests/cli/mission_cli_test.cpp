@@ -211,6 +211,22 @@ TEST(SimulateCli, BadOptions) {
   EXPECT_EQ(run_in(root, "simulate paper.ltl --drop 2").status, 1);
 }
 
+TEST(SweepCli, RatesWithIntervalsAndEveryRunWritten) {
+  const std::string root = std::string(LTL2CBF_SPECS);
+  const auto json = std::filesystem::temp_directory_path() / ("ltl2cbf_sweep_" + std::to_string(::getpid()) + ".json");
+  const Result r = run_in(root,
+                          "sweep paper_unicycles.ltl --runs 6 --jobs 2 --noise 0.01 --heading-noise 0.0175 "
+                          "--delay 0.033 --disturbance 0.02 --robust --json '" +
+                              json.string() + "'");
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("6 runs: 6 kept every safety literal and body gap (100.0 %, Wilson 95 % [61.0 %, 100.0 %])"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(slurp(json.string()).find("\"wilson_low\""), std::string::npos);
+  EXPECT_EQ(run_in(root, "sweep paper_unicycles.ltl --runs 0").status, 1);
+  EXPECT_EQ(run_in(root, "sweep paper_unicycles.ltl --noise -1").status, 1);
+}
+
 TEST(SimulateCli, FaultsAreInjectedAndReported) {
   const std::string root = std::string(LTL2CBF_SPECS);
   const std::string faults =

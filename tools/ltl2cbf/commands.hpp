@@ -22,6 +22,7 @@ Command add_check(CLI::App& app);
 Command add_compile(CLI::App& app);
 Command add_inspect(CLI::App& app);
 Command add_simulate(CLI::App& app);
+Command add_sweep(CLI::App& app);
 Command add_view(CLI::App& app);
 Command add_run(CLI::App& app);
 Command add_fleet(CLI::App& app);
@@ -47,5 +48,20 @@ extern const CLI::Validator kWholeNumber;
 extern const CLI::Validator kNumber;
 /// Registers `--robotarium` and `--param NAME=VALUE` (repeatable) into `options`.
 void add_compile_options(CLI::App* command, driver::CompileOptions& options);
+
+/// Whether simulate and sweep can run what `c` compiled or loaded with
+/// `compile`: its errors, options that a plan file cannot take, and the
+/// simulator's capacities are reported otherwise.
+bool runnable(const driver::Compilation& c, const driver::CompileOptions& compile);
+
+/// The faults of simulate and sweep (sim/faults.hpp): --seed, --noise,
+/// --noise-kind, --heading-noise, --delay, --disturbance, --drop, --robust.
+struct FaultOptions {
+  sim::FaultModel model;
+  std::string kind = "uniform";
+  bool robust = false;
+  void apply(sim::SimulationOptions& options) const;
+};
+void add_fault_options(CLI::App* command, FaultOptions& options);
 
 }  // namespace ltl2cbf::cli

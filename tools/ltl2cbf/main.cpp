@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1, 1);
   app.fallthrough(false);
   const Command commands[] = {add_translate(app), add_check(app), add_compile(app), add_inspect(app), add_simulate(app),
-                              add_view(app),      add_run(app),   add_fleet(app),   add_monitor(app)};
+                              add_sweep(app),     add_view(app),  add_run(app),     add_fleet(app),   add_monitor(app)};
   if (argc == 1) {
     std::cerr << app.help() << "\nltl2cbf: error: no command given\n";
     return 1;
@@ -42,10 +42,11 @@ int main(int argc, char** argv) {
     return 1;
   }
   int status = 1;
-  const auto subcommands = app.get_subcommands();
-  const char* names[] = {"translate", "check", "compile", "inspect", "simulate", "view", "run", "fleet", "monitor"};
-  for (std::size_t i = 0; i < std::size(names); ++i)
-    if (subcommands.front()->get_name() == names[i]) status = commands[i]();
+  // The commands in the order they were registered, as `commands` holds them.
+  const auto chosen = app.get_subcommands().front();
+  const auto all = app.get_subcommands([](const CLI::App*) { return true; });
+  for (std::size_t i = 0; i < all.size() && i < std::size(commands); ++i)
+    if (all[i] == chosen) status = commands[i]();
   // Output that could not be written is a failure.
   std::cout.flush();
   const bool written = std::cout.good() && std::fflush(stdout) == 0;

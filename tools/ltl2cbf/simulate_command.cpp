@@ -19,9 +19,8 @@ struct Options {
   std::string input, csv, figures, html, events;
   int cycles = 3, substeps = 10;
   double time = 0, dt = 0;
-  bool no_replan_on_stall = false, robust = false;
-  sim::FaultModel faults;
-  std::string noise = "uniform";
+  bool no_replan_on_stall = false;
+  FaultOptions faults;
   driver::CompileOptions compile;
 };
 
@@ -42,6 +41,51 @@ const CLI::Validator kNumber(
       return std::isfinite(v) ? std::string() : "expected a finite number, not '" + s + "'";
     },
     "");
+
+bool runnable(const driver::Compilation& c, const driver::CompileOptions& compile) {
+  if (report(c.diagnostics) || !c.ok()) return false;
+  if ((compile.robotarium || !compile.parameters.empty()) && c.input == driver::Compilation::Input::PlanFile)
+    return !fail("--robotarium and --param change the mission: give it the mission file, not a compiled plan");
+  if (!sim::HostPlan::fits(*c.mission, *c.plan))
+    return !fail(
+        "the mission exceeds the simulator's capacities (65535 propositions; 256 instructions per constraint)");
+  return true;
+}
+
+void FaultOptions::apply(sim::SimulationOptions& options) const {
+  options.faults = model;
+  options.faults.noise = kind == "gaussian" ? sim::FaultModel::Noise::Gaussian : sim::FaultModel::Noise::Uniform;
+  options.robust_margins = robust;
+}
+
+void add_fault_options(CLI::App* cmd, FaultOptions& options) {
+  FaultOptions* f = &options;
+  // Faults and noise (sim/faults.hpp); check_options states the ranges.
+  cmd->add_option("--seed", f->model.seed, "the faults' random seed (default 1): the same seed, the same run")
+      ->type_name("N");
+  cmd->add_option("--noise", f->model.position_noise,
+                  "error of each measured x and y (m: the bound, or σ; as fleet --noise)")
+      ->type_name("M")
+      ->check(kNumber);
+  cmd->add_option("--noise-kind", f->kind, "uniform (bounded, default) or gaussian")
+      ->type_name("KIND")
+      ->check(CLI::IsMember({"uniform", "gaussian"}));
+  cmd->add_option("--heading-noise", f->model.heading_noise, "error of each measured heading (rad; 0.0175 is 1°)")
+      ->type_name("RAD")
+      ->check(kNumber);
+  cmd->add_option("--delay", f->model.delay, "seconds from measurement to actuation (to the plant's substep)")
+      ->type_name("S")
+      ->check(kNumber);
+  cmd->add_option("--disturbance", f->model.disturbance,
+                  "an additive velocity on every robot, uniform in the disc of this radius, drawn each period (m/s)")
+      ->type_name("V")
+      ->check(kNumber);
+  cmd->add_option("--drop", f->model.drop_rate, "the chance that a control step is lost (the last input is held)")
+      ->type_name("P")
+      ->check(kNumber);
+  cmd->add_flag("--robust", f->robust,
+                "keep the room the faults' bounds can take in every safety literal and body gap (pose margins)");
+}
 
 Command add_simulate(CLI::App& app) {
   auto* cmd = app.add_subcommand("simulate", "run a mission's plan in closed loop and check the trace");
@@ -71,31 +115,7 @@ Command add_simulate(CLI::App& app) {
       ->type_name("FILE");
   cmd->add_flag("--no-replan-on-stall", o->no_replan_on_stall,
                 "on a stall, keep trying the stalled goal (by default the team sets it aside and replans from here)");
-  // Faults and noise (sim/faults.hpp); check_options states the ranges.
-  cmd->add_option("--seed", o->faults.seed, "the faults' random seed (default 1): the same seed, the same run")
-      ->type_name("N");
-  cmd->add_option("--noise", o->faults.position_noise,
-                  "error of each measured x and y (m: the bound, or σ; as fleet --noise)")
-      ->type_name("M")
-      ->check(kNumber);
-  cmd->add_option("--noise-kind", o->noise, "uniform (bounded, default) or gaussian")
-      ->type_name("KIND")
-      ->check(CLI::IsMember({"uniform", "gaussian"}));
-  cmd->add_option("--heading-noise", o->faults.heading_noise, "error of each measured heading (rad; 0.0175 is 1°)")
-      ->type_name("RAD")
-      ->check(kNumber);
-  cmd->add_option("--delay", o->faults.delay, "seconds from measurement to actuation (to the plant's substep)")
-      ->type_name("S")
-      ->check(kNumber);
-  cmd->add_option("--disturbance", o->faults.disturbance,
-                  "an additive velocity on every robot, uniform in the disc of this radius, drawn each period (m/s)")
-      ->type_name("V")
-      ->check(kNumber);
-  cmd->add_option("--drop", o->faults.drop_rate, "the chance that a control step is lost (the last input is held)")
-      ->type_name("P")
-      ->check(kNumber);
-  cmd->add_flag("--robust", o->robust,
-                "keep the room the faults' bounds can take in every safety literal and body gap (pose margins)");
+  add_fault_options(cmd, o->faults);
   cmd->add_option("--csv", o->csv, "every step: time, poses, active problem, every h, QP status")->type_name("FILE");
   cmd->add_option("--figures", o->figures, "P_trajectories.{svg,png} (Fig. 1) and P_barriers.{svg,png} (Fig. 2)")
       ->type_name("P");
@@ -103,21 +123,14 @@ Command add_simulate(CLI::App& app) {
       ->type_name("FILE");
   return [o]() {
     const driver::Compilation c = driver::open_file(o->input, o->compile);
-    if (report(c.diagnostics) || !c.ok()) return 1;
-    if ((o->compile.robotarium || !o->compile.parameters.empty()) && c.input == driver::Compilation::Input::PlanFile)
-      return fail("--robotarium and --param change the mission: give it the mission file, not a compiled plan");
+    if (!runnable(c, o->compile)) return 1;
     const mission::Mission& m = *c.mission;
-    if (!sim::HostPlan::fits(m, *c.plan))
-      return fail(
-          "the mission exceeds the simulator's capacities (65535 propositions; 256 instructions per constraint)");
     sim::SimulationOptions options;
     options.cycles = static_cast<std::size_t>(o->cycles);
     options.max_time = o->time;
     options.dt = o->dt;
     options.substeps = o->substeps;
-    options.faults = o->faults;
-    options.robust_margins = o->robust;
-    options.faults.noise = o->noise == "gaussian" ? sim::FaultModel::Noise::Gaussian : sim::FaultModel::Noise::Uniform;
+    o->faults.apply(options);
     if (auto problem = sim::check_options(options)) return fail(*problem);
     if (c.input == driver::Compilation::Input::Mission) options.source = c.source.get();
     if (!o->events.empty()) {

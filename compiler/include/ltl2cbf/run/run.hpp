@@ -73,6 +73,9 @@ struct RunResult {
   bool trace_in_automaton = true;  ///< every trace prefix can still be extended to a model
   bool lasso_satisfies = false;    ///< prefix · (last completed cycle)^ω satisfies the formula
   std::vector<Violation> violations;
+  /// The first this many of `violations` are the monitor's: a safety
+  /// literal, a body, the workspace, a collision or the trace broken.
+  std::size_t safety_violations = 0;
   int relaxed_steps = 0, stalled_steps = 0, infeasible_steps = 0;
   int safety_relaxed_steps = 0;  ///< least-violation recovery steps
   int frozen_steps = 0;          ///< steps whose input was forced to zero (infeasible or invalid)
