@@ -43,7 +43,7 @@ SweepRun one_run(const mission::Mission& m, const plan::Plan& plan,
 
 std::string percent(double v) {
   char b[32];
-  std::snprintf(b, sizeof b, "%.1f %%", 100 * v);
+  std::snprintf(b, sizeof b, "%.2f %%", 100 * v);
   return b;
 }
 

@@ -219,7 +219,7 @@ TEST(SweepCli, RatesWithIntervalsAndEveryRunWritten) {
                           "--delay 0.033 --disturbance 0.02 --robust --json '" +
                               json.string() + "'");
   EXPECT_EQ(r.status, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("6 runs: 6 kept every safety literal and body gap (100.0 %, Wilson 95 % [61.0 %, 100.0 %])"),
+  EXPECT_NE(r.out.find("6 runs: 6 kept every safety literal and body gap (100.00 %, Wilson 95 % [60.97 %, 100.00 %])"),
             std::string::npos)
       << r.out;
   EXPECT_NE(slurp(json.string()).find("\"wilson_low\""), std::string::npos);

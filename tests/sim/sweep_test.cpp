@@ -51,7 +51,7 @@ TEST(Sweep, TheSameWhateverTheThreadsAndTheMarginsCount) {
   const auto robust = sweep(*c.mission, *c.plan, c.automata, o);
   EXPECT_EQ(robust.safe.k, 8u);
   EXPECT_EQ(robust.completed.k, 8u);
-  EXPECT_NE(sweep_summary(robust).find("8 runs: 8 kept every safety literal and body gap (100.0 %, Wilson 95 % ["),
+  EXPECT_NE(sweep_summary(robust).find("8 runs: 8 kept every safety literal and body gap (100.00 %, Wilson 95 % ["),
             std::string::npos)
       << sweep_summary(robust);
   const std::string csv = sweep_csv(one);
