@@ -37,8 +37,8 @@ Controller::Controller(const mission::Mission& m, const plan::Plan& plan, Node& 
       node_(node),
       options_(o),
       plan_(std::make_unique<sim::HostPlan>(m, plan, m.params.dt)),
-      plan_now_(&plan),
       exec_(std::make_unique<sim::HostExecutor>(*plan_, o.executor)),
+      plan_now_(&plan),
       plant_(m, o.executor.unicycle) {
   for (const auto& a : m.agents) unicycles_ = unicycles_ || a.dynamics == mission::Dynamics::Unicycle;
   stale_after_ = o.stale_after > 0 ? o.stale_after : 5 * m.params.dt;

@@ -41,7 +41,10 @@ void LiveMonitor::read_state(const std::string& text) {
   StepToCheck step;
   step.t = j["t"];
   step.problem = problem_;
-  step.plan = j.value("plan_index", std::size_t{j.value("plan", std::string("compiled")) == "compiled" ? 0 : 1});
+  // (A controller that names no plan_index: its plan is the compiled one
+  // unless it says it replanned.)
+  const std::size_t unnamed = j.value("plan", std::string("compiled")) == "compiled" ? 0 : 1;
+  step.plan = j.value("plan_index", unnamed);
   const auto problem = j.value("problem", std::size_t{1});
   if (problem >= 1 && problem <= 1'000'000) step.problem = problem - 1;
   step.stale.assign(mission_.agents.size(), false);
