@@ -25,6 +25,7 @@ add_library(ltl2cbf_compiler STATIC
   src/mission/expression.cpp
   src/resolve/resolve.cpp
   src/resolve/limits.cpp
+  src/resolve/uncertainty.cpp
   src/mission/robotarium.cpp
   src/barrier/state_layout.cpp
   src/barrier/region_barrier.cpp

@@ -21,6 +21,7 @@ packages=(
   clang libclang-rt-14-dev   # tests/fuzz/ (libFuzzer), the sanitizer runtimes
   python3-numpy python3-scipy python3-matplotlib python3-cvxopt   # tests/robotarium/: the Robotarium's simulator (rps)
   python3-dev pybind11-dev python3-pytest   # python/: the module ltl2cbf, tests/python/
+  python3-distributed     # python/: ltl2cbf.sweep on Dask (dask.distributed)
 )
 
 missing=()

@@ -40,7 +40,7 @@ ltl2cbf_test(mission_tests
 target_link_libraries(mission_tests PRIVATE generated_paper_firmware)
 ltl2cbf_test(sim_tests sim/plant_test.cpp sim/monitor_test.cpp sim/simulate_test.cpp sim/host_plan_test.cpp
   sim/report_test.cpp sim/run_monitor_test.cpp sim/host_rows_test.cpp sim/pose_margin_test.cpp sim/replan_test.cpp
-  sim/faults_test.cpp sim/sweep_test.cpp)
+  sim/faults_test.cpp sim/sweep_test.cpp sim/robust_rows_test.cpp)
 ltl2cbf_test(figures_tests figures/figures_test.cpp)
 ltl2cbf_test(view_tests view/view_test.cpp)
 target_link_libraries(view_tests PRIVATE ltl2cbf::view nlohmann_json::nlohmann_json)
@@ -200,6 +200,12 @@ if(TARGET _ltl2cbf)
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
     set_tests_properties(Python.test_dds PROPERTIES TIMEOUT 300 LABELS dds ENVIRONMENT
                          "${python_env};LTL2CBF_TOOL=$<TARGET_FILE:ltl2cbf>;LTL2CBF_DDS_DOMAIN=211")
+    # ltl2cbf.sweep on a local Dask cluster (two worker processes on 127.0.0.1) against `ltl2cbf sweep`.
+    add_test(NAME Python.test_sweep
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_sweep.py
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(Python.test_sweep PROPERTIES TIMEOUT 300 ENVIRONMENT
+                         "${python_env};LTL2CBF_TOOL=$<TARGET_FILE:ltl2cbf>")
   endif()
 endif()
 

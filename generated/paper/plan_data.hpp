@@ -175,6 +175,7 @@ struct Plan {
   static constexpr std::size_t kMaxSafe = ltl2cbf::generated::paper::kMaxSafe;
   static constexpr std::size_t kMaxStateDim = ltl2cbf::generated::paper::kStateDim;
   static constexpr bool kHasUnicycles = false;
+  static constexpr bool kRobust = false;
   static constexpr std::size_t state_dim() { return kStateDim; }
   static constexpr std::size_t num_agents() { return kNumAgents; }
   static constexpr std::size_t num_problems() { return kNumProblems; }

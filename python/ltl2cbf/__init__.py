@@ -234,10 +234,104 @@ def simulate(plan, cycles=3, max_time=0.0, dt=0.0, substeps=10, stall_time=10.0,
     bound) or "gaussian" (σ), `delay` s old; a `disturbance` velocity (m/s, in the
     disc) pushes every robot; each control step is lost with chance `drop`.
     The same seed gives the same run; result.dropped_steps counts the lost.
-    robust: every safety literal and body gap keeps the room those bounds can
-    take (the executor's pose margins, as `simulate --robust`)."""
+    robust: compile the plan's mission again with those bounds declared
+    (position_error, heading_error, delay, disturbance; as `simulate
+    --robust`), so that its rows are robust to what is injected. A mission may
+    declare them itself: ltl2cbf.compile(path, position_error=0.014, ...)."""
     text, name = _events_text(events)
     faults = _ltl2cbf.FaultModel(seed, noise_kind, noise, heading_noise, delay, disturbance, drop)
     return SimulationResult(
         _ltl2cbf.simulate(plan, cycles, max_time, dt, substeps, stall_time, text, name, replan_on_stall, faults,
                           robust))
+
+
+class SweepResult:
+    """What ltl2cbf.sweep found, as `ltl2cbf sweep --json` writes it: `safe` and
+    `completed` ({"k", "n", "wilson_low", "wilson_high"}: the runs that kept
+    every safety literal and body gap, and those that completed their cycles,
+    with Wilson 95 % intervals), `regions` (the must-false propositions whose
+    clearance each run records) and `runs` (one dict per run, by seed)."""
+
+    def __init__(self, json_text, summary, html):
+        import json
+        self._json, self._summary, self._html = json_text, summary, html
+        d = json.loads(json_text)
+        self.safe, self.completed, self.regions, self.runs = d["safe"], d["completed"], d["regions"], d["runs"]
+
+    def summary(self):
+        """What `ltl2cbf sweep` prints: the rates, the distributions, the stall causes."""
+        return self._summary
+
+    def to_dict(self):
+        return {"safe": self.safe, "completed": self.completed, "regions": self.regions, "runs": self.runs}
+
+    def to_json(self):
+        """The JSON `ltl2cbf sweep --json` writes, byte for byte."""
+        return self._json
+
+    def to_html(self):
+        """The self-contained report `ltl2cbf sweep --html` writes (histograms)."""
+        return self._html
+
+    def __repr__(self):
+        return "SweepResult(%s)" % self._summary.splitlines()[0]
+
+
+_sweep_plans = {}  # per worker process: the plans its tasks were given, proved once
+
+
+def _sweep_chunk(plan_json, first, count, cycles, max_time, faults):
+    """One Dask task: runs seeds first .. first + count - 1 (run on a worker): their JSON."""
+    plan = _sweep_plans.get(plan_json)
+    if plan is None:
+        plan = _sweep_plans[plan_json] = load(plan_json)
+    model = _ltl2cbf.FaultModel(*faults)
+    return _ltl2cbf.sweep_runs(plan, first, count, cycles, max_time, model)
+
+
+def sweep(plan, runs=100, seed=1, client=None, chunk=None, cycles=1, max_time=0.0, noise=0.0, noise_kind="uniform",
+          heading_noise=0.0, delay=0.0, disturbance=0.0, drop=0.0, robust=False):
+    """Many runs of `plan` under injected faults, as `ltl2cbf sweep` makes them
+    (run k has seed `seed` + k; the faults as simulate() takes them), spread
+    over a Dask cluster: the same runs, rates and intervals as the CLI's for
+    the same seeds, whatever the cluster.
+
+    client: a dask.distributed Client, or a scheduler's address
+    ("tcp://host:8786"), or None for a local cluster on 127.0.0.1 with a
+    worker process per core (closed afterwards). chunk: runs per task
+    (default: about four tasks per worker). robust: compile the plan's
+    mission with the injected bounds declared first (as `sweep --robust`).
+    Returns a SweepResult. Needs dask.distributed (Debian: python3-distributed)."""
+    if runs < 1:
+        raise ValueError("a sweep needs at least one run, not %r" % (runs,))
+    faults = (int(seed), noise_kind, float(noise), float(heading_noise), float(delay), float(disturbance), float(drop))
+    model = _ltl2cbf.FaultModel(*faults)  # (its checks, here rather than on a worker)
+    if robust:
+        plan = _ltl2cbf.with_declared_bounds(plan, model)
+    try:
+        from dask.distributed import Client, LocalCluster
+    except ImportError as e:  # pragma: no cover (the tests have it)
+        raise ImportError("ltl2cbf.sweep needs dask.distributed (Debian: python3-distributed; pip: distributed)") from e
+    own = None
+    if client is None:
+        cluster = LocalCluster(n_workers=os.cpu_count() or 1, threads_per_worker=1, processes=True, host="127.0.0.1",
+                               dashboard_address=None)
+        own = client = Client(cluster)
+    elif isinstance(client, str):
+        own = client = Client(client)
+    try:
+        workers = max(1, len(client.scheduler_info().get("workers", {})))
+        size = chunk or max(1, runs // (4 * workers))
+        plan_json = plan.to_json()
+        starts = list(range(0, runs, size))
+        futures = client.map(_sweep_chunk, [plan_json] * len(starts), [seed + s for s in starts],
+                             [min(size, runs - s) for s in starts], [cycles] * len(starts),
+                             [max_time] * len(starts), [faults] * len(starts), pure=False)
+        chunks = client.gather(futures)
+    finally:
+        if own is not None:
+            cluster = getattr(own, "cluster", None)
+            own.close()
+            if cluster is not None:
+                cluster.close()
+    return SweepResult(*_ltl2cbf.sweep_merge(chunks, "ltl2cbf sweep of " + plan.name))

@@ -25,6 +25,7 @@
 #include "ltl2cbf/sim/plant.hpp"
 #include "ltl2cbf/sim/run_monitor.hpp"
 #include "ltl2cbf/sim/simulate.hpp"
+#include "ltl2cbf/sim/sweep.hpp"
 #include "ltl2cbf_rt/executor.hpp"
 #include "ltl2cbf_rt/host/to_string.hpp"
 #include "plan_handle.hpp"
@@ -75,7 +76,9 @@ PlanPtr compile(const std::string& text_or_path, bool is_path, const std::string
     c = is_path ? driver::compile_mission_file(text_or_path, options)
                 : driver::compile_mission_text(name, text_or_path, options);
   }
-  return finish(std::move(c));
+  auto h = finish(std::move(c));
+  h->options = options;
+  return h;
 }
 
 PlanPtr load(const std::string& text_or_path, bool is_text, const std::string& name) {
@@ -410,10 +413,70 @@ class Monitor {
   sim::RunMonitor watch_;
 };
 
-py::dict simulate(const PlanPtr& plan, std::size_t cycles, double max_time, double dt, int substeps, double stall_time,
+/// simulate(robust=True): the plan's mission compiled again with the injected
+/// bounds declared (sim::declared_bounds), as `simulate --robust` does.
+PlanPtr with_declared_bounds(const PlanPtr& plan, const sim::FaultModel& faults) {
+  if (plan->c.input != driver::Compilation::Input::Mission || !plan->c.source)
+    throw py::value_error(
+        "robust=True declares the injected bounds in the mission and compiles it again: give a plan from "
+        "ltl2cbf.compile, or compile with position_error=..., heading_error=..., delay=..., disturbance=...");
+  driver::CompileOptions options = plan->options;
+  for (const auto& [name, value] : sim::declared_bounds(faults)) {
+    if (options.parameters.count(name))
+      throw py::value_error("robust=True declares " + name +
+                            " from the injected faults, and the plan was compiled "
+                            "with " +
+                            name + " set: drop one");
+    options.parameters[name] = value;
+  }
+  const std::string name(plan->c.source->name()), text(plan->c.source->text());
+  driver::Compilation c;
+  {
+    py::gil_scoped_release unlocked;
+    c = driver::compile_mission_text(name, text, options);
+  }
+  auto h = finish(std::move(c));
+  h->options = options;
+  return h;
+}
+
+/// Runs seeds first, first + 1, ... first + count − 1 of a sweep, as
+/// `ltl2cbf sweep` runs each (sim/sweep.hpp), on one thread: its JSON
+/// (sweep_json), which ltl2cbf.sweep merges over Dask's tasks.
+std::string sweep_runs(const PlanPtr& plan, std::uint64_t first, std::size_t count, std::size_t cycles, double max_time,
+                       const sim::FaultModel& faults) {
+  require_plan(plan, "sweep");
+  if (count == 0) throw py::value_error("a sweep needs at least one run");
+  sim::SweepOptions o;
+  o.runs = count;
+  o.seed = first;
+  o.jobs = 1;
+  o.run.cycles = cycles;
+  o.run.max_time = max_time;
+  o.run.faults = faults;
+  check(sim::check_options(o.run));
+  py::gil_scoped_release unlocked;
+  return sim::sweep_json(sim::sweep(plan->mission(), *plan->c.plan, plan->c.automata, o));
+}
+
+/// The parts' JSON (sweep_runs') merged in order: the sweep's JSON, its
+/// summary and its HTML report, as `ltl2cbf sweep --json/--html` write them.
+py::tuple sweep_merge(const std::vector<std::string>& parts, const std::string& title) {
+  std::vector<sim::SweepResult> read;
+  for (const auto& text : parts) {
+    auto r = sim::read_sweep_json(text);
+    if (!r) throw py::value_error("not a sweep's JSON (sweep_runs)");
+    read.push_back(std::move(*r));
+  }
+  const sim::SweepResult r = sim::merge_sweeps(read);
+  return py::make_tuple(sim::sweep_json(r), sim::sweep_summary(r), sim::sweep_html(r, title));
+}
+
+py::dict simulate(const PlanPtr& given, std::size_t cycles, double max_time, double dt, int substeps, double stall_time,
                   const std::string& events, const std::string& events_name, bool replan_on_stall,
                   const sim::FaultModel& faults, bool robust) {
-  require_plan(plan, "simulate");
+  require_plan(given, "simulate");
+  const PlanPtr plan = robust ? with_declared_bounds(given, faults) : given;
   sim::SimulationOptions o;
   o.cycles = cycles;
   o.max_time = max_time;
@@ -421,7 +484,6 @@ py::dict simulate(const PlanPtr& plan, std::size_t cycles, double max_time, doub
   o.substeps = substeps;
   o.executor.stall_time = stall_time;
   o.faults = faults;
-  o.robust_margins = robust;
   check(sim::check_options(o));
   if (plan->c.input == driver::Compilation::Input::Mission) o.source = plan->c.source.get();
   if (!events.empty()) {
@@ -625,5 +687,9 @@ PYBIND11_MODULE(_ltl2cbf, m) {
            }),
            py::arg("seed"), py::arg("noise"), py::arg("position_noise"), py::arg("heading_noise"), py::arg("delay"),
            py::arg("disturbance"), py::arg("drop_rate"));
+  m.def("sweep_runs", &sweep_runs, py::arg("plan"), py::arg("first"), py::arg("count"), py::arg("cycles"),
+        py::arg("max_time"), py::arg("faults"));
+  m.def("with_declared_bounds", &with_declared_bounds, py::arg("plan"), py::arg("faults"));
+  m.def("sweep_merge", &sweep_merge, py::arg("parts"), py::arg("title"));
   python::bind_dds(m);
 }

@@ -16,6 +16,7 @@ namespace ltl2cbf::python {
 
 struct PlanHandle {
   driver::Compilation c;
+  driver::CompileOptions options;  ///< what c was compiled with (ltl2cbf.compile)
   std::unique_ptr<sim::HostPlan> host;
   std::vector<std::string> warnings;
 

@@ -1,6 +1,7 @@
 #include "ltl2cbf/sim/faults.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "ltl2cbf/support/number_text.hpp"
 
@@ -38,6 +39,33 @@ std::string faults_text(const FaultModel& m) {
   if (m.disturbance > 0) add("disturbance up to " + short_text(m.disturbance) + " m/s");
   if (m.drop_rate > 0) add(short_text(m.drop_rate) + " of the control steps lost");
   return (out.empty() ? std::string("none") : out) + " (seed " + std::to_string(m.seed) + ")";
+}
+
+mission::ParameterOverrides declared_bounds(const FaultModel& m) {
+  const double spread = m.noise == FaultModel::Noise::Gaussian ? 3.0 : 1.0;
+  auto text = [](double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.17g", v);
+    return std::string(buffer);
+  };
+  return {{"position_error", text(std::sqrt(2.0) * spread * m.position_noise)},
+          {"heading_error", text(spread * m.heading_noise)},
+          {"delay", text(m.delay)},
+          {"disturbance", text(m.disturbance)}};
+}
+
+std::string declared_text(const mission::Mission& m) {
+  const auto& u = m.params.uncertainty;
+  if (!u.any()) return "rows for exact poses (no uncertainty declared)";
+  std::string out;
+  auto add = [&](double v, const char* what) {
+    if (v > 0) out += (out.empty() ? "" : ", ") + short_text(v, 3) + what;
+  };
+  add(u.position_error, " m position error");
+  add(u.heading_error, " rad heading error");
+  add(u.delay, " s delay");
+  add(u.disturbance, " m/s disturbance");
+  return "rows robust to " + out + " (declared)";
 }
 
 FaultInjector::FaultInjector(const mission::Mission& mission, const FaultModel& model, double period, int substeps)

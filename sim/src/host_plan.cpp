@@ -48,6 +48,8 @@ HostPlan::HostPlan(const mission::Mission& m, const plan::Plan& plan, double dt)
              m.params.collisions,
              m.params.formulation == mission::Formulation::Paper ? rt::Formulation::kPaper : rt::Formulation::kDistance,
              plan::waypoint_tolerance(m)};
+  const auto& u = m.params.uncertainty;
+  params_.uncertainty = {u.position_error, u.heading_error, u.delay, u.disturbance};
   workspace_ = {m.workspace.xmin, m.workspace.xmax, m.workspace.ymin, m.workspace.ymax};
   for (const auto& a : m.agents)
     agents_.push_back(

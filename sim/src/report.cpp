@@ -291,6 +291,7 @@ std::string report_text(const mission::Mission& m, const SimulationResult& r, co
     out += "faults injected: " + faults_text(o.faults);
     add(std::snprintf(line, sizeof line, "; %d of %zu control steps lost\n", r.dropped_steps, r.steps));
   }
+  if (o.faults.any() || m.params.uncertainty.any()) out += declared_text(m) + "\n";
   if (m.agents.size() > 1)
     add(std::snprintf(line, sizeof line, "bodies: smallest gap between two bodies %.4f m (at %.2f s)%s\n",
                       r.min_body_gap, r.min_body_gap_time, m.params.collisions ? "" : "; collision avoidance is off"));

@@ -100,16 +100,6 @@ void check_run(const mission::Mission& m, const SimulationOptions& options, doub
 
 namespace {
 
-/// How far agent `a`'s measured controlled point can be from its true one
-/// under `f`: the position error on both axes, the heading error through the
-/// projection, the travel during the delay at the speed bound, and the
-/// disturbance's push over the delay and one period (a lost step's).
-double pose_margin(const mission::Agent& a, const FaultModel& f, double speed, double dt) {
-  const double projection = a.dynamics == mission::Dynamics::Unicycle ? a.projection_distance : 0.0;
-  return std::sqrt(2.0) * f.position_noise + projection * f.heading_noise + (speed + f.disturbance) * f.delay +
-         f.disturbance * dt;
-}
-
 /// The plan the team runs: the compiled one, or one made while running.
 struct ActivePlan {
   std::unique_ptr<plan::Replanned> owned;  ///< null for the compiled plan
@@ -301,10 +291,6 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan,
     if (faulty && faults.drop_step()) {
       ++r.dropped_steps;  // (the robots keep the last input)
     } else if (faulty) {
-      if (options.robust_margins)
-        for (std::size_t a = 0; a < m.agents.size(); ++a)
-          exec.set_pose_margin(static_cast<int>(a),
-                               pose_margin(m.agents[a], options.faults, exec.speed_bound(static_cast<int>(a)), dt));
       sensed.set_poses(faults.measure().data());
       status = unicycles ? exec.step_unicycle(sensed.poses().data(), dxu.data())
                          : exec.step(sensed.points().data(), dxu.data());

@@ -222,7 +222,13 @@ TEST(SweepCli, RatesWithIntervalsAndEveryRunWritten) {
   EXPECT_NE(r.out.find("6 runs: 6 kept every safety literal and body gap (100.00 %, Wilson 95 % [60.97 %, 100.00 %])"),
             std::string::npos)
       << r.out;
+  EXPECT_NE(r.out.find("rows robust to 0.0141 m position error"), std::string::npos) << r.out;
   EXPECT_NE(slurp(json.string()).find("\"wilson_low\""), std::string::npos);
+  const Result both = run_in(root, "sweep paper_unicycles.ltl --runs 2 --noise 0.01 --robust --param position_error=0");
+  EXPECT_EQ(both.status, 1);
+  EXPECT_NE(both.err.find("--robust declares position_error from the injected faults, and --param sets it too"),
+            std::string::npos)
+      << both.err;
   EXPECT_EQ(run_in(root, "sweep paper_unicycles.ltl --runs 0").status, 1);
   EXPECT_EQ(run_in(root, "sweep paper_unicycles.ltl --noise -1").status, 1);
 }

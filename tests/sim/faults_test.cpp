@@ -14,8 +14,8 @@
 namespace ltl2cbf::sim {
 namespace {
 
-driver::Compilation paper(const char* name = "paper_unicycles.ltl") {
-  auto c = driver::compile_mission_file(std::string(LTL2CBF_SPECS) + "/" + name);
+driver::Compilation paper(const char* name = "paper_unicycles.ltl", const driver::CompileOptions& options = {}) {
+  auto c = driver::compile_mission_file(std::string(LTL2CBF_SPECS) + "/" + name, options);
   EXPECT_TRUE(c.ok()) << format_diagnostics(c.diagnostics);
   return c;
 }
@@ -145,23 +145,30 @@ TEST(Faults, ADisturbanceMovesRobotsThatAreSentNothing) {
   EXPECT_LE(moved, 0.1 * r.samples.back().t + 1e-9);
 }
 
-TEST(Faults, PoseMarginsSizedByTheBoundsKeepTheLiteralsThatTheIdealRowsBreak) {
+TEST(Faults, RowsRobustToTheDeclaredBoundsKeepTheLiteralsThatTheIdealRowsBreak) {
   // The paper's mission on GRITSbots with 1 cm, 1°, one period of delay and
   // 0.02 m/s of disturbance: the rows made for exact poses let the
-  // connectivity constraint fail; with the margins every run is clean.
-  const auto c = paper();
+  // connectivity constraint fail; compiled with those bounds declared
+  // (declared_bounds, as simulate --robust), every run is clean.
+  const auto ideal = paper();
   SimulationOptions o = one_cycle_with(0.01, 0.0175, 0.033, 0.02, 0);
+  driver::CompileOptions declared;
+  declared.parameters = declared_bounds(o.faults);
+  EXPECT_EQ(declared.parameters.at("position_error").substr(0, 8), "0.014142");
+  const auto robust = paper("paper_unicycles.ltl", declared);
+  EXPECT_NE(report_text(*robust.mission, simulate(*robust.mission, *robust.plan, robust.automata, o), o)
+                .find("rows robust to 0.0141 m position error, 0.0175 rad heading error, 0.033 s delay, 0.02 m/s "
+                      "disturbance (declared)"),
+            std::string::npos);
   int ideal_broken = 0;
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     o.faults.seed = seed;
-    o.robust_margins = false;
-    ideal_broken += !simulate(*c.mission, *c.plan, c.automata, o).ok();
-    o.robust_margins = true;
-    const auto r = simulate(*c.mission, *c.plan, c.automata, o);
+    ideal_broken += !simulate(*ideal.mission, *ideal.plan, ideal.automata, o).ok();
+    const auto r = simulate(*robust.mission, *robust.plan, robust.automata, o);
     EXPECT_TRUE(r.ok()) << "seed " << seed << ": " << (r.violations.empty() ? "" : r.violations[0].what);
     EXPECT_EQ(r.cycles, 1u) << seed;
   }
-  EXPECT_GT(ideal_broken, 0);  // (the margins are what makes the difference)
+  EXPECT_GT(ideal_broken, 0);  // (the robust rows are what makes the difference)
 }
 
 TEST(Faults, ValuesOutOfRangeAreRefused) {

@@ -61,6 +61,10 @@ struct FaultOptions {
   std::string kind = "uniform";
   bool robust = false;
   void apply(sim::SimulationOptions& options) const;
+  /// With --robust, declares the injected bounds in the mission
+  /// (sim::declared_bounds) as parameter overrides; false, reported, when
+  /// --param sets one of them too.
+  bool declare(driver::CompileOptions& compile) const;
 };
 void add_fault_options(CLI::App* command, FaultOptions& options);
 

@@ -45,7 +45,8 @@ const CLI::Validator kNumber(
 bool runnable(const driver::Compilation& c, const driver::CompileOptions& compile) {
   if (report(c.diagnostics) || !c.ok()) return false;
   if ((compile.robotarium || !compile.parameters.empty()) && c.input == driver::Compilation::Input::PlanFile)
-    return !fail("--robotarium and --param change the mission: give it the mission file, not a compiled plan");
+    return !fail(
+        "--robotarium, --param and --robust change the mission: give it the mission file, not a compiled plan");
   if (!sim::HostPlan::fits(*c.mission, *c.plan))
     return !fail(
         "the mission exceeds the simulator's capacities (65535 propositions; 256 instructions per constraint)");
@@ -55,7 +56,16 @@ bool runnable(const driver::Compilation& c, const driver::CompileOptions& compil
 void FaultOptions::apply(sim::SimulationOptions& options) const {
   options.faults = model;
   options.faults.noise = kind == "gaussian" ? sim::FaultModel::Noise::Gaussian : sim::FaultModel::Noise::Uniform;
-  options.robust_margins = robust;
+}
+
+bool FaultOptions::declare(driver::CompileOptions& compile) const {
+  if (!robust) return true;
+  for (const auto& [name, value] : sim::declared_bounds(model)) {
+    if (compile.parameters.count(name))
+      return !fail("--robust declares " + name + " from the injected faults, and --param sets it too: drop one");
+    compile.parameters[name] = value;
+  }
+  return true;
 }
 
 void add_fault_options(CLI::App* cmd, FaultOptions& options) {
@@ -84,7 +94,8 @@ void add_fault_options(CLI::App* cmd, FaultOptions& options) {
       ->type_name("P")
       ->check(kNumber);
   cmd->add_flag("--robust", f->robust,
-                "keep the room the faults' bounds can take in every safety literal and body gap (pose margins)");
+                "declare the injected bounds in the mission (param position_error, heading_error, delay, "
+                "disturbance), so that its rows are robust to them");
 }
 
 Command add_simulate(CLI::App& app) {
@@ -122,6 +133,7 @@ Command add_simulate(CLI::App& app) {
   cmd->add_option("--html", o->html, "the plan viewer with this run (ltl2cbf view): one self-contained page")
       ->type_name("FILE");
   return [o]() {
+    if (!o->faults.declare(o->compile)) return 1;
     const driver::Compilation c = driver::open_file(o->input, o->compile);
     if (!runnable(c, o->compile)) return 1;
     const mission::Mission& m = *c.mission;

@@ -12,7 +12,7 @@ namespace ltl2cbf::cli {
 namespace {
 
 struct Options {
-  std::string input, json, csv;
+  std::string input, json, csv, html;
   int runs = 100, cycles = 1, jobs = 1;
   double time = 0;
   FaultOptions faults;
@@ -41,9 +41,14 @@ Command add_sweep(CLI::App& app) {
   add_compile_options(cmd, o->compile);
   add_fault_options(cmd, o->faults);
   cmd->add_option("--json", o->json, "every run and the rates, as JSON")->type_name("FILE");
-  cmd->add_option("--csv", o->csv, "a line per run: seed, safe, completed, smallest body gap, time, stop, problem")
+  cmd->add_option("--csv", o->csv,
+                  "a line per run: seed, safe, completed, smallest body gap, time, per cycle, stop, stall, problem, "
+                  "clearances")
+      ->type_name("FILE");
+  cmd->add_option("--html", o->html, "a self-contained report: the rates and histograms of the gaps and clearances")
       ->type_name("FILE");
   return [o]() {
+    if (!o->faults.declare(o->compile)) return 1;
     const driver::Compilation c = driver::open_file(o->input, o->compile);
     if (!runnable(c, o->compile)) return 1;
     const mission::Mission& m = *c.mission;
@@ -63,12 +68,12 @@ Command add_sweep(CLI::App& app) {
       };
     const sim::SweepResult r = sim::sweep(m, *c.plan, c.automata, options);
     if (options.progress) std::printf("\r%60s\r", "");
-    if (!write_output("-", "faults: " + sim::faults_text(options.run.faults) +
-                               (options.run.robust_margins ? ", with pose margins (--robust)\n" : "\n") +
+    if (!write_output("-", "faults: " + sim::faults_text(options.run.faults) + "; " + sim::declared_text(m) + "\n" +
                                sim::sweep_summary(r)))
       return 1;
     if (!o->json.empty() && !write_output(o->json, sim::sweep_json(r))) return 1;
     if (!o->csv.empty() && !write_output(o->csv, sim::sweep_csv(r))) return 1;
+    if (!o->html.empty() && !write_output(o->html, sim::sweep_html(r, "ltl2cbf sweep of " + m.name))) return 1;
     return 0;
   };
 }

@@ -51,6 +51,20 @@ double avoid_level(const mission::Mission& m, const mission::Agent& agent, const
   return level_at_depth(region, -agent.clearance_radius()) - m.params.epsilon;
 }
 
+double planning_visit_level(const mission::Mission& m, const mission::Agent& agent, const mission::Region& region) {
+  return level_at_depth(region, m.params.visit_margin + agent.uncertainty_margin);
+}
+
+double planning_avoid_level(const mission::Mission& m, const mission::Agent& agent, const mission::Region& region) {
+  return level_at_depth(region, -agent.planning_radius()) - m.params.epsilon;
+}
+
+double largest_uncertainty_margin(const mission::Mission& m) {
+  double most = 0;
+  for (const auto& a : m.agents) most = std::max(most, a.uncertainty_margin);
+  return most;
+}
+
 double visit_level(const mission::Mission& m, std::size_t i) {
   const mission::Proposition& p = m.propositions[i];
   if (!p.is_region()) return kConstraintVisitLevel;

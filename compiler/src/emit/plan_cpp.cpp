@@ -107,7 +107,11 @@ void emit_tables(std::ostream& out, const Mission& m) {
       << ", /*dt=*/" << num(m.params.dt) << ",\n    /*visit_margin=*/" << num(m.params.visit_margin)
       << ", /*collision_margin=*/" << num(m.params.collision_margin) << ", /*collisions=*/"
       << (m.params.collisions ? "true" : "false") << ", Formulation::" << (paper ? "kPaper" : "kDistance")
-      << ", /*waypoint_tolerance=*/" << num(plan::waypoint_tolerance(m)) << "};\n\n";
+      << ", /*waypoint_tolerance=*/" << num(plan::waypoint_tolerance(m));
+  if (const auto& u = m.params.uncertainty; u.any())
+    out << ",\n    /*uncertainty=*/{/*position_error=*/" << num(u.position_error) << ", /*heading_error=*/"
+        << num(u.heading_error) << ", /*delay=*/" << num(u.delay) << ", /*disturbance=*/" << num(u.disturbance) << "}";
+  out << "};\n\n";
   out << "inline constexpr ltl2cbf::rt::Workspace kWorkspace = {" << num(m.workspace.xmin) << ", "
       << num(m.workspace.xmax) << ", " << num(m.workspace.ymin) << ", " << num(m.workspace.ymax) << "};\n\n";
   out << "/// dynamics, start (x, y, heading), max_speed (< 0: none), projection distance, body radius and offset,\n"
@@ -235,6 +239,7 @@ void emit_plan_type(std::ostream& out, const Mission& m, const std::string& ns) 
       << "  static constexpr std::size_t kMaxSafe = " << ns << "::kMaxSafe;\n"
       << "  static constexpr std::size_t kMaxStateDim = " << ns << "::kStateDim;\n"
       << "  static constexpr bool kHasUnicycles = " << (has_unicycles ? "true" : "false") << ";\n"
+      << "  static constexpr bool kRobust = " << (m.params.uncertainty.any() ? "true" : "false") << ";\n"
       << "  static constexpr std::size_t state_dim() { return kStateDim; }\n"
       << "  static constexpr std::size_t num_agents() { return kNumAgents; }\n"
       << "  static constexpr std::size_t num_problems() { return kNumProblems; }\n"

@@ -51,7 +51,7 @@ struct Realizability::Impl {
     auto& cached = outer[agent][slot];
     if (!cached) {
       const Region& r = m.regions[region];
-      const auto avoid = barrier::level_set(r, barrier::avoid_level(m, m.agents[agent], r));
+      const auto avoid = barrier::level_set(r, barrier::planning_avoid_level(m, m.agents[agent], r));
       cached = avoid ? from_points(barrier::outer_polygon(*avoid, m.workspace, segments)) : Polygon();
     }
     return *cached;
@@ -74,12 +74,13 @@ Realizability::Realizability(const mission::Mission& m, int segments) : impl_(st
   // region and agent (they do not depend on which proposition names the pair).
   for (std::size_t r : used_regions_) {
     const Region& region = m.regions[r];
-    const auto visit = barrier::level_set(region, barrier::visit_level(m, region));
+    const auto visit = barrier::level_set(
+        region, barrier::level_at_depth(region, m.params.visit_margin + barrier::largest_uncertainty_margin(m)));
     // Sound approximations of curved regions (barrier::inner_polygon / outer_polygon).
     impl_->inner.push_back(visit ? from_points(barrier::inner_polygon(*visit, w, segments)) : Polygon());
   }
   for (const auto& agent : m.agents) {
-    const double R = agent.clearance_radius();
+    const double R = agent.planning_radius();
     if (w.xmin + R < w.xmax - R && w.ymin + R < w.ymax - R)
       impl_->workspace.push_back(from_points(
           {{w.xmin + R, w.ymin + R}, {w.xmax - R, w.ymin + R}, {w.xmax - R, w.ymax - R}, {w.xmin + R, w.ymax - R}}));
@@ -129,7 +130,7 @@ std::optional<Vec2> Realizability::witness(int agent, const Bits& inside, const 
   // above their levels); exact h values, not approximations.
   const auto& w = mission_.workspace;
   const mission::Agent& agent_ = mission_.agents[static_cast<std::size_t>(agent)];
-  const double R = agent_.clearance_radius();
+  const double R = agent_.planning_radius();
   constexpr int kGrid = 64;
   std::optional<Vec2> best;
   double best_margin = -1e300;
@@ -141,11 +142,11 @@ std::optional<Vec2> Realizability::witness(int agent, const Bits& inside, const 
       double margin = 1e300;
       for (std::size_t k : in) {
         const Region& r = mission_.regions[used_regions_[k]];
-        margin = std::min(margin, barrier::value(r, p) - barrier::visit_level(mission_, r));
+        margin = std::min(margin, barrier::value(r, p) - barrier::planning_visit_level(mission_, agent_, r));
       }
       for (std::size_t k : out) {
         const Region& r = mission_.regions[used_regions_[k]];
-        margin = std::min(margin, barrier::avoid_level(mission_, agent_, r) - barrier::value(r, p));
+        margin = std::min(margin, barrier::planning_avoid_level(mission_, agent_, r) - barrier::value(r, p));
       }
       if (margin > best_margin) {
         best_margin = margin;
@@ -160,7 +161,7 @@ std::vector<std::vector<Vec2>> Realizability::polygons(int agent, const Bits& vi
                                                        const Bits& outside, double extra, int segments) const {
   const auto& w = mission_.workspace;
   const mission::Agent& ag = mission_.agents[static_cast<std::size_t>(agent)];
-  const double R = ag.clearance_radius() + extra;
+  const double R = ag.planning_radius() + extra;
   std::vector<std::vector<Vec2>> rings;
   if (!(w.xmin + R < w.xmax - R && w.ymin + R < w.ymax - R)) return rings;
   PolygonSet set(from_points(
@@ -171,7 +172,7 @@ std::vector<std::vector<Vec2>> Realizability::polygons(int agent, const Bits& vi
     const Region& region = mission_.regions[used_regions_[k]];
     const bool in_visit = visit.test(k), in_stay = stay.test(k);
     if (in_visit || in_stay) {
-      const double depth = (in_visit ? mission_.params.visit_margin : 0.0) + extra;
+      const double depth = (in_visit ? mission_.params.visit_margin : 0.0) + ag.uncertainty_margin + extra;
       const auto level = barrier::level_set(region, barrier::level_at_depth(region, depth));
       if (!level) return rings;
       const Polygon inner = from_points(barrier::inner_polygon(*level, w, segments));
@@ -179,8 +180,8 @@ std::vector<std::vector<Vec2>> Realizability::polygons(int agent, const Bits& vi
       set.intersection(inner);
     }
     if (outside.test(k)) {
-      const double grown = std::min(barrier::avoid_level(mission_, ag, region),
-                                    barrier::level_at_depth(region, -(ag.clearance_radius() + extra)));
+      const double grown = std::min(barrier::planning_avoid_level(mission_, ag, region),
+                                    barrier::level_at_depth(region, -(ag.planning_radius() + extra)));
       const auto level = barrier::level_set(region, grown);
       if (!level) continue;
       const Polygon outer = from_points(barrier::outer_polygon(*level, w, segments));
@@ -244,7 +245,7 @@ std::optional<Realizability::CoupledConflict> Realizability::coupled_conflict(co
   std::vector<std::pair<Vec2, Vec2>> boxes;
   const auto& w = mission_.workspace;
   for (std::size_t a = 0; a < mission_.agents.size(); ++a) {
-    const double R = mission_.agents[a].clearance_radius();
+    const double R = mission_.agents[a].planning_radius();
     Vec2 lo{w.xmin + R, w.ymin + R}, hi{w.xmax - R, w.ymax - R};
     const Bits inside = agent_literals(c, static_cast<int>(a)).first;
     for (std::size_t k = inside.lowest(); k != Bits::npos && k < impl_->inner.size(); k = inside.next(k + 1))

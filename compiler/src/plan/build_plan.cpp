@@ -303,6 +303,15 @@ Pruned prune_unrealizable(const Mission& m, const BuchiAutomaton& full, Realizab
   return out;
 }
 
+/// "0.02 m inside (param visit_margin)", with the declared uncertainty's
+/// margin when it has one: how deep a visit puts the measured point.
+std::string visit_depth_text(const Mission& m, const mission::Agent& agent) {
+  if (!(agent.uncertainty_margin > 0)) return short_text(m.params.visit_margin) + " m inside (param visit_margin)";
+  return short_text(m.params.visit_margin + agent.uncertainty_margin, 3) + " m inside (param visit_margin " +
+         short_text(m.params.visit_margin) + " m, plus " + short_text(agent.uncertainty_margin, 3) +
+         " m for the declared uncertainty)";
+}
+
 /// The error when no run survives pruning: at a goal region too small to
 /// visit, or at the formula with the smallest dropped label explained.
 void explain_no_realizable_run(const Mission& m, Realizability& real, std::vector<Cube> dropped,
@@ -316,10 +325,9 @@ void explain_no_realizable_run(const Mission& m, Realizability& real, std::vecto
     if (!needed || real.visitable(p.agent, static_cast<std::size_t>(slot))) continue;
     const auto& region = m.regions[static_cast<std::size_t>(p.region)];
     const auto& agent = m.agents[static_cast<std::size_t>(p.agent)];
-    Diagnostic& d =
-        diag.error(&source, region.range,
-                   "region '" + region.name + "' is too small for " + agent.name + " to visit: no point of it lies " +
-                       short_text(m.params.visit_margin) + " m inside (param visit_margin)");
+    Diagnostic& d = diag.error(&source, region.range,
+                               "region '" + region.name + "' is too small for " + agent.name +
+                                   " to visit: no point of it lies " + visit_depth_text(m, agent));
     d.notes.push_back(Diagnostic{
         Severity::Note, &source, m.formula_range, "so the formula cannot be satisfied: it needs " + p.name, {}});
     return;

@@ -12,6 +12,7 @@
 #include "ltl2cbf/plan/routes.hpp"
 #include "ltl2cbf/plan/time_bounds.hpp"
 #include "ltl2cbf/resolve/limits.hpp"
+#include "ltl2cbf/resolve/uncertainty.hpp"
 
 namespace ltl2cbf::plan {
 namespace {
@@ -225,6 +226,7 @@ class Reader {
                    std::to_string(kPlanVersion) + "); compile the mission again");
     PlanFile out;
     read_mission(r["mission"], out.mission);
+    mission::cost_uncertainty(out.mission);
     // Values: every range, size, convexity and placement, as for mission files.
     if (auto problem = mission::check_mission(out.mission)) {
       Node at = r["mission"];
@@ -269,6 +271,15 @@ class Reader {
     m.params.route_clearance = p["route_clearance"].number();
     if (!(m.params.route_clearance >= 0 && m.params.route_clearance <= mission::kMaxMargin))
       p["route_clearance"].fail("expected route_clearance in [0, " + std::to_string(mission::kMaxMargin) + "] m");
+    if (p.has("uncertainty")) {
+      // Optional: plans without declared uncertainty do not write it.
+      const Node u = p["uncertainty"];
+      auto& declared = m.params.uncertainty;
+      declared.position_error = u["position_error"].number();
+      declared.heading_error = u["heading_error"].number();
+      declared.delay = u["delay"].number();
+      declared.disturbance = u["disturbance"].number();
+    }
     const Node agents = n["agents"];
     for (std::size_t i = 0, k = agents.size(1); i < k; ++i) {
       const Node a = agents.at(i);
@@ -565,6 +576,11 @@ Json plan_json(const Mission& m, const Plan& plan) {
         {"collisions", m.params.collisions},
         {"routes", m.params.plans_routes()},
         {"route_clearance", m.params.route_clearance}}}};
+  if (const auto& u = m.params.uncertainty; u.any())
+    mission["parameters"]["uncertainty"] = {{"position_error", u.position_error},
+                                            {"heading_error", u.heading_error},
+                                            {"delay", u.delay},
+                                            {"disturbance", u.disturbance}};
   Json agents = Json::array();
   for (const auto& a : m.agents) {
     Json j = {{"name", a.name},

@@ -95,6 +95,12 @@ bool has_constraint_literal(const Mission& m, const ReachProblem& p) {
   return false;
 }
 
+/// ", plus 0.031 m for the declared uncertainty" when the agent has a margin.
+std::string uncertainty_text(const mission::Agent& a) {
+  if (!(a.uncertainty_margin > 0)) return "";
+  return ", plus " + short_text(a.uncertainty_margin, 3) + " m for the declared uncertainty";
+}
+
 std::string agent_goals_text(const Mission& m, const ReachProblem& p, int agent) {
   std::string s;
   for (const Literal& l : p.goal.literals()) {
@@ -352,7 +358,7 @@ class RoutePlanner {
             Vec2{aim.x + v.x / static_cast<double>(outline.size()), aim.y + v.y / static_cast<double>(outline.size())};
     }
     const auto& ag = m_.agents[static_cast<std::size_t>(agent)];
-    const double body = 2 * ag.clearance_radius();
+    const double body = 2 * ag.planning_radius();
     const auto opening = geometry::narrow_opening(m_, obstacles, body, from, aim);
     if (!opening) return false;
     auto name = [&](const geometry::Obstacle& o) {
@@ -363,16 +369,25 @@ class RoutePlanner {
       const double v[] = {w.xmin, w.xmax, w.ymin, w.ymax};
       return kSides[o.index] + short_text(v[o.index], 4);
     };
-    const std::string message =
-        "no route exists for " + ag.name + "'s body to " + agent_goals_text(m_, p, agent) + " in problem R" +
-        std::to_string(index + 1) + " from (" + short_text(from.x, 3) + ", " + short_text(from.y, 3) +
-        "): the opening between " + name(opening->first) + " and " + name(opening->second) + " near (" +
-        short_text(opening->at.x, 3) + ", " + short_text(opening->at.y, 3) + ") is " + short_text(opening->width, 3) +
-        " m wide, and the body needs " + short_text(body, 3) + " m (twice its clearance radius, " +
-        short_text(ag.clearance_radius(), 3) + " m; " + short_text(body + 2 * m_.params.route_clearance, 3) +
-        " m with param route_clearance); it heads straight for its goal and will stall there";
+    std::string message = "no route exists for " + ag.name + "'s body to " + agent_goals_text(m_, p, agent) +
+                          " in problem R" + std::to_string(index + 1) + " from (" + short_text(from.x, 3) + ", " +
+                          short_text(from.y, 3) + "): the opening between " + name(opening->first) + " and " +
+                          name(opening->second) + " near (" + short_text(opening->at.x, 3) + ", " +
+                          short_text(opening->at.y, 3) + ") is " + short_text(opening->width, 3) +
+                          " m wide, and the body needs " + short_text(body, 3) + " m (twice its clearance radius, " +
+                          short_text(ag.clearance_radius(), 3) + " m" + uncertainty_text(ag) + "; " +
+                          short_text(body + 2 * m_.params.route_clearance, 3) + " m with param route_clearance)";
+    // The body alone would pass: the declared uncertainty closes the way, and
+    // no run can keep its guarantee through it.
+    const bool uncertainty_closes = opening->width >= 2 * ag.clearance_radius() && ag.uncertainty_margin > 0;
+    message += uncertainty_closes ? ": the declared uncertainty leaves no room there (lower param position_error, "
+                                    "heading_error, delay or disturbance)"
+                                  : "; it heads straight for its goal and will stall there";
     if (!said_.insert(message).second) return true;
-    diag_.warning(&source_, m_.formula_range, message);
+    if (uncertainty_closes)
+      diag_.error(&source_, m_.formula_range, message);
+    else
+      diag_.warning(&source_, m_.formula_range, message);
     for (const auto& o : {opening->first, opening->second})
       if (o.kind == geometry::Obstacle::Kind::Region)
         diag_.note(&source_, m_.regions[o.index].range, "region " + m_.regions[o.index].name + " is declared here");
@@ -487,9 +502,10 @@ std::optional<std::vector<Vec2>> joint_configuration(const Mission& m, const Let
       if (prop.is_region()) {
         const Region& r = m.regions[static_cast<std::size_t>(prop.region)];
         const auto& agent = m.agents[static_cast<std::size_t>(prop.agent)];
-        const double level = l.positive ? barrier::level_at_depth(r, (goal ? m.params.visit_margin + tol : clearance))
-                                        : std::min(barrier::avoid_level(m, agent, r),
-                                                   barrier::level_at_depth(r, -(agent.clearance_radius() + clearance)));
+        const double level = l.positive ? barrier::level_at_depth(r, (goal ? m.params.visit_margin + tol : clearance) +
+                                                                         agent.uncertainty_margin)
+                                        : std::min(barrier::planning_avoid_level(m, agent, r),
+                                                   barrier::level_at_depth(r, -(agent.planning_radius() + clearance)));
         fns.push_back({prop.agent, &r, level, l.positive ? 1.0 : -1.0, nullptr, {}});
       } else {
         const auto& c = m.constraints[static_cast<std::size_t>(prop.constraint)];
@@ -532,7 +548,7 @@ std::optional<std::vector<Vec2>> joint_configuration(const Mission& m, const Let
     }
     const auto& w = m.workspace;
     for (std::size_t a = 0; a < N; ++a) {
-      const double R = m.agents[a].clearance_radius() + clearance;
+      const double R = m.agents[a].planning_radius() + clearance;
       const int x = static_cast<int>(2 * a), y = x + 1;
       A(r, x) = 1;
       row(q[x] - (w.xmin + R));
@@ -552,8 +568,8 @@ std::optional<std::vector<Vec2>> joint_configuration(const Mission& m, const Let
           A(r, static_cast<int>(2 * i + 1)) = ny;
           A(r, static_cast<int>(2 * j)) = -nx;
           A(r, static_cast<int>(2 * j + 1)) = -ny;
-          row(d - (m.agents[i].clearance_radius() + m.agents[j].clearance_radius() + m.params.collision_margin +
-                   clearance));
+          row(d -
+              (m.agents[i].planning_radius() + m.agents[j].planning_radius() + m.params.collision_margin + clearance));
         }
     return worst;
   };

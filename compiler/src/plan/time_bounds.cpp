@@ -5,6 +5,7 @@
 
 #include "ltl2cbf/barrier/proposition_barrier.hpp"
 #include "ltl2cbf/barrier/region_barrier.hpp"
+#include "ltl2cbf/resolve/uncertainty.hpp"
 #include "ltl2cbf_rt/plan_types.hpp"
 
 namespace ltl2cbf::plan {
@@ -23,17 +24,7 @@ GoalBound goal_bound(const mission::Mission& m, Literal literal) {
 }
 
 double isotropic_speed(const mission::Mission& m, std::size_t agent) {
-  constexpr double kCos8 = 0.92387953251128674;  // the executor's octagon
-  const auto& a = m.agents[agent];
-  double v = a.max_speed ? *a.max_speed * kCos8 : 0.0;
-  if (a.dynamics == mission::Dynamics::Unicycle) {
-    // The disc inside the wheel diamond |v| + |ω|·L/2 ≤ r·ω_max (executor.hpp).
-    const rt::UnicycleLimits lim;
-    const double k = 0.5 * lim.base_length / a.projection_distance;
-    const double disc = lim.max_linear / std::sqrt(1 + k * k);
-    v = v > 0 ? std::min(v, disc) : disc;
-  }
-  return v;
+  return mission::isotropic_speed(m.agents[agent]);
 }
 
 double reach_rate(const mission::Mission& m, const ReachProblem& p) {
@@ -44,8 +35,11 @@ double reach_rate(const mission::Mission& m, const ReachProblem& p) {
     const auto& prop = m.propositions[l.proposition];
     if (!prop.is_region() || !l.positive) continue;
     const std::size_t agent = static_cast<std::size_t>(prop.agent);
+    // The robust rows reserve uncertainty_rate for the errors (uncertainty.hpp):
+    // the rate Theorem 1 can count on is what is left.
     double v = isotropic_speed(m, agent);
     if (!(v > 0)) v = m.params.gamma;
+    v -= m.agents[agent].uncertainty_rate;
     const double g = barrier::min_gradient_norm(m.regions[static_cast<std::size_t>(prop.region)]);
     rate = any ? std::min(rate, v * g) : v * g;
     any = true;

@@ -47,6 +47,15 @@ std::optional<MissionProblem> check_mission(const Mission& m) {
   if (!in(p.dt, kMinDt, kMaxDt))
     return MissionProblem{"parameters/dt", "must be in [" + text(kMinDt) + ", " + text(kMaxDt) + "]"};
   if (!(p.rho >= 0 && p.rho < 1)) return MissionProblem{"parameters/rho", "must be in [0, 1)"};
+  const auto& u = p.uncertainty;
+  if (!(u.position_error >= 0 && u.position_error <= kMaxMargin))
+    return MissionProblem{"parameters/position_error", "must be in [0, " + text(kMaxMargin) + "] m"};
+  if (!(u.heading_error >= 0 && u.heading_error <= kMaxHeadingError))
+    return MissionProblem{"parameters/heading_error", "must be in [0, " + text(kMaxHeadingError) + "] rad"};
+  if (!(u.delay >= 0 && u.delay <= kMaxDelay))
+    return MissionProblem{"parameters/delay", "must be in [0, " + text(kMaxDelay) + "] s"};
+  if (!(u.disturbance >= 0 && u.disturbance <= kMaxRate))
+    return MissionProblem{"parameters/disturbance", "must be in [0, " + text(kMaxRate) + "] m/s"};
   const double small = min_feature(w);
   for (std::size_t i = 0; i < m.agents.size(); ++i) {
     const Agent& a = m.agents[i];

@@ -13,6 +13,7 @@
 #include "ltl2cbf/grammar/mission_grammar.hpp"
 #include "ltl2cbf/ltl/parse.hpp"
 #include "ltl2cbf/resolve/limits.hpp"
+#include "ltl2cbf/resolve/uncertainty.hpp"
 #include "ltl2cbf/support/large_stack.hpp"
 
 namespace ltl2cbf::mission {
@@ -115,6 +116,8 @@ class Resolver {
       if (st.kind == Statement::Kind::Agent) agent(st, workspace_ok_);
       if (st.kind == Statement::Kind::Region) region(st, workspace_ok_);
     }
+    cost_uncertainty(m_);
+    check_speed_left_by_uncertainty();
     for (const Statement& st : ast.statements)
       if (st.kind == Statement::Kind::Constraint) constraint(st);
     if (m_.agents.empty() && !diag_.has_errors()) diag_.error(&src_, {0, 0}, "the mission declares no agent");
@@ -330,6 +333,20 @@ class Resolver {
     } else if (name == "rho") {
       if (!(v >= 0 && v < 1)) report("rho must be in [0, 1), not " + fmt(v));
       m_.params.rho = v;
+    } else if (name == "position_error") {
+      if (!(v >= 0 && v <= kMaxMargin))
+        report("position_error must be in [0, " + fmt(kMaxMargin) + "] m, not " + fmt(v));
+      m_.params.uncertainty.position_error = v;
+    } else if (name == "heading_error") {
+      if (!(v >= 0 && v <= kMaxHeadingError))
+        report("heading_error must be in [0, " + fmt(kMaxHeadingError) + "] rad, not " + fmt(v));
+      m_.params.uncertainty.heading_error = v;
+    } else if (name == "delay") {
+      if (!(v >= 0 && v <= kMaxDelay)) report("delay must be in [0, " + fmt(kMaxDelay) + "] s, not " + fmt(v));
+      m_.params.uncertainty.delay = v;
+    } else if (name == "disturbance") {
+      if (!(v >= 0 && v <= kMaxRate)) report("disturbance must be in [0, " + fmt(kMaxRate) + "] m/s, not " + fmt(v));
+      m_.params.uncertainty.disturbance = v;
     }
   }
 
@@ -524,6 +541,25 @@ class Resolver {
                                            "), outside the workspace " + workspace_text());
     agent_index_[a.name] = static_cast<int>(m_.agents.size());
     m_.agents.push_back(std::move(a));
+  }
+
+  /// The robust rows reserve each agent's uncertainty_rate of its speed for
+  /// the errors (ltl2cbf_rt/uncertainty.hpp): an agent with none left cannot
+  /// be steered within the declared bounds.
+  void check_speed_left_by_uncertainty() {
+    const auto& u = m_.params.uncertainty;
+    for (const Agent& a : m_.agents) {
+      const double v = isotropic_speed(a);
+      if (!(a.uncertainty_rate > 0) || !(v > 0) || a.uncertainty_rate < v) continue;
+      std::string parts = "disturbance " + fmt(u.disturbance) + " m/s";
+      if (a.dynamics == Dynamics::Unicycle && u.heading_error > 0)
+        parts += " + heading_error " + fmt(u.heading_error) + " rad x speed " + fmt(executor_speed_bound(a)) + " m/s";
+      diag_.error(&src_, a.range,
+                  "agent '" + a.name +
+                      "' has no speed left under the declared uncertainty: the errors may move it at " +
+                      fmt(a.uncertainty_rate) + " m/s (" + parts + "), and its input reaches " + fmt(v) +
+                      " m/s in every direction; lower param disturbance or heading_error, or declare a larger speed");
+    }
   }
 
   std::string workspace_text() const {
@@ -841,9 +877,21 @@ std::optional<Region> resolve_region(const Mission& mission, const SourceBuffer&
 }
 
 const std::vector<std::string>& known_parameters() {
-  static const std::vector<std::string> names{"gamma",      "rho",         "epsilon",        "alpha",
-                                              "dt",         "formulation", "visit_margin",   "collision_margin",
-                                              "collisions", "routes",      "route_clearance"};
+  static const std::vector<std::string> names{"gamma",
+                                              "rho",
+                                              "epsilon",
+                                              "alpha",
+                                              "dt",
+                                              "formulation",
+                                              "visit_margin",
+                                              "collision_margin",
+                                              "collisions",
+                                              "routes",
+                                              "route_clearance",
+                                              "position_error",
+                                              "heading_error",
+                                              "delay",
+                                              "disturbance"};
   return names;
 }
 

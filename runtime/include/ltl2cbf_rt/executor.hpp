@@ -52,6 +52,7 @@
 #include "ltl2cbf_rt/identity_qp.hpp"
 #include "ltl2cbf_rt/plan_types.hpp"
 #include "ltl2cbf_rt/status.hpp"
+#include "ltl2cbf_rt/uncertainty.hpp"
 
 namespace ltl2cbf::rt {
 
@@ -139,6 +140,11 @@ class Executor {
     speed_.resize(agents_);
     reach_.resize(agents_);
     wobble_.resize(agents_);
+    if constexpr (kMayBeRobust) {
+      robust_.margin = AgentVector::Zero(agents_);
+      robust_.rate = AgentVector::Zero(agents_);
+      robust_.goal_shift = GoalVector::Zero(goals);
+    }
     if constexpr (kPoseMargins) {
       pose_margin_ = AgentVector::Zero(agents_);
       held_ = AgentVector::Zero(agents_);
@@ -179,13 +185,15 @@ class Executor {
       const Scalar declared = Scalar(ag.max_speed);  // compared in Scalar: a float build links no double compare
       Scalar v = declared > 0 ? declared : Scalar(0), wobble = 0;
       if (ag.dynamics == Dynamics::kUnicycle) {
-        const Scalar wheels = wheels_.max_linear;  // the diamond's largest |u|
-        const Scalar k = Scalar(0.5) * wheels_.base_length / l;
-        const Scalar widest = wheels > wheels / k ? wheels : wheels / k;
-        v = v > 0 && v < widest ? v : widest;
+        v = unicycle_speed_bound(v, l, wheels_.max_linear, wheels_.base_length);
         // |e| ≤ ½·|u|²·dt²/l on the exact arc; 0.55 also covers the
         // Robotarium's Euler step (the turn ω·dt stays below 1 rad).
         wobble = Scalar(0.55) * v * v * dt * dt / l;
+      }
+      if (robust()) {
+        const auto cost = uncertainty_cost<Scalar>(prm.uncertainty, v, ag.dynamics == Dynamics::kUnicycle ? l : 0);
+        robust_.margin(a) = cost.margin;
+        robust_.rate(a) = cost.rate;
       }
       wobble_(a) = wobble;
       wobbles_ = wobbles_ || wobble > 0;
@@ -298,6 +306,11 @@ class Executor {
   /// Agent a's controlled point's speed bound (m/s): its declared speed, for
   /// unicycles at most what the wheel limits allow; 0 when none is known.
   Scalar speed_bound(int a) const { return speed_(a); }
+  /// What the plan's declared uncertainty costs agent a (uncertainty.hpp):
+  /// the room its rows keep (m) and the velocity they reserve (m/s); 0
+  /// without declared uncertainty.
+  Scalar robust_margin(int a) const { return robust() ? robust_.margin(a) : Scalar(0); }
+  Scalar robust_rate(int a) const { return reserve(a); }
   /// The active problem's index into plan_.problem().
   std::size_t problem() const { return problem_; }
   /// How many times the cycle was completed.
@@ -451,6 +464,8 @@ class Executor {
     const auto& p = plan_.problem(problem_);
     for (std::size_t i = 0; i < p.goal_count; ++i) goal_value_(i) = cached_literal(p.goal[i], goal_level_(i), x);
     for (std::size_t i = 0; i < p.safe_count; ++i) safe_value_(i) = cached_literal(p.safe[i], safe_avoid_(i), x);
+    if (robust())
+      for (std::size_t i = 0; i < p.goal_count; ++i) robust_.goal_shift(i) = robust_shift(p.goal[i], x);
   }
   // ℓ with the avoid level given (the active problem's, converted once).
   template <class L>
@@ -460,8 +475,11 @@ class Executor {
   }
   // ℓ − target of goal i at this step's x (target: the visit level for
   // "true" goals, 0 for "false" ones).
+  // With declared uncertainty, the gap the measured point must close is
+  // larger by what the true point may lag behind (robust_.goal_shift).
   EIGEN_ALWAYS_INLINE Scalar goal_gap(std::size_t i) const {
-    return plan_.problem(problem_).goal[i].sense > 0 ? goal_value_(i) - goal_level_(i) : goal_value_(i);
+    const Scalar gap = plan_.problem(problem_).goal[i].sense > 0 ? goal_value_(i) - goal_level_(i) : goal_value_(i);
+    return robust() ? gap - robust_.goal_shift(i) : gap;
   }
   bool goal_reached() const {
     const auto& p = plan_.problem(problem_);
@@ -521,8 +539,33 @@ class Executor {
   template <class L>
   Scalar literal_gradient(const L& l, const Scalar* x, bool break_symmetry = false);
   Scalar literal_reach(std::size_t proposition) const;
-  /// Σₐ ‖∇ₐℓ‖·pose_margin(a) for the gradient in gradient_ (0 without kPoseMargins).
-  Scalar pose_margin_shift() const;
+  /// Whether the plan declares uncertainty (a constant false for generated
+  /// plans without it: none of the robust terms is compiled in).
+  static constexpr bool kMayBeRobust = may_be_robust<Plan>();
+  bool robust() const {
+    if constexpr (kMayBeRobust)
+      return plan_.parameters().uncertainty.any();
+    else
+      return false;
+  }
+  /// The room agent a's rows keep: its declared margin and, host plans
+  /// only, the pose margin of this step.
+  Scalar margin(int a) const {
+    if constexpr (kPoseMargins) return robust_.margin(a) + pose_margin_(a);
+    return robust() ? robust_.margin(a) : Scalar(0);
+  }
+  /// The velocity agent a's rows reserve for the errors (0 without declared uncertainty).
+  Scalar reserve(int a) const { return robust() ? robust_.rate(a) : Scalar(0); }
+  /// Σₐ ‖∇ₐℓ‖·margin(a) for the gradient in gradient_.
+  Scalar margin_shift() const;
+  /// Σₐ ‖∇ₐℓ‖·robust_rate(a): the velocity the row reserves for the errors.
+  Scalar rate_shift() const;
+  /// The largest margin(a) of the agents ℓ depends on (the curvature term's ball).
+  Scalar literal_margin(std::size_t proposition) const;
+  /// What goal literal l's measured value must exceed its true one by:
+  /// Σₐ ‖∇ₐℓ‖·marginₐ plus the curvature over that ball. Uses gradient_.
+  template <class L>
+  Scalar robust_shift(const L& l, const Scalar* x);
   /// Zeroes held agents' parts of gradient_ (their input is fixed at 0);
   /// false when only held agents had a part (a row no input can act on).
   bool drop_held_columns();
@@ -714,6 +757,29 @@ class Executor {
   AgentVector radius_, projection_;  // clearance radius; projection distance (0: single integrator)
   AgentVector pose_margin_, held_;   // kPoseMargins only: metres of pose uncertainty; 1 for a held agent
   AgentVector max_speed_;            // the declared speed bound (0: none)
+  // The declared uncertainty's cost per agent (uncertainty.hpp) and
+  // robust_shift per goal; plans that cannot declare it (kRobust false)
+  // keep none of it.
+  struct RobustCosts {
+    AgentVector margin, rate;
+    GoalVector goal_shift;
+  };
+  struct NoCosts {
+    struct Zero {  // reads 0, drops writes (only reached when robust(): never)
+      struct Sink {
+        void operator=(Scalar) {}
+      };
+      template <class I>
+      Sink operator()(I) {
+        return {};
+      }
+      template <class I>
+      Scalar operator()(I) const {
+        return 0;
+      }
+    } margin, rate, goal_shift;
+  };
+  std::conditional_t<may_be_robust<Plan>(), RobustCosts, NoCosts> robust_;
 };
 
 /// The executor in single precision, for FPUs without double (Cortex-M4F):

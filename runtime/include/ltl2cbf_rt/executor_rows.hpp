@@ -74,12 +74,38 @@ inline Scalar Executor<Plan, Rows, Scalar>::literal_reach(std::size_t propositio
 }
 
 template <class Plan, template <int, int> class Rows, class Scalar>
-inline Scalar Executor<Plan, Rows, Scalar>::pose_margin_shift() const {
+inline Scalar Executor<Plan, Rows, Scalar>::margin_shift() const {
   Scalar shift = 0;
-  if constexpr (kPoseMargins)
+  if (kPoseMargins || robust())
     for (int a = 0; a < agents_; ++a)
-      if (pose_margin_(a) > 0) shift += gradient_.template segment<2>(2 * a).norm() * pose_margin_(a);
+      if (margin(a) > 0) shift += gradient_.template segment<2>(2 * a).norm() * margin(a);
   return shift;
+}
+
+template <class Plan, template <int, int> class Rows, class Scalar>
+inline Scalar Executor<Plan, Rows, Scalar>::rate_shift() const {
+  Scalar shift = 0;
+  if (robust())
+    for (int a = 0; a < agents_; ++a)
+      if (reserve(a) > 0) shift += gradient_.template segment<2>(2 * a).norm() * reserve(a);
+  return shift;
+}
+
+template <class Plan, template <int, int> class Rows, class Scalar>
+inline Scalar Executor<Plan, Rows, Scalar>::literal_margin(std::size_t proposition) const {
+  if (!kPoseMargins && !robust()) return 0;
+  if (plan_.is_region(proposition)) return margin(static_cast<int>(plan_.agent_of(proposition)));
+  Scalar most = 0;
+  for (int a = 0; a < agents_; ++a) most = margin(a) > most ? margin(a) : most;
+  return most;
+}
+
+template <class Plan, template <int, int> class Rows, class Scalar>
+template <class L>
+inline Scalar Executor<Plan, Rows, Scalar>::robust_shift(const L& l, const Scalar* x) {
+  literal_gradient(l, x);
+  const Scalar m = literal_margin(l.proposition);
+  return margin_shift() + (m > 0 ? plan_.sampled_margin(l.proposition, l.sense > 0, x, m) : Scalar(0));
 }
 
 template <class Plan, template <int, int> class Rows, class Scalar>
@@ -104,12 +130,13 @@ inline void Executor<Plan, Rows, Scalar>::add_reach_rows(const Scalar* x) {
   const auto& p = plan_.problem(problem_);
   const Scalar alpha = num_.alpha, reach_rate = reach_rate_;
   int composite = -1;
-  Scalar lowest = kHuge;
+  Scalar lowest = kHuge, reserve = 0;  // reserve: the velocity the errors may take from the row (robust() only)
   for (std::size_t i = 0; i < p.goal_count; ++i) {
     if (!in_composite(p.goal[i]) || !has_row(p.goal[i])) continue;
     if (composite < 0 && (composite = begin_row(RowKind::kReach, 0, 0, 3)) < 0) return;
     literal_gradient(p.goal[i], x);
     A_.add_vector(composite, gradient_, alpha);
+    if (robust()) reserve += alpha * rate_shift();
     const Scalar gap = goal_gap(i);
     lowest = gap < lowest ? gap : lowest;
   }
@@ -125,8 +152,12 @@ inline void Executor<Plan, Rows, Scalar>::add_reach_rows(const Scalar* x) {
     A_.add(composite, 2 * a + 1, alpha * (Scalar(w[1]) - x[2 * a + 1]) / d);
     const Scalar gap = num_.waypoint_tolerance - d;
     lowest = gap < lowest ? gap : lowest;
+    if (robust()) reserve += alpha * this->reserve(a);
   }
-  if (composite >= 0) finish_row(composite, -reach_rate * sign(lowest));
+  // (Each robust term only when declared: x + 0 is not x in IEEE arithmetic,
+  // so a firmware build would keep the additions.)
+  if (composite >= 0)
+    finish_row(composite, robust() ? -reach_rate * sign(lowest) + reserve : -reach_rate * sign(lowest));
   for (std::size_t i = 0; i < p.goal_count; ++i) {
     if (in_composite(p.goal[i]) || !has_row(p.goal[i])) continue;
     const int r = begin_row(RowKind::kGoal, static_cast<int>(i), 0, 3);
@@ -136,6 +167,7 @@ inline void Executor<Plan, Rows, Scalar>::add_reach_rows(const Scalar* x) {
     const Scalar gap = goal_gap(i);
     Scalar bound = gap < 0 ? num_.gamma * power_rho(-gap) : -kappa(gap);
     if (gap < 0 && bound > reach_rate) bound = reach_rate;
+    if (robust()) bound += rate_shift();
     finish_row(r, bound);
   }
 }
@@ -150,8 +182,8 @@ inline void Executor<Plan, Rows, Scalar>::add_invariance_rows(const Scalar* x) {
     const int body = l.sense < 0 && plan_.is_region(l.proposition);
     const Scalar wobble = literal_gradient(l, x);
     Scalar value = safe_value_(i);
+    if (kPoseMargins || robust()) value -= margin_shift();
     if constexpr (kPoseMargins) {
-      value -= pose_margin_shift();
       // A literal only held agents act on: nobody can keep it, and a row
       // no input can meet would relax every other row with it.
       if (!drop_held_columns()) continue;
@@ -159,8 +191,14 @@ inline void Executor<Plan, Rows, Scalar>::add_invariance_rows(const Scalar* x) {
     const int r = begin_row(RowKind::kSafe, static_cast<int>(i), 0, body ? 1 : 2);
     if (r < 0) return;
     A_.add_vector(r, gradient_, Scalar(1));  // a fresh row
-    const Scalar c = plan_.sampled_margin(l.proposition, l.sense > 0, x, literal_reach(l.proposition));
-    finish_row(r, -kappa(value) + (c + wobble) / dt);
+    // The curvature over every point the true one may reach: the step's
+    // travel from a measured point up to `margin` away.
+    Scalar ball = literal_reach(l.proposition);
+    if (kPoseMargins || robust()) ball += literal_margin(l.proposition);
+    const Scalar c = plan_.sampled_margin(l.proposition, l.sense > 0, x, ball);
+    Scalar bound = -kappa(value) + (c + wobble) / dt;
+    if (robust()) bound += rate_shift();
+    finish_row(r, bound);
     b_(r) += inset_rate_;  // (normalised: the literal kept `inset` inside, in metres along its gradient)
   }
 }
@@ -169,9 +207,9 @@ template <class Plan, template <int, int> class Rows, class Scalar>
 inline void Executor<Plan, Rows, Scalar>::add_workspace_bounds(const Scalar* x) {
   const Scalar* w = num_.workspace;  // xmin, xmax, ymin, ymax
   for (int a = 0; a < agents_; ++a) {
-    Scalar R = radius_(a);
-    const Scalar wobble = wobble_(a) / num_.dt;
-    if constexpr (kPoseMargins) R += pose_margin_(a);
+    Scalar R = radius_(a), wobble = wobble_(a) / num_.dt;
+    if (kPoseMargins || robust()) R += margin(a);
+    if (robust()) wobble += reserve(a);
     for (int axis = 0; axis < 2; ++axis) {
       const int c = 2 * a + axis;
       lower_(c) = -kappa(x[c] - (w[2 * axis] + R)) + wobble;
@@ -203,10 +241,9 @@ inline void Executor<Plan, Rows, Scalar>::add_collision_rows(const Scalar* x) {
       const Scalar dx = x[2 * i] - x[2 * j], dy = x[2 * i + 1] - x[2 * j + 1];
       const Scalar d = std::sqrt(dx * dx + dy * dy);
       Scalar l = d - (radius_(i) + radius_(j) + num_.collision_margin);
-      if constexpr (kPoseMargins) {
+      if (kPoseMargins || robust()) l -= margin(i) + margin(j);
+      if constexpr (kPoseMargins)
         if (held_(i) > 0 && held_(j) > 0) continue;  // neither can move: no row can help
-        l -= pose_margin_(i) + pose_margin_(j);
-      }
       const Scalar V = speed_(i) + speed_(j);
       if (speed_(i) > 0 && speed_(j) > 0) {
         const Scalar finite = num_.rho > 0 ? power_inverse_rho(V / num_.gamma) : (V >= num_.gamma ? kHuge : Scalar(0));
@@ -225,7 +262,10 @@ inline void Executor<Plan, Rows, Scalar>::add_collision_rows(const Scalar* x) {
       A_.set(r, 2 * i + 1, ny);
       A_.set(r, 2 * j, -nx);
       A_.set(r, 2 * j + 1, -ny);
-      finish_row(r, -kappa(l) + (wobble_(i) + wobble_(j)) / num_.dt);  // ‖·‖ is convex: no curvature margin
+      // ‖·‖ is convex: no curvature margin.
+      Scalar bound = -kappa(l) + (wobble_(i) + wobble_(j)) / num_.dt;
+      if (robust()) bound += reserve(i) + reserve(j);
+      finish_row(r, bound);
     }
 }
 

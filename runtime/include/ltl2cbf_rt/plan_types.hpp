@@ -16,6 +16,17 @@ enum class Dynamics : unsigned char { kSingleIntegrator = 0, kUnicycle = 1 };
 /// are speeds) or the paper's quadratic ellipses.
 enum class Formulation : unsigned char { kDistance = 0, kPaper = 1 };
 
+/// The mission's declared bounds on what the controller cannot see
+/// (docs/uncertainty.md): each 0 by default. The executor's robust rows hold
+/// for every error and disturbance within them (uncertainty.hpp).
+struct Uncertainty {
+  double position_error = 0;  ///< m: the measured position is within this distance of the true one
+  double heading_error = 0;   ///< rad: the measured heading is within this angle of the true one
+  double delay = 0;           ///< s: from measuring a pose to the input acting on the robot
+  double disturbance = 0;     ///< m/s: an additive velocity of at most this norm (slip, a push)
+  constexpr bool any() const { return position_error > 0 || heading_error > 0 || delay > 0 || disturbance > 0; }
+};
+
 struct Parameters {
   double gamma, rho, epsilon, alpha, dt;
   double visit_margin;      ///< m (already folded into each proposition's visit level)
@@ -23,6 +34,7 @@ struct Parameters {
   bool collisions;          ///< collision rows between agents
   Formulation formulation;
   double waypoint_tolerance;  ///< m: a route's waypoint counts as reached this close
+  Uncertainty uncertainty{};
 };
 
 struct Workspace {
@@ -150,6 +162,21 @@ template <class Plan>
 constexpr bool has_unicycles() {
   if constexpr (unicycles_declared<Plan>::value)
     return Plan::kHasUnicycles;
+  else
+    return true;
+}
+
+/// Whether a plan may declare uncertainty (Parameters::uncertainty): false
+/// only for plans that say so (generated plans' constexpr kRobust), so that
+/// a firmware build without it carries none of the robust rows' code.
+template <class Plan, class = void>
+struct robust_declared : std::false_type {};
+template <class Plan>
+struct robust_declared<Plan, std::void_t<decltype(bool{Plan::kRobust})>> : std::true_type {};
+template <class Plan>
+constexpr bool may_be_robust() {
+  if constexpr (robust_declared<Plan>::value)
+    return Plan::kRobust;
   else
     return true;
 }

@@ -40,6 +40,17 @@ double visit_level(const mission::Mission& mission, const mission::Region& regio
 double avoid_level(const mission::Mission& mission, std::size_t i);
 double avoid_level(const mission::Mission& mission, const mission::Agent& agent, const mission::Region& region);
 
+/// The levels the planner keeps (realizability, routes): with declared
+/// uncertainty, a visit is deeper and an avoided region wider by the agent's
+/// margin (Agent::uncertainty_margin), as the executor's robust rows keep
+/// them; without it, visit_level and avoid_level.
+double planning_visit_level(const mission::Mission& mission, const mission::Agent& agent,
+                            const mission::Region& region);
+double planning_avoid_level(const mission::Mission& mission, const mission::Agent& agent,
+                            const mission::Region& region);
+/// The largest agent margin: regions' visit polygons are shared by the team.
+double largest_uncertainty_margin(const mission::Mission& mission);
+
 /// A bound on the Hessian of a global constraint's h over the workspace
 /// (Frobenius norm of interval bounds of its second derivatives, Boost.Interval;
 /// +inf when an expression cannot be bounded there) and how many agents it involves.

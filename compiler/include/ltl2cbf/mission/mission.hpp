@@ -36,6 +36,11 @@ struct Agent {
   /// Robotarium's GRITSbot collider (radius 0.0675 m, 0.025 m ahead) for unicycles.
   double radius = 0;
   double body_offset = 0;
+  /// What the mission's declared uncertainty costs this agent (set by the
+  /// resolver from rt::uncertainty_cost, docs/uncertainty.md): the room its
+  /// rows keep (m) and the velocity they reserve (m/s). 0 without uncertainty.
+  double uncertainty_margin = 0;
+  double uncertainty_rate = 0;
   SourceRange range;  ///< the declaration
 
   /// The radius of a disc around the controlled point that contains the
@@ -44,6 +49,9 @@ struct Agent {
     const double l = dynamics == Dynamics::Unicycle ? projection_distance : 0.0;
     return radius + (l > body_offset ? l - body_offset : body_offset - l);
   }
+  /// The disc the planner keeps clear around the measured controlled point:
+  /// the body's and the declared uncertainty's margin (routes, realizability).
+  double planning_radius() const { return clearance_radius() + uncertainty_margin; }
 };
 
 /// Robotarium GRITSbot defaults for unicycles (rps robotarium_abc.py).
@@ -96,6 +104,14 @@ struct Parameters {
   std::optional<bool> routes;
   bool plans_routes() const { return routes.value_or(formulation == Formulation::Distance); }
   double route_clearance = 0.05;  ///< m: routes keep this much more than the body from what they avoid
+  /// Bounds on what the controller cannot see (docs/uncertainty.md); 0: exact.
+  struct Uncertainty {
+    double position_error = 0;  ///< m: measured position to true position
+    double heading_error = 0;   ///< rad: measured heading to true heading
+    double delay = 0;           ///< s: from measuring a pose to the input acting
+    double disturbance = 0;     ///< m/s: an additive velocity's norm
+    bool any() const { return position_error > 0 || heading_error > 0 || delay > 0 || disturbance > 0; }
+  } uncertainty;
 };
 
 /// What an atomic proposition of the formula means.

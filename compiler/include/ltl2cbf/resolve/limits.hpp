@@ -26,6 +26,8 @@ inline constexpr double kMaxEpsilon = 1e3;
 inline constexpr double kMinSpeed = 1e-3, kMaxSpeed = 1e3;
 inline constexpr double kMaxRadius = 10;                            ///< m, a body's radius and offset
 inline constexpr double kMaxMargin = 10;                            ///< m, visit and collision margins
+inline constexpr double kMaxHeadingError = 3.15;                    ///< rad (π and a little): heading_error
+inline constexpr double kMaxDelay = 10;                             ///< s: delay
 inline constexpr double kMinProjection = 1e-4, kMaxProjection = 1;  ///< m, a unicycle's projection distance
 
 /// The smallest radius, semi-axis, box side or polygon edge in `workspace`.

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "ltl2cbf/mission/mission.hpp"
+#include "ltl2cbf/resolve/resolve.hpp"
 
 namespace ltl2cbf::sim {
 
@@ -43,6 +44,19 @@ std::optional<std::string> check_faults(const FaultModel& model);
 /// "uniform ±1 cm position, ±0.0175 rad heading, 0.033 s delay, ...": the
 /// model as the report states it.
 std::string faults_text(const FaultModel& model);
+
+/// The bounds `model` injects, as a mission declares them (param
+/// position_error, heading_error, delay, disturbance; docs/uncertainty.md):
+/// what `simulate --robust` compiles with, so that the robust rows cover
+/// what is injected. Uniform noise of ±M on each axis is within √2·M of the
+/// true position. A Gaussian has no bound: 3σ is declared (√2·3σ, 3σ heading).
+/// Lost steps are not declared (a lost step acts on the pose one period old).
+mission::ParameterOverrides declared_bounds(const FaultModel& model);
+
+/// "rows robust to 0.0141 m position error, 0.0175 rad heading error, 0.033 s
+/// delay, 0.02 m/s disturbance (declared)", or "rows for exact poses (no
+/// uncertainty declared)": what the plan's rows assume, as reports state it.
+std::string declared_text(const mission::Mission& mission);
 
 /// A run's faults as they unfold. One generator, drawn in a fixed order, so
 /// that a run is the same for the same seed.

@@ -89,11 +89,10 @@ struct SimulationOptions {
   /// team swaps to a plan from here without it, if one is proved; otherwise
   /// it keeps trying that goal.
   bool replan_on_stall = true;
-  /// Noise, delay, lost steps and disturbance (sim/faults.hpp); none by default.
+  /// Noise, delay, lost steps and disturbance (sim/faults.hpp); none by
+  /// default. The rows are robust to what the mission declares
+  /// (param position_error, ...), not to what is injected here.
   FaultModel faults;
-  /// With faults: every safety literal, the workspace and the body gaps keep
-  /// the room the faults' bounds can take (the executor's pose margins).
-  bool robust_margins = false;
 };
 
 // The run's types (run/run.hpp), under their simulator names.
