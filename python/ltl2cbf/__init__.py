@@ -214,7 +214,7 @@ def _events_text(events):
 
 def simulate(plan, cycles=3, max_time=0.0, dt=0.0, substeps=10, stall_time=10.0, events=None, replan_on_stall=True,
              seed=1, noise=0.0, noise_kind="uniform", heading_noise=0.0, delay=0.0, disturbance=0.0, drop=0.0,
-             robust=False):
+             robust=False, start_noise=0.0):
     """Closed-loop simulation as `ltl2cbf simulate` runs it (unicycles through
     the Robotarium's projection, each period checked at `substeps` points).
 
@@ -234,12 +234,13 @@ def simulate(plan, cycles=3, max_time=0.0, dt=0.0, substeps=10, stall_time=10.0,
     bound) or "gaussian" (σ), `delay` s old; a `disturbance` velocity (m/s, in the
     disc) pushes every robot; each control step is lost with chance `drop`.
     The same seed gives the same run; result.dropped_steps counts the lost.
+    start_noise (m): every robot starts displaced within ± that on each axis.
     robust: compile the plan's mission again with those bounds declared
     (position_error, heading_error, delay, disturbance; as `simulate
     --robust`), so that its rows are robust to what is injected. A mission may
     declare them itself: ltl2cbf.compile(path, position_error=0.014, ...)."""
     text, name = _events_text(events)
-    faults = _ltl2cbf.FaultModel(seed, noise_kind, noise, heading_noise, delay, disturbance, drop)
+    faults = _ltl2cbf.FaultModel(seed, noise_kind, noise, heading_noise, delay, disturbance, drop, start_noise)
     return SimulationResult(
         _ltl2cbf.simulate(plan, cycles, max_time, dt, substeps, stall_time, text, name, replan_on_stall, faults,
                           robust))
@@ -290,7 +291,7 @@ def _sweep_chunk(plan_json, first, count, cycles, max_time, faults):
 
 
 def sweep(plan, runs=100, seed=1, client=None, chunk=None, cycles=1, max_time=0.0, noise=0.0, noise_kind="uniform",
-          heading_noise=0.0, delay=0.0, disturbance=0.0, drop=0.0, robust=False):
+          heading_noise=0.0, delay=0.0, disturbance=0.0, drop=0.0, robust=False, start_noise=0.0):
     """Many runs of `plan` under injected faults, as `ltl2cbf sweep` makes them
     (run k has seed `seed` + k; the faults as simulate() takes them), spread
     over a Dask cluster: the same runs, rates and intervals as the CLI's for
@@ -304,7 +305,8 @@ def sweep(plan, runs=100, seed=1, client=None, chunk=None, cycles=1, max_time=0.
     Returns a SweepResult. Needs dask.distributed (Debian: python3-distributed)."""
     if runs < 1:
         raise ValueError("a sweep needs at least one run, not %r" % (runs,))
-    faults = (int(seed), noise_kind, float(noise), float(heading_noise), float(delay), float(disturbance), float(drop))
+    faults = (int(seed), noise_kind, float(noise), float(heading_noise), float(delay), float(disturbance), float(drop),
+              float(start_noise))
     model = _ltl2cbf.FaultModel(*faults)  # (its checks, here rather than on a worker)
     if robust:
         plan = _ltl2cbf.with_declared_bounds(plan, model)

@@ -673,7 +673,7 @@ PYBIND11_MODULE(_ltl2cbf, m) {
         py::arg("replan_on_stall"), py::arg("faults"), py::arg("robust"));
   py::class_<sim::FaultModel>(m, "FaultModel")
       .def(py::init([](std::uint64_t seed, const std::string& noise, double position_noise, double heading_noise,
-                       double delay, double disturbance, double drop_rate) {
+                       double delay, double disturbance, double drop_rate, double start_noise) {
              if (noise != "uniform" && noise != "gaussian")
                throw py::value_error("noise_kind must be 'uniform' or 'gaussian', not '" + noise + "'");
              return sim::FaultModel{
@@ -683,10 +683,11 @@ PYBIND11_MODULE(_ltl2cbf, m) {
                  .heading_noise = heading_noise,
                  .delay = delay,
                  .disturbance = disturbance,
-                 .drop_rate = drop_rate};
+                 .drop_rate = drop_rate,
+                 .start_noise = start_noise};
            }),
            py::arg("seed"), py::arg("noise"), py::arg("position_noise"), py::arg("heading_noise"), py::arg("delay"),
-           py::arg("disturbance"), py::arg("drop_rate"));
+           py::arg("disturbance"), py::arg("drop_rate"), py::arg("start_noise") = 0.0);
   m.def("sweep_runs", &sweep_runs, py::arg("plan"), py::arg("first"), py::arg("count"), py::arg("cycles"),
         py::arg("max_time"), py::arg("faults"));
   m.def("with_declared_bounds", &with_declared_bounds, py::arg("plan"), py::arg("faults"));

@@ -21,7 +21,8 @@ std::optional<std::string> check_faults(const FaultModel& m) {
                           {"heading_noise", m.heading_noise, 3.15, " rad"},
                           {"delay", m.delay, 10.0, " s"},
                           {"disturbance", m.disturbance, 100.0, " m/s"},
-                          {"drop_rate", m.drop_rate, 1.0, ""}};
+                          {"drop_rate", m.drop_rate, 1.0, ""},
+                          {"start_noise", m.start_noise, 1.0, " m"}};
   for (const Bound& b : bounds)
     if (!(b.value >= 0 && b.value <= b.max))
       return std::string(b.name) + " must be in [0, " + short_text(b.max) + "]" + b.unit + ", not " +
@@ -38,7 +39,17 @@ std::string faults_text(const FaultModel& m) {
   if (m.delay > 0) add(short_text(m.delay) + " s delay");
   if (m.disturbance > 0) add("disturbance up to " + short_text(m.disturbance) + " m/s");
   if (m.drop_rate > 0) add(short_text(m.drop_rate) + " of the control steps lost");
+  if (m.start_noise > 0) add("starts displaced up to ±" + short_text(m.start_noise) + " m");
   return (out.empty() ? std::string("none") : out) + " (seed " + std::to_string(m.seed) + ")";
+}
+
+void FaultInjector::perturb_start(std::vector<double>& poses) {
+  if (!(model_.start_noise > 0)) return;
+  std::uniform_real_distribution<double> shift(-model_.start_noise, model_.start_noise);
+  for (std::size_t a = 0; a < mission_.agents.size(); ++a) {
+    poses[3 * a] += shift(random_);
+    poses[3 * a + 1] += shift(random_);
+  }
 }
 
 mission::ParameterOverrides declared_bounds(const FaultModel& m) {

@@ -200,6 +200,11 @@ SimulationResult simulate(const mission::Mission& m, const plan::Plan& plan,
   const bool faulty = options.faults.any();
   Plant sensed(m, options.executor.unicycle);
   FaultInjector faults(m, options.faults, options.dt > 0 ? options.dt : m.params.dt, std::max(1, options.substeps));
+  if (options.faults.start_noise > 0) {
+    std::vector<double> start = plant.poses();
+    faults.perturb_start(start);
+    plant.set_poses(start.data());
+  }
   faults.record(plant.poses());
   bool unicycles = false;
   for (const auto& a : m.agents) unicycles = unicycles || a.dynamics == mission::Dynamics::Unicycle;

@@ -235,17 +235,18 @@ std::string sweep_summary(const SweepResult& r) {
   return out;
 }
 
-std::string sweep_html(const SweepResult& r, const std::string& title) {
-  auto escape = [](const std::string& text) {
-    std::string e;
-    for (char c : text) e += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
-    return e;
-  };
-  std::string page = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" + escape(title) +
-                     "</title>\n<style>body{font-family:sans-serif;margin:2em;max-width:60em}"
-                     "svg{display:block;margin:0.5em 0 1.5em}rect.bar{fill:#4a78b5}text{font-size:11px}"
-                     "</style></head><body>\n<h1>" +
-                     escape(title) + "</h1>\n<pre id=\"summary\">" + escape(sweep_summary(r)) + "</pre>\n";
+namespace {
+
+std::string escape_html(const std::string& text) {
+  std::string e;
+  for (char c : text) e += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+  return e;
+}
+
+/// One sweep's summary and histograms (inline SVG), headings at `level`.
+std::string html_section(const SweepResult& r, int level) {
+  const std::string h = "h" + std::to_string(level);
+  std::string page = "<pre class=\"summary\">" + escape_html(sweep_summary(r)) + "</pre>\n";
   constexpr int kBins = 30, kWidth = 600, kHeight = 140;
   for (const Distribution& d : distributions(r)) {
     const double lo = d.values.front(), hi = d.values.back(), span = hi > lo ? hi - lo : 1.0;
@@ -253,23 +254,41 @@ std::string sweep_html(const SweepResult& r, const std::string& title) {
     for (double v : d.values)
       ++bins[std::min<std::size_t>(kBins - 1, static_cast<std::size_t>((v - lo) / span * kBins))];
     const std::size_t most = *std::max_element(bins.begin(), bins.end());
-    page += "<h2>" + escape(d.name) + " (" + d.unit + ")</h2>\n<svg class=\"histogram\" width=\"" +
+    page += "<" + h + ">" + escape_html(d.name) + " (" + d.unit + ")</" + h + ">\n<svg class=\"histogram\" width=\"" +
             std::to_string(kWidth) + "\" height=\"" + std::to_string(kHeight + 20) + "\">\n";
     for (int b = 0; b < kBins; ++b) {
-      const double h = most ? static_cast<double>(bins[static_cast<std::size_t>(b)]) / static_cast<double>(most) : 0;
+      const std::size_t count = bins[static_cast<std::size_t>(b)];
+      const double share = most ? static_cast<double>(count) / static_cast<double>(most) : 0;
       char bar[200];
       std::snprintf(bar, sizeof bar,
                     "<rect class=\"bar\" x=\"%d\" y=\"%.1f\" width=\"%d\" height=\"%.1f\"><title>%zu runs</title>"
                     "</rect>\n",
-                    b * kWidth / kBins, kHeight * (1 - h), kWidth / kBins - 1, kHeight * h,
-                    bins[static_cast<std::size_t>(b)]);
+                    b * kWidth / kBins, kHeight * (1 - share), kWidth / kBins - 1, kHeight * share, count);
       page += bar;
     }
     page += "<text x=\"0\" y=\"" + std::to_string(kHeight + 14) + "\">" + number(lo) + "</text><text x=\"" +
             std::to_string(kWidth - 60) + "\" y=\"" + std::to_string(kHeight + 14) + "\">" + number(hi) +
             "</text>\n</svg>\n";
   }
-  return page + "</body></html>\n";
+  return page;
+}
+
+std::string html_page(const std::string& title, const std::string& body) {
+  return "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" + escape_html(title) +
+         "</title>\n<style>body{font-family:sans-serif;margin:2em;max-width:60em}"
+         "svg{display:block;margin:0.5em 0 1.5em}rect.bar{fill:#4a78b5}text{font-size:11px}"
+         "</style></head><body>\n<h1>" +
+         escape_html(title) + "</h1>\n" + body + "</body></html>\n";
+}
+
+}  // namespace
+
+std::string sweep_html(const SweepResult& r, const std::string& title) { return html_page(title, html_section(r, 2)); }
+
+std::string sweep_html(const std::vector<std::pair<std::string, SweepResult>>& sections, const std::string& title) {
+  std::string body;
+  for (const auto& [heading, r] : sections) body += "<h2>" + escape_html(heading) + "</h2>\n" + html_section(r, 3);
+  return html_page(title, body);
 }
 
 std::optional<SweepResult> read_sweep_json(const std::string& text) {

@@ -27,7 +27,7 @@ def cli(tool, runs, *args):
     start = time.perf_counter()
     out = subprocess.run([tool, "sweep", MISSION, "--runs", str(runs), *FAULTS, *args], check=True,
                          capture_output=True, text=True).stdout
-    return time.perf_counter() - start, out.strip().splitlines()[-1]
+    return time.perf_counter() - start, next(line for line in out.splitlines() if " runs: " in line)
 
 
 def main():

@@ -230,6 +230,33 @@ TEST(SweepCli, RatesWithIntervalsAndEveryRunWritten) {
             std::string::npos)
       << both.err;
   EXPECT_EQ(run_in(root, "sweep paper_unicycles.ltl --runs 0").status, 1);
+  // A parameter grid: a sweep per point, every combination, in the JSON, the CSV and the report.
+  const auto csv = std::filesystem::temp_directory_path() / ("ltl2cbf_grid_" + std::to_string(::getpid()) + ".csv");
+  const Result grid = run_in(root,
+                             "sweep paper_unicycles.ltl --runs 3 --noise 0.01 --start-noise 0.01 "
+                             "--grid position_error=0,0.0142 --grid disturbance=0,0.005 --json '" +
+                                 json.string() + "' --csv '" + csv.string() + "'");
+  EXPECT_EQ(grid.status, 0) << grid.err;
+  EXPECT_NE(grid.out.find("grid point disturbance=0.005, position_error=0.0142:\nfaults: uniform ±0.01 m position, "
+                          "starts displaced up to ±0.01 m (seed 1); rows robust to 0.0142 m position error, 0.005 m/s "
+                          "disturbance (declared)\n3 runs: 3 kept every safety literal and body gap"),
+            std::string::npos)
+      << grid.out;
+  EXPECT_EQ(std::count(grid.out.begin(), grid.out.end(), ':') >= 4, true);
+  const std::string grid_json = slurp(json.string());
+  EXPECT_NE(grid_json.find("\"grid\""), std::string::npos);
+  EXPECT_EQ(std::count(grid_json.begin(), grid_json.end(), '\n') > 20, true);
+  const std::string grid_csv = slurp(csv.string());
+  EXPECT_EQ(std::count(grid_csv.begin(), grid_csv.end(), '\n'), 1 + 4 * 3) << grid_csv;
+  EXPECT_EQ(grid_csv.substr(0, 10), "grid,seed,");
+  std::filesystem::remove(csv);
+  const Result bad_grid = run_in(root, "sweep paper_unicycles.ltl --runs 2 --grid position_error");
+  EXPECT_EQ(bad_grid.status, 1);
+  EXPECT_NE(bad_grid.err.find("--grid expects NAME=V1,V2,..., not 'position_error'"), std::string::npos)
+      << bad_grid.err;
+  const Result bad_value = run_in(root, "sweep paper_unicycles.ltl --runs 2 --grid position_error=0,-1");
+  EXPECT_EQ(bad_value.status, 1);
+  EXPECT_NE(bad_value.err.find("position_error must be in [0, 10] m, not -1"), std::string::npos) << bad_value.err;
   EXPECT_EQ(run_in(root, "sweep paper_unicycles.ltl --noise -1").status, 1);
 }
 

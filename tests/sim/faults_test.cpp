@@ -171,6 +171,31 @@ TEST(Faults, RowsRobustToTheDeclaredBoundsKeepTheLiteralsThatTheIdealRowsBreak) 
   EXPECT_GT(ideal_broken, 0);  // (the robust rows are what makes the difference)
 }
 
+TEST(Faults, StartsAreDisplacedWithinTheBoundTheSameForTheSameSeed) {
+  const auto c = paper();
+  SimulationOptions o;
+  o.max_time = 0.05;
+  o.faults.start_noise = 0.02;
+  o.faults.seed = 5;
+  const auto a = simulate(*c.mission, *c.plan, c.automata, o), b = simulate(*c.mission, *c.plan, c.automata, o);
+  o.faults.seed = 6;
+  const auto other = simulate(*c.mission, *c.plan, c.automata, o);
+  ASSERT_FALSE(a.samples.empty());
+  EXPECT_EQ(a.samples.front().pose, b.samples.front().pose);
+  EXPECT_NE(a.samples.front().pose, other.samples.front().pose);
+  double moved = 0;
+  for (std::size_t i = 0; i < c.mission->agents.size(); ++i) {
+    const auto& start = c.mission->agents[i].start;
+    const double dx = a.samples.front().pose[3 * i] - start.x, dy = a.samples.front().pose[3 * i + 1] - start.y;
+    // (the first sample is a period in: the start's displacement plus at most a period's travel)
+    EXPECT_LE(std::max(std::abs(dx), std::abs(dy)), 0.02 + 0.2 * 0.033 + 1e-9);
+    moved = std::max(moved, std::hypot(dx, dy));
+  }
+  EXPECT_GT(moved, 1e-4);
+  o.faults.start_noise = 2;
+  EXPECT_EQ(check_options(o).value_or(""), "start_noise must be in [0, 1] m, not 2");
+}
+
 TEST(Faults, ValuesOutOfRangeAreRefused) {
   SimulationOptions o;
   o.faults.position_noise = -1;

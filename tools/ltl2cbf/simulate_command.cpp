@@ -93,6 +93,10 @@ void add_fault_options(CLI::App* cmd, FaultOptions& options) {
   cmd->add_option("--drop", f->model.drop_rate, "the chance that a control step is lost (the last input is held)")
       ->type_name("P")
       ->check(kNumber);
+  cmd->add_option("--start-noise", f->model.start_noise,
+                  "each robot starts displaced uniformly within this much on each axis (m), drawn from the seed")
+      ->type_name("M")
+      ->check(kNumber);
   cmd->add_flag("--robust", f->robust,
                 "declare the injected bounds in the mission (param position_error, heading_error, delay, "
                 "disturbance), so that its rows are robust to them");

@@ -33,8 +33,13 @@ struct FaultModel {
   /// disc of this radius, drawn anew each control period (wheel slip, wind).
   double disturbance = 0;
   double drop_rate = 0;  ///< the chance that a control step is lost (the last input is held)
+  /// m: every agent starts displaced uniformly within ±start_noise on each
+  /// axis from its declared start (drawn first, from the same seed).
+  double start_noise = 0;
 
-  bool any() const { return position_noise > 0 || heading_noise > 0 || delay > 0 || disturbance > 0 || drop_rate > 0; }
+  bool any() const {
+    return position_noise > 0 || heading_noise > 0 || delay > 0 || disturbance > 0 || drop_rate > 0 || start_noise > 0;
+  }
 };
 
 /// "position_noise must be in [0, 1] m, not -1", for the first value of
@@ -75,6 +80,8 @@ class FaultInjector {
   bool drop_step();
   /// This period's disturbance, (v_x, v_y) per agent; zero without one.
   const std::vector<double>& draw_disturbance();
+  /// The start poses (x, y, θ per agent) displaced by start_noise; as given without it.
+  void perturb_start(std::vector<double>& poses);
 
  private:
   double noise(double scale);

@@ -76,5 +76,8 @@ SweepResult merge_sweeps(const std::vector<SweepResult>& parts);
 /// A self-contained HTML page: the rates, and histograms (inline SVG) of
 /// the smallest body gap, each must-false clearance and the time per cycle.
 std::string sweep_html(const SweepResult& result, const std::string& title);
+/// The same for several sweeps (a parameter grid's points), a section each
+/// under its heading.
+std::string sweep_html(const std::vector<std::pair<std::string, SweepResult>>& sections, const std::string& title);
 
 }  // namespace ltl2cbf::sim
