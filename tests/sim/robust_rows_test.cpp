@@ -247,9 +247,11 @@ TEST(RobustRows, EachKindHoldsAgainstTheWorstCaseWithinTheDeclaredBounds) {
 
 TEST(RobustRows, TheExecutorAndThePlannerCostTheUncertaintyAlike) {
   // One formula (ltl2cbf_rt/uncertainty.hpp) for the executor's rows and the
-  // planner's tightened sets: the same margin and rate for every agent.
-  for (const char* spec : {"paper_unicycles.ltl", "five_robots.ltl", "wall_opening.ltl"}) {
+  // planner's tightened sets: the same margin and rate for every agent, also
+  // when --robotarium makes the agents GRITSbots after the file is read.
+  for (const char* spec : {"paper_unicycles.ltl", "five_robots.ltl", "wall_opening.ltl", "paper.ltl"}) {
     driver::CompileOptions options;
+    options.robotarium = std::string(spec) == "paper.ltl";
     options.parameters = {
         {"position_error", "0.01"}, {"heading_error", "0.02"}, {"delay", "0.03"}, {"disturbance", "0.01"}};
     const auto c = driver::compile_mission_file(std::string(LTL2CBF_SPECS) + "/" + spec, options);

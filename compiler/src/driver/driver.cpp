@@ -3,6 +3,7 @@
 #include "ltl2cbf/ltl/print.hpp"
 
 #include "ltl2cbf/mission/robotarium.hpp"
+#include "ltl2cbf/resolve/uncertainty.hpp"
 
 #include <sys/stat.h>
 
@@ -145,7 +146,10 @@ Compilation compile_here(std::string name, std::string text, const CompileOption
   c.source = std::make_unique<SourceBuffer>(std::move(name), std::move(text));
   c.mission = mission::parse_mission(*c.factory, *c.source, c.diagnostics, options.parameters);
   if (!c.mission) return c;
-  if (options.robotarium) c.mission = mission::as_robotarium(*c.mission);
+  if (options.robotarium) {
+    c.mission = mission::as_robotarium(*c.mission);
+    mission::cost_uncertainty(*c.mission);  // (GRITSbots now: their speed and projection)
+  }
   std::vector<plan::PartAutomata> parts;
   std::optional<plan::PartAutomata> whole;
   if (!translate_parts(c, parts, &whole)) return c;
