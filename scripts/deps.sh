@@ -22,6 +22,7 @@ packages=(
   python3-numpy python3-scipy python3-matplotlib python3-cvxopt   # tests/robotarium/: the Robotarium's simulator (rps)
   python3-dev pybind11-dev python3-pytest   # python/: the module ltl2cbf, tests/python/
   python3-distributed     # python/: ltl2cbf.sweep on Dask (dask.distributed)
+  python3-pip python3-venv python3-setuptools python3-wheel   # python/: pip install of the module, tests/python/pip_install.sh
 )
 
 missing=()

@@ -200,6 +200,10 @@ if(TARGET _ltl2cbf)
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
     set_tests_properties(Python.test_dds PROPERTIES TIMEOUT 300 LABELS dds ENVIRONMENT
                          "${python_env};LTL2CBF_TOOL=$<TARGET_FILE:ltl2cbf>;LTL2CBF_DDS_DOMAIN=211")
+    # pip install of the module into a fresh venv outside the tree, used from outside it, uninstalled.
+    add_test(NAME Python.pip_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/pip_install.sh ${PROJECT_SOURCE_DIR}
+                                             ${LTL2CBF_RPS_DIR})
+    set_tests_properties(Python.pip_install PROPERTIES TIMEOUT 1800)
     # ltl2cbf.sweep on a local Dask cluster (two worker processes on 127.0.0.1) against `ltl2cbf sweep`.
     add_test(NAME Python.test_sweep
              COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_sweep.py

@@ -15,10 +15,16 @@ import enum
 import os
 import warnings
 
-import numpy as np
+try:
+    import numpy as np
+except ImportError as e:  # (pip declares numpy; an environment made without it gets this, not a traceback deep inside)
+    raise ImportError("ltl2cbf needs numpy, which this Python (%s) does not have: python -m pip install numpy "
+                      "(Debian: apt-get install python3-numpy)" % __import__("sys").executable) from e
 
 from . import _ltl2cbf
 from ._ltl2cbf import Error, Plan
+
+__version__ = _ltl2cbf.__version__
 
 __all__ = ["Error", "Plan", "Status", "Executor", "Monitor", "SimulationResult", "compile", "load", "simulate"]
 

@@ -688,6 +688,7 @@ PYBIND11_MODULE(_ltl2cbf, m) {
            }),
            py::arg("seed"), py::arg("noise"), py::arg("position_noise"), py::arg("heading_noise"), py::arg("delay"),
            py::arg("disturbance"), py::arg("drop_rate"), py::arg("start_noise") = 0.0);
+  m.attr("__version__") = LTL2CBF_VERSION;
   m.def("sweep_runs", &sweep_runs, py::arg("plan"), py::arg("first"), py::arg("count"), py::arg("cycles"),
         py::arg("max_time"), py::arg("faults"));
   m.def("with_declared_bounds", &with_declared_bounds, py::arg("plan"), py::arg("faults"));

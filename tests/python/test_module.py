@@ -1,6 +1,7 @@
 """The compiled module: compile, load, Plan, Executor, Monitor, simulate."""
 import json
 import os
+import re
 
 import numpy as np
 import pytest
@@ -227,6 +228,12 @@ def test_an_obstacle_added_in_a_users_loop_is_kept_out_of():
         ex.add_obstacle("Ball circle center (0, 0) radius -1")
     result = ltl2cbf.simulate(plan, cycles=2, events=[(3.0, "obstacle", "Crate box x [-0.1, 0.1] y [-0.45, -0.15]")])
     assert result.ok and result.replans[0]["ok"]
+
+
+def test_the_version_is_the_projects():
+    with open(os.path.join(ROOT, "CMakeLists.txt")) as f:
+        version = re.search(r"project\(ltl2cbf VERSION ([0-9.]+)", f.read()).group(1)
+    assert ltl2cbf.__version__ == version
 
 
 def test_simulate_injects_faults_reproducibly():
