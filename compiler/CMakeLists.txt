@@ -17,6 +17,7 @@ add_library(ltl2cbf_compiler STATIC
   src/automata/translate.cpp
   src/automata/degeneralize.cpp
   src/automata/postprocess.cpp
+  src/automata/merge.cpp
   src/automata/wdba.cpp
   src/automata/containment.cpp
   src/automata/hoa.cpp

@@ -1,4 +1,5 @@
 #include "ltl2cbf/automata/postprocess.hpp"
+#include "ltl2cbf/automata/merge.hpp"
 
 #include <gtest/gtest.h>
 

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace {
@@ -63,6 +64,38 @@ TEST(TranslateCli, WithoutSwitchesReductionsOff) {
   const CliRun bad = run("translate -f a --without everything");
   EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.err.find("everything"), std::string::npos) << bad.err;
+}
+
+// --profile: one line per stage after the automata, the shares summing to
+// 100; a merge runs for the five-state automaton of G F !b | F !a, and the
+// stages never reached ran zero times. An unwritable file is an error.
+TEST(TranslateCli, ProfileWritesEachStagesTime) {
+  const CliRun r = run("translate -f 'GF!b | F!a' -f 'Ga' --stats --profile -");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::string line;
+  std::getline(lines, line);
+  std::getline(lines, line);
+  std::getline(lines, line);
+  EXPECT_EQ(line, "stage,runs,microseconds,share");
+  std::map<std::string, long long> runs;
+  double shares = 0;
+  while (std::getline(lines, line)) {
+    char name[32];
+    long long count = 0, micros = 0;
+    double share = 0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%31[a-z],%lld,%lld,%lf", name, &count, &micros, &share), 4) << line;
+    runs[name] = count;
+    shares += share;
+  }
+  EXPECT_EQ(runs.size(), 9u);
+  EXPECT_EQ(runs["simplify"], 2);
+  EXPECT_GE(runs["construction"], 2);
+  EXPECT_EQ(runs["merge"], 1);
+  EXPECT_NEAR(shares, 100, 0.5);
+  const CliRun unwritable = run("translate -f a --stats --profile /nonexistent/dir/p.csv");
+  EXPECT_EQ(unwritable.status, 1);
+  EXPECT_NE(unwritable.err.find("/nonexistent/dir/p.csv"), std::string::npos) << unwritable.err;
 }
 
 TEST(TranslateCli, DotOutput) {

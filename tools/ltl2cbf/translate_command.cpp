@@ -30,7 +30,25 @@ struct Options {
   std::vector<std::pair<char, std::string>> inputs;  ///< ('f', formula) or ('F', file), in command-line order
   bool hoa = false, dot = false, stats = false;
   std::vector<std::string> without;  ///< reductions switched off
+  std::string profile;               ///< where to write the time per stage ("" for nowhere)
 };
+
+/// `stage,runs,microseconds,share` per stage, the shares of the total in percent.
+std::string profile_csv(const automata::TranslationProfile& p) {
+  double total = 0;
+  for (double t : p.microseconds) total += t;
+  std::ostringstream out;
+  out << "stage,runs,microseconds,share\n";
+  for (std::size_t i = 0; i < automata::kTranslationStages; ++i) {
+    out << automata::stage_name(static_cast<automata::TranslationStage>(i)) << ',' << p.runs[i] << ','
+        << static_cast<long long>(p.microseconds[i] + 0.5) << ',';
+    out << std::fixed;
+    out.precision(1);
+    out << (total > 0 ? 100 * p.microseconds[i] / total : 0.0) << '\n';
+    out.unsetf(std::ios::floatfield);
+  }
+  return out.str();
+}
 
 }  // namespace
 
@@ -64,12 +82,18 @@ Command add_translate(CLI::App& app) {
                   "containment (containment-based rewriting), merge (state merging checked against the negation)")
       ->type_name("REDUCTION")
       ->check(CLI::IsMember({"simplify", "simulation", "reverse", "wdba", "containment", "merge"}));
+  cmd->add_option("--profile", o->profile,
+                  "write the time each stage of the translation took, summed over the formulas, to FILE as CSV "
+                  "(stage,runs,microseconds,share; '-' for standard output, after the automata)")
+      ->type_name("FILE");
   hoa->excludes(dot)->excludes(stats);
   dot->excludes(stats);
   return [o, cmd]() {
     if (o->inputs.empty()) return fail("translate needs a formula (-f) or a file (-F); see 'ltl2cbf translate --help'");
     (void)cmd;
     automata::TranslateOptions options;
+    automata::TranslationProfile profile;
+    if (!o->profile.empty()) options.profile = &profile;
     for (const std::string& r : o->without) {
       if (r == "simplify") options.simplify_formula = false;
       if (r == "simulation") options.postprocess = false;
@@ -118,6 +142,7 @@ Command add_translate(CLI::App& app) {
         }
       }
     if (!write_output("-", out.str())) return 1;
+    if (!o->profile.empty() && !write_output(o->profile, profile_csv(profile))) return 1;
     return failed ? 1 : 0;
   };
 }

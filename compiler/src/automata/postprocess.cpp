@@ -311,37 +311,4 @@ std::optional<bool> languages_disjoint(const BuchiAutomaton& a, const BuchiAutom
   return true;
 }
 
-namespace {
-
-/// `a` with state q merged into state r (q ≠ r), pruned.
-BuchiAutomaton merged(const BuchiAutomaton& a, std::uint32_t q, std::uint32_t r) {
-  BuchiAutomaton m = a;
-  for (auto& out : m.edges)
-    for (BuchiEdge& e : out)
-      if (e.target == q) e.target = r;
-  for (const BuchiEdge& e : m.edges[q]) m.edges[r].push_back(e);  // targets already redirected
-  m.edges[q].clear();
-  if (m.accepting[q]) m.accepting[r] = true;
-  if (m.initial == q) m.initial = r;
-  return remove_useless_states(std::move(m));
-}
-
-}  // namespace
-
-BuchiAutomaton merge_states(const BuchiAutomaton& a, const BuchiAutomaton& negation, std::uint64_t max_work) {
-  BuchiAutomaton current = a;
-  std::uint64_t work = max_work;
-  for (std::uint32_t q = 0; q < current.num_states() && work > 0; ++q)
-    for (std::uint32_t r = 0; r < current.num_states() && work > 0; ++r) {
-      if (q == r) continue;
-      BuchiAutomaton candidate = merged(current, q, r);
-      if (languages_disjoint(candidate, negation, work).value_or(false)) {
-        current = std::move(candidate);
-        q = 0;  // the states are renumbered: start again (each merge removes one)
-        r = 0;
-      }
-    }
-  return current;
-}
-
 }  // namespace ltl2cbf::automata

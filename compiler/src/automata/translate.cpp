@@ -2,22 +2,66 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <map>
 #include <unordered_map>
 
 #include "ltl2cbf/automata/containment.hpp"
 #include "ltl2cbf/automata/degeneralize.hpp"
 #include "ltl2cbf/automata/gba.hpp"
+#include "ltl2cbf/automata/merge.hpp"
 #include "ltl2cbf/automata/postprocess.hpp"
 #include "ltl2cbf/automata/wdba.hpp"
 #include "ltl2cbf/ltl/classes.hpp"
 #include "ltl2cbf/ltl/simplify.hpp"
 
 namespace ltl2cbf::automata {
+
+std::string_view stage_name(TranslationStage stage) {
+  static constexpr std::array<std::string_view, kTranslationStages> names{"simplify",   "construction", "reduction",
+                                                                          "reverse",    "transient",    "negation",
+                                                                          "obligation", "containment",  "merge"};
+  return names[static_cast<std::size_t>(stage)];
+}
+
 namespace {
 
 using ltl::Formula;
 using ltl::Op;
+
+/// Adds the time of its scope to a profile's stage; a clock started inside
+/// another pauses the outer one, so nested stages are not counted twice.
+class StageClock {
+ public:
+  StageClock(TranslationProfile* profile, TranslationStage stage) : profile_(profile), stage_(stage) {
+    if (!profile_) return;
+    outer_ = current_;
+    if (outer_) outer_->pause();
+    current_ = this;
+    start_ = std::chrono::steady_clock::now();
+  }
+  ~StageClock() {
+    if (!profile_) return;
+    pause();
+    ++profile_->runs[static_cast<std::size_t>(stage_)];
+    current_ = outer_;
+    if (outer_) outer_->start_ = std::chrono::steady_clock::now();
+  }
+  StageClock(const StageClock&) = delete;
+  StageClock& operator=(const StageClock&) = delete;
+
+ private:
+  void pause() {
+    profile_->microseconds[static_cast<std::size_t>(stage_)] +=
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start_).count();
+  }
+  TranslationProfile* profile_;
+  TranslationStage stage_;
+  StageClock* outer_ = nullptr;
+  std::chrono::steady_clock::time_point start_;
+  static thread_local StageClock* current_;
+};
+thread_local StageClock* StageClock::current_ = nullptr;
 
 /// One disjunct of an alternating transition: read a letter of `label`, then
 /// satisfy every alternating state of `next` (a bit set).
@@ -497,6 +541,7 @@ std::optional<BuchiAutomaton> smallest_construction(Formula f, const std::vector
   std::uint64_t first_work = 0;
   bool from_plain = false;
   for (bool absorb : {true, false}) {
+    std::optional<StageClock> clock(std::in_place, options.profile, TranslationStage::Construction);
     Translator t(propositions, options, absorb);
     // The second construction gets a budget in proportion to the first's
     // work: where absorption made the automaton linear, the plain one would
@@ -516,6 +561,7 @@ std::optional<BuchiAutomaton> smallest_construction(Formula f, const std::vector
     if (absorb) first_work = options.max_work - t.budget_.left;
     const bool plain = !t.absorbed_anything();
     t.merge_equivalent_gba_states();
+    clock.emplace(options.profile, TranslationStage::Reduction);
     // The order in which the degeneralization counts acceptance sets changes
     // the result's size; with few sets every order is tried and the smallest
     // reduced automaton kept.
@@ -539,6 +585,10 @@ std::optional<BuchiAutomaton> smallest_construction(Formula f, const std::vector
   return result;
 }
 
+/// Merging tries every pair of states, each with a product walk: beyond this
+/// size it costs more than the states it could still remove are worth.
+constexpr std::size_t kMostStatesToMerge = 12;
+
 /// The reductions after the construction, each kept only when it makes the
 /// automaton smaller: reverse simulation, simulation without transient
 /// marks, WDBA minimisation of obligations, the containment rewrite and
@@ -549,6 +599,7 @@ void reduce_further(ltl::FormulaFactory& factory, Formula formula, Formula f,
   // Reverse simulation once, on the smallest candidate (it costs as much as
   // the direct one); when it merges states, direct simulation again.
   if (options.postprocess && options.reverse_simulation && result->num_states() > 1) {
+    const StageClock clock(options.profile, TranslationStage::Reverse);
     BuchiAutomaton merged = reverse_quotient(*result);
     if (merged.num_states() < result->num_states()) result = reduce(merged, 1500, 1'000'000, false);
   }
@@ -559,6 +610,7 @@ void reduce_further(ltl::FormulaFactory& factory, Formula formula, Formula f,
   // them non-accepting, on the chosen result (which, without such states,
   // is already reduced: the marking changes nothing).
   if (options.postprocess && result->num_states() > 1 && has_transient_states(*result)) {
+    const StageClock clock(options.profile, TranslationStage::Transient);
     BuchiAutomaton other = reduce(*result, 1500, 1'000'000, false, false);
     if (other.num_states() < result->num_states()) result = std::move(other);
   }
@@ -569,8 +621,10 @@ void reduce_further(ltl::FormulaFactory& factory, Formula formula, Formula f,
   bool negation_built = false;
   const auto unreduced_negation = [&](std::size_t max_states, std::uint64_t max_work) -> const BuchiAutomaton* {
     if (!negation_built) {
+      const StageClock clock(options.profile, TranslationStage::Negation);
       negation_built = true;
       TranslateOptions inner = options;
+      inner.profile = nullptr;
       inner.postprocess = false;
       inner.minimize_obligations = false;
       inner.containment = false;
@@ -583,6 +637,7 @@ void reduce_further(ltl::FormulaFactory& factory, Formula formula, Formula f,
     return negation ? &*negation : nullptr;
   };
   if (options.minimize_obligations && result->num_states() > 2) {
+    const StageClock clock(options.profile, TranslationStage::Obligation);
     if (auto w = minimize_wdba(*result)) {
       BuchiAutomaton trimmed = remove_useless_states(*w);
       if (trimmed.num_states() < result->num_states()) {
@@ -599,12 +654,17 @@ void reduce_further(ltl::FormulaFactory& factory, Formula formula, Formula f,
     }
   }
   // Containment checks cost constructions, and a rewrite one more
-  // translation: only where it could remove states that matter (on the
-  // patterns, automata of up to three states gain nothing from it).
-  if (options.containment && result->num_states() >= 4) {
+  // translation: only where it could remove states that matter (automata of
+  // up to three states gain nothing from it) and that merging, below, does
+  // not reach: on the patterns and random500 it removes no state that merging
+  // keeps, while it cost a seventh of the time.
+  const bool merging_reaches = options.merge_states && result->num_states() <= kMostStatesToMerge;
+  if (options.containment && result->num_states() >= 4 && !merging_reaches) {
+    const StageClock clock(options.profile, TranslationStage::Containment);
     const Formula g = simplify_by_containment(factory, f, propositions);
     if (g != f) {
       TranslateOptions inner = options;
+      inner.profile = nullptr;
       inner.containment = false;
       inner.merge_states = false;  // merged below, once, whichever result is kept
       Diagnostics ignored;
@@ -614,7 +674,8 @@ void reduce_further(ltl::FormulaFactory& factory, Formula formula, Formula f,
   }
   // Merging costs the negation's construction and a product per pair: on
   // the patterns and random500, automata of up to three states gain nothing.
-  if (options.merge_states && result->num_states() >= 4 && result->num_states() <= 12) {
+  if (options.merge_states && result->num_states() >= 4 && result->num_states() <= kMostStatesToMerge) {
+    const StageClock clock(options.profile, TranslationStage::Merge);
     // A negation far costlier than the formula is not worth a few states:
     // unless the obligation check built it already, its construction gets a
     // small budget (milliseconds), and no merging happens when that runs out.
@@ -633,7 +694,9 @@ void reduce_further(ltl::FormulaFactory& factory, Formula formula, Formula f,
 std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formula formula,
                                         const std::vector<std::string>& propositions, Diagnostics& diagnostics,
                                         const TranslateOptions& options, SourceSite at) {
+  std::optional<StageClock> clock(std::in_place, options.profile, TranslationStage::Simplify);
   const Formula f = options.simplify_formula ? ltl::simplify(factory, formula) : ltl::to_nnf(factory, formula);
+  clock.reset();
   if (f == factory.ff()) return empty_automaton(propositions);
   std::string error;
   std::optional<BuchiAutomaton> result = smallest_construction(f, propositions, options, error);

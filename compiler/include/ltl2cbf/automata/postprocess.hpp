@@ -65,17 +65,4 @@ BuchiAutomaton reduce(const BuchiAutomaton& a, std::size_t max_states = 1500, st
 /// when it runs out, or when the product could have more than 2^20 states.
 std::optional<bool> languages_disjoint(const BuchiAutomaton& a, const BuchiAutomaton& b, std::uint64_t& work);
 
-/// Merges states while the language stays the same. Merging q into r (edges
-/// into q go to r, r gains q's edges and, if q had it, its acceptance) only
-/// adds words: each run maps to a run of the merged automaton through q ↦ r,
-/// visiting accepting states as often. So when the merged automaton is still
-/// disjoint from `negation` (an automaton of the complement language), it
-/// accepts exactly the same words. Pairs are tried in order and each merge
-/// kept is final (greedy). `max_work` bounds the disjointness checks' product edges
-/// over all pairs; when it runs out the merges kept so far stand. This merges
-/// what no simulation relates, e.g. the initial state of G F !b | F !a into
-/// the state waiting for !a (postponed branching: the G F part can be
-/// entered later, its language being suffix-closed), 5 states → 3.
-BuchiAutomaton merge_states(const BuchiAutomaton& a, const BuchiAutomaton& negation, std::uint64_t max_work = 100'000);
-
 }  // namespace ltl2cbf::automata

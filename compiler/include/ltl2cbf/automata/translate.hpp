@@ -6,10 +6,12 @@
 // Büchi automaton by an SCC-aware degeneralization; postprocess.hpp reduces it.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ltl2cbf/automata/buchi.hpp"
@@ -17,6 +19,30 @@
 #include "ltl2cbf/support/diagnostic.hpp"
 
 namespace ltl2cbf::automata {
+
+/// The parts of a translation, in the order they run, for TranslationProfile.
+enum class TranslationStage {
+  Simplify,      ///< formula rewriting (ltl::simplify)
+  Construction,  ///< the alternating and generalized automata, both constructions
+  Reduction,     ///< degeneralization and direct simulation of each candidate
+  Reverse,       ///< reverse-simulation quotient, and the reduction after it
+  Transient,     ///< the reduction with transient states non-accepting
+  Negation,      ///< the negation's unreduced automaton (for the obligation check and merging)
+  Obligation,    ///< WDBA minimisation and its check
+  Containment,   ///< containment-based rewriting and its translation
+  Merge,         ///< state merging against the negation, and the reduction after it
+};
+inline constexpr std::size_t kTranslationStages = 9;
+/// The stage's name as `translate --profile` prints it ("construction", ...).
+std::string_view stage_name(TranslationStage stage);
+
+/// Where a translation's time went, summed over the translations that share
+/// it (the inner translations of the negation and of containment count in
+/// their caller's stage). Filled only when TranslateOptions::profile is set.
+struct TranslationProfile {
+  std::array<double, kTranslationStages> microseconds{};
+  std::array<std::uint64_t, kTranslationStages> runs{};  ///< times the stage ran
+};
 
 struct TranslateOptions {
   bool simplify_formula = true;  ///< rewrite with ltl::simplify first
@@ -44,6 +70,8 @@ struct TranslateOptions {
   /// so that translation time is bounded whatever the formula (about a second
   /// at most); beyond it translation fails with an error. Deterministic.
   std::uint64_t max_work = 300'000'000;
+  /// When set, each stage's time is added to it (costs two clock reads per stage).
+  TranslationProfile* profile = nullptr;
 };
 
 /// Translates `formula` (any next-free formula of `factory`) into a Büchi
