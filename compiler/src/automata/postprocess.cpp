@@ -118,33 +118,39 @@ BuchiAutomaton remove_useless_states(BuchiAutomaton&& a) {
 
 namespace {
 
-/// The greatest simulation within `sim` (the pairs allowed at the start):
-/// q simulates p while every edge of p is covered by q's edges into states
-/// that simulate its target. Shared by the direct and the reverse relation.
-void refine_simulation(const BuchiAutomaton& a, std::vector<std::vector<bool>>& sim, std::uint64_t& work) {
+/// The greatest simulation within `sim` (the pairs allowed at the start, row
+/// p column q at p·n + q): q simulates p while every edge of p is covered by
+/// q's edges into states that simulate its target. Shared by the direct and
+/// the reverse relation.
+void refine_simulation(const BuchiAutomaton& a, std::vector<char>& sim, std::uint64_t& work) {
   const std::size_t n = a.num_states();
   const Bits every = Bits::first(a.propositions.size());
+  // Each edge's largest letter (every proposition its label does not forbid),
+  // computed once: a probe of the covering check.
+  std::vector<std::vector<Letter>> largest(n);
+  for (std::size_t p = 0; p < n; ++p)
+    for (const BuchiEdge& e : a.edges[p]) largest[p].push_back(every - e.label.neg);
   std::vector<Cube> cover;
   // Whether q's edges into states that simulate e's target read every letter
   // of e. Cheap cases first: one edge's label alone covers e's, or e's
   // smallest or largest letter is read by none (then e is not covered).
-  auto covered = [&](const BuchiEdge& e, std::size_t q) {
+  auto covered = [&](const BuchiEdge& e, const Letter& e_largest, std::size_t q) {
     cover.clear();
     if (work < a.edges[q].size() + 1) {
       work = 0;
       return false;
     }
     work -= a.edges[q].size() + 1;
+    const char* simulating = &sim[e.target * n];
+    bool smallest_read = false, largest_read = false;
     for (const BuchiEdge& f : a.edges[q])
-      if (sim[e.target][f.target]) {
+      if (simulating[f.target]) {
         if (e.label.implies(f.label)) return true;
+        smallest_read = smallest_read || f.label.contains(e.label.pos);
+        largest_read = largest_read || f.label.contains(e_largest);
         cover.push_back(f.label);
       }
-    for (const Letter& probe : {e.label.pos, every - e.label.neg}) {
-      bool read = false;
-      for (const Cube& c : cover) read = read || c.contains(probe);
-      if (!read) return false;
-    }
+    if (!smallest_read || !largest_read) return false;
     return implies_within(e.label, cover, work).value_or(false);
   };
   bool changed = true;
@@ -152,27 +158,34 @@ void refine_simulation(const BuchiAutomaton& a, std::vector<std::vector<bool>>& 
     changed = false;
     for (std::size_t p = 0; p < n; ++p)
       for (std::size_t q = 0; q < n; ++q) {
-        if (p == q || !sim[p][q]) continue;
-        for (const BuchiEdge& e : a.edges[p]) {
-          if (!covered(e, q)) {
-            sim[p][q] = false;
+        if (p == q || !sim[p * n + q]) continue;
+        const auto& edges = a.edges[p];
+        for (std::size_t i = 0; i < edges.size(); ++i)
+          if (!covered(edges[i], largest[p][i], q)) {
+            sim[p * n + q] = 0;
             changed = true;
             break;
           }
-        }
       }
   }
+}
+
+std::vector<std::vector<bool>> as_rows(const std::vector<char>& sim, std::size_t n) {
+  std::vector<std::vector<bool>> rows(n, std::vector<bool>(n));
+  for (std::size_t p = 0; p < n; ++p)
+    for (std::size_t q = 0; q < n; ++q) rows[p][q] = sim[p * n + q] != 0;
+  return rows;
 }
 
 }  // namespace
 
 std::vector<std::vector<bool>> direct_simulation(const BuchiAutomaton& a, std::uint64_t& work) {
   const std::size_t n = a.num_states();
-  std::vector<std::vector<bool>> sim(n, std::vector<bool>(n));
+  std::vector<char> sim(n * n);
   for (std::size_t p = 0; p < n; ++p)
-    for (std::size_t q = 0; q < n; ++q) sim[p][q] = !a.accepting[p] || a.accepting[q];
+    for (std::size_t q = 0; q < n; ++q) sim[p * n + q] = !a.accepting[p] || a.accepting[q];
   refine_simulation(a, sim, work);
-  return sim;
+  return as_rows(sim, n);
 }
 
 std::vector<std::vector<bool>> reverse_simulation(const BuchiAutomaton& a, std::uint64_t& work) {
@@ -183,12 +196,12 @@ std::vector<std::vector<bool>> reverse_simulation(const BuchiAutomaton& a, std::
   reversed.edges.resize(n);
   for (std::uint32_t p = 0; p < n; ++p)
     for (const BuchiEdge& e : a.edges[p]) reversed.edges[e.target].push_back({p, e.label});
-  std::vector<std::vector<bool>> sim(n, std::vector<bool>(n));
+  std::vector<char> sim(n * n);
   for (std::size_t p = 0; p < n; ++p)
     for (std::size_t q = 0; q < n; ++q)
-      sim[p][q] = (!a.accepting[p] || a.accepting[q]) && (p != a.initial || q == a.initial);
+      sim[p * n + q] = (!a.accepting[p] || a.accepting[q]) && (p != a.initial || q == a.initial);
   refine_simulation(reversed, sim, work);
-  return sim;
+  return as_rows(sim, n);
 }
 
 BuchiAutomaton reverse_quotient(const BuchiAutomaton& a, std::uint64_t max_work) {

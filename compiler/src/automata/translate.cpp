@@ -112,17 +112,27 @@ struct WorkBudget {
 /// Drops every term implied by another (c ⇒ c' and next' ⊆ next): the
 /// disjunction keeps its meaning (Gastin & Oddoux §3, "simplification").
 void remove_dominated(Terms& terms, WorkBudget& budget) {
-  std::sort(terms.begin(), terms.end(), [](const Term& a, const Term& b) {
-    const std::size_t pa = a.next.count() + a.label.pos.count() + a.label.neg.count();
-    const std::size_t pb = b.next.count() + b.label.pos.count() + b.label.neg.count();
-    if (pa != pb) return pa < pb;
+  if (terms.size() < 2) return;
+  // Fewest literals and obligations first (a term can only be dominated by
+  // one with fewer), each term's size counted once.
+  thread_local std::vector<std::pair<std::size_t, std::uint32_t>> order;
+  order.clear();
+  for (std::uint32_t i = 0; i < terms.size(); ++i) {
+    const Term& t = terms[i];
+    order.emplace_back(t.next.count() + t.label.pos.count() + t.label.neg.count(), i);
+  }
+  std::sort(order.begin(), order.end(), [&](const auto& x, const auto& y) {
+    if (x.first != y.first) return x.first < y.first;
+    const Term& a = terms[x.second];
+    const Term& b = terms[y.second];
     if (a.next != b.next) return a.next < b.next;
     return a.label < b.label;
   });
-  terms.erase(std::unique(terms.begin(), terms.end()), terms.end());
+  // A duplicate is dominated by its first copy.
   Terms kept;
   kept.reserve(terms.size());
-  for (const Term& t : terms) {
+  for (const auto& [size, i] : order) {
+    Term& t = terms[i];
     bool dominated = false;
     budget.spend(kept.size() + 1);
     for (const Term& k : kept)
@@ -130,7 +140,7 @@ void remove_dominated(Terms& terms, WorkBudget& budget) {
         dominated = true;
         break;
       }
-    if (!dominated) kept.push_back(t);
+    if (!dominated) kept.push_back(std::move(t));
   }
   terms = std::move(kept);
 }
@@ -569,10 +579,16 @@ std::optional<BuchiAutomaton> smallest_construction(Formula f, const std::vector
     std::vector<int> order(t.acceptance_sets());
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
     const bool try_orders = options.postprocess && order.size() >= 2 && order.size() <= 3;
+    // Orders often give the same automaton (symmetric eventualities, sets
+    // that share an SCC's counter): each distinct one is reduced once.
+    std::vector<BuchiAutomaton> tried;
     do {
-      BuchiAutomaton ba = degeneralize(gba, propositions, order);
-      BuchiAutomaton reduced =
-          options.postprocess ? reduce(ba, 1500, 1'000'000, false) : remove_useless_states(std::move(ba));
+      BuchiAutomaton ba = remove_useless_states(degeneralize(gba, propositions, order));
+      if (try_orders) {
+        if (std::find(tried.begin(), tried.end(), ba) != tried.end()) continue;
+        tried.push_back(ba);
+      }
+      BuchiAutomaton reduced = options.postprocess ? reduce(ba, 1500, 1'000'000, false) : std::move(ba);
       // Ties go to the plain construction: its automata commit to an order of
       // the eventualities later (more freedom for the plan's lasso search).
       if (!result || reduced.num_states() < result->num_states() ||

@@ -14,6 +14,7 @@ namespace ltl2cbf::automata {
 struct BuchiEdge {
   std::uint32_t target = 0;
   Cube label;
+  friend bool operator==(const BuchiEdge&, const BuchiEdge&) = default;
 };
 
 /// A Büchi automaton over the letters 2^AP, AP = `propositions` (bit i of a
@@ -39,6 +40,8 @@ struct BuchiAutomaton {
   bool is_deterministic() const;
   /// Whether every state has an enabled edge for every letter.
   bool is_complete() const;
+  /// Same states, numbering, acceptance and edges in the same order.
+  friend bool operator==(const BuchiAutomaton&, const BuchiAutomaton&) = default;
 };
 
 /// An automaton that accepts nothing (one non-accepting state, no edges).

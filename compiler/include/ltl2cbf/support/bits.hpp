@@ -1,7 +1,7 @@
 // Sets of small indices (propositions, automaton states, acceptance sets,
 // region slots) without an upper bound. The first 64 indices live in one
 // inline word, so sets over small missions never allocate; larger indices
-// spill into a vector. boost::dynamic_bitset always allocates and requires
+// spill into an array of words. boost::dynamic_bitset always allocates and requires
 // operands of one size, which costs the translator its speed on the common
 // case of a few propositions.
 #pragma once
@@ -16,26 +16,42 @@
 namespace ltl2cbf {
 
 /// A finite set of non-negative integers. Value semantics; equality, order
-/// and hash depend only on the members (the spill vector never ends in a zero
+/// and hash depend only on the members (the spilled words never end in a zero
 /// word).
 class Bits {
  public:
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
 
   Bits() = default;
-  // Copies test for spilled words inline: nearly every set fits in w0_, and
-  // the vector's out-of-line copy was a measurable part of the translator.
+  // Nearly every set fits in w0_: copies, moves and destruction test for
+  // spilled words inline and leave the rest out of line.
   Bits(const Bits& o) : w0_(o.w0_) {
-    if (!o.rest_.empty()) rest_ = o.rest_;
+    if (o.size_ != 0) [[unlikely]]
+      assign_rest(o);
   }
-  Bits(Bits&&) noexcept = default;
+  Bits(Bits&& o) noexcept : w0_(o.w0_), rest_(o.rest_), size_(o.size_), capacity_(o.capacity_) {
+    o.rest_ = nullptr;
+    o.size_ = o.capacity_ = 0;
+  }
   Bits& operator=(const Bits& o) {
     w0_ = o.w0_;
-    if (!o.rest_.empty() || !rest_.empty()) rest_ = o.rest_;
+    if ((o.size_ | size_) != 0) [[unlikely]]
+      assign_rest(o);
     return *this;
   }
-  Bits& operator=(Bits&&) noexcept = default;
-  ~Bits() = default;
+  Bits& operator=(Bits&& o) noexcept {
+    if (this != &o) {
+      delete[] rest_;
+      w0_ = o.w0_, rest_ = o.rest_, size_ = o.size_, capacity_ = o.capacity_;
+      o.rest_ = nullptr;
+      o.size_ = o.capacity_ = 0;
+    }
+    return *this;
+  }
+  ~Bits() {
+    if (rest_ != nullptr) [[unlikely]]
+      delete[] rest_;
+  }
   /// The set whose members are the set bits of `word` (indices 0–63);
   /// implicit, as std::bitset's constructor from an integer.
   Bits(std::uint64_t word) : w0_(word) {}  // NOLINT(google-explicit-constructor)
@@ -51,8 +67,11 @@ class Bits {
     if (n == 0) return b;
     const std::size_t words = (n + 63) / 64;
     b.w0_ = ~std::uint64_t{0};
-    if (words > 1) b.rest_.assign(words - 1, ~std::uint64_t{0});
-    std::uint64_t& last = words > 1 ? b.rest_.back() : b.w0_;
+    if (words > 1) {
+      b.grow(words - 1);
+      std::fill(b.rest_, b.rest_ + b.size_, ~std::uint64_t{0});
+    }
+    std::uint64_t& last = words > 1 ? b.rest_[b.size_ - 1] : b.w0_;
     if (n % 64) last = (std::uint64_t{1} << (n % 64)) - 1;
     return b;
   }
@@ -64,7 +83,7 @@ class Bits {
       return;
     }
     const std::size_t k = i / 64 - 1;
-    if (rest_.size() <= k) rest_.resize(k + 1, 0);
+    if (size_ <= k) grow(k + 1);
     rest_[k] |= std::uint64_t{1} << (i % 64);
   }
   void reset(std::size_t i) {
@@ -73,16 +92,16 @@ class Bits {
       return;
     }
     const std::size_t k = i / 64 - 1;
-    if (k >= rest_.size()) return;
+    if (k >= size_) return;
     rest_[k] &= ~(std::uint64_t{1} << (i % 64));
     trim();
   }
 
-  bool none() const { return w0_ == 0 && rest_.empty(); }
+  bool none() const { return w0_ == 0 && size_ == 0; }
   bool any() const { return !none(); }
   std::size_t count() const {
     std::size_t n = static_cast<std::size_t>(std::popcount(w0_));
-    for (std::uint64_t w : rest_) n += static_cast<std::size_t>(std::popcount(w));
+    for (std::size_t k = 0; k < size_; ++k) n += static_cast<std::size_t>(std::popcount(rest_[k]));
     return n;
   }
   /// The smallest member, or npos for the empty set.
@@ -99,7 +118,7 @@ class Bits {
   /// The largest member + 1 (0 for the empty set).
   std::size_t extent() const {
     if (none()) return 0;
-    const std::uint64_t top = rest_.empty() ? w0_ : rest_.back();
+    const std::uint64_t top = size_ == 0 ? w0_ : rest_[size_ - 1];
     return (words() - 1) * 64 + 64 - static_cast<std::size_t>(std::countl_zero(top));
   }
   /// Calls f(i) for every member i, in increasing order.
@@ -116,14 +135,14 @@ class Bits {
   }
 
   bool subset_of(const Bits& o) const {
-    if ((w0_ & ~o.w0_) != 0 || rest_.size() > o.rest_.size()) return false;
-    for (std::size_t k = 0; k < rest_.size(); ++k)
+    if ((w0_ & ~o.w0_) != 0 || size_ > o.size_) return false;
+    for (std::size_t k = 0; k < size_; ++k)
       if (rest_[k] & ~o.rest_[k]) return false;
     return true;
   }
   bool intersects(const Bits& o) const {
     if (w0_ & o.w0_) return true;
-    const std::size_t n = std::min(rest_.size(), o.rest_.size());
+    const std::size_t n = std::min(size_, o.size_);
     for (std::size_t k = 0; k < n; ++k)
       if (rest_[k] & o.rest_[k]) return true;
     return false;
@@ -131,30 +150,38 @@ class Bits {
 
   Bits& operator|=(const Bits& o) {
     w0_ |= o.w0_;
-    if (rest_.size() < o.rest_.size()) rest_.resize(o.rest_.size(), 0);
-    for (std::size_t k = 0; k < o.rest_.size(); ++k) rest_[k] |= o.rest_[k];
+    if (o.size_ != 0) [[unlikely]] {
+      if (size_ < o.size_) grow(o.size_);
+      for (std::size_t k = 0; k < o.size_; ++k) rest_[k] |= o.rest_[k];
+    }
     return *this;
   }
   Bits& operator&=(const Bits& o) {
     w0_ &= o.w0_;
-    if (rest_.size() > o.rest_.size()) rest_.resize(o.rest_.size());
-    for (std::size_t k = 0; k < rest_.size(); ++k) rest_[k] &= o.rest_[k];
-    trim();
+    if (size_ != 0) [[unlikely]] {
+      if (size_ > o.size_) size_ = o.size_;
+      for (std::size_t k = 0; k < size_; ++k) rest_[k] &= o.rest_[k];
+      trim();
+    }
     return *this;
   }
   /// Set difference: removes o's members.
   Bits& operator-=(const Bits& o) {
     w0_ &= ~o.w0_;
-    const std::size_t n = std::min(rest_.size(), o.rest_.size());
-    for (std::size_t k = 0; k < n; ++k) rest_[k] &= ~o.rest_[k];
-    trim();
+    if (size_ != 0 && o.size_ != 0) [[unlikely]] {
+      const std::size_t n = std::min(size_, o.size_);
+      for (std::size_t k = 0; k < n; ++k) rest_[k] &= ~o.rest_[k];
+      trim();
+    }
     return *this;
   }
   Bits& operator^=(const Bits& o) {
     w0_ ^= o.w0_;
-    if (rest_.size() < o.rest_.size()) rest_.resize(o.rest_.size(), 0);
-    for (std::size_t k = 0; k < o.rest_.size(); ++k) rest_[k] ^= o.rest_[k];
-    trim();
+    if (o.size_ != 0) [[unlikely]] {
+      if (size_ < o.size_) grow(o.size_);
+      for (std::size_t k = 0; k < o.size_; ++k) rest_[k] ^= o.rest_[k];
+      trim();
+    }
     return *this;
   }
   friend Bits operator|(Bits a, const Bits& b) { return a |= b; }
@@ -162,30 +189,32 @@ class Bits {
   friend Bits operator-(Bits a, const Bits& b) { return a -= b; }
   friend Bits operator^(Bits a, const Bits& b) { return a ^= b; }
 
-  friend bool operator==(const Bits&, const Bits&) = default;
+  friend bool operator==(const Bits& a, const Bits& b) {
+    return a.w0_ == b.w0_ && a.size_ == b.size_ && std::equal(a.rest_, a.rest_ + a.size_, b.rest_);
+  }
   /// The order of the sets read as binary integers (bit i = member i).
   friend bool operator<(const Bits& a, const Bits& b) {
-    if (a.rest_.size() != b.rest_.size()) return a.rest_.size() < b.rest_.size();
-    for (std::size_t k = a.rest_.size(); k-- > 0;)
+    if (a.size_ != b.size_) return a.size_ < b.size_;
+    for (std::size_t k = a.size_; k-- > 0;)
       if (a.rest_[k] != b.rest_[k]) return a.rest_[k] < b.rest_[k];
     return a.w0_ < b.w0_;
   }
 
   std::size_t hash() const {
     std::uint64_t h = w0_ * 0x9E3779B97F4A7C15ULL;
-    for (std::uint64_t w : rest_) h = (h ^ w) * 0x9E3779B97F4A7C15ULL + (h >> 29);
+    for (std::size_t k = 0; k < size_; ++k) h = (h ^ rest_[k]) * 0x9E3779B97F4A7C15ULL + (h >> 29);
     return static_cast<std::size_t>(h ^ (h >> 32));
   }
 
   /// Number of 64-bit words that hold members (at least 1).
-  std::size_t words() const { return 1 + rest_.size(); }
+  std::size_t words() const { return 1 + size_; }
   /// Word k (members 64k … 64k+63); 0 beyond the stored words.
-  std::uint64_t word(std::size_t k) const { return k == 0 ? w0_ : k - 1 < rest_.size() ? rest_[k - 1] : 0; }
+  std::uint64_t word(std::size_t k) const { return k == 0 ? w0_ : k - 1 < size_ ? rest_[k - 1] : 0; }
   /// Appends the length and the words, so that concatenated keys stay unambiguous.
   void append_key(std::vector<std::uint64_t>& key) const {
-    key.push_back(rest_.size());
+    key.push_back(size_);
     key.push_back(w0_);
-    key.insert(key.end(), rest_.begin(), rest_.end());
+    key.insert(key.end(), rest_, rest_ + size_);
   }
   /// Lower-case hexadecimal, most significant first, no leading zeros ("0" when empty).
   std::string hex() const {
@@ -202,11 +231,34 @@ class Bits {
 
  private:
   void trim() {
-    while (!rest_.empty() && rest_.back() == 0) rest_.pop_back();
+    while (size_ != 0 && rest_[size_ - 1] == 0) --size_;
+  }
+  /// At least `n` spilled words, the new ones 0.
+  void grow(std::size_t n) {
+    if (n > capacity_) {
+      auto* words = new std::uint64_t[n];
+      std::copy(rest_, rest_ + size_, words);
+      delete[] rest_;
+      rest_ = words;
+      capacity_ = static_cast<std::uint32_t>(n);
+    }
+    std::fill(rest_ + size_, rest_ + n, std::uint64_t{0});
+    size_ = static_cast<std::uint32_t>(n);
+  }
+  void assign_rest(const Bits& o) {
+    if (o.size_ > capacity_) {
+      delete[] rest_;
+      rest_ = new std::uint64_t[o.size_];
+      capacity_ = o.size_;
+    }
+    std::copy(o.rest_, o.rest_ + o.size_, rest_);
+    size_ = o.size_;
   }
 
   std::uint64_t w0_ = 0;
-  std::vector<std::uint64_t> rest_;  ///< words 1…; never ends in 0
+  std::uint64_t* rest_ = nullptr;  ///< words 1 … size_ (capacity_ allocated); never ends in 0
+  std::uint32_t size_ = 0;
+  std::uint32_t capacity_ = 0;
 };
 
 struct BitsHash {
