@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
-#include <map>
 #include <unordered_map>
 
 #include "ltl2cbf/automata/containment.hpp"
@@ -439,41 +438,68 @@ class Translator {
   }
 
   /// Merges GBA states with the same outgoing edges (same labels, acceptance
-  /// and target classes), by partition refinement.
+  /// and target classes), by partition refinement. Each round writes every
+  /// state's signature (its class, then its distinct edge keys in order)
+  /// into one buffer and numbers the distinct signatures by sorting.
   void merge_equivalent_gba_states() {
     const std::size_t n = gba_edges_.size();
     std::vector<std::uint32_t> cls(n, 0);
     std::size_t classes = 1;
+    std::vector<std::uint64_t> keys, edge_keys, signatures;
+    std::vector<std::pair<std::size_t, std::size_t>> edge_spans;  // in edge_keys
+    std::vector<std::size_t> start(n + 1);
+    std::vector<std::uint32_t> by_signature(n);
+    const auto span_less = [&](std::pair<std::size_t, std::size_t> x, std::pair<std::size_t, std::size_t> y) {
+      return std::lexicographical_compare(edge_keys.begin() + x.first, edge_keys.begin() + x.second,
+                                          edge_keys.begin() + y.first, edge_keys.begin() + y.second);
+    };
+    const auto span_equal = [&](std::pair<std::size_t, std::size_t> x, std::pair<std::size_t, std::size_t> y) {
+      return std::equal(edge_keys.begin() + x.first, edge_keys.begin() + x.second, edge_keys.begin() + y.first,
+                        edge_keys.begin() + y.second);
+    };
     for (int round = 0; round < 64; ++round) {
-      std::map<std::vector<std::uint64_t>, std::uint32_t> sig_id;
-      std::vector<std::uint32_t> next(n);
+      signatures.clear();
       for (std::size_t s = 0; s < n; ++s) {
-        std::vector<std::vector<std::uint64_t>> sig;
+        start[s] = signatures.size();
+        edge_keys.clear();
+        edge_spans.clear();
         for (const GbaEdge& e : gba_edges_[s]) {
-          std::vector<std::uint64_t> one;
-          e.label.pos.append_key(one);
-          e.label.neg.append_key(one);
-          one.push_back(cls[e.target]);
-          e.acc.append_key(one);
+          const std::size_t from = edge_keys.size();
+          e.label.pos.append_key(edge_keys);
+          e.label.neg.append_key(edge_keys);
+          edge_keys.push_back(cls[e.target]);
+          e.acc.append_key(edge_keys);
           for (const auto& p : e.partial) {
-            one.push_back(~static_cast<std::uint64_t>(p.set));
+            edge_keys.push_back(~static_cast<std::uint64_t>(p.set));
             for (const Cube& c : p.letters) {
-              c.pos.append_key(one);
-              c.neg.append_key(one);
+              c.pos.append_key(edge_keys);
+              c.neg.append_key(edge_keys);
             }
           }
-          sig.push_back(std::move(one));
+          edge_spans.emplace_back(from, edge_keys.size());
         }
-        std::sort(sig.begin(), sig.end());
-        sig.erase(std::unique(sig.begin(), sig.end()), sig.end());
-        std::vector<std::uint64_t> flat{cls[s]};  // refine, never coarsen
-        for (auto& a : sig) {
-          flat.push_back(a.size());
-          flat.insert(flat.end(), a.begin(), a.end());
+        std::sort(edge_spans.begin(), edge_spans.end(), span_less);
+        edge_spans.erase(std::unique(edge_spans.begin(), edge_spans.end(), span_equal), edge_spans.end());
+        signatures.push_back(cls[s]);  // refine, never coarsen
+        for (const auto& [from, to] : edge_spans) {
+          signatures.push_back(to - from);
+          signatures.insert(signatures.end(), edge_keys.begin() + from, edge_keys.begin() + to);
         }
-        next[s] = sig_id.emplace(std::move(flat), static_cast<std::uint32_t>(sig_id.size())).first->second;
       }
-      const std::size_t new_classes = sig_id.size();
+      start[n] = signatures.size();
+      const auto signature_less = [&](std::uint32_t x, std::uint32_t y) {
+        return std::lexicographical_compare(signatures.begin() + start[x], signatures.begin() + start[x + 1],
+                                            signatures.begin() + start[y], signatures.begin() + start[y + 1]);
+      };
+      for (std::uint32_t s = 0; s < n; ++s) by_signature[s] = s;
+      std::sort(by_signature.begin(), by_signature.end(), signature_less);
+      std::vector<std::uint32_t> next(n);
+      std::uint32_t count = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (i > 0 && signature_less(by_signature[i - 1], by_signature[i])) ++count;
+        next[by_signature[i]] = count;
+      }
+      const std::size_t new_classes = n == 0 ? 0 : count + 1;
       cls = std::move(next);
       if (new_classes == classes) break;
       classes = new_classes;
@@ -601,9 +627,10 @@ std::optional<BuchiAutomaton> smallest_construction(Formula f, const std::vector
   return result;
 }
 
-/// Merging tries every pair of states, each with a product walk: beyond this
-/// size it costs more than the states it could still remove are worth.
-constexpr std::size_t kMostStatesToMerge = 12;
+/// Merging tries each pair of states at most once, each with a product walk
+/// within one work budget: cheap up to this size, where it still removes
+/// states (docs/translator.md has the figures).
+constexpr std::size_t kMostStatesToMerge = 40;
 
 /// The reductions after the construction, each kept only when it makes the
 /// automaton smaller: reverse simulation, simulation without transient
@@ -673,7 +700,7 @@ void reduce_further(ltl::FormulaFactory& factory, Formula formula, Formula f,
   // translation: only where it could remove states that matter (automata of
   // up to three states gain nothing from it) and that merging, below, does
   // not reach: on the patterns and random500 it removes no state that merging
-  // keeps, while it cost a seventh of the time.
+  // keeps (docs/translator.md).
   const bool merging_reaches = options.merge_states && result->num_states() <= kMostStatesToMerge;
   if (options.containment && result->num_states() >= 4 && !merging_reaches) {
     const StageClock clock(options.profile, TranslationStage::Containment);

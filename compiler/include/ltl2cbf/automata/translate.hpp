@@ -58,7 +58,7 @@ struct TranslateOptions {
   /// Also translate the formula rewritten by language-containment checks
   /// (containment.hpp) and keep the smaller automaton.
   bool containment = true;
-  /// Last, on automata of 4 to 12 states: merge_states() (postprocess.hpp)
+  /// Last, on automata of 4 to 40 states: merge_states() (merge.hpp)
   /// against the unreduced automaton of the negation, which merges states
   /// that no simulation relates when the language stays the same (then
   /// reduced again with postprocess).
