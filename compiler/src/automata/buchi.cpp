@@ -64,7 +64,8 @@ std::vector<std::uint32_t> strongly_connected_components(const BuchiAutomaton& a
   // Tarjan's algorithm, iterative. index, low and the stack share one
   // allocation (small automata are reduced many times per translation).
   std::vector<std::uint32_t> component(n, kNone);
-  std::vector<std::uint32_t> scratch(3 * n);
+  thread_local std::vector<std::uint32_t> scratch;
+  scratch.resize(3 * n);
   std::uint32_t* const index = scratch.data();
   std::uint32_t* const low = index + n;
   std::uint32_t* const stack_base = low + n;
@@ -76,8 +77,8 @@ std::vector<std::uint32_t> strongly_connected_components(const BuchiAutomaton& a
     std::uint32_t state;
     std::size_t next_edge;
   };
-  std::vector<Frame> call;
-  call.reserve(std::min<std::size_t>(n, 64));
+  thread_local std::vector<Frame> call;
+  call.clear();
   std::uint32_t counter = 0;
   component_count = 0;
   for (std::uint32_t root = 0; root < n; ++root) {

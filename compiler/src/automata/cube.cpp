@@ -42,6 +42,16 @@ std::optional<bool> implies_in_pool(const Cube& c, const Cube* given, std::vecto
 }  // namespace
 
 std::optional<bool> implies_within(const Cube& c, std::span<const Cube> dnf, std::uint64_t& work) {
+  if (has_table(c) && std::all_of(dnf.begin(), dnf.end(), has_table)) {
+    if (work < dnf.size() + 1) {
+      work = 0;
+      return std::nullopt;
+    }
+    work -= dnf.size() + 1;
+    std::uint64_t covered = 0;
+    for (const Cube& d : dnf) covered |= truth_table(d);
+    return (truth_table(c) & ~covered) == 0;
+  }
   thread_local std::vector<Cube> pool;  // as it was after each call: every level removes what it added
   return implies_in_pool(c, dnf.data(), pool, 0, dnf.size(), work);
 }

@@ -94,88 +94,92 @@ class MergeSearch {
     return c == y_ ? x_ : c;
   }
 
+  /// Appends the successors of product node k (each a node, numbered when
+  /// first seen); false when the work budget ran out.
+  bool expand(std::uint32_t k) {
+    successor_begin_[k] = static_cast<std::uint32_t>(successors_.size());
+    const auto [c, m] = nodes_[k];
+    for (std::uint32_t part : {c, c == x_ ? y_ : kNone}) {
+      if (part == kNone) continue;
+      for (std::uint32_t s : members_[part])
+        for (const BuchiEdge& e : a_.edges[s]) {
+          const std::uint32_t t = class_in_candidate(e.target);
+          for (const BuchiEdge& f : n_.edges[m]) {
+            if (work_ == 0) return false;
+            --work_;
+            if (compatible(e.label, f.label)) successors_.push_back(node(t, f.target));
+          }
+        }
+    }
+    successor_end_[k] = static_cast<std::uint32_t>(successors_.size());
+    return true;
+  }
+
   std::uint32_t node(std::uint32_t c, std::uint32_t m) {
     std::uint32_t& k = id_[c * n_.num_states() + m];
     if (k == kNone) {
       k = static_cast<std::uint32_t>(nodes_.size());
       nodes_.emplace_back(c, m);
+      successor_begin_.push_back(0);
+      successor_end_.push_back(0);
+      index_.push_back(kNone);
+      low_.push_back(0);
+      on_stack_.push_back(0);
     }
     return k;
   }
 
   /// Whether the candidate quotient and the complement's automaton share no
-  /// word; nothing when the work budget runs out.
+  /// word; nothing when the work budget runs out. Tarjan's SCCs over their
+  /// product, built as the search reaches it, stopping at the first SCC that
+  /// has a cycle, a state accepting in the quotient and one accepting in the
+  /// complement's automaton (most candidates fail, and fail early).
   std::optional<bool> candidate_disjoint() {
     nodes_.clear();
     successors_.clear();
-    first_successor_.clear();
-    node(class_in_candidate(a_.initial), n_.initial);
-    bool out_of_work = false;
-    for (std::size_t k = 0; k < nodes_.size() && !out_of_work; ++k) {
-      first_successor_.push_back(static_cast<std::uint32_t>(successors_.size()));
-      const auto [c, m] = nodes_[k];
-      for (std::uint32_t part : {c, c == x_ ? y_ : kNone}) {
-        if (part == kNone) continue;
-        for (std::uint32_t s : members_[part])
-          for (const BuchiEdge& e : a_.edges[s]) {
-            const std::uint32_t t = class_in_candidate(e.target);
-            for (const BuchiEdge& f : n_.edges[m]) {
-              if (work_ == 0) out_of_work = true;
-              if (out_of_work) break;
-              --work_;
-              if (compatible(e.label, f.label)) successors_.push_back(node(t, f.target));
-            }
-          }
-      }
-    }
+    successor_begin_.clear();
+    successor_end_.clear();
+    index_.clear();
+    low_.clear();
+    on_stack_.clear();
+    stack_.clear();
+    calls_.clear();
+    const std::optional<bool> answer = search();
     for (const auto& [c, m] : nodes_) id_[c * n_.num_states() + m] = kNone;
-    if (out_of_work) return std::nullopt;
-    first_successor_.push_back(static_cast<std::uint32_t>(successors_.size()));
-    return !has_accepting_cycle();
+    return answer;
+  }
+
+  std::optional<bool> search() {
+    std::uint32_t next_index = 0;
+    const auto enter = [&](std::uint32_t v) {
+      index_[v] = low_[v] = next_index++;
+      stack_.push_back(v);
+      on_stack_[v] = 1;
+      calls_.emplace_back(v, 0);
+      return expand(v);
+    };
+    if (!enter(node(class_in_candidate(a_.initial), n_.initial))) return std::nullopt;
+    while (!calls_.empty()) {
+      const std::uint32_t v = calls_.back().first;
+      const std::uint32_t pos = successor_begin_[v] + calls_.back().second;
+      if (pos < successor_end_[v]) {
+        ++calls_.back().second;
+        const std::uint32_t w = successors_[pos];
+        if (index_[w] == kNone) {
+          if (!enter(w)) return std::nullopt;
+        } else if (on_stack_[w]) {
+          low_[v] = std::min(low_[v], index_[w]);
+        }
+        continue;
+      }
+      calls_.pop_back();
+      if (!calls_.empty()) low_[calls_.back().first] = std::min(low_[calls_.back().first], low_[v]);
+      if (low_[v] == index_[v] && component_accepts(v)) return false;
+    }
+    return true;
   }
 
   bool accepting_in_candidate(std::uint32_t c) const { return accepting_[c] || (c == x_ && accepting_[y_]); }
-
-  /// Tarjan's SCCs over the walked product (iterative): whether one of them
-  /// has a cycle, a state accepting in the quotient and one accepting in
-  /// the complement's automaton.
-  bool has_accepting_cycle() {
-    const std::size_t count = nodes_.size();
-    index_.assign(count, kNone);
-    low_.assign(count, 0);
-    on_stack_.assign(count, 0);
-    stack_.clear();
-    calls_.clear();
-    std::uint32_t next_index = 0;
-    for (std::uint32_t root = 0; root < count; ++root) {
-      if (index_[root] != kNone) continue;
-      calls_.emplace_back(root, first_successor_[root]);
-      index_[root] = low_[root] = next_index++;
-      stack_.push_back(root);
-      on_stack_[root] = 1;
-      while (!calls_.empty()) {
-        auto& [v, pos] = calls_.back();
-        if (pos < first_successor_[v + 1]) {
-          const std::uint32_t w = successors_[pos++];
-          if (index_[w] == kNone) {
-            index_[w] = low_[w] = next_index++;
-            stack_.push_back(w);
-            on_stack_[w] = 1;
-            calls_.emplace_back(w, first_successor_[w]);
-          } else if (on_stack_[w]) {
-            low_[v] = std::min(low_[v], index_[w]);
-          }
-          continue;
-        }
-        const std::uint32_t done = v;
-        calls_.pop_back();
-        if (!calls_.empty()) low_[calls_.back().first] = std::min(low_[calls_.back().first], low_[done]);
-        if (low_[done] != index_[done]) continue;
-        if (component_accepts(done)) return true;
-      }
-    }
-    return false;
-  }
 
   /// Pops the component rooted at `root` off the stack; whether it has a
   /// cycle and both kinds of accepting states.
@@ -190,8 +194,7 @@ class MergeSearch {
       ++size;
       accepting_a = accepting_a || accepting_in_candidate(nodes_[w].first);
       accepting_n = accepting_n || n_.accepting[nodes_[w].second];
-      for (std::uint32_t p = first_successor_[w]; p < first_successor_[w + 1] && !cyclic; ++p)
-        cyclic = successors_[p] == w;
+      for (std::uint32_t p = successor_begin_[w]; p < successor_end_[w] && !cyclic; ++p) cyclic = successors_[p] == w;
     } while (w != root);
     return (cyclic || size > 1) && accepting_a && accepting_n;
   }
@@ -205,10 +208,12 @@ class MergeSearch {
   std::vector<char> failed_;                         ///< pairs of states no merge may join
   std::uint32_t x_ = kNone, y_ = kNone;              ///< the candidate merge: class y_ into x_
   // The product walk: nodes (class, state of the complement's automaton),
-  // their successors in one array, and Tarjan's buffers.
+  // their successors in one array (node k's at successor_begin_[k] ...
+  // successor_end_[k]), and Tarjan's buffers; calls_ holds (node, successors
+  // visited).
   std::vector<std::uint32_t> id_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> nodes_;
-  std::vector<std::uint32_t> successors_, first_successor_;
+  std::vector<std::uint32_t> successors_, successor_begin_, successor_end_;
   std::vector<std::uint32_t> index_, low_, stack_;
   std::vector<char> on_stack_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> calls_;

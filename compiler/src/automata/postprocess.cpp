@@ -70,7 +70,11 @@ BuchiAutomaton remove_useless_states(BuchiAutomaton&& a) {
   const auto scc = strongly_connected_components(a, count);
   // Per SCC: whether it has an accepting state and an inner edge (then it
   // is useful itself), and whether it is useful (it or a successor is).
-  std::vector<char> has_acc(count, 0), has_inner(count, 0), useful(count, 0);
+  // Buffers kept per thread: automata are pruned many times per translation.
+  thread_local std::vector<char> has_acc, has_inner, useful;
+  has_acc.assign(count, 0);
+  has_inner.assign(count, 0);
+  useful.assign(count, 0);
   for (std::uint32_t s = 0; s < n; ++s) {
     if (a.accepting[s]) has_acc[scc[s]] = 1;
     for (const BuchiEdge& e : a.edges[s])
@@ -78,9 +82,10 @@ BuchiAutomaton remove_useless_states(BuchiAutomaton&& a) {
   }
   // SCC ids are reverse topological (successors have smaller ids): states
   // in increasing SCC order see their successors' SCCs decided.
-  std::vector<std::uint32_t> by_scc(n);
+  thread_local std::vector<std::uint32_t> by_scc, start, new_id, order;
+  by_scc.resize(n);
   {
-    std::vector<std::uint32_t> start(count + 1, 0);
+    start.assign(count + 1, 0);
     for (std::uint32_t s = 0; s < n; ++s) ++start[scc[s] + 1];
     for (std::uint32_t c = 0; c < count; ++c) start[c + 1] += start[c];
     for (std::uint32_t s = 0; s < n; ++s) by_scc[start[scc[s]]++] = s;
@@ -93,8 +98,8 @@ BuchiAutomaton remove_useless_states(BuchiAutomaton&& a) {
   }
   if (!useful[scc[a.initial]]) return empty_automaton(std::move(a.propositions));
   // Breadth-first renumbering of the useful states reachable from the initial one.
-  std::vector<std::uint32_t> new_id(n, kNone);
-  std::vector<std::uint32_t> order{a.initial};
+  new_id.assign(n, kNone);
+  order.assign(1, a.initial);
   new_id[a.initial] = 0;
   for (std::size_t i = 0; i < order.size(); ++i)
     for (const BuchiEdge& e : a.edges[order[i]])
@@ -153,6 +158,27 @@ void refine_simulation(const BuchiAutomaton& a, std::vector<char>& sim, std::uin
     if (!smallest_read || !largest_read) return false;
     return implies_within(e.label, cover, work).value_or(false);
   };
+  // Over at most six propositions a label is a truth table, and the covering
+  // check is one word operation per edge of q.
+  bool tables = true;
+  std::vector<std::vector<std::uint64_t>> table(n);
+  for (std::size_t p = 0; p < n && tables; ++p)
+    for (const BuchiEdge& e : a.edges[p]) {
+      tables = tables && has_table(e.label);
+      if (tables) table[p].push_back(truth_table(e.label));
+    }
+  auto covered_by_tables = [&](const BuchiEdge& e, std::uint64_t e_table, std::size_t q) {
+    if (work < a.edges[q].size() + 1) {
+      work = 0;
+      return false;
+    }
+    work -= a.edges[q].size() + 1;
+    const char* simulating = &sim[e.target * n];
+    std::uint64_t read = 0;
+    for (std::size_t j = 0; j < a.edges[q].size(); ++j)
+      if (simulating[a.edges[q][j].target]) read |= table[q][j];
+    return (e_table & ~read) == 0;
+  };
   bool changed = true;
   while (changed) {
     changed = false;
@@ -161,7 +187,7 @@ void refine_simulation(const BuchiAutomaton& a, std::vector<char>& sim, std::uin
         if (p == q || !sim[p * n + q]) continue;
         const auto& edges = a.edges[p];
         for (std::size_t i = 0; i < edges.size(); ++i)
-          if (!covered(edges[i], largest[p][i], q)) {
+          if (tables ? !covered_by_tables(edges[i], table[p][i], q) : !covered(edges[i], largest[p][i], q)) {
             sim[p * n + q] = 0;
             changed = true;
             break;

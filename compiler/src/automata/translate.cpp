@@ -679,20 +679,27 @@ void reduce_further(ltl::FormulaFactory& factory, Formula formula, Formula f,
     }
     return negation ? &*negation : nullptr;
   };
+  // A weak deterministic automaton known to be exact, complete as
+  // minimize_wdba() makes it: with its acceptance flipped it accepts the
+  // complement (a run stays in one SCC, which is all accepting or all not),
+  // so merging below needs no translation of the negation.
+  std::optional<BuchiAutomaton> complement;
   if (options.minimize_obligations && result->num_states() > 2) {
     const StageClock clock(options.profile, TranslationStage::Obligation);
     if (auto w = minimize_wdba(*result)) {
       BuchiAutomaton trimmed = remove_useless_states(*w);
-      if (trimmed.num_states() < result->num_states()) {
-        // The powerset construction is exact for obligation languages (Dax,
-        // Eisinger & Klaedtke 2007). A syntactic obligation is one; any other
-        // formula's result must agree with the automaton and its negation's.
-        bool exact = ltl::syntactic_classes(f).obligation;
-        if (!exact) {  // any automaton of the negation serves the check
-          const BuchiAutomaton* n = unreduced_negation(options.max_states, options.max_work);
-          exact = n && wdba_equivalent(*w, *result, *n).value_or(false);
-        }
-        if (exact) result = std::move(trimmed);
+      // The powerset construction is exact for obligation languages (Dax,
+      // Eisinger & Klaedtke 2007). A syntactic obligation is one; any other
+      // formula's result must agree with the automaton and its negation's.
+      bool exact = ltl::syntactic_classes(f).obligation;
+      if (!exact && trimmed.num_states() < result->num_states()) {  // any automaton of the negation serves
+        const BuchiAutomaton* n = unreduced_negation(options.max_states, options.max_work);
+        exact = n && wdba_equivalent(*w, *result, *n).value_or(false);
+      }
+      if (exact) {
+        if (trimmed.num_states() < result->num_states()) result = std::move(trimmed);
+        w->accepting.flip();
+        complement = remove_useless_states(std::move(*w));
       }
     }
   }
@@ -722,8 +729,9 @@ void reduce_further(ltl::FormulaFactory& factory, Formula formula, Formula f,
     // A negation far costlier than the formula is not worth a few states:
     // unless the obligation check built it already, its construction gets a
     // small budget (milliseconds), and no merging happens when that runs out.
-    const BuchiAutomaton* n = unreduced_negation(std::min<std::size_t>(options.max_states, 5000),
-                                                 std::min<std::uint64_t>(options.max_work, 2'000'000));
+    const BuchiAutomaton* n = complement ? &*complement
+                                         : unreduced_negation(std::min<std::size_t>(options.max_states, 5000),
+                                                              std::min<std::uint64_t>(options.max_work, 2'000'000));
     if (n) {
       BuchiAutomaton merged = merge_states(*result, *n);
       if (merged.num_states() < result->num_states())

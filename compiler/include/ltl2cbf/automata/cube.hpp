@@ -6,6 +6,7 @@
 // propositions never allocate.
 #pragma once
 
+#include <bit>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -44,6 +45,26 @@ struct Cube {
   bool contains(const Letter& letter) const { return pos.subset_of(letter) && !neg.intersects(letter); }
   bool operator<(const Cube& o) const { return pos != o.pos ? pos < o.pos : neg < o.neg; }
 };
+
+/// Cubes over the first six propositions have their letters as one 64-bit
+/// truth table (bit ℓ: letter ℓ, proposition i true when bit i of ℓ is):
+/// then implication, cover and overlap are word operations.
+inline constexpr std::size_t kTablePropositions = 6;
+/// Whether `c` mentions only propositions below kTablePropositions.
+inline bool has_table(const Cube& c) {
+  return c.pos.words() == 1 && c.neg.words() == 1 && ((c.pos.word(0) | c.neg.word(0)) >> kTablePropositions) == 0;
+}
+/// The truth table of `c`; precondition has_table(c). Bits above bit 2^k − 1
+/// repeat the pattern, so tables over k < 6 propositions compare as they are.
+inline std::uint64_t truth_table(const Cube& c) {
+  static constexpr std::uint64_t kColumns[kTablePropositions] = {0xAAAAAAAAAAAAAAAAull, 0xCCCCCCCCCCCCCCCCull,
+                                                                 0xF0F0F0F0F0F0F0F0ull, 0xFF00FF00FF00FF00ull,
+                                                                 0xFFFF0000FFFF0000ull, 0xFFFFFFFF00000000ull};
+  std::uint64_t t = ~std::uint64_t{0};
+  for (std::uint64_t w = c.pos.word(0); w; w &= w - 1) t &= kColumns[std::countr_zero(w)];
+  for (std::uint64_t w = c.neg.word(0); w; w &= w - 1) t &= ~kColumns[std::countr_zero(w)];
+  return t;
+}
 
 /// Whether every letter of `c` satisfies some cube of `dnf` (c ⇒ ∨dnf).
 /// Shannon expansion on the propositions the cubes mention; exact.
