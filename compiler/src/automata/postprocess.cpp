@@ -205,13 +205,36 @@ std::vector<std::vector<bool>> as_rows(const std::vector<char>& sim, std::size_t
 
 }  // namespace
 
-std::vector<std::vector<bool>> direct_simulation(const BuchiAutomaton& a, std::uint64_t& work) {
+namespace {
+
+/// Direct simulation as a flat relation (row p column q at p·n + q).
+std::vector<char> direct_relation(const BuchiAutomaton& a, std::uint64_t& work) {
   const std::size_t n = a.num_states();
   std::vector<char> sim(n * n);
   for (std::size_t p = 0; p < n; ++p)
     for (std::size_t q = 0; q < n; ++q) sim[p * n + q] = !a.accepting[p] || a.accepting[q];
   refine_simulation(a, sim, work);
-  return as_rows(sim, n);
+  return sim;
+}
+
+/// Each state's class: its smallest equivalent state under a flat relation.
+std::vector<std::uint32_t> representatives(const std::vector<char>& sim, std::size_t n) {
+  std::vector<std::uint32_t> rep(n);
+  for (std::uint32_t p = 0; p < n; ++p) {
+    rep[p] = p;
+    for (std::uint32_t q = 0; q < p; ++q)
+      if (sim[p * n + q] && sim[q * n + p]) {
+        rep[p] = rep[q];
+        break;
+      }
+  }
+  return rep;
+}
+
+}  // namespace
+
+std::vector<std::vector<bool>> direct_simulation(const BuchiAutomaton& a, std::uint64_t& work) {
+  return as_rows(direct_relation(a, work), a.num_states());
 }
 
 std::vector<std::vector<bool>> reverse_simulation(const BuchiAutomaton& a, std::uint64_t& work) {
@@ -248,8 +271,9 @@ BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states, std::
     const auto transient = transient_states(a);
     for (std::size_t s = 0; s < n; ++s)
       if (transient[s]) a.accepting[s] = transient_accepting;
-    const auto sim = direct_simulation(a, work);
-    const auto rep = representatives(sim);
+    const std::vector<char> flat = direct_relation(a, work);
+    const auto rep = representatives(flat, n);
+    const auto sim = [&](std::uint32_t p) { return &flat[p * n]; };
     BuchiAutomaton b = quotient(a, rep);
     // Prune edges covered by edges into strictly simulating targets, or by
     // edges into the same target with a weaker label.
@@ -270,20 +294,39 @@ BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states, std::
       // Letters of an edge that a sibling edge into a strictly simulating
       // target also reads are removed from its label; an edge whose label a
       // sibling into the same target implies goes entirely.
+      // Over at most six propositions the cover's letters are one truth
+      // table: no overlap keeps the edge as it is, a full cover drops it.
+      const bool tables = std::all_of(out.begin(), out.end(), [](const BuchiEdge& e) { return has_table(e.label); });
       std::vector<BuchiEdge> kept;
       for (std::size_t i = 0; i < out.size(); ++i) {
         bool same_target_cover = false;
         cover.clear();
+        std::uint64_t cover_table = 0;
         for (std::size_t j = 0; j < out.size(); ++j) {
           if (i == j) continue;
           const std::uint32_t t1 = out[i].target, t2 = out[j].target;
           if (t1 == t2) {
             if (out[i].label.implies(out[j].label)) same_target_cover = true;
-          } else if (sim[t1][t2] && !sim[t2][t1]) {
-            cover.push_back(out[j].label);
+          } else if (sim(t1)[t2] && !sim(t2)[t1]) {
+            if (tables)
+              cover_table |= truth_table(out[j].label);
+            else
+              cover.push_back(out[j].label);
           }
         }
         if (same_target_cover) continue;
+        if (tables) {
+          const std::uint64_t label_table = truth_table(out[i].label);
+          if ((label_table & cover_table) == 0) {
+            kept.push_back(out[i]);
+            continue;
+          }
+          if ((label_table & ~cover_table) == 0) continue;
+          for (std::size_t j = 0; j < out.size(); ++j)  // a partial cover: its cubes, for the subtraction
+            if (j != i && out[j].target != out[i].target && sim(out[i].target)[out[j].target] &&
+                !sim(out[j].target)[out[i].target])
+              cover.push_back(out[j].label);
+        }
         for (Cube& piece : subtract(out[i].label, cover)) kept.push_back({out[i].target, piece});
       }
       out = std::move(kept);

@@ -333,7 +333,8 @@ class Translator {
         edge.acc.set(k);
         continue;
       }
-      std::vector<Cube> letters;
+      std::vector<Cube>& letters = letters_;
+      letters.clear();
       bool all = false;
       for (const Term& t : state_delta_[acc_state_[k]]) {
         if (t.next.test(q) || !t.next.subset_of(have)) continue;
@@ -345,14 +346,11 @@ class Translator {
         if (c.satisfiable()) letters.push_back(c);
       }
       budget_.spend(letters.size() + 1);
-      if (!all && !letters.empty()) {
-        letters = simplify_dnf(std::move(letters));
-        all = implies(label, letters);
-      }
+      if (!all && !letters.empty()) all = implies(label, letters);
       if (all) edge.acc.set(k);
       // Without absorption, Gastin & Oddoux's edge-wise acceptance as published.
       else if (!letters.empty() && absorb_)
-        edge.partial.push_back({static_cast<int>(k), std::move(letters)});
+        edge.partial.push_back({static_cast<int>(k), simplify_dnf(letters)});
     }
   }
 
@@ -534,6 +532,7 @@ class Translator {
   std::vector<Terms> state_delta_;
   Absorption absorption_;
   std::unordered_map<Formula, Terms> delta_memo_;
+  std::vector<Cube> letters_;  ///< acceptance()'s buffer
   std::vector<std::vector<GbaEdge>> gba_edges_;
   std::size_t acc_count_ = 0;
 
