@@ -32,6 +32,8 @@ parser.add_argument("--rounds", type=int, default=5)
 parser.add_argument("--without", action="append", default=[])
 parser.add_argument("--csv", action="append", default=[])
 parser.add_argument("--list", type=int, default=0, help="also list the N formulas with the largest ratio")
+parser.add_argument("--stages", action="store_true",
+                    help="also print where the last binary's time goes, stage by stage (translate --profile)")
 parser.add_argument("binaries", nargs="+")
 args = parser.parse_args()
 for b in args.binaries:
@@ -110,6 +112,22 @@ def compare(csv_path):
             for i in order:
                 print(f"  {rows[i]['id']}: {first[i]:.0f} -> {best[b][i]:.0f} us, "
                       f"{states[args.binaries[0]][i]} -> {states[b][i]} states: {rows[i]['formula']}")
+    if args.stages:
+        b = args.binaries[-1]
+        with tempfile.NamedTemporaryFile("w", suffix=".ltl", delete=False) as tmp2:
+            tmp2.write("".join(r["formula"] + "\n" for r in rows))
+        profile = tmp2.name + ".csv"
+        try:
+            subprocess.run([b, "translate", "--stats", "-F", tmp2.name, "--profile", profile] + extra[b],
+                           capture_output=True, check=True)
+            with open(profile, newline="") as f:
+                stages = list(csv.DictReader(f))
+        finally:
+            os.unlink(tmp2.name)
+            if os.path.exists(profile):
+                os.unlink(profile)
+        print(f"\n{b}, time per stage over the file (one run): " + ", ".join(
+            f"{r['stage']} {r['share']} % ({r['runs']} runs)" for r in stages if int(r["runs"]) > 0))
     if has["spot_ba_time_us"]:
         for b in args.binaries:
             spot_ratio = [s / max(x, 0.5) for s, x in zip(spot, best[b])]

@@ -59,6 +59,18 @@ TEST(Simplify, TemporalIdentities) {
   expect_simplifies("a & (a | b)", "a");
 }
 
+// Spot's rules for F over U, M and | and G over R, W and & (random500's
+// rand-462, G F(G F a U b) <-> ..., needs the first and the fifth).
+TEST(Simplify, EventuallyAndAlwaysOverTheirDuals) {
+  expect_simplifies("F(a U b)", "F b");
+  expect_simplifies("F(a M b)", "F(a & b)");
+  expect_simplifies("G(a R b)", "G b");
+  expect_simplifies("G(a W b)", "G(a | b)");
+  expect_simplifies("F(a | G F b)", "F a | G F b");
+  expect_simplifies("G(a & G F b)", "G(a & F b)");  // G a & G F b, merged again
+  expect_simplifies("G F(G F a U b)", "G F b");
+}
+
 TEST(Simplify, ResultIsInNegationNormalForm) {
   FormulaFactory m;
   EXPECT_TRUE(is_nnf(simplify(m, parse(m, "!(G(a -> F b) <-> (c xor d))"))));

@@ -278,6 +278,7 @@ BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states, std::
     // Prune edges covered by edges into strictly simulating targets, or by
     // edges into the same target with a weaker label.
     std::vector<Cube> cover;
+    bool letters_moved = false;  // some letter now leads to fewer targets
     for (std::uint32_t s = 0; s < n; ++s) {
       if (rep[s] != s) {
         b.edges[s].clear();
@@ -321,17 +322,27 @@ BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states, std::
             kept.push_back(out[i]);
             continue;
           }
-          if ((label_table & ~cover_table) == 0) continue;
+          if ((label_table & ~cover_table) == 0) {
+            letters_moved = true;
+            continue;
+          }
           for (std::size_t j = 0; j < out.size(); ++j)  // a partial cover: its cubes, for the subtraction
             if (j != i && out[j].target != out[i].target && sim(out[i].target)[out[j].target] &&
                 !sim(out[j].target)[out[i].target])
               cover.push_back(out[j].label);
         }
-        for (Cube& piece : subtract(out[i].label, cover)) kept.push_back({out[i].target, piece});
+        std::vector<Cube> rest = subtract(out[i].label, cover);
+        letters_moved = letters_moved || rest.size() != 1 || !(rest[0] == out[i].label);
+        for (Cube& piece : rest) kept.push_back({out[i].target, piece});
       }
       out = std::move(kept);
     }
+    std::size_t classes = 0;
+    for (std::uint32_t s = 0; s < n; ++s) classes += rep[s] == s;
     b = remove_useless_states(std::move(b));
+    // The quotient by the simulation's equivalence has no equivalent states
+    // left; only moved letters or removed states can make new ones.
+    const bool settled = !letters_moved && b.num_states() == classes && !reverse;
     if (reverse && b.num_states() > 1)
       b = remove_useless_states(quotient(b, representatives(reverse_simulation(b, work))));
     const bool same = b.num_states() == a.num_states() && b.num_edges() == a.num_edges();
@@ -339,7 +350,7 @@ BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states, std::
     for (const auto& o : a.edges) edges_a += o.size();
     for (const auto& o : b.edges) edges_b += o.size();
     a = std::move(b);
-    if (same && edges_a == edges_b) break;
+    if ((same && edges_a == edges_b) || settled) break;
   }
   // Cosmetics: acceptance marks only where a cycle can use them.
   const auto transient = transient_states(a);

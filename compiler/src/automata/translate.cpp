@@ -10,6 +10,7 @@
 #include "ltl2cbf/automata/gba.hpp"
 #include "ltl2cbf/automata/merge.hpp"
 #include "ltl2cbf/automata/postprocess.hpp"
+#include "ltl2cbf/automata/translation_cache.hpp"
 #include "ltl2cbf/automata/wdba.hpp"
 #include "ltl2cbf/ltl/classes.hpp"
 #include "ltl2cbf/ltl/simplify.hpp"
@@ -609,6 +610,10 @@ std::optional<BuchiAutomaton> smallest_construction(Formula f, const std::vector
     std::vector<BuchiAutomaton> tried;
     do {
       BuchiAutomaton ba = remove_useless_states(degeneralize(gba, propositions, order));
+      // The first candidate is what translate() makes with every reduction
+      // off: the negation's automaton when ¬f is translated later.
+      if (options.cache && absorb && options.postprocess && tried.empty() && !options.cache->unreduced(f))
+        options.cache->keep_unreduced(f, ba);
       if (try_orders) {
         if (std::find(tried.begin(), tried.end(), ba) != tried.end()) continue;
         tried.push_back(ba);
@@ -748,6 +753,14 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
   const Formula f = options.simplify_formula ? ltl::simplify(factory, formula) : ltl::to_nnf(factory, formula);
   clock.reset();
   if (f == factory.ff()) return empty_automaton(propositions);
+  const bool unreduced_only =
+      !options.postprocess && !options.minimize_obligations && !options.containment && !options.merge_states;
+  if (options.cache && unreduced_only)
+    if (const BuchiAutomaton* kept = options.cache->unreduced(f)) {
+      BuchiAutomaton copy = *kept;  // its labels use the canonical propositions, the same indices here
+      copy.propositions = propositions;
+      return copy;
+    }
   std::string error;
   std::optional<BuchiAutomaton> result = smallest_construction(f, propositions, options, error);
   if (!result) {
@@ -755,6 +768,7 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
     return result;
   }
   reduce_further(factory, formula, f, propositions, options, at, result);
+  if (options.cache && unreduced_only) options.cache->keep_unreduced(f, *result);
   return result;
 }
 

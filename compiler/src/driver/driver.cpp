@@ -13,6 +13,7 @@
 #include <iostream>
 #include <iterator>
 
+#include "ltl2cbf/automata/translation_cache.hpp"
 #include "ltl2cbf/barrier/proposition_barrier.hpp"
 #include "ltl2cbf/geometry/realizability.hpp"
 #include "ltl2cbf/ltl/parse.hpp"
@@ -34,10 +35,11 @@ namespace {
 bool translate_parts(Compilation& c, std::vector<plan::PartAutomata>& parts, std::optional<plan::PartAutomata>* whole) {
   const SourceSite at{c.input == Compilation::Input::Mission ? c.source.get() : nullptr, c.mission->formula_range};
   const auto names = c.proposition_names();
+  automata::TranslationCache cache(*c.factory);  // parts of one shape translated once; φ's work reused for ¬φ
   for (const plan::FormulaPart& part : plan::independent_parts(*c.factory, *c.mission)) {
-    auto positive = automata::translate(*c.factory, part.formula, names, c.diagnostics, {}, at);
+    auto positive = cache.translate(part.formula, names, c.diagnostics, {}, at);
     if (!positive) return false;
-    auto negated = automata::translate(*c.factory, c.factory->not_(part.formula), names, c.diagnostics, {}, at);
+    auto negated = cache.translate(c.factory->not_(part.formula), names, c.diagnostics, {}, at);
     if (!negated) return false;
     parts.push_back({std::move(*positive), std::move(*negated)});
   }
@@ -46,10 +48,9 @@ bool translate_parts(Compilation& c, std::vector<plan::PartAutomata>& parts, std
     small.max_states = 2000;
     small.max_work = 2'000'000;
     Diagnostics ignored;  // too large is expected here: the parts stand in for it
-    auto positive = automata::translate(*c.factory, c.mission->formula, names, ignored, small, at);
-    auto negated = positive
-                       ? automata::translate(*c.factory, c.factory->not_(c.mission->formula), names, ignored, small, at)
-                       : std::nullopt;
+    auto positive = cache.translate(c.mission->formula, names, ignored, small, at);
+    auto negated =
+        positive ? cache.translate(c.factory->not_(c.mission->formula), names, ignored, small, at) : std::nullopt;
     constexpr std::size_t kMaxWholeStates = 64;
     if (positive && negated && positive->num_states() <= kMaxWholeStates)
       *whole = plan::PartAutomata{std::move(*positive), std::move(*negated)};

@@ -108,6 +108,18 @@ class Simplifier {
       case Op::F: {
         Formula a = f->child(0);
         if (a->is_eventual()) return a;
+        // F(x U y) = F y and F(x M y) = F(x & y): some later position has y
+        // (and x) exactly when one starts such a run.
+        if (a->op() == Op::U) return m_.F(a->child(1));
+        if (a->op() == Op::M) return m_.F(m_.and_(a->child(0), a->child(1)));
+        if (a->op() == Op::Or) {  // F(x | e) = F x | e for e purely eventual (F e = e)
+          std::vector<Formula> keep, outside;
+          for (Formula c : a->children()) (c->is_eventual() ? outside : keep).push_back(c);
+          if (!outside.empty()) {
+            outside.push_back(m_.F(m_.or_(keep)));
+            return m_.or_(outside);
+          }
+        }
         if (a->op() == Op::And) {  // F(a & s) = F a & s
           std::vector<Formula> keep, outside;
           for (Formula c : a->children()) (suspendable(c) ? outside : keep).push_back(c);
@@ -121,6 +133,17 @@ class Simplifier {
       case Op::G: {
         Formula a = f->child(0);
         if (a->is_universal()) return a;
+        // The duals: G(x R y) = G y and G(x W y) = G(x | y).
+        if (a->op() == Op::R) return m_.G(a->child(1));
+        if (a->op() == Op::W) return m_.G(m_.or_(a->child(0), a->child(1)));
+        if (a->op() == Op::And) {  // G(x & u) = G x & u for u purely universal (G u = u)
+          std::vector<Formula> keep, outside;
+          for (Formula c : a->children()) (c->is_universal() ? outside : keep).push_back(c);
+          if (!outside.empty()) {
+            outside.push_back(m_.G(m_.and_(keep)));
+            return m_.and_(outside);
+          }
+        }
         if (a->op() == Op::Or) {  // G(a | s) = G a | s
           std::vector<Formula> keep, outside;
           for (Formula c : a->children()) (suspendable(c) ? outside : keep).push_back(c);

@@ -20,6 +20,8 @@
 
 namespace ltl2cbf::automata {
 
+class TranslationCache;
+
 /// The parts of a translation, in the order they run, for TranslationProfile.
 enum class TranslationStage {
   Simplify,      ///< formula rewriting (ltl::simplify)
@@ -72,6 +74,10 @@ struct TranslateOptions {
   std::uint64_t max_work = 300'000'000;
   /// When set, each stage's time is added to it (costs two clock reads per stage).
   TranslationProfile* profile = nullptr;
+  /// When set, unreduced constructions are kept there and taken from there.
+  /// Set only by TranslationCache::translate(), whose formulas use canonical
+  /// propositions (translation_cache.hpp), so that indices agree.
+  TranslationCache* cache = nullptr;
 };
 
 /// Translates `formula` (any next-free formula of `factory`) into a Büchi
