@@ -1,5 +1,6 @@
 #include "ltl2cbf/automata/degeneralize.hpp"
 
+#include <algorithm>
 #include <map>
 #include <utility>
 
@@ -86,6 +87,8 @@ class Counter {
   Counter(const GeneralizedBuchi& gba, const SccCounts& counts, const std::vector<std::string>& propositions)
       : gba_(gba), counts_(counts) {
     ba_.propositions = propositions;
+    for (const auto& lv : counts.levels) levels_ = std::max(levels_, lv.size() + 1);
+    id_of_.assign(gba.edges.size() * levels_, kNoState);
   }
 
   BuchiAutomaton run() {
@@ -108,20 +111,30 @@ class Counter {
 
  private:
   std::uint32_t state_for(std::uint32_t q, std::uint32_t level) {
-    auto [it, inserted] = id_of_.emplace(std::make_pair(q, level), static_cast<std::uint32_t>(todo_.size()));
-    if (inserted) {
+    std::uint32_t& id = id_of_[q * levels_ + level];
+    if (id == kNoState) {
+      id = static_cast<std::uint32_t>(todo_.size());
       todo_.emplace_back(q, level);
       const std::uint32_t c = counts_.scc[q];
       ba_.accepting.push_back(!counts_.rejecting[c] && level == counts_.levels[c].size());
       ba_.edges.emplace_back();
     }
-    return it->second;
+    return id;
   }
 
   /// Edge e inside a counting SCC, from product state `from` at `level`: the
   /// letters that fulfil the awaited set move on to the next one, and so on;
   /// the others stay at their level.
   void count_along(std::size_t from, const GbaEdge& e, const std::vector<int>& lv, std::uint32_t level) {
+    // Most edges are in each awaited set for all their letters or for none:
+    // they move on by whole levels and keep their label.
+    std::uint32_t l = level == lv.size() ? 0 : level;
+    while (l < lv.size() && e.full(lv[l])) ++l;
+    if (l == lv.size() || !e.any(lv[l])) {
+      const std::uint32_t t = state_for(e.target, l);
+      ba_.edges[from].push_back({t, e.label});
+      return;
+    }
     std::vector<std::pair<std::vector<Cube>, std::uint32_t>> pending{{{e.label}, level == lv.size() ? 0 : level}};
     const auto emit = [&](const std::vector<Cube>& letters, std::uint32_t at) {
       const std::uint32_t t = state_for(e.target, at);
@@ -154,7 +167,9 @@ class Counter {
   const GeneralizedBuchi& gba_;
   const SccCounts& counts_;
   BuchiAutomaton ba_;
-  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> id_of_;
+  static constexpr std::uint32_t kNoState = UINT32_MAX;
+  std::size_t levels_ = 1;            ///< most levels of an SCC, plus one
+  std::vector<std::uint32_t> id_of_;  ///< product state of (q, level) at q·levels_ + level
   std::vector<std::pair<std::uint32_t, std::uint32_t>> todo_;
 };
 

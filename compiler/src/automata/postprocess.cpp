@@ -258,9 +258,9 @@ BuchiAutomaton reverse_quotient(const BuchiAutomaton& a, std::uint64_t max_work)
   return remove_useless_states(quotient(a, representatives(reverse_simulation(a, work))));
 }
 
-BuchiAutomaton reduce(const BuchiAutomaton& input, std::size_t max_states, std::uint64_t max_work, bool reverse,
+BuchiAutomaton reduce(BuchiAutomaton input, std::size_t max_states, std::uint64_t max_work, bool reverse,
                       bool transient_accepting) {
-  BuchiAutomaton a = remove_useless_states(input);
+  BuchiAutomaton a = remove_useless_states(std::move(input));
   std::uint64_t work = max_work;
   for (int round = 0; round < 16; ++round) {
     const std::size_t n = a.num_states();

@@ -618,7 +618,7 @@ std::optional<BuchiAutomaton> smallest_construction(Formula f, const std::vector
         if (std::find(tried.begin(), tried.end(), ba) != tried.end()) continue;
         tried.push_back(ba);
       }
-      BuchiAutomaton reduced = options.postprocess ? reduce(ba, 1500, 1'000'000, false) : std::move(ba);
+      BuchiAutomaton reduced = options.postprocess ? reduce(std::move(ba), 1500, 1'000'000, false) : std::move(ba);
       // Ties go to the plain construction: its automata commit to an order of
       // the eventualities later (more freedom for the plan's lasso search).
       if (!result || reduced.num_states() < result->num_states() ||
@@ -648,7 +648,7 @@ void reduce_further(ltl::FormulaFactory& factory, Formula formula, Formula f,
   if (options.postprocess && options.reverse_simulation && result->num_states() > 1) {
     const StageClock clock(options.profile, TranslationStage::Reverse);
     BuchiAutomaton merged = reverse_quotient(*result);
-    if (merged.num_states() < result->num_states()) result = reduce(merged, 1500, 1'000'000, false);
+    if (merged.num_states() < result->num_states()) result = reduce(std::move(merged), 1500, 1'000'000, false);
   }
   // The simulation marks states on no cycle accepting (their mark is free),
   // which lets them be simulated by more states but keeps a transient state
@@ -739,7 +739,7 @@ void reduce_further(ltl::FormulaFactory& factory, Formula formula, Formula f,
     if (n) {
       BuchiAutomaton merged = merge_states(*result, *n);
       if (merged.num_states() < result->num_states())
-        result = options.postprocess ? reduce(merged, 1500, 1'000'000, false) : std::move(merged);
+        result = options.postprocess ? reduce(std::move(merged), 1500, 1'000'000, false) : std::move(merged);
     }
   }
 }

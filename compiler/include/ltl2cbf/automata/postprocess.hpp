@@ -55,7 +55,7 @@ bool has_transient_states(const BuchiAutomaton& a);
 /// they are marked accepting for the simulation (more states simulate them),
 /// else non-accepting (they can merge with a non-accepting twin); neither
 /// choice is always smaller.
-BuchiAutomaton reduce(const BuchiAutomaton& a, std::size_t max_states = 1500, std::uint64_t max_work = 1'000'000,
+BuchiAutomaton reduce(BuchiAutomaton a, std::size_t max_states = 1500, std::uint64_t max_work = 1'000'000,
                       bool reverse = true, bool transient_accepting = true);
 
 /// Whether no word is accepted by both `a` and `b` (same propositions): no
