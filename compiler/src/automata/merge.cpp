@@ -28,7 +28,9 @@ class MergeSearch {
         members_(a.num_states()),
         accepting_(a.num_states()),
         failed_(a.num_states() * a.num_states(), 0),
-        id_(a.num_states() * negation.num_states(), kNone) {
+        id_(a.num_states() * negation.num_states(), kNone),
+        step_begin_(a.num_states() * negation.num_states(), kNone),
+        step_end_(a.num_states() * negation.num_states(), kNone) {
     for (std::uint32_t s = 0; s < a.num_states(); ++s) {
       class_of_[s] = s;
       members_[s] = {s};
@@ -101,17 +103,33 @@ class MergeSearch {
     const auto [c, m] = nodes_[k];
     for (std::uint32_t part : {c, c == x_ ? y_ : kNone}) {
       if (part == kNone) continue;
-      for (std::uint32_t s : members_[part])
-        for (const BuchiEdge& e : a_.edges[s]) {
-          const std::uint32_t t = class_in_candidate(e.target);
-          for (const BuchiEdge& f : n_.edges[m]) {
-            if (work_ == 0) return false;
-            --work_;
-            if (compatible(e.label, f.label)) successors_.push_back(node(t, f.target));
-          }
-        }
+      for (std::uint32_t s : members_[part]) {
+        if (!steps_known(s, m)) return false;
+        const std::size_t at = s * n_.num_states() + m;
+        if (work_ < step_end_[at] - step_begin_[at]) return false;
+        work_ -= step_end_[at] - step_begin_[at];
+        for (std::uint32_t i = step_begin_[at]; i < step_end_[at]; ++i)
+          successors_.push_back(node(class_in_candidate(steps_[i].first), steps_[i].second));
+      }
     }
     successor_end_[k] = static_cast<std::uint32_t>(successors_.size());
+    return true;
+  }
+
+  /// The steps of the plain product from (s, m): pairs of targets of edges
+  /// whose labels share a letter, the same for every candidate, so found once
+  /// (and charged to the budget once); false when the budget runs out.
+  bool steps_known(std::uint32_t s, std::uint32_t m) {
+    const std::size_t at = s * n_.num_states() + m;
+    if (step_begin_[at] != kNone) return true;
+    const std::uint64_t cost = a_.edges[s].size() * n_.edges[m].size() + 1;
+    if (work_ < cost) return false;
+    work_ -= cost;
+    step_begin_[at] = static_cast<std::uint32_t>(steps_.size());
+    for (const BuchiEdge& e : a_.edges[s])
+      for (const BuchiEdge& f : n_.edges[m])
+        if (compatible(e.label, f.label)) steps_.emplace_back(e.target, f.target);
+    step_end_[at] = static_cast<std::uint32_t>(steps_.size());
     return true;
   }
 
@@ -212,6 +230,9 @@ class MergeSearch {
   // successor_end_[k]), and Tarjan's buffers; calls_ holds (node, successors
   // visited).
   std::vector<std::uint32_t> id_;
+  // Steps of the plain product per (state, complement state), in steps_.
+  std::vector<std::uint32_t> step_begin_, step_end_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> steps_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> nodes_;
   std::vector<std::uint32_t> successors_, successor_begin_, successor_end_;
   std::vector<std::uint32_t> index_, low_, stack_;
@@ -223,7 +244,7 @@ class MergeSearch {
 
 BuchiAutomaton merge_states(const BuchiAutomaton& a, const BuchiAutomaton& negation, std::uint64_t max_work) {
   // The walk's table has a slot per pair of states.
-  if (a.num_states() < 2 || a.num_states() * negation.num_states() > (std::size_t{1} << 22)) return a;
+  if (a.num_states() < 2 || a.num_states() * negation.num_states() > (std::size_t{1} << 20)) return a;
   MergeSearch search(a, negation, max_work);
   bool merged = false;
   for (std::uint32_t q = 0; q < a.num_states() && !search.exhausted(); ++q)

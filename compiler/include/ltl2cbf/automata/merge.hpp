@@ -20,9 +20,12 @@ namespace ltl2cbf::automata {
 /// coarser quotient accepts a superset of the words), so each pair is tried at
 /// most once: at most n(n−1)/2 disjointness checks for n states. The checks
 /// walk the product of the merged automaton, seen through the partition
-/// without building it, with `negation`; `max_work` bounds the product edges
-/// they examine over all pairs, and when it runs out the merges kept so far
-/// stand. The result is pruned (remove_useless_states).
+/// without building it, with `negation` (the steps of the plain product from
+/// each pair of states found once, for every check); `max_work` bounds the
+/// label pairs compared and the steps taken over all checks, and when it runs
+/// out the merges kept so far stand. The result is pruned
+/// (remove_useless_states). Nothing is merged when the two automata have more
+/// than 2^20 pairs of states.
 ///
 /// This merges, e.g., the initial state of G F !b | F !a into the state
 /// waiting for !a (postponed branching: the G F part can be entered later,
