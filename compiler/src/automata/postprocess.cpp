@@ -123,77 +123,88 @@ BuchiAutomaton remove_useless_states(BuchiAutomaton&& a) {
 
 namespace {
 
-/// The greatest simulation within `sim` (the pairs allowed at the start, row
-/// p column q at p·n + q): q simulates p while every edge of p is covered by
-/// q's edges into states that simulate its target. Shared by the direct and
-/// the reverse relation.
-void refine_simulation(const BuchiAutomaton& a, std::vector<char>& sim, std::uint64_t& work) {
+/// Removes from `sim` (row p column q at p·n + q) every pair (p, q) that
+/// `covered(p, i, q)` refutes for some edge i of p, until none is removed:
+/// the greatest fixpoint below the pairs allowed at the start.
+template <class Covered>
+void refine_to_fixpoint(const BuchiAutomaton& a, std::vector<char>& sim, Covered&& covered) {
   const std::size_t n = a.num_states();
-  const Bits every = Bits::first(a.propositions.size());
-  // Each edge's largest letter (every proposition its label does not forbid),
-  // computed once: a probe of the covering check.
-  std::vector<std::vector<Letter>> largest(n);
-  for (std::size_t p = 0; p < n; ++p)
-    for (const BuchiEdge& e : a.edges[p]) largest[p].push_back(every - e.label.neg);
-  std::vector<Cube> cover;
-  // Whether q's edges into states that simulate e's target read every letter
-  // of e. Cheap cases first: one edge's label alone covers e's, or e's
-  // smallest or largest letter is read by none (then e is not covered).
-  auto covered = [&](const BuchiEdge& e, const Letter& e_largest, std::size_t q) {
-    cover.clear();
-    if (work < a.edges[q].size() + 1) {
-      work = 0;
-      return false;
-    }
-    work -= a.edges[q].size() + 1;
-    const char* simulating = &sim[e.target * n];
-    bool smallest_read = false, largest_read = false;
-    for (const BuchiEdge& f : a.edges[q])
-      if (simulating[f.target]) {
-        if (e.label.implies(f.label)) return true;
-        smallest_read = smallest_read || f.label.contains(e.label.pos);
-        largest_read = largest_read || f.label.contains(e_largest);
-        cover.push_back(f.label);
-      }
-    if (!smallest_read || !largest_read) return false;
-    return implies_within(e.label, cover, work).value_or(false);
-  };
-  // Over at most six propositions a label is a truth table, and the covering
-  // check is one word operation per edge of q.
-  bool tables = true;
-  std::vector<std::vector<std::uint64_t>> table(n);
-  for (std::size_t p = 0; p < n && tables; ++p)
-    for (const BuchiEdge& e : a.edges[p]) {
-      tables = tables && has_table(e.label);
-      if (tables) table[p].push_back(truth_table(e.label));
-    }
-  auto covered_by_tables = [&](const BuchiEdge& e, std::uint64_t e_table, std::size_t q) {
-    if (work < a.edges[q].size() + 1) {
-      work = 0;
-      return false;
-    }
-    work -= a.edges[q].size() + 1;
-    const char* simulating = &sim[e.target * n];
-    std::uint64_t read = 0;
-    for (std::size_t j = 0; j < a.edges[q].size(); ++j)
-      if (simulating[a.edges[q][j].target]) read |= table[q][j];
-    return (e_table & ~read) == 0;
-  };
   bool changed = true;
   while (changed) {
     changed = false;
     for (std::size_t p = 0; p < n; ++p)
       for (std::size_t q = 0; q < n; ++q) {
         if (p == q || !sim[p * n + q]) continue;
-        const auto& edges = a.edges[p];
-        for (std::size_t i = 0; i < edges.size(); ++i)
-          if (tables ? !covered_by_tables(edges[i], table[p][i], q) : !covered(edges[i], largest[p][i], q)) {
+        for (std::size_t i = 0; i < a.edges[p].size(); ++i)
+          if (!covered(p, i, q)) {
             sim[p * n + q] = 0;
             changed = true;
             break;
           }
       }
   }
+}
+
+/// Whether `work` still has room for a covering check against q's edges
+/// (and takes it); an exhausted budget fails every later check.
+bool spend(std::uint64_t& work, std::size_t edges) {
+  if (work < edges + 1) {
+    work = 0;
+    return false;
+  }
+  work -= edges + 1;
+  return true;
+}
+
+/// The greatest simulation within `sim`: q simulates p while every edge of p
+/// is covered by q's edges into states that simulate its target. Shared by
+/// the direct and the reverse relation. Over at most six propositions the
+/// labels are truth tables and a covering check is one word operation per
+/// edge of q; else cubes, with the cheap cases first.
+void refine_simulation(const BuchiAutomaton& a, std::vector<char>& sim, std::uint64_t& work) {
+  const std::size_t n = a.num_states();
+  std::vector<std::size_t> first_edge(n + 1, 0);  // edges flattened: state p's at first_edge[p] ...
+  for (std::size_t p = 0; p < n; ++p) first_edge[p + 1] = first_edge[p] + a.edges[p].size();
+  bool tables = true;
+  for (std::size_t p = 0; p < n && tables; ++p)
+    for (const BuchiEdge& e : a.edges[p]) tables = tables && has_table(e.label);
+  if (tables) {
+    std::vector<std::uint64_t> table(first_edge[n]);
+    for (std::size_t p = 0; p < n; ++p)
+      for (std::size_t i = 0; i < a.edges[p].size(); ++i) table[first_edge[p] + i] = truth_table(a.edges[p][i].label);
+    refine_to_fixpoint(a, sim, [&](std::size_t p, std::size_t i, std::size_t q) {
+      if (!spend(work, a.edges[q].size())) return false;
+      const char* simulating = &sim[a.edges[p][i].target * n];
+      std::uint64_t read = 0;
+      for (std::size_t j = 0; j < a.edges[q].size(); ++j)
+        if (simulating[a.edges[q][j].target]) read |= table[first_edge[q] + j];
+      return (table[first_edge[p] + i] & ~read) == 0;
+    });
+    return;
+  }
+  // Each edge's largest letter (every proposition its label does not forbid):
+  // with its smallest, a probe that no cube of the cover may miss.
+  const Bits every = Bits::first(a.propositions.size());
+  std::vector<Letter> largest(first_edge[n]);
+  for (std::size_t p = 0; p < n; ++p)
+    for (std::size_t i = 0; i < a.edges[p].size(); ++i) largest[first_edge[p] + i] = every - a.edges[p][i].label.neg;
+  std::vector<Cube> cover;
+  refine_to_fixpoint(a, sim, [&](std::size_t p, std::size_t i, std::size_t q) {
+    if (!spend(work, a.edges[q].size())) return false;
+    const BuchiEdge& e = a.edges[p][i];
+    const char* simulating = &sim[e.target * n];
+    cover.clear();
+    bool smallest_read = false, largest_read = false;
+    for (const BuchiEdge& f : a.edges[q])
+      if (simulating[f.target]) {
+        if (e.label.implies(f.label)) return true;
+        smallest_read = smallest_read || f.label.contains(e.label.pos);
+        largest_read = largest_read || f.label.contains(largest[first_edge[p] + i]);
+        cover.push_back(f.label);
+      }
+    if (!smallest_read || !largest_read) return false;
+    return implies_within(e.label, cover, work).value_or(false);
+  });
 }
 
 std::vector<std::vector<bool>> as_rows(const std::vector<char>& sim, std::size_t n) {

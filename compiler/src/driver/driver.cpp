@@ -282,10 +282,11 @@ std::vector<ltl::Formula> unmet_conjuncts(const Compilation& c, const plan::Repl
   std::vector<ltl::Formula> unmet;
   if (conjuncts.size() < 2 || conjuncts.size() > 64) return unmet;
   const auto names = c.proposition_names();
+  automata::TranslationCache cache(*c.factory);
   for (ltl::Formula conjunct : conjuncts) {
     Diagnostics quiet;
-    auto positive = automata::translate(*c.factory, conjunct, names, quiet);
-    auto negated = positive ? automata::translate(*c.factory, c.factory->not_(conjunct), names, quiet) : std::nullopt;
+    auto positive = cache.translate(conjunct, names, quiet);
+    auto negated = positive ? cache.translate(c.factory->not_(conjunct), names, quiet) : std::nullopt;
     if (!positive || !negated) continue;
     const std::vector<plan::PartAutomata> alone{{std::move(*positive), std::move(*negated)}};
     if (!plan::replan(*c.mission, alone, request, *c.source, quiet, options)) unmet.push_back(conjunct);
