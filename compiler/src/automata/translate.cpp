@@ -637,40 +637,126 @@ std::optional<BuchiAutomaton> smallest_construction(Formula f, const std::vector
 constexpr std::size_t kMostStatesToMerge = 40;
 
 /// The reductions after the construction, each kept only when it makes the
-/// automaton smaller: reverse simulation, simulation without transient
-/// marks, WDBA minimisation of obligations, the containment rewrite and
-/// state merging (the last three against the negation's automaton).
-void reduce_further(ltl::FormulaFactory& factory, Formula formula, Formula f,
-                    const std::vector<std::string>& propositions, const TranslateOptions& options, SourceSite at,
-                    std::optional<BuchiAutomaton>& result) {
-  // Reverse simulation once, on the smallest candidate (it costs as much as
-  // the direct one); when it merges states, direct simulation again.
-  if (options.postprocess && options.reverse_simulation && result->num_states() > 1) {
-    const StageClock clock(options.profile, TranslationStage::Reverse);
-    BuchiAutomaton merged = reverse_quotient(*result);
-    if (merged.num_states() < result->num_states()) result = reduce(std::move(merged), 1500, 1'000'000, false);
+/// automaton smaller, in order: reverse simulation, simulation without
+/// transient marks, WDBA minimisation of obligations, the containment rewrite
+/// and state merging (the last three against an automaton of the negation,
+/// built at most once).
+class Reductions {
+ public:
+  Reductions(ltl::FormulaFactory& factory, Formula formula, Formula f, const std::vector<std::string>& propositions,
+             const TranslateOptions& options, SourceSite at, std::optional<BuchiAutomaton>& result)
+      : factory_(factory),
+        formula_(formula),
+        f_(f),
+        propositions_(propositions),
+        options_(options),
+        at_(at),
+        result_(result) {}
+
+  void run() {
+    reverse();
+    transient();
+    obligations();
+    containment();
+    merging();
   }
-  // The simulation marks states on no cycle accepting (their mark is free),
-  // which lets them be simulated by more states but keeps a transient state
-  // apart from a non-accepting twin (the initial state of G b & F G !a,
-  // which G(b xor (G F a & G F b)) becomes, and its loop): once more with
-  // them non-accepting, on the chosen result (which, without such states,
-  // is already reduced: the marking changes nothing).
-  if (options.postprocess && result->num_states() > 1 && has_transient_states(*result)) {
-    const StageClock clock(options.profile, TranslationStage::Transient);
-    BuchiAutomaton other = reduce(*result, 1500, 1'000'000, false, false);
-    if (other.num_states() < result->num_states()) result = std::move(other);
+
+ private:
+  std::size_t states() const { return result_->num_states(); }
+
+  /// Reverse simulation once, on the smallest candidate (it costs as much as
+  /// the direct one); when it merges states, direct simulation again.
+  void reverse() {
+    if (!options_.postprocess || !options_.reverse_simulation || states() <= 1) return;
+    const StageClock clock(options_.profile, TranslationStage::Reverse);
+    BuchiAutomaton merged = reverse_quotient(*result_);
+    if (merged.num_states() < states()) result_ = reduce(std::move(merged), 1500, 1'000'000, false);
   }
-  // The negation's first construction, unreduced (exact, and the cheapest
-  // automaton of it), for the obligation check and the merging: built at most
-  // once, within the limits of the first stage that asks for it.
-  std::optional<BuchiAutomaton> negation;
-  bool negation_built = false;
-  const auto unreduced_negation = [&](std::size_t max_states, std::uint64_t max_work) -> const BuchiAutomaton* {
-    if (!negation_built) {
-      const StageClock clock(options.profile, TranslationStage::Negation);
-      negation_built = true;
-      TranslateOptions inner = options;
+
+  /// The simulation marks states on no cycle accepting (their mark is free),
+  /// which lets them be simulated by more states but keeps a transient state
+  /// apart from a non-accepting twin (the initial state of G b & F G !a,
+  /// which G(b xor (G F a & G F b)) becomes, and its loop): once more with
+  /// them non-accepting, on the chosen result (which, without such states,
+  /// is already reduced: the marking changes nothing).
+  void transient() {
+    if (!options_.postprocess || states() <= 1 || !has_transient_states(*result_)) return;
+    const StageClock clock(options_.profile, TranslationStage::Transient);
+    BuchiAutomaton other = reduce(*result_, 1500, 1'000'000, false, false);
+    if (other.num_states() < states()) result_ = std::move(other);
+  }
+
+  /// The minimal weak deterministic automaton when the language is an
+  /// obligation. The powerset construction is exact for obligation languages
+  /// (Dax, Eisinger & Klaedtke 2007). A syntactic obligation is one; any other
+  /// formula's result must agree with the automaton and its negation's. An
+  /// exact one, complete as minimize_wdba() makes it, with its acceptance
+  /// flipped accepts the complement (a run stays in one SCC, which is all
+  /// accepting or all not): merging then needs no translation of the negation.
+  void obligations() {
+    if (!options_.minimize_obligations || states() <= 2) return;
+    const StageClock clock(options_.profile, TranslationStage::Obligation);
+    auto w = minimize_wdba(*result_);
+    if (!w) return;
+    BuchiAutomaton trimmed = remove_useless_states(*w);
+    bool exact = ltl::syntactic_classes(f_).obligation;
+    if (!exact && trimmed.num_states() < states()) {  // any automaton of the negation serves
+      const BuchiAutomaton* n = unreduced_negation(options_.max_states, options_.max_work);
+      exact = n && wdba_equivalent(*w, *result_, *n).value_or(false);
+    }
+    if (!exact) return;
+    if (trimmed.num_states() < states()) result_ = std::move(trimmed);
+    w->accepting.flip();
+    complement_ = remove_useless_states(std::move(*w));
+  }
+
+  bool merging_applies() const { return options_.merge_states && states() >= 4 && states() <= kMostStatesToMerge; }
+
+  /// Containment checks cost constructions, and a rewrite one more
+  /// translation: only where it could remove states that matter (automata of
+  /// up to three states gain nothing from it) and that merging does not
+  /// reach: on the patterns and random500 it removes no state that merging
+  /// keeps (docs/translator.md).
+  void containment() {
+    const bool merging_reaches = options_.merge_states && states() <= kMostStatesToMerge;
+    if (!options_.containment || states() < 4 || merging_reaches) return;
+    const StageClock clock(options_.profile, TranslationStage::Containment);
+    const Formula g = simplify_by_containment(factory_, f_, propositions_);
+    if (g == f_) return;
+    TranslateOptions inner = options_;
+    inner.profile = nullptr;
+    inner.containment = false;
+    inner.merge_states = false;  // merged after, once, whichever result is kept
+    Diagnostics ignored;
+    auto other = translate(factory_, g, propositions_, ignored, inner, at_);
+    if (other && other->num_states() < states()) result_ = std::move(other);
+  }
+
+  /// Merging costs an automaton of the negation and a product per pair: on
+  /// the patterns and random500, automata of up to three states gain nothing.
+  /// A negation far costlier than the formula is not worth a few states:
+  /// unless the obligation check built it already, its construction gets a
+  /// small budget (milliseconds), and no merging happens when that runs out.
+  void merging() {
+    if (!merging_applies()) return;
+    const StageClock clock(options_.profile, TranslationStage::Merge);
+    const BuchiAutomaton* n = complement_ ? &*complement_
+                                          : unreduced_negation(std::min<std::size_t>(options_.max_states, 5000),
+                                                               std::min<std::uint64_t>(options_.max_work, 2'000'000));
+    if (!n) return;
+    BuchiAutomaton merged = merge_states(*result_, *n);
+    if (merged.num_states() < states())
+      result_ = options_.postprocess ? reduce(std::move(merged), 1500, 1'000'000, false) : std::move(merged);
+  }
+
+  /// The negation's first construction, unreduced (exact, and the cheapest
+  /// automaton of it): built at most once, within the limits of the first
+  /// stage that asks for it.
+  const BuchiAutomaton* unreduced_negation(std::size_t max_states, std::uint64_t max_work) {
+    if (!negation_built_) {
+      const StageClock clock(options_.profile, TranslationStage::Negation);
+      negation_built_ = true;
+      TranslateOptions inner = options_;
       inner.profile = nullptr;
       inner.postprocess = false;
       inner.minimize_obligations = false;
@@ -679,70 +765,22 @@ void reduce_further(ltl::FormulaFactory& factory, Formula formula, Formula f,
       inner.max_states = max_states;
       inner.max_work = max_work;
       Diagnostics ignored;
-      negation = translate(factory, factory.not_(formula), propositions, ignored, inner, at);
+      negation_ = translate(factory_, factory_.not_(formula_), propositions_, ignored, inner, at_);
     }
-    return negation ? &*negation : nullptr;
-  };
-  // A weak deterministic automaton known to be exact, complete as
-  // minimize_wdba() makes it: with its acceptance flipped it accepts the
-  // complement (a run stays in one SCC, which is all accepting or all not),
-  // so merging below needs no translation of the negation.
-  std::optional<BuchiAutomaton> complement;
-  if (options.minimize_obligations && result->num_states() > 2) {
-    const StageClock clock(options.profile, TranslationStage::Obligation);
-    if (auto w = minimize_wdba(*result)) {
-      BuchiAutomaton trimmed = remove_useless_states(*w);
-      // The powerset construction is exact for obligation languages (Dax,
-      // Eisinger & Klaedtke 2007). A syntactic obligation is one; any other
-      // formula's result must agree with the automaton and its negation's.
-      bool exact = ltl::syntactic_classes(f).obligation;
-      if (!exact && trimmed.num_states() < result->num_states()) {  // any automaton of the negation serves
-        const BuchiAutomaton* n = unreduced_negation(options.max_states, options.max_work);
-        exact = n && wdba_equivalent(*w, *result, *n).value_or(false);
-      }
-      if (exact) {
-        if (trimmed.num_states() < result->num_states()) result = std::move(trimmed);
-        w->accepting.flip();
-        complement = remove_useless_states(std::move(*w));
-      }
-    }
+    return negation_ ? &*negation_ : nullptr;
   }
-  // Containment checks cost constructions, and a rewrite one more
-  // translation: only where it could remove states that matter (automata of
-  // up to three states gain nothing from it) and that merging, below, does
-  // not reach: on the patterns and random500 it removes no state that merging
-  // keeps (docs/translator.md).
-  const bool merging_reaches = options.merge_states && result->num_states() <= kMostStatesToMerge;
-  if (options.containment && result->num_states() >= 4 && !merging_reaches) {
-    const StageClock clock(options.profile, TranslationStage::Containment);
-    const Formula g = simplify_by_containment(factory, f, propositions);
-    if (g != f) {
-      TranslateOptions inner = options;
-      inner.profile = nullptr;
-      inner.containment = false;
-      inner.merge_states = false;  // merged below, once, whichever result is kept
-      Diagnostics ignored;
-      auto other = translate(factory, g, propositions, ignored, inner, at);
-      if (other && other->num_states() < result->num_states()) result = std::move(other);
-    }
-  }
-  // Merging costs the negation's construction and a product per pair: on
-  // the patterns and random500, automata of up to three states gain nothing.
-  if (options.merge_states && result->num_states() >= 4 && result->num_states() <= kMostStatesToMerge) {
-    const StageClock clock(options.profile, TranslationStage::Merge);
-    // A negation far costlier than the formula is not worth a few states:
-    // unless the obligation check built it already, its construction gets a
-    // small budget (milliseconds), and no merging happens when that runs out.
-    const BuchiAutomaton* n = complement ? &*complement
-                                         : unreduced_negation(std::min<std::size_t>(options.max_states, 5000),
-                                                              std::min<std::uint64_t>(options.max_work, 2'000'000));
-    if (n) {
-      BuchiAutomaton merged = merge_states(*result, *n);
-      if (merged.num_states() < result->num_states())
-        result = options.postprocess ? reduce(std::move(merged), 1500, 1'000'000, false) : std::move(merged);
-    }
-  }
-}
+
+  ltl::FormulaFactory& factory_;
+  Formula formula_;  ///< as given
+  Formula f_;        ///< as translated (simplified)
+  const std::vector<std::string>& propositions_;
+  const TranslateOptions& options_;
+  SourceSite at_;
+  std::optional<BuchiAutomaton>& result_;
+  std::optional<BuchiAutomaton> negation_;
+  bool negation_built_ = false;
+  std::optional<BuchiAutomaton> complement_;  ///< from an exact weak deterministic automaton
+};
 
 }  // namespace
 
@@ -767,7 +805,7 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
     diagnostics.error(at, error);
     return result;
   }
-  reduce_further(factory, formula, f, propositions, options, at, result);
+  Reductions(factory, formula, f, propositions, options, at, result).run();
   if (options.cache && unreduced_only) options.cache->keep_unreduced(f, *result);
   return result;
 }
