@@ -26,31 +26,27 @@ class Bits {
   // Nearly every set fits in w0_: copies, moves and destruction test for
   // spilled words inline and leave the rest out of line.
   Bits(const Bits& o) : w0_(o.w0_) {
-    if (o.size_ != 0) [[unlikely]]
+    if (o.rest_ != nullptr) [[unlikely]]
       assign_rest(o);
   }
-  Bits(Bits&& o) noexcept : w0_(o.w0_), rest_(o.rest_), size_(o.size_), capacity_(o.capacity_) {
-    o.rest_ = nullptr;
-    o.size_ = o.capacity_ = 0;
-  }
+  Bits(Bits&& o) noexcept : w0_(o.w0_), rest_(o.rest_) { o.rest_ = nullptr; }
   Bits& operator=(const Bits& o) {
     w0_ = o.w0_;
-    if ((o.size_ | size_) != 0) [[unlikely]]
+    if ((o.rest_ != nullptr) | (rest_ != nullptr)) [[unlikely]]
       assign_rest(o);
     return *this;
   }
   Bits& operator=(Bits&& o) noexcept {
     if (this != &o) {
-      delete[] rest_;
-      w0_ = o.w0_, rest_ = o.rest_, size_ = o.size_, capacity_ = o.capacity_;
+      release();
+      w0_ = o.w0_, rest_ = o.rest_;
       o.rest_ = nullptr;
-      o.size_ = o.capacity_ = 0;
     }
     return *this;
   }
   ~Bits() {
     if (rest_ != nullptr) [[unlikely]]
-      delete[] rest_;
+      release();
   }
   /// The set whose members are the set bits of `word` (indices 0–63);
   /// implicit, as std::bitset's constructor from an integer.
@@ -69,9 +65,9 @@ class Bits {
     b.w0_ = ~std::uint64_t{0};
     if (words > 1) {
       b.grow(words - 1);
-      std::fill(b.rest_, b.rest_ + b.size_, ~std::uint64_t{0});
+      std::fill(b.rest_, b.rest_ + b.spilled(), ~std::uint64_t{0});
     }
-    std::uint64_t& last = words > 1 ? b.rest_[b.size_ - 1] : b.w0_;
+    std::uint64_t& last = words > 1 ? b.rest_[b.spilled() - 1] : b.w0_;
     if (n % 64) last = (std::uint64_t{1} << (n % 64)) - 1;
     return b;
   }
@@ -83,7 +79,7 @@ class Bits {
       return;
     }
     const std::size_t k = i / 64 - 1;
-    if (size_ <= k) grow(k + 1);
+    if (spilled() <= k) grow(k + 1);
     rest_[k] |= std::uint64_t{1} << (i % 64);
   }
   void reset(std::size_t i) {
@@ -92,16 +88,16 @@ class Bits {
       return;
     }
     const std::size_t k = i / 64 - 1;
-    if (k >= size_) return;
+    if (k >= spilled()) return;
     rest_[k] &= ~(std::uint64_t{1} << (i % 64));
     trim();
   }
 
-  bool none() const { return w0_ == 0 && size_ == 0; }
+  bool none() const { return w0_ == 0 && spilled() == 0; }
   bool any() const { return !none(); }
   std::size_t count() const {
     std::size_t n = static_cast<std::size_t>(std::popcount(w0_));
-    for (std::size_t k = 0; k < size_; ++k) n += static_cast<std::size_t>(std::popcount(rest_[k]));
+    for (std::size_t k = 0; k < spilled(); ++k) n += static_cast<std::size_t>(std::popcount(rest_[k]));
     return n;
   }
   /// The smallest member, or npos for the empty set.
@@ -118,7 +114,7 @@ class Bits {
   /// The largest member + 1 (0 for the empty set).
   std::size_t extent() const {
     if (none()) return 0;
-    const std::uint64_t top = size_ == 0 ? w0_ : rest_[size_ - 1];
+    const std::uint64_t top = spilled() == 0 ? w0_ : rest_[spilled() - 1];
     return (words() - 1) * 64 + 64 - static_cast<std::size_t>(std::countl_zero(top));
   }
   /// Calls f(i) for every member i, in increasing order.
@@ -135,14 +131,14 @@ class Bits {
   }
 
   bool subset_of(const Bits& o) const {
-    if ((w0_ & ~o.w0_) != 0 || size_ > o.size_) return false;
-    for (std::size_t k = 0; k < size_; ++k)
+    if ((w0_ & ~o.w0_) != 0 || spilled() > o.spilled()) return false;
+    for (std::size_t k = 0; k < spilled(); ++k)
       if (rest_[k] & ~o.rest_[k]) return false;
     return true;
   }
   bool intersects(const Bits& o) const {
     if (w0_ & o.w0_) return true;
-    const std::size_t n = std::min(size_, o.size_);
+    const std::size_t n = std::min(spilled(), o.spilled());
     for (std::size_t k = 0; k < n; ++k)
       if (rest_[k] & o.rest_[k]) return true;
     return false;
@@ -150,17 +146,17 @@ class Bits {
 
   Bits& operator|=(const Bits& o) {
     w0_ |= o.w0_;
-    if (o.size_ != 0) [[unlikely]] {
-      if (size_ < o.size_) grow(o.size_);
-      for (std::size_t k = 0; k < o.size_; ++k) rest_[k] |= o.rest_[k];
+    if (o.spilled() != 0) [[unlikely]] {
+      if (spilled() < o.spilled()) grow(o.spilled());
+      for (std::size_t k = 0; k < o.spilled(); ++k) rest_[k] |= o.rest_[k];
     }
     return *this;
   }
   Bits& operator&=(const Bits& o) {
     w0_ &= o.w0_;
-    if (size_ != 0) [[unlikely]] {
-      if (size_ > o.size_) size_ = o.size_;
-      for (std::size_t k = 0; k < size_; ++k) rest_[k] &= o.rest_[k];
+    if (spilled() != 0) [[unlikely]] {
+      if (spilled() > o.spilled()) set_spilled(o.spilled());
+      for (std::size_t k = 0; k < spilled(); ++k) rest_[k] &= o.rest_[k];
       trim();
     }
     return *this;
@@ -168,8 +164,8 @@ class Bits {
   /// Set difference: removes o's members.
   Bits& operator-=(const Bits& o) {
     w0_ &= ~o.w0_;
-    if (size_ != 0 && o.size_ != 0) [[unlikely]] {
-      const std::size_t n = std::min(size_, o.size_);
+    if (spilled() != 0 && o.spilled() != 0) [[unlikely]] {
+      const std::size_t n = std::min(spilled(), o.spilled());
       for (std::size_t k = 0; k < n; ++k) rest_[k] &= ~o.rest_[k];
       trim();
     }
@@ -177,9 +173,9 @@ class Bits {
   }
   Bits& operator^=(const Bits& o) {
     w0_ ^= o.w0_;
-    if (o.size_ != 0) [[unlikely]] {
-      if (size_ < o.size_) grow(o.size_);
-      for (std::size_t k = 0; k < o.size_; ++k) rest_[k] ^= o.rest_[k];
+    if (o.spilled() != 0) [[unlikely]] {
+      if (spilled() < o.spilled()) grow(o.spilled());
+      for (std::size_t k = 0; k < o.spilled(); ++k) rest_[k] ^= o.rest_[k];
       trim();
     }
     return *this;
@@ -190,31 +186,31 @@ class Bits {
   friend Bits operator^(Bits a, const Bits& b) { return a ^= b; }
 
   friend bool operator==(const Bits& a, const Bits& b) {
-    return a.w0_ == b.w0_ && a.size_ == b.size_ && std::equal(a.rest_, a.rest_ + a.size_, b.rest_);
+    return a.w0_ == b.w0_ && a.spilled() == b.spilled() && std::equal(a.rest_, a.rest_ + a.spilled(), b.rest_);
   }
   /// The order of the sets read as binary integers (bit i = member i).
   friend bool operator<(const Bits& a, const Bits& b) {
-    if (a.size_ != b.size_) return a.size_ < b.size_;
-    for (std::size_t k = a.size_; k-- > 0;)
+    if (a.spilled() != b.spilled()) return a.spilled() < b.spilled();
+    for (std::size_t k = a.spilled(); k-- > 0;)
       if (a.rest_[k] != b.rest_[k]) return a.rest_[k] < b.rest_[k];
     return a.w0_ < b.w0_;
   }
 
   std::size_t hash() const {
     std::uint64_t h = w0_ * 0x9E3779B97F4A7C15ULL;
-    for (std::size_t k = 0; k < size_; ++k) h = (h ^ rest_[k]) * 0x9E3779B97F4A7C15ULL + (h >> 29);
+    for (std::size_t k = 0; k < spilled(); ++k) h = (h ^ rest_[k]) * 0x9E3779B97F4A7C15ULL + (h >> 29);
     return static_cast<std::size_t>(h ^ (h >> 32));
   }
 
   /// Number of 64-bit words that hold members (at least 1).
-  std::size_t words() const { return 1 + size_; }
+  std::size_t words() const { return 1 + spilled(); }
   /// Word k (members 64k … 64k+63); 0 beyond the stored words.
-  std::uint64_t word(std::size_t k) const { return k == 0 ? w0_ : k - 1 < size_ ? rest_[k - 1] : 0; }
+  std::uint64_t word(std::size_t k) const { return k == 0 ? w0_ : k - 1 < spilled() ? rest_[k - 1] : 0; }
   /// Appends the length and the words, so that concatenated keys stay unambiguous.
   void append_key(std::vector<std::uint64_t>& key) const {
-    key.push_back(size_);
+    key.push_back(spilled());
     key.push_back(w0_);
-    key.insert(key.end(), rest_, rest_ + size_);
+    key.insert(key.end(), rest_, rest_ + spilled());
   }
   /// Lower-case hexadecimal, most significant first, no leading zeros ("0" when empty).
   std::string hex() const {
@@ -230,35 +226,52 @@ class Bits {
   }
 
  private:
+  // Spilled words live in one block: its first word holds the count in use
+  // (low half) and the capacity (high half), the words follow; rest_ points
+  // at the words, so that a set that never spills is two words.
+  std::size_t spilled() const { return rest_ == nullptr ? 0 : static_cast<std::uint32_t>(rest_[-1]); }
+  std::size_t capacity() const { return rest_ == nullptr ? 0 : static_cast<std::size_t>(rest_[-1] >> 32); }
+  void set_spilled(std::size_t n) {
+    if (rest_ != nullptr) rest_[-1] = (rest_[-1] & ~std::uint64_t{0xFFFFFFFF}) | n;
+  }
+  void release() {
+    if (rest_ != nullptr) delete[](rest_ - 1);
+    rest_ = nullptr;
+  }
   void trim() {
-    while (size_ != 0 && rest_[size_ - 1] == 0) --size_;
+    std::size_t n = spilled();
+    while (n != 0 && rest_[n - 1] == 0) --n;
+    set_spilled(n);
+  }
+  /// Room for at least `n` words, the first `keep` of them kept.
+  void reserve(std::size_t n, std::size_t keep) {
+    if (n <= capacity()) return;
+    auto* block = new std::uint64_t[n + 1];
+    block[0] = (static_cast<std::uint64_t>(n) << 32) | keep;
+    std::copy(rest_, rest_ + keep, block + 1);
+    release();
+    rest_ = block + 1;
   }
   /// At least `n` spilled words, the new ones 0.
   void grow(std::size_t n) {
-    if (n > capacity_) {
-      auto* words = new std::uint64_t[n];
-      std::copy(rest_, rest_ + size_, words);
-      delete[] rest_;
-      rest_ = words;
-      capacity_ = static_cast<std::uint32_t>(n);
-    }
-    std::fill(rest_ + size_, rest_ + n, std::uint64_t{0});
-    size_ = static_cast<std::uint32_t>(n);
+    const std::size_t old = spilled();
+    reserve(n, old);
+    std::fill(rest_ + old, rest_ + n, std::uint64_t{0});
+    set_spilled(n);
   }
   void assign_rest(const Bits& o) {
-    if (o.size_ > capacity_) {
-      delete[] rest_;
-      rest_ = new std::uint64_t[o.size_];
-      capacity_ = o.size_;
+    const std::size_t n = o.spilled();
+    if (n == 0) {
+      set_spilled(0);
+      return;
     }
-    std::copy(o.rest_, o.rest_ + o.size_, rest_);
-    size_ = o.size_;
+    reserve(n, 0);
+    std::copy(o.rest_, o.rest_ + n, rest_);
+    set_spilled(n);
   }
 
   std::uint64_t w0_ = 0;
-  std::uint64_t* rest_ = nullptr;  ///< words 1 … size_ (capacity_ allocated); never ends in 0
-  std::uint32_t size_ = 0;
-  std::uint32_t capacity_ = 0;
+  std::uint64_t* rest_ = nullptr;  ///< words 1 … spilled(), in a block (see above); never ends in 0
 };
 
 struct BitsHash {
