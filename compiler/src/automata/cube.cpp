@@ -101,6 +101,15 @@ std::vector<Cube> simplify_dnf(std::vector<Cube> dnf) {
 }
 
 std::vector<Cube> subtract(const Cube& c, const std::vector<Cube>& cover) {
+  // Over at most six propositions, a cover that misses c or covers it is
+  // seen in the truth tables, without splitting.
+  if (has_table(c) && std::all_of(cover.begin(), cover.end(), has_table)) {
+    std::uint64_t covered = 0;
+    for (const Cube& d : cover) covered |= truth_table(d);
+    const std::uint64_t mine = truth_table(c);
+    if ((mine & covered) == 0) return {c};
+    if ((mine & ~covered) == 0) return {};
+  }
   std::vector<Cube> pieces{c};
   for (const Cube& d : cover) {
     std::vector<Cube> next;

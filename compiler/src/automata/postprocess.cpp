@@ -55,6 +55,9 @@ BuchiAutomaton quotient(const BuchiAutomaton& a, const std::vector<std::uint32_t
   b.initial = rep[a.initial];
   b.accepting = a.accepting;
   b.edges.resize(n);
+  std::vector<std::size_t> edges(n, 0);
+  for (std::uint32_t p = 0; p < n; ++p) edges[rep[p]] += a.edges[p].size();
+  for (std::uint32_t p = 0; p < n; ++p) b.edges[p].reserve(edges[p]);
   for (std::uint32_t p = 0; p < n; ++p)
     for (const BuchiEdge& e : a.edges[p]) b.edges[rep[p]].push_back({rep[e.target], e.label});
   return b;
