@@ -17,7 +17,7 @@ function(ltl2cbf_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-ltl2cbf_test(support_tests support/bits_test.cpp support/diagnostic_test.cpp support/large_stack_test.cpp grammar/mission_grammar_test.cpp)
+ltl2cbf_test(support_tests support/bits_test.cpp support/diagnostic_test.cpp support/flat_map_test.cpp support/large_stack_test.cpp grammar/mission_grammar_test.cpp)
 ltl2cbf_test(ltl_tests
   ltl/formula_test.cpp ltl/parse_test.cpp ltl/simplify_test.cpp ltl/evaluate_test.cpp ltl/classes_test.cpp
   ltl/implication_test.cpp)

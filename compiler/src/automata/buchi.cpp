@@ -10,6 +10,14 @@ std::size_t BuchiAutomaton::num_edges() const {
   std::size_t count = 0;
   std::vector<std::uint32_t> targets;
   for (const auto& out : edges) {
+    if (out.size() <= 16) {  // few edges: quadratic, without allocation
+      for (std::size_t i = 0; i < out.size(); ++i) {
+        std::size_t j = 0;
+        while (j < i && out[j].target != out[i].target) ++j;
+        count += j == i;
+      }
+      continue;
+    }
     targets.clear();
     for (const BuchiEdge& e : out) targets.push_back(e.target);
     std::sort(targets.begin(), targets.end());

@@ -14,6 +14,7 @@
 #include "ltl2cbf/automata/wdba.hpp"
 #include "ltl2cbf/ltl/classes.hpp"
 #include "ltl2cbf/ltl/simplify.hpp"
+#include "ltl2cbf/support/flat_map.hpp"
 
 namespace ltl2cbf::automata {
 
@@ -179,11 +180,12 @@ class Translator {
   // --- Very weak alternating automaton ---------------------------------------
   bool collect_states(Formula f) {
     std::vector<Formula> todo{f};
-    std::unordered_map<Formula, bool> seen;
+    FlatMap<Formula, bool, std::hash<Formula>> seen;
     while (!todo.empty()) {
       Formula g = todo.back();
       todo.pop_back();
-      if (!seen.emplace(g, true).second) continue;
+      if (seen.find(g)) continue;
+      seen.insert(g, true);
       switch (g->op()) {
         case Op::U:
         case Op::R:
@@ -191,7 +193,7 @@ class Translator {
         case Op::M:
         case Op::F:
         case Op::G:
-          state_index_.emplace(g, states_.size());
+          state_index_.insert(g, states_.size());
           states_.push_back(g);
           break;
         case Op::Ap:
@@ -222,8 +224,7 @@ class Translator {
       else
         conjuncts.push_back(psi);
       for (Formula c : conjuncts)
-        if (auto it = state_index_.find(c); it != state_index_.end() && it->second != i && absorbable(c))
-          absorption_.absorbs[i].set(it->second);
+        if (const std::size_t* k = state_index_.find(c); k && *k != i && absorbable(c)) absorption_.absorbs[i].set(*k);
     }
     absorb_ = false;  // letter-wise acceptance only where something was absorbed
     for (const Bits& a : absorption_.absorbs) absorb_ = absorb_ || a.any();
@@ -280,7 +281,7 @@ class Translator {
   const Terms& delta(Formula f) {
     if (auto it = delta_memo_.find(f); it != delta_memo_.end()) return it->second;
     Terms r;
-    auto self = [&] { return Terms{Term{Cube{}, Bits::single(state_index_.at(f))}}; };
+    auto self = [&] { return Terms{Term{Cube{}, Bits::single(*state_index_.find(f))}}; };
     const Absorption& ab = absorption_;
     switch (f->op()) {
       case Op::True: r = {Term{}}; break;
@@ -503,6 +504,7 @@ class Translator {
       if (new_classes == classes) break;
       classes = new_classes;
     }
+    if (classes == n) return;  // nothing merged: the edges stay as built
     // Rebuild with class representatives; the initial state keeps id 0.
     std::vector<std::uint32_t> new_id(classes, UINT32_MAX);
     std::vector<std::uint32_t> order;
@@ -528,7 +530,7 @@ class Translator {
   bool absorb_;
   std::unordered_map<std::string, std::size_t> ap_index_;
   std::vector<Formula> states_;
-  std::unordered_map<Formula, std::size_t> state_index_;
+  FlatMap<Formula, std::size_t, std::hash<Formula>> state_index_;
   std::vector<int> acc_state_;  ///< alternating state of each acceptance set
   std::vector<Terms> state_delta_;
   Absorption absorption_;
@@ -665,9 +667,13 @@ class Reductions {
   std::size_t states() const { return result_->num_states(); }
 
   /// Reverse simulation once, on the smallest candidate (it costs as much as
-  /// the direct one); when it merges states, direct simulation again.
+  /// the direct one); when it merges states, direct simulation again. Only
+  /// where merging does not reach, as for containment: on the patterns and
+  /// random500 it removes no state that merging keeps, and none from
+  /// automata of up to three states (docs/translator.md).
   void reverse() {
     if (!options_.postprocess || !options_.reverse_simulation || states() <= 1) return;
+    if (options_.merge_states && states() <= kMostStatesToMerge) return;
     const StageClock clock(options_.profile, TranslationStage::Reverse);
     BuchiAutomaton merged = reverse_quotient(*result_);
     if (merged.num_states() < states()) result_ = reduce(std::move(merged), 1500, 1'000'000, false);

@@ -16,15 +16,25 @@ std::size_t saturating_add(std::size_t a, std::size_t b) {
 
 }  // namespace
 
+FormulaKey::FormulaKey(Op op_, std::span<const Formula> children_, std::string_view name_)
+    : op(op_), children(children_), name(name_) {
+  std::size_t h = mix(static_cast<std::size_t>(op), std::hash<std::string_view>{}(name));
+  for (Formula c : children) h = mix(h, c->id());
+  hash = h;
+}
+
 FormulaNode::FormulaNode(Op op, std::vector<Formula> children, std::string name)
     : op_(op), children_(std::move(children)), name_(std::move(name)) {
-  std::size_t h = mix(static_cast<std::size_t>(op_), std::hash<std::string>{}(name_));
-  for (Formula c : children_) h = mix(h, c->id_);
-  hash_ = h;
+  hash_ = FormulaKey(op_, children_, name_).hash;
 }
 
 bool FormulaNodeEqual::operator()(const FormulaNode* a, const FormulaNode* b) const {
   return a->op_ == b->op_ && a->name_ == b->name_ && a->children_ == b->children_;
+}
+
+bool FormulaNodeEqual::operator()(const FormulaKey& k, const FormulaNode* b) const {
+  return k.op == b->op_ && k.name == b->name_ &&
+         std::equal(k.children.begin(), k.children.end(), b->children_.begin(), b->children_.end());
 }
 
 FormulaFactory::FormulaFactory() {
@@ -32,10 +42,11 @@ FormulaFactory::FormulaFactory() {
   true_ = unique(Op::True, {});
 }
 
-Formula FormulaFactory::unique(Op op, std::vector<Formula> children, std::string name) {
-  FormulaNode probe(op, std::move(children), std::move(name));
-  if (auto it = table_.find(&probe); it != table_.end()) return *it;
-  FormulaNode& n = nodes_.emplace_back(std::move(probe));
+Formula FormulaFactory::unique(Op op, std::span<const Formula> children, std::string_view name) {
+  const FormulaKey key(op, children, name);
+  if (auto it = table_.find(key); it != table_.end()) return *it;
+  FormulaNode& n =
+      nodes_.emplace_back(FormulaNode(op, std::vector<Formula>(children.begin(), children.end()), std::string(name)));
   n.id_ = static_cast<std::uint32_t>(nodes_.size() - 1);
   // Derived properties (Etessami & Holzmann, "Optimizing Büchi automata",
   // CONCUR 2000, §4: purely eventual and purely universal formulas).
@@ -94,7 +105,7 @@ Formula FormulaFactory::unique(Op op, std::vector<Formula> children, std::string
   return &n;
 }
 
-Formula FormulaFactory::ap(std::string_view name) { return unique(Op::Ap, {}, std::string(name)); }
+Formula FormulaFactory::ap(std::string_view name) { return unique(Op::Ap, {}, name); }
 
 Formula FormulaFactory::not_(Formula f) {
   if (f == true_) return false_;
@@ -125,7 +136,7 @@ Formula FormulaFactory::nary(Op op, std::vector<Formula> operands) {
       return absorbing;
   if (flat.empty()) return neutral;
   if (flat.size() == 1) return flat[0];
-  return unique(op, std::move(flat));
+  return unique(op, flat);
 }
 
 Formula FormulaFactory::and_(std::vector<Formula> operands) { return nary(Op::And, std::move(operands)); }

@@ -4,6 +4,7 @@
 #include <array>
 #include <bitset>
 #include <cstdint>
+#include <optional>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -110,36 +111,50 @@ std::uint64_t small_truth_table(Formula f, const SmallSupport& support) {
       [&](std::size_t i) { return small_truth_table(f->child(i), support); });
 }
 
-/// Formulas of at most this many tree nodes (both sides together) take the
+/// Formulas of at most this many tree nodes (all sides together) take the
 /// allocation-free path; larger ones are walked as DAGs.
 constexpr std::size_t kSmallTreeSize = 64;
+
+/// One-word truth tables of a few small Boolean formulas over their common
+/// propositions, or nothing when they are not all small and Boolean. Rows
+/// beyond 2^count are copies of the first ones (the columns are periodic),
+/// so whole words can be compared.
+class SmallTables {
+ public:
+  static constexpr std::size_t kMax = 2;
+  static std::optional<SmallTables> of(Formula a, Formula b) {
+    if (!a->is_boolean() || !b->is_boolean() || a->tree_size() + b->tree_size() > kSmallTreeSize) return std::nullopt;
+    SmallSupport support;
+    if (!support.add(a) || !support.add(b)) return std::nullopt;
+    return SmallTables{{small_truth_table(a, support), small_truth_table(b, support)}};
+  }
+  bool implies(std::size_t i, std::size_t j) const { return (t[i] & ~t[j]) == 0; }
+  bool disjoint(std::size_t i, std::size_t j) const { return (t[i] & t[j]) == 0; }
+  bool cover(std::size_t i, std::size_t j) const { return (t[i] | t[j]) == ~std::uint64_t{0}; }
+  std::array<std::uint64_t, kMax> t;
+};
 
 }  // namespace
 
 std::size_t SyntacticImplication::PairHash::operator()(const std::pair<Formula, Formula>& p) const {
-  return (std::size_t{p.first->id()} << 32) ^ p.second->id() ^ (std::size_t{p.second->id()} * 0x9e3779b97f4a7c15ull);
+  const auto first = reinterpret_cast<std::uintptr_t>(p.first), second = reinterpret_cast<std::uintptr_t>(p.second);
+  return first ^ (second >> 4) ^ (second << 29);
 }
 
 bool SyntacticImplication::operator()(Formula a, Formula b) {
   if (a == b || a->op() == Op::False || b->op() == Op::True) return true;
+  // Small Boolean sides cost less to decide than to look up.
+  if (const auto pair = SmallTables::of(a, b)) return pair->implies(0, 1);
   const auto key = std::make_pair(a, b);
-  if (const auto it = memo_.find(key); it != memo_.end()) return it->second;
+  if (const bool* known = memo_.find(key)) return *known;
   const bool result = compute(a, b);
-  memo_.emplace(key, result);
+  memo_.insert(key, result);
   return result;
 }
 
 bool SyntacticImplication::compute(Formula a, Formula b) {
   auto& implies = *this;
   if (a->is_boolean() && b->is_boolean()) {
-    if (a->tree_size() + b->tree_size() <= kSmallTreeSize) {
-      SmallSupport support;
-      if (support.add(a) && support.add(b)) {
-        // Rows beyond 2^count are copies of the first ones (columns are
-        // periodic), so the whole word can be tested.
-        return (small_truth_table(a, support) & ~small_truth_table(b, support)) == 0;
-      }
-    }
     std::vector<Formula> propositions;
     std::unordered_set<Formula> seen;
     if (!collect_propositions(a, propositions, seen) || !collect_propositions(b, propositions, seen)) return false;
@@ -209,6 +224,14 @@ Formula rewrite_by_implication(FormulaFactory& m, Formula f, const std::function
       for (std::size_t i = 0; i < kept.size(); ++i) {
         for (std::size_t j = 0; j < kept.size(); ++j) {
           if (i == j || !kept[i] || !kept[j]) continue;
+          if (const auto t = SmallTables::of(kept[i], kept[j])) {  // no negation to build
+            if (is_and ? t->implies(1, 0) : t->implies(0, 1)) {
+              kept[i] = nullptr;
+              break;
+            }
+            if (j > i && (is_and ? t->disjoint(0, 1) : t->cover(0, 1))) return m.constant(!is_and);
+            continue;
+          }
           // Or: drop i when i ⇒ j; And: drop i when j ⇒ i.
           if (is_and ? implies(kept[j], kept[i]) : implies(kept[i], kept[j])) {
             kept[i] = nullptr;
@@ -227,19 +250,29 @@ Formula rewrite_by_implication(FormulaFactory& m, Formula f, const std::function
     case Op::U:
     case Op::W: {
       const Formula a = f->child(0), b = f->child(1);
+      if (const auto t = SmallTables::of(a, b)) {
+        if (t->implies(0, 1)) return b;
+        return t->cover(0, 1) ? f->op() == Op::U ? m.F(b) : m.tt() : f;
+      }
       if (implies(a, b)) return b;
       if (implies(negation(b), a)) return f->op() == Op::U ? m.F(b) : m.tt();
-      // a U b = F b when F b ⇒ a: before the b it awaits, F b holds.
-      if (f->op() == Op::U && implies(m.F(b), a)) return m.F(b);
+      // a U b = F b when F b ⇒ a: before the b it awaits, F b holds (never,
+      // for a Boolean a that is not valid).
+      if (f->op() == Op::U && !a->is_boolean() && implies(m.F(b), a)) return m.F(b);
       return f;
     }
     case Op::R:
     case Op::M: {
       const Formula a = f->child(0), b = f->child(1);
+      if (const auto t = SmallTables::of(a, b)) {
+        if (t->implies(1, 0)) return b;
+        return t->disjoint(0, 1) ? f->op() == Op::R ? m.G(b) : m.ff() : f;
+      }
       if (implies(b, a)) return b;
       if (implies(b, negation(a))) return f->op() == Op::R ? m.G(b) : m.ff();
-      // a R b = G b when a ⇒ G b (the dual of the rule for U).
-      if (f->op() == Op::R && implies(a, m.G(b))) return m.G(b);
+      // a R b = G b when a ⇒ G b (the dual of the rule for U; never, for a
+      // Boolean a that is satisfiable).
+      if (f->op() == Op::R && !a->is_boolean() && implies(a, m.G(b))) return m.G(b);
       return f;
     }
     default: return f;

@@ -1,9 +1,10 @@
 #include "ltl2cbf/ltl/simplify.hpp"
 
 #include <algorithm>
-#include <unordered_map>
+#include <functional>
 
 #include "ltl2cbf/ltl/implication.hpp"
+#include "ltl2cbf/support/flat_map.hpp"
 
 namespace ltl2cbf::ltl {
 namespace {
@@ -14,9 +15,9 @@ class Nnf {
 
   Formula run(Formula f, bool negated) {
     auto& memo = negated ? neg_ : pos_;
-    if (auto it = memo.find(f); it != memo.end()) return it->second;
+    if (const Formula* known = memo.find(f)) return *known;
     Formula r = compute(f, negated);
-    memo.emplace(f, r);
+    memo.insert(f, r);
     return r;
   }
 
@@ -72,7 +73,7 @@ class Nnf {
   }
 
   FormulaFactory& ff_;
-  std::unordered_map<Formula, Formula> pos_, neg_;
+  FlatMap<Formula, Formula, std::hash<Formula>> pos_, neg_;
 };
 
 class Simplifier {
@@ -80,7 +81,7 @@ class Simplifier {
   explicit Simplifier(FormulaFactory& f) : m_(f), nnf_(f) {}
 
   Formula run(Formula f) {
-    if (auto it = memo_.find(f); it != memo_.end()) return it->second;
+    if (const Formula* known = memo_.find(f)) return *known;
     Formula r = f;
     // Children first, then this node, until nothing changes.
     for (int round = 0; round < 8; ++round) {
@@ -88,8 +89,8 @@ class Simplifier {
       if (next == r) break;
       r = next;
     }
-    memo_.emplace(f, r);
-    memo_.emplace(r, r);
+    memo_.insert(f, r);
+    memo_.insert(r, r);
     return r;
   }
 
@@ -266,7 +267,7 @@ class Simplifier {
   }
 
   FormulaFactory& m_;
-  std::unordered_map<Formula, Formula> memo_;
+  FlatMap<Formula, Formula, std::hash<Formula>> memo_;
   SyntacticImplication implies_;
   Nnf nnf_;  // negations for the implication rules, memoised
 };

@@ -14,6 +14,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <initializer_list>
+#include <span>
 #include <string>
 #include <string_view>
 #include <unordered_set>
@@ -86,11 +88,26 @@ class FormulaNode {
   std::size_t depth_ = 1;
 };
 
+/// A node's identity without the node: the factory looks nodes up by it, so
+/// that finding an existing node allocates nothing.
+struct FormulaKey {
+  FormulaKey(Op op, std::span<const Formula> children, std::string_view name);
+  Op op;
+  std::span<const Formula> children;
+  std::string_view name;
+  std::size_t hash;
+};
+
 struct FormulaNodeHash {
+  using is_transparent = void;
   std::size_t operator()(const FormulaNode* f) const { return f->hash_; }
+  std::size_t operator()(const FormulaKey& k) const { return k.hash; }
 };
 struct FormulaNodeEqual {
+  using is_transparent = void;
   bool operator()(const FormulaNode* a, const FormulaNode* b) const;
+  bool operator()(const FormulaKey& k, const FormulaNode* b) const;
+  bool operator()(const FormulaNode* a, const FormulaKey& k) const { return (*this)(k, a); }
 };
 
 class FormulaFactory {
@@ -125,15 +142,22 @@ class FormulaFactory {
     if (f->size() == 0) return f;
     std::vector<Formula> kids;
     kids.reserve(f->size());
-    for (Formula c : f->children()) kids.push_back(fn(c));
-    return make(f->op(), kids);
+    bool same = true;
+    for (Formula c : f->children()) {
+      kids.push_back(fn(c));
+      same &= kids.back() == c;
+    }
+    return same ? f : make(f->op(), kids);  // a node's own children rebuild the node
   }
 
   /// Number of distinct nodes created so far.
   std::size_t node_count() const { return nodes_.size(); }
 
  private:
-  Formula unique(Op op, std::vector<Formula> children, std::string name = {});
+  Formula unique(Op op, std::span<const Formula> children, std::string_view name = {});
+  Formula unique(Op op, std::initializer_list<Formula> children) {
+    return unique(op, std::span<const Formula>(children.begin(), children.size()));
+  }
   Formula nary(Op op, std::vector<Formula> operands);
 
   std::deque<FormulaNode> nodes_;

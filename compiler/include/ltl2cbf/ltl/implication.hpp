@@ -4,10 +4,10 @@
 #pragma once
 
 #include <functional>
-#include <unordered_map>
 #include <utility>
 
 #include "ltl2cbf/ltl/formula.hpp"
+#include "ltl2cbf/support/flat_map.hpp"
 
 namespace ltl2cbf::ltl {
 
@@ -28,7 +28,7 @@ class SyntacticImplication {
   struct PairHash {
     std::size_t operator()(const std::pair<Formula, Formula>& p) const;
   };
-  std::unordered_map<std::pair<Formula, Formula>, bool, PairHash> memo_;
+  FlatMap<std::pair<Formula, Formula>, bool, PairHash> memo_;
   std::size_t steps_ = 0;  ///< structural steps taken (past kMaxSteps nothing more is shown)
 };
 
