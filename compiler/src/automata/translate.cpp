@@ -438,69 +438,47 @@ class Translator {
   }
 
   /// Merges GBA states with the same outgoing edges (same labels, acceptance
-  /// and target classes), by partition refinement. Each round writes every
-  /// state's signature (its class, then its distinct edge keys in order)
-  /// into one buffer and numbers the distinct signatures by sorting.
+  /// and target classes), by partition refinement. An edge's label and
+  /// acceptance are numbered once (their keys sorted); each round a state's
+  /// signature is its class, then its distinct (number, target class) pairs
+  /// in order, in one buffer, and the distinct signatures are numbered by
+  /// sorting.
   void merge_equivalent_gba_states() {
     const std::size_t n = gba_edges_.size();
-    std::vector<std::uint32_t> cls(n, 0);
+    const std::vector<std::uint32_t> content = number_edge_contents();
+    std::vector<std::uint32_t> cls(n, 0), next(n), by_signature(n);
     std::size_t classes = 1;
-    std::vector<std::uint64_t> keys, edge_keys, signatures;
-    std::vector<std::pair<std::size_t, std::size_t>> edge_spans;  // in edge_keys
+    std::vector<std::uint64_t> signatures;
     std::vector<std::size_t> start(n + 1);
-    std::vector<std::uint32_t> by_signature(n);
-    const auto span_less = [&](std::pair<std::size_t, std::size_t> x, std::pair<std::size_t, std::size_t> y) {
-      return std::lexicographical_compare(edge_keys.begin() + x.first, edge_keys.begin() + x.second,
-                                          edge_keys.begin() + y.first, edge_keys.begin() + y.second);
-    };
-    const auto span_equal = [&](std::pair<std::size_t, std::size_t> x, std::pair<std::size_t, std::size_t> y) {
-      return std::equal(edge_keys.begin() + x.first, edge_keys.begin() + x.second, edge_keys.begin() + y.first,
-                        edge_keys.begin() + y.second);
-    };
     for (int round = 0; round < 64; ++round) {
       signatures.clear();
+      std::size_t edge = 0;
       for (std::size_t s = 0; s < n; ++s) {
         start[s] = signatures.size();
-        edge_keys.clear();
-        edge_spans.clear();
-        for (const GbaEdge& e : gba_edges_[s]) {
-          const std::size_t from = edge_keys.size();
-          e.label.pos.append_key(edge_keys);
-          e.label.neg.append_key(edge_keys);
-          edge_keys.push_back(cls[e.target]);
-          e.acc.append_key(edge_keys);
-          for (const auto& p : e.partial) {
-            edge_keys.push_back(~static_cast<std::uint64_t>(p.set));
-            for (const Cube& c : p.letters) {
-              c.pos.append_key(edge_keys);
-              c.neg.append_key(edge_keys);
-            }
-          }
-          edge_spans.emplace_back(from, edge_keys.size());
-        }
-        std::sort(edge_spans.begin(), edge_spans.end(), span_less);
-        edge_spans.erase(std::unique(edge_spans.begin(), edge_spans.end(), span_equal), edge_spans.end());
         signatures.push_back(cls[s]);  // refine, never coarsen
-        for (const auto& [from, to] : edge_spans) {
-          signatures.push_back(to - from);
-          signatures.insert(signatures.end(), edge_keys.begin() + from, edge_keys.begin() + to);
-        }
+        const std::size_t from = signatures.size();
+        for (const GbaEdge& e : gba_edges_[s])
+          signatures.push_back(std::uint64_t{content[edge++]} << 32 | cls[e.target]);
+        std::sort(signatures.begin() + static_cast<std::ptrdiff_t>(from), signatures.end());
+        signatures.erase(std::unique(signatures.begin() + static_cast<std::ptrdiff_t>(from), signatures.end()),
+                         signatures.end());
       }
       start[n] = signatures.size();
       const auto signature_less = [&](std::uint32_t x, std::uint32_t y) {
-        return std::lexicographical_compare(signatures.begin() + start[x], signatures.begin() + start[x + 1],
-                                            signatures.begin() + start[y], signatures.begin() + start[y + 1]);
+        return std::lexicographical_compare(signatures.begin() + static_cast<std::ptrdiff_t>(start[x]),
+                                            signatures.begin() + static_cast<std::ptrdiff_t>(start[x + 1]),
+                                            signatures.begin() + static_cast<std::ptrdiff_t>(start[y]),
+                                            signatures.begin() + static_cast<std::ptrdiff_t>(start[y + 1]));
       };
       for (std::uint32_t s = 0; s < n; ++s) by_signature[s] = s;
       std::sort(by_signature.begin(), by_signature.end(), signature_less);
-      std::vector<std::uint32_t> next(n);
       std::uint32_t count = 0;
       for (std::size_t i = 0; i < n; ++i) {
         if (i > 0 && signature_less(by_signature[i - 1], by_signature[i])) ++count;
         next[by_signature[i]] = count;
       }
       const std::size_t new_classes = n == 0 ? 0 : count + 1;
-      cls = std::move(next);
+      cls.swap(next);
       if (new_classes == classes) break;
       classes = new_classes;
     }
@@ -523,6 +501,36 @@ class Translator {
       }
     }
     gba_edges_ = std::move(merged);
+  }
+
+  /// For every edge, in order of states then edges, a number that two edges
+  /// share exactly when their labels, acceptance and partial acceptance are
+  /// the same (the edges sorted by them).
+  std::vector<std::uint32_t> number_edge_contents() const {
+    std::vector<const GbaEdge*> edges;
+    for (const auto& out : gba_edges_)
+      for (const GbaEdge& e : out) edges.push_back(&e);
+    const auto less = [&](std::uint32_t i, std::uint32_t j) {
+      const GbaEdge &x = *edges[i], &y = *edges[j];
+      if (!(x.label == y.label)) return x.label < y.label;
+      if (!(x.acc == y.acc)) return x.acc < y.acc;
+      return std::lexicographical_compare(x.partial.begin(), x.partial.end(), y.partial.begin(), y.partial.end(),
+                                          [](const PartialAcceptance& a, const PartialAcceptance& b) {
+                                            return a.set != b.set ? a.set < b.set
+                                                                  : std::lexicographical_compare(
+                                                                        a.letters.begin(), a.letters.end(),
+                                                                        b.letters.begin(), b.letters.end());
+                                          });
+    };
+    std::vector<std::uint32_t> order(edges.size()), number(edges.size());
+    for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), less);
+    std::uint32_t count = 0;
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      if (i > 0 && less(order[i - 1], order[i])) ++count;
+      number[order[i]] = count;
+    }
+    return number;
   }
 
  private:
