@@ -445,6 +445,7 @@ class Translator {
   /// sorting.
   void merge_equivalent_gba_states() {
     const std::size_t n = gba_edges_.size();
+    if (n < 2) return;
     const std::vector<std::uint32_t> content = number_edge_contents();
     std::vector<std::uint32_t> cls(n, 0), next(n), by_signature(n);
     std::size_t classes = 1;

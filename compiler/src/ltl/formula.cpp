@@ -18,7 +18,7 @@ std::size_t saturating_add(std::size_t a, std::size_t b) {
 
 FormulaKey::FormulaKey(Op op_, std::span<const Formula> children_, std::string_view name_)
     : op(op_), children(children_), name(name_) {
-  std::size_t h = mix(static_cast<std::size_t>(op), std::hash<std::string_view>{}(name));
+  std::size_t h = mix(static_cast<std::size_t>(op), name.empty() ? 0 : std::hash<std::string_view>{}(name));
   for (Formula c : children) h = mix(h, c->id());
   hash = h;
 }

@@ -99,7 +99,10 @@ class Simplifier {
 
   Formula rewrite(Formula f) {
     const Formula g = rewrite_shape(f);
-    if (g != f) return g;
+    // Boolean nodes become cubes in the construction, which drops implied
+    // terms itself: implications between their operands change no automaton
+    // (as in the containment stage).
+    if (g != f || f->is_boolean()) return g;
     return rewrite_by_implication(
         m_, f, [&](Formula a, Formula b) { return implies_(a, b); }, [&](Formula a) { return nnf_.run(a, true); });
   }
