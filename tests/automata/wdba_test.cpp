@@ -117,5 +117,34 @@ TEST(Wdba, AcceptedResultsAgreeWithTheFormula) {
   EXPECT_GT(accepted, 300);  // most small random formulas are obligations
 }
 
+// Fewer than 64 states take subsets as words, more take them as Bits: the
+// same automaton with 64 unreachable states added (which no subset
+// reaches) must give the same result either way.
+TEST(Wdba, SubsetsAsWordsAndAsBitsAgree) {
+  std::mt19937_64 rng(64);
+  const auto props = testing::prop_names(3);
+  int compared = 0;
+  for (int i = 0; i < 300; ++i) {
+    ltl::FormulaFactory m;
+    const ltl::Formula f = testing::random_formula(m, rng, 2 + static_cast<int>(rng() % 8), 3);
+    Diagnostics d;
+    automata::TranslateOptions options;
+    options.minimize_obligations = false;
+    const auto a = automata::translate(m, f, props, d, options);
+    ASSERT_TRUE(a) << ltl::to_string(f);
+    automata::BuchiAutomaton padded = *a;
+    for (int k = 0; k < 64; ++k) {
+      padded.accepting.push_back(k % 2 == 0);
+      padded.edges.push_back({{static_cast<std::uint32_t>(padded.num_states() - 1), automata::Cube{}}});
+    }
+    const auto small = automata::minimize_wdba(*a), large = automata::minimize_wdba(padded);
+    ASSERT_EQ(small.has_value(), large.has_value()) << ltl::to_string(f);
+    if (!small) continue;
+    EXPECT_EQ(*small, *large) << ltl::to_string(f);
+    ++compared;
+  }
+  EXPECT_GT(compared, 150);
+}
+
 }  // namespace
 }  // namespace ltl2cbf

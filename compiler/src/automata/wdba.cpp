@@ -1,8 +1,11 @@
 #include "ltl2cbf/automata/wdba.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <map>
 #include <unordered_map>
+
+#include "ltl2cbf/support/flat_map.hpp"
 
 namespace ltl2cbf::automata {
 namespace {
@@ -177,25 +180,33 @@ bool accepts_loop_from(const BuchiAutomaton& a, const std::vector<std::uint32_t>
   return false;
 }
 
-}  // namespace
+/// The subsets of a powerset construction in the order found (breadth
+/// first from the initial state's, letters in binary order), and the target
+/// of each subset s on letter l at next[s · letters + l].
+struct Powerset {
+  std::vector<Bits> sets;
+  std::vector<std::uint32_t> next;
+};
 
-std::optional<BuchiAutomaton> minimize_wdba(const BuchiAutomaton& a, const WdbaLimits& limits) {
-  const std::vector<std::size_t> vars = label_variables(a).members();
-  if (vars.size() > limits.max_variables) return std::nullopt;
-  const std::vector<Letter> letters = letters_over(vars);
+/// The work of expanding one subset: its members' edges, once per letter.
+std::uint64_t expansion_cost(const BuchiAutomaton& a, const Bits& set, std::size_t letters) {
+  std::uint64_t cost = 0;
+  set.for_each([&](std::size_t q) { cost += a.edges[q].size() + 1; });
+  return cost * letters;
+}
+
+/// The powerset construction over subsets as Bits, for any number of states;
+/// false past a limit.
+bool powerset_in_bits(const BuchiAutomaton& a, const std::vector<Letter>& letters, const WdbaLimits& limits,
+                      Powerset& out) {
   const std::size_t nl = letters.size();
-
-  // Powerset construction; the empty set is the rejecting sink. Subsets as
-  // bit sets (one word for automata of up to 64 states), hashed.
-  std::vector<Bits> sets{Bits::single(a.initial)};
+  std::vector<Bits>& sets = out.sets;
+  sets.assign(1, Bits::single(a.initial));
   std::unordered_map<Bits, std::uint32_t, BitsHash> index{{sets[0], 0}};
-  std::vector<std::uint32_t> next;  // next[s * nl + letter]
   std::uint64_t work = limits.max_work;
   for (std::size_t s = 0; s < sets.size(); ++s) {
-    std::uint64_t cost = 0;
-    sets[s].for_each([&](std::size_t q) { cost += a.edges[q].size() + 1; });
-    cost *= nl;
-    if (cost > work) return std::nullopt;
+    const std::uint64_t cost = expansion_cost(a, sets[s], nl);
+    if (cost > work) return false;
     work -= cost;
     for (std::size_t l = 0; l < nl; ++l) {
       Bits succ;
@@ -205,15 +216,81 @@ std::optional<BuchiAutomaton> minimize_wdba(const BuchiAutomaton& a, const WdbaL
       });
       const auto it = index.find(succ);
       if (it != index.end()) {
-        next.push_back(it->second);
+        out.next.push_back(it->second);
         continue;
       }
-      if (sets.size() >= limits.max_subsets) return std::nullopt;
-      next.push_back(static_cast<std::uint32_t>(sets.size()));
+      if (sets.size() >= limits.max_subsets) return false;
+      out.next.push_back(static_cast<std::uint32_t>(sets.size()));
       index.emplace(succ, static_cast<std::uint32_t>(sets.size()));
       sets.push_back(std::move(succ));
     }
   }
+  return true;
+}
+
+/// The same for fewer than 64 states, subsets as words: each state's
+/// successors on each letter found once, from its labels' truth tables over
+/// `vars` (at most six), and a step is an or of words. The same subsets in
+/// the same order, and the same work counted.
+bool powerset_in_words(const BuchiAutomaton& a, const std::vector<std::size_t>& vars, const WdbaLimits& limits,
+                       Powerset& out) {
+  static constexpr std::uint64_t kColumns[6] = {0xAAAAAAAAAAAAAAAAull, 0xCCCCCCCCCCCCCCCCull, 0xF0F0F0F0F0F0F0F0ull,
+                                                0xFF00FF00FF00FF00ull, 0xFFFF0000FFFF0000ull, 0xFFFFFFFF00000000ull};
+  const std::size_t n = a.num_states(), nl = std::size_t{1} << vars.size();
+  const std::uint64_t rows = nl == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << nl) - 1;
+  std::vector<std::uint64_t> post(n * nl, 0);  // post[q · nl + l]: q's successors on letter l
+  for (std::size_t q = 0; q < n; ++q)
+    for (const BuchiEdge& e : a.edges[q]) {
+      std::uint64_t letters = rows;  // bit l: letter l satisfies the label
+      for (std::size_t i = 0; i < vars.size(); ++i) {
+        if (e.label.pos.test(vars[i])) letters &= kColumns[i];
+        if (e.label.neg.test(vars[i])) letters &= ~kColumns[i];
+      }
+      for (; letters; letters &= letters - 1) post[q * nl + std::countr_zero(letters)] |= std::uint64_t{1} << e.target;
+    }
+  struct WordHash {
+    std::size_t operator()(std::uint64_t w) const { return static_cast<std::size_t>(w); }
+  };
+  std::vector<std::uint64_t> words{std::uint64_t{1} << a.initial};
+  FlatMap<std::uint64_t, std::uint32_t, WordHash> index;  // keyed by word + 1 (0 marks an empty slot)
+  index.insert(words[0] + 1, 0);
+  std::uint64_t work = limits.max_work;
+  for (std::size_t s = 0; s < words.size(); ++s) {
+    const std::uint64_t cost = expansion_cost(a, Bits(words[s]), nl);
+    if (cost > work) return false;
+    work -= cost;
+    for (std::size_t l = 0; l < nl; ++l) {
+      std::uint64_t succ = 0;
+      for (std::uint64_t m = words[s]; m; m &= m - 1) succ |= post[std::countr_zero(m) * nl + l];
+      if (const std::uint32_t* k = index.find(succ + 1)) {
+        out.next.push_back(*k);
+        continue;
+      }
+      if (words.size() >= limits.max_subsets) return false;
+      out.next.push_back(static_cast<std::uint32_t>(words.size()));
+      index.insert(succ + 1, static_cast<std::uint32_t>(words.size()));
+      words.push_back(succ);
+    }
+  }
+  out.sets.assign(words.begin(), words.end());
+  return true;
+}
+
+}  // namespace
+
+std::optional<BuchiAutomaton> minimize_wdba(const BuchiAutomaton& a, const WdbaLimits& limits) {
+  const std::vector<std::size_t> vars = label_variables(a).members();
+  if (vars.size() > limits.max_variables) return std::nullopt;
+  const std::vector<Letter> letters = letters_over(vars);
+  const std::size_t nl = letters.size();
+
+  // Powerset construction; the empty set is the rejecting sink.
+  Powerset powerset;
+  if (!(a.num_states() < 64 ? powerset_in_words(a, vars, limits, powerset)
+                            : powerset_in_bits(a, letters, limits, powerset)))
+    return std::nullopt;
+  const std::vector<Bits>& sets = powerset.sets;
+  const std::vector<std::uint32_t>& next = powerset.next;
   const std::size_t n = sets.size();
   const auto step = [&](std::size_t s, std::size_t l) { return next[s * nl + l]; };
 
