@@ -172,9 +172,17 @@ void refine_simulation(const BuchiAutomaton& a, std::vector<char>& sim, std::uin
   for (std::size_t p = 0; p < n && tables; ++p)
     for (const BuchiEdge& e : a.edges[p]) tables = tables && has_table(e.label);
   if (tables) {
-    std::vector<std::uint64_t> table(first_edge[n]);
+    std::vector<std::uint64_t> table(first_edge[n]), enabled(n, 0);
     for (std::size_t p = 0; p < n; ++p)
-      for (std::size_t i = 0; i < a.edges[p].size(); ++i) table[first_edge[p] + i] = truth_table(a.edges[p][i].label);
+      for (std::size_t i = 0; i < a.edges[p].size(); ++i) {
+        table[first_edge[p] + i] = truth_table(a.edges[p][i].label);
+        enabled[p] |= table[first_edge[p] + i];
+      }
+    // q reads every letter p reads, or it cannot simulate p: the cheap test
+    // first, for every pair.
+    for (std::size_t p = 0; p < n; ++p)
+      for (std::size_t q = 0; q < n; ++q)
+        if (p != q && (enabled[p] & ~enabled[q])) sim[p * n + q] = 0;
     refine_to_fixpoint(a, sim, [&](std::size_t p, std::size_t i, std::size_t q) {
       if (!spend(work, a.edges[q].size())) return false;
       const char* simulating = &sim[a.edges[p][i].target * n];
