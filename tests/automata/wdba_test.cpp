@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "ltl2cbf/automata/postprocess.hpp"
 #include "ltl2cbf/automata/translate.hpp"
 #include "ltl2cbf/ltl/evaluate.hpp"
 #include "ltl2cbf/ltl/parse.hpp"
@@ -115,6 +116,25 @@ TEST(Wdba, AcceptedResultsAgreeWithTheFormula) {
     }
   }
   EXPECT_GT(accepted, 300);  // most small random formulas are obligations
+}
+
+// The automaton is built only below the size asked for, counted without the
+// rejecting sink (what remove_useless_states() keeps).
+TEST(Wdba, BuiltOnlyWhenSmallerThanAsked) {
+  for (const char* formula : {"F a | G b", "a U b", "G(a -> G b)", "F a -> (!b U a)", "G a"}) {
+    ltl::FormulaFactory m;
+    const Pair p = translate_both(m, formula);
+    const auto w = automata::minimize_wdba(p.a);
+    ASSERT_TRUE(w) << formula;
+    const std::size_t useful = automata::remove_useless_states(*w).num_states();
+    automata::WdbaLimits limits;
+    limits.fewer_useful_states_than = useful;
+    EXPECT_FALSE(automata::minimize_wdba(p.a, limits)) << formula;
+    limits.fewer_useful_states_than = useful + 1;
+    const auto built = automata::minimize_wdba(p.a, limits);
+    ASSERT_TRUE(built) << formula;
+    EXPECT_EQ(*built, *w) << formula;
+  }
 }
 
 // Fewer than 64 states take subsets as words, more take them as Bits: the

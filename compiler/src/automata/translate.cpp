@@ -711,10 +711,14 @@ class Reductions {
   void obligations() {
     if (!options_.minimize_obligations || states() <= 2) return;
     const StageClock clock(options_.profile, TranslationStage::Obligation);
-    auto w = minimize_wdba(*result_);
+    bool exact = ltl::syntactic_classes(f_).obligation;
+    // Unless merging will use it as the complement, only a smaller automaton
+    // is worth building.
+    WdbaLimits limits;
+    if (!exact || !merging_applies()) limits.fewer_useful_states_than = states();
+    auto w = minimize_wdba(*result_, limits);
     if (!w) return;
     BuchiAutomaton trimmed = remove_useless_states(*w);
-    bool exact = ltl::syntactic_classes(f_).obligation;
     if (!exact && trimmed.num_states() < states()) {  // any automaton of the negation serves
       const BuchiAutomaton* n = unreduced_negation(options_.max_states, options_.max_work);
       exact = n && wdba_equivalent(*w, *result_, *n).value_or(false);

@@ -276,6 +276,22 @@ bool powerset_in_words(const BuchiAutomaton& a, const std::vector<std::size_t>& 
   return true;
 }
 
+/// The blocks of the minimal automaton that accept some word: all but the
+/// rejecting sink, if there is one (a rejecting block whose every letter
+/// leads back to it; the minimisation joins every state of empty language
+/// into it). `step(s, l)` is state s's successor on letter l.
+template <class Step, class Accepting>
+std::size_t useful_blocks(const std::vector<std::uint32_t>& block, std::size_t blocks, std::size_t letters,
+                          const Step& step, const Accepting& accepting) {
+  std::vector<char> sink(blocks, 1);
+  for (std::size_t s = 0; s < block.size(); ++s) {
+    if (accepting(s)) sink[block[s]] = 0;
+    for (std::size_t l = 0; l < letters && sink[block[s]]; ++l)
+      if (block[step(s, l)] != block[s]) sink[block[s]] = 0;
+  }
+  return blocks - static_cast<std::size_t>(std::count(sink.begin(), sink.end(), 1));
+}
+
 }  // namespace
 
 std::optional<BuchiAutomaton> minimize_wdba(const BuchiAutomaton& a, const WdbaLimits& limits) {
@@ -393,6 +409,9 @@ std::optional<BuchiAutomaton> minimize_wdba(const BuchiAutomaton& a, const WdbaL
     if (count == blocks) break;
     blocks = count;
   }
+  if (useful_blocks(block, blocks, nl, step, [&](std::size_t s) { return colour[scc[s]] % 2 == 0; }) >=
+      limits.fewer_useful_states_than)
+    return std::nullopt;
 
   BuchiAutomaton w;
   w.propositions = a.propositions;

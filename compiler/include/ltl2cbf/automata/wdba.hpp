@@ -13,6 +13,7 @@
 // automaton of the negation, and translate() keeps it only then.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 
@@ -30,12 +31,17 @@ struct WdbaLimits {
   /// product of wdba_equivalent(), before giving up: a bound on the time
   /// whatever the automata's sizes.
   std::uint64_t max_work = 4'000'000;
+  /// The automaton is built only when it has fewer states that accept some
+  /// word than this (its size once the rejecting sink is pruned); else
+  /// nothing is returned. By default always.
+  std::size_t fewer_useful_states_than = SIZE_MAX;
 };
 
 /// A complete weak deterministic Büchi automaton: every SCC's states are all
 /// accepting or all rejecting, every state has exactly one edge per letter.
 /// Its language is that of `a` when L(a) is an obligation language.
-/// Returns nothing when a limit is exceeded, or when two cycles of one SCC
+/// Returns nothing when a limit is exceeded (fewer_useful_states_than
+/// included), or when two cycles of one SCC
 /// of the powerset automaton (the one found first and a self-loop) get
 /// different verdicts from `a`: the result could not be exact then.
 std::optional<BuchiAutomaton> minimize_wdba(const BuchiAutomaton& a, const WdbaLimits& limits = {});
