@@ -72,8 +72,12 @@ def compare(csv_path):
                     sys.exit(f"{b}: error: {len(stats)} results for {len(rows)} formulas of {csv_path}")
                 states[b] = [int(s[0]) for s in stats]
                 best[b] = [min(t, s[2]) for t, s in zip(best[b], stats)]
+        report(csv_path, rows, best, states, extra, tmp.name)
     finally:
         os.unlink(tmp.name)
+
+
+def report(csv_path, rows, best, states, extra, formula_file):
     name = os.path.basename(csv_path)
     print(f"## {name}: {len(rows)} formulas, best of {args.rounds} rounds (us per formula)\n")
     has = {c: c in rows[0] for c in ("spot_ba_states", "ltl2ba_states", "spot_ba_time_us")}
@@ -114,16 +118,13 @@ def compare(csv_path):
                       f"{states[args.binaries[0]][i]} -> {states[b][i]} states: {rows[i]['formula']}")
     if args.stages:
         b = args.binaries[-1]
-        with tempfile.NamedTemporaryFile("w", suffix=".ltl", delete=False) as tmp2:
-            tmp2.write("".join(r["formula"] + "\n" for r in rows))
-        profile = tmp2.name + ".csv"
+        profile = formula_file + ".csv"
         try:
-            subprocess.run([b, "translate", "--stats", "-F", tmp2.name, "--profile", profile] + extra[b],
+            subprocess.run([b, "translate", "--stats", "-F", formula_file, "--profile", profile] + extra[b],
                            capture_output=True, check=True)
             with open(profile, newline="") as f:
                 stages = list(csv.DictReader(f))
         finally:
-            os.unlink(tmp2.name)
             if os.path.exists(profile):
                 os.unlink(profile)
         print(f"\n{b}, time per stage over the file (one run): " + ", ".join(

@@ -12,8 +12,6 @@ namespace {
 
 constexpr std::uint32_t kNone = UINT32_MAX;
 
-bool compatible(const Cube& x, const Cube& y) { return !x.pos.intersects(y.neg) && !x.neg.intersects(y.pos); }
-
 /// A partition of an automaton's states into merged classes, and the check of
 /// one more merge against the complement's automaton. A class is named by
 /// the index of its first state. The buffers of the product walk are kept
@@ -128,7 +126,7 @@ class MergeSearch {
     step_begin_[at] = static_cast<std::uint32_t>(steps_.size());
     for (const BuchiEdge& e : a_.edges[s])
       for (const BuchiEdge& f : n_.edges[m])
-        if (compatible(e.label, f.label)) steps_.emplace_back(e.target, f.target);
+        if (e.label.overlaps(f.label)) steps_.emplace_back(e.target, f.target);
     step_end_[at] = static_cast<std::uint32_t>(steps_.size());
     return true;
   }

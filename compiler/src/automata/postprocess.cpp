@@ -33,21 +33,6 @@ namespace {
 /// The automaton with every state merged into its representative (edges and
 /// acceptance carried over; equivalent states share their acceptance when
 /// the simulation respects it).
-/// Each state's class: its smallest `sim`-equivalent state.
-std::vector<std::uint32_t> representatives(const std::vector<std::vector<bool>>& sim) {
-  const std::size_t n = sim.size();
-  std::vector<std::uint32_t> rep(n);
-  for (std::uint32_t p = 0; p < n; ++p) {
-    rep[p] = p;
-    for (std::uint32_t q = 0; q < p; ++q)
-      if (sim[p][q] && sim[q][p]) {
-        rep[p] = rep[q];
-        break;
-      }
-  }
-  return rep;
-}
-
 BuchiAutomaton quotient(const BuchiAutomaton& a, const std::vector<std::uint32_t>& rep) {
   const std::size_t n = a.num_states();
   BuchiAutomaton b;
@@ -259,7 +244,10 @@ std::vector<std::vector<bool>> direct_simulation(const BuchiAutomaton& a, std::u
   return as_rows(direct_relation(a, work), a.num_states());
 }
 
-std::vector<std::vector<bool>> reverse_simulation(const BuchiAutomaton& a, std::uint64_t& work) {
+namespace {
+
+/// Reverse simulation as a flat relation, like direct_relation().
+std::vector<char> reverse_relation(const BuchiAutomaton& a, std::uint64_t& work) {
   const std::size_t n = a.num_states();
   BuchiAutomaton reversed;
   reversed.propositions = a.propositions;
@@ -272,12 +260,23 @@ std::vector<std::vector<bool>> reverse_simulation(const BuchiAutomaton& a, std::
     for (std::size_t q = 0; q < n; ++q)
       sim[p * n + q] = (!a.accepting[p] || a.accepting[q]) && (p != a.initial || q == a.initial);
   refine_simulation(reversed, sim, work);
-  return as_rows(sim, n);
+  return sim;
+}
+
+/// The quotient by reverse simulation's equivalence, pruned.
+BuchiAutomaton quotient_by_reverse_simulation(const BuchiAutomaton& a, std::uint64_t& work) {
+  return remove_useless_states(quotient(a, representatives(reverse_relation(a, work), a.num_states())));
+}
+
+}  // namespace
+
+std::vector<std::vector<bool>> reverse_simulation(const BuchiAutomaton& a, std::uint64_t& work) {
+  return as_rows(reverse_relation(a, work), a.num_states());
 }
 
 BuchiAutomaton reverse_quotient(const BuchiAutomaton& a, std::uint64_t max_work) {
   std::uint64_t work = max_work;
-  return remove_useless_states(quotient(a, representatives(reverse_simulation(a, work))));
+  return quotient_by_reverse_simulation(a, work);
 }
 
 BuchiAutomaton reduce(BuchiAutomaton input, std::size_t max_states, std::uint64_t max_work, bool reverse,
@@ -365,8 +364,7 @@ BuchiAutomaton reduce(BuchiAutomaton input, std::size_t max_states, std::uint64_
     // The quotient by the simulation's equivalence has no equivalent states
     // left; only moved letters or removed states can make new ones.
     const bool settled = !letters_moved && b.num_states() == classes && !reverse;
-    if (reverse && b.num_states() > 1)
-      b = remove_useless_states(quotient(b, representatives(reverse_simulation(b, work))));
+    if (reverse && b.num_states() > 1) b = quotient_by_reverse_simulation(b, work);
     const bool same = b.num_states() == a.num_states() && b.num_edges() == a.num_edges();
     std::size_t edges_a = 0, edges_b = 0;
     for (const auto& o : a.edges) edges_a += o.size();
@@ -406,7 +404,7 @@ std::optional<bool> languages_disjoint(const BuchiAutomaton& a, const BuchiAutom
       for (const BuchiEdge& f : b.edges[y]) {
         if (work == 0) return std::nullopt;
         --work;
-        if (!e.label.pos.intersects(f.label.neg) && !e.label.neg.intersects(f.label.pos)) {
+        if (e.label.overlaps(f.label)) {
           const std::uint32_t t = state(e.target, f.target);
           product.edges[k].push_back({t, Cube{}});
         }

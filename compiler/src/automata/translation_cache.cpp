@@ -70,14 +70,18 @@ std::vector<Formula> propositions_in_shape_order(Formula f) {
   return out;
 }
 
-/// `a`'s labels with proposition i moved to index[i].
-BuchiAutomaton relabelled(const BuchiAutomaton& a, const std::vector<std::size_t>& index,
+/// `a`'s labels with each proposition `from` of `moves` (from, to) moved to
+/// `to`, and every other one left where it is.
+BuchiAutomaton relabelled(const BuchiAutomaton& a, const std::vector<std::pair<std::size_t, std::size_t>>& moves,
                           const std::vector<std::string>& propositions) {
   BuchiAutomaton out = a;
   out.propositions = propositions;
   const auto move = [&](const Bits& bits) {
     Bits moved;
-    bits.for_each([&](std::size_t i) { moved.set(index[i]); });
+    bits.for_each([&](std::size_t i) {
+      const auto it = std::find_if(moves.begin(), moves.end(), [&](const auto& m) { return m.first == i; });
+      moved.set(it == moves.end() ? i : it->second);
+    });
     return moved;
   };
   for (auto& edges : out.edges)
@@ -91,7 +95,10 @@ std::optional<BuchiAutomaton> TranslationCache::translate(Formula formula, const
                                                           Diagnostics& diagnostics, TranslateOptions options,
                                                           SourceSite at) {
   // One proposition list per cache: the automata kept use its indices.
-  if (!propositions_) propositions_ = propositions;
+  if (!propositions_) {
+    propositions_ = propositions;
+    for (std::size_t i = 0; i < propositions.size(); ++i) position_.emplace(propositions[i], i);
+  }
   if (*propositions_ != propositions)
     return automata::translate(factory_, formula, propositions, diagnostics, options, at);
   options.cache = this;
@@ -118,19 +125,16 @@ std::optional<BuchiAutomaton> TranslationCache::translate(Formula formula, const
     return result;
   }
   ++hits_;
-  std::unordered_map<std::string, std::size_t> position;
-  for (std::size_t i = 0; i < propositions.size(); ++i) position.emplace(propositions[i], i);
-  std::vector<std::size_t> index(propositions.size());
-  for (std::size_t i = 0; i < index.size(); ++i) index[i] = i;
+  std::vector<std::pair<std::size_t, std::size_t>> moves;  // the kept automaton's propositions to this formula's
   for (std::size_t i = 0; i < aps.size(); ++i) {
-    const auto from = position.find(it->second.propositions[i]->name());
-    const auto to = position.find(aps[i]->name());
+    const auto from = position_.find(it->second.propositions[i]->name());
+    const auto to = position_.find(aps[i]->name());
     // A proposition not listed: translate() itself says so.
-    if (from == position.end() || to == position.end())
+    if (from == position_.end() || to == position_.end())
       return automata::translate(factory_, formula, propositions, diagnostics, options, at);
-    index[from->second] = to->second;
+    moves.emplace_back(from->second, to->second);
   }
-  return relabelled(it->second.automaton, index, propositions);
+  return relabelled(it->second.automaton, moves, propositions);
 }
 
 const BuchiAutomaton* TranslationCache::unreduced(Formula simplified) const {

@@ -35,6 +35,8 @@ struct Cube {
   }
   friend bool operator==(const Cube&, const Cube&) = default;
   bool satisfiable() const { return !pos.intersects(neg); }
+  /// Whether some letter satisfies both cubes (each satisfiable).
+  bool overlaps(const Cube& o) const { return !pos.intersects(o.neg) && !neg.intersects(o.pos); }
   bool is_true() const { return pos.none() && neg.none(); }
   /// The propositions the cube mentions.
   Bits variables() const { return pos | neg; }

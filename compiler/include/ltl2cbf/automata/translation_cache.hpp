@@ -52,6 +52,7 @@ class TranslationCache {
   };
   ltl::FormulaFactory& factory_;
   std::optional<std::vector<std::string>> propositions_;
+  std::unordered_map<std::string, std::size_t> position_;  ///< of each proposition in propositions_
   std::map<Key, Kept> results_;
   std::unordered_map<ltl::Formula, BuchiAutomaton> unreduced_;
   std::size_t hits_ = 0, misses_ = 0;
