@@ -20,19 +20,26 @@ struct Pair {
   ltl::Formula formula = nullptr;
 };
 
+// The formula's automaton without the obligation step.
+std::optional<automata::BuchiAutomaton> without_obligations(ltl::FormulaFactory& m, ltl::Formula f,
+                                                            const std::vector<std::string>& props) {
+  Diagnostics d;
+  automata::TranslateOptions options;
+  options.minimize_obligations = false;
+  return automata::translate(m, f, props, d, options);
+}
+
 // The formula's automaton and its negation's, without the obligation step.
 Pair translate_both(ltl::FormulaFactory& m, const std::string& text) {
   SourceBuffer src("t", text);
   Diagnostics d;
   auto parsed = ltl::parse_formula(m, src, d);
   EXPECT_TRUE(parsed) << format_diagnostics(d);
-  automata::TranslateOptions options;
-  options.minimize_obligations = false;
   Pair p;
   p.props = parsed.ap_names;
   p.formula = parsed.formula;
-  p.a = *automata::translate(m, parsed.formula, p.props, d, options);
-  p.not_a = *automata::translate(m, m.not_(parsed.formula), p.props, d, options);
+  p.a = *without_obligations(m, parsed.formula, p.props);
+  p.not_a = *without_obligations(m, m.not_(parsed.formula), p.props);
   return p;
 }
 
@@ -101,11 +108,8 @@ TEST(Wdba, AcceptedResultsAgreeWithTheFormula) {
   for (int i = 0; i < 1500; ++i) {
     ltl::FormulaFactory m;
     const ltl::Formula f = testing::random_formula(m, rng, 1 + static_cast<int>(rng() % 15), 3);
-    Diagnostics d;
-    automata::TranslateOptions options;
-    options.minimize_obligations = false;
-    const auto a = automata::translate(m, f, props, d, options);
-    const auto not_a = automata::translate(m, m.not_(f), props, d, options);
+    const auto a = without_obligations(m, f, props);
+    const auto not_a = without_obligations(m, m.not_(f), props);
     ASSERT_TRUE(a && not_a);
     const auto w = automata::minimize_wdba(*a);
     if (!w || !automata::wdba_equivalent(*w, *a, *not_a).value_or(false)) continue;
@@ -147,10 +151,7 @@ TEST(Wdba, SubsetsAsWordsAndAsBitsAgree) {
   for (int i = 0; i < 300; ++i) {
     ltl::FormulaFactory m;
     const ltl::Formula f = testing::random_formula(m, rng, 2 + static_cast<int>(rng() % 8), 3);
-    Diagnostics d;
-    automata::TranslateOptions options;
-    options.minimize_obligations = false;
-    const auto a = automata::translate(m, f, props, d, options);
+    const auto a = without_obligations(m, f, props);
     ASSERT_TRUE(a) << ltl::to_string(f);
     automata::BuchiAutomaton padded = *a;
     for (int k = 0; k < 64; ++k) {

@@ -234,8 +234,6 @@ bool powerset_in_bits(const BuchiAutomaton& a, const std::vector<Letter>& letter
 /// the same order, and the same work counted.
 bool powerset_in_words(const BuchiAutomaton& a, const std::vector<std::size_t>& vars, const WdbaLimits& limits,
                        Powerset& out) {
-  static constexpr std::uint64_t kColumns[6] = {0xAAAAAAAAAAAAAAAAull, 0xCCCCCCCCCCCCCCCCull, 0xF0F0F0F0F0F0F0F0ull,
-                                                0xFF00FF00FF00FF00ull, 0xFFFF0000FFFF0000ull, 0xFFFFFFFF00000000ull};
   const std::size_t n = a.num_states(), nl = std::size_t{1} << vars.size();
   const std::uint64_t rows = nl == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << nl) - 1;
   std::vector<std::uint64_t> post(n * nl, 0);  // post[q · nl + l]: q's successors on letter l
@@ -243,8 +241,8 @@ bool powerset_in_words(const BuchiAutomaton& a, const std::vector<std::size_t>& 
     for (const BuchiEdge& e : a.edges[q]) {
       std::uint64_t letters = rows;  // bit l: letter l satisfies the label
       for (std::size_t i = 0; i < vars.size(); ++i) {
-        if (e.label.pos.test(vars[i])) letters &= kColumns[i];
-        if (e.label.neg.test(vars[i])) letters &= ~kColumns[i];
+        if (e.label.pos.test(vars[i])) letters &= kTruthTableColumns[i];
+        if (e.label.neg.test(vars[i])) letters &= ~kTruthTableColumns[i];
       }
       for (; letters; letters &= letters - 1) post[q * nl + std::countr_zero(letters)] |= std::uint64_t{1} << e.target;
     }

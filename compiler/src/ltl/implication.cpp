@@ -9,6 +9,8 @@
 #include <unordered_set>
 #include <vector>
 
+#include "ltl2cbf/support/bits.hpp"
+
 namespace ltl2cbf::ltl {
 namespace {
 
@@ -102,12 +104,8 @@ TruthTable truth_table(Formula f, const std::vector<Formula>& propositions,
 /// as a tree without memo: bit v of the word is the value at valuation v
 /// (rows beyond 2^count repeat the first ones and are never read apart).
 std::uint64_t small_truth_table(Formula f, const SmallSupport& support) {
-  // Proposition i's column: bit v set when bit i of v is.
-  static constexpr std::uint64_t kColumns[SmallSupport::kMax] = {0xAAAAAAAAAAAAAAAAull, 0xCCCCCCCCCCCCCCCCull,
-                                                                 0xF0F0F0F0F0F0F0F0ull, 0xFF00FF00FF00FF00ull,
-                                                                 0xFFFF0000FFFF0000ull, 0xFFFFFFFF00000000ull};
   return node_table(
-      f, ~std::uint64_t{0}, [&](Formula p) { return kColumns[support.index(p)]; },
+      f, ~std::uint64_t{0}, [&](Formula p) { return kTruthTableColumns[support.index(p)]; },
       [&](std::size_t i) { return small_truth_table(f->child(i), support); });
 }
 

@@ -59,12 +59,9 @@ inline bool has_table(const Cube& c) {
 /// The truth table of `c`; precondition has_table(c). Bits above bit 2^k − 1
 /// repeat the pattern, so tables over k < 6 propositions compare as they are.
 inline std::uint64_t truth_table(const Cube& c) {
-  static constexpr std::uint64_t kColumns[kTablePropositions] = {0xAAAAAAAAAAAAAAAAull, 0xCCCCCCCCCCCCCCCCull,
-                                                                 0xF0F0F0F0F0F0F0F0ull, 0xFF00FF00FF00FF00ull,
-                                                                 0xFFFF0000FFFF0000ull, 0xFFFFFFFF00000000ull};
   std::uint64_t t = ~std::uint64_t{0};
-  for (std::uint64_t w = c.pos.word(0); w; w &= w - 1) t &= kColumns[std::countr_zero(w)];
-  for (std::uint64_t w = c.neg.word(0); w; w &= w - 1) t &= ~kColumns[std::countr_zero(w)];
+  for (std::uint64_t w = c.pos.word(0); w; w &= w - 1) t &= kTruthTableColumns[std::countr_zero(w)];
+  for (std::uint64_t w = c.neg.word(0); w; w &= w - 1) t &= ~kTruthTableColumns[std::countr_zero(w)];
   return t;
 }
 

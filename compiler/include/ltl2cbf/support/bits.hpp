@@ -15,6 +15,12 @@
 
 namespace ltl2cbf {
 
+/// Column i of a 64-row truth table over six variables: bit v is set when
+/// bit i of v is (row v is the valuation whose variable i is bit i of v).
+inline constexpr std::uint64_t kTruthTableColumns[6] = {0xAAAAAAAAAAAAAAAAull, 0xCCCCCCCCCCCCCCCCull,
+                                                        0xF0F0F0F0F0F0F0F0ull, 0xFF00FF00FF00FF00ull,
+                                                        0xFFFF0000FFFF0000ull, 0xFFFFFFFF00000000ull};
+
 /// A finite set of non-negative integers. Value semantics; equality, order
 /// and hash depend only on the members (the spilled words never end in a zero
 /// word).
