@@ -83,6 +83,29 @@ TEST(Wdba, TheCheckRejectsWhatIsNoObligation) {
   EXPECT_GE(refuted_by_cycles, 1);  // G F a's self-loops disagree
 }
 
+// The two halves of the check: wdba_includes() needs no automaton of the
+// negation, so the translator asks it first; on these formulas some
+// refutations come from it alone, some only from the negation's side.
+TEST(Wdba, EachHalfOfTheCheckRefutesSomeFormulas) {
+  int refuted_without_negation = 0, refuted_by_negation = 0;
+  for (const char* text : {"G F a", "F G a", "G F a -> G F b", "G(a -> F b)", "F G a | G F b", "G F(a & F b)",
+                           "G(F a & F b)", "G F a & G F !a", "F G a & F G b", "F(!a W G a)"}) {
+    ltl::FormulaFactory m;
+    const Pair p = translate_both(m, text);
+    const auto w = automata::minimize_wdba(p.a);
+    if (!w) continue;
+    const auto includes = automata::wdba_includes(*w, p.a);
+    const auto excludes = automata::wdba_excludes(*w, p.not_a);
+    ASSERT_TRUE(includes && excludes) << text;
+    EXPECT_FALSE(*includes && *excludes) << text;
+    EXPECT_EQ(automata::wdba_equivalent(*w, p.a, p.not_a), *includes && *excludes) << text;
+    if (!*includes) ++refuted_without_negation;
+    if (*includes && !*excludes) ++refuted_by_negation;
+  }
+  EXPECT_GE(refuted_without_negation, 1);
+  EXPECT_GE(refuted_by_negation, 1);  // F(!a W G a)
+}
+
 TEST(Wdba, LimitsGiveNothing) {
   ltl::FormulaFactory m;
   const Pair p = translate_both(m, "F(a & b & c) | G d");

@@ -577,67 +577,106 @@ std::optional<bool> satisfiable(ltl::FormulaFactory& factory, ltl::Formula formu
 
 namespace {
 
-/// The two constructions, the smaller result kept: with absorbed obligations
-/// (linear on G F conjunctions, where the plain one is exponential) and
-/// without (smaller on some formulas, where the pending obligations the
-/// absorbed construction forgets let the degeneralization count less). Each
-/// has the whole work budget; nothing, with `error` set, only when both fail.
+/// One construction's generalized automaton, and the work it took.
+struct Construction {
+  GeneralizedBuchi gba;
+  bool plain = false;  ///< nothing was absorbed: the plain construction's automaton
+  std::uint64_t work = 0;
+};
+
+/// The generalized automaton of f, with or without absorbed obligations,
+/// within `budget` steps; nothing, with `error` set unless it already was,
+/// when it fails.
+std::optional<Construction> construct(Formula f, const std::vector<std::string>& propositions,
+                                      const TranslateOptions& options, bool absorb, std::uint64_t budget,
+                                      std::string& error) {
+  const StageClock clock(options.profile, TranslationStage::Construction);
+  Translator t(propositions, options, absorb);
+  t.budget_.left = budget;
+  try {
+    if (!t.collect_states(f) || !t.build_gba(f)) {
+      if (error.empty()) error = t.error;
+      return std::nullopt;
+    }
+  } catch (const TooLarge&) {
+    if (error.empty())
+      error = "the formula is too large to translate: its automaton's construction exceeds the work limit (" +
+              std::to_string(options.max_work) + " steps; TranslateOptions::max_work)";
+    return std::nullopt;
+  }
+  const std::uint64_t work = budget - t.budget_.left;
+  t.merge_equivalent_gba_states();
+  return Construction{t.gba(), !t.absorbed_anything(), work};
+}
+
+/// The degeneralization counting the acceptance sets in their own order.
+BuchiAutomaton first_degeneralization(const GeneralizedBuchi& gba, const std::vector<std::string>& propositions) {
+  std::vector<int> order(gba.acceptance_sets);
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+  return remove_useless_states(degeneralize(gba, propositions, order));
+}
+
+/// The smallest reduced degeneralization of `gba` (the first order's on
+/// ties), `first` being the first order's. The order in which the
+/// degeneralization counts acceptance sets changes the result's size; with
+/// 2–3 sets every order is tried, and each distinct automaton (orders often
+/// give the same one: symmetric eventualities, sets that share an SCC's
+/// counter) reduced once. Unreduced without postprocessing.
+BuchiAutomaton smallest_degeneralization(const GeneralizedBuchi& gba, const std::vector<std::string>& propositions,
+                                         const TranslateOptions& options, BuchiAutomaton first) {
+  const StageClock clock(options.profile, TranslationStage::Reduction);
+  if (!options.postprocess) return first;
+  const bool try_orders = gba.acceptance_sets >= 2 && gba.acceptance_sets <= 3;
+  std::vector<int> order(gba.acceptance_sets);
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+  std::vector<BuchiAutomaton> tried;
+  if (try_orders) tried.push_back(first);
+  BuchiAutomaton best = reduce(std::move(first), 1500, 1'000'000, false);
+  while (try_orders && std::next_permutation(order.begin(), order.end())) {
+    BuchiAutomaton ba = remove_useless_states(degeneralize(gba, propositions, order));
+    if (std::find(tried.begin(), tried.end(), ba) != tried.end()) continue;
+    tried.push_back(ba);
+    BuchiAutomaton reduced = reduce(std::move(ba), 1500, 1'000'000, false);
+    if (reduced.num_states() < best.num_states()) best = std::move(reduced);
+  }
+  return best;
+}
+
+/// The two constructions: with absorbed obligations (linear on G F
+/// conjunctions, where the plain one is exponential) and without (smaller on
+/// some formulas, where the pending obligations the absorbed construction
+/// forgets let the degeneralization count less; ties go to it: its automata
+/// commit to an order of the eventualities later, more freedom for the plan's
+/// lasso search). The absorbed one runs first and sets the plain one's
+/// budget, in proportion to its work (where absorption made the automaton
+/// linear, the plain one would spend the whole budget failing). Its
+/// automaton is reduced only when the plain construction failed or reduced
+/// to more states than the absorbed one has before reduction: on the
+/// patterns and random500 it is never smaller than the plain one's
+/// (docs/translator.md). Nothing, with `error` set, only when both fail.
 std::optional<BuchiAutomaton> smallest_construction(Formula f, const std::vector<std::string>& propositions,
                                                     const TranslateOptions& options, std::string& error) {
+  std::optional<Construction> absorbed = construct(f, propositions, options, true, options.max_work, error);
+  std::optional<BuchiAutomaton> first;
+  if (absorbed) {
+    const StageClock clock(options.profile, TranslationStage::Reduction);
+    first = first_degeneralization(absorbed->gba, propositions);
+    // What translate() makes with every reduction off: the negation's
+    // automaton when ¬f is translated later.
+    if (options.cache && options.postprocess && !options.cache->unreduced(f)) options.cache->keep_unreduced(f, *first);
+    // Unreduced, the first construction will do.
+    if (absorbed->plain || !options.postprocess)
+      return smallest_degeneralization(absorbed->gba, propositions, options, std::move(*first));
+  }
+  const std::uint64_t budget =
+      absorbed ? std::min(options.max_work, 50 * absorbed->work + 1'000'000) : options.max_work;
   std::optional<BuchiAutomaton> result;
-  std::uint64_t first_work = 0;
-  bool from_plain = false;
-  for (bool absorb : {true, false}) {
-    std::optional<StageClock> clock(std::in_place, options.profile, TranslationStage::Construction);
-    Translator t(propositions, options, absorb);
-    // The second construction gets a budget in proportion to the first's
-    // work: where absorption made the automaton linear, the plain one would
-    // spend the whole budget failing.
-    t.budget_.left = absorb || !result ? options.max_work : std::min(options.max_work, 50 * first_work + 1'000'000);
-    try {
-      if (!t.collect_states(f) || !t.build_gba(f)) {
-        if (error.empty()) error = t.error;
-        continue;
-      }
-    } catch (const TooLarge&) {
-      if (error.empty())
-        error = "the formula is too large to translate: its automaton's construction exceeds the work limit (" +
-                std::to_string(options.max_work) + " steps; TranslateOptions::max_work)";
-      continue;
-    }
-    if (absorb) first_work = options.max_work - t.budget_.left;
-    const bool plain = !t.absorbed_anything();
-    t.merge_equivalent_gba_states();
-    clock.emplace(options.profile, TranslationStage::Reduction);
-    // The order in which the degeneralization counts acceptance sets changes
-    // the result's size; with few sets every order is tried and the smallest
-    // reduced automaton kept.
-    const GeneralizedBuchi gba = t.gba();
-    std::vector<int> order(t.acceptance_sets());
-    for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
-    const bool try_orders = options.postprocess && order.size() >= 2 && order.size() <= 3;
-    // Orders often give the same automaton (symmetric eventualities, sets
-    // that share an SCC's counter): each distinct one is reduced once.
-    std::vector<BuchiAutomaton> tried;
-    do {
-      BuchiAutomaton ba = remove_useless_states(degeneralize(gba, propositions, order));
-      // The first candidate is what translate() makes with every reduction
-      // off: the negation's automaton when ¬f is translated later.
-      if (options.cache && absorb && options.postprocess && tried.empty() && !options.cache->unreduced(f))
-        options.cache->keep_unreduced(f, ba);
-      if (try_orders) {
-        if (std::find(tried.begin(), tried.end(), ba) != tried.end()) continue;
-        tried.push_back(ba);
-      }
-      BuchiAutomaton reduced = options.postprocess ? reduce(std::move(ba), 1500, 1'000'000, false) : std::move(ba);
-      // Ties go to the plain construction: its automata commit to an order of
-      // the eventualities later (more freedom for the plan's lasso search).
-      if (!result || reduced.num_states() < result->num_states() ||
-          (!absorb && reduced.num_states() == result->num_states() && !from_plain))
-        result = std::move(reduced), from_plain = !absorb;
-    } while (try_orders && std::next_permutation(order.begin(), order.end()));
-    if (plain) break;                 // nothing absorbed: this was the plain construction already
-    if (!options.postprocess) break;  // unreduced: the first construction will do
+  if (const auto plain = construct(f, propositions, options, false, budget, error))
+    result =
+        smallest_degeneralization(plain->gba, propositions, options, first_degeneralization(plain->gba, propositions));
+  if (absorbed && (!result || first->num_states() < result->num_states())) {
+    BuchiAutomaton other = smallest_degeneralization(absorbed->gba, propositions, options, std::move(*first));
+    if (!result || other.num_states() < result->num_states()) result = std::move(other);
   }
   return result;
 }
@@ -719,9 +758,12 @@ class Reductions {
     auto w = minimize_wdba(*result_, limits);
     if (!w) return;
     BuchiAutomaton trimmed = remove_useless_states(*w);
-    if (!exact && trimmed.num_states() < states()) {  // any automaton of the negation serves
+    // The half without the negation first: where it fails (most formulas
+    // that are not obligations), no negation is built. Any automaton of the
+    // negation serves.
+    if (!exact && trimmed.num_states() < states() && wdba_includes(*w, *result_).value_or(false)) {
       const BuchiAutomaton* n = unreduced_negation(options_.max_states, options_.max_work);
-      exact = n && wdba_equivalent(*w, *result_, *n).value_or(false);
+      exact = n && wdba_excludes(*w, *n).value_or(false);
     }
     if (!exact) return;
     if (trimmed.num_states() < states()) result_ = std::move(trimmed);

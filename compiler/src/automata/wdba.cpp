@@ -432,20 +432,38 @@ std::optional<BuchiAutomaton> minimize_wdba(const BuchiAutomaton& a, const WdbaL
   return w;
 }
 
-std::optional<bool> wdba_equivalent(const BuchiAutomaton& w, const BuchiAutomaton& a, const BuchiAutomaton& not_a,
-                                    const WdbaLimits& limits) {
-  const std::vector<std::size_t> vars = (label_variables(w) | label_variables(a) | label_variables(not_a)).members();
+namespace {
+
+/// Whether some word `b` accepts leads `w` into its accepting states
+/// (w_accepting) or its rejecting ones, over letters of the propositions
+/// both mention; nothing past the limits.
+std::optional<bool> meets(const BuchiAutomaton& b, const BuchiAutomaton& w, bool w_accepting,
+                          const WdbaLimits& limits) {
+  const std::vector<std::size_t> vars = (label_variables(w) | label_variables(b)).members();
   if (vars.size() > limits.max_variables + 2) return std::nullopt;
-  const std::vector<Letter> letters = letters_over(vars);
-  // L(a) ⊆ L(w): no accepting run of a whose w-run ends rejecting (w is
-  // complete and deterministic, so its complement flips its acceptance);
-  // L(w) ⊆ L(a): no word both w and not_a accept.
-  const auto missed = product_nonempty(a, w, false, letters, limits.max_work);
+  return product_nonempty(b, w, w_accepting, letters_over(vars), limits.max_work);
+}
+
+}  // namespace
+
+std::optional<bool> wdba_includes(const BuchiAutomaton& w, const BuchiAutomaton& a, const WdbaLimits& limits) {
+  // w is complete and deterministic: its complement flips its acceptance.
+  const auto missed = meets(a, w, false, limits);
   if (!missed) return std::nullopt;
-  if (*missed) return false;
-  const auto extra = product_nonempty(not_a, w, true, letters, limits.max_work);
+  return !*missed;
+}
+
+std::optional<bool> wdba_excludes(const BuchiAutomaton& w, const BuchiAutomaton& not_a, const WdbaLimits& limits) {
+  const auto extra = meets(not_a, w, true, limits);
   if (!extra) return std::nullopt;
   return !*extra;
+}
+
+std::optional<bool> wdba_equivalent(const BuchiAutomaton& w, const BuchiAutomaton& a, const BuchiAutomaton& not_a,
+                                    const WdbaLimits& limits) {
+  const auto includes = wdba_includes(w, a, limits);
+  if (includes != true) return includes;
+  return wdba_excludes(w, not_a, limits);
 }
 
 }  // namespace ltl2cbf::automata

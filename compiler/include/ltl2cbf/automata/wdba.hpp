@@ -47,10 +47,19 @@ struct WdbaLimits {
 std::optional<BuchiAutomaton> minimize_wdba(const BuchiAutomaton& a, const WdbaLimits& limits = {});
 
 /// Whether `w` (from minimize_wdba: complete, weak, deterministic) accepts
-/// exactly L(a), given `not_a` accepting the complement of L(a): both
-/// L(w) ∩ L(not_a) and L(a) ∖ L(w) must be empty. Products over letters of
-/// the propositions the three mention: returns nothing past
-/// `limits.max_variables + 2` of them or `limits.max_work` edge visits.
+/// every word of L(a): whether L(a) ∖ L(w) is empty. The half of the
+/// equivalence that needs no automaton of the complement, asked first. A
+/// product over letters of the propositions both mention: returns nothing
+/// past `limits.max_variables + 2` of them or `limits.max_work` edge visits.
+std::optional<bool> wdba_includes(const BuchiAutomaton& w, const BuchiAutomaton& a, const WdbaLimits& limits = {});
+
+/// Whether `w` (as above) accepts no word of L(not_a): whether
+/// L(w) ∩ L(not_a) is empty. Limits as for wdba_includes().
+std::optional<bool> wdba_excludes(const BuchiAutomaton& w, const BuchiAutomaton& not_a, const WdbaLimits& limits = {});
+
+/// Whether `w` (as above) accepts exactly L(a), given `not_a` accepting the
+/// complement of L(a): wdba_includes() and wdba_excludes(), nothing when
+/// either could not tell.
 std::optional<bool> wdba_equivalent(const BuchiAutomaton& w, const BuchiAutomaton& a, const BuchiAutomaton& not_a,
                                     const WdbaLimits& limits = {});
 
