@@ -18,6 +18,7 @@ add_library(ltl2cbf_compiler STATIC
   src/automata/degeneralize.cpp
   src/automata/postprocess.cpp
   src/automata/merge.cpp
+  src/automata/merge_refutation.cpp
   src/automata/translation_cache.cpp
   src/automata/wdba.cpp
   src/automata/containment.cpp

@@ -22,6 +22,24 @@ TEST(Buchi, AcceptsLassoWords) {
   EXPECT_FALSE(accepts(a, {{1, 1}, {0}}));
 }
 
+// An accepting state the prefix passes once is no accepting cycle, however
+// long the prefix; one reached only late in the cycle is.
+TEST(Buchi, AcceptsOnlyWithAnAcceptingCycle) {
+  BuchiAutomaton a;  // 0 -a-> 1 (accepting) -t-> 2 -t-> 2: F a, wrongly accepting only once
+  a.propositions = {"a"};
+  a.accepting = {false, true, false};
+  a.edges = {{{0, Cube{}}, {1, Cube{1, 0}}}, {{2, Cube{}}}, {{2, Cube{}}}};
+  EXPECT_FALSE(accepts(a, {{0, 1, 0}, {0}}));
+  EXPECT_FALSE(accepts(a, {{}, {1}}));
+  a.edges[2].push_back({1, Cube{0, 1}});  // back to 1 on !a: G F(a) then !a
+  EXPECT_TRUE(accepts(a, {{1}, {1, 1, 0}}));
+  EXPECT_FALSE(accepts(a, {{1}, {1}}));
+  LassoWorkspace work;  // the buffers carry nothing from one word to the next
+  EXPECT_TRUE(accepts(a, {{1}, {1, 1, 0}}, work));
+  EXPECT_FALSE(accepts(a, {{1}, {1}}, work));
+  EXPECT_TRUE(accepts(a, {{}, {1, 0}}, work));
+}
+
 TEST(Buchi, Properties) {
   const BuchiAutomaton a = infinitely_often_a();
   EXPECT_TRUE(a.is_deterministic());

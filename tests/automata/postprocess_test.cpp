@@ -1,13 +1,16 @@
 #include "ltl2cbf/automata/postprocess.hpp"
 #include "ltl2cbf/automata/merge.hpp"
+#include "ltl2cbf/automata/merge_refutation.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "ltl2cbf/automata/translate.hpp"
 #include "ltl2cbf/ltl/evaluate.hpp"
 #include "ltl2cbf/ltl/parse.hpp"
+#include "ltl2cbf/ltl/print.hpp"
 #include "random_formula.hpp"
 
 namespace ltl2cbf::automata {
@@ -192,6 +195,52 @@ TEST(MergeStates, RefusesMergesThatAddWords) {
   const auto b = automaton_of(m, "G F !p1 | F !p0", testing::prop_names(2), without_merging());
   const auto negation_b = automaton_of(m, "!(G F !p1 | F !p0)", testing::prop_names(2), unreduced());
   EXPECT_EQ(merge_states(b, negation_b, 0).num_states(), b.num_states());
+}
+
+// A refuted merge is one the product walk would refuse: on random
+// formulas, merging with the refuted pairs marked gives the automaton that
+// merging without them gives, and where every pair is refuted nothing merges.
+TEST(MergeRefutation, RefutesOnlyMergesThatAddWords) {
+  std::mt19937_64 rng(38);
+  const auto props = testing::prop_names(3);
+  int all = 0, some = 0;
+  for (int i = 0; i < 600; ++i) {
+    ltl::FormulaFactory m;
+    const ltl::Formula f = testing::random_formula(m, rng, 2 + static_cast<int>(rng() % 14), 3);
+    Diagnostics d;
+    const auto a = translate(m, f, props, d, without_merging());
+    const auto negation = translate(m, m.not_(f), props, d, unreduced());
+    ASSERT_TRUE(a && negation);
+    if (a->num_states() < 2 || a->num_states() > 16) continue;
+    const MergeRefutations words = refute_merges_by_words(*a);
+    ASSERT_EQ(words.refuted.size(), a->num_states() * a->num_states());
+    const BuchiAutomaton plain = merge_states(*a, *negation);
+    EXPECT_EQ(merge_states(*a, *negation, 100'000, words.refuted), plain) << ltl::to_string(f);
+    if (words.all) {
+      ++all;
+      EXPECT_EQ(plain.num_states(), a->num_states()) << ltl::to_string(f);
+    } else if (std::count(words.refuted.begin(), words.refuted.end(), 1) > 0) {
+      ++some;
+    }
+  }
+  EXPECT_GE(all, 100);
+  EXPECT_GE(some, 30);
+}
+
+TEST(MergeRefutation, WordsShowTheFailingMergesOfAPattern) {
+  // G(p0 -> (p1 U (G p2 | G p3))): 4 states no merge keeps, each pair refuted
+  // by a word (so no negation is built); G F p0 -> G F p1 merges 5 states
+  // into 3, so some pair is left to the product walk.
+  ltl::FormulaFactory m;
+  const auto props = testing::prop_names(4);
+  const auto eh12 = automaton_of(m, "G(p0 -> (p1 U (G p2 | G p3)))", props, without_merging());
+  EXPECT_EQ(eh12.num_states(), 4u);
+  EXPECT_TRUE(refute_merges_by_words(eh12).all);
+  const auto p19 = automaton_of(m, "G F p0 -> G F p1", props, without_merging());
+  EXPECT_EQ(p19.num_states(), 5u);
+  EXPECT_FALSE(refute_merges_by_words(p19).all);
+  EXPECT_EQ(automaton_of(m, "G F p0 -> G F p1", props, {}).num_states(), 3u);
+  EXPECT_FALSE(refute_merges_by_words(empty_automaton(props)).all);  // fewer than two states: nothing to refute
 }
 
 }  // namespace

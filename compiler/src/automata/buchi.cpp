@@ -125,52 +125,65 @@ std::vector<std::uint32_t> strongly_connected_components(const BuchiAutomaton& a
 }
 
 bool accepts(const BuchiAutomaton& a, const LassoWord& word) {
-  // Product states (q, i) over the word's positions; position i's successor is
-  // i + 1, and the last position loops back to the start of the cycle.
-  const std::size_t len = word.prefix.size() + word.cycle.size();
-  if (word.cycle.empty()) return false;
-  auto letter = [&](std::size_t i) -> const Bits& {
-    return i < word.prefix.size() ? word.prefix[i] : word.cycle[i - word.prefix.size()];
-  };
-  auto next = [&](std::size_t i) { return i + 1 < len ? i + 1 : word.prefix.size(); };
-  BuchiAutomaton product;
-  const std::size_t n = a.num_states();
-  product.accepting.assign(n * len, false);
-  product.edges.resize(n * len);
-  for (std::size_t q = 0; q < n; ++q)
-    for (std::size_t i = 0; i < len; ++i) {
-      const std::size_t id = q * len + i;
-      product.accepting[id] = a.accepting[q];
+  LassoWorkspace work;
+  return accepts(a, word, work);
+}
+
+bool accepts(const BuchiAutomaton& a, const LassoWord& word, LassoWorkspace& work) {
+  // Product nodes (q, i) over the word's positions, as one set of states per
+  // position; position i's successor is i + 1, and the last position loops
+  // back to the start of the cycle.
+  if (word.cycle.empty() || a.num_states() == 0) return false;
+  const std::size_t n = a.num_states(), start = word.prefix.size(), len = start + word.cycle.size();
+  const auto next = [&](std::size_t i) { return i + 1 < len ? i + 1 : start; };
+  std::vector<Bits>& step = work.step;  // targets of q at position i: step[i * n + q]
+  step.assign(len * n, Bits{});
+  for (std::size_t i = 0; i < len; ++i) {
+    const Bits& letter = i < start ? word.prefix[i] : word.cycle[i - start];
+    for (std::size_t q = 0; q < n; ++q)
       for (const BuchiEdge& e : a.edges[q])
-        if (e.label.contains(letter(i)))
-          product.edges[id].push_back({static_cast<std::uint32_t>(e.target * len + next(i)), Cube{}});
+        if (e.label.contains(letter)) step[i * n + q].set(e.target);
+  }
+  const auto post = [&](const Bits& states, std::size_t i) {
+    Bits out;
+    states.for_each([&](std::size_t q) { out |= step[i * n + q]; });
+    return out;
+  };
+  // The nodes reachable from (initial, 0).
+  std::vector<Bits>& live = work.live;
+  live.assign(len, Bits{});
+  live[0].set(a.initial);
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (std::size_t i = 0; i < len; ++i) {
+      const Bits more = post(live[i], i) - live[next(i)];
+      if (more.any()) live[next(i)] |= more, grew = true;
     }
-  // Reachable from (initial, 0)?
-  std::vector<bool> reached(n * len, false);
-  std::vector<std::uint32_t> todo{static_cast<std::uint32_t>(a.initial * len)};
-  reached[todo[0]] = true;
-  while (!todo.empty()) {
-    const std::uint32_t s = todo.back();
-    todo.pop_back();
-    for (const BuchiEdge& e : product.edges[s])
-      if (!reached[e.target]) {
-        reached[e.target] = true;
-        todo.push_back(e.target);
+  }
+  // Büchi emptiness as a greatest fixpoint over the cycle's positions (the
+  // prefix's lie on no cycle): keep the nodes that reach, in one step or
+  // more, an accepting node still kept. What remains has an accepting run.
+  Bits accepting;
+  for (std::size_t q = 0; q < n; ++q)
+    if (a.accepting[q]) accepting.set(q);
+  for (std::size_t i = 0; i < start; ++i) live[i] = Bits{};
+  for (bool shrank = true; shrank;) {
+    std::vector<Bits>& reaching = work.reaching;  // nodes of `live` reaching an accepting node of `live`
+    reaching.assign(len, Bits{});
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (std::size_t i = start; i < len; ++i) {
+        const Bits goal = (live[next(i)] & accepting) | reaching[next(i)];
+        live[i].for_each([&](std::size_t q) {
+          if (!reaching[i].test(q) && step[i * n + q].intersects(goal)) reaching[i].set(q), grew = true;
+        });
       }
+    }
+    shrank = reaching != live;
+    live.swap(reaching);
   }
-  std::uint32_t count = 0;
-  const auto scc = strongly_connected_components(product, count);
-  std::vector<std::size_t> size(count, 0);
-  std::vector<bool> has_accepting(count, false), has_cycle(count, false);
-  for (std::size_t s = 0; s < product.num_states(); ++s) {
-    ++size[scc[s]];
-    if (reached[s] && product.accepting[s]) has_accepting[scc[s]] = true;
-    for (const BuchiEdge& e : product.edges[s])
-      if (scc[e.target] == scc[s]) has_cycle[scc[s]] = true;
-  }
-  for (std::size_t s = 0; s < product.num_states(); ++s)
-    if (reached[s] && has_accepting[scc[s]] && has_cycle[scc[s]]) return true;
-  return false;
+  return std::any_of(live.begin() + static_cast<std::ptrdiff_t>(start), live.end(),
+                     [](const Bits& b) { return b.any(); });
 }
 
 }  // namespace ltl2cbf::automata

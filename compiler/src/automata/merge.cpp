@@ -18,14 +18,17 @@ constexpr std::uint32_t kNone = UINT32_MAX;
 /// across checks, so a check allocates nothing once they have grown.
 class MergeSearch {
  public:
-  MergeSearch(const BuchiAutomaton& a, const BuchiAutomaton& negation, std::uint64_t work)
+  MergeSearch(const BuchiAutomaton& a, const BuchiAutomaton& negation, std::uint64_t work,
+              const std::vector<char>& refuted)
       : a_(a),
         n_(negation),
         work_(work),
         class_of_(a.num_states()),
         members_(a.num_states()),
         accepting_(a.num_states()),
-        failed_(a.num_states() * a.num_states(), 0),
+        failed_(refuted.size() == a.num_states() * a.num_states()
+                    ? refuted
+                    : std::vector<char>(a.num_states() * a.num_states(), 0)),
         id_(a.num_states() * negation.num_states(), kNone),
         step_begin_(a.num_states() * negation.num_states(), kNone),
         step_end_(a.num_states() * negation.num_states(), kNone) {
@@ -240,10 +243,11 @@ class MergeSearch {
 
 }  // namespace
 
-BuchiAutomaton merge_states(const BuchiAutomaton& a, const BuchiAutomaton& negation, std::uint64_t max_work) {
+BuchiAutomaton merge_states(const BuchiAutomaton& a, const BuchiAutomaton& negation, std::uint64_t max_work,
+                            const std::vector<char>& refuted) {
   // The walk's table has a slot per pair of states.
   if (a.num_states() < 2 || a.num_states() * negation.num_states() > (std::size_t{1} << 20)) return a;
-  MergeSearch search(a, negation, max_work);
+  MergeSearch search(a, negation, max_work, refuted);
   bool merged = false;
   for (std::uint32_t q = 0; q < a.num_states() && !search.exhausted(); ++q)
     for (std::uint32_t r = q + 1; r < a.num_states() && !search.exhausted(); ++r)

@@ -9,6 +9,7 @@
 #include "ltl2cbf/automata/degeneralize.hpp"
 #include "ltl2cbf/automata/gba.hpp"
 #include "ltl2cbf/automata/merge.hpp"
+#include "ltl2cbf/automata/merge_refutation.hpp"
 #include "ltl2cbf/automata/postprocess.hpp"
 #include "ltl2cbf/automata/translation_cache.hpp"
 #include "ltl2cbf/automata/wdba.hpp"
@@ -685,6 +686,8 @@ std::optional<BuchiAutomaton> smallest_construction(Formula f, const std::vector
 /// within one work budget: cheap up to this size, where it still removes
 /// states (docs/translator.md has the figures).
 constexpr std::size_t kMostStatesToMerge = 40;
+/// Words try to refute every merge first up to this size (docs/translator.md).
+constexpr std::size_t kMostStatesToRefute = 16;
 
 /// The reductions after the construction, each kept only when it makes the
 /// automaton smaller, in order: reverse simulation, simulation without
@@ -801,11 +804,17 @@ class Reductions {
   void merging() {
     if (!merging_applies()) return;
     const StageClock clock(options_.profile, TranslationStage::Merge);
+    // Words refute most failing pairs without the negation: where they
+    // refute every pair, nothing would merge, and no negation is built.
+    // Larger automata have many pairs to refute, and rarely all of them.
+    MergeRefutations words;
+    if (states() <= kMostStatesToRefute) words = refute_merges_by_words(*result_);
+    if (words.all) return;
     const BuchiAutomaton* n = complement_ ? &*complement_
                                           : unreduced_negation(std::min<std::size_t>(options_.max_states, 5000),
                                                                std::min<std::uint64_t>(options_.max_work, 2'000'000));
     if (!n) return;
-    BuchiAutomaton merged = merge_states(*result_, *n);
+    BuchiAutomaton merged = merge_states(*result_, *n, 100'000, words.refuted);
     if (merged.num_states() < states())
       result_ = options_.postprocess ? reduce(std::move(merged), 1500, 1'000'000, false) : std::move(merged);
   }

@@ -59,4 +59,11 @@ using LassoWord = ltl::LassoWord;
 /// with the lasso, reachable from the initial pair.
 bool accepts(const BuchiAutomaton& a, const LassoWord& word);
 
+/// accepts()' buffers, for a caller that checks many words: the check then
+/// allocates nothing once they have grown.
+struct LassoWorkspace {
+  std::vector<Bits> step, live, reaching;
+};
+bool accepts(const BuchiAutomaton& a, const LassoWord& word, LassoWorkspace& work);
+
 }  // namespace ltl2cbf::automata

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "ltl2cbf/automata/buchi.hpp"
 
@@ -27,9 +28,13 @@ namespace ltl2cbf::automata {
 /// (remove_useless_states). Nothing is merged when the two automata have more
 /// than 2^20 pairs of states.
 ///
+/// `refuted` (n × n, or empty) marks pairs known to fail already, from
+/// refute_merges_by_words() (merge_refutation.hpp): they are not walked.
+///
 /// This merges, e.g., the initial state of G F !b | F !a into the state
 /// waiting for !a (postponed branching: the G F part can be entered later,
 /// its language being suffix-closed), 5 states → 3.
-BuchiAutomaton merge_states(const BuchiAutomaton& a, const BuchiAutomaton& negation, std::uint64_t max_work = 100'000);
+BuchiAutomaton merge_states(const BuchiAutomaton& a, const BuchiAutomaton& negation, std::uint64_t max_work = 100'000,
+                            const std::vector<char>& refuted = {});
 
 }  // namespace ltl2cbf::automata
