@@ -159,6 +159,35 @@ TEST(Translate, KnownSmallAutomata) {
   }
 }
 
+// Which stages run, from the profile: an obligation is left to the weak
+// deterministic automaton (no merging, no negation); the same formula with
+// that stage off is merged, against the negation's automaton.
+TEST(Translate, ObligationsAreNotMerged) {
+  const auto runs = [](const char* text, bool obligations) {
+    ltl::FormulaFactory m;
+    SourceBuffer src("t", text);
+    Diagnostics d;
+    auto parsed = ltl::parse_formula(m, src, d);
+    automata::TranslationProfile profile;
+    TranslateOptions options;
+    options.profile = &profile;
+    options.minimize_obligations = obligations;
+    EXPECT_TRUE(automata::translate(m, parsed.formula, parsed.ap_names, d, options)) << text;
+    return profile.runs;
+  };
+  const auto stage = [](automata::TranslationStage s) { return static_cast<std::size_t>(s); };
+  using automata::TranslationStage;
+  const auto obligation = runs("F p1 xor p0", true);  // 4 states, a syntactic obligation
+  EXPECT_EQ(obligation[stage(TranslationStage::Obligation)], 1u);
+  EXPECT_EQ(obligation[stage(TranslationStage::Merge)], 0u);
+  EXPECT_EQ(obligation[stage(TranslationStage::Negation)], 0u);
+  const auto without = runs("F p1 xor p0", false);
+  EXPECT_EQ(without[stage(TranslationStage::Merge)], 1u);
+  const auto recurrence = runs("G F p0 -> G F p1", true);  // merged 5 states into 3
+  EXPECT_EQ(recurrence[stage(TranslationStage::Merge)], 1u);
+  EXPECT_EQ(recurrence[stage(TranslationStage::Negation)], 1u);
+}
+
 // The multi-robot patrol form: G F p0 & ... & G F p(n-1) has an (n+1)-state
 // Büchi automaton; absorbing each pending F p_i into its G F p_i keeps the
 // construction linear (it was exponential: 2^n generalized states).

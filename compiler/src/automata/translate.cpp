@@ -746,35 +746,35 @@ class Reductions {
   /// The minimal weak deterministic automaton when the language is an
   /// obligation. The powerset construction is exact for obligation languages
   /// (Dax, Eisinger & Klaedtke 2007). A syntactic obligation is one; any other
-  /// formula's result must agree with the automaton and its negation's. An
-  /// exact one, complete as minimize_wdba() makes it, with its acceptance
-  /// flipped accepts the complement (a run stays in one SCC, which is all
-  /// accepting or all not): merging then needs no translation of the negation.
+  /// formula's result must agree with the automaton and its negation's. Only
+  /// a smaller automaton is worth building.
   void obligations() {
     if (!options_.minimize_obligations || states() <= 2) return;
     const StageClock clock(options_.profile, TranslationStage::Obligation);
-    bool exact = ltl::syntactic_classes(f_).obligation;
-    // Unless merging will use it as the complement, only a smaller automaton
-    // is worth building.
+    obligation_ = ltl::syntactic_classes(f_).obligation;
     WdbaLimits limits;
-    if (!exact || !merging_applies()) limits.fewer_useful_states_than = states();
+    limits.fewer_useful_states_than = states();
     auto w = minimize_wdba(*result_, limits);
     if (!w) return;
-    BuchiAutomaton trimmed = remove_useless_states(*w);
+    BuchiAutomaton trimmed = remove_useless_states(*w);  // the checks need w complete
+    if (trimmed.num_states() >= states()) return;
     // The half without the negation first: where it fails (most formulas
     // that are not obligations), no negation is built. Any automaton of the
     // negation serves.
-    if (!exact && trimmed.num_states() < states() && wdba_includes(*w, *result_).value_or(false)) {
+    if (!obligation_ && wdba_includes(*w, *result_).value_or(false)) {
       const BuchiAutomaton* n = unreduced_negation(options_.max_states, options_.max_work);
-      exact = n && wdba_excludes(*w, *n).value_or(false);
+      obligation_ = n && wdba_excludes(*w, *n).value_or(false);
     }
-    if (!exact) return;
-    if (trimmed.num_states() < states()) result_ = std::move(trimmed);
-    w->accepting.flip();
-    complement_ = remove_useless_states(std::move(*w));
+    if (obligation_) result_ = std::move(trimmed);
   }
 
-  bool merging_applies() const { return options_.merge_states && states() >= 4 && states() <= kMostStatesToMerge; }
+  /// Merging is left to automata of 4 to 40 states whose language is not
+  /// known to be an obligation: an obligation's automaton is step 5's
+  /// business, and on the patterns and random500 merging never removed a
+  /// state from one (docs/translator.md).
+  bool merging_applies() const {
+    return options_.merge_states && !obligation_ && states() >= 4 && states() <= kMostStatesToMerge;
+  }
 
   /// Containment checks cost constructions, and a rewrite one more
   /// translation: only where it could remove states that matter (automata of
@@ -810,9 +810,8 @@ class Reductions {
     MergeRefutations words;
     if (states() <= kMostStatesToRefute) words = refute_merges_by_words(*result_);
     if (words.all) return;
-    const BuchiAutomaton* n = complement_ ? &*complement_
-                                          : unreduced_negation(std::min<std::size_t>(options_.max_states, 5000),
-                                                               std::min<std::uint64_t>(options_.max_work, 2'000'000));
+    const BuchiAutomaton* n = unreduced_negation(std::min<std::size_t>(options_.max_states, 5000),
+                                                 std::min<std::uint64_t>(options_.max_work, 2'000'000));
     if (!n) return;
     BuchiAutomaton merged = merge_states(*result_, *n, 100'000, words.refuted);
     if (merged.num_states() < states())
@@ -849,7 +848,7 @@ class Reductions {
   std::optional<BuchiAutomaton>& result_;
   std::optional<BuchiAutomaton> negation_;
   bool negation_built_ = false;
-  std::optional<BuchiAutomaton> complement_;  ///< from an exact weak deterministic automaton
+  bool obligation_ = false;  ///< the language is known to be an obligation (step 5)
 };
 
 }  // namespace
