@@ -11,14 +11,14 @@ namespace {
 constexpr std::uint32_t kNone = UINT32_MAX;
 
 /// Shortest paths from one state, breadth first: per state, the state before
-/// it and the letter read into it; `back` is the state whose edge closes a
-/// shortest cycle through the source (kNone: none).
+/// it and the label of the edge into it; `back` is the state whose edge
+/// closes a shortest cycle through the source (kNone: none).
 struct PathTree {
   std::uint32_t source = kNone;
   std::vector<std::uint32_t> before, distance;
-  std::vector<Letter> letter;
+  std::vector<Cube> label;
   std::uint32_t back = kNone;
-  Letter back_letter;
+  Cube back_label;
 };
 
 PathTree paths_from(const BuchiAutomaton& a, std::uint32_t source) {
@@ -26,27 +26,27 @@ PathTree paths_from(const BuchiAutomaton& a, std::uint32_t source) {
   t.source = source;
   t.before.assign(a.num_states(), kNone);
   t.distance.assign(a.num_states(), kNone);
-  t.letter.resize(a.num_states());
+  t.label.resize(a.num_states());
   t.distance[source] = 0;
   std::vector<std::uint32_t> queue{source};
   for (std::size_t k = 0; k < queue.size(); ++k) {
     const std::uint32_t s = queue[k];
     for (const BuchiEdge& e : a.edges[s]) {
-      if (e.target == source && t.back == kNone) t.back = s, t.back_letter = e.label.pos;
+      if (e.target == source && t.back == kNone) t.back = s, t.back_label = e.label;
       if (t.distance[e.target] != kNone) continue;
       t.distance[e.target] = t.distance[s] + 1;
       t.before[e.target] = s;
-      t.letter[e.target] = e.label.pos;
+      t.label[e.target] = e.label;
       queue.push_back(e.target);
     }
   }
   return t;
 }
 
-/// Appends the letters of the tree's path to `target` (reached) to `out`.
-void append_path(const PathTree& t, std::uint32_t target, std::vector<Letter>& out) {
+/// Appends the labels of the tree's path to `target` (reached) to `out`.
+void append_path(const PathTree& t, std::uint32_t target, std::vector<Cube>& out) {
   const std::size_t from = out.size();
-  for (std::uint32_t s = target; s != t.source; s = t.before[s]) out.push_back(t.letter[s]);
+  for (std::uint32_t s = target; s != t.source; s = t.before[s]) out.push_back(t.label[s]);
   std::reverse(out.begin() + static_cast<std::ptrdiff_t>(from), out.end());
 }
 
@@ -57,20 +57,31 @@ bool path_accepts(const BuchiAutomaton& a, const PathTree& t, std::uint32_t targ
   return false;
 }
 
+/// A lasso of labels; the words read one letter of each.
+struct LabelLasso {
+  std::vector<Cube> prefix, cycle;
+};
+
 class Refuter {
  public:
   // Trees and lassos are found when first asked for: the pairs tried often
   // stop at the first one no word refutes.
-  explicit Refuter(const BuchiAutomaton& a) : a_(a), trees_(a.num_states()), lassos_(a.num_states()) {}
+  explicit Refuter(const BuchiAutomaton& a)
+      : a_(a), every_(Bits::first(a.propositions.size())), trees_(a.num_states()), lassos_(a.num_states()) {}
 
-  /// Whether some word of the families in the header refutes merging q and r.
+  /// Whether some word of the families in the header refutes merging q and
+  /// r: each family with the smallest letter of every label (its positive
+  /// literals), then with the largest (all but its negative ones).
   bool refutes(std::uint32_t q, std::uint32_t r) {
     const std::pair<std::uint32_t, std::uint32_t> orders[] = {{q, r}, {r, q}};
     for (const auto& [x, y] : orders)
       if (!reached(x)) return false;
-    for (const auto& [x, y] : orders)
-      if (!lasso(y).cycle.empty() && rejected(x, nullptr, lasso(y))) return true;
-    if (refuted_by_cycles(q, r)) return true;
+    for (bool largest : {false, true}) {
+      largest_ = largest;
+      for (const auto& [x, y] : orders)
+        if (!lasso(y).cycle.empty() && rejected(x, lasso(y).prefix, lasso(y).cycle)) return true;
+      if (refuted_by_cycles(q, r)) return true;
+    }
     return false;
   }
 
@@ -79,7 +90,7 @@ class Refuter {
     if (!trees_[s]) trees_[s] = paths_from(a_, s);
     return *trees_[s];
   }
-  const LassoWord& lasso(std::uint32_t y) {
+  const LabelLasso& lasso(std::uint32_t y) {
     if (!lassos_[y]) lassos_[y] = accepting_lasso(y);
     return *lassos_[y];
   }
@@ -87,7 +98,7 @@ class Refuter {
 
   /// The path from y to the nearest accepting state on a cycle, then that
   /// cycle; an empty cycle when there is none.
-  LassoWord accepting_lasso(std::uint32_t y) {
+  LabelLasso accepting_lasso(std::uint32_t y) {
     const PathTree& from_y = tree(y);
     // Accepting states by distance from y, the first on a cycle.
     std::vector<std::uint32_t> candidates;
@@ -95,25 +106,31 @@ class Refuter {
       if (a_.accepting[s] && from_y.distance[s] != kNone) candidates.push_back(s);
     std::stable_sort(candidates.begin(), candidates.end(),
                      [&](std::uint32_t s, std::uint32_t t) { return from_y.distance[s] < from_y.distance[t]; });
-    LassoWord word;
+    LabelLasso lasso;
     for (std::uint32_t s : candidates) {
       const PathTree& from_s = tree(s);
       if (from_s.back == kNone) continue;
-      append_path(tree(y), s, word.prefix);
-      append_path(from_s, from_s.back, word.cycle);
-      word.cycle.push_back(from_s.back_letter);
+      append_path(tree(y), s, lasso.prefix);
+      append_path(from_s, from_s.back, lasso.cycle);
+      lasso.cycle.push_back(from_s.back_label);
       break;
     }
-    return word;
+    return lasso;
   }
 
-  /// Whether `a` rejects u_x · letter · rest (without a letter when null).
-  bool rejected(std::uint32_t x, const Letter* letter, const LassoWord& rest) {
+  void append_letters(const std::vector<Cube>& labels, std::vector<Letter>& out) const {
+    for (const Cube& c : labels) out.push_back(largest_ ? every_ - c.neg : c.pos);
+  }
+
+  /// Whether `a` rejects u_x · prefix · cycle^ω, a letter of each label.
+  bool rejected(std::uint32_t x, const std::vector<Cube>& prefix, const std::vector<Cube>& cycle) {
+    labels_.clear();
+    append_path(tree(a_.initial), x, labels_);
+    labels_.insert(labels_.end(), prefix.begin(), prefix.end());
     word_.prefix.clear();
-    append_path(tree(a_.initial), x, word_.prefix);
-    if (letter) word_.prefix.push_back(*letter);
-    word_.prefix.insert(word_.prefix.end(), rest.prefix.begin(), rest.prefix.end());
-    word_.cycle = rest.cycle;
+    word_.cycle.clear();
+    append_letters(labels_, word_.prefix);
+    append_letters(cycle, word_.cycle);
     return !accepts(a_, word_, work_);
   }
 
@@ -126,26 +143,27 @@ class Refuter {
     const std::pair<std::uint32_t, std::uint32_t> paths[] = {{q, r}, {r, q}, {q, q}, {r, r}};
     for (const auto& [x, y] : paths) {
       const PathTree& t = tree(x);
-      word_.cycle.clear();
+      cycle_.clear();
       if (x == y) {
         if (a_.accepting[x] || !merged_accepting || t.back == kNone) continue;
-        append_path(t, t.back, word_.cycle);
-        word_.cycle.push_back(t.back_letter);
+        append_path(t, t.back, cycle_);
+        cycle_.push_back(t.back_label);
       } else {
         if (t.distance[y] == kNone || !(merged_accepting || path_accepts(a_, t, y))) continue;
-        append_path(t, y, word_.cycle);
+        append_path(t, y, cycle_);
       }
-      word_.prefix.clear();
-      append_path(tree(a_.initial), x, word_.prefix);
-      if (!accepts(a_, word_, work_)) return true;
+      if (rejected(x, {}, cycle_)) return true;
     }
     return false;
   }
 
   const BuchiAutomaton& a_;
+  const Bits every_;  ///< every proposition
   std::vector<std::optional<PathTree>> trees_;
-  std::vector<std::optional<LassoWord>> lassos_;
-  LassoWord word_;  ///< the word being tried
+  std::vector<std::optional<LabelLasso>> lassos_;
+  bool largest_ = false;              ///< the letters read: each label's largest, or its smallest
+  std::vector<Cube> labels_, cycle_;  ///< the labels of the word being built
+  LassoWord word_;                    ///< the word being tried
   LassoWorkspace work_;
 };
 

@@ -22,12 +22,14 @@ struct MergeRefutations {
 /// accepts it too, so the pair fails after any other merge as well. For x,
 /// y the pair in either order, the words read the shortest word into x
 /// (`u_x`), then
-///   - an accepting lasso from y: u_x · lasso(y);
-///   - a letter of an edge of y to t, then an accepting lasso from t;
+///   - an accepting lasso from y (the shortest path to the nearest accepting
+///     state on a cycle, then its shortest cycle): u_x · lasso(y);
 ///   - the shortest path from x back into the merged state (to y, or to x
 ///     itself when q or r is accepting), repeated: accepting in the merged
 ///     automaton when the merged state or a state on the path is.
-/// A letter of a label is its positive literals. Precondition: every state
+/// Each word reads the smallest letter of every label on its way (its
+/// positive literals), then the largest (all but its negative ones): the
+/// letters that reach the fewest and the most other edges. Precondition: every state
 /// reachable and with an accepting run (remove_useless_states), as the
 /// reductions leave automata. Nothing is refuted for fewer than two states.
 MergeRefutations refute_merges_by_words(const BuchiAutomaton& a);
