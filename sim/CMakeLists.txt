@@ -3,6 +3,7 @@
 # backend (dense for small teams, sparse with CHOLMOD for large ones).
 add_library(ltl2cbf_sim STATIC
   src/plant.cpp
+  src/close_pairs.cpp
   src/monitor.cpp
   src/run_monitor.cpp
   src/host_plan.cpp

@@ -57,4 +57,30 @@ inline std::string coverage_team(int n) {
   return s + "spec: " + spec + "\n";
 }
 
+/// n GRITSbots as in coverage_team(), at any n: the workspace grows with the
+/// team (0.6 m of side per column of the block, so the block fills its left
+/// half whatever n), the robots 0.3 m apart, the cells of radius 0.15 m on a
+/// grid over the workspace less a 0.25 m border; for n = 100 the mission of
+/// specs/coverage100.ltl.
+inline std::string coverage_block(int n) {
+  int cols = 1;
+  while (cols * cols < n) ++cols;
+  const double half = 0.3 * cols, pitch = (2 * half - 0.5) / cols;
+  char line[256];
+  std::snprintf(line, sizeof line, "workspace [%.3f, %.3f] x [%.3f, %.3f]\nparam dt = 0.033\n", -half, half, -half,
+                half);
+  std::string s = line, spec;
+  for (int i = 0; i < n; ++i) {
+    std::snprintf(line, sizeof line, "agent r%d unicycle at (%.3f, %.3f) heading 0.0 speed 0.2\n", i,
+                  -half + 0.3 + 0.3 * (i % cols), -0.15 * (cols - 1) + 0.3 * (i / cols));
+    s += line;
+    std::snprintf(line, sizeof line, "region C%d circle center (%.3f, %.3f) radius 0.150\n", i,
+                  -half + 0.25 + pitch * (i % cols + 0.5), -half + 0.25 + pitch * (i / cols + 0.5));
+    s += line;
+    std::snprintf(line, sizeof line, "%sG F r%d.C%d", i ? " & " : "", i, i);
+    spec += line;
+  }
+  return s + "spec: " + spec + "\n";
+}
+
 }  // namespace ltl2cbf::testing

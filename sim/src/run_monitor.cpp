@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "ltl2cbf/barrier/region_barrier.hpp"
 #include "ltl2cbf/support/number_text.hpp"
@@ -17,7 +18,9 @@ RunMonitor::RunMonitor(const mission::Mission& m, const HostPlan& plan,
       h_(m.propositions.size()),
       min_h_(m.propositions.size(), 1e300),
       max_h_(m.propositions.size(), -1e300),
-      reported_(2 * m.propositions.size(), false) {}
+      reported_(2 * m.propositions.size(), false) {
+  for (const auto& agent : m.agents) max_radius_ = std::max(max_radius_, agent.radius);
+}
 
 void RunMonitor::set_plan(const mission::Mission& mission, const HostPlan& plan) {
   mission_ = &mission;
@@ -33,6 +36,8 @@ void RunMonitor::set_plan(const mission::Mission& mission, const HostPlan& plan)
 void RunMonitor::observe(double now, const Plant& plant, std::size_t problem) {
   const auto& m = *mission_;
   const std::size_t np = m.propositions.size(), na = m.agents.size();
+  centres_.resize(na);
+  for (std::size_t a = 0; a < na; ++a) centres_[a] = plant.body_centre(a);
   Bits letter;
   for (std::size_t i = 0; i < np; ++i) {
     h_[i] = plan_->value(i, plant.points().data());
@@ -66,7 +71,7 @@ void RunMonitor::observe(double now, const Plant& plant, std::size_t problem) {
     if (l.sense < 0 && prop.is_region()) {
       const std::size_t a = static_cast<std::size_t>(prop.agent);
       const auto& region = m.regions[static_cast<std::size_t>(prop.region)];
-      const mission::Vec2 centre = plant.body_centre(a);
+      const mission::Vec2 centre = centres_[a];
       double gap = barrier::distance_lower_bound(region, centre) - m.agents[a].radius;
       if (gap < 0) gap = barrier::distance(region, centre) - m.agents[a].radius;  // exact when close
       if (gap < 0) {
@@ -80,7 +85,7 @@ void RunMonitor::observe(double now, const Plant& plant, std::size_t problem) {
   }
   const auto& w = m.workspace;
   for (std::size_t a = 0; a < na; ++a) {
-    const mission::Vec2 c = plant.body_centre(a);
+    const mission::Vec2 c = centres_[a];
     const double rad = m.agents[a].radius;
     if (c.x - rad < w.xmin || c.x + rad > w.xmax || c.y - rad < w.ymin || c.y + rad > w.ymax) {
       if (!reported_overlap_) violations_.push_back({now, "the body of " + m.agents[a].name + " left the workspace"});
@@ -88,23 +93,32 @@ void RunMonitor::observe(double now, const Plant& plant, std::size_t problem) {
     }
   }
   body_overlap_steps_ += overlap;
+  // Gaps between bodies, from the pairs whose centres are within `reach`
+  // plus the two largest radii: the smallest gap is among them once it is
+  // at most `reach` (else `reach` doubles, up to the workspace's diagonal).
   bool collided = false;
-  for (std::size_t a = 0; a < na; ++a)
-    for (std::size_t b = a + 1; b < na; ++b) {
-      const mission::Vec2 ca = plant.body_centre(a), cb = plant.body_centre(b);
+  std::pair<std::uint32_t, std::uint32_t> first_overlap{0, 0};
+  const double diagonal = std::hypot(w.xmax - w.xmin, w.ymax - w.ymin);
+  double smallest = 1e300;
+  for (double reach = 0.5; na > 1; reach *= 2) {
+    close_pairs_.for_each(centres_, reach + 2 * max_radius_, [&](std::uint32_t a, std::uint32_t b) {
+      const mission::Vec2 ca = centres_[a], cb = centres_[b];
       const double gap = std::hypot(ca.x - cb.x, ca.y - cb.y) - m.agents[a].radius - m.agents[b].radius;
-      if (gap < min_body_gap_) {
-        min_body_gap_ = gap;
-        min_body_gap_time_ = now;
-      }
-      if (gap < 0) {
-        collided = true;
-        if (m.params.collisions && !reported_collision_)
-          violations_.push_back(
-              {now, "the bodies of " + m.agents[a].name + " and " + m.agents[b].name + " overlapped"});
-        reported_collision_ = reported_collision_ || m.params.collisions;
-      }
-    }
+      smallest = std::min(smallest, gap);
+      if (gap < 0 && (!collided || std::make_pair(a, b) < first_overlap)) first_overlap = {a, b};  // reported in order
+      collided = collided || gap < 0;
+    });
+    if (smallest <= reach || reach > diagonal) break;
+  }
+  if (collided && m.params.collisions && !reported_collision_) {
+    violations_.push_back({now, "the bodies of " + m.agents[first_overlap.first].name + " and " +
+                                    m.agents[first_overlap.second].name + " overlapped"});
+    reported_collision_ = true;
+  }
+  if (smallest < min_body_gap_) {
+    min_body_gap_ = smallest;
+    min_body_gap_time_ = now;
+  }
   collision_steps_ += collided;
 }
 

@@ -27,3 +27,9 @@ target_compile_definitions(host_executor_bench PRIVATE LTL2CBF_SPECS="${PROJECT_
 # Pose-to-command round trips through ltl2cbf run (tests/bench/dds_bench.sh).
 add_executable(dds_roundtrip dds_roundtrip.cpp)
 target_link_libraries(dds_roundtrip PRIVATE ltl2cbf::dds ltl2cbf::compiler)
+
+# Large teams: compile time, the executor's step and simulate's throughput at
+# 100, 400 and 1000 robots, side by side (docs/benchmarks.md).
+add_executable(large_teams_bench large_teams_bench.cpp)
+target_link_libraries(large_teams_bench PRIVATE ltl2cbf::sim ltl2cbf::compiler)
+target_include_directories(large_teams_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "ltl2cbf/driver.hpp"
+#include "ltl2cbf/geometry/realizability.hpp"
 #include "ltl2cbf/ltl/print.hpp"
+#include "ltl2cbf/plan/check_plan.hpp"
 #include "ltl2cbf/plan/plan_file.hpp"
 #include "ltl2cbf/sim/simulate.hpp"
 #include "mission_fixtures.hpp"
@@ -73,6 +75,17 @@ TEST(BuildPlanInParts, IndependentSequencesOfEightRobots) {
   const driver::Compilation loaded = driver::load_plan_text("seq8.json", write_plan_json(*c.mission, *c.plan));
   EXPECT_TRUE(loaded.ok()) << format_diagnostics(loaded.diagnostics);
   EXPECT_EQ(loaded.automata.size(), 8u);
+}
+
+// Each part's proof reads the composed plan through its own propositions
+// first (parts.cpp): the plan kept passes the proof against the whole plan
+// too, for every part.
+TEST(BuildPlanInParts, EachPartsProofHoldsForTheWholePlan) {
+  const driver::Compilation c = driver::compile_mission_text("cover.ltl", testing::coverage_block(81));
+  ASSERT_TRUE(c.ok()) << format_diagnostics(c.diagnostics);
+  ASSERT_EQ(c.negated.size(), 81u);  // more than the whole formula could have states for
+  geometry::Realizability real(*c.mission);
+  for (const auto& negated : c.negated) EXPECT_TRUE(check_plan(*c.plan, negated, real));
 }
 
 // Where the whole formula translates, the plan with the shorter estimated

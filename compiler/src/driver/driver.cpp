@@ -43,7 +43,15 @@ bool translate_parts(Compilation& c, std::vector<plan::PartAutomata>& parts, std
     if (!negated) return false;
     parts.push_back({std::move(*positive), std::move(*negated)});
   }
-  if (whole && parts.size() > 1) {
+  // The whole formula's automaton is only of use up to kMaxWholeStates; the
+  // parts' automata tell when it cannot be that small (a conjunction over
+  // disjoint propositions needs a state for each part's progress: G F p_1 &
+  // ... & G F p_n has n + 1), and translating it then costs a team's size
+  // squared in simplification alone.
+  constexpr std::size_t kMaxWholeStates = 64;
+  std::size_t progress = 1;
+  for (const plan::PartAutomata& part : parts) progress += std::max<std::size_t>(part.automaton.num_states(), 1) - 1;
+  if (whole && parts.size() > 1 && progress <= kMaxWholeStates) {
     automata::TranslateOptions small;
     small.max_states = 2000;
     small.max_work = 2'000'000;
@@ -51,7 +59,6 @@ bool translate_parts(Compilation& c, std::vector<plan::PartAutomata>& parts, std
     auto positive = cache.translate(c.mission->formula, names, ignored, small, at);
     auto negated =
         positive ? cache.translate(c.factory->not_(c.mission->formula), names, ignored, small, at) : std::nullopt;
-    constexpr std::size_t kMaxWholeStates = 64;
     if (positive && negated && positive->num_states() <= kMaxWholeStates)
       *whole = plan::PartAutomata{std::move(*positive), std::move(*negated)};
   }

@@ -56,6 +56,31 @@ Letter restrict(const Letter& l, const Bits& keep) {
   return out;
 }
 
+/// What check_plan() reads of `plan` (its initial letter and its problems'
+/// letters), kept to `keep`. A part's negation proved against it is proved
+/// against the whole plan: a letter with fewer literals is realizable
+/// whenever the whole one is, so the product with the negation has every
+/// trace the whole plan's has (and more only where other agents' literals,
+/// or coupled constraints between them, rule a letter out). The routes stay
+/// behind: copying them for every part would cost the team's size each time.
+Plan restricted_plan(const Plan& plan, const Bits& keep) {
+  Plan out;
+  out.initial_letter = restrict(plan.initial_letter, keep);
+  const auto letters_of = [&](const std::vector<ReachProblem>& problems, std::vector<ReachProblem>& to) {
+    for (const ReachProblem& r : problems) {
+      ReachProblem q;
+      q.from = restrict(r.from, keep);
+      q.to = restrict(r.to, keep);
+      q.goal = restrict(r.goal, keep);
+      q.safe = restrict(r.safe, keep);
+      to.push_back(std::move(q));
+    }
+  };
+  letters_of(plan.prefix_problems, out.prefix_problems);
+  letters_of(plan.cycle_problems, out.cycle_problems);
+  return out;
+}
+
 Letter unite(const Letter& a, const Letter& b) {
   std::vector<Literal> all = a.literals();
   const auto more = b.literals();
@@ -208,7 +233,7 @@ std::optional<PlanResult> plan_parts(const mission::Mission& m, const std::vecto
                                      const PlanOptions& options) {
   if (parts.size() == 1) return build_plan(m, parts[0].automaton, parts[0].negated, source, diag, options, real);
   std::vector<Plan> plans;
-  std::vector<Bits> propositions;
+  std::vector<Bits> propositions, checked;
   PlanResult result;
   for (const PartAutomata& part : parts) {
     // Mission-wide findings (a constraint's curvature, say) would repeat per part.
@@ -219,6 +244,10 @@ std::optional<PlanResult> plan_parts(const mission::Mission& m, const std::vecto
     Bits props;
     for (const auto& out : part.automaton.edges)
       for (const auto& e : out) props |= e.label.variables();
+    Bits read = props;  // what the part's proof reads
+    for (const auto& out : part.negated.edges)
+      for (const auto& e : out) read |= e.label.variables();
+    checked.push_back(std::move(read));
     propositions.push_back(std::move(props));
     plans.push_back(std::move(r->plan));
     result.searches.push_back(std::move(r->searches.front()));
@@ -226,7 +255,12 @@ std::optional<PlanResult> plan_parts(const mission::Mission& m, const std::vecto
   for (bool sequential : {false, true}) {
     Plan composed = compose_plans(plans, propositions, sequential);
     bool proven = true;
-    for (const PartAutomata& part : parts) proven = proven && check_plan(composed, part.negated, real);
+    // Each part against the composed plan seen through its own
+    // propositions first (its size, not the team's), the whole plan only
+    // when that fails.
+    for (std::size_t i = 0; i < parts.size() && proven; ++i)
+      proven = check_plan(restricted_plan(composed, checked[i]), parts[i].negated, real) ||
+               check_plan(composed, parts[i].negated, real);
     if (proven) {
       result.plan = std::move(composed);
       result.in_parts = true;

@@ -13,6 +13,7 @@
 #include "ltl2cbf/automata/buchi.hpp"
 #include "ltl2cbf/mission/mission.hpp"
 #include "ltl2cbf/run/run.hpp"
+#include "ltl2cbf/sim/close_pairs.hpp"
 #include "ltl2cbf/sim/host_plan.hpp"
 #include "ltl2cbf/sim/monitor.hpp"
 #include "ltl2cbf/sim/plant.hpp"
@@ -74,6 +75,9 @@ class RunMonitor {
   bool reported_overlap_ = false, reported_collision_ = false;
   double min_body_gap_ = 1e300, min_body_gap_time_ = 0;
   int body_overlap_steps_ = 0, collision_steps_ = 0;
+  std::vector<mission::Vec2> centres_;  ///< the bodies' centres at this observation
+  double max_radius_ = 0;               ///< the largest body
+  ClosePairs close_pairs_;
 };
 
 }  // namespace ltl2cbf::sim
