@@ -220,7 +220,7 @@ Compilation load_plan_here(std::string name, std::string text) {
     return c;
   }
   bool proven = true;
-  for (const auto& part : parts) proven = proven && plan::check_plan(file->plan, part.negated, realizability);
+  for (const auto& part : parts) proven = proven && plan::check_plan_part(file->plan, part.negated, realizability);
   if (!proven) {
     c.diagnostics.file_error(c.source.get(), "the plan does not prove its formula: some trace it allows violates '" +
                                                  c.mission->formula_text +

@@ -100,4 +100,36 @@ bool check_plan(const Plan& plan, const BuchiAutomaton& negated, geometry::Reali
   return true;
 }
 
+namespace {
+
+/// What check_plan() reads of `plan` (its initial letter and its problems'
+/// letters), kept to `keep`; the routes stay behind (copying them for every
+/// part would cost the team's size each time).
+Plan restricted_plan(const Plan& plan, const Bits& keep) {
+  Plan out;
+  out.initial_letter = plan.initial_letter.restricted_to(keep);
+  const auto letters_of = [&](const std::vector<ReachProblem>& problems, std::vector<ReachProblem>& to) {
+    for (const ReachProblem& r : problems) {
+      ReachProblem q;
+      q.from = r.from.restricted_to(keep);
+      q.to = r.to.restricted_to(keep);
+      q.goal = r.goal.restricted_to(keep);
+      q.safe = r.safe.restricted_to(keep);
+      to.push_back(std::move(q));
+    }
+  };
+  letters_of(plan.prefix_problems, out.prefix_problems);
+  letters_of(plan.cycle_problems, out.cycle_problems);
+  return out;
+}
+
+}  // namespace
+
+bool check_plan_part(const Plan& plan, const BuchiAutomaton& negated, geometry::Realizability& real) {
+  Bits read;
+  for (const auto& out : negated.edges)
+    for (const BuchiEdge& e : out) read |= e.label.variables();
+  return check_plan(restricted_plan(plan, read), negated, real) || check_plan(plan, negated, real);
+}
+
 }  // namespace ltl2cbf::plan

@@ -47,40 +47,6 @@ std::size_t find(std::vector<std::size_t>& parent, std::size_t x) {
   return x;
 }
 
-Letter restrict(const Letter& l, const Bits& keep) {
-  Letter out;
-  for (std::uint32_t i : l.pos)
-    if (keep.test(i)) out.pos.push_back(i);
-  for (std::uint32_t i : l.neg)
-    if (keep.test(i)) out.neg.push_back(i);
-  return out;
-}
-
-/// What check_plan() reads of `plan` (its initial letter and its problems'
-/// letters), kept to `keep`. A part's negation proved against it is proved
-/// against the whole plan: a letter with fewer literals is realizable
-/// whenever the whole one is, so the product with the negation has every
-/// trace the whole plan's has (and more only where other agents' literals,
-/// or coupled constraints between them, rule a letter out). The routes stay
-/// behind: copying them for every part would cost the team's size each time.
-Plan restricted_plan(const Plan& plan, const Bits& keep) {
-  Plan out;
-  out.initial_letter = restrict(plan.initial_letter, keep);
-  const auto letters_of = [&](const std::vector<ReachProblem>& problems, std::vector<ReachProblem>& to) {
-    for (const ReachProblem& r : problems) {
-      ReachProblem q;
-      q.from = restrict(r.from, keep);
-      q.to = restrict(r.to, keep);
-      q.goal = restrict(r.goal, keep);
-      q.safe = restrict(r.safe, keep);
-      to.push_back(std::move(q));
-    }
-  };
-  letters_of(plan.prefix_problems, out.prefix_problems);
-  letters_of(plan.cycle_problems, out.cycle_problems);
-  return out;
-}
-
 Letter unite(const Letter& a, const Letter& b) {
   std::vector<Literal> all = a.literals();
   const auto more = b.literals();
@@ -92,11 +58,11 @@ Letter unite(const Letter& a, const Letter& b) {
 ReachProblem part_problem(const ReachProblem* p, const Letter& hold, const Bits& props) {
   if (!p) return make_problem(hold, hold);
   ReachProblem out = *p;
-  out.from = restrict(p->from, props);
-  out.to = restrict(p->to, props);
-  out.goal = restrict(p->goal, props);
-  out.safe = restrict(p->safe, props);
-  out.implied = restrict(p->implied, props);
+  out.from = p->from.restricted_to(props);
+  out.to = p->to.restricted_to(props);
+  out.goal = p->goal.restricted_to(props);
+  out.safe = p->safe.restricted_to(props);
+  out.implied = p->implied.restricted_to(props);
   return out;
 }
 
@@ -177,7 +143,7 @@ Plan compose_plans(const std::vector<Plan>& plans, const std::vector<Bits>& prop
   const std::size_t n = plans.size();
   // What each part holds while it does not move: its start, then its cycle entry.
   std::vector<Letter> holding(n);
-  for (std::size_t i = 0; i < n; ++i) holding[i] = restrict(out.initial_letter, propositions[i]);
+  for (std::size_t i = 0; i < n; ++i) holding[i] = out.initial_letter.restricted_to(propositions[i]);
   auto emit = [&](std::vector<ReachProblem>& into, std::vector<Letter>& letters, std::vector<ReachProblem> ps) {
     into.push_back(merge(ps));
     letters.push_back(into.back().to);
@@ -193,7 +159,7 @@ Plan compose_plans(const std::vector<Plan>& plans, const std::vector<Bits>& prop
           for (std::size_t j = 0; j < n; ++j)
             ps.push_back(part_problem(j == i ? &p : nullptr, holding[j], propositions[j]));
           emit(into, letters, std::move(ps));
-          holding[i] = restrict(p.to, propositions[i]);
+          holding[i] = p.to.restricted_to(propositions[i]);
         }
       return;
     }
@@ -204,7 +170,7 @@ Plan compose_plans(const std::vector<Plan>& plans, const std::vector<Bits>& prop
       for (std::size_t i = 0; i < n; ++i) {
         const auto& mine = problems(i);
         ps.push_back(part_problem(k < mine.size() ? &mine[k] : nullptr, holding[i], propositions[i]));
-        if (k < mine.size()) holding[i] = restrict(mine[k].to, propositions[i]);
+        if (k < mine.size()) holding[i] = mine[k].to.restricted_to(propositions[i]);
       }
       emit(into, letters, std::move(ps));
     }
@@ -233,7 +199,7 @@ std::optional<PlanResult> plan_parts(const mission::Mission& m, const std::vecto
                                      const PlanOptions& options) {
   if (parts.size() == 1) return build_plan(m, parts[0].automaton, parts[0].negated, source, diag, options, real);
   std::vector<Plan> plans;
-  std::vector<Bits> propositions, checked;
+  std::vector<Bits> propositions;
   PlanResult result;
   for (const PartAutomata& part : parts) {
     // Mission-wide findings (a constraint's curvature, say) would repeat per part.
@@ -244,10 +210,6 @@ std::optional<PlanResult> plan_parts(const mission::Mission& m, const std::vecto
     Bits props;
     for (const auto& out : part.automaton.edges)
       for (const auto& e : out) props |= e.label.variables();
-    Bits read = props;  // what the part's proof reads
-    for (const auto& out : part.negated.edges)
-      for (const auto& e : out) read |= e.label.variables();
-    checked.push_back(std::move(read));
     propositions.push_back(std::move(props));
     plans.push_back(std::move(r->plan));
     result.searches.push_back(std::move(r->searches.front()));
@@ -255,12 +217,7 @@ std::optional<PlanResult> plan_parts(const mission::Mission& m, const std::vecto
   for (bool sequential : {false, true}) {
     Plan composed = compose_plans(plans, propositions, sequential);
     bool proven = true;
-    // Each part against the composed plan seen through its own
-    // propositions first (its size, not the team's), the whole plan only
-    // when that fails.
-    for (std::size_t i = 0; i < parts.size() && proven; ++i)
-      proven = check_plan(restricted_plan(composed, checked[i]), parts[i].negated, real) ||
-               check_plan(composed, parts[i].negated, real);
+    for (std::size_t i = 0; i < parts.size() && proven; ++i) proven = check_plan_part(composed, parts[i].negated, real);
     if (proven) {
       result.plan = std::move(composed);
       result.in_parts = true;

@@ -54,6 +54,15 @@ automata::Cube to_cube(const Letter& l) {
   return c;
 }
 
+Letter Letter::restricted_to(const Bits& keep) const {
+  Letter out;
+  for (std::uint32_t i : pos)
+    if (keep.test(i)) out.pos.push_back(i);
+  for (std::uint32_t i : neg)
+    if (keep.test(i)) out.neg.push_back(i);
+  return out;
+}
+
 bool Letter::requires_true(std::uint32_t i) const { return std::binary_search(pos.begin(), pos.end(), i); }
 bool Letter::requires_false(std::uint32_t i) const { return std::binary_search(neg.begin(), neg.end(), i); }
 

@@ -18,4 +18,13 @@ namespace ltl2cbf::plan {
 /// automaton's, or when the cycle is empty.
 bool check_plan(const Plan& plan, const automata::BuchiAutomaton& negated, geometry::Realizability& realizability);
 
+/// check_plan() for the negation of one independent part of the formula,
+/// the plan seen first through the propositions `negated` reads: a letter
+/// with fewer literals is realizable whenever the whole one is, so that
+/// product has every trace the whole plan's has, and its proof is the
+/// whole plan's (at the cost of the part's size, not the team's). Only when
+/// it fails (other agents' literals, or coupled constraints between them,
+/// ruled a letter out) is the whole plan checked.
+bool check_plan_part(const Plan& plan, const automata::BuchiAutomaton& negated, geometry::Realizability& realizability);
+
 }  // namespace ltl2cbf::plan

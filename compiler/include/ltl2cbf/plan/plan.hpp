@@ -40,6 +40,8 @@ struct Letter {
   bool requires_false(std::uint32_t i) const;
   /// Every literal, by proposition.
   std::vector<Literal> literals() const;
+  /// The literals over the propositions in `keep`.
+  Letter restricted_to(const Bits& keep) const;
   /// A letter from literals (any order; duplicates merged). Precondition: no
   /// proposition is both true and false.
   static Letter of(const std::vector<Literal>& literals);
