@@ -40,7 +40,7 @@ ltl2cbf_test(mission_tests
 target_link_libraries(mission_tests PRIVATE generated_paper_firmware)
 ltl2cbf_test(sim_tests sim/plant_test.cpp sim/monitor_test.cpp sim/simulate_test.cpp sim/host_plan_test.cpp
   sim/report_test.cpp sim/run_monitor_test.cpp sim/host_rows_test.cpp sim/pose_margin_test.cpp sim/replan_test.cpp
-  sim/faults_test.cpp sim/sweep_test.cpp sim/robust_rows_test.cpp sim/close_pairs_test.cpp)
+  sim/faults_test.cpp sim/sweep_test.cpp sim/robust_rows_test.cpp sim/close_pairs_test.cpp sim/large_team_test.cpp)
 ltl2cbf_test(figures_tests figures/figures_test.cpp)
 ltl2cbf_test(view_tests view/view_test.cpp)
 target_link_libraries(view_tests PRIVATE ltl2cbf::view nlohmann_json::nlohmann_json)
@@ -71,7 +71,8 @@ function(ltl2cbf_runtime_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 ltl2cbf_runtime_test(runtime_tests
-  runtime/identity_qp_test.cpp runtime/qp_property_test.cpp runtime/executor_test.cpp runtime/expression_program_test.cpp)
+  runtime/identity_qp_test.cpp runtime/qp_property_test.cpp runtime/executor_test.cpp runtime/expression_program_test.cpp
+  runtime/neighbour_grid_test.cpp)
 ltl2cbf_runtime_test(runtime_no_malloc_tests runtime/no_malloc_test.cpp)
 target_link_options(runtime_no_malloc_tests PRIVATE -Wl,--wrap=malloc)
 

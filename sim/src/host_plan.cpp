@@ -123,10 +123,15 @@ void HostPlan::gradient(std::size_t i, const double* x, double* g) const {
       g[v] = program.evaluate(x);
     return;
   }
+  region_gradient(i, x, g + barrier::agent_offset(static_cast<std::size_t>(p.agent)));
+}
+
+void HostPlan::region_gradient(std::size_t i, const double* x, double* g) const {
+  const auto& p = mission_.propositions[i];
   const std::size_t o = barrier::agent_offset(static_cast<std::size_t>(p.agent));
   const mission::Vec2 d = barrier::gradient(mission_.regions[static_cast<std::size_t>(p.region)], {x[o], x[o + 1]});
-  g[o] = d.x;
-  g[o + 1] = d.y;
+  g[0] = d.x;
+  g[1] = d.y;
 }
 
 double HostPlan::sampled_margin(std::size_t i, bool inside, const double* x, double reach) const {

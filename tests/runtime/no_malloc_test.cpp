@@ -88,22 +88,27 @@ TEST(NoMalloc, HostSizedExecutorAllocatesOnlyAtConstruction) {
     goals.push_back({1.2 - 0.2 * i, 0.6, 0.08});
   }
   const testing::TeamPlan plan(starts, goals, {0, 0, 0.2}, Dynamics::kUnicycle, 0.2, 0.033, {-1.6, 1.6, -1, 1});
-  Executor<testing::TeamPlan> exec(plan);
-  std::vector<double> poses, dxu(24);
-  for (int i = 0; i < 12; ++i) poses.insert(poses.end(), {starts[2 * i], starts[2 * i + 1], 1.0});
-  const long before = g_mallocs.load();
-  Eigen::internal::set_is_malloc_allowed(false);
-  for (int k = 0; k < 300; ++k) {
-    exec.step_unicycle(poses.data(), dxu.data());
-    for (int i = 0; i < 12; ++i) {
-      poses[3 * i] += 0.033 * dxu[2 * i] * std::cos(poses[3 * i + 2]);
-      poses[3 * i + 1] += 0.033 * dxu[2 * i] * std::sin(poses[3 * i + 2]);
-      poses[3 * i + 2] += 0.033 * dxu[2 * i + 1];
+  // Every pair scanned, and through the neighbour grid (from 2 agents on).
+  for (const int grid_from : {1000, 2}) {
+    ExecutorOptions options;
+    options.neighbour_grid_from = grid_from;
+    Executor<testing::TeamPlan> exec(plan, options);
+    std::vector<double> poses, dxu(24);
+    for (int i = 0; i < 12; ++i) poses.insert(poses.end(), {starts[2 * i], starts[2 * i + 1], 1.0});
+    const long before = g_mallocs.load();
+    Eigen::internal::set_is_malloc_allowed(false);
+    for (int k = 0; k < 300; ++k) {
+      exec.step_unicycle(poses.data(), dxu.data());
+      for (int i = 0; i < 12; ++i) {
+        poses[3 * i] += 0.033 * dxu[2 * i] * std::cos(poses[3 * i + 2]);
+        poses[3 * i + 1] += 0.033 * dxu[2 * i] * std::sin(poses[3 * i + 2]);
+        poses[3 * i + 2] += 0.033 * dxu[2 * i + 1];
+      }
     }
+    Eigen::internal::set_is_malloc_allowed(true);
+    EXPECT_EQ(g_mallocs.load() - before, 0) << "grid from " << grid_from;
+    EXPECT_GT(exec.row_count(), 12 * 4);  // speed and workspace rows at least
   }
-  Eigen::internal::set_is_malloc_allowed(true);
-  EXPECT_EQ(g_mallocs.load() - before, 0);
-  EXPECT_GT(exec.row_count(), 12 * 4);  // speed and workspace rows at least
 }
 
 TEST(NoMalloc, TheWrapCountsAllocations) {

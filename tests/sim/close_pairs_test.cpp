@@ -41,8 +41,9 @@ TEST(ClosePairs, EveryPairWithinReachOnce) {
     });
     for (std::uint32_t a = 0; a < points.size(); ++a)
       for (std::uint32_t b = a + 1; b < points.size(); ++b)
-        if (std::hypot(points[a].x - points[b].x, points[a].y - points[b].y) <= reach)
+        if (std::hypot(points[a].x - points[b].x, points[a].y - points[b].y) <= reach) {
           ASSERT_TRUE(seen.count({a, b})) << "round " << round << ": pair " << a << ", " << b << " missed";
+        }
   }
   int calls = 0;
   grid.for_each({{0, 0}}, 1.0, [&](std::uint32_t, std::uint32_t) { ++calls; });

@@ -45,11 +45,10 @@ class BasicDenseRows {
   }
   void set(int r, int c, Scalar v) { A_(r, c) = v; }
   void add(int r, int c, Scalar v) { A_(r, c) += v; }
-  /// Row r's first g.size() columns += scale · g.
-  template <class V>
-  void add_vector(int r, const V& g, Scalar scale) {
+  /// Row r's columns [first, last) += scale · g[first .. last).
+  void add_vector(int r, const Scalar* g, int first, int last, Scalar scale) {
     Scalar* row = row_data(r);
-    for (Eigen::Index c = 0; c < g.size(); ++c) row[c] += scale * g(c);
+    for (int c = first; c < last; ++c) row[c] += scale * g[c];
   }
   /// ‖row r's first n columns‖ (a plain sum of squares: the executor's
   /// coefficients are gradients of barrier functions, far from overflow;

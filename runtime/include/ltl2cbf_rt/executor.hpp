@@ -50,6 +50,7 @@
 
 #include "ltl2cbf_rt/dense_rows.hpp"
 #include "ltl2cbf_rt/identity_qp.hpp"
+#include "ltl2cbf_rt/neighbour_grid.hpp"
 #include "ltl2cbf_rt/plan_types.hpp"
 #include "ltl2cbf_rt/status.hpp"
 #include "ltl2cbf_rt/uncertainty.hpp"
@@ -68,6 +69,9 @@ struct RowTag {
 struct ExecutorOptions {
   double stall_time = 10.0;  ///< s without progress before kStalled
   UnicycleLimits unicycle;   ///< GRITSbot
+  /// Host-sized plans: teams of at least this many agents pair bodies
+  /// through a neighbour grid (the same rows as scanning every pair).
+  int neighbour_grid_from = 16;
 };
 
 /// `Rows`: the QP's rows and solver (dense_rows.hpp's interface); DenseRows
@@ -133,7 +137,10 @@ class Executor {
     f_ = VarVector::Zero(n_ + kSlacks);
     points_.resize(n_);
     u_.resize(n_);
-    gradient_.resize(n_);
+    if constexpr (kLargeTeams)
+      gradient_ = StateVector::Zero(n_);  // (kept zero outside each literal's support)
+    else
+      gradient_.resize(n_);
     lower_.resize(n_);
     upper_.resize(n_);
     headings_.resize(agents_);
@@ -151,6 +158,10 @@ class Executor {
     }
     route_of_.resize(agents_);
     waypoint_.resize(agents_);
+    if constexpr (kLargeTeams) {
+      large_.grid.setup(agents_);
+      large_.near.resize(agents_);
+    }
     radius_.resize(agents_);
     max_speed_.resize(agents_);
     projection_.resize(agents_);
@@ -321,6 +332,8 @@ class Executor {
   /// Rows of the last QP and those active at its solution (what blocks the robots).
   /// (The workspace is bounds on the inputs, not rows, unless the step was relaxed.)
   int row_count() const { return rows_; }
+  /// What row r (< row_count()) of the last QP is.
+  RowTag row_tag(int r) const { return tag(r); }
   int blocking_count() const { return blocking_; }
   RowTag blocking(int k) const {
     const int c = blocking_rows_[k];
@@ -536,8 +549,33 @@ class Executor {
   RowTag tag(int r) const;
 
   // ∇ℓ into gradient_; returns Σ_a |∇_a ℓ|·e_a (the unicycle term).
+  // Outside the agents support_first() .. support_last() − 1 it is zero.
   template <class L>
   Scalar literal_gradient(const L& l, const Scalar* x, bool break_symmetry = false);
+  // Host-sized plans may be large teams: a literal's gradient is kept to the
+  // agents it depends on (a region literal's one agent: rows per agent, not
+  // per team) and bodies are paired through a neighbour grid. Fixed-capacity
+  // (firmware) plans are small teams: they keep the plain loops over the
+  // team, the smaller code.
+  static constexpr bool kLargeTeams = kMaxN == Eigen::Dynamic;
+  int support_first() const {
+    if constexpr (kLargeTeams) return large_.support_first;
+    return 0;
+  }
+  int support_last() const {
+    if constexpr (kLargeTeams) return large_.support_last;
+    return agents_;
+  }
+  Scalar support_norm2() const {
+    if constexpr (kLargeTeams)
+      return gradient_.segment(2 * large_.support_first, 2 * (large_.support_last - large_.support_first))
+          .squaredNorm();
+    return gradient_.squaredNorm();
+  }
+  // Row r += scale · gradient_ (over its support).
+  void add_gradient(int r, Scalar scale) {
+    A_.add_vector(r, gradient_.data(), 2 * support_first(), 2 * support_last(), scale);
+  }
   Scalar literal_reach(std::size_t proposition) const;
   /// Whether the plan declares uncertainty (a constant false for generated
   /// plans without it: none of the robust terms is compiled in).
@@ -584,7 +622,22 @@ class Executor {
   // Rows only for pairs whose row can bind this step: the approach speed
   // (at most V_i + V_j) exceeds min(γℓ^ρ, ℓ/dt) only for
   // ℓ < max((V/γ)^(1/ρ), V·dt); beyond, the row holds for every admissible u.
+  // Pairs in index order (i, then j > i), from the neighbour grid when one is built.
   void add_collision_rows(const Scalar* x);
+  // Pair (i, j)'s row if it can bind; false once no more rows fit.
+  bool add_collision_row(const Scalar* x, int i, int j);
+  // max((V/γ)^(1/ρ), V·dt): the gap below which a pair approaching at V can bind.
+  Scalar finite_time_reach(Scalar V) const {
+    // (ρ read from the plan: constexpr in generated plans, so one branch is compiled.)
+    const Scalar finite =
+        plan_.parameters().rho > 0 ? power_inverse_rho(V / num_.gamma) : (V >= num_.gamma ? kHuge : Scalar(0));
+    return finite > V * num_.dt ? finite : V * num_.dt;
+  }
+  // kLargeTeams: buckets the agents by cells as wide as the farthest pair a
+  // collision row or keep_right can involve (large_.grid_ready); false when the
+  // team is smaller than options_.neighbour_grid_from or some agent has no
+  // speed bound (its pairs all get rows): every pair is scanned.
+  bool build_neighbour_grid(const Scalar* x);
 
   // cos and sin of q·fl(π/4) as double rounds them (the tiny values are the
   // cosines of the doubles nearest π/2 and 3π/2): a table in Scalar, no
@@ -610,6 +663,9 @@ class Executor {
   // "Safety barrier certificates for collisions-free multirobot systems",
   // IEEE T-RO 2017, perturb the nominal input for the same reason).
   void keep_right(const Scalar* x);
+  // How far agent a's nominal input (fx, fy) turns for body b ahead of it (0: none).
+  Scalar turn_for(const Scalar* x, int a, int b, Scalar fx, Scalar fy) const;
+  static constexpr Scalar kKeepRightRange = Scalar(0.1);  // m beyond the body's length ahead
 
   QpStatus solve_with_slacks(int levels) {
     // Slack s_k relaxes every row of priority ≥ 4 − k by σ = w_k·s_k at cost ½s_k².
@@ -716,6 +772,18 @@ class Executor {
   AgentVector headings_, speed_, reach_, wobble_;
   using AgentIndex = Eigen::Matrix<int, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxAgents, 1>;
   AgentIndex route_of_, waypoint_;  // per agent: its route in the active problem (−1: none), the next waypoint
+  // kLargeTeams only (firmware plans keep none of it): the neighbour grid
+  // of this step's points, an agent's neighbours, and which agents
+  // gradient_ depends on and may be non-zero for.
+  struct LargeTeam {
+    NeighbourGrid<kMaxAgents, Scalar> grid;
+    AgentIndex near;
+    bool grid_ready = false;
+    int support_first = 0, support_last = 0;  // the agents the literal in gradient_ depends on
+    int written_first = 0, written_last = 0;  // the agents whose parts of gradient_ may be non-zero
+  };
+  struct SmallTeam {};
+  std::conditional_t<kLargeTeams, LargeTeam, SmallTeam> large_;
   // The active problem's literals: ℓ at this step's x, and in Scalar from
   // enter_problem each goal's level (the visit level of a "true" goal, the
   // avoid level of a "false" one) and each safe literal's avoid level.

@@ -44,20 +44,25 @@ inline void Executor<Plan, Rows, Scalar>::default_nominal(const Scalar* x) {
 template <class Plan, template <int, int> class Rows, class Scalar>
 inline void Executor<Plan, Rows, Scalar>::keep_right(const Scalar* x) {
   if (!plan_.parameters().collisions) return;
-  constexpr Scalar kMaxTurn = Scalar(0.78539816339744831);
   for (int a = 0; a < agents_; ++a) {
     const Scalar fx = f_(2 * a), fy = f_(2 * a + 1), speed = std::sqrt(fx * fx + fy * fy);
     if (!(speed > 0)) continue;
-    Scalar turn = 0;
-    for (int b = 0; b < agents_; ++b) {
-      if (b == a) continue;
-      const Scalar dx = x[2 * b] - x[2 * a], dy = x[2 * b + 1] - x[2 * a + 1];
-      if (dx * fx + dy * fy <= 0) continue;  // behind
-      const Scalar R = radius_(a) + radius_(b) + num_.collision_margin;
-      const Scalar range = 2 * R + Scalar(0.1), gap = std::sqrt(dx * dx + dy * dy) - R;
-      if (gap >= range) continue;
-      const Scalar t = kMaxTurn * (1 - (gap > 0 ? gap : Scalar(0)) / range);
+    Scalar turn = 0;  // the largest over the bodies ahead (in any order)
+    const auto consider = [&](int b) {
+      const Scalar t = turn_for(x, a, b, fx, fy);
       turn = t > turn ? t : turn;
+    };
+    const auto everyone = [&] {
+      for (int b = 0; b < agents_; ++b)
+        if (b != a) consider(b);
+    };
+    if constexpr (kLargeTeams) {
+      if (large_.grid_ready)  // built this step by add_collision_rows
+        large_.grid.for_each_near(a, consider);
+      else
+        everyone();
+    } else {
+      everyone();
     }
     if (turn > 0) {
       const Scalar c = std::cos(turn), s = std::sin(turn);
@@ -65,6 +70,18 @@ inline void Executor<Plan, Rows, Scalar>::keep_right(const Scalar* x) {
       f_(2 * a + 1) = -s * fx + c * fy;
     }
   }
+}
+
+template <class Plan, template <int, int> class Rows, class Scalar>
+EIGEN_ALWAYS_INLINE Scalar Executor<Plan, Rows, Scalar>::turn_for(const Scalar* x, int a, int b, Scalar fx,
+                                                                  Scalar fy) const {
+  const Scalar dx = x[2 * b] - x[2 * a], dy = x[2 * b + 1] - x[2 * a + 1];
+  if (dx * fx + dy * fy <= 0) return 0;  // behind
+  const Scalar R = radius_(a) + radius_(b) + num_.collision_margin;
+  const Scalar range = 2 * R + kKeepRightRange, gap = std::sqrt(dx * dx + dy * dy) - R;
+  if (gap >= range) return 0;
+  constexpr Scalar kMaxTurn = Scalar(0.78539816339744831);
+  return kMaxTurn * (1 - (gap > 0 ? gap : Scalar(0)) / range);
 }
 
 }  // namespace ltl2cbf::rt

@@ -6,6 +6,7 @@
 // after the class: include executor.hpp, not this.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 
@@ -54,15 +55,35 @@ template <class Plan, template <int, int> class Rows, class Scalar>
 template <class L>
 inline Scalar Executor<Plan, Rows, Scalar>::literal_gradient(const L& l, const Scalar* x, bool break_symmetry) {
   Scalar* g = gradient_.data();
-  plan_.gradient(l.proposition, x, g);
+  if constexpr (kLargeTeams) {
+    const bool region = plan_.is_region(l.proposition);
+    large_.support_first = region ? static_cast<int>(plan_.agent_of(l.proposition)) : 0;
+    large_.support_last = region ? large_.support_first + 1 : agents_;
+    if constexpr (has_region_gradient<Plan, Scalar>()) {
+      // Only the agent's two partial derivatives; the rest of gradient_ is
+      // kept zero (what the last literal wrote is cleared first).
+      for (int c = 2 * large_.written_first; c < 2 * large_.written_last; ++c) g[c] = 0;
+      large_.written_first = large_.support_first;
+      large_.written_last = large_.support_last;
+      if (region)
+        plan_.region_gradient(l.proposition, x, g + 2 * large_.support_first);
+      else
+        plan_.gradient(l.proposition, x, g);
+    } else {
+      plan_.gradient(l.proposition, x, g);
+    }
+  } else {
+    plan_.gradient(l.proposition, x, g);
+  }
+  const int first = support_first(), last = support_last();
   if (l.sense < 0)
-    for (int c = 0; c < n_; ++c) g[c] = -g[c];
-  if (break_symmetry && !(gradient_.squaredNorm() > 0) && plan_.is_region(l.proposition)) {
+    for (int c = 2 * first; c < 2 * last; ++c) g[c] = -g[c];
+  if (break_symmetry && !(support_norm2() > 0) && plan_.is_region(l.proposition)) {
     // An agent at the centre of a region it must leave: any direction works.
     gradient_(2 * static_cast<int>(plan_.agent_of(l.proposition))) = Scalar(1);
   }
   Scalar wobble = 0;
-  for (int a = 0; a < agents_ && wobbles_; ++a)
+  for (int a = first; a < last && wobbles_; ++a)
     if (wobble_(a) > 0) wobble += gradient_.template segment<2>(2 * a).norm() * wobble_(a);
   return wobble;
 }
@@ -77,7 +98,7 @@ template <class Plan, template <int, int> class Rows, class Scalar>
 inline Scalar Executor<Plan, Rows, Scalar>::margin_shift() const {
   Scalar shift = 0;
   if (kPoseMargins || robust())
-    for (int a = 0; a < agents_; ++a)
+    for (int a = support_first(); a < support_last(); ++a)
       if (margin(a) > 0) shift += gradient_.template segment<2>(2 * a).norm() * margin(a);
   return shift;
 }
@@ -86,7 +107,7 @@ template <class Plan, template <int, int> class Rows, class Scalar>
 inline Scalar Executor<Plan, Rows, Scalar>::rate_shift() const {
   Scalar shift = 0;
   if (robust())
-    for (int a = 0; a < agents_; ++a)
+    for (int a = support_first(); a < support_last(); ++a)
       if (reserve(a) > 0) shift += gradient_.template segment<2>(2 * a).norm() * reserve(a);
   return shift;
 }
@@ -112,7 +133,7 @@ template <class Plan, template <int, int> class Rows, class Scalar>
 inline bool Executor<Plan, Rows, Scalar>::drop_held_columns() {
   bool held_agent_acts = false, free_agent_acts = false;
   if constexpr (kPoseMargins)
-    for (int a = 0; a < agents_; ++a) {
+    for (int a = support_first(); a < support_last(); ++a) {
       auto g = gradient_.template segment<2>(2 * a);
       if (!(g.squaredNorm() > 0)) continue;
       if (held_(a) > 0) {
@@ -135,7 +156,7 @@ inline void Executor<Plan, Rows, Scalar>::add_reach_rows(const Scalar* x) {
     if (!in_composite(p.goal[i]) || !has_row(p.goal[i])) continue;
     if (composite < 0 && (composite = begin_row(RowKind::kReach, 0, 0, 3)) < 0) return;
     literal_gradient(p.goal[i], x);
-    A_.add_vector(composite, gradient_, alpha);
+    add_gradient(composite, alpha);
     if (robust()) reserve += alpha * rate_shift();
     const Scalar gap = goal_gap(i);
     lowest = gap < lowest ? gap : lowest;
@@ -163,7 +184,7 @@ inline void Executor<Plan, Rows, Scalar>::add_reach_rows(const Scalar* x) {
     const int r = begin_row(RowKind::kGoal, static_cast<int>(i), 0, 3);
     if (r < 0) return;
     literal_gradient(p.goal[i], x, /*break_symmetry=*/true);
-    A_.add_vector(r, gradient_, Scalar(1));  // a fresh row
+    add_gradient(r, Scalar(1));  // a fresh row
     const Scalar gap = goal_gap(i);
     Scalar bound = gap < 0 ? num_.gamma * power_rho(-gap) : -kappa(gap);
     if (gap < 0 && bound > reach_rate) bound = reach_rate;
@@ -190,7 +211,7 @@ inline void Executor<Plan, Rows, Scalar>::add_invariance_rows(const Scalar* x) {
     }
     const int r = begin_row(RowKind::kSafe, static_cast<int>(i), 0, body ? 1 : 2);
     if (r < 0) return;
-    A_.add_vector(r, gradient_, Scalar(1));  // a fresh row
+    add_gradient(r, Scalar(1));  // a fresh row
     // The curvature over every point the true one may reach: the step's
     // travel from a measured point up to `margin` away.
     Scalar ball = literal_reach(l.proposition);
@@ -236,37 +257,79 @@ template <class Plan, template <int, int> class Rows, class Scalar>
 inline void Executor<Plan, Rows, Scalar>::add_collision_rows(const Scalar* x) {
   const auto& prm = plan_.parameters();
   if (!prm.collisions) return;
-  for (int i = 0; i < agents_; ++i)
-    for (int j = i + 1; j < agents_; ++j) {
-      const Scalar dx = x[2 * i] - x[2 * j], dy = x[2 * i + 1] - x[2 * j + 1];
-      const Scalar d = std::sqrt(dx * dx + dy * dy);
-      Scalar l = d - (radius_(i) + radius_(j) + num_.collision_margin);
-      if (kPoseMargins || robust()) l -= margin(i) + margin(j);
-      if constexpr (kPoseMargins)
-        if (held_(i) > 0 && held_(j) > 0) continue;  // neither can move: no row can help
-      const Scalar V = speed_(i) + speed_(j);
-      if (speed_(i) > 0 && speed_(j) > 0) {
-        const Scalar finite = num_.rho > 0 ? power_inverse_rho(V / num_.gamma) : (V >= num_.gamma ? kHuge : Scalar(0));
-        const Scalar range = 2 * (finite > V * num_.dt ? finite : V * num_.dt) + reach_(i) + reach_(j);
-        if (l > range) continue;
+  if constexpr (kLargeTeams) {
+    if (build_neighbour_grid(x)) {
+      // Each agent's nearby agents of higher index, in index order: the
+      // rows, and which are dropped past the capacity, are every pair's.
+      for (int i = 0; i < agents_; ++i) {
+        int count = 0;
+        large_.grid.for_each_near(i, [&](int j) {
+          if (j > i) large_.near(count++) = j;
+        });
+        std::sort(large_.near.data(), large_.near.data() + count);
+        for (int k = 0; k < count; ++k)
+          if (!add_collision_row(x, i, large_.near(k))) return;
       }
-      if (collision_count_ >= max_collision_rows_) {
-        collision_rows_dropped_ = true;
-        return;
-      }
-      const int r = begin_row(RowKind::kCollision, i, j, 1);
-      if (r < 0) return;
-      ++collision_count_;
-      const Scalar nx = d > 0 ? dx / d : Scalar(1), ny = d > 0 ? dy / d : Scalar(0);
-      A_.set(r, 2 * i, nx);
-      A_.set(r, 2 * i + 1, ny);
-      A_.set(r, 2 * j, -nx);
-      A_.set(r, 2 * j + 1, -ny);
-      // ‖·‖ is convex: no curvature margin.
-      Scalar bound = -kappa(l) + (wobble_(i) + wobble_(j)) / num_.dt;
-      if (robust()) bound += reserve(i) + reserve(j);
-      finish_row(r, bound);
+      return;
     }
+  }
+  for (int i = 0; i < agents_; ++i)
+    for (int j = i + 1; j < agents_; ++j)
+      if (!add_collision_row(x, i, j)) return;
+}
+
+template <class Plan, template <int, int> class Rows, class Scalar>
+EIGEN_ALWAYS_INLINE bool Executor<Plan, Rows, Scalar>::add_collision_row(const Scalar* x, int i, int j) {
+  const Scalar dx = x[2 * i] - x[2 * j], dy = x[2 * i + 1] - x[2 * j + 1];
+  const Scalar d = std::sqrt(dx * dx + dy * dy);
+  Scalar l = d - (radius_(i) + radius_(j) + num_.collision_margin);
+  if (kPoseMargins || robust()) l -= margin(i) + margin(j);
+  if constexpr (kPoseMargins)
+    if (held_(i) > 0 && held_(j) > 0) return true;  // neither can move: no row can help
+  const Scalar V = speed_(i) + speed_(j);
+  if (speed_(i) > 0 && speed_(j) > 0) {
+    const Scalar range = 2 * finite_time_reach(V) + reach_(i) + reach_(j);
+    if (l > range) return true;
+  }
+  if (collision_count_ >= max_collision_rows_) {
+    collision_rows_dropped_ = true;
+    return false;
+  }
+  const int r = begin_row(RowKind::kCollision, i, j, 1);
+  if (r < 0) return false;
+  ++collision_count_;
+  const Scalar nx = d > 0 ? dx / d : Scalar(1), ny = d > 0 ? dy / d : Scalar(0);
+  A_.set(r, 2 * i, nx);
+  A_.set(r, 2 * i + 1, ny);
+  A_.set(r, 2 * j, -nx);
+  A_.set(r, 2 * j + 1, -ny);
+  // ‖·‖ is convex: no curvature margin.
+  Scalar bound = -kappa(l) + (wobble_(i) + wobble_(j)) / num_.dt;
+  if (robust()) bound += reserve(i) + reserve(j);
+  finish_row(r, bound);
+  return true;
+}
+
+template <class Plan, template <int, int> class Rows, class Scalar>
+inline bool Executor<Plan, Rows, Scalar>::build_neighbour_grid(const Scalar* x) {
+  large_.grid_ready = false;
+  if (agents_ < options_.neighbour_grid_from) return false;
+  Scalar fastest = 0, widest = 0, farthest = 0, room = 0;
+  for (int a = 0; a < agents_; ++a) {
+    if (!(speed_(a) > 0)) return false;  // an unbounded agent: every pair of it gets a row
+    fastest = speed_(a) > fastest ? speed_(a) : fastest;
+    widest = radius_(a) > widest ? radius_(a) : widest;
+    farthest = reach_(a) > farthest ? reach_(a) : farthest;
+    if (kPoseMargins || robust()) room = margin(a) > room ? margin(a) : room;
+  }
+  // The farthest apart two bodies get a collision row (add_collision_row's
+  // range, for the fastest pair) and another body turns an agent's nominal
+  // input (keep_right's).
+  const Scalar pair = 2 * finite_time_reach(2 * fastest) + 2 * farthest + 2 * widest + num_.collision_margin + 2 * room;
+  const Scalar turn = 3 * (2 * widest + num_.collision_margin) + kKeepRightRange;
+  const Scalar cell = (pair > turn ? pair : turn) * (1 + Scalar(1e-6));
+  large_.grid_ready = large_.grid.build(x, agents_, cell);
+  return large_.grid_ready;
 }
 
 template <class Plan, template <int, int> class Rows, class Scalar>

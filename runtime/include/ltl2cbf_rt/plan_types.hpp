@@ -197,6 +197,22 @@ constexpr bool has_pose_margins() {
     return false;
 }
 
+/// Whether a plan offers region_gradient(i, x, g): ∇h of region proposition
+/// i with respect to its agent's point alone (2 values into g), optional
+/// (host plans): a large team's step then writes no state-sized gradient
+/// per goal.
+template <class Plan, class S, class = void>
+struct region_gradient_declared : std::false_type {};
+template <class Plan, class S>
+struct region_gradient_declared<Plan, S,
+                                std::void_t<decltype(std::declval<const Plan&>().region_gradient(
+                                    std::size_t{}, static_cast<const S*>(nullptr), static_cast<S*>(nullptr)))>>
+    : std::true_type {};
+template <class Plan, class S>
+constexpr bool has_region_gradient() {
+  return region_gradient_declared<Plan, S>::value;
+}
+
 /// Fails to compile, naming what is missing, unless `Plan` offers what the
 /// Executor reads in scalar type `S`. Capacities of 0 mean "sized at
 /// construction" (host plans).

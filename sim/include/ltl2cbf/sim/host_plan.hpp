@@ -49,6 +49,8 @@ class HostPlan {
   double value(std::size_t i, const double* x) const;
   /// ∇h of proposition i at x, into g[state_dim()].
   void gradient(std::size_t i, const double* x, double* g) const;
+  /// ∇h of region proposition i with respect to its agent's point, into g[2].
+  void region_gradient(std::size_t i, const double* x, double* g) const;
   double visit_level(std::size_t i) const { return visit_[i]; }
   double avoid_level(std::size_t i) const { return avoid_[i]; }
   double sampled_margin(std::size_t i, bool inside, const double* x, double reach) const;

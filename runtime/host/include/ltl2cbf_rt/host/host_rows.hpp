@@ -40,39 +40,30 @@ class HostRows {
       return;
     }
     rows_.assign(static_cast<std::size_t>(capacity), {});
+    slot_.assign(static_cast<std::size_t>(vars), -1);
+    slot_row_ = -1;
     qp_ = std::make_unique<SparseQp>();
   }
   bool sparse() const { return sparse_; }
 
   void clear_rows(int count) {
     if (!sparse_) return dense_.clear_rows(count);
+    forget_slots();
     for (int r = 0; r < count; ++r) rows_[static_cast<std::size_t>(r)].clear();
   }
   void set(int r, int c, double v) {
     if (!sparse_) return dense_.set(r, c, v);
-    auto& row = rows_[static_cast<std::size_t>(r)];
-    for (auto& e : row)
-      if (e.first == c) {
-        e.second = v;
-        return;
-      }
-    row.emplace_back(c, v);
+    entry(r, c) = v;
   }
   void add(int r, int c, double v) {
     if (!sparse_) return dense_.add(r, c, v);
-    auto& row = rows_[static_cast<std::size_t>(r)];
-    for (auto& e : row)
-      if (e.first == c) {
-        e.second += v;
-        return;
-      }
-    row.emplace_back(c, v);
+    entry(r, c) += v;
   }
-  template <class V>
-  void add_vector(int r, const V& g, double scale) {
-    if (!sparse_) return dense_.add_vector(r, g, scale);
-    for (Eigen::Index c = 0; c < g.size(); ++c)
-      if (g(c) != 0) add(r, static_cast<int>(c), scale * g(c));
+  /// Row r's columns [first, last) += scale · g[first .. last).
+  void add_vector(int r, const double* g, int first, int last, double scale) {
+    if (!sparse_) return dense_.add_vector(r, g, first, last, scale);
+    for (int c = first; c < last; ++c)
+      if (g[c] != 0) add(r, c, scale * g[c]);
   }
   double norm(int r, int n) const {
     if (!sparse_) return dense_.norm(r, n);
@@ -94,6 +85,7 @@ class HostRows {
   rt::QpStatus solve(int rows, int columns, const RowVector& b, const VarVector& f, const double* lower,
                      const double* upper, bool warm) {
     if (!sparse_) return dense_.solve(rows, columns, b, f, lower, upper, warm);
+    forget_slots();  // (the rows are sorted below)
     rowptr_.assign(1, 0);
     colidx_.clear();
     values_.clear();
@@ -132,10 +124,36 @@ class HostRows {
   double solution(int c) const { return sparse_ ? qp_->solution()(c) : dense_.solution(c); }
 
  private:
+  // Row r's entry for column c, made (0) when missing. The rows are written
+  // one after another, so the columns of the row written last are indexed
+  // (slot_): finding an entry costs O(1), not a scan of the row (a composite
+  // reach row has an entry per goal's agent).
+  double& entry(int r, int c) {
+    auto& row = rows_[static_cast<std::size_t>(r)];
+    if (r != slot_row_) {
+      forget_slots();
+      slot_row_ = r;
+      for (std::size_t k = 0; k < row.size(); ++k) slot_[static_cast<std::size_t>(row[k].first)] = static_cast<int>(k);
+    }
+    int& k = slot_[static_cast<std::size_t>(c)];
+    if (k < 0) {
+      k = static_cast<int>(row.size());
+      row.emplace_back(c, 0.0);
+    }
+    return row[static_cast<std::size_t>(k)].second;
+  }
+  void forget_slots() {
+    if (slot_row_ < 0) return;
+    for (const auto& e : rows_[static_cast<std::size_t>(slot_row_)]) slot_[static_cast<std::size_t>(e.first)] = -1;
+    slot_row_ = -1;
+  }
+
   bool sparse_ = false;
   int vars_ = 0;
   rt::DenseRows<Eigen::Dynamic, Eigen::Dynamic> dense_;
   std::vector<std::vector<std::pair<int, double>>> rows_;
+  std::vector<int> slot_;  // per column: its entry's place in row slot_row_, or −1
+  int slot_row_ = -1;
   std::vector<int> rowptr_, colidx_;
   std::vector<double> values_;
   std::vector<double> bounds_b_;  // b, then the bounds as rows' bounds
