@@ -131,6 +131,7 @@ BENCHMARK_CAPTURE(sparse_sequence, S_warm_sparse, std::string("S.bin"), true)->U
 BENCHMARK_CAPTURE(sparse_sequence, M_warm_sparse, std::string("M.bin"), true)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(sparse_sequence, L_cold_sparse, std::string("L.bin"), false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(sparse_sequence, L_warm_sparse, std::string("L.bin"), true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(sparse_sequence, XL_cold_sparse, std::string("XL.bin"), false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(sparse_sequence, XL_warm_sparse, std::string("XL.bin"), true)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(dense_xl, XL_warm, true)->Unit(benchmark::kMicrosecond)->Iterations(12);
 BENCHMARK_CAPTURE(solve_sequence, S_cold, std::string("S.bin"), false)->Unit(benchmark::kMicrosecond);

@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
+#include "ltl2cbf_rt/host/admm_guess.hpp"
 #include "ltl2cbf_rt/identity_qp.hpp"
 #include "runtime/qp_data.hpp"
 
@@ -30,6 +33,65 @@ TEST(SparseQp, SharedSequencesMatchTheirExactSolutions) {
             << file << " step " << k << " warm " << warm;
       }
     }
+  }
+}
+
+// Cold starts of the 100-robot sequence begin from the ADMM guess: none needs
+// the dual method (from the empty set, most did) and few iterations follow.
+TEST(SparseQp, ColdStartsOfACrowdNeedNoDualMethod) {
+  const auto seq = testing::load_qp_sequence(std::string(LTL2CBF_TEST_DATA) + "/qp/L.bin", false);
+  ASSERT_FALSE(seq.steps.empty());
+  int iterations = 0;
+  for (std::size_t k = 0; k < seq.steps.size(); ++k) {
+    SparseQp qp;
+    const auto& st = seq.steps[k];
+    ASSERT_EQ(qp.solve(view(seq, k), st.b.data(), st.f.data(), seq.umax, false), rt::QpStatus::kSolved);
+    EXPECT_FALSE(qp.stats().fell_back) << "step " << k << " reason " << qp.stats().fallback_reason;
+    EXPECT_LE((qp.solution() - st.xref).lpNorm<Eigen::Infinity>(), 1e-9) << "step " << k;
+    iterations += qp.stats().iterations;
+  }
+  EXPECT_LE(iterations, 3 * static_cast<int>(seq.steps.size()));
+}
+
+// The guess itself: on L's steps most of its rows are active at the exact
+// optimum and most active rows are in it.
+TEST(AdmmGuess, FindsMostOfTheActiveSet) {
+  const auto seq = testing::load_qp_sequence(std::string(LTL2CBF_TEST_DATA) + "/qp/L.bin", false);
+  ASSERT_FALSE(seq.steps.empty());
+  for (std::size_t k = 0; k < seq.steps.size(); k += 10) {
+    const auto& st = seq.steps[k];
+    SparseQp exact;  // warm-started afterwards from the exact set: its active rows
+    ASSERT_EQ(exact.solve(view(seq, k), st.b.data(), st.f.data(), seq.umax, false), rt::QpStatus::kSolved);
+    // The rows as SparseQp gives them to the guess: unit rows, then the box as rows.
+    std::vector<int> rowptr{0}, colidx;
+    std::vector<double> values, b;
+    for (int i = 0; i < seq.m; ++i) {
+      double norm = 0;
+      for (int e = seq.rowptr[i]; e < seq.rowptr[i + 1]; ++e) norm += seq.values[k][e] * seq.values[k][e];
+      norm = std::sqrt(norm);
+      for (int e = seq.rowptr[i]; e < seq.rowptr[i + 1]; ++e) {
+        colidx.push_back(seq.colidx[e]);
+        values.push_back(seq.values[k][e] / norm);
+      }
+      rowptr.push_back(static_cast<int>(colidx.size()));
+      b.push_back(st.b[i] / norm);
+    }
+    for (int c = 0; c < seq.n; ++c)
+      for (const double sign : {1.0, -1.0}) {
+        colidx.push_back(c);
+        values.push_back(sign);
+        rowptr.push_back(static_cast<int>(colidx.size()));
+        b.push_back(-seq.umax);
+      }
+    const CsrView A{static_cast<int>(b.size()), seq.n, rowptr.data(), colidx.data(), values.data()};
+    std::vector<int> guess = admm_active_guess(A, b.data(), st.f.data());
+    guess.erase(std::remove_if(guess.begin(), guess.end(), [&](int i) { return i >= seq.m; }), guess.end());
+    const auto& active = exact.active_rows();  // (general rows only)
+    int shared = 0;
+    for (const int i : guess) shared += std::binary_search(active.begin(), active.end(), i);
+    ASSERT_FALSE(active.empty());
+    EXPECT_GE(shared, 0.9 * static_cast<double>(active.size())) << "step " << k;
+    EXPECT_GE(shared, 0.9 * static_cast<double>(guess.size())) << "step " << k;
   }
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 
+#include "ltl2cbf_rt/host/admm_guess.hpp"
 #include "ltl2cbf_rt/identity_qp.hpp"
 
 namespace ltl2cbf::rt::host {
@@ -44,6 +45,71 @@ struct SparseQp::Impl {
     cm.error_handler = nullptr;
   }
   ~Impl() { cholmod_finish(&cm); }
+
+  /// The primal-dual iteration from W = `active`: true when it settles on a
+  /// certified optimum (u, active), false when it needs the dual method
+  /// (stats.fallback_reason says why).
+  bool iterate(const double* f, const Eigen::Map<const Eigen::VectorXd>& fv, double bscale, Eigen::VectorXd& u,
+               SparseQpStats& stats) {
+    bool settled = false;
+    for (int it = 0; it < kMaxIterations; ++it) {
+      ++stats.iterations;
+      // Rows of W that depend on others leave it (their multiplier is 0;
+      // the certificate below still checks them).
+      int found = Impl::kFailed;
+      for (int rounds = 0; rounds <= 256; ++rounds) {
+        found = multipliers(f);
+        if (found != Impl::kDependent) break;
+        std::sort(dependent.begin(), dependent.end(), std::greater<>());
+        for (const int p : dependent) active.erase(active.begin() + p);
+      }
+      if (found != Impl::kMultipliers) {  // the dual method
+        stats.fallback_reason = 1;
+        break;
+      }
+      u = -fv;
+      for (std::size_t p = 0; p < active.size(); ++p) {
+        const int i = active[p];
+        for (int e = rowptr[static_cast<std::size_t>(i)]; e < rowptr[static_cast<std::size_t>(i) + 1]; ++e)
+          u(colidx[static_cast<std::size_t>(e)]) +=
+              lambda(static_cast<Eigen::Index>(p)) * values[static_cast<std::size_t>(e)];
+      }
+      // Tolerances in the units of u (rows are unit vectors).
+      const double tol_p = 1e-10 * (bscale + u.lpNorm<Eigen::Infinity>());
+      const double tol_d = 1e-12 * (1 + (lambda.size() ? lambda.lpNorm<Eigen::Infinity>() : 0.0));
+      for (std::size_t p = 0; p < active.size(); ++p)
+        position[static_cast<std::size_t>(active[p])] = static_cast<int>(p);
+      next.clear();
+      bool optimal = true;
+      for (int i = 0; i < rows; ++i) {
+        const int p = position[static_cast<std::size_t>(i)];
+        if (p >= 0) {
+          const double l = lambda(p);
+          if (l < -tol_d) optimal = false;
+          if (l > tol_d) next.push_back(i);
+          continue;
+        }
+        double r = -b[static_cast<std::size_t>(i)];
+        for (int e = rowptr[static_cast<std::size_t>(i)]; e < rowptr[static_cast<std::size_t>(i) + 1]; ++e)
+          r += values[static_cast<std::size_t>(e)] * u(colidx[static_cast<std::size_t>(e)]);
+        if (r < -tol_p) {
+          optimal = false;
+          next.push_back(i);
+        }
+      }
+      for (int i : active) position[static_cast<std::size_t>(i)] = -1;
+      if (optimal) {
+        settled = true;
+        break;
+      }
+      if (next == active) {  // no progress: the dual method
+        stats.fallback_reason = 2;
+        break;
+      }
+      active.swap(next);
+    }
+    return settled;
+  }
 
   /// What multipliers() found: the multipliers, rows of W that depend on
   /// the others (their positions in `dependent`; dropped by the caller), or a failure.
@@ -233,62 +299,21 @@ rt::QpStatus SparseQp::solve(const CsrView& A, const double* b, const double* f,
   const Eigen::Map<const Eigen::VectorXd> fv(f, n);
   double bscale = 1;
   for (double v : s.b) bscale = std::max(bscale, v > -1e299 ? std::abs(v) : 0.0);
-  bool settled = false;
-  for (int it = 0; it < kMaxIterations; ++it) {
-    ++stats_.iterations;
-    // Rows of W that depend on others leave it (their multiplier is 0;
-    // the certificate below still checks them).
-    int found = Impl::kFailed;
-    for (int rounds = 0; rounds <= 256; ++rounds) {
-      found = s.multipliers(f);
-      if (found != Impl::kDependent) break;
-      std::sort(s.dependent.begin(), s.dependent.end(), std::greater<>());
-      for (const int p : s.dependent) s.active.erase(s.active.begin() + p);
-    }
-    if (found != Impl::kMultipliers) {  // the dual method
-      stats_.fallback_reason = 1;
-      break;
-    }
-    u_ = -fv;
-    for (std::size_t p = 0; p < s.active.size(); ++p) {
-      const int i = s.active[p];
-      for (int e = s.rowptr[static_cast<std::size_t>(i)]; e < s.rowptr[static_cast<std::size_t>(i) + 1]; ++e)
-        u_(s.colidx[static_cast<std::size_t>(e)]) +=
-            s.lambda(static_cast<Eigen::Index>(p)) * s.values[static_cast<std::size_t>(e)];
-    }
-    // Tolerances in the units of u (rows are unit vectors).
-    const double tol_p = 1e-10 * (bscale + u_.lpNorm<Eigen::Infinity>());
-    const double tol_d = 1e-12 * (1 + (s.lambda.size() ? s.lambda.lpNorm<Eigen::Infinity>() : 0.0));
-    for (std::size_t p = 0; p < s.active.size(); ++p)
-      s.position[static_cast<std::size_t>(s.active[p])] = static_cast<int>(p);
-    s.next.clear();
-    bool optimal = true;
-    for (int i = 0; i < s.rows; ++i) {
-      const int p = s.position[static_cast<std::size_t>(i)];
-      if (p >= 0) {
-        const double l = s.lambda(p);
-        if (l < -tol_d) optimal = false;
-        if (l > tol_d) s.next.push_back(i);
-        continue;
-      }
-      double r = -s.b[static_cast<std::size_t>(i)];
-      for (int e = s.rowptr[static_cast<std::size_t>(i)]; e < s.rowptr[static_cast<std::size_t>(i) + 1]; ++e)
-        r += s.values[static_cast<std::size_t>(e)] * u_(s.colidx[static_cast<std::size_t>(e)]);
-      if (r < -tol_p) {
-        optimal = false;
-        s.next.push_back(i);
-      }
-    }
-    for (int i : s.active) s.position[static_cast<std::size_t>(i)] = -1;
-    if (optimal) {
-      settled = true;
-      break;
-    }
-    if (s.next == s.active) {  // no progress: the dual method
-      stats_.fallback_reason = 2;
-      break;
-    }
-    s.active.swap(s.next);
+  // From ADMM's guess on a cold start of a large problem, and once more from
+  // it before the dual method when the iteration from the previous (or the
+  // empty) set fails. From the empty set the first iterate takes every row
+  // violated at u = −f and, on a crowd, oscillates or meets a singular W.
+  const bool large = s.rows > kDenseLimit;
+  const auto start_from_guess = [&] {
+    s.active = admm_active_guess(CsrView{s.rows, n, s.rowptr.data(), s.colidx.data(), s.values.data()}, s.b.data(), f);
+    stats_.guessed = true;
+    stats_.fallback_reason = 0;
+  };
+  if (!warm && large) start_from_guess();
+  bool settled = s.iterate(f, fv, bscale, u_, stats_);
+  if (!settled && large && !stats_.guessed) {
+    start_from_guess();
+    settled = s.iterate(f, fv, bscale, u_, stats_);
   }
   if (settled) {
     stats_.active = static_cast<int>(s.active.size());

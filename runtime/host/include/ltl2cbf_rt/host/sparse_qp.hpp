@@ -8,7 +8,9 @@
 // (A_W A_Wᵀ) λ = b_W + A_W f; the method is a primal-dual active-set
 // iteration (Hintermüller, Ito & Kunisch, "The primal-dual active set
 // strategy as a semismooth Newton method", SIAM J. Optim. 13, 2003) started
-// from the previous step's active set, each iteration one sparse Cholesky
+// from the previous step's active set (on a cold start of a problem of more
+// than a few hundred rows, and again before giving up, from an ADMM guess:
+// admm_guess.hpp), each iteration one sparse Cholesky
 // factorisation of A_W A_Wᵀ by CHOLMOD (SuiteSparse; AMD ordering), or a
 // dense one for small W and for a nearly singular one CHOLMOD cannot factor
 // (a pivoted LDLᵀ, which names every dependent row at once). A solution is returned only with its KKT
@@ -39,6 +41,7 @@ struct CsrView {
 
 struct SparseQpStats {
   int iterations = 0;      ///< active-set iterations of the last solve
+  bool guessed = false;    ///< the iteration started from the ADMM guess (admm_guess.hpp): cold, or after failing
   bool fell_back = false;  ///< the last solve needed the dual method
   /// Why: 1 the active rows' Gram matrix could not be factored, 2 the
   /// active set stopped changing short of optimal, 3 the iteration limit.
