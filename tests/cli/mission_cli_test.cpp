@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "cli/run_cli.hpp"
+#include "team_missions.hpp"
 
+#include <pty.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <algorithm>
@@ -20,6 +22,37 @@ using ltl2cbf::testing::slurp;
 using Result = ltl2cbf::testing::CliResult;
 
 Result run_in(const std::string& dir, const std::string& args) { return ltl2cbf::testing::run_cli(dir, args); }
+
+// `check` of a compile that takes seconds draws a bar on a terminal's
+// standard error (and erases it); into a pipe or a file, none.
+TEST(MissionCli, LongCompilesShowProgressOnATerminal) {
+  const auto file =
+      std::filesystem::temp_directory_path() / ("ltl2cbf_progress_" + std::to_string(::getpid()) + ".ltl");
+  std::ofstream(file) << ltl2cbf::testing::coverage_block(1000);
+  int terminal = -1;
+  const pid_t pid = ::forkpty(&terminal, nullptr, nullptr, nullptr);
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::execl(LTL2CBF_BINARY, LTL2CBF_BINARY, "check", file.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  std::string seen;
+  char buffer[4096];
+  for (ssize_t got; (got = ::read(terminal, buffer, sizeof buffer)) > 0;)
+    seen.append(buffer, static_cast<std::size_t>(got));
+  int raw = 0;
+  ::waitpid(pid, &raw, 0);
+  ::close(terminal);
+  EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << seen;
+  EXPECT_NE(seen.find("planning"), std::string::npos) << seen;
+  EXPECT_NE(seen.find("/1000"), std::string::npos) << seen;
+  EXPECT_NE(seen.find("\r\033[K"), std::string::npos) << "the bar was not erased";
+  EXPECT_NE(seen.find(": ok: 1000 independent parts"), std::string::npos) << seen;
+  const Result piped = run_in(file.parent_path().string(), "check " + file.filename().string());
+  EXPECT_EQ(piped.status, 0);
+  EXPECT_EQ(piped.err, "");
+  std::filesystem::remove(file);
+}
 
 TEST(MissionCli, GoldenDiagnostics) {
   const std::string dir = std::string(LTL2CBF_TEST_DIAGNOSTICS) + "/missions";

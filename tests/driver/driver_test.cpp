@@ -7,11 +7,36 @@
 #include <fstream>
 
 #include "ltl2cbf/plan/plan_file.hpp"
+#include "team_missions.hpp"
 
 namespace ltl2cbf::driver {
 namespace {
 
 const std::string kSpecs = LTL2CBF_SPECS;
+
+// A compile in parts reports its stages in order, each unit once, each
+// stage ended (done == total), for a display to draw.
+TEST(Driver, ReportsProgressStageByStage) {
+  CompileOptions options;
+  std::vector<std::string> stages;
+  std::size_t last = 0, calls = 0;
+  options.progress = [&](const char* stage, std::size_t done, std::size_t total) {
+    ++calls;
+    EXPECT_LE(done, total) << stage;
+    if (stages.empty() || stages.back() != stage) {
+      EXPECT_TRUE(stages.empty() || last == total) << "a stage before " << stage << " did not end";
+      EXPECT_EQ(done, 0u) << stage;
+      stages.push_back(stage);
+    } else {
+      EXPECT_EQ(done, last + 1) << stage;
+    }
+    last = done;
+  };
+  const Compilation c = compile_mission_text("coverage30.ltl", testing::coverage_block(30), options);
+  ASSERT_TRUE(c.ok()) << format_diagnostics(c.diagnostics);
+  EXPECT_EQ(stages, (std::vector<std::string>{"translating", "planning", "proving"}));
+  EXPECT_EQ(calls, 3u * 31u);  // 0 … 30 in each
+}
 
 TEST(Driver, CompilesThePaperFromAFile) {
   const Compilation c = compile_mission_file(kSpecs + "/paper.ltl");

@@ -10,7 +10,9 @@ Command add_check(CLI::App& app) {
   auto path = std::make_shared<std::string>();
   cmd->add_option("MISSION", *path, "the mission file ('-' reads stdin)")->required();
   return [path]() {
-    const driver::Compilation c = driver::compile_mission_file(*path);
+    driver::CompileOptions options;
+    options.progress = terminal_progress();
+    const driver::Compilation c = driver::compile_mission_file(*path, options);
     if (report(c.diagnostics) || !c.ok()) return 1;
     std::cout << *path << ": ok: ";
     if (c.automata.size() == 1)

@@ -46,7 +46,10 @@ std::optional<std::vector<sim::WorldEvent>> read_events(const std::string& path,
 /// Option checks: "3", not "3.5", "1e3" or "0x3" (a count); a finite number (NaN and infinities are numbers to strtod).
 extern const CLI::Validator kWholeNumber;
 extern const CLI::Validator kNumber;
-/// Registers `--robotarium` and `--param NAME=VALUE` (repeatable) into `options`.
+/// A bar on standard error for compiles that take seconds (driver::CompileOptions::progress),
+/// when it is a terminal; empty otherwise (pipes and logs get none). Each stage's bar is erased when it ends.
+Progress terminal_progress();
+/// Registers `--robotarium` and `--param NAME=VALUE` (repeatable) into `options`, and terminal_progress.
 void add_compile_options(CLI::App* command, driver::CompileOptions& options);
 
 /// Whether simulate and sweep can run what `c` compiled or loaded with

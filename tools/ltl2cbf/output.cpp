@@ -1,8 +1,12 @@
 // Where the CLI's output goes: diagnostics to standard error, results to files
 // or standard output, every write checked.
+#include <unistd.h>
+
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
 
 #include "commands.hpp"
 #include "ltl2cbf/sim/events.hpp"
@@ -43,7 +47,35 @@ bool write_output(const std::string& path, const std::string& text) {
   return true;
 }
 
+Progress terminal_progress() {
+  if (!::isatty(STDERR_FILENO)) return {};
+  using Clock = std::chrono::steady_clock;
+  struct Bar {
+    Clock::time_point start = Clock::now(), drawn{};
+    bool shown = false;
+  };
+  auto bar = std::make_shared<Bar>();
+  return [bar](const char* stage, std::size_t done, std::size_t total) {
+    const auto now = Clock::now();
+    if (done >= total) {  // the stage is over: erase its bar
+      if (bar->shown) std::fprintf(stderr, "\r\033[K");
+      bar->shown = false;
+      return;
+    }
+    // Not for compiles that end within half a second; at most ten redraws a second.
+    if (now - bar->start < std::chrono::milliseconds(500) || now - bar->drawn < std::chrono::milliseconds(100)) return;
+    constexpr int kWidth = 30;
+    const int filled = static_cast<int>(kWidth * static_cast<double>(done) / static_cast<double>(total));
+    std::fprintf(stderr, "\r\033[K%-12s [%.*s%*s] %zu/%zu", stage, filled, "##############################",
+                 kWidth - filled, "", done, total);
+    std::fflush(stderr);
+    bar->drawn = now;
+    bar->shown = true;
+  };
+}
+
 void add_compile_options(CLI::App* cmd, driver::CompileOptions& options) {
+  options.progress = terminal_progress();
   cmd->add_flag("--robotarium", options.robotarium,
                 "plan for the Robotarium: every agent a GRITSbot unicycle (0.2 m/s, its wheel limits and body) at "
                 "0.033 s");

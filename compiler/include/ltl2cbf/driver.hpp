@@ -24,6 +24,7 @@
 #include "ltl2cbf/plan/replan.hpp"
 #include "ltl2cbf/resolve/resolve.hpp"
 #include "ltl2cbf/support/diagnostic.hpp"
+#include "ltl2cbf/support/progress.hpp"
 
 namespace ltl2cbf::driver {
 
@@ -36,6 +37,10 @@ struct CompileOptions {
   bool robotarium = false;
   /// Parameters set from outside the file (resolve/resolve.hpp), e.g. {"dt", "0.033"}.
   mission::ParameterOverrides parameters;
+  /// Called between units of work: "translating" per independent part of the
+  /// formula, then planning's stages (plan::PlanOptions::progress, which
+  /// this one replaces when set).
+  Progress progress;
 };
 
 /// What one compilation made. Movable, not copyable; diagnostics point into

@@ -32,26 +32,31 @@ namespace {
 /// 64 states (its product automaton can be exponential in the parts, and a
 /// lasso search over a large one costs more than lockstep parts gain): into
 /// `whole`, else left empty; not tried when `whole` is null. False on error.
-bool translate_parts(Compilation& c, std::vector<plan::PartAutomata>& parts, std::optional<plan::PartAutomata>* whole) {
+bool translate_parts(Compilation& c, std::vector<plan::PartAutomata>& parts, std::optional<plan::PartAutomata>* whole,
+                     const Progress& progress) {
   const SourceSite at{c.input == Compilation::Input::Mission ? c.source.get() : nullptr, c.mission->formula_range};
   const auto names = c.proposition_names();
   automata::TranslationCache cache(*c.factory);  // parts of one shape translated once; φ's work reused for ¬φ
-  for (const plan::FormulaPart& part : plan::independent_parts(*c.factory, *c.mission)) {
+  const std::vector<plan::FormulaPart> formula_parts = plan::independent_parts(*c.factory, *c.mission);
+  for (const plan::FormulaPart& part : formula_parts) {
+    report_progress(progress, "translating", parts.size(), formula_parts.size());
     auto positive = cache.translate(part.formula, names, c.diagnostics, {}, at);
     if (!positive) return false;
     auto negated = cache.translate(c.factory->not_(part.formula), names, c.diagnostics, {}, at);
     if (!negated) return false;
     parts.push_back({std::move(*positive), std::move(*negated)});
   }
+  report_progress(progress, "translating", parts.size(), formula_parts.size());
   // The whole formula's automaton is only of use up to kMaxWholeStates; the
   // parts' automata tell when it cannot be that small (a conjunction over
   // disjoint propositions needs a state for each part's progress: G F p_1 &
   // ... & G F p_n has n + 1), and translating it then costs a team's size
   // squared in simplification alone.
   constexpr std::size_t kMaxWholeStates = 64;
-  std::size_t progress = 1;
-  for (const plan::PartAutomata& part : parts) progress += std::max<std::size_t>(part.automaton.num_states(), 1) - 1;
-  if (whole && parts.size() > 1 && progress <= kMaxWholeStates) {
+  std::size_t least_states = 1;
+  for (const plan::PartAutomata& part : parts)
+    least_states += std::max<std::size_t>(part.automaton.num_states(), 1) - 1;
+  if (whole && parts.size() > 1 && least_states <= kMaxWholeStates) {
     automata::TranslateOptions small;
     small.max_states = 2000;
     small.max_work = 2'000'000;
@@ -160,9 +165,11 @@ Compilation compile_here(std::string name, std::string text, const CompileOption
   }
   std::vector<plan::PartAutomata> parts;
   std::optional<plan::PartAutomata> whole;
-  if (!translate_parts(c, parts, &whole)) return c;
-  auto result = plan::build_plan_in_parts(*c.mission, parts, whole ? &*whole : nullptr, *c.source, c.diagnostics,
-                                          options.planning);
+  if (!translate_parts(c, parts, &whole, options.progress)) return c;
+  plan::PlanOptions planning = options.planning;
+  if (options.progress) planning.progress = options.progress;
+  auto result =
+      plan::build_plan_in_parts(*c.mission, parts, whole ? &*whole : nullptr, *c.source, c.diagnostics, planning);
   keep_automata(c, parts, whole, result && result->in_parts);
   if (!result) return c;
   c.plan = std::move(result->plan);
@@ -206,7 +213,7 @@ Compilation load_plan_here(std::string name, std::string text) {
   if (!file) return c;
   c.mission = std::move(file->mission);
   std::vector<plan::PartAutomata> parts;
-  if (!translate_parts(c, parts, nullptr)) return c;
+  if (!translate_parts(c, parts, nullptr, {})) return c;
   // The plan check of the compiler, applied to what was read: a plan file is
   // untrusted input that is about to drive robots.
   geometry::Realizability realizability(*c.mission);

@@ -202,6 +202,7 @@ std::optional<PlanResult> plan_parts(const mission::Mission& m, const std::vecto
   std::vector<Bits> propositions;
   PlanResult result;
   for (const PartAutomata& part : parts) {
+    report_progress(options.progress, "planning", plans.size(), parts.size());
     // Mission-wide findings (a constraint's curvature, say) would repeat per part.
     Diagnostics mine;
     auto r = build_plan(m, part.automaton, part.negated, source, mine, options, real);
@@ -214,10 +215,15 @@ std::optional<PlanResult> plan_parts(const mission::Mission& m, const std::vecto
     plans.push_back(std::move(r->plan));
     result.searches.push_back(std::move(r->searches.front()));
   }
+  report_progress(options.progress, "planning", parts.size(), parts.size());
   for (bool sequential : {false, true}) {
     Plan composed = compose_plans(plans, propositions, sequential);
     bool proven = true;
-    for (std::size_t i = 0; i < parts.size() && proven; ++i) proven = check_plan_part(composed, parts[i].negated, real);
+    for (std::size_t i = 0; i < parts.size() && proven; ++i) {
+      report_progress(options.progress, "proving", i, parts.size());
+      proven = check_plan_part(composed, parts[i].negated, real);
+    }
+    report_progress(options.progress, "proving", parts.size(), parts.size());
     if (proven) {
       result.plan = std::move(composed);
       result.in_parts = true;

@@ -13,6 +13,7 @@
 #include "ltl2cbf/mission/mission.hpp"
 #include "ltl2cbf/plan/plan.hpp"
 #include "ltl2cbf/support/diagnostic.hpp"
+#include "ltl2cbf/support/progress.hpp"
 
 namespace ltl2cbf::plan {
 
@@ -33,6 +34,9 @@ struct PlanOptions {
   /// first move, out of the letter that holds at the start, asks for none of
   /// them again. (Later moves may: the goal is set aside, not forbidden.)
   std::vector<automata::Cube> set_aside;
+  /// Planning part by part: "planning" per part, then "proving" per part
+  /// (the composed plan against each part's negation).
+  Progress progress;
 };
 
 struct PlanResult {
