@@ -4,7 +4,9 @@
 // plan, driver::compile_mission_text), the control step of the executor
 // alone (sim::HostExecutor on the poses of a closed-loop run, replayed in
 // order: p50 and p99), and simulate's throughput (simulated seconds per
-// second of wall time, with its default checks and substeps).
+// second of wall time, with its default checks and substeps), and the
+// recovery path: a step of the block squeezed until its bodies overlap (the
+// QP infeasible, every step relaxed).
 //
 // Run: build/tests/bench/large_teams_bench [--sizes 100,400,1000] [--seconds S] [--write-missions DIR]
 #include <algorithm>
@@ -18,6 +20,7 @@
 #include "ltl2cbf/driver.hpp"
 #include "ltl2cbf/sim/host_plan.hpp"
 #include "ltl2cbf/sim/simulate.hpp"
+#include "ltl2cbf_rt/host/to_string.hpp"
 #include "team_missions.hpp"
 
 namespace {
@@ -30,6 +33,8 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 struct Row {
   int robots = 0;
   double compile_s = 0, step_p50_ms = 0, step_p99_ms = 0, simulated_per_s = 0, simulated_s = 0;
+  double recovery_ms = 0;  // median step of a team whose bodies overlap (every step relaxed)
+  std::string recovery_status;
   std::size_t steps = 0;
   std::string error;
 };
@@ -73,6 +78,18 @@ Row measure(int n, double seconds, const std::string& write_dir) {
   row.step_p50_ms = quantile(step_ms, 0.5);
   row.step_p99_ms = quantile(step_ms, 0.99);
   if (result.collision_steps > 0 || result.body_overlap_steps > 0) row.error = "bodies overlapped";
+  // The recovery path: the block squeezed to 40 % of its spacing (bodies
+  // overlap), stepped where it stands from a fresh executor.
+  sim::HostExecutor crowded(plan);
+  std::vector<double> poses, recovery_ms;
+  for (const auto& a : c.mission->agents) poses.insert(poses.end(), {0.4 * a.start.x, 0.4 * a.start.y, a.heading});
+  for (int k = 0; k < 11; ++k) {
+    start = Clock::now();
+    const rt::StepStatus status = crowded.step_unicycle(poses.data(), dxu.data());
+    recovery_ms.push_back(1e3 * seconds_since(start));
+    row.recovery_status = rt::to_string(status);
+  }
+  row.recovery_ms = quantile(recovery_ms, 0.5);
   return row;
 }
 
@@ -119,12 +136,14 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  std::printf("| robots | compile s | executor step p50 ms | p99 ms | simulate: simulated s per s | steps | note |\n");
-  std::printf("|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| robots | compile s | executor step p50 ms | p99 ms | simulate: simulated s per s | steps | recovery step ms "
+      "(status) | note |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
   for (int n : sizes) {
     const Row r = measure(n, seconds, write_dir);
-    std::printf("| %d | %.2f | %.2f | %.2f | %.2f | %zu | %s |\n", r.robots, r.compile_s, r.step_p50_ms, r.step_p99_ms,
-                r.simulated_per_s, r.steps, r.error.c_str());
+    std::printf("| %d | %.2f | %.2f | %.2f | %.2f | %zu | %.2f (%s) | %s |\n", r.robots, r.compile_s, r.step_p50_ms,
+                r.step_p99_ms, r.simulated_per_s, r.steps, r.recovery_ms, r.recovery_status.c_str(), r.error.c_str());
     std::fflush(stdout);
   }
   return 0;
