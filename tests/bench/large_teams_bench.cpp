@@ -5,12 +5,14 @@
 // alone (sim::HostExecutor on the poses of a closed-loop run, replayed in
 // order: p50 and p99), and simulate's throughput (simulated seconds per
 // second of wall time, with its default checks and substeps), and the
-// recovery path: a step of the block squeezed until its bodies overlap (the
-// QP infeasible, every step relaxed).
+// recovery path: a step of the block squeezed until its bodies overlap, and
+// of the block with a jam of nine robots in its middle (the QP infeasible,
+// the step relaxed).
 //
 // Run: build/tests/bench/large_teams_bench [--sizes 100,400,1000] [--seconds S] [--write-missions DIR]
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -30,11 +32,15 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
+struct Recovery {
+  double median_ms = 0;  // median of 11 steps where the team stands, from a fresh executor
+  std::string status;    // of the last step
+};
+
 struct Row {
   int robots = 0;
   double compile_s = 0, step_p50_ms = 0, step_p99_ms = 0, simulated_per_s = 0, simulated_s = 0;
-  double recovery_ms = 0;  // median step of a team whose bodies overlap (every step relaxed)
-  std::string recovery_status;
+  Recovery recovery, jammed;  // the block squeezed until every body overlaps; a jam of nine in its middle
   std::size_t steps = 0;
   std::string error;
 };
@@ -43,6 +49,19 @@ double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
   return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+}
+
+Recovery recovery_step(const sim::HostPlan& plan, const std::vector<double>& poses) {
+  sim::HostExecutor exec(plan);
+  std::vector<double> dxu(plan.state_dim()), ms;
+  Recovery r;
+  for (int k = 0; k < 11; ++k) {
+    const auto start = Clock::now();
+    r.status = rt::to_string(exec.step_unicycle(poses.data(), dxu.data()));
+    ms.push_back(1e3 * seconds_since(start));
+  }
+  r.median_ms = quantile(ms, 0.5);
+  return r;
 }
 
 Row measure(int n, double seconds, const std::string& write_dir) {
@@ -78,18 +97,25 @@ Row measure(int n, double seconds, const std::string& write_dir) {
   row.step_p50_ms = quantile(step_ms, 0.5);
   row.step_p99_ms = quantile(step_ms, 0.99);
   if (result.collision_steps > 0 || result.body_overlap_steps > 0) row.error = "bodies overlapped";
-  // The recovery path: the block squeezed to 40 % of its spacing (bodies
-  // overlap), stepped where it stands from a fresh executor.
-  sim::HostExecutor crowded(plan);
-  std::vector<double> poses, recovery_ms;
-  for (const auto& a : c.mission->agents) poses.insert(poses.end(), {0.4 * a.start.x, 0.4 * a.start.y, a.heading});
-  for (int k = 0; k < 11; ++k) {
-    start = Clock::now();
-    const rt::StepStatus status = crowded.step_unicycle(poses.data(), dxu.data());
-    recovery_ms.push_back(1e3 * seconds_since(start));
-    row.recovery_status = rt::to_string(status);
+  // The recovery path: the block squeezed to 40 % of its spacing (every
+  // body overlaps its neighbours), and the block as it starts with a jam in
+  // its middle (the robots within 1.5 spacings of the middle one squeezed
+  // the same way); each stepped where it stands from a fresh executor.
+  const auto& agents = c.mission->agents;
+  const auto& middle = agents[agents.size() / 2].start;
+  double spacing = 1e300;
+  for (const auto& a : agents)
+    if (&a.start != &middle) spacing = std::min(spacing, std::hypot(a.start.x - middle.x, a.start.y - middle.y));
+  std::vector<double> squeezed, jammed;
+  for (const auto& a : agents) {
+    squeezed.insert(squeezed.end(), {0.4 * a.start.x, 0.4 * a.start.y, a.heading});
+    const bool near = std::hypot(a.start.x - middle.x, a.start.y - middle.y) <= 1.5 * spacing;
+    const double k = near ? 0.4 : 1.0;
+    jammed.insert(jammed.end(),
+                  {middle.x + k * (a.start.x - middle.x), middle.y + k * (a.start.y - middle.y), a.heading});
   }
-  row.recovery_ms = quantile(recovery_ms, 0.5);
+  row.recovery = recovery_step(plan, squeezed);
+  row.jammed = recovery_step(plan, jammed);
   return row;
 }
 
@@ -138,12 +164,13 @@ int main(int argc, char** argv) {
   }
   std::printf(
       "| robots | compile s | executor step p50 ms | p99 ms | simulate: simulated s per s | steps | recovery step ms "
-      "(status) | note |\n");
-  std::printf("|---|---|---|---|---|---|---|---|\n");
+      "(status): all overlap | a jam of 9 | note |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
   for (int n : sizes) {
     const Row r = measure(n, seconds, write_dir);
-    std::printf("| %d | %.2f | %.2f | %.2f | %.2f | %zu | %.2f (%s) | %s |\n", r.robots, r.compile_s, r.step_p50_ms,
-                r.step_p99_ms, r.simulated_per_s, r.steps, r.recovery_ms, r.recovery_status.c_str(), r.error.c_str());
+    std::printf("| %d | %.2f | %.2f | %.2f | %.2f | %zu | %.2f (%s) | %.2f (%s) | %s |\n", r.robots, r.compile_s,
+                r.step_p50_ms, r.step_p99_ms, r.simulated_per_s, r.steps, r.recovery.median_ms,
+                r.recovery.status.c_str(), r.jammed.median_ms, r.jammed.status.c_str(), r.error.c_str());
     std::fflush(stdout);
   }
   return 0;

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
+#include <vector>
 
 #include "ltl2cbf_rt/host/to_string.hpp"
 #include "runtime/qp_data.hpp"
@@ -35,6 +37,31 @@ TEST(IdentityQp, SmallSequence) { check_sequence("S.bin"); }
 TEST(IdentityQp, SmallWithBoxSequence) { check_sequence("Sb.bin"); }
 TEST(IdentityQp, TenRobots) { check_sequence("M.bin"); }
 TEST(IdentityQp, HundredRobots) { check_sequence("L.bin"); }
+
+// A suggested start (the sparse solver's guess) changes the path, not the
+// optimum: the right active set, rows that are not active, and indices that
+// name no constraint (ignored).
+TEST(IdentityQp, ASuggestedStartGivesTheSameOptimum) {
+  const auto seq = testing::load_qp_sequence(std::string(LTL2CBF_TEST_DATA) + "/qp/L.bin");
+  ASSERT_FALSE(seq.steps.empty());
+  for (std::size_t k = 0; k < seq.steps.size(); k += 9) {
+    const auto& st = seq.steps[k];
+    IdentityQp<> cold, suggested;
+    ASSERT_EQ(cold.setup(seq.n), QpStatus::kSolved);
+    ASSERT_EQ(suggested.setup(seq.n), QpStatus::kSolved);
+    const double umax = seq.box ? seq.umax : 0.0;
+    ASSERT_EQ(cold.solve(st.A, st.b, st.f, umax, false), QpStatus::kSolved);
+    std::vector<int> right, wrong{-5, seq.m + 2 * seq.n + 7, 1 << 30};
+    for (int j = 0; j < cold.active_count(); ++j) right.push_back(cold.active(j));
+    for (int i = 0; i < seq.m && static_cast<int>(wrong.size()) < seq.n; i += 3)
+      if (std::find(right.begin(), right.end(), i) == right.end()) wrong.push_back(i);
+    for (const auto* start : {&right, &wrong}) {
+      suggested.suggest_start(start->data(), static_cast<int>(start->size()));
+      ASSERT_EQ(suggested.solve(st.A, st.b, st.f, umax, true), QpStatus::kSolved) << "step " << k;
+      EXPECT_LE((suggested.solution() - cold.solution()).lpNorm<Eigen::Infinity>(), 1e-9) << "step " << k;
+    }
+  }
+}
 
 TEST(IdentityQp, UnconstrainedOptimumIsMinusF) {
   IdentityQp<4> qp;

@@ -144,26 +144,47 @@ TEST(SparseQp, RandomSparseProblemsAgreeWithTheDualMethod) {
   RecordProperty("fell_back", fell_back);
 }
 
-// 300 rows, 75 (scaled) copies each of u_k ≥ 1 for 4 inputs: the first
-// active set holds all of them, its Gram matrix has rank 4 and 296 rows must
-// leave it — at once, not one factorisation per row and then the dual method.
-TEST(SparseQp, ManyDependentActiveRowsLeaveTogether) {
-  constexpr int n = 4, copies = 75, m = n * copies;
+// `copies` (scaled) copies each of u_k ≥ 1 for 4 inputs, in turn.
+struct CopiesOfFourRows {
+  static constexpr int n = 4;
   std::vector<int> rowptr{0}, colidx;
   std::vector<double> values, b;
-  for (int i = 0; i < m; ++i) {
-    const double scale = 1 + (i % 7);
-    colidx.push_back(i % n);
-    values.push_back(scale);
-    b.push_back(scale);
-    rowptr.push_back(static_cast<int>(colidx.size()));
+  explicit CopiesOfFourRows(int copies) {
+    for (int i = 0; i < n * copies; ++i) {
+      const double scale = 1 + (i % 7);
+      colidx.push_back(i % n);
+      values.push_back(scale);
+      b.push_back(scale);
+      rowptr.push_back(static_cast<int>(colidx.size()));
+    }
   }
-  const double f[n] = {0, 0, 0, 0};
+  CsrView view() const { return {static_cast<int>(b.size()), n, rowptr.data(), colidx.data(), values.data()}; }
+};
+
+// 300 rows, 75 copies of each: the first active set holds all of them, its
+// Gram matrix has rank 4 and 296 rows must leave it — at once, not one
+// factorisation per row and then the dual method.
+TEST(SparseQp, ManyDependentActiveRowsLeaveTogether) {
+  const CopiesOfFourRows p(75);
+  const double f[4] = {0, 0, 0, 0};
   SparseQp qp;
-  const CsrView A{m, n, rowptr.data(), colidx.data(), values.data()};
-  ASSERT_EQ(qp.solve(A, b.data(), f, 0, false), rt::QpStatus::kSolved);
+  ASSERT_EQ(qp.solve(p.view(), p.b.data(), f, 0, false), rt::QpStatus::kSolved);
   EXPECT_FALSE(qp.stats().fell_back) << "reason " << qp.stats().fallback_reason;
-  for (int k = 0; k < n; ++k) EXPECT_NEAR(qp.solution()(k), 1.0, 1e-12);
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(qp.solution()(k), 1.0, 1e-12);
+}
+
+// 600 rows: more than the dense factorisation takes, so CHOLMOD names the
+// dependent rows, one a factorisation. After a bounded number the step goes
+// on (from the guess, then to the dual method: the exact optimum either
+// way), as a relaxed step of a large team does, instead of hundreds of
+// factorisations first.
+TEST(SparseQp, NamingDependentRowsOneAtATimeIsBounded) {
+  const CopiesOfFourRows p(150);
+  const double f[4] = {0, 0, 0, 0};
+  SparseQp qp;
+  ASSERT_EQ(qp.solve(p.view(), p.b.data(), f, 0, true), rt::QpStatus::kSolved);
+  EXPECT_LE(qp.stats().factorizations, 60);  // two starts (the empty set, the guess), at most 25 each
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(qp.solution()(k), 1.0, 1e-12);
 }
 
 TEST(SparseQp, NonFiniteDataIsInvalidInput) {

@@ -85,6 +85,39 @@ TEST(LargeTeams, RowsPerAgentAndTheGridChangeNoInputInACrowd) {
   EXPECT_GT(collision_rows, 0);
 }
 
+// The recovery path at scale: a block of 100 GRITSbots squeezed to 40 % of
+// its spacing (every body overlaps its neighbours, no input satisfies every
+// row) is relaxed by the sparse solver as by the dense rows and IdentityQp,
+// step after step where it stands. The sparse solver hands such a step to the
+// dual method early (SparseQp.NamingDependentRowsOneAtATimeIsBounded),
+// started from its guess (IdentityQp.ASuggestedStartGivesTheSameOptimum).
+TEST(LargeTeams, ASqueezedBlockIsRelaxedAsTheDenseRowsRelaxIt) {
+  const auto c = testing::compile_mission_text("coverage100.ltl", testing::coverage_block(100));
+  ASSERT_TRUE(c.plan.has_value());
+  const auto& m = *c.m.mission;
+  const HostPlan plan(m, *c.plan, m.params.dt);
+  HostExecutor sparse(plan);
+  rt::Executor<HostPlan, rt::DenseRows> dense(plan);
+  std::vector<double> poses, u1(plan.state_dim()), u2(plan.state_dim());
+  for (const auto& a : m.agents) poses.insert(poses.end(), {0.4 * a.start.x, 0.4 * a.start.y, a.heading});
+  for (int k = 0; k < 3; ++k) {
+    const auto s1 = sparse.step_unicycle(poses.data(), u1.data());
+    const auto s2 = dense.step_unicycle(poses.data(), u2.data());
+    ASSERT_EQ(s1, rt::StepStatus::kSafetyRelaxed) << "step " << k;
+    ASSERT_EQ(s2, s1) << "step " << k;
+    double worst = 0, largest = 0;
+    for (std::size_t i = 0; i < u1.size(); ++i) {
+      worst = std::max(worst, std::abs(u1[i] - u2[i]));
+      largest = std::max(largest, std::abs(u2[i]));
+    }
+    EXPECT_GT(largest, 0.0) << "step " << k;
+    // Bodies' slack weighs 1e-7 against the inputs: the relaxed optimum is
+    // that sensitive to rounding, and two orders of the same rows (the dense
+    // and the sparse path) differ by about 1e-4 of the largest input.
+    EXPECT_LE(worst, 1e-3 * (1 + largest)) << "step " << k;
+  }
+}
+
 // The done-when's short run: 1 000 GRITSbots from a packed block, simulated
 // with its checks between samples (bodies against each other and the
 // workspace, wheel commands, the trace against the automata).

@@ -19,6 +19,8 @@ constexpr int kDenseLimit = 160;
 // Up to this size a Gram matrix CHOLMOD finds singular is factored densely.
 constexpr int kDenseRescueLimit = 400;
 constexpr int kMaxIterations = 12;
+// Factorisations of a solve spent on naming dependent rows, beyond one an iteration.
+constexpr int kMaxRefactorings = 24;
 
 }  // namespace
 
@@ -29,6 +31,7 @@ struct SparseQp::Impl {
   std::vector<int> rowptr, colidx;
   std::vector<double> values, b;
   std::vector<int> active, next;            // W (row indices), sorted
+  std::vector<int> guess;                   // the ADMM guess of this solve (empty: none)
   std::vector<int> position;                // row → its place in W, or −1
   std::vector<std::vector<int>> by_column;  // per variable: positions in W of the rows that touch it
   Eigen::VectorXd lambda, residual;
@@ -52,14 +55,17 @@ struct SparseQp::Impl {
   bool iterate(const double* f, const Eigen::Map<const Eigen::VectorXd>& fv, double bscale, Eigen::VectorXd& u,
                SparseQpStats& stats) {
     bool settled = false;
+    int refactorings = 0;
     for (int it = 0; it < kMaxIterations; ++it) {
       ++stats.iterations;
       // Rows of W that depend on others leave it (their multiplier is 0;
-      // the certificate below still checks them).
+      // the certificate below still checks them). CHOLMOD names one a
+      // factorisation: a W with more (a relaxed step's, whose rows the slack
+      // columns barely tell apart) goes to the dual method sooner.
       int found = Impl::kFailed;
-      for (int rounds = 0; rounds <= 256; ++rounds) {
+      for (;;) {
         found = multipliers(f);
-        if (found != Impl::kDependent) break;
+        if (found != Impl::kDependent || ++refactorings > kMaxRefactorings) break;
         std::sort(dependent.begin(), dependent.end(), std::greater<>());
         for (const int p : dependent) active.erase(active.begin() + p);
       }
@@ -115,6 +121,7 @@ struct SparseQp::Impl {
   /// the others (their positions in `dependent`; dropped by the caller), or a failure.
   static constexpr int kMultipliers = -1, kFailed = -2, kDependent = -3;
   std::vector<int> dependent;
+  int factorizations = 0;  // of this solve (stats)
 
   /// λ for the active set: (A_W A_Wᵀ) λ = b_W + A_W f.
   int multipliers(const double* f) {
@@ -130,6 +137,7 @@ struct SparseQp::Impl {
       rhs(p) = s;
     }
     if (k <= kDenseLimit) return dense_solve(rhs);
+    ++factorizations;
     const int found = cholmod_solve_gram(rhs);
     // A singular or nearly singular A_W A_Wᵀ: CHOLMOD names at most one
     // dependent row per factorisation (or none it can blame); the pivoted
@@ -304,8 +312,11 @@ rt::QpStatus SparseQp::solve(const CsrView& A, const double* b, const double* f,
   // empty) set fails. From the empty set the first iterate takes every row
   // violated at u = −f and, on a crowd, oscillates or meets a singular W.
   const bool large = s.rows > kDenseLimit;
+  s.guess.clear();
+  s.factorizations = 0;
   const auto start_from_guess = [&] {
     s.active = admm_active_guess(CsrView{s.rows, n, s.rowptr.data(), s.colidx.data(), s.values.data()}, s.b.data(), f);
+    s.guess = s.active;
     stats_.guessed = true;
     stats_.fallback_reason = 0;
   };
@@ -315,6 +326,7 @@ rt::QpStatus SparseQp::solve(const CsrView& A, const double* b, const double* f,
     start_from_guess();
     settled = s.iterate(f, fv, bscale, u_, stats_);
   }
+  stats_.factorizations = s.factorizations;
   if (settled) {
     stats_.active = static_cast<int>(s.active.size());
     active_rows_.clear();
@@ -332,8 +344,12 @@ rt::QpStatus SparseQp::solve(const CsrView& A, const double* b, const double* f,
   s.dense.setZero(m, n);
   for (int i = 0; i < m; ++i)
     for (int e = A.rowptr[i]; e < A.rowptr[i + 1]; ++e) s.dense(i, A.colidx[e]) = A.values[e];
+  // The guess's rows first (the same optimum; each found by one row's test
+  // instead of a scan of every row). Its rows are numbered as the dual's
+  // constraints: A's, then the box's (u_k ≥ −umax, −u_k ≥ −umax).
+  s.dual.suggest_start(s.guess.data(), static_cast<int>(s.guess.size()));
   const rt::QpStatus status =
-      s.dual.solve(s.dense, Eigen::Map<const Eigen::VectorXd>(b, m), fv, box ? umax : 0.0, false);
+      s.dual.solve(s.dense, Eigen::Map<const Eigen::VectorXd>(b, m), fv, box ? umax : 0.0, true);
   s.active.clear();
   if (status == rt::QpStatus::kSolved) {
     u_ = s.dual.solution();

@@ -140,6 +140,18 @@ class IdentityQp {
     return status;
   }
 
+  /// Names the constraints the next solve with `warm_start` tries first, in
+  /// place of the last solve's active set (at most n of them; indices as
+  /// active() gives them; others are ignored): a caller with a guess of the active set, such as
+  /// the sparse solver's, spares the scans that would find them one by one.
+  /// The optimum is the same. Until that solve, active_count() and active()
+  /// report the suggestion.
+  void suggest_start(const int* constraints, int count) {
+    q_ = 0;
+    for (int j = 0; j < count && q_ < active_.size(); ++j)
+      if (constraints[j] >= 0) active_(q_++) = constraints[j];  // (the solve ignores those past its constraints)
+  }
+
   /// The optimum of the last solve (valid when it returned kSolved).
   const Vector& solution() const { return u_; }
   int active_count() const { return q_; }

@@ -41,6 +41,7 @@ struct CsrView {
 
 struct SparseQpStats {
   int iterations = 0;      ///< active-set iterations of the last solve
+  int factorizations = 0;  ///< sparse factorisations (CHOLMOD's) of active rows' Gram matrices
   bool guessed = false;    ///< the iteration started from the ADMM guess (admm_guess.hpp): cold, or after failing
   bool fell_back = false;  ///< the last solve needed the dual method
   /// Why: 1 the active rows' Gram matrix could not be factored, 2 the
