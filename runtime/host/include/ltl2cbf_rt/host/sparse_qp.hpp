@@ -16,9 +16,10 @@
 // (a pivoted LDLᵀ, which names every dependent row at once). A solution is returned only with its KKT
 // certificate (λ ≥ 0, A u ≥ b within tolerance): exact like IdentityQp.
 // When the iteration does not settle (it may cycle on degenerate steps) or
-// the active rows are linearly dependent, the exact dual method
-// (IdentityQp, Goldfarb–Idnani) solves the step, warm-started from the best
-// active set found. Host only: allocates, links CHOLMOD; the firmware keeps
+// the active rows are linearly dependent beyond what a few factorisations
+// name (a relaxed step's: its slack columns barely tell them apart), the
+// exact dual method (IdentityQp, Goldfarb–Idnani) solves the step, trying
+// the ADMM guess's rows first. Host only: allocates, links CHOLMOD; the firmware keeps
 // the dense IdentityQp.
 #pragma once
 
