@@ -19,7 +19,7 @@ constexpr int kDenseLimit = 160;
 // Up to this size a Gram matrix CHOLMOD finds singular is factored densely.
 constexpr int kDenseRescueLimit = 400;
 constexpr int kMaxIterations = 12;
-// Factorisations of a solve spent on naming dependent rows, beyond one an iteration.
+// Factorisations one start of the iteration may spend on naming dependent rows, beyond one an iteration.
 constexpr int kMaxRefactorings = 24;
 
 }  // namespace
