@@ -14,6 +14,8 @@ add_library(ltl2cbf_compiler STATIC
   src/automata/cube.cpp
   src/automata/buchi.cpp
   src/automata/gba.cpp
+  src/automata/covered_edges.cpp
+  src/automata/prime_labels.cpp
   src/automata/translate.cpp
   src/automata/degeneralize.cpp
   src/automata/postprocess.cpp

@@ -159,6 +159,22 @@ TEST(Translate, KnownSmallAutomata) {
   }
 }
 
+// random500's rand-124, (G F b ∧ G F ¬b) ∨ F ψ after simplification: the
+// initial state waits on `true` beside the loops that count G F b ∧ G F ¬b.
+// With that loop kept, every level of the count loops on every letter and the
+// automaton has 6 states; without it, Spot's 5, and the same language.
+TEST(Translate, AWaitingLoopBesideCountingLoopsCostsNoState) {
+  ltl::FormulaFactory m;
+  SourceBuffer src("rand-124", "!((b M F a) U (G b <-> F b))");
+  Diagnostics d;
+  const auto parsed = ltl::parse_formula(m, src, d);
+  const auto r = automata::translate(m, parsed.formula, parsed.ap_names, d);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->num_states(), 5u);
+  std::mt19937_64 rng(124);
+  EXPECT_EQ(check_against_oracle(m, parsed.formula, parsed.ap_names, rng, 4000, {}), "");
+}
+
 // Which stages run, from the profile: an obligation is left to the weak
 // deterministic automaton (no merging, no negation); the same formula with
 // that stage off is merged, against the negation's automaton.

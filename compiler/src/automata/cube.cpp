@@ -100,6 +100,46 @@ std::vector<Cube> simplify_dnf(std::vector<Cube> dnf) {
   return dnf;
 }
 
+namespace {
+
+/// The consensus of two cubes that clash in exactly one proposition: both
+/// without it, joined (x&v | y&!v implies x&y). Nothing for any other pair.
+std::optional<Cube> consensus(const Cube& a, const Cube& b) {
+  const Bits clash = (a.pos & b.neg) | (a.neg & b.pos);
+  if (clash.count() != 1) return std::nullopt;
+  return Cube{(a.pos | b.pos) - clash, (a.neg | b.neg) - clash};
+}
+
+/// Adds c to `primes` unless a cube there has its letters; drops the cubes c
+/// has the letters of. Whether it was added.
+bool absorb(std::vector<Cube>& primes, const Cube& c) {
+  for (const Cube& d : primes)
+    if (c.implies(d)) return false;
+  std::erase_if(primes, [&](const Cube& d) { return d.implies(c); });
+  primes.push_back(c);
+  return true;
+}
+
+}  // namespace
+
+std::optional<std::vector<Cube>> prime_implicants(std::vector<Cube> dnf, std::size_t most) {
+  std::vector<Cube> primes;
+  for (const Cube& c : dnf) absorb(primes, c);
+  // Every pair's consensus, until no new cube: then every prime is there
+  // (Quine's theorem), and absorption left only primes.
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (std::size_t i = 0; i < primes.size() && !grew; ++i)
+      for (std::size_t j = i + 1; j < primes.size() && !grew; ++j)
+        if (const auto c = consensus(primes[i], primes[j]); c && absorb(primes, *c)) {
+          if (primes.size() > most) return std::nullopt;
+          grew = true;
+        }
+  }
+  std::sort(primes.begin(), primes.end());
+  return primes;
+}
+
 std::vector<Cube> subtract(const Cube& c, const std::vector<Cube>& cover) {
   // Over at most six propositions, a cover that misses c or covers it is
   // seen in the truth tables, without splitting.

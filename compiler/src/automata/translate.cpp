@@ -6,11 +6,13 @@
 #include <unordered_map>
 
 #include "ltl2cbf/automata/containment.hpp"
+#include "ltl2cbf/automata/covered_edges.hpp"
 #include "ltl2cbf/automata/degeneralize.hpp"
 #include "ltl2cbf/automata/gba.hpp"
 #include "ltl2cbf/automata/merge.hpp"
 #include "ltl2cbf/automata/merge_refutation.hpp"
 #include "ltl2cbf/automata/postprocess.hpp"
+#include "ltl2cbf/automata/prime_labels.hpp"
 #include "ltl2cbf/automata/translation_cache.hpp"
 #include "ltl2cbf/automata/wdba.hpp"
 #include "ltl2cbf/ltl/classes.hpp"
@@ -607,7 +609,8 @@ std::optional<Construction> construct(Formula f, const std::vector<std::string>&
   }
   const std::uint64_t work = budget - t.budget_.left;
   t.merge_equivalent_gba_states();
-  return Construction{t.gba(), !t.absorbed_anything(), work};
+  GeneralizedBuchi gba = options.postprocess ? without_covered_edges(t.gba()) : t.gba();
+  return Construction{std::move(gba), !t.absorbed_anything(), work};
 }
 
 /// The degeneralization counting the acceptance sets in their own order.
@@ -864,7 +867,8 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
       !options.postprocess && !options.minimize_obligations && !options.containment && !options.merge_states;
   if (options.cache && unreduced_only)
     if (const BuchiAutomaton* kept = options.cache->unreduced(f)) {
-      BuchiAutomaton copy = *kept;  // its labels use the canonical propositions, the same indices here
+      // Its labels use the canonical propositions, the same indices here.
+      BuchiAutomaton copy = with_prime_labels(*kept);
       copy.propositions = propositions;
       return copy;
     }
@@ -876,6 +880,7 @@ std::optional<BuchiAutomaton> translate(ltl::FormulaFactory& factory, ltl::Formu
   }
   Reductions(factory, formula, f, propositions, options, at, result).run();
   if (options.cache && unreduced_only) options.cache->keep_unreduced(f, *result);
+  *result = with_prime_labels(std::move(*result));
   return result;
 }
 

@@ -80,6 +80,13 @@ bool pairwise_disjoint(std::span<const Cube> cubes);
 /// differ in one literal's sign merged (a&b | a&!b = a), to a fixpoint.
 std::vector<Cube> simplify_dnf(std::vector<Cube> dnf);
 
+/// Every prime implicant of ∨dnf (its Blake canonical form: the same letters,
+/// each cube as large as it can be, and the same cubes however the letters
+/// were written), by iterated consensus and absorption (Quine 1955); sorted.
+/// Nothing when more than `most` cubes would be needed on the way (a function
+/// can have exponentially many primes).
+std::optional<std::vector<Cube>> prime_implicants(std::vector<Cube> dnf, std::size_t most);
+
 /// The letters of `c` that no cube of `cover` has, as disjoint cubes.
 std::vector<Cube> subtract(const Cube& c, const std::vector<Cube>& cover);
 
