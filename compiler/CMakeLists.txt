@@ -16,6 +16,7 @@ add_library(ltl2cbf_compiler STATIC
   src/automata/gba.cpp
   src/automata/covered_edges.cpp
   src/automata/prime_labels.cpp
+  src/automata/loop_transfer.cpp
   src/automata/translate.cpp
   src/automata/degeneralize.cpp
   src/automata/postprocess.cpp

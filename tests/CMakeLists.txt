@@ -25,7 +25,7 @@ ltl2cbf_test(automata_tests
   automata/cube_test.cpp automata/buchi_test.cpp automata/postprocess_test.cpp
   automata/translate_test.cpp automata/hoa_test.cpp automata/wdba_test.cpp
   automata/containment_test.cpp automata/translation_cache_test.cpp automata/covered_edges_test.cpp
-  automata/prime_labels_test.cpp)
+  automata/prime_labels_test.cpp automata/loop_transfer_test.cpp)
 # The generated paper headers, built with the firmware's flags.
 add_library(generated_paper_firmware STATIC emit/generated_paper_firmware.cpp)
 target_include_directories(generated_paper_firmware PRIVATE ${PROJECT_SOURCE_DIR}/generated/paper ${PROJECT_SOURCE_DIR}/runtime/include)

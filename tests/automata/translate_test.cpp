@@ -110,6 +110,27 @@ TEST(TranslateOracle, FiveThousandRandomFormulasPerConfiguration) {
   EXPECT_EQ(failures, 0);
 }
 
+// random500's formulas whose automata the removal of loops other states take
+// over changed (edges fewer, or a state: rand-298), against the oracle.
+TEST(TranslateOracle, LoopsTakenOverKeepTheLanguage) {
+  const char* formulas[] = {
+      "(F(((F((true <-> c)) U c) xor !(!(G(b))))) U (c <-> a))",
+      "!((b M F a) U (G b <-> F b))",
+      "G(G((a W F(((F(b) <-> F(a)) <-> F(((a U (!(d) xor d)) <-> c)))))))",
+      "G(b | (a xor ((a <-> F(!b -> b)) R F!a)))",
+      "((F(F(b)) & (((a U b) R G(c)) <-> (!(a) U !(a)))) R F(a))",
+  };
+  std::mt19937_64 rng(500);
+  for (const char* text : formulas) {
+    ltl::FormulaFactory m;
+    SourceBuffer src("random500", text);
+    Diagnostics d;
+    const auto parsed = ltl::parse_formula(m, src, d);
+    ASSERT_TRUE(parsed.formula) << text;
+    EXPECT_EQ(check_against_oracle(m, parsed.formula, parsed.ap_names, rng, 3000, {}), "") << text;
+  }
+}
+
 TEST(TranslateOracle, SimplifiedFormulaIsEquivalent) {
   const auto props = testing::prop_names(3);
   std::mt19937_64 rng(77);
@@ -172,6 +193,22 @@ TEST(Translate, AWaitingLoopBesideCountingLoopsCostsNoState) {
   ASSERT_TRUE(r);
   EXPECT_EQ(r->num_states(), 5u);
   std::mt19937_64 rng(124);
+  EXPECT_EQ(check_against_oracle(m, parsed.formula, parsed.ap_names, rng, 4000, {}), "");
+}
+
+// random500's rand-298: the state "no b from here" (¬a ∧ ¬b loops, then
+// a ∧ ¬b forever) loops as the state "a ¬a ∧ ¬b not yet followed by a ∧ b"
+// does, which every state entering it could enter instead; without its loop
+// it merges with "a ∧ ¬b forever": 5 states (Spot's), the same language.
+TEST(Translate, ALoopAnotherStateTakesOverCostsNoState) {
+  ltl::FormulaFactory m;
+  SourceBuffer src("rand-298", "G(b | (a xor ((a <-> F(!b -> b)) R F!a)))");
+  Diagnostics d;
+  const auto parsed = ltl::parse_formula(m, src, d);
+  const auto r = automata::translate(m, parsed.formula, parsed.ap_names, d);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->num_states(), 5u);
+  std::mt19937_64 rng(298);
   EXPECT_EQ(check_against_oracle(m, parsed.formula, parsed.ap_names, rng, 4000, {}), "");
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "ltl2cbf/automata/loop_transfer.hpp"
+
 namespace ltl2cbf::automata {
 namespace {
 
@@ -370,7 +372,15 @@ BuchiAutomaton reduce(BuchiAutomaton input, std::size_t max_states, std::uint64_
     for (const auto& o : a.edges) edges_a += o.size();
     for (const auto& o : b.edges) edges_b += o.size();
     a = std::move(b);
-    if ((same && edges_a == edges_b) || settled) break;
+    if ((same && edges_a == edges_b) || settled) {
+      // Settled: loops another state takes over go (loop_transfer.hpp), and
+      // the states they leave equivalent are merged by one more round.
+      if (auto fewer = without_transferable_loops(a)) {
+        a = std::move(*fewer);
+        continue;
+      }
+      break;
+    }
   }
   // Cosmetics: acceptance marks only where a cycle can use them.
   const auto transient = transient_states(a);
