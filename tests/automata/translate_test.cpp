@@ -180,20 +180,29 @@ TEST(Translate, KnownSmallAutomata) {
   }
 }
 
+// The number of states of `text`'s automaton, after checking it against the
+// oracle on 4 000 words (a failure says why).
+std::size_t states_checked(const char* id, const char* text, std::uint64_t seed) {
+  ltl::FormulaFactory m;
+  SourceBuffer src(id, text);
+  Diagnostics d;
+  const auto parsed = ltl::parse_formula(m, src, d);
+  const auto r = automata::translate(m, parsed.formula, parsed.ap_names, d);
+  if (!r) {
+    ADD_FAILURE() << id << ": " << format_diagnostics(d);
+    return 0;
+  }
+  std::mt19937_64 rng(seed);
+  EXPECT_EQ(check_against_oracle(m, parsed.formula, parsed.ap_names, rng, 4000, {}), "") << id;
+  return r->num_states();
+}
+
 // random500's rand-124, (G F b ∧ G F ¬b) ∨ F ψ after simplification: the
 // initial state waits on `true` beside the loops that count G F b ∧ G F ¬b.
 // With that loop kept, every level of the count loops on every letter and the
 // automaton has 6 states; without it, Spot's 5, and the same language.
 TEST(Translate, AWaitingLoopBesideCountingLoopsCostsNoState) {
-  ltl::FormulaFactory m;
-  SourceBuffer src("rand-124", "!((b M F a) U (G b <-> F b))");
-  Diagnostics d;
-  const auto parsed = ltl::parse_formula(m, src, d);
-  const auto r = automata::translate(m, parsed.formula, parsed.ap_names, d);
-  ASSERT_TRUE(r);
-  EXPECT_EQ(r->num_states(), 5u);
-  std::mt19937_64 rng(124);
-  EXPECT_EQ(check_against_oracle(m, parsed.formula, parsed.ap_names, rng, 4000, {}), "");
+  EXPECT_EQ(states_checked("rand-124", "!((b M F a) U (G b <-> F b))", 124), 5u);
 }
 
 // random500's rand-298: the state "no b from here" (¬a ∧ ¬b loops, then
@@ -201,15 +210,7 @@ TEST(Translate, AWaitingLoopBesideCountingLoopsCostsNoState) {
 // does, which every state entering it could enter instead; without its loop
 // it merges with "a ∧ ¬b forever": 5 states (Spot's), the same language.
 TEST(Translate, ALoopAnotherStateTakesOverCostsNoState) {
-  ltl::FormulaFactory m;
-  SourceBuffer src("rand-298", "G(b | (a xor ((a <-> F(!b -> b)) R F!a)))");
-  Diagnostics d;
-  const auto parsed = ltl::parse_formula(m, src, d);
-  const auto r = automata::translate(m, parsed.formula, parsed.ap_names, d);
-  ASSERT_TRUE(r);
-  EXPECT_EQ(r->num_states(), 5u);
-  std::mt19937_64 rng(298);
-  EXPECT_EQ(check_against_oracle(m, parsed.formula, parsed.ap_names, rng, 4000, {}), "");
+  EXPECT_EQ(states_checked("rand-298", "G(b | (a xor ((a <-> F(!b -> b)) R F!a)))", 298), 5u);
 }
 
 // Which stages run, from the profile: an obligation is left to the weak
