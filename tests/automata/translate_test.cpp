@@ -111,7 +111,8 @@ TEST(TranslateOracle, FiveThousandRandomFormulasPerConfiguration) {
 }
 
 // random500's formulas whose automata the removal of loops other states take
-// over changed (edges fewer, or a state: rand-298), against the oracle.
+// over changes (edges fewer, or a state: rand-298; rand-227's, of 32 states,
+// without the 16-state bound), against the oracle.
 TEST(TranslateOracle, LoopsTakenOverKeepTheLanguage) {
   const char* formulas[] = {
       "(F(((F((true <-> c)) U c) xor !(!(G(b))))) U (c <-> a))",
