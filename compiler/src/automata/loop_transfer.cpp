@@ -9,8 +9,11 @@ namespace ltl2cbf::automata {
 namespace {
 
 /// Larger automata are left as they are: the check is quadratic in the
-/// sources of a state, and the residues it closes are small.
+/// sources of a state, and the residues it closes are small. So are the
+/// smallest, as merging leaves them (translate.cpp): most automata are, and
+/// with them left out no automaton of the patterns or random500.csv changes.
 constexpr std::size_t kMostStates = 16;
+constexpr std::size_t kFewestStates = 4;
 
 /// The cubes of the edges from `from` to `to`.
 void label_between(const BuchiAutomaton& a, std::uint32_t from, std::uint32_t to, std::vector<Cube>& out) {
@@ -77,7 +80,7 @@ bool has_loop(const BuchiAutomaton& a, std::uint32_t s) {
 
 std::optional<BuchiAutomaton> without_transferable_loops(const BuchiAutomaton& a) {
   const std::uint32_t n = static_cast<std::uint32_t>(a.num_states());
-  if (n > kMostStates) return std::nullopt;
+  if (n > kMostStates || n < kFewestStates) return std::nullopt;
   // Only a state with a loop can take over a loop: most automata have fewer
   // than two such states besides the initial one, and cost no more.
   thread_local std::vector<char> looping;
