@@ -1,6 +1,8 @@
 #include "ltl2cbf/automata/loop_transfer.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -48,13 +50,10 @@ std::optional<bool> takes_over_by_tables(const BuchiAutomaton& a, std::uint32_t 
   return true;
 }
 
-/// Whether u can take over t's loop, given the sources of edges into t.
+/// Whether u can take over t's loop, given the sources of edges into t, each
+/// of which has an edge into u.
 bool takes_over(const BuchiAutomaton& a, std::uint32_t t, std::uint32_t u, std::span<const std::uint32_t> sources) {
   if (a.accepting[t] && !a.accepting[u]) return false;
-  // First without labels: every source of t must have an edge into u.
-  for (std::uint32_t q : sources)
-    if (q != u && std::none_of(a.edges[q].begin(), a.edges[q].end(), [&](const BuchiEdge& e) { return e.target == u; }))
-      return false;
   if (const auto quick = takes_over_by_tables(a, t, u, sources)) return *quick;
   std::vector<Cube> loop, label;
   label_between(a, t, t, loop);
@@ -82,38 +81,32 @@ std::optional<BuchiAutomaton> without_transferable_loops(const BuchiAutomaton& a
   const std::uint32_t n = static_cast<std::uint32_t>(a.num_states());
   if (n > kMostStates || n < kFewestStates) return std::nullopt;
   // Only a state with a loop can take over a loop: most automata have fewer
-  // than two such states besides the initial one, and cost no more.
-  thread_local std::vector<char> looping;
-  looping.assign(n, 0);
-  std::uint32_t loops = 0;
-  for (std::uint32_t s = 0; s < n; ++s) loops += looping[s] = has_loop(a, s);
-  if (loops < 2) return std::nullopt;
-  // Sources of the edges into each state (self-loops aside), as ranges of one
-  // array; removing loops does not change them.
-  thread_local std::vector<std::uint32_t> start, source, last, fill;
-  start.assign(n + 1, 0);
-  last.assign(n, UINT32_MAX);
+  // than two such states, and cost no more.
+  std::uint32_t looping = 0;  // bit s: state s has a self-loop
+  for (std::uint32_t s = 0; s < n; ++s) looping |= std::uint32_t{has_loop(a, s)} << s;
+  if (std::popcount(looping) < 2) return std::nullopt;
+  // The sources of the edges into each state, self-loops aside (removing
+  // loops does not change them).
+  std::array<std::uint32_t, kMostStates> into{};
+  std::array<std::uint32_t, kMostStates> sources_of{};
   for (std::uint32_t q = 0; q < n; ++q)
     for (const BuchiEdge& e : a.edges[q])
-      if (e.target != q && last[e.target] != q) last[e.target] = q, ++start[e.target + 1];
-  for (std::uint32_t s = 0; s < n; ++s) start[s + 1] += start[s];
-  source.resize(start[n]);
-  fill.assign(start.begin(), start.end() - 1);
-  std::fill(last.begin(), last.end(), UINT32_MAX);
-  for (std::uint32_t q = 0; q < n; ++q)
-    for (const BuchiEdge& e : a.edges[q])
-      if (e.target != q && last[e.target] != q) last[e.target] = q, source[fill[e.target]++] = q;
+      if (e.target != q) into[e.target] |= std::uint32_t{1} << q;
 
   std::optional<BuchiAutomaton> out;
   for (std::uint32_t t = 0; t < n; ++t) {
-    if (t == a.initial || !looping[t]) continue;
-    const std::span<const std::uint32_t> sources(source.data() + start[t], start[t + 1] - start[t]);
+    if (t == a.initial || !(looping >> t & 1)) continue;
+    std::size_t k = 0;
+    for (std::uint32_t m = into[t]; m; m &= m - 1) sources_of[k++] = static_cast<std::uint32_t>(std::countr_zero(m));
+    const std::span<const std::uint32_t> sources(sources_of.data(), k);
     const BuchiAutomaton& now = out ? *out : a;
     for (std::uint32_t u : sources) {
-      if (!looping[u] || !takes_over(now, t, u, sources)) continue;
+      // First without labels: u loops, and every other source of t enters u.
+      const std::uint32_t others = into[t] & ~(std::uint32_t{1} << u);
+      if (!(looping >> u & 1) || (others & ~into[u]) != 0 || !takes_over(now, t, u, sources)) continue;
       if (!out) out = a;
       std::erase_if(out->edges[t], [&](const BuchiEdge& e) { return e.target == t; });
-      looping[t] = 0;  // it can take over no loop now
+      looping &= ~(std::uint32_t{1} << t);  // it can take over no loop now
       break;
     }
   }
